@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.20)
+project(orient VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Header-only C++17 rotation math: quaternions, Euler angles, matrices, interpolation")
+
+# Tests, examples and benchmarks are built by default only when orient is the top-level project, so
+# that add_subdirectory() and FetchContent consumers get just the library target.
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(ORIENT_IS_TOP_LEVEL ON)
+else()
+  set(ORIENT_IS_TOP_LEVEL OFF)
+endif()
+option(ORIENT_BUILD_TESTS "Build orient's unit tests" ${ORIENT_IS_TOP_LEVEL})
+option(ORIENT_BUILD_EXAMPLES "Build orient's examples" ${ORIENT_IS_TOP_LEVEL})
+option(ORIENT_BUILD_BENCHMARKS "Build orient's benchmarks" ${ORIENT_IS_TOP_LEVEL})
+option(ORIENT_BUILD_TOOLS "Build orient's tools (accuracy table generator)" ${ORIENT_IS_TOP_LEVEL})
+
+include(GNUInstallDirs)
+
+add_library(orient INTERFACE)
+add_library(orient::orient ALIAS orient)
+target_compile_features(orient INTERFACE cxx_std_17)
+target_include_directories(orient INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+# Warnings are errors in the project's own targets (never imposed on consumers of the library target).
+add_library(orient_warnings INTERFACE)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(orient_warnings INTERFACE
+    -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)
+endif()
+
+include(cmake/install.cmake)
+
+if(ORIENT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ORIENT_BUILD_EXAMPLES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
+  add_subdirectory(examples)
+endif()
+if(ORIENT_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+if(ORIENT_BUILD_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
+  add_subdirectory(tools)
+endif()

@@ -1,0 +1,53 @@
+// orient: results of the checked entry points.
+//
+// The unchecked functions (to_quat, normalize, ...) are fast and assume valid input; their
+// behaviour on invalid input is documented (mostly NaN out), never undefined. The checked_*
+// functions validate untrusted data (matrices and quaternions read from files or the network) and
+// say why they refuse it. A checked<V> converts to true when the value is valid.
+#pragma once
+
+#include "config.hpp"
+
+namespace orient {
+
+/// Why a checked entry point refused its input (status::ok when it did not).
+enum class status {
+  ok,
+  not_finite,       ///< an input component is NaN or infinite
+  zero_norm,        ///< a quaternion or vector of zero (or underflowing) length
+  not_unit,         ///< a quaternion or axis farther from unit length than the tolerance
+  not_orthonormal,  ///< a matrix farther from orthonormal than the tolerance
+  reflection,       ///< a matrix with negative determinant: a reflection, not a rotation
+  singular,         ///< a matrix with (numerically) zero determinant
+  not_affine,       ///< a 4x4 matrix whose last row is not (0 0 0 1)
+  unknown_name,     ///< a convention or other name that could not be parsed
+};
+
+/// A short English description of s, for error messages.
+constexpr const char* to_string(status s) noexcept {
+  switch (s) {
+    case status::ok: return "ok";
+    case status::not_finite: return "not finite (NaN or infinity)";
+    case status::zero_norm: return "zero length";
+    case status::not_unit: return "not unit length";
+    case status::not_orthonormal: return "not orthonormal";
+    case status::reflection: return "reflection (negative determinant)";
+    case status::singular: return "singular matrix";
+    case status::not_affine: return "not affine (last row is not 0 0 0 1)";
+    case status::unknown_name: return "unknown name";
+  }
+  return "unknown status";
+}
+
+/// A value with the status of the check that produced it. `value` is meaningful only when
+/// `error == status::ok` (it is NaN-filled otherwise, so that it cannot pass for a valid result).
+template <class V>
+struct checked {
+  V value;
+  status error;
+
+  constexpr explicit operator bool() const noexcept { return error == status::ok; }
+  constexpr bool ok() const noexcept { return error == status::ok; }
+};
+
+}  // namespace orient

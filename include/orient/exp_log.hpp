@@ -1,0 +1,108 @@
+// orient: axis-angle, rotation vectors and the quaternion exponential, logarithm and power.
+//
+// A rotation by `angle` radians about the unit axis n is q = (cos(angle/2), sin(angle/2) n).
+// The rotation vector (exponential coordinates, "scaled axis") is r = angle * n.
+// Angles are recovered with atan2 of the vector norm and the scalar part, never acos or asin,
+// which lose sqrt(eps) of accuracy near 0 and near pi (ALGORITHMS.md section 6).
+#pragma once
+
+#include <cmath>
+
+#include "config.hpp"
+#include "quaternion.hpp"
+#include "vector.hpp"
+
+namespace orient {
+
+/// An axis (unit vector) and an angle in radians.
+template <class T>
+struct axis_angle {
+  ORIENT_REQUIRE_FLOATING_POINT(T);
+  vec3<T> axis;
+  T angle;
+};
+
+/// q = (cos(angle/2), sin(angle/2) axis). `axis` must be unit length (debug-asserted); any angle,
+/// including negative and beyond 2 pi. Error <= 1.5 eps plus the axis' own deviation from unit.
+template <class T>
+inline quat<T> from_axis_angle(const vec3<T>& axis, T angle) noexcept {
+  ORIENT_ASSERT(!(std::abs(dot(axis, axis) - T(1)) > T(16) * eps_v<T>), "from_axis_angle: axis must be unit length");
+  const T half = angle / T(2);
+  return make_quat(std::cos(half), std::sin(half) * axis);
+}
+
+/// Axis and angle of the rotation q (any non-zero q), with angle in [0, pi]:
+///   q is canonicalised to w >= 0, angle = 2 atan2(|v|, w), axis = v / |v|.
+/// For the identity (v = 0) the axis is (1, 0, 0) and the angle 0. Stable for tiny angles and at pi.
+template <class T>
+inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
+  const quat<T> c = q.w < T(0) ? -q : q;
+  const vec3<T> v = c.vec();
+  const T vn = norm(v);
+  if (vn == T(0)) return {{T(1), T(0), T(0)}, T(0)};
+  return {v / vn, T(2) * std::atan2(vn, c.w)};
+}
+
+/// Exponential map: the unit quaternion of the rotation vector r (angle |r| about r / |r|),
+///   q = (cos(|r|/2), (sin(|r|/2) / |r|) r).
+/// sin(x)/x is accurate in IEEE arithmetic down to the smallest normals, so only r = 0 needs a branch.
+/// Measured <= 3 eps for angles 1e-10 .. pi (docs/accuracy.md).
+template <class T>
+inline quat<T> from_rotation_vector(const vec3<T>& r) noexcept {
+  const T angle = norm(r);
+  const T half = angle / T(2);
+  const T k = angle == T(0) ? T(0.5) : std::sin(half) / angle;
+  return make_quat(std::cos(half), k * r);
+}
+
+/// Logarithm map: the rotation vector r = angle * axis of q, with angle in [0, pi]:
+///   q is canonicalised to w >= 0, angle = 2 atan2(|v|, w), r = (angle / |v|) v.
+/// Works for non-unit q (the angle is that of q / |q|). At exactly pi both +r and -r are valid; the
+/// sign of the given vector part is kept. Measured <= 2 eps relative for angles 1e-10 .. pi.
+template <class T>
+inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
+  const quat<T> c = q.w < T(0) ? -q : q;
+  const vec3<T> v = c.vec();
+  const T vn = norm(v);
+  // For vn == 0 the limit of 2 atan2(vn, w) / vn is 2 / w (w > 0 here).
+  const T k = vn == T(0) ? T(2) / c.w : T(2) * std::atan2(vn, c.w) / vn;
+  return k * v;
+}
+
+/// The quaternion exponential exp(w + v) = e^w (cos|v|, (sin|v| / |v|) v), for any quaternion.
+/// For a pure quaternion (0, r/2) this is from_rotation_vector(r).
+template <class T>
+inline quat<T> exp(const quat<T>& q) noexcept {
+  const vec3<T> v = q.vec();
+  const T vn = norm(v);
+  const T k = vn == T(0) ? T(1) : std::sin(vn) / vn;
+  const T ew = std::exp(q.w);
+  return make_quat(ew * std::cos(vn), (ew * k) * v);
+}
+
+/// The principal quaternion logarithm log(q) = (ln|q|, (atan2(|v|, w) / |v|) v), for non-zero q,
+/// so that exp(log(q)) == q. Not canonicalised: for a unit q with w < 0 the vector part has length
+/// in (pi/2, pi], the "long way round"; use log(canonical(q)) or to_rotation_vector() for the
+/// rotation's own logarithm (half its rotation vector).
+template <class T>
+inline quat<T> log(const quat<T>& q) noexcept {
+  const vec3<T> v = q.vec();
+  const T vn = norm(v);
+  const T qn = norm(q);
+  // For vn == 0 and w > 0 the limit of atan2(vn, w) / vn is 1 / w. For w < 0 (a negative real)
+  // the logarithm is ln|q| + pi u for any unit u: the x axis is returned, documented.
+  if (vn == T(0)) {
+    if (q.w < T(0)) return {std::log(qn), pi_v<T>, T(0), T(0)};
+    return make_quat(std::log(qn), v / q.w);
+  }
+  return make_quat(std::log(qn), (std::atan2(vn, q.w) / vn) * v);
+}
+
+/// Principal power q^t = exp(t log q). For a unit q with w >= 0 this is the rotation by t times
+/// q's angle about q's axis; apply it to canonical(q) to get that for any sign of q.
+template <class T>
+inline quat<T> pow(const quat<T>& q, T t) noexcept {
+  return exp(t * log(q));
+}
+
+}  // namespace orient

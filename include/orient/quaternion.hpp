@@ -1,0 +1,144 @@
+// orient: Hamilton quaternions and their algebra.
+//
+// Convention (docs/conventions.md): q = w + x i + y j + z k with i^2 = j^2 = k^2 = ijk = -1.
+// A unit quaternion acts on column vectors as the active rotation v' = q v q*, right-handed, and
+// q * p means "apply p, then q", the same order as the matrix product R(q) R(p).
+// q and -q are the same rotation: compare rotations with same_rotation() or angle_between(), not ==.
+#pragma once
+
+#include <cmath>
+
+#include "config.hpp"
+#include "vector.hpp"
+
+namespace orient {
+
+template <class T>
+struct quat {
+  ORIENT_REQUIRE_FLOATING_POINT(T);
+  using value_type = T;
+  T w, x, y, z;
+
+  /// The identity rotation 1 + 0i + 0j + 0k.
+  static constexpr quat identity() noexcept { return {T(1), T(0), T(0), T(0)}; }
+  /// The vector (imaginary) part (x, y, z).
+  constexpr vec3<T> vec() const noexcept { return {x, y, z}; }
+};
+
+/// Builds w + v from a scalar and a vector part.
+template <class T>
+constexpr quat<T> make_quat(T w, const vec3<T>& v) noexcept {
+  return {w, v.x, v.y, v.z};
+}
+
+template <class T> constexpr quat<T> operator+(const quat<T>& a, const quat<T>& b) noexcept { return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class T> constexpr quat<T> operator-(const quat<T>& a, const quat<T>& b) noexcept { return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class T> constexpr quat<T> operator-(const quat<T>& a) noexcept { return {-a.w, -a.x, -a.y, -a.z}; }
+template <class T> constexpr quat<T> operator*(T s, const quat<T>& a) noexcept { return {s * a.w, s * a.x, s * a.y, s * a.z}; }
+template <class T> constexpr quat<T> operator*(const quat<T>& a, T s) noexcept { return {a.w * s, a.x * s, a.y * s, a.z * s}; }
+template <class T> constexpr quat<T> operator/(const quat<T>& a, T s) noexcept { return {a.w / s, a.x / s, a.y / s, a.z / s}; }
+
+/// Hamilton product (a.w + a.v)(b.w + b.v) = (a.w b.w - a.v.b.v) + (a.w b.v + b.w a.v + a.v x b.v):
+/// the rotation "b, then a". Not commutative.
+template <class T>
+constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+
+template <class T> constexpr quat<T>& operator+=(quat<T>& a, const quat<T>& b) noexcept { return a = a + b; }
+template <class T> constexpr quat<T>& operator-=(quat<T>& a, const quat<T>& b) noexcept { return a = a - b; }
+template <class T> constexpr quat<T>& operator*=(quat<T>& a, const quat<T>& b) noexcept { return a = a * b; }
+template <class T> constexpr quat<T>& operator*=(quat<T>& a, T s) noexcept { return a = a * s; }
+template <class T> constexpr quat<T>& operator/=(quat<T>& a, T s) noexcept { return a = a / s; }
+
+/// Exact component-wise equality. q == -q is false although both are the same rotation: use
+/// same_rotation() to compare rotations.
+template <class T> constexpr bool operator==(const quat<T>& a, const quat<T>& b) noexcept { return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z; }
+template <class T> constexpr bool operator!=(const quat<T>& a, const quat<T>& b) noexcept { return !(a == b); }
+
+/// Four-dimensional dot product a.w b.w + a.x b.x + a.y b.y + a.z b.z; for unit quaternions
+/// |dot| = cos of half the rotation angle between them.
+template <class T> constexpr T dot(const quat<T>& a, const quat<T>& b) noexcept { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
+/// |q|^2.
+template <class T> constexpr T norm_squared(const quat<T>& q) noexcept { return dot(q, q); }
+/// |q| = sqrt(w^2 + x^2 + y^2 + z^2). Not overflow-protected: components must stay below sqrt(max of T)/2.
+template <class T> inline T norm(const quat<T>& q) noexcept { return std::sqrt(dot(q, q)); }
+
+/// q / |q|. Result unit to 1.5 eps (one rounded reciprocal square root, four products).
+/// A zero quaternion gives NaN (0 * inf), never a silent identity; validate with checked_normalize().
+template <class T>
+inline quat<T> normalize(const quat<T>& q) noexcept {
+  return q * (T(1) / norm(q));
+}
+
+/// q* = w - xi - yj - zk; the inverse rotation for a unit q. Exact.
+template <class T> constexpr quat<T> conjugate(const quat<T>& q) noexcept { return {q.w, -q.x, -q.y, -q.z}; }
+
+/// q^-1 = q* / |q|^2, for any non-zero q (a zero q gives NaN). For unit q prefer conjugate(), which is exact.
+template <class T> constexpr quat<T> inverse(const quat<T>& q) noexcept { return conjugate(q) / norm_squared(q); }
+
+/// The representative of q's rotation with w >= 0 (and, when w == 0, with the first nonzero of
+/// x, y, z positive), so that q and -q map to one quaternion. Exact.
+template <class T>
+constexpr quat<T> canonical(const quat<T>& q) noexcept {
+  const T lead = q.w != T(0) ? q.w : (q.x != T(0) ? q.x : (q.y != T(0) ? q.y : q.z));
+  return lead < T(0) ? -q : q;
+}
+
+/// Rotates v by the unit quaternion q without building a matrix:
+///   t = s (u x v),  v' = v + w t + u x t,   with u = (x, y, z) and s = 2 / |q|^2,
+/// which is q v q^-1 exactly in real arithmetic for any non-zero q (the 2/|q|^2 factor corrects a
+/// q a few eps off unit length at no extra cost). Measured error <= 5 eps relative to |v| for q unit
+/// to 2 eps (docs/accuracy.md).
+template <class T>
+constexpr vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
+  const vec3<T> u{q.x, q.y, q.z};
+  const T s = T(2) / norm_squared(q);
+  const vec3<T> t = s * cross(u, v);
+  return v + q.w * t + cross(u, t);
+}
+
+/// The rotation angle of q^-1 p, in [0, pi], by Kahan's chord formula
+///   angle = 4 atan2(|q - s p|, |q + s p|),  s = sign(q . p),
+/// which is well conditioned at every angle, unlike 2 acos(|q . p|) (error ~sqrt(eps) near 0).
+/// For unit q, p: <= 4 eps relative error for angles 1e-8 .. pi (docs/accuracy.md).
+template <class T>
+inline T angle_between(const quat<T>& q, const quat<T>& p) noexcept {
+  const quat<T> ps = dot(q, p) < T(0) ? -p : p;
+  return T(4) * std::atan2(norm(q - ps), norm(q + ps));
+}
+
+/// True when q and p describe the same rotation to within `tolerance` radians of rotation angle
+/// (q and -q are the same rotation). The default tolerance, 8 eps, covers two results each
+/// within the library's 4-eps contract.
+template <class T>
+inline bool same_rotation(const quat<T>& q, const quat<T>& p, T tolerance = T(8) * eps_v<T>) noexcept {
+  return angle_between(q, p) <= tolerance;
+}
+
+}  // namespace orient
+
+#include <limits>
+#include "checked.hpp"
+
+namespace orient {
+
+/// q / |q|, refusing what normalize() would turn into NaN: not_finite for a NaN or infinite
+/// component, zero_norm for the zero quaternion. A q whose |q|^2 overflows or underflows is first
+/// scaled by its largest component, so every other finite, non-zero q is normalised accurately.
+template <class T>
+inline checked<quat<T>> checked_normalize(const quat<T>& q) noexcept {
+  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+  const quat<T> bad{nan, nan, nan, nan};
+  if (!(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z))) return {bad, status::not_finite};
+  const T n2 = norm_squared(q);
+  if (std::isfinite(n2) && n2 >= std::numeric_limits<T>::min()) return {normalize(q), status::ok};
+  const T m = std::fmax(std::fmax(std::abs(q.w), std::abs(q.x)), std::fmax(std::abs(q.y), std::abs(q.z)));
+  if (m == T(0)) return {bad, status::zero_norm};
+  return {normalize(q / m), status::ok};
+}
+
+}  // namespace orient

@@ -1,0 +1,147 @@
+// orient: homogeneous 4x4 transforms: translation, scaling, rotations about the coordinate axes,
+// applying a transform to points and vectors, rigid inverse, and translation-rotation-scale (TRS)
+// composition and decomposition.
+//
+// All matrices act on column vectors (p' = M p) with the translation in the last column:
+//   translation(t) = [[1,0,0,tx],[0,1,0,ty],[0,0,1,tz],[0,0,0,1]]
+//   scaling(s)     = diag(sx, sy, sz, 1)
+//   rotation_x(a)  = [[1,0,0,0],[0,c,-s,0],[0,s,c,0],[0,0,0,1]]  (c = cos a, s = sin a; right-handed,
+//   rotation_y(a)  = [[c,0,s,0],[0,1,0,0],[-s,0,c,0],[0,0,0,1]]   counter-clockwise looking down
+//   rotation_z(a)  = [[c,-s,0,0],[s,c,0,0],[0,0,1,0],[0,0,0,1]]   the axis towards the origin)
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "checked.hpp"
+#include "config.hpp"
+#include "matrix.hpp"
+#include "quaternion.hpp"
+#include "rotation_matrix.hpp"
+#include "vector.hpp"
+
+namespace orient {
+
+template <class T>
+constexpr mat4<T> translation(const vec3<T>& t) noexcept {
+  mat4<T> m = mat4<T>::identity();
+  m(0, 3) = t.x;
+  m(1, 3) = t.y;
+  m(2, 3) = t.z;
+  return m;
+}
+
+template <class T>
+constexpr mat4<T> scaling(const vec3<T>& s) noexcept {
+  mat4<T> m = mat4<T>::identity();
+  m(0, 0) = s.x;
+  m(1, 1) = s.y;
+  m(2, 2) = s.z;
+  return m;
+}
+
+namespace detail {
+/// The 4x4 rotation by `angle` about coordinate axis `axis` (0 = x, 1 = y, 2 = z).
+template <class T>
+inline mat4<T> axis_rotation(std::size_t axis, T angle) noexcept {
+  const T c = std::cos(angle), s = std::sin(angle);
+  const std::size_t i = (axis + 1) % 3, j = (axis + 2) % 3;  // the rotated plane, in cyclic order
+  mat4<T> m = mat4<T>::identity();
+  m(i, i) = c;
+  m(i, j) = -s;
+  m(j, i) = s;
+  m(j, j) = c;
+  return m;
+}
+}  // namespace detail
+
+template <class T> inline mat4<T> rotation_x(T angle) noexcept { return detail::axis_rotation<T>(0, angle); }
+template <class T> inline mat4<T> rotation_y(T angle) noexcept { return detail::axis_rotation<T>(1, angle); }
+template <class T> inline mat4<T> rotation_z(T angle) noexcept { return detail::axis_rotation<T>(2, angle); }
+
+/// M (p, 1): the point p moved by the affine transform M (translation applied). The last row of M
+/// is ignored, so no projective divide: use project_point() for perspective matrices.
+template <class T>
+constexpr vec3<T> transform_point(const mat4<T>& m, const vec3<T>& p) noexcept {
+  return {m(0, 0) * p.x + m(0, 1) * p.y + m(0, 2) * p.z + m(0, 3),
+          m(1, 0) * p.x + m(1, 1) * p.y + m(1, 2) * p.z + m(1, 3),
+          m(2, 0) * p.x + m(2, 1) * p.y + m(2, 2) * p.z + m(2, 3)};
+}
+
+/// M (v, 0): the direction v transformed by M's upper-left block (translation not applied).
+template <class T>
+constexpr vec3<T> transform_vector(const mat4<T>& m, const vec3<T>& v) noexcept {
+  return {m(0, 0) * v.x + m(0, 1) * v.y + m(0, 2) * v.z,
+          m(1, 0) * v.x + m(1, 1) * v.y + m(1, 2) * v.z,
+          m(2, 0) * v.x + m(2, 1) * v.y + m(2, 2) * v.z};
+}
+
+/// M (p, 1) followed by the divide by its fourth component: for projection matrices.
+template <class T>
+constexpr vec3<T> project_point(const mat4<T>& m, const vec3<T>& p) noexcept {
+  const vec4<T> h = m * vec4<T>{p.x, p.y, p.z, T(1)};
+  return vec3<T>{h.x, h.y, h.z} / h.w;
+}
+
+/// The inverse of a rigid transform [R t; 0 1] (R a rotation): [R^T, -R^T t; 0 1]. Exact apart from
+/// the rounding of R^T t, and much cheaper than inverse(); wrong for matrices with scale or shear.
+template <class T>
+constexpr mat4<T> rigid_inverse(const mat4<T>& m) noexcept {
+  mat4<T> r = mat4<T>::identity();
+  for (std::size_t c = 0; c < 3; ++c)
+    for (std::size_t i = 0; i < 3; ++i) r(i, c) = m(c, i);
+  for (std::size_t i = 0; i < 3; ++i) r(i, 3) = -(m(0, i) * m(0, 3) + m(1, i) * m(1, 3) + m(2, i) * m(2, 3));
+  return r;
+}
+
+/// A translation, a rotation and a per-axis scale, composed as M = T(translation) R(rotation) S(scale):
+/// scale first, then rotate, then translate.
+template <class T>
+struct trs {
+  ORIENT_REQUIRE_FLOATING_POINT(T);
+  vec3<T> translation;
+  quat<T> rotation;
+  vec3<T> scale;
+};
+
+/// T(t) R(q) S(s) as one homogeneous matrix.
+template <class T>
+constexpr mat4<T> compose_trs(const trs<T>& x) noexcept {
+  const mat3<T> r = to_mat3(x.rotation);
+  mat4<T> m = mat4<T>::identity();
+  for (std::size_t c = 0; c < 3; ++c)
+    for (std::size_t i = 0; i < 3; ++i) m(i, c) = r(i, c) * x.scale[c];
+  m(0, 3) = x.translation.x;
+  m(1, 3) = x.translation.y;
+  m(2, 3) = x.translation.z;
+  return m;
+}
+
+/// Splits an affine M = T R S into translation, rotation and positive per-axis scale.
+/// The scales are the column norms of M's upper-left block; the rotation is that of the columns
+/// divided by them (through nearest_rotation(), so a little shear or rounding is absorbed).
+/// Refused: not_finite; not_affine (last row not 0 0 0 1, within 16 eps); singular (a zero scale);
+/// reflection (det < 0: no positive scale and rotation can produce it, and guessing which axis to
+/// negate would silently return a wrong rotation). Shear is not detected beyond the rotation's
+/// nearest-rotation fit.
+template <class T>
+inline checked<trs<T>> decompose_trs(const mat4<T>& m) noexcept {
+  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+  const trs<T> bad{{nan, nan, nan}, {nan, nan, nan, nan}, {nan, nan, nan}};
+  for (std::size_t i = 0; i < 16; ++i)
+    if (!std::isfinite(m.data_[i])) return {bad, status::not_finite};
+  const T affine_tolerance = T(16) * eps_v<T>;
+  if (!(std::abs(m(3, 0)) <= affine_tolerance && std::abs(m(3, 1)) <= affine_tolerance &&
+        std::abs(m(3, 2)) <= affine_tolerance && std::abs(m(3, 3) - T(1)) <= affine_tolerance))
+    return {bad, status::not_affine};
+  const mat3<T> a = upper_left(m);
+  const T det = determinant(a);
+  const vec3<T> s{norm(a.column(0)), norm(a.column(1)), norm(a.column(2))};
+  if (!(s.x > T(0) && s.y > T(0) && s.z > T(0)) || !(std::abs(det) > eps_v<T> * s.x * s.y * s.z))
+    return {bad, status::singular};
+  if (det < T(0)) return {bad, status::reflection};
+  const mat3<T> r = mat3<T>::from_columns(a.column(0) / s.x, a.column(1) / s.y, a.column(2) / s.z);
+  return {{{m(0, 3), m(1, 3), m(2, 3)}, to_quat_nearest(r), s}, status::ok};
+}
+
+}  // namespace orient

@@ -1,0 +1,49 @@
+// orient: the shortest-arc rotation between two directions, and orthonormal bases.
+#pragma once
+
+#include <cmath>
+
+#include "config.hpp"
+#include "quaternion.hpp"
+#include "vector.hpp"
+
+namespace orient {
+
+/// A unit vector perpendicular to the unit vector n, continuous except where n.z changes sign
+/// (Duff, Burgess, Christensen, Hery, Kensler, Liani, Villemin, "Building an Orthonormal Basis,
+/// Revisited", JCGT 6(1), 2017): with s = sign(n.z), g = -1 / (s + n.z),
+///   b = (1 + s n.x^2 g, s n.x n.y g, -s n.x). No division by a small number, no branch on axes.
+template <class T>
+inline vec3<T> any_perpendicular(const vec3<T>& n) noexcept {
+  const T s = std::copysign(T(1), n.z);
+  const T g = T(-1) / (s + n.z);
+  return {T(1) + s * n.x * n.x * g, s * n.x * n.y * g, -s * n.x};
+}
+
+/// The shortest-arc unit quaternion taking direction a to direction b (rotate(q, a) is parallel to b).
+///
+/// With unit a, b and the half-way vector h = a + b, q = (|h|/2, a x h / |h|): its scalar part is
+/// cos(angle/2) and its vector part sin(angle/2) times the unit axis. Nothing is renormalised when
+/// the inputs are unit to 4 eps: renormalising moves each component by ~eps independently, which
+/// near antipodal inputs turns into axis errors of eps / |a + b| (ALGORITHMS.md section 5).
+/// Near antipodal h = a + b is exact (Sterbenz), so the axis a x h stays accurate down to
+/// |h| = eps; below that (exactly or within rounding of antipodal) the result is the half turn
+/// about any_perpendicular(a), whose residual |R a - b| = |h| is then below eps.
+/// Inputs of other lengths are normalised first. A zero or non-finite input gives NaN.
+/// Measured direction residual <= 3 eps, unit to 2 eps (docs/accuracy.md).
+template <class T>
+inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcept {
+  const T unit_tolerance = T(4) * eps_v<T>;
+  const T a2 = dot(a, a), b2 = dot(b, b);
+  if (!(std::abs(a2 - T(1)) <= unit_tolerance)) a = a / std::sqrt(a2);
+  if (!(std::abs(b2 - T(1)) <= unit_tolerance)) b = b / std::sqrt(b2);
+  const vec3<T> h = a + b;
+  const T hn = norm(h);
+  if (!(hn > eps_v<T>)) {
+    // NaN inputs also land here; any_perpendicular(NaN) is NaN, so NaN propagates.
+    return make_quat(T(0), any_perpendicular(a));
+  }
+  return normalize(make_quat(hn / T(2), cross(a, h) / hn));
+}
+
+}  // namespace orient

@@ -1,0 +1,77 @@
+// orient: 3- and 4-component vectors.
+//
+// vec3<T>{x, y, z} and vec4<T>{x, y, z, w} are aggregates (brace-initialised, trivially copyable)
+// with v[i] indexing, component-wise arithmetic, dot, cross, norm and normalize.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+
+#include "config.hpp"
+
+namespace orient {
+
+template <class T>
+struct vec3 {
+  ORIENT_REQUIRE_FLOATING_POINT(T);
+  using value_type = T;
+  T x, y, z;
+
+  constexpr T& operator[](std::size_t i) noexcept { return i == 0 ? x : (i == 1 ? y : z); }
+  constexpr const T& operator[](std::size_t i) const noexcept { return i == 0 ? x : (i == 1 ? y : z); }
+};
+
+template <class T>
+struct vec4 {
+  ORIENT_REQUIRE_FLOATING_POINT(T);
+  using value_type = T;
+  T x, y, z, w;
+
+  constexpr T& operator[](std::size_t i) noexcept {
+    return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
+  }
+  constexpr const T& operator[](std::size_t i) const noexcept {
+    return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
+  }
+};
+
+// ---- vec3 ----------------------------------------------------------------------------------------
+template <class T> constexpr vec3<T> operator+(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class T> constexpr vec3<T> operator-(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class T> constexpr vec3<T> operator-(const vec3<T>& a) noexcept { return {-a.x, -a.y, -a.z}; }
+template <class T> constexpr vec3<T> operator*(T s, const vec3<T>& a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
+template <class T> constexpr vec3<T> operator*(const vec3<T>& a, T s) noexcept { return {a.x * s, a.y * s, a.z * s}; }
+template <class T> constexpr vec3<T> operator/(const vec3<T>& a, T s) noexcept { return {a.x / s, a.y / s, a.z / s}; }
+template <class T> constexpr vec3<T>& operator+=(vec3<T>& a, const vec3<T>& b) noexcept { return a = a + b; }
+template <class T> constexpr vec3<T>& operator-=(vec3<T>& a, const vec3<T>& b) noexcept { return a = a - b; }
+template <class T> constexpr vec3<T>& operator*=(vec3<T>& a, T s) noexcept { return a = a * s; }
+template <class T> constexpr vec3<T>& operator/=(vec3<T>& a, T s) noexcept { return a = a / s; }
+/// Exact component-wise comparison (NaN compares unequal).
+template <class T> constexpr bool operator==(const vec3<T>& a, const vec3<T>& b) noexcept { return a.x == b.x && a.y == b.y && a.z == b.z; }
+template <class T> constexpr bool operator!=(const vec3<T>& a, const vec3<T>& b) noexcept { return !(a == b); }
+
+template <class T> constexpr T dot(const vec3<T>& a, const vec3<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
+/// Right-handed cross product a x b.
+template <class T> constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) noexcept {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+/// Euclidean length sqrt(x^2 + y^2 + z^2). Not overflow-protected: |v| must stay below sqrt(max of T).
+template <class T> inline T norm(const vec3<T>& a) noexcept { return std::sqrt(dot(a, a)); }
+/// a / |a|. A zero vector gives NaN components (0 * inf), never a silent default direction.
+template <class T> inline vec3<T> normalize(const vec3<T>& a) noexcept { return a * (T(1) / norm(a)); }
+
+// ---- vec4 ----------------------------------------------------------------------------------------
+template <class T> constexpr vec4<T> operator+(const vec4<T>& a, const vec4<T>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w}; }
+template <class T> constexpr vec4<T> operator-(const vec4<T>& a, const vec4<T>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w}; }
+template <class T> constexpr vec4<T> operator-(const vec4<T>& a) noexcept { return {-a.x, -a.y, -a.z, -a.w}; }
+template <class T> constexpr vec4<T> operator*(T s, const vec4<T>& a) noexcept { return {s * a.x, s * a.y, s * a.z, s * a.w}; }
+template <class T> constexpr vec4<T> operator*(const vec4<T>& a, T s) noexcept { return {a.x * s, a.y * s, a.z * s, a.w * s}; }
+template <class T> constexpr vec4<T> operator/(const vec4<T>& a, T s) noexcept { return {a.x / s, a.y / s, a.z / s, a.w / s}; }
+template <class T> constexpr bool operator==(const vec4<T>& a, const vec4<T>& b) noexcept { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
+template <class T> constexpr bool operator!=(const vec4<T>& a, const vec4<T>& b) noexcept { return !(a == b); }
+
+template <class T> constexpr T dot(const vec4<T>& a, const vec4<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
+template <class T> inline T norm(const vec4<T>& a) noexcept { return std::sqrt(dot(a, a)); }
+template <class T> inline vec4<T> normalize(const vec4<T>& a) noexcept { return a * (T(1) / norm(a)); }
+
+}  // namespace orient

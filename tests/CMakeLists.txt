@@ -1,0 +1,27 @@
+# Unit tests: every tests/*.cpp is one GoogleTest executable, each test case one ctest test.
+# The high-precision reference (tests/reference/) uses boost::multiprecision (header-only).
+find_package(GTest REQUIRED)
+find_package(Boost 1.70 REQUIRED)
+find_package(glm CONFIG QUIET)
+if(NOT glm_FOUND)
+  find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+  add_library(glm::glm INTERFACE IMPORTED)
+  target_include_directories(glm::glm INTERFACE ${GLM_INCLUDE_DIR})
+endif()
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(GoogleTest)
+
+add_library(orient_test_support INTERFACE)
+target_include_directories(orient_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orient_test_support INTERFACE orient::orient orient_warnings Boost::headers
+                      GTest::gtest GTest::gtest_main)
+
+file(GLOB ORIENT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source IN LISTS ORIENT_TEST_SOURCES)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE orient_test_support)
+  # GLM and Eigen are test-only dependencies, for cross-checks.
+  target_link_libraries(${name} PRIVATE glm::glm Eigen3::Eigen)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
