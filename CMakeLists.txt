@@ -23,11 +23,14 @@ target_include_directories(orient INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
-# Warnings are errors in the project's own targets (never imposed on consumers of the library target).
-add_library(orient_warnings INTERFACE)
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(orient_warnings INTERFACE
-    -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)
+# Warnings are errors in the project's own targets (never imposed on consumers of the library
+# target, and not even defined when orient is a subproject).
+if(ORIENT_BUILD_TESTS OR ORIENT_BUILD_EXAMPLES OR ORIENT_BUILD_BENCHMARKS OR ORIENT_BUILD_TOOLS)
+  add_library(orient_warnings INTERFACE)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(orient_warnings INTERFACE
+      -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)
+  endif()
 endif()
 
 include(cmake/install.cmake)
