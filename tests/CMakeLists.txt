@@ -37,7 +37,7 @@ foreach(std 17 20)
     list(APPEND sources ${tu})
   endforeach()
   add_library(orient_headers_cxx${std} OBJECT ${sources})
-  target_link_libraries(orient_headers_cxx${std} PRIVATE orient::orient orient_warnings)
+  target_link_libraries(orient_headers_cxx${std} PRIVATE orient::orient orient_warnings glm::glm Eigen3::Eigen)
   set_target_properties(orient_headers_cxx${std} PROPERTIES CXX_STANDARD ${std} CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 endforeach()
 

@@ -1,0 +1,31 @@
+# orient_bench: orient against GLM and Eigen on identical inputs (Google Benchmark, Debian's
+# libbenchmark-dev). Built at -O2 (orient_bench) and at -O3 -march=native (orient_bench_native);
+# timing is never asserted anywhere, ctest only runs a short smoke pass so the benchmark keeps building.
+find_package(benchmark REQUIRED)
+find_package(glm CONFIG QUIET)
+if(NOT TARGET glm::glm)
+  find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+  add_library(glm::glm INTERFACE IMPORTED)
+  target_include_directories(glm::glm INTERFACE ${GLM_INCLUDE_DIR})
+endif()
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+foreach(variant IN ITEMS plain native)
+  if(variant STREQUAL "plain")
+    set(target orient_bench)
+    set(flags -O2)
+  else()
+    set(target orient_bench_native)
+    set(flags -O3 -march=native)
+  endif()
+  add_executable(${target} orient_bench.cpp)
+  target_link_libraries(${target} PRIVATE orient::orient orient_warnings glm::glm Eigen3::Eigen benchmark::benchmark)
+  # Appended after CMAKE_CXX_FLAGS_<CONFIG>, so these optimisation flags win; NDEBUG for all three libraries.
+  target_compile_options(${target} PRIVATE ${flags})
+  target_compile_definitions(${target} PRIVATE NDEBUG ORIENT_BENCH_FLAGS="${flags}")
+endforeach()
+
+if(ORIENT_BUILD_TESTS)
+  add_test(NAME bench.smoke COMMAND orient_bench --benchmark_min_time=0.0005)
+  set_tests_properties(bench.smoke PROPERTIES LABELS bench)
+endif()

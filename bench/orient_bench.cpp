@@ -1,0 +1,153 @@
+// orient_bench: ns per operation for orient, GLM and Eigen on the same seeded inputs (arrays of
+// 4096), named <op>/<f32|f64>/<lib>. items_per_second counts elements: ns/op = 1e9 / items_per_second.
+// Inputs are converted to each library's types before timing, so only the operation is measured.
+#include <benchmark/benchmark.h>
+
+#define GLM_ENABLE_EXPERIMENTAL
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/quaternion.hpp>
+
+#include <Eigen/Geometry>
+
+#include <orient/eigen.hpp>
+#include <orient/glm.hpp>
+#include <orient/orient.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr std::size_t count = 4096;
+
+template <class T>
+struct inputs {
+  std::vector<orient::quat<T>> q, p;
+  std::vector<orient::vec3<T>> a, b;
+  std::vector<orient::mat3<T>> m;
+  std::vector<T> t;
+};
+
+template <class T>
+inputs<T> make_inputs() {
+  std::mt19937_64 engine(20261213);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  auto unit_quat = [&] {
+    return orient::normalize(orient::quat<T>{T(normal(engine)), T(normal(engine)), T(normal(engine)), T(normal(engine))});
+  };
+  auto unit_vec = [&] { return orient::normalize(orient::vec3<T>{T(normal(engine)), T(normal(engine)), T(normal(engine))}); };
+  inputs<T> in;
+  for (std::size_t i = 0; i < count; ++i) {
+    in.q.push_back(unit_quat());
+    in.p.push_back(unit_quat());
+    in.a.push_back(unit_vec());
+    in.b.push_back(unit_vec());
+    in.m.push_back(orient::to_mat3(in.q.back()));
+    in.t.push_back(T(uniform(engine)));
+  }
+  return in;
+}
+
+template <class T>
+const inputs<T>& shared_inputs() {
+  static const inputs<T> in = make_inputs<T>();
+  return in;
+}
+
+template <class To, class From, class Convert>
+std::vector<To> convert_all(const std::vector<From>& from, Convert convert) {
+  std::vector<To> to;
+  to.reserve(from.size());
+  for (const From& x : from) to.push_back(convert(x));
+  return to;
+}
+
+/// Times `kernel(i)` over i in [0, count) and reports elements per second.
+template <class Kernel, class Out>
+void run(benchmark::State& state, std::vector<Out>& out, Kernel kernel) {
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < count; ++i) out[i] = kernel(i);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(count));
+}
+
+template <class T>
+const char* type_name() { return sizeof(T) == 4 ? "f32" : "f64"; }
+
+template <class F>
+void add(const std::string& op, const char* type, const char* lib, F f) {
+  benchmark::RegisterBenchmark((op + "/" + type + "/" + lib).c_str(), f);
+}
+
+template <class T>
+void register_all() {
+  const inputs<T>& in = shared_inputs<T>();
+  const char* ty = type_name<T>();
+  using gquat = glm::qua<T>;
+  using gvec = glm::vec<3, T>;
+  using gmat = glm::mat<3, 3, T>;
+  using equat = Eigen::Quaternion<T>;
+  using evec = Eigen::Matrix<T, 3, 1>;
+  using emat = Eigen::Matrix<T, 3, 3>;
+  // Library-typed copies, converted once, outside any timed region.
+  static const auto gq = convert_all<gquat>(in.q, [](auto x) { return orient::to_glm(x); });
+  static const auto gp = convert_all<gquat>(in.p, [](auto x) { return orient::to_glm(x); });
+  static const auto ga = convert_all<gvec>(in.a, [](auto x) { return orient::to_glm(x); });
+  static const auto gb = convert_all<gvec>(in.b, [](auto x) { return orient::to_glm(x); });
+  static const auto gm = convert_all<gmat>(in.m, [](auto x) { return orient::to_glm(x); });
+  static const auto eq = convert_all<equat>(in.q, [](auto x) { return orient::to_eigen(x); });
+  static const auto ep = convert_all<equat>(in.p, [](auto x) { return orient::to_eigen(x); });
+  static const auto ea = convert_all<evec>(in.a, [](auto x) { return orient::to_eigen(x); });
+  static const auto eb = convert_all<evec>(in.b, [](auto x) { return orient::to_eigen(x); });
+  static const auto em = convert_all<emat>(in.m, [](auto x) { return orient::to_eigen(x); });
+
+  add("quat_mul", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return in.q[i] * in.p[i]; }); });
+  add("quat_mul", ty, "glm", [&](benchmark::State& s) { std::vector<gquat> o(count); run(s, o, [&](std::size_t i) { return gq[i] * gp[i]; }); });
+  add("quat_mul", ty, "eigen", [&](benchmark::State& s) { std::vector<equat> o(count); run(s, o, [&](std::size_t i) { return equat(eq[i] * ep[i]); }); });
+
+  add("rotate", ty, "orient", [&](benchmark::State& s) { std::vector<orient::vec3<T>> o(count); run(s, o, [&](std::size_t i) { return orient::rotate(in.q[i], in.a[i]); }); });
+  add("rotate", ty, "glm", [&](benchmark::State& s) { std::vector<gvec> o(count); run(s, o, [&](std::size_t i) { return gq[i] * ga[i]; }); });
+  add("rotate", ty, "eigen", [&](benchmark::State& s) { std::vector<evec> o(count); run(s, o, [&](std::size_t i) { return evec(eq[i] * ea[i]); }); });
+
+  add("quat_to_mat3", ty, "orient", [&](benchmark::State& s) { std::vector<orient::mat3<T>> o(count); run(s, o, [&](std::size_t i) { return orient::to_mat3(in.q[i]); }); });
+  add("quat_to_mat3", ty, "glm", [&](benchmark::State& s) { std::vector<gmat> o(count); run(s, o, [&](std::size_t i) { return glm::mat3_cast(gq[i]); }); });
+  add("quat_to_mat3", ty, "eigen", [&](benchmark::State& s) { std::vector<emat> o(count); run(s, o, [&](std::size_t i) { return emat(eq[i].toRotationMatrix()); }); });
+
+  add("mat3_to_quat", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::to_quat(in.m[i]); }); });
+  add("mat3_to_quat", ty, "glm", [&](benchmark::State& s) { std::vector<gquat> o(count); run(s, o, [&](std::size_t i) { return glm::quat_cast(gm[i]); }); });
+  add("mat3_to_quat", ty, "eigen", [&](benchmark::State& s) { std::vector<equat> o(count); run(s, o, [&](std::size_t i) { return equat(em[i]); }); });
+
+  add("normalize", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::normalize(in.q[i]); }); });
+  add("normalize", ty, "glm", [&](benchmark::State& s) { std::vector<gquat> o(count); run(s, o, [&](std::size_t i) { return glm::normalize(gq[i]); }); });
+  add("normalize", ty, "eigen", [&](benchmark::State& s) { std::vector<equat> o(count); run(s, o, [&](std::size_t i) { return eq[i].normalized(); }); });
+
+  add("from_two_vectors", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::from_two_vectors(in.a[i], in.b[i]); }); });
+  add("from_two_vectors", ty, "glm", [&](benchmark::State& s) { std::vector<gquat> o(count); run(s, o, [&](std::size_t i) { return glm::rotation(ga[i], gb[i]); }); });
+  add("from_two_vectors", ty, "eigen", [&](benchmark::State& s) { std::vector<equat> o(count); run(s, o, [&](std::size_t i) { return equat(equat::FromTwoVectors(ea[i], eb[i])); }); });
+
+  add("to_rotation_vector", ty, "orient", [&](benchmark::State& s) { std::vector<orient::vec3<T>> o(count); run(s, o, [&](std::size_t i) { return orient::to_rotation_vector(in.q[i]); }); });
+  add("to_rotation_vector", ty, "glm", [&](benchmark::State& s) { std::vector<gvec> o(count); run(s, o, [&](std::size_t i) { return glm::axis(gq[i]) * glm::angle(gq[i]); }); });
+  add("to_rotation_vector", ty, "eigen", [&](benchmark::State& s) {
+    std::vector<evec> o(count);
+    run(s, o, [&](std::size_t i) { const Eigen::AngleAxis<T> aa(eq[i]); return evec(aa.axis() * aa.angle()); });
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::AddCustomContext("flags", ORIENT_BENCH_FLAGS);
+  register_all<float>();
+  register_all<double>();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
