@@ -10,6 +10,10 @@ if(NOT TARGET glm::glm)
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# orient_bench.cpp holds main() and the peer comparisons; every other bench/*.cpp adds benchmarks
+# through static registration (BENCHMARK macros), e.g. kernels_bench.cpp.
+file(GLOB ORIENT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+
 foreach(variant IN ITEMS plain native)
   if(variant STREQUAL "plain")
     set(target orient_bench)
@@ -18,7 +22,7 @@ foreach(variant IN ITEMS plain native)
     set(target orient_bench_native)
     set(flags -O3 -march=native)
   endif()
-  add_executable(${target} orient_bench.cpp)
+  add_executable(${target} ${ORIENT_BENCH_SOURCES})
   target_link_libraries(${target} PRIVATE orient::orient orient_warnings glm::glm Eigen3::Eigen benchmark::benchmark)
   # Appended after CMAKE_CXX_FLAGS_<CONFIG>, so these optimisation flags win; NDEBUG for all three libraries.
   target_compile_options(${target} PRIVATE ${flags})
