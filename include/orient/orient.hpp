@@ -11,3 +11,5 @@
 #include "two_vectors.hpp"
 #include "rotation_matrix.hpp"
 #include "transform.hpp"
+#include "euler.hpp"
+#include "slerp.hpp"

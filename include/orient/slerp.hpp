@@ -1,0 +1,177 @@
+// orient: spherical linear interpolation (slerp), normalised lerp (nlerp) and a fast polynomial slerp.
+//
+// All functions take unit quaternions a, b and a parameter t, and return the point at fraction t of the
+// great-circle arc of the unit 3-sphere from a to b (slerp) or its cheaper approximations. In rotation
+// terms, slerp(a, b, t) = a (a* b)^t: the rotation that turns from a towards b about a fixed axis at a
+// constant angular rate, reaching b at t = 1.
+//
+//   name                      arc                         cost                      error (docs/interpolation.md)
+//   slerp(a, b, t)            shortest (b and -b same)    atan2 + 3 sin + 2 sqrt    <= 2.5 eps, unit to 2 eps
+//   slerp_as_given(a, b, t)   the 4D arc from a to b      same                      same for a . b >= 0; long arc 4 eps
+//   nlerp(a, b, t)            shortest                    1 sqrt                    <= 2.5 eps from its formula
+//   slerp_fast(a, b, t)       shortest                    1 sqrt, ~2N fma, no trig  <= 3 eps (measured 1.6-1.8), unit 2 eps
+//
+// Shortest arc: b and -b are the same rotation; slerp and nlerp replace b by b' = sign(a . b) b, so
+// the 4D angle A between a and b' is at most pi/2 (rotation angle 2A <= pi). When a . b == 0 exactly
+// (the rotations are 180 degrees apart, both arcs are equally short), b' = canonical(b), so b and -b
+// still give the same result. Near 180 degrees the choice of arc flips discontinuously; that is
+// inherent to "shortest", not an accident of rounding.
+#pragma once
+
+#include <cmath>
+
+#include "config.hpp"
+#include "quaternion.hpp"
+
+namespace orient {
+
+namespace detail {
+
+/// sin(x) / x, with the limit 1 at x = 0. IEEE sin is accurate for tiny arguments (sin x rounds
+/// to x below ~sqrt(eps)), so no series is needed; only 0 / 0 is avoided.
+template <class T>
+inline T sinc(T x) noexcept {
+  return x == T(0) ? T(1) : std::sin(x) / x;
+}
+
+/// b' = the representative of b's rotation on a's side of the 3-sphere (a . b' >= 0), chosen so that
+/// b and -b always give the same b' (for a . b == 0: canonical(b)).
+template <class T>
+constexpr quat<T> same_hemisphere(const quat<T>& a, const quat<T>& b) noexcept {
+  const T d = dot(a, b);
+  return d < T(0) ? -b : (d > T(0) ? b : canonical(b));
+}
+
+}  // namespace detail
+
+/// Slerp along the 4D great-circle arc from a to b exactly as given, without the shortest-arc sign
+/// flip: for a . b < 0 this is the "long way round" (rotation through more than 180 degrees), which
+/// is what you want only when the caller has chosen the signs on purpose (e.g. extra spins, or keys
+/// already made hemisphere-consistent).
+///
+///   A  = 2 atan2(|a - b|, |a + b|)            (the 4D angle, well conditioned for every A)
+///   s0 = (1-t) sinc((1-t) A) / sinc(A),  s1 = t sinc(t A) / sinc(A)
+///   result = s0 a + s1 b                      (= sin((1-t)A)/sin A a + sin(tA)/sin A b)
+///
+/// Domain: unit a, b (to a few eps); any finite t (t outside [0, 1] extrapolates along the same great
+/// circle). Exact at t = 0 and t = 1 (s0, s1 are exactly 1 and 0) and for a == b (returns a). As
+/// b -> -a (A -> pi) the great circle is undetermined: the result is ill-conditioned (error ~ eps/(pi - A)).
+/// Measured error for A <= pi/2, t in [0, 1]: <= 2.5 eps (rotation angle), unit to 2 eps; on the long
+/// arc (A up to pi - 1): <= 4 eps, unit to 3 eps (measured 3.4, 2.6); see docs/interpolation.md.
+template <class T>
+inline quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  if (a == b) return a;
+  const T angle = T(2) * std::atan2(norm(a - b), norm(a + b));
+  const T u = T(1) - t;
+  const T sa = detail::sinc(angle);
+  // Divisions, not a shared reciprocal: x / x == 1 exactly, so the endpoints are exact.
+  const T s0 = u * (detail::sinc(u * angle) / sa);
+  const T s1 = t * (detail::sinc(t * angle) / sa);
+  return s0 * a + s1 * b;
+}
+
+/// Shortest-arc slerp: slerp_as_given(a, b', t) with b' = sign(a . b) b (see the file comment), so
+/// slerp(a, b, t) == slerp(a, -b, t) exactly. This is the rotation a (a* b')^t, turning at the
+/// constant rate angle_between(a, b) per unit t, the short way.
+///
+/// Formula: A = 2 atan2(|a - b'|, |a + b'|) in [0, pi/2], coefficients by sinc (no acos, no lerp
+/// fallback: accurate at A = 0, 1e-12, 1e-6 ... pi/2).
+/// Domain: unit a, b; any finite t (extrapolation outside [0, 1] stays on the same great circle).
+/// Exact: slerp(a, b, 0) == a, slerp(a, b, 1) == b', slerp(a, a, t) == a.
+/// Measured (tests/slerp_test.cpp, 113-bit reference): rotation-angle error <= 2.5 eps for t in [0, 1]
+/// at every angle including 0, 1e-12, 1e-6, random and pi - 1e-6 (measured max 2.2 eps float, double
+/// and long double); unit to 2 eps (measured 1.85). For t in [-1, 3]: <= 7.5 eps (measured 5.5).
+template <class T>
+inline quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  return slerp_as_given(a, detail::same_hemisphere(a, b), t);
+}
+
+/// Normalised linear interpolation along the shortest arc: normalize((1-t) a + t b'), b' = sign(a . b) b.
+/// Same endpoints and same path as slerp, but not constant speed: its rotation differs from slerp's by
+/// about (A^3/3) t(1-t)(1-2t) (max ~0.032 A^3 for the 4D angle A; 0.142 rad at 180 degrees).
+/// Domain: unit a, b; t in [0, 1] (outside, it moves along the great circle but the speed degrades).
+/// Measured: <= 2.5 eps from the exactly rounded formula (it is that formula, rounded once per step), unit
+/// to 1.5 eps. For a . b' == 0 and t = 1/2 the sum is not small (|sum| >= 1/sqrt 2), so never 0 / 0.
+template <class T>
+inline quat<T> nlerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  const quat<T> bb = detail::same_hemisphere(a, b);
+  return normalize((T(1) - t) * a + t * bb);
+}
+
+// ---- fast slerp: Eberly's polynomial with the half-angle split -------------------------------------
+
+namespace detail {
+
+/// 1 + mu_N for the truncated series of sin(tA)/sin(A) in y = 1 - cos A (Eberly 2011, "A Fast and
+/// Accurate Algorithm for Computing SLERP", JGGT 15(3)). These are orient's own minimax fits for the
+/// range used after the half-angle split, A <= pi/4 (y <= 1 - cos(pi/4)), computed in 40-digit
+/// arithmetic by tests/slerp_fast_fit.py; Eberly's published factors are fitted for A <= pi/2 instead.
+/// Maximum coefficient error of the fit: N=6 8.3e-9, N=8 1.2e-10, N=16 9.9e-18, N=20 3.4e-21.
+inline constexpr long double slerp_fast_mu[25] = {
+    0.0L,
+    1.10214790584016465878L, 1.12393497888081589484L, 1.13518861762826657478L, 1.14211561053763257979L,
+    1.14680896586597888135L, 1.15020165265061111249L, 1.15281605544182809709L, 1.15480145807984930550L,
+    1.15647026950348802349L, 1.15776715766508024751L, 1.15890233748136639395L, 1.15987989043130040916L,
+    1.16066571286605464263L, 1.16137274111752830071L, 1.16201279633275207506L, 1.16259519635274796272L,
+    1.16306536882051872575L, 1.16348868942179093414L, 1.16388021088982478915L, 1.16424369740562253163L,
+    1.16458206915621419761L, 1.16489793160749841170L, 1.16519347898076277527L, 1.16542995585967399550L};
+
+/// sin(tA)/sin(A) by the N-term series in Horner form:
+///   f = t (1 + b_1 y (1 + b_2 y (... (1 + (1+mu_N) b_N y)))),  b_i = (i^2 - t^2) / (i (2i+1)),
+/// which is exactly 0 at t = 0 and exactly 1 at t = 1 (b_1 = (1 - t^2)/3 vanishes there).
+template <int N, class T>
+inline T chebyshev_ratio(T t, T y) noexcept {
+  static_assert(N >= 1 && N <= 24, "slerp_fast supports N = 1 .. 24 terms");
+  const T t2 = t * t;
+  T acc = T(1);
+  for (int i = N; i >= 1; --i) {
+    const T den = T(i * (2 * i + 1));
+    T b = (T(i * i) - t2) / den;
+    if (i == N) b *= static_cast<T>(slerp_fast_mu[N]);
+    acc = T(1) + b * y * acc;
+  }
+  return t * acc;
+}
+
+}  // namespace detail
+
+/// Number of series terms slerp_fast uses for T: 6 for float, 16 for double, 20 for long double, the
+/// fewest whose truncation error (8.3e-9, 9.9e-18, 3.4e-21) is below 0.1 eps of T.
+template <class T>
+inline constexpr int slerp_fast_terms = sizeof(T) <= sizeof(float) ? 6 : (sizeof(T) <= sizeof(double) ? 16 : 20);
+
+/// Fast shortest-arc slerp with an explicit number of series terms N: no trigonometric function, one
+/// square root, no branch except the sign choice and the half.
+///
+///   b' = sign(a . b) b,  h = (a + b') / |a + b'|         (half-angle split: the 4D angle a..h is <= pi/4)
+///   y  = 1 - a . h
+///   t <= 1/2:  u = 2t,     result = f(1-u, y) a + f(u, y) h
+///   t >  1/2:  u = 2t - 1, result = f(1-u, y) h + f(u, y) b'
+///   f(t, y) ~= sin(tA)/sin(A), Eberly's series truncated at N terms (detail::chebyshev_ratio).
+///
+/// Exact at t = 0 (returns a) and t = 1 (returns b'), continuous at t = 1/2 (returns h from both sides).
+/// Domain: unit a, b; t in [0, 1] (outside, the polynomial extrapolates with growing error: use slerp).
+/// Error: coefficient truncation error as listed at detail::slerp_fast_mu, plus rounding.
+template <int N, class T>
+inline quat<T> slerp_fast_n(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  const quat<T> bb = detail::same_hemisphere(a, b);
+  const quat<T> h = normalize(a + bb);
+  const T y = T(1) - dot(a, h);
+  const bool first = t <= T(0.5);
+  const T u = first ? T(2) * t : T(2) * t - T(1);
+  const T s0 = detail::chebyshev_ratio<N>(T(1) - u, y);
+  const T s1 = detail::chebyshev_ratio<N>(u, y);
+  return first ? s0 * a + s1 * h : s0 * h + s1 * bb;
+}
+
+/// Fast shortest-arc slerp with slerp_fast_terms<T> terms (6 float, 16 double, 20 long double):
+/// slerp_fast_n<slerp_fast_terms<T>>(a, b, t). A separate name on purpose: it is an approximation whose
+/// truncation error is below 0.1 eps of T, so its total error is rounding-level, but it is not slerp.
+/// Measured (tests/slerp_test.cpp, docs/interpolation.md): <= 3 eps rotation-angle error vs the exact
+/// slerp, unit to 2 eps, t in [0, 1], all angles; exact at t = 0 and t = 1.
+template <class T>
+inline quat<T> slerp_fast(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  return slerp_fast_n<slerp_fast_terms<T>>(a, b, t);
+}
+
+}  // namespace orient

@@ -1,0 +1,346 @@
+// Tests of orient/slerp.hpp: slerp, slerp_as_given, nlerp and slerp_fast against the 113-bit
+// reference (tests/reference/slerp_ref.hpp), plus exactness properties and a GLM cross-check.
+//
+// Errors are rotation angles in units of eps of the tested type; each test prints its measured maxima
+// (they are the figures in docs/interpolation.md).
+#include <gtest/gtest.h>
+
+#define GLM_ENABLE_EXPERIMENTAL
+#include <glm/gtc/quaternion.hpp>
+
+#include <orient/orient.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "reference/mp.hpp"
+#include "reference/random.hpp"
+#include "reference/slerp_ref.hpp"
+
+namespace {
+
+template <class T>
+class Slerp : public ::testing::Test {};
+using Types = ::testing::Types<float, double, long double>;
+TYPED_TEST_SUITE(Slerp, Types);
+
+template <class T>
+const char* type_name() {
+  return std::is_same_v<T, float> ? "float" : (std::is_same_v<T, double> ? "double" : "long double");
+}
+
+// Rotation angles (radians) between the two keys: 0, tiny, small, moderate, near and at 180 degrees.
+const std::vector<double> kAngles = {0.0, 1e-12, 1e-6, 1e-3, 0.5, 2.0, 3.141592653589793 - 1e-3,
+                                     3.141592653589793 - 1e-6, 3.141592653589793};
+
+// A pair of keys of T: a uniform, b = a * (rotation by `angle`), both rounded to T once; b negated
+// at random so that the shortest-arc flip is exercised. angle < 0 means "b uniform too".
+template <class T>
+void make_pair(ref::rng& r, double angle, orient::quat<T>& a, orient::quat<T>& b) {
+  const ref::quat ae = r.unit_quat();
+  const ref::quat be = angle < 0 ? r.unit_quat() : ae * ref::rotation_by(r, ref::real(angle));
+  a = ref::to<T>(ae);
+  b = ref::to<T>(r.uniform() < 0.5 ? be : -be);
+}
+
+template <class T>
+std::vector<T> ts_inside(ref::rng& r) {
+  std::vector<T> ts = {T(0), T(1), T(0.5), T(0.25), T(1) / T(3), T(0.999), T(1e-3)};
+  for (int i = 0; i < 8; ++i) ts.push_back(static_cast<T>(r.uniform()));
+  return ts;
+}
+
+struct worst {
+  double angle = 0, unit = 0;
+  void add(double a, double u) {
+    angle = std::max(angle, a);
+    unit = std::max(unit, u);
+  }
+};
+
+template <class T>
+double angle_eps(const orient::quat<T>& got, const ref::quat& want) {
+  return ref::in_eps<T>(ref::rotation_angle(ref::from(got), want));
+}
+template <class T>
+double unit_eps(const orient::quat<T>& q) {
+  return ref::in_eps<T>(ref::unit_defect(ref::from(q)));
+}
+
+// ---- slerp ---------------------------------------------------------------------------------------
+
+TYPED_TEST(Slerp, MatchesReferenceAtAllAnglesForTInside01) {
+  using T = TypeParam;
+  ref::rng r(101);
+  worst all;
+  for (const double angle : kAngles) {
+    worst w;
+    for (int pair = 0; pair < 60; ++pair) {
+      orient::quat<T> a, b;
+      make_pair(r, angle, a, b);
+      // The reference follows orient's choice of arc (it only differs from the exact sign of a . b
+      // when |a . b| is within rounding of 0, i.e. exactly at 180 degrees, where both are right).
+      const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
+      for (const T t : ts_inside<T>(r)) {
+        const orient::quat<T> q = orient::slerp(a, b, t);
+        w.add(angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t))), unit_eps(q));
+      }
+    }
+    std::printf("[slerp %s] rotation angle %.3g: max error %.2f eps, unit %.2f eps\n", type_name<T>(), angle, w.angle, w.unit);
+    all.add(w.angle, w.unit);
+  }
+  {  // uniformly random pairs
+    for (int pair = 0; pair < 300; ++pair) {
+      orient::quat<T> a, b;
+      make_pair(r, -1, a, b);
+      const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
+      for (const T t : ts_inside<T>(r)) {
+        const orient::quat<T> q = orient::slerp(a, b, t);
+        all.add(angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t))), unit_eps(q));
+      }
+    }
+  }
+  std::printf("[slerp %s] t in [0,1], all angles: max error %.2f eps, unit %.2f eps\n", type_name<T>(), all.angle, all.unit);
+  // 2.5 eps is the accuracy contract (DESIGN.md); unit to 2 eps likewise.
+  EXPECT_LE(all.angle, 2.5);
+  EXPECT_LE(all.unit, 2.0);
+}
+
+TYPED_TEST(Slerp, ExtrapolatesAlongTheSameGreatCircle) {
+  using T = TypeParam;
+  ref::rng r(102);
+  worst w;
+  for (const double angle : {1e-12, 1e-6, 1e-3, 0.5, 2.0, 3.0}) {
+    for (int pair = 0; pair < 8; ++pair) {
+      orient::quat<T> a, b;
+      make_pair(r, angle, a, b);
+      const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
+      for (const T t : {T(-1), T(-0.25), T(1.25), T(2), T(3)}) {
+        const orient::quat<T> q = orient::slerp(a, b, t);
+        w.add(angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t))), unit_eps(q));
+      }
+    }
+  }
+  std::printf("[slerp %s] t in [-1,3]: max error %.2f eps, unit %.2f eps\n", type_name<T>(), w.angle, w.unit);
+  // Extrapolation to |t| <= 3 rounds t*A and the larger coefficients (|s| <= 3): the error grows
+  // roughly with |t|; 3 x the in-range contract (7.5 eps) and unit to 3 x 2 eps bound what we promise.
+  EXPECT_LE(w.angle, 7.5);
+  EXPECT_LE(w.unit, 6.0);
+}
+
+TYPED_TEST(Slerp, IdenticalAndOppositeInputsReturnAExactly) {
+  using T = TypeParam;
+  ref::rng r(103);
+  for (int i = 0; i < 50; ++i) {
+    const orient::quat<T> a = r.unit_quat_of<T>();
+    for (const T t : {T(0), T(0.3), T(1), T(-2), T(5)}) {
+      EXPECT_EQ(orient::slerp(a, a, t), a);
+      EXPECT_EQ(orient::slerp(a, -a, t), a);  // -a is the same rotation: shortest arc of length 0
+      EXPECT_EQ(orient::slerp_as_given(a, a, t), a);
+    }
+  }
+}
+
+TYPED_TEST(Slerp, EndpointsAreExact) {
+  using T = TypeParam;
+  ref::rng r(104);
+  for (const double angle : kAngles) {
+    for (int i = 0; i < 10; ++i) {
+      orient::quat<T> a, b;
+      make_pair(r, angle, a, b);
+      const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
+      EXPECT_EQ(orient::slerp(a, b, T(0)), a);
+      EXPECT_EQ(orient::slerp(a, b, T(1)), bb);
+      EXPECT_EQ(orient::slerp_fast(a, b, T(0)), a);
+      EXPECT_EQ(orient::slerp_fast(a, b, T(1)), bb);
+      EXPECT_EQ(orient::slerp_as_given(a, b, T(0)), a);
+      EXPECT_EQ(orient::slerp_as_given(a, b, T(1)), b);
+    }
+  }
+}
+
+TYPED_TEST(Slerp, BAndMinusBGiveTheSameResultIncludingExactly180Degrees) {
+  using T = TypeParam;
+  ref::rng r(105);
+  std::vector<std::pair<orient::quat<T>, orient::quat<T>>> pairs;
+  // a . b == 0 exactly: both arcs are equally short; the rule must still not depend on b's sign.
+  pairs.push_back({orient::quat<T>::identity(), orient::quat<T>{T(0), T(1), T(0), T(0)}});
+  pairs.push_back({orient::quat<T>{T(0), T(0), T(1), T(0)}, orient::quat<T>{T(0), T(0), T(0), T(-1)}});
+  for (const double angle : kAngles)
+    for (int i = 0; i < 10; ++i) {
+      orient::quat<T> a, b;
+      make_pair(r, angle, a, b);
+      pairs.push_back({a, b});
+    }
+  for (const auto& [a, b] : pairs)
+    for (const T t : {T(0), T(0.2), T(0.5), T(0.9), T(1), T(1.5)}) {
+      EXPECT_EQ(orient::slerp(a, b, t), orient::slerp(a, -b, t));
+      EXPECT_EQ(orient::nlerp(a, b, t), orient::nlerp(a, -b, t));
+      EXPECT_EQ(orient::slerp_fast(a, b, t), orient::slerp_fast(a, -b, t));
+    }
+}
+
+TYPED_TEST(Slerp, AsGivenTakesTheLongArcWhenAskedTo) {
+  using T = TypeParam;
+  ref::rng r(106);
+  worst w;
+  for (int i = 0; i < 40; ++i) {
+    orient::quat<T> a, b;
+    make_pair(r, 2.0, a, b);
+    if (orient::dot(a, b) > T(0)) b = -b;  // 4D angle pi/2 + 0.5 ... the long way round
+    for (const T t : ts_inside<T>(r)) {
+      const orient::quat<T> q = orient::slerp_as_given(a, b, t);
+      w.add(angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(b), ref::real(t))), unit_eps(q));
+    }
+    // Halfway along the long arc is a different rotation than halfway along the short one.
+    EXPECT_GT(orient::angle_between(orient::slerp_as_given(a, b, T(0.5)), orient::slerp(a, b, T(0.5))), T(3));
+  }
+  std::printf("[slerp_as_given %s] 4D angle pi/2+0.5: max error %.2f eps, unit %.2f eps\n", type_name<T>(), w.angle, w.unit);
+  // 4D angle pi - 1 = 2.14 rad: sin A = 0.84 amplifies the coefficient rounding by 1/sin A, and the
+  // angle itself (atan2 of two norms that are no longer balanced) adds an eps: measured 3.4 eps and
+  // unit 2.6 eps, so the long arc is promised to 4 eps and 3 eps (docs/interpolation.md).
+  EXPECT_LE(w.angle, 4.0);
+  EXPECT_LE(w.unit, 3.0);
+}
+
+TYPED_TEST(Slerp, AgreesWithThePowerForm) {
+  using T = TypeParam;
+  ref::rng r(107);
+  double worst_err = 0;
+  for (const double angle : {1e-6, 1e-3, 0.5, 2.0, 3.1}) {
+    for (int i = 0; i < 10; ++i) {
+      orient::quat<T> a, b;
+      make_pair(r, angle, a, b);
+      const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
+      const orient::quat<T> rel = orient::canonical(orient::conjugate(a) * bb);
+      for (const T t : {T(0.1), T(0.5), T(0.77), T(1.5)}) {
+        const orient::quat<T> via_pow = a * orient::pow(rel, t);
+        const double e = ref::in_eps<T>(ref::rotation_angle(ref::from(via_pow), ref::from(orient::slerp(a, b, t))));
+        worst_err = std::max(worst_err, e);
+      }
+    }
+  }
+  std::printf("[slerp %s] vs a*pow(a* b', t): max difference %.2f eps\n", type_name<T>(), worst_err);
+  // Two products (~1.5 eps each), log and exp (<= 2 and 3 eps), and slerp's 2.5 eps: 10 eps.
+  EXPECT_LE(worst_err, 10.0);
+}
+
+// ---- nlerp ---------------------------------------------------------------------------------------
+
+TYPED_TEST(Slerp, NlerpMatchesItsFormula) {
+  using T = TypeParam;
+  ref::rng r(108);
+  worst w;
+  for (const double angle : kAngles) {
+    for (int i = 0; i < 10; ++i) {
+      orient::quat<T> a, b;
+      make_pair(r, angle, a, b);
+      for (const T t : ts_inside<T>(r)) {
+        const orient::quat<T> q = orient::nlerp(a, b, t);
+        // As for slerp, the reference follows orient's choice of sign (it matters only at 180 degrees).
+        const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
+        w.add(angle_eps(q, ref::nlerp_as_given(ref::from(a), ref::from(bb), ref::real(t))), unit_eps(q));
+      }
+    }
+  }
+  std::printf("[nlerp %s] max error %.2f eps, unit %.2f eps\n", type_name<T>(), w.angle, w.unit);
+  EXPECT_LE(w.angle, 2.5);  // the contract (DESIGN.md)
+  EXPECT_LE(w.unit, 2.0);
+}
+
+TYPED_TEST(Slerp, NlerpDeviatesFromSlerpByTheKnownCubicTerm) {
+  using T = TypeParam;
+  // The deviation is ~ (A^3/3) t(1-t)(1-2t) in rotation angle for the 4D angle A (ALGORITHMS.md): at
+  // A = 0.5, t = 0.2113 (the maximum of t(1-t)(1-2t), 0.0962) it is 0.004 rad, far above rounding. This
+  // check makes sure nlerp is not secretly slerp, and slerp not secretly nlerp.
+  const orient::quat<T> a = orient::quat<T>::identity();
+  const orient::quat<T> b = orient::from_axis_angle(orient::vec3<T>{T(0), T(0), T(1)}, T(1));
+  const T t = T(0.2113248654);
+  const T dev = orient::angle_between(orient::nlerp(a, b, t), orient::slerp(a, b, t));
+  const T predicted = (T(0.125) / T(3)) * t * (T(1) - t) * (T(1) - T(2) * t);
+  // The cubic term is the leading one; the next is O(A^5) ~ 1/4 of A^2 relative: 5%.
+  EXPECT_NEAR(static_cast<double>(dev), static_cast<double>(predicted), 0.05 * static_cast<double>(predicted));
+}
+
+// ---- slerp_fast ----------------------------------------------------------------------------------
+
+TYPED_TEST(Slerp, FastSlerpIsWithinItsStatedBound) {
+  using T = TypeParam;
+  ref::rng r(109);
+  worst all;
+  std::vector<double> angles = kAngles;
+  angles.push_back(3.141592653589793 / 2);  // the split puts the largest 4D angle (pi/4) here
+  for (const double angle : angles) {
+    for (int i = 0; i < 40; ++i) {
+      orient::quat<T> a, b;
+      make_pair(r, angle, a, b);
+      const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
+      for (const T t : ts_inside<T>(r)) {
+        const orient::quat<T> q = orient::slerp_fast(a, b, t);
+        all.add(angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t))), unit_eps(q));
+      }
+    }
+  }
+  std::printf("[slerp_fast %s, N=%d] max error %.2f eps, unit %.2f eps\n", type_name<T>(), orient::slerp_fast_terms<T>, all.angle,
+              all.unit);
+  // Stated bound (slerp.hpp): 3 eps, unit to 2 eps. Truncation is < 0.1 eps; the rest is the
+  // half-angle normalisation (1.5 eps) and the Horner rounding.
+  EXPECT_LE(all.angle, 3.0);
+  EXPECT_LE(all.unit, 2.0);
+}
+
+TYPED_TEST(Slerp, FastSlerpTruncationErrorShrinksWithTerms) {
+  using T = TypeParam;
+  if constexpr (!std::is_same_v<T, float>) {
+    // With fewer terms the polynomial error must show (and match the fit's table in slerp.hpp):
+    // N = 4 has a coefficient error of 6.5e-7, N = 8 1.2e-10, at the worst 4D angle pi/4 (180 degrees).
+    const orient::quat<T> a = orient::quat<T>::identity();
+    const orient::quat<T> b{T(0), T(0), T(0), T(1)};
+    double e4 = 0, e8 = 0;
+    for (int k = 1; k < 40; ++k) {
+      const T t = T(k) / T(40);
+      const ref::quat want = ref::slerp(ref::from(a), ref::from(b), ref::real(t));
+      e4 = std::max(e4, static_cast<double>(ref::rotation_angle(ref::from(orient::slerp_fast_n<4>(a, b, t)), want)));
+      e8 = std::max(e8, static_cast<double>(ref::rotation_angle(ref::from(orient::slerp_fast_n<8>(a, b, t)), want)));
+    }
+    std::printf("[slerp_fast_n %s] 180 degrees: N=4 %.3g rad, N=8 %.3g rad\n", type_name<T>(), e4, e8);
+    // Rotation angle error ~ 2 x coefficient error; the fit bounds are 6.5e-7 and 1.2e-10.
+    EXPECT_LE(e4, 2 * 6.5e-7);
+    EXPECT_GT(e4, 1e-8);  // N = 4 really is approximate
+    EXPECT_LE(e8, 2 * 1.3e-10);
+  }
+}
+
+// ---- GLM cross-check (GLM 0.9.9.8 glm::slerp is shortest-arc and accurate: it must agree) ---------
+
+template <class T>
+using glm_quat = glm::qua<T, glm::defaultp>;
+
+TYPED_TEST(Slerp, AgreesWithGlmWhereGlmIsRight) {
+  using T = TypeParam;
+  if constexpr (!std::is_same_v<T, long double>) {
+    ref::rng r(110);
+    double worst_glm = 0, worst_orient = 0;
+    for (const double angle : {1e-3, 0.5, 2.0, 3.0}) {
+      for (int i = 0; i < 20; ++i) {
+        orient::quat<T> a, b;
+        make_pair(r, angle, a, b);
+        const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
+        for (const T t : {T(0.1), T(0.5), T(0.9)}) {
+          const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t));
+          const glm_quat<T> g = glm::slerp(glm_quat<T>(a.w, a.x, a.y, a.z), glm_quat<T>(b.w, b.x, b.y, b.z), t);
+          worst_glm = std::max(worst_glm, angle_eps(orient::quat<T>{g.w, g.x, g.y, g.z}, want));
+          worst_orient = std::max(worst_orient, angle_eps(orient::slerp(a, b, t), want));
+        }
+      }
+    }
+    std::printf("[glm::slerp %s] max error %.2f eps (orient %.2f eps)\n", type_name<T>(), worst_glm, worst_orient);
+    EXPECT_LE(worst_glm, 4.0);  // GLM's acos slerp is accurate away from tiny angles (PEERS.md: 1-3 eps)
+    EXPECT_LE(worst_orient, 2.5);
+  }
+}
+
+}  // namespace
