@@ -22,11 +22,18 @@ foreach(variant IN ITEMS plain native)
     set(target orient_bench_native)
     set(flags -O3 -march=native)
   endif()
+  set(extra_warning_flags)
+  if(variant STREQUAL "native" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 reports a false -Wmaybe-uninitialized inside its own avx512fintrin.h when Eigen
+    # vectorises with AVX-512 (GCC bug 105593); it is not in orient's code, so only that is silenced.
+    set(extra_warning_flags -Wno-maybe-uninitialized)
+  endif()
   add_executable(${target} ${ORIENT_BENCH_SOURCES})
   target_link_libraries(${target} PRIVATE orient::orient orient_warnings glm::glm Eigen3::Eigen benchmark::benchmark)
   # Appended after CMAKE_CXX_FLAGS_<CONFIG>, so these optimisation flags win; NDEBUG for all three libraries.
-  target_compile_options(${target} PRIVATE ${flags})
-  target_compile_definitions(${target} PRIVATE NDEBUG ORIENT_BENCH_FLAGS="${flags}")
+  target_compile_options(${target} PRIVATE ${flags} ${extra_warning_flags})
+  list(JOIN flags " " flags_text)
+  target_compile_definitions(${target} PRIVATE NDEBUG "ORIENT_BENCH_FLAGS=\"${flags_text}\"")
 endforeach()
 
 if(ORIENT_BUILD_TESTS)
