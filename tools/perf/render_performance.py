@@ -90,7 +90,7 @@ def chart(results_by_flags, png):
             vals = [results.get((op, ty, l), float("nan")) for l in ("orient",) + PEERS]
             f.write(f"{op}/{ty} " + " ".join(f"{v:.3f}" for v in vals) + "\n")
     script = f"""
-set terminal pngcairo size 1200,520 font ',9'
+set terminal pngcairo noenhanced size 1200,520 font ',9'
 set output '{png}'
 set title 'ns per operation, {flags} (lower is better)'
 set style data histograms
