@@ -40,7 +40,10 @@ inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcept {
   const vec3<T> h = a + b;
   const T hn = norm(h);
   if (!(hn > eps_v<T>)) {
-    // NaN inputs also land here; any_perpendicular(NaN) is NaN, so NaN propagates.
+    // NaN inputs also land here (a zero input becomes NaN when normalised). The fallback axis is
+    // computed from a alone, so a NaN that came only from b must be propagated explicitly:
+    // otherwise from_two_vectors(x, 0) would return a finite half turn.
+    if (std::isnan(hn)) return {hn, hn, hn, hn};
     return make_quat(T(0), any_perpendicular(a));
   }
   return normalize(make_quat(hn / T(2), cross(a, h) / hn));
