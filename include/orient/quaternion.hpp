@@ -101,14 +101,34 @@ constexpr vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
   return v + q.w * t + cross(u, t);
 }
 
+namespace detail {
+/// The type angle_between computes in: double for float (at no cost in accuracy bookkeeping, see
+/// there), else T itself.
+template <class T> struct angle_work { using type = T; };
+template <> struct angle_work<float> { using type = double; };
+}  // namespace detail
+
 /// The rotation angle of q^-1 p, in [0, pi], by Kahan's chord formula
 ///   angle = 4 atan2(|q - s p|, |q + s p|),  s = sign(q . p),
 /// which is well conditioned at every angle, unlike 2 acos(|q . p|) (error ~sqrt(eps) near 0).
-/// For unit q, p: <= 4 eps relative error for angles 1e-8 .. pi (docs/accuracy.md).
+/// Inputs that are unit only to a few eps make |q - s p| pick up the length mismatch
+/// (|q|^2 - |p|^2) / |q + s p| along q + s p; below angles of ~sqrt(eps) that radial part swamps
+/// the chord (in float it is ~1e-7 next to a chord of 5e-9 at 1e-8 rad). It is removed by
+/// projecting the difference d onto the complement of the sum s, d - (d.s / s.s) s, which leaves
+/// the chord of the normalised inputs up to a relative O(eps^2). The projection's own rounding is
+/// eps |d| absolute, i.e. relative eps * (length mismatch / angle): negligible for double at 1e-8,
+/// but not for float, which is therefore computed in double (float inputs are exact in double).
+/// For q, p unit to a few eps: <= 4 eps relative error for angles 1e-8 .. pi (docs/accuracy.md).
 template <class T>
 inline T angle_between(const quat<T>& q, const quat<T>& p) noexcept {
-  const quat<T> ps = dot(q, p) < T(0) ? -p : p;
-  return T(4) * std::atan2(norm(q - ps), norm(q + ps));
+  using W = typename detail::angle_work<T>::type;
+  const quat<W> a{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
+  const W sign = dot(q, p) < T(0) ? W(-1) : W(1);
+  const quat<W> b{sign * static_cast<W>(p.w), sign * static_cast<W>(p.x), sign * static_cast<W>(p.y), sign * static_cast<W>(p.z)};
+  const quat<W> d = a - b, s = a + b;
+  const W s2 = dot(s, s);
+  const quat<W> chord = d - (dot(d, s) / s2) * s;
+  return static_cast<T>(W(4) * std::atan2(norm(chord), std::sqrt(s2)));
 }
 
 /// True when q and p describe the same rotation to within `tolerance` radians of rotation angle

@@ -3,9 +3,10 @@
 //   R(q) = [[1-s(y^2+z^2), s(xy-wz),     s(xz+wy)    ],
 //           [s(xy+wz),     1-s(x^2+z^2), s(yz-wx)    ],
 //           [s(xz-wy),     s(yz+wx),     1-s(x^2+y^2)]],   s = 2 / |q|^2,
-// the active rotation v' = R v = q v q*. Matrix -> quaternion uses the largest-of-four selection
-// with whole-column normalisation (Shepperd 1978; Markley, J. Guidance 31(2), 2008), which is
-// accurate over all of SO(3) including exactly 180 degrees, unlike the trace-only formula.
+// the active rotation v' = R v = q v q*. Matrix -> quaternion computes each magnitude on its own
+// (Sarabandi & Thomas 2018) with the signs taken from the largest component (Shepperd 1978's
+// selection), which is accurate over all of SO(3) including exactly 180 degrees, unlike the
+// trace-only formula and unlike the published Sarabandi/Cayley sign rule.
 #pragma once
 
 #include <cmath>
@@ -41,31 +42,49 @@ constexpr mat4<T> to_mat4(const quat<T>& q) noexcept {
 
 /// The unit quaternion of a rotation matrix (orthonormal, det +1), with w >= 0.
 ///
-/// The symmetric matrix K = 4 q q^T has columns that are linear in R's entries, e.g.
-///   col_w = (1 + r00 + r11 + r22, r21 - r12, r02 - r20, r10 - r01) = 4w (w, x, y, z).
-/// The column whose diagonal entry is largest (argmax of tr, r00, r11, r22) has |q_k| >= 1/2, so
-/// q = col_k / |col_k| divides by nothing small, is unit by construction and has the right signs.
-/// Measured <= 1.5 eps rotation error against the nearest rotation, unit to 1 eps, including
-/// exactly 180 degrees (docs/accuracy.md). A non-orthonormal input gives the quaternion of a
-/// nearby rotation to first order; use to_quat_nearest() when it may be far from orthonormal, and
-/// checked_to_quat() for untrusted data (reflections, NaN).
+/// The symmetric matrix K = 4 q q^T has entries that are linear in R's entries:
+///   diagonal      4w^2 = 1 + d_w, 4x^2 = 1 + d_x, ...   d_w = r00 + r11 + r22, d_x = r00 - r11 - r22,
+///                                                       d_y = r11 - r00 - r22, d_z = r22 - r00 - r11
+///   off-diagonal  4wx = r21 - r12, 4wy = r02 - r20, 4wz = r10 - r01,
+///                 4xy = r10 + r01, 4xz = r02 + r20, 4yz = r21 + r12.
+/// Each magnitude is computed on its own (Sarabandi & Thomas, "Accurate Computation of Quaternions
+/// from Rotation Matrices", ARK 2018): |q_i| = sqrt(1 + d_i) / 2 when d_i > 0, otherwise, where
+/// 1 + d_i would cancel, |q_i| = sqrt(N_i / (3 - d_i)) / 2 with N_i the sum of the squares of the
+/// three off-diagonal entries of K in row i (N_i = 16 q_i^2 (1 - q_i^2) and 3 - d_i = 4 (1 - q_i^2)).
+/// The signs are NOT the published ones (sign of r21 - r12 etc.), which are rounding noise when
+/// w ~ 0 and flip the axis near 180 degrees: the largest component q_k (argmax of d_i, so
+/// |q_k| >= 1/2) is taken positive and every other q_i gets the sign of K's entry 4 q_k q_i, a
+/// large, well-determined number. Then q is canonicalised to w >= 0.
+/// Measured <= 1.5 eps rotation error against the nearest rotation and unit to 1 eps, including
+/// exactly 180 degrees (docs/accuracy.md); the whole-column normalisation of Markley (2008) measured
+/// 1.56 eps and unit 1.4 eps on the same inputs. For a matrix that is not orthonormal the magnitudes
+/// are those of a nearby rotation to first order in the defect, and q is unit only to that order:
+/// use to_quat_nearest() when M may be far from orthonormal, and checked_to_quat() for untrusted
+/// data (reflections, NaN).
 template <class T>
 inline quat<T> to_quat(const mat3<T>& m) noexcept {
   const T r00 = m(0, 0), r11 = m(1, 1), r22 = m(2, 2);
-  const T tr = r00 + r11 + r22;
-  quat<T> c;
-  if (tr >= r00 && tr >= r11 && tr >= r22) {
-    c = {T(1) + tr, m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1)};
-  } else if (r00 >= r11 && r00 >= r22) {
-    c = {m(2, 1) - m(1, 2), T(1) + (r00 - r11 - r22), m(1, 0) + m(0, 1), m(0, 2) + m(2, 0)};
-  } else if (r11 >= r22) {
-    c = {m(0, 2) - m(2, 0), m(1, 0) + m(0, 1), T(1) + (r11 - r00 - r22), m(2, 1) + m(1, 2)};
+  const T wx = m(2, 1) - m(1, 2), wy = m(0, 2) - m(2, 0), wz = m(1, 0) - m(0, 1);  // 4wx, 4wy, 4wz
+  const T xy = m(1, 0) + m(0, 1), xz = m(0, 2) + m(2, 0), yz = m(2, 1) + m(1, 2);  // 4xy, 4xz, 4yz
+  const T dw = r00 + r11 + r22, dx = r00 - r11 - r22, dy = r11 - r00 - r22, dz = r22 - r00 - r11;
+  const auto magnitude = [](T d, T a, T b, T c) {
+    return d > T(0) ? T(0.5) * std::sqrt(T(1) + d) : T(0.5) * std::sqrt((a * a + b * b + c * c) / (T(3) - d));
+  };
+  T w = magnitude(dw, wx, wy, wz), x = magnitude(dx, wx, xy, xz);
+  T y = magnitude(dy, wy, xy, yz), z = magnitude(dz, wz, xz, yz);
+  // argmax(d_w, d_x, d_y, d_z) is argmax(tr, r00, r11, r22), as in Shepperd's method.
+  if (dw >= dx && dw >= dy && dw >= dz) {
+    x = std::copysign(x, wx), y = std::copysign(y, wy), z = std::copysign(z, wz);
+  } else if (dx >= dy && dx >= dz) {
+    w = std::copysign(w, wx), y = std::copysign(y, xy), z = std::copysign(z, xz);
+  } else if (dy >= dz) {
+    w = std::copysign(w, wy), x = std::copysign(x, xy), z = std::copysign(z, yz);
   } else {
-    c = {m(1, 0) - m(0, 1), m(0, 2) + m(2, 0), m(2, 1) + m(1, 2), T(1) + (r22 - r00 - r11)};
+    w = std::copysign(w, wz), x = std::copysign(x, xz), y = std::copysign(y, yz);
   }
   // Canonical sign w >= 0: exact, and keeps q_k > 0 when w == 0.
-  const T scale = (c.w < T(0) ? T(-1) : T(1)) / norm(c);
-  return c * scale;
+  const quat<T> q{w, x, y, z};
+  return w < T(0) ? -q : q;
 }
 
 /// The unit quaternion of the rotation part of a homogeneous matrix (its upper-left 3x3 block,

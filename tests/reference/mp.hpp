@@ -179,7 +179,12 @@ inline double in_eps(const real& error) {
   return static_cast<double>(error / real(std::numeric_limits<T>::epsilon()));
 }
 
-/// pi to 113 bits.
-inline real pi() { return boost::math::constants::pi<real>(); }
+/// pi to 113 bits. Parsed from a decimal string rather than taken from boost::math::constants:
+/// with g++ in gnu++ mode Boost detects __float128 and builds that constant from a __float128
+/// literal, which needs libquadmath at link time (undefined isnanq, frexpq, ...).
+inline real pi() {
+  static const real value("3.14159265358979323846264338327950288419716939937510582097494459");
+  return value;
+}
 
 }  // namespace ref
