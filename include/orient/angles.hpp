@@ -1,0 +1,56 @@
+// orient: plain angle helpers: degree <-> radian conversion and wrapping to [-pi, pi].
+//
+// Everything in orient takes radians. deg_to_rad / rad_to_deg are for the edges of a program
+// (user interfaces, file formats); they are constexpr so that constants can be written in degrees:
+//   constexpr double yaw = orient::deg_to_rad(90.0);
+#pragma once
+
+#include <cmath>
+
+#include "config.hpp"
+
+namespace orient {
+
+namespace detail {
+/// pi / 180 and 180 / pi in long double (64-bit significand on x86, else at least double): the
+/// product is formed in long double and rounded to T once, so for float and (on x86) double the
+/// result is the correctly rounded value in all but rare double-rounding cases, and
+/// deg_to_rad(180) == pi_v<T>, deg_to_rad(90) == pi_v<T> / 2 exactly (tested).
+inline constexpr long double rad_per_deg = 3.141592653589793238462643383279502884L / 180.0L;
+inline constexpr long double deg_per_rad = 180.0L / 3.141592653589793238462643383279502884L;
+}  // namespace detail
+
+/// degrees * pi / 180, rounded once to T (see detail::rad_per_deg). constexpr, exact-ish: <= 0.5 ulp
+/// plus a possible double rounding (<= 1 ulp in all).
+template <class T>
+constexpr T deg_to_rad(T degrees) noexcept {
+  ORIENT_REQUIRE_FLOATING_POINT(T);
+  return static_cast<T>(static_cast<long double>(degrees) * detail::rad_per_deg);
+}
+
+/// radians * 180 / pi, rounded once to T. constexpr, <= 1 ulp.
+template <class T>
+constexpr T rad_to_deg(T radians) noexcept {
+  ORIENT_REQUIRE_FLOATING_POINT(T);
+  return static_cast<T>(static_cast<long double>(radians) * detail::deg_per_rad);
+}
+
+/// The angle congruent to x (mod 2 pi) in [-pi, pi]: x - 2 pi round(x / 2 pi), with 2 pi split in a
+/// high and a low part (Cody & Waite) so that the reduction adds no more than about one ulp of the
+/// result for |x| up to a few thousand turns. wrap_angle(x) == x exactly when |x| <= pi.
+template <class T>
+inline T wrap_angle(T x) noexcept {
+  ORIENT_REQUIRE_FLOATING_POINT(T);
+  constexpr long double two_pi_ld = 6.283185307179586476925286766559005768L;
+  constexpr T two_pi_hi = static_cast<T>(two_pi_ld);
+  constexpr T two_pi_lo = static_cast<T>(two_pi_ld - static_cast<long double>(two_pi_hi));
+  if (std::abs(x) <= pi_v<T>) return x;
+  const T k = std::nearbyint(x / two_pi_hi);
+  T r = (x - k * two_pi_hi) - k * two_pi_lo;
+  // Rounding can leave r a hair outside [-pi, pi] when x is an odd multiple of pi.
+  if (r > pi_v<T>) r = pi_v<T>;
+  if (r < -pi_v<T>) r = -pi_v<T>;
+  return r;
+}
+
+}  // namespace orient

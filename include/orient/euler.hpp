@@ -1,0 +1,562 @@
+// orient: Euler angles in all 24 conventions (12 axis sequences x intrinsic / extrinsic).
+//
+// Conventions (DESIGN.md, docs/euler.md). An euler<T>{a0, a1, a2} holds three angles in radians,
+// angle i belonging to axis i of the sequence. With R_x, R_y, R_z the active right-handed rotations
+// about the coordinate axes (transform.hpp):
+//   extrinsic (fixed axes)  "xyz":  R = R_z(a2) R_y(a1) R_x(a0)    (x applied first)
+//   intrinsic (moving axes) "XYZ":  R = R_X(a0) R_Y(a1) R_Z(a2)    (GLM's eulerAngleXYZ)
+// These are scipy's 'xyz' and 'XYZ'. Intrinsic (i, j, k) with angles (a0, a1, a2) is extrinsic
+// (k, j, i) with angles (a2, a1, a0); the implementation uses that identity and one code path.
+// Sequences with three different axes are Tait-Bryan (xyz xzy yxz yzx zxy zyx), those whose first
+// and last axes agree are proper Euler (xyx xzx yxy yzy zxz zyz).
+//
+// to_euler returns canonical angles: a0, a2 in [-pi, pi]; a1 in [-pi/2, pi/2] (Tait-Bryan) or
+// [0, pi] (proper Euler). At gimbal lock (a1 = +-pi/2, resp. 0 or pi) only a0 + a2 or a0 - a2 is
+// determined; then a2 = 0 (scipy's rule) and a1 is exactly the lock value. to_euler_ex() also
+// reports the distance from lock and the determined combination; to_euler(q, order, previous)
+// picks, among all triples describing q, the one nearest to `previous` (animation curves).
+//
+// Method. q -> Euler uses the "direct" formulation of Bernardes & Viollet (PLoS ONE 17(11):
+// e0276302, 2022): after a fixed linear change of coordinates, every sequence is the proper-Euler
+// sequence (i, j, i), in which q has Hopf coordinates
+//     (A, B, C, D) = (cos(b/2) cos p, cos(b/2) sin p, sin(b/2) cos m, sin(b/2) sin m),
+// with b the middle angle and p = (a2 + a0) / 2, m = (a2 - a0) / 2. Unlike the paper (and scipy)
+// we never form p and m: the outer angles are the arguments of products of complex numbers,
+//     a0 = arg((A + iB) conj(C + iD)),   a2 = arg((A + iB)(C + iD)),
+// one atan2 each, already in [-pi, pi] (no wrapping, no rounded pi constants), and the Tait-Bryan
+// middle angle b - pi/2 is 2 atan2(r_cd - r_ab, r_cd + r_ab) (an angle-difference identity) instead
+// of a subtraction of a rounded pi/2. Near lock the outer angles are individually ill-conditioned,
+// but their error enters the rotation multiplied by sin(b/2) (resp. cos(b/2)), so the rotation the
+// returned angles describe stays accurate all the way to exact lock. No asin, no fixed threshold.
+// Measured rotation error (tests/euler_accuracy_test.cpp, 113-bit reference) in the doc comments.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string_view>
+#include <type_traits>
+
+#include "angles.hpp"
+#include "checked.hpp"
+#include "config.hpp"
+#include "matrix.hpp"
+#include "quaternion.hpp"
+#include "rotation_matrix.hpp"
+
+namespace orient {
+
+// ---- angle triple --------------------------------------------------------------------------------
+
+/// Three Euler angles in radians, in the order of the convention's axis sequence: e[i] (or ai) is
+/// the angle about axis i of the sequence. An aggregate like vec3: euler<double>{yaw, pitch, roll}.
+template <class T>
+struct euler {
+  ORIENT_REQUIRE_FLOATING_POINT(T);
+  using value_type = T;
+  T a0, a1, a2;
+
+  constexpr T& operator[](std::size_t i) noexcept { return i == 0 ? a0 : (i == 1 ? a1 : a2); }
+  constexpr const T& operator[](std::size_t i) const noexcept { return i == 0 ? a0 : (i == 1 ? a1 : a2); }
+};
+
+/// Exact component-wise comparison. Different triples can describe the same rotation: compare
+/// from_euler() results with same_rotation() when that is what you mean.
+template <class T> constexpr bool operator==(const euler<T>& a, const euler<T>& b) noexcept { return a.a0 == b.a0 && a.a1 == b.a1 && a.a2 == b.a2; }
+template <class T> constexpr bool operator!=(const euler<T>& a, const euler<T>& b) noexcept { return !(a == b); }
+
+/// All three angles converted from degrees to radians (angles.hpp).
+template <class T> constexpr euler<T> deg_to_rad(const euler<T>& e) noexcept { return {deg_to_rad(e.a0), deg_to_rad(e.a1), deg_to_rad(e.a2)}; }
+/// All three angles converted from radians to degrees.
+template <class T> constexpr euler<T> rad_to_deg(const euler<T>& e) noexcept { return {rad_to_deg(e.a0), rad_to_deg(e.a1), rad_to_deg(e.a2)}; }
+
+// ---- conventions ---------------------------------------------------------------------------------
+
+/// Whether the axes of an Euler convention stay fixed (extrinsic) or move with the body (intrinsic).
+enum class euler_frame : std::uint8_t { extrinsic = 0, intrinsic = 1 };
+
+/// An Euler-angle convention: an axis sequence (0 = x, 1 = y, 2 = z; consecutive axes differ) and a
+/// frame. A literal value type: constexpr, comparable, cheap to copy. Use the 24 constants
+/// intrinsic::xyz ... extrinsic::zyz or parse_euler_order("XYZ"); the constructor accepts any axes
+/// and valid() says whether they form one of the 24 conventions (the conversion functions require
+/// a valid order; an invalid one gives NaN angles).
+class euler_order {
+ public:
+  constexpr euler_order(std::size_t axis0, std::size_t axis1, std::size_t axis2, euler_frame frame) noexcept
+      : axes_{static_cast<std::uint8_t>(axis0), static_cast<std::uint8_t>(axis1), static_cast<std::uint8_t>(axis2)}, frame_(frame) {}
+
+  /// Axis i (0 = x, 1 = y, 2 = z) of the sequence, i in 0..2.
+  constexpr std::size_t axis(std::size_t i) const noexcept { return axes_[i]; }
+  constexpr euler_frame frame() const noexcept { return frame_; }
+  constexpr bool is_intrinsic() const noexcept { return frame_ == euler_frame::intrinsic; }
+  constexpr bool is_extrinsic() const noexcept { return frame_ == euler_frame::extrinsic; }
+  /// First and last axes equal (xyx, zxz, ...): middle angle in [0, pi], lock at 0 and pi.
+  constexpr bool is_proper_euler() const noexcept { return axes_[0] == axes_[2]; }
+  /// Three different axes (xyz, zyx, ...): middle angle in [-pi/2, pi/2], lock at +-pi/2.
+  constexpr bool is_tait_bryan() const noexcept { return axes_[0] != axes_[2]; }
+  /// One of the 24 conventions: every axis in 0..2 and consecutive axes different.
+  constexpr bool valid() const noexcept {
+    return axes_[0] < 3 && axes_[1] < 3 && axes_[2] < 3 && axes_[0] != axes_[1] && axes_[1] != axes_[2] &&
+           (frame_ == euler_frame::extrinsic || frame_ == euler_frame::intrinsic);
+  }
+  /// The same rotation family described in the other frame: intrinsic (i, j, k) with (a0, a1, a2)
+  /// equals extrinsic (k, j, i) with (a2, a1, a0). Reverse the angles too when you use it.
+  constexpr euler_order reversed() const noexcept {
+    return {axes_[2], axes_[1], axes_[0], is_intrinsic() ? euler_frame::extrinsic : euler_frame::intrinsic};
+  }
+  /// Position in euler_orders (0..11 extrinsic xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz,
+  /// 12..23 the intrinsic ones in the same order); 24 for an invalid order.
+  constexpr std::size_t index() const noexcept {
+    if (!valid()) return 24;
+    // Tait-Bryan sequences are numbered 0..5 by (first axis, second axis), proper ones 6..11.
+    const std::size_t second = axes_[1] > axes_[0] ? axes_[1] - 1u : axes_[1];  // 0 or 1
+    const std::size_t seq = (is_proper_euler() ? 6u : 0u) + 2u * axes_[0] + second;
+    return (is_intrinsic() ? 12u : 0u) + seq;
+  }
+  /// scipy's spelling: lower case for extrinsic ("xyz"), upper case for intrinsic ("XYZ");
+  /// "invalid" for an invalid order. A static string.
+  constexpr const char* name() const noexcept;
+
+  friend constexpr bool operator==(const euler_order& a, const euler_order& b) noexcept {
+    return a.axes_[0] == b.axes_[0] && a.axes_[1] == b.axes_[1] && a.axes_[2] == b.axes_[2] && a.frame_ == b.frame_;
+  }
+  friend constexpr bool operator!=(const euler_order& a, const euler_order& b) noexcept { return !(a == b); }
+
+ private:
+  std::uint8_t axes_[3];
+  euler_frame frame_;
+};
+
+namespace detail {
+inline constexpr const char* euler_order_names[25] = {
+    "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz",
+    "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "invalid"};
+}  // namespace detail
+
+constexpr const char* euler_order::name() const noexcept { return detail::euler_order_names[index()]; }
+
+/// euler_order::name(): "xyz" (extrinsic), "XYZ" (intrinsic), "invalid".
+constexpr const char* to_string(const euler_order& order) noexcept { return order.name(); }
+
+/// Extrinsic (fixed-axis) conventions: extrinsic::xyz is R = R_z(a2) R_y(a1) R_x(a0); scipy 'xyz'.
+namespace extrinsic {
+inline constexpr euler_order xyz{0, 1, 2, euler_frame::extrinsic};
+inline constexpr euler_order xzy{0, 2, 1, euler_frame::extrinsic};
+inline constexpr euler_order yxz{1, 0, 2, euler_frame::extrinsic};
+inline constexpr euler_order yzx{1, 2, 0, euler_frame::extrinsic};
+inline constexpr euler_order zxy{2, 0, 1, euler_frame::extrinsic};
+inline constexpr euler_order zyx{2, 1, 0, euler_frame::extrinsic};
+inline constexpr euler_order xyx{0, 1, 0, euler_frame::extrinsic};
+inline constexpr euler_order xzx{0, 2, 0, euler_frame::extrinsic};
+inline constexpr euler_order yxy{1, 0, 1, euler_frame::extrinsic};
+inline constexpr euler_order yzy{1, 2, 1, euler_frame::extrinsic};
+inline constexpr euler_order zxz{2, 0, 2, euler_frame::extrinsic};
+inline constexpr euler_order zyz{2, 1, 2, euler_frame::extrinsic};
+}  // namespace extrinsic
+
+/// Intrinsic (moving-axis) conventions: intrinsic::xyz is R = R_x(a0) R_y(a1) R_z(a2), GLM's
+/// eulerAngleXYZ, scipy 'XYZ'. intrinsic::zyx is the aerospace yaw-pitch-roll (a0 = yaw).
+namespace intrinsic {
+inline constexpr euler_order xyz{0, 1, 2, euler_frame::intrinsic};
+inline constexpr euler_order xzy{0, 2, 1, euler_frame::intrinsic};
+inline constexpr euler_order yxz{1, 0, 2, euler_frame::intrinsic};
+inline constexpr euler_order yzx{1, 2, 0, euler_frame::intrinsic};
+inline constexpr euler_order zxy{2, 0, 1, euler_frame::intrinsic};
+inline constexpr euler_order zyx{2, 1, 0, euler_frame::intrinsic};
+inline constexpr euler_order xyx{0, 1, 0, euler_frame::intrinsic};
+inline constexpr euler_order xzx{0, 2, 0, euler_frame::intrinsic};
+inline constexpr euler_order yxy{1, 0, 1, euler_frame::intrinsic};
+inline constexpr euler_order yzy{1, 2, 1, euler_frame::intrinsic};
+inline constexpr euler_order zxz{2, 0, 2, euler_frame::intrinsic};
+inline constexpr euler_order zyz{2, 1, 2, euler_frame::intrinsic};
+}  // namespace intrinsic
+
+/// All 24 conventions, in euler_order::index() order (12 extrinsic, then 12 intrinsic).
+inline constexpr std::array<euler_order, 24> euler_orders{
+    extrinsic::xyz, extrinsic::xzy, extrinsic::yxz, extrinsic::yzx, extrinsic::zxy, extrinsic::zyx,
+    extrinsic::xyx, extrinsic::xzx, extrinsic::yxy, extrinsic::yzy, extrinsic::zxz, extrinsic::zyz,
+    intrinsic::xyz, intrinsic::xzy, intrinsic::yxz, intrinsic::yzx, intrinsic::zxy, intrinsic::zyx,
+    intrinsic::xyx, intrinsic::xzx, intrinsic::yxy, intrinsic::yzy, intrinsic::zxz, intrinsic::zyz};
+
+/// Parses a convention as scipy spells it: three letters, all lower case for extrinsic ("xyz",
+/// "zxz") or all upper case for intrinsic ("XYZ", "ZXZ"), consecutive axes different.
+/// status::unknown_name for anything else: mixed case ("XyZ"), repeated consecutive axes ("xxy"),
+/// other letters ("abc"), wrong length ("ab", ""). The value of a failed parse is intrinsic::xyz
+/// (not NaN-filled: an order has no NaN), so always test the status. constexpr.
+constexpr checked<euler_order> parse_euler_order(std::string_view name) noexcept {
+  const checked<euler_order> bad{intrinsic::xyz, status::unknown_name};
+  if (name.size() != 3) return bad;
+  std::size_t axes[3] = {3, 3, 3};
+  int upper = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const char c = name[i];
+    if (c >= 'x' && c <= 'z') axes[i] = static_cast<std::size_t>(c - 'x');
+    else if (c >= 'X' && c <= 'Z') { axes[i] = static_cast<std::size_t>(c - 'X'); ++upper; }
+    else return bad;
+  }
+  if (upper != 0 && upper != 3) return bad;
+  const euler_order order{axes[0], axes[1], axes[2], upper == 3 ? euler_frame::intrinsic : euler_frame::extrinsic};
+  if (!order.valid()) return bad;
+  return {order, status::ok};
+}
+
+// ---- Euler -> rotation ---------------------------------------------------------------------------
+
+namespace detail {
+
+/// (c + s e_axis) * p: a quaternion times an elementary one on the left, 2 products per component.
+template <class T>
+constexpr quat<T> axis_times(std::size_t axis, T c, T s, const quat<T>& p) noexcept {
+  switch (axis) {
+    case 0: return {c * p.w - s * p.x, c * p.x + s * p.w, c * p.y - s * p.z, c * p.z + s * p.y};
+    case 1: return {c * p.w - s * p.y, c * p.x + s * p.z, c * p.y + s * p.w, c * p.z - s * p.x};
+    default: return {c * p.w - s * p.z, c * p.x - s * p.y, c * p.y + s * p.x, c * p.z + s * p.w};
+  }
+}
+
+/// The elementary quaternion cos(h) + sin(h) e_axis.
+template <class T>
+inline quat<T> axis_quat(std::size_t axis, T c, T s) noexcept {
+  quat<T> q{c, T(0), T(0), T(0)};
+  (axis == 0 ? q.x : (axis == 1 ? q.y : q.z)) = s;
+  return q;
+}
+
+template <class T>
+inline quat<T> nan_quat() noexcept {
+  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+  return {nan, nan, nan, nan};
+}
+
+}  // namespace detail
+
+/// The unit quaternion of Euler angles e in convention `order`:
+///   extrinsic (i, j, k):  q = q_k(a2) q_j(a1) q_i(a0),   intrinsic (i, j, k):  q = q_i(a0) q_j(a1) q_k(a2),
+/// with q_n(a) = cos(a/2) + sin(a/2) e_n, multiplied as sparse quaternions (every component of the
+/// result is one product per factor, summed in two terms: no matrix, no renormalisation). Any
+/// finite angles (large angles lose what sin/cos of large arguments lose); NaN for an invalid order.
+/// Measured rotation error <= 2.4 eps (float and double, all 24 conventions, |a| <= pi + 1),
+/// unit to 2 eps (tests/euler_accuracy_test.cpp).
+template <class T>
+inline quat<T> from_euler(const euler<T>& e, const euler_order& order) noexcept {
+  if (!order.valid()) return detail::nan_quat<T>();
+  // Extrinsic form: the factor applied first is on the right.
+  const bool in = order.is_intrinsic();
+  const std::size_t first = order.axis(in ? 2 : 0), last = order.axis(in ? 0 : 2);
+  const T h0 = (in ? e.a2 : e.a0) / T(2), h1 = e.a1 / T(2), h2 = (in ? e.a0 : e.a2) / T(2);
+  quat<T> q = detail::axis_quat(first, std::cos(h0), std::sin(h0));
+  q = detail::axis_times(order.axis(1), std::cos(h1), std::sin(h1), q);
+  return detail::axis_times(last, std::cos(h2), std::sin(h2), q);
+}
+
+namespace detail {
+/// The 3x3 rotation by angle (cosine c, sine s) about coordinate axis n, the transform.hpp formula.
+template <class T>
+constexpr mat3<T> axis_mat3(std::size_t n, T c, T s) noexcept {
+  mat3<T> m = mat3<T>::identity();
+  const std::size_t i = (n + 1) % 3, j = (n + 2) % 3;
+  m(i, i) = c;
+  m(i, j) = -s;
+  m(j, i) = s;
+  m(j, j) = c;
+  return m;
+}
+}  // namespace detail
+
+/// The rotation matrix of Euler angles e in convention `order`, as the product of the three
+/// elementary matrices (extrinsic (i, j, k): R_k(a2) R_j(a1) R_i(a0); intrinsic: R_i(a0) R_j(a1)
+/// R_k(a2)), built from sin/cos of the full angles; the zeros of the elementary matrices stay exact.
+/// Equal to to_mat3(from_euler(e, order)) up to rounding. NaN for an invalid order.
+/// Measured <= 2.5 eps per element (tests/euler_accuracy_test.cpp).
+template <class T>
+inline mat3<T> euler_to_mat3(const euler<T>& e, const euler_order& order) noexcept {
+  if (!order.valid()) {
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    return mat3<T>{{nan, nan, nan, nan, nan, nan, nan, nan, nan}};
+  }
+  const mat3<T> r0 = detail::axis_mat3(order.axis(0), std::cos(e.a0), std::sin(e.a0));
+  const mat3<T> r1 = detail::axis_mat3(order.axis(1), std::cos(e.a1), std::sin(e.a1));
+  const mat3<T> r2 = detail::axis_mat3(order.axis(2), std::cos(e.a2), std::sin(e.a2));
+  return order.is_intrinsic() ? r0 * (r1 * r2) : r2 * (r1 * r0);
+}
+
+/// euler_to_mat3() as a homogeneous 4x4 matrix (no translation).
+template <class T>
+inline mat4<T> euler_to_mat4(const euler<T>& e, const euler_order& order) noexcept {
+  return to_mat4(euler_to_mat3(e, order));
+}
+
+// ---- rotation -> Euler ---------------------------------------------------------------------------
+
+/// Everything to_euler_ex() learns about a rotation besides its canonical angles.
+template <class T>
+struct euler_decomposition {
+  /// The canonical triple (as to_euler returns it).
+  euler<T> angles;
+  /// True when lock_distance <= the lock tolerance: then a1 is exactly the lock value (+-pi/2,
+  /// resp. 0 or pi, rounded to T), a2 == 0 and a0 == coupled_angle.
+  bool gimbal_lock;
+  /// How far the rotation is from gimbal lock: |a1 - nearest lock value| in [0, pi/2] (Tait-Bryan)
+  /// or [0, pi/2] (proper Euler; lock values 0 and pi), which is also the rotation angle from q to
+  /// the nearest gimbal-locked rotation. Accurate to a few eps absolute at every distance.
+  T lock_distance;
+  /// Which combination of the outer angles the rotation determines near the nearest lock:
+  /// +1 for a0 + a2, -1 for a0 - a2. The lost degree of freedom is the other combination.
+  int coupling;
+  /// The determined combination a0 + coupling * a2, wrapped to [-pi, pi], computed directly from q
+  /// (accurate to ~1 eps even where a0 and a2 separately are ill-conditioned).
+  T coupled_angle;
+};
+
+namespace detail {
+
+/// The default lock tolerance, in radians of middle angle: 1 eps. Derivation: snapping the middle
+/// angle to the lock value moves the rotation by exactly lock_distance (the rotation distance to
+/// the locked set, see euler_decomposition), and only a0 + -a2 matters there, which we compute to
+/// ~1 eps; so snapping within eps costs <= 1 eps on top of the <= 2.x eps of the regular formulas,
+/// inside the 4-eps contract. Any quaternion built exactly at lock and rounded to T stays exactly
+/// at lock (the lock conditions are equalities |components| that rounding preserves), so exact lock
+/// is recognised without a tolerance; the tolerance catches results of arithmetic (to_quat of a
+/// matrix, products) that land within an eps of lock.
+template <class T>
+inline constexpr T default_lock_tolerance = eps_v<T>;
+
+/// The Bernardes-Viollet coordinates of q for an extrinsic sequence (i, j, k): q in the frame where
+/// the sequence is the proper-Euler (i, j, i). Scale-invariant (only ratios are used later).
+template <class T>
+struct hopf_coordinates {
+  T A, B, C, D;   // (cos(b/2) cos p, cos(b/2) sin p, sin(b/2) cos m, sin(b/2) sin m) times a scale
+  T rab, rcd;     // |(A, B)| and |(C, D)|
+  T sign;         // +1 for proper Euler; the Levi-Civita sign of (i, j, k) for Tait-Bryan
+  bool tait_bryan;
+};
+
+template <class T>
+inline hopf_coordinates<T> to_hopf(const quat<T>& q, std::size_t i, std::size_t j, std::size_t k) noexcept {
+  const T v[3] = {q.x, q.y, q.z};
+  const std::size_t l = 3 - i - j;                     // the axis not in {i, j}
+  const T eps = (j == (i + 1) % 3) ? T(1) : T(-1);     // e_i e_j = eps e_l
+  hopf_coordinates<T> h{};
+  h.tait_bryan = (k != i);
+  if (!h.tait_bryan) {
+    h.A = q.w; h.B = v[i]; h.C = v[j]; h.D = eps * v[l];
+    h.sign = T(1);
+  } else {
+    // Multiplying by the fixed rotation that turns axis k into axis i (a quarter turn about j)
+    // maps the Tait-Bryan sequence to the proper one; the map is sqrt(2) times orthogonal.
+    h.A = q.w - v[j]; h.B = v[i] + eps * v[l]; h.C = v[j] + q.w; h.D = eps * v[l] - v[i];
+    h.sign = eps;
+  }
+  h.rab = std::sqrt(h.A * h.A + h.B * h.B);
+  h.rcd = std::sqrt(h.C * h.C + h.D * h.D);
+  return h;
+}
+
+/// The core of to_euler / to_euler_ex, in the working precision T. `full` also fills
+/// lock_distance and coupled_angle; `second`, when given, receives the other solution.
+template <class T>
+inline euler_decomposition<T> decompose_in(const quat<T>& q, const euler_order& order, T lock_tolerance, T snap_tolerance,
+                                            bool full, euler<T>* second) noexcept {
+  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+  euler_decomposition<T> r{{nan, nan, nan}, false, nan, 1, nan};
+  if (!order.valid()) return r;
+  const bool in = order.is_intrinsic();
+  // Intrinsic (i, j, k) = extrinsic (k, j, i) with reversed angles.
+  const std::size_t i = order.axis(in ? 2 : 0), j = order.axis(1), k = order.axis(in ? 0 : 2);
+  const hopf_coordinates<T> h = to_hopf(q, i, j, k);
+  const T A = h.A, B = h.B, C = h.C, D = h.D;
+  if (!(h.rab + h.rcd > T(0))) return r;  // zero quaternion (or NaN): NaN angles
+  // Which lock is nearer: b = 0 (|CD| small) or b = pi (|AB| small), b the proper-form middle angle.
+  const bool near_zero = h.rcd <= h.rab;
+  const T small = near_zero ? h.rcd : h.rab, large = near_zero ? h.rab : h.rcd;
+  // lock distance = 2 atan2(small, large) <= tol  <=>  small <= large tan(tol / 2); the tangent is
+  // only evaluated for a non-default tolerance.
+  const T half_tol = lock_tolerance / T(2);
+  const T tan_half_tol = lock_tolerance == snap_tolerance ? half_tol : std::tan(std::fmin(half_tol, pi_v<T> / T(4)));
+  const bool lock = small <= large * tan_half_tol;
+
+  // Middle angle (user's a1; the same in both frames).
+  T a1;
+  if (lock) {
+    a1 = h.tait_bryan ? (near_zero ? -pi_v<T> / T(2) : pi_v<T> / T(2)) : (near_zero ? T(0) : pi_v<T>);
+  } else if (h.tait_bryan) {
+    a1 = T(2) * std::atan2(h.rcd - h.rab, h.rcd + h.rab);  // b - pi/2, b/2 = atan2(rcd, rab)
+  } else {
+    a1 = T(2) * std::atan2(h.rcd, h.rab);
+  }
+
+  // Outer angles in the extrinsic proper form: P0 = p - m, P2 = p + m; E2 = sign * P2.
+  T e0, e2;
+  // 2p = arg((A + iB)^2), -2m = arg(conj(C + iD)^2).
+  const auto two_p = [&] { return std::atan2(T(2) * A * B, (A - B) * (A + B)); };
+  const auto two_m = [&] { return std::atan2(T(2) * C * D, (C - D) * (C + D)); };
+  if (!lock) {
+    const T y0 = B * C - A * D, x0 = A * C + B * D, y2 = B * C + A * D, x2 = A * C - B * D;
+    e0 = std::atan2(y0, x0);
+    e2 = h.sign * std::atan2(y2, x2);
+    if (second) {
+      // The other solution: b -> -b flips (C, D), i.e. adds pi to both outer angles; as atan2 of
+      // negated arguments it is as exact as the first. Middle: -b (proper) or pi - a1 (Tait-Bryan,
+      // = 2 atan2(rcd + rab, rcd - rab) by the same half-angle identity), no rounded pi added.
+      const T s0 = std::atan2(-y0, -x0), s2 = h.sign * std::atan2(-y2, -x2);
+      const T s1 = h.tait_bryan ? T(2) * std::atan2(h.rcd + h.rab, h.rcd - h.rab) : -a1;
+      *second = in ? euler<T>{s2, s1, s0} : euler<T>{s0, s1, s2};
+    }
+  } else if (!in) {
+    // User's a2 is the extrinsic E2 := 0, so E0 = P0 = 2p (near b = 0) or -2m (near b = pi).
+    e2 = T(0);
+    e0 = near_zero ? two_p() : -two_m();
+  } else {
+    // User's a2 is the extrinsic E0 := 0, so P2 = 2p (near b = 0) or 2m (near b = pi).
+    e0 = T(0);
+    e2 = h.sign * (near_zero ? two_p() : two_m());
+  }
+  r.angles = in ? euler<T>{e2, a1, e0} : euler<T>{e0, a1, e2};
+  r.gimbal_lock = lock;
+  // Near b = 0: E0 + sign E2 = 2p; near b = pi: E0 - sign E2 = -2m (derivation in docs/euler.md).
+  r.coupling = near_zero ? (h.sign > T(0) ? 1 : -1) : (h.sign > T(0) ? -1 : 1);
+  if (full) {
+    r.lock_distance = T(2) * std::atan2(small, large);
+    if (lock) {
+      r.coupled_angle = r.angles.a0;
+    } else {
+      const T value = near_zero ? two_p() : -two_m();
+      // Intrinsic (U0, U2) = (E2, E0): U0 + sign U2 = sign 2p near b = 0, U0 - sign U2 = sign 2m
+      // near b = pi.
+      r.coupled_angle = in ? (near_zero ? h.sign * value : -h.sign * value) : value;
+    }
+  }
+  return r;
+}
+
+/// Working precision of the Euler extraction: float is computed in double (libm's atan2 costs the
+/// same in both here, and the result is then limited only by the final rounding to float).
+template <class T>
+using euler_work_t = std::conditional_t<std::is_same<T, float>::value, double, T>;
+
+template <class T>
+inline euler_decomposition<T> decompose(const quat<T>& q, const euler_order& order, T lock_tolerance, bool full,
+                                         euler<T>* second = nullptr) noexcept {
+  using W = euler_work_t<T>;
+  if constexpr (std::is_same<W, T>::value) {
+    return decompose_in(q, order, lock_tolerance, default_lock_tolerance<T>, full, second);
+  } else {
+    const quat<W> qw{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
+    euler<W> second_w{};
+    const euler_decomposition<W> d = decompose_in(qw, order, static_cast<W>(lock_tolerance),
+                                                  static_cast<W>(default_lock_tolerance<T>), full, second ? &second_w : nullptr);
+    const auto narrow = [](const euler<W>& e) { return euler<T>{static_cast<T>(e.a0), static_cast<T>(e.a1), static_cast<T>(e.a2)}; };
+    if (second) *second = narrow(second_w);
+    return {narrow(d.angles), d.gimbal_lock, static_cast<T>(d.lock_distance), d.coupling, static_cast<T>(d.coupled_angle)};
+  }
+}
+
+}  // namespace detail
+
+/// Canonical Euler angles of the rotation q in convention `order`, with gimbal-lock information.
+///
+/// Method: Bernardes & Viollet's direct formulation with product-of-complex outer angles (header
+/// comment). Ranges: a0, a2 in [-pi, pi]; a1 in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper).
+/// Gimbal lock: when lock_distance <= lock_tolerance (radians of middle angle, default 1 eps; see
+/// detail::default_lock_tolerance for the derivation), a1 is set to the exact lock value, a2 = 0
+/// and a0 carries the determined combination (scipy's rule). Larger tolerances trade up to
+/// `lock_tolerance` radians of rotation error for a guaranteed a2 = 0 near lock.
+/// Input: any non-zero finite q, not necessarily unit (the angles are those of q / |q|; only ratios
+/// of components are used); components must stay within sqrt of T's range (no hypot scaling).
+/// A zero or NaN quaternion or an invalid order gives NaN angles. q and -q give identical results.
+/// Measured rotation error of the returned angles, all 24 conventions, float and double, random,
+/// near lock (1e-15 .. 1e-3) and exactly at lock: <= 2.6 eps for unit q (tests/euler_accuracy_test.cpp).
+template <class T>
+inline euler_decomposition<T> to_euler_ex(const quat<T>& q, const euler_order& order,
+                                          T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
+  return detail::decompose(q, order, lock_tolerance, true);
+}
+
+/// Canonical Euler angles of q in convention `order`: to_euler_ex(q, order).angles, without the
+/// two extra atan2 for the lock report. Same ranges, lock rule, domain and error bound.
+template <class T>
+inline euler<T> to_euler(const quat<T>& q, const euler_order& order) noexcept {
+  return detail::decompose(q, order, detail::default_lock_tolerance<T>, false).angles;
+}
+
+/// Canonical Euler angles of a rotation matrix: to_euler(to_quat(m), order). m must be a rotation
+/// (orthonormal, det +1; use to_quat_nearest / checked_to_quat for anything else). Measured
+/// rotation error against m <= 3 eps (to_quat's <= 1.5 eps plus to_euler's).
+template <class T>
+inline euler<T> to_euler(const mat3<T>& m, const euler_order& order) noexcept {
+  return to_euler(to_quat(m), order);
+}
+
+/// to_euler_ex for a rotation matrix.
+template <class T>
+inline euler_decomposition<T> to_euler_ex(const mat3<T>& m, const euler_order& order,
+                                          T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
+  return to_euler_ex(to_quat(m), order, lock_tolerance);
+}
+
+// ---- continuity-preserving extraction ------------------------------------------------------------
+
+namespace detail {
+
+/// x + 2 pi n with n the integer that brings it nearest to p (|result - p| <= pi); exact when n = 0.
+template <class T>
+inline T unwrap_near(T x, T p) noexcept {
+  constexpr long double two_pi_ld = 6.283185307179586476925286766559005768L;
+  constexpr T two_pi_hi = static_cast<T>(two_pi_ld);
+  constexpr T two_pi_lo = static_cast<T>(two_pi_ld - static_cast<long double>(two_pi_hi));
+  const T n = std::nearbyint((p - x) / two_pi_hi);
+  if (n == T(0)) return x;
+  return (x + n * two_pi_hi) + n * two_pi_lo;
+}
+
+template <class T>
+inline T distance_squared(const euler<T>& a, const euler<T>& b) noexcept {
+  return square(a.a0 - b.a0) + square(a.a1 - b.a1) + square(a.a2 - b.a2);
+}
+
+}  // namespace detail
+
+/// The Euler angles of q in convention `order` nearest to `previous`: for animation curves and
+/// user interfaces, where consecutive triples must not jump by 2 pi or flip between the two
+/// solutions.
+///
+/// "Nearest" is the Euclidean distance between angle triples, over every triple that describes q:
+/// the two solutions (a0, a1, a2) and (a0 + pi, pi - a1, a2 + pi) [Tait-Bryan] or
+/// (a0 + pi, -a1, a2 + pi) [proper Euler], each angle shifted by any multiple of 2 pi and, at gimbal
+/// lock (lock_distance <= lock_tolerance, as in to_euler_ex), the whole line a0 + coupling a2 =
+/// coupled_angle (mod 2 pi), of which we take the point nearest to previous:
+///   d = wrap(coupled - (p0 + c p2)),  a0 = p0 + d/2,  a2 = p2 + c d/2.
+/// The result need not be canonical: angles accumulate past +-pi as the curve turns. The second
+/// solution is formed by atan2 with negated / swapped arguments, not by adding a rounded pi, so it
+/// is as accurate as the first; the 2 pi shifts use a two-part 2 pi. Rotation error: that of
+/// to_euler plus the rounding of angles of magnitude |a| (about ulp(|a|) / 2 per angle), so
+/// <= 4 eps while |angles| < 2 pi (measured: tests/euler_test.cpp, Continuity*).
+template <class T>
+inline euler<T> to_euler(const quat<T>& q, const euler_order& order, const euler<T>& previous,
+                         T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
+  const euler<T>& p = previous;
+  euler<T> second{};
+  const euler_decomposition<T> d = detail::decompose(q, order, lock_tolerance, true, &second);
+  if (d.gimbal_lock) {
+    const T c = T(d.coupling);
+    const T gap = wrap_angle(d.coupled_angle - (p.a0 + c * p.a2));
+    return {p.a0 + gap / T(2), detail::unwrap_near(d.angles.a1, p.a1), p.a2 + c * (gap / T(2))};
+  }
+  const euler<T>& e = d.angles;  // NaN for an invalid order or a zero q, and so is the result
+  euler<T> best{detail::unwrap_near(e.a0, p.a0), detail::unwrap_near(e.a1, p.a1), detail::unwrap_near(e.a2, p.a2)};
+  const euler<T> other{detail::unwrap_near(second.a0, p.a0), detail::unwrap_near(second.a1, p.a1),
+                       detail::unwrap_near(second.a2, p.a2)};
+  if (detail::distance_squared(other, p) < detail::distance_squared(best, p)) best = other;
+  return best;
+}
+
+/// Continuity-preserving extraction from a rotation matrix: to_euler(to_quat(m), order, previous).
+template <class T>
+inline euler<T> to_euler(const mat3<T>& m, const euler_order& order, const euler<T>& previous,
+                         T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
+  return to_euler(to_quat(m), order, previous, lock_tolerance);
+}
+
+}  // namespace orient

@@ -1,0 +1,266 @@
+// Accuracy of orient's Euler conversions against the 113-bit reference (tests/reference/euler_ref.hpp),
+// for all 24 conventions x float / double / long double (one typed body each).
+//
+// Error measures (DESIGN.md accuracy contract):
+//   from_euler: rotation angle between the result (taken exactly, any norm) and the exact rotation
+//               of the input angles; contract <= 4 eps, unit to 2 eps.
+//   to_euler:   rotation angle between the exact rotation of the *returned* angles and the exact
+//               rotation of the input q / |q|; contract <= 4 eps, including exact gimbal lock.
+// Angles are not compared where they are not unique (near lock); rotations always are.
+// Every test prints its worst case in eps, so the numbers in the doc comments can be re-measured.
+#include <orient/orient.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "reference/euler_cases.hpp"
+#include "reference/euler_ref.hpp"
+#include "reference/random.hpp"
+
+namespace {
+
+using orient::euler;
+using orient::euler_order;
+using orient::quat;
+
+template <class C>
+class EulerAccuracy : public ::testing::Test {};
+
+using AllCases = ::testing::Types<ORIENT_EULER_CASES_24(float), ORIENT_EULER_CASES_24(double),
+                                  ORIENT_EULER_CASES_24(long double)>;
+TYPED_TEST_SUITE(EulerAccuracy, AllCases, ref::euler_case_names);
+
+// The contract bound, in eps of T.
+constexpr double contract_eps = 4.0;
+
+template <class T>
+T uniform(ref::rng& r, double lo, double hi) {
+  return static_cast<T>(r.uniform(lo, hi));
+}
+
+void report(const char* what, const euler_order& order, const char* type, double worst_eps) {
+  std::printf("  %-6s %-4s %-44s worst %.2f eps\n", type, order.name(), what, worst_eps);
+}
+
+template <class T>
+const char* type_name() {
+  return std::is_same<T, float>::value ? "float" : (std::is_same<T, double>::value ? "double" : "ldbl");
+}
+
+/// Checks the canonical ranges of a to_euler result. Tait-Bryan a1 in [-pi/2, pi/2], proper [0, pi],
+/// outer angles [-pi, pi] (the T-rounded pi: atan2 never returns more).
+template <class T>
+::testing::AssertionResult canonical(const euler<T>& e, const euler_order& order) {
+  const T pi = orient::pi_v<T>;
+  const bool outer = std::abs(e.a0) <= pi && std::abs(e.a2) <= pi;
+  const bool middle = order.is_tait_bryan() ? std::abs(e.a1) <= pi / 2 : (e.a1 >= T(0) && e.a1 <= pi);
+  if (outer && middle) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "angles (" << e.a0 << ", " << e.a1 << ", " << e.a2 << ") outside the canonical ranges of "
+                                       << order.name();
+}
+
+// ---- from_euler ------------------------------------------------------------------------------------
+
+TYPED_TEST(EulerAccuracy, FromEulerRandomWithinContract) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(1000 + TypeParam::index);
+  double worst = 0, worst_unit = 0;
+  for (int n = 0; n < 600; ++n) {
+    // Canonical ranges and a little beyond (angles that accumulate in animation).
+    const euler<T> e{uniform<T>(r, -4.2, 4.2), uniform<T>(r, -4.2, 4.2), uniform<T>(r, -4.2, 4.2)};
+    const quat<T> q = orient::from_euler(e, order);
+    const ref::quat exact = ref::euler_quat(e, order);
+    const double err = ref::in_eps<T>(ref::rotation_angle(ref::from(q), exact));
+    const double unit = ref::in_eps<T>(ref::unit_defect(ref::from(q)));
+    worst = std::max(worst, err);
+    worst_unit = std::max(worst_unit, unit);
+    ASSERT_LE(err, contract_eps) << "angles " << e.a0 << " " << e.a1 << " " << e.a2;
+    ASSERT_LE(unit, 2.0) << "from_euler is unit to 2 eps (three half-angle sincos, two products per component)";
+  }
+  report("from_euler random |a| < 4.2", order, type_name<T>(), worst);
+  report("from_euler unit defect", order, type_name<T>(), worst_unit);
+}
+
+TYPED_TEST(EulerAccuracy, MatrixFromEulerPerElement) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(2000 + TypeParam::index);
+  double worst = 0;
+  for (int n = 0; n < 300; ++n) {
+    const euler<T> e{uniform<T>(r, -3.2, 3.2), uniform<T>(r, -3.2, 3.2), uniform<T>(r, -3.2, 3.2)};
+    const orient::mat3<T> m = orient::euler_to_mat3(e, order);
+    const ref::mat3 exact = ref::euler_matrix(ref::real(e.a0), ref::real(e.a1), ref::real(e.a2), order);
+    const double err = ref::in_eps<T>(ref::max_element_error(m, exact));
+    worst = std::max(worst, err);
+    // Each element is a sum of at most 4 products of 3 sines/cosines (each within ~1 ulp): 4 eps
+    // bounds it with room; measured below 2.5.
+    ASSERT_LE(err, 4.0);
+  }
+  report("euler_to_mat3 per element", order, type_name<T>(), worst);
+}
+
+// ---- to_euler: random rotations --------------------------------------------------------------------
+
+TYPED_TEST(EulerAccuracy, ToEulerRandomWithinContract) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(3000 + TypeParam::index);
+  double worst = 0;
+  for (int n = 0; n < 600; ++n) {
+    const quat<T> q = r.unit_quat_of<T>();
+    const euler<T> e = orient::to_euler(q, order);
+    ASSERT_TRUE(canonical(e, order));
+    const double err = ref::in_eps<T>(ref::euler_rotation_error(e, order, ref::from(q)));
+    worst = std::max(worst, err);
+    ASSERT_LE(err, contract_eps) << "q = " << q.w << " " << q.x << " " << q.y << " " << q.z;
+    // q and -q are the same rotation and give bit-identical angles.
+    ASSERT_EQ(orient::to_euler(-q, order), e);
+  }
+  report("to_euler random", order, type_name<T>(), worst);
+}
+
+TYPED_TEST(EulerAccuracy, ToEulerNonUnitQuaternionUsesItsDirection) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(4000 + TypeParam::index);
+  double worst = 0;
+  for (const double scale : {1e-6, 0.5, 1.0 + 1e-3, 3.7, 1e6}) {
+    for (int n = 0; n < 60; ++n) {
+      const ref::quat u = r.unit_quat();
+      const quat<T> q = ref::to<T>(ref::real(scale) * u);
+      const euler<T> e = orient::to_euler(q, order);
+      ASSERT_TRUE(canonical(e, order));
+      const double err = ref::in_eps<T>(ref::euler_rotation_error(e, order, ref::from(q)));
+      worst = std::max(worst, err);
+      // The formulas use only ratios of components: the same bound as for unit q.
+      ASSERT_LE(err, contract_eps) << "scale " << scale;
+    }
+  }
+  report("to_euler non-unit q (|q| 1e-6 .. 1e6)", order, type_name<T>(), worst);
+}
+
+// ---- to_euler near and at gimbal lock --------------------------------------------------------------
+
+/// Input: the exact rotation of (a0, lock + offset, a2) with random outer angles, rounded to T.
+/// The error is measured against that rounded q (the function's actual input).
+template <class C>
+void near_lock(double delta, int lock_sign, double* worst_out) {
+  using T = typename C::scalar;
+  constexpr euler_order order = C::order;
+  ref::rng r(5000 + C::index + static_cast<std::uint64_t>(std::abs(std::log10(delta + 1e-300))) * 100 +
+             static_cast<std::uint64_t>(lock_sign + 1) * 7);
+  double worst = 0;
+  for (int n = 0; n < 80; ++n) {
+    // Offsets on both sides of the lock value: inside the canonical range and beyond it (the
+    // latter is a rotation whose canonical triple is the other solution).
+    const double side = (n % 2 == 0) ? -1.0 : 1.0;
+    const ref::real middle = ref::lock_value(order, lock_sign) + ref::real(side * lock_sign * delta);
+    const ref::real a0 = ref::real(r.uniform(-3.14, 3.14)), a2 = ref::real(r.uniform(-3.14, 3.14));
+    const quat<T> q = ref::to<T>(ref::euler_quat(a0, middle, a2, order));
+    const euler<T> e = orient::to_euler(q, order);
+    ASSERT_TRUE(canonical(e, order)) << "delta " << delta;
+    const double err = ref::in_eps<T>(ref::euler_rotation_error(e, order, ref::from(q)));
+    worst = std::max(worst, err);
+    ASSERT_LE(err, contract_eps) << "delta " << delta << " lock " << lock_sign << " n " << n;
+    ASSERT_EQ(orient::to_euler(-q, order), e);
+    if (delta == 0) {
+      // Exact lock survives rounding to T (the lock conditions are equalities of |components|),
+      // so scipy's rule applies: a2 == 0 and a1 is the lock value exactly.
+      const auto d = orient::to_euler_ex(q, order);
+      ASSERT_TRUE(d.gimbal_lock);
+      ASSERT_EQ(e.a2, T(0));
+      ASSERT_EQ(e.a1, static_cast<T>(ref::lock_value(order, lock_sign)));
+    }
+  }
+  *worst_out = std::max(*worst_out, worst);
+}
+
+TYPED_TEST(EulerAccuracy, ToEulerNearAndAtGimbalLockWithinContract) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  for (const double delta : {0.0, 1e-15, 1e-12, 1e-9, 1e-6, 1e-3}) {
+    double worst = 0;
+    for (const int lock_sign : {-1, 1}) {
+      near_lock<TypeParam>(delta, lock_sign, &worst);
+      if (::testing::Test::HasFatalFailure()) return;
+    }
+    char what[64];
+    if (delta == 0) std::snprintf(what, sizeof what, "to_euler, middle angle exactly at lock");
+    else std::snprintf(what, sizeof what, "to_euler, middle angle %g from lock", delta);
+    report(what, order, type_name<T>(), worst);
+  }
+}
+
+TYPED_TEST(EulerAccuracy, ToEulerFromMatrixIncludingLock) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(6000 + TypeParam::index);
+  double worst = 0;
+  for (int n = 0; n < 200; ++n) {
+    const ref::real a0 = ref::real(r.uniform(-3.14, 3.14)), a2 = ref::real(r.uniform(-3.14, 3.14));
+    // Half random, half exactly at a lock value.
+    const ref::real middle = n % 2 == 0 ? ref::real(r.uniform(-1.5, 1.5) + (order.is_proper_euler() ? 1.5 : 0.0))
+                                        : ref::lock_value(order, n % 4 == 1 ? 1 : -1);
+    const orient::mat3<T> m = ref::to<T>(ref::euler_matrix(a0, middle, a2, order));
+    const euler<T> e = orient::to_euler(m, order);
+    ASSERT_TRUE(canonical(e, order));
+    // Reference: the rotation nearest to the rounded matrix.
+    const ref::quat exact = ref::to_quat(ref::nearest_rotation(ref::from(m)));
+    const double err = ref::in_eps<T>(ref::euler_rotation_error(e, order, exact));
+    worst = std::max(worst, err);
+    // to_quat's <= 1.5 eps plus to_euler's <= 2.6 eps, against the nearest rotation.
+    ASSERT_LE(err, 4.5) << "n " << n;
+  }
+  report("to_euler(mat3) random + at lock", order, type_name<T>(), worst);
+}
+
+TYPED_TEST(EulerAccuracy, GimbalLockReportAndCoupledAngle) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(7000 + TypeParam::index);
+  for (const double delta : {0.0, 1e-12, 1e-6, 1e-3, 0.3}) {
+    for (const int lock_sign : {-1, 1}) {
+      for (int n = 0; n < 20; ++n) {
+        const ref::real middle = ref::lock_value(order, lock_sign) - ref::real(lock_sign * delta);
+        const ref::real a0 = ref::real(r.uniform(-3.1, 3.1)), a2 = ref::real(r.uniform(-3.1, 3.1));
+        const quat<T> q = ref::to<T>(ref::euler_quat(a0, middle, a2, order));
+        const auto d = orient::to_euler_ex(q, order);
+        // to_euler_ex and to_euler agree bit for bit.
+        ASSERT_EQ(d.angles, orient::to_euler(q, order));
+        // The lock distance is the middle angle's distance from the lock value (the rounding of q
+        // to T moves it by ~1 eps; 4 eps absolute covers it).
+        const double tol = 4.0 * static_cast<double>(orient::eps_v<T>);
+        ASSERT_NEAR(static_cast<double>(d.lock_distance), delta, tol);
+        // Reported at lock (exact lock survives the rounding to T) and not from 4 eps on; in
+        // between it depends on the rounding (the default tolerance is 1 eps).
+        if (delta == 0) {
+          ASSERT_TRUE(d.gimbal_lock);
+        }
+        if (delta >= tol) {
+          ASSERT_FALSE(d.gimbal_lock) << "delta " << delta;
+        }
+        // The determined combination: exact a0 + c a2 of the input angles, near the lock the input
+        // was built at (a1 = lock - delta <=> the canonical triple is the input's own).
+        const int c = d.coupling;
+        const ref::real expected = a0 + c * a2;
+        // Compare modulo 2 pi: sin and cos of the difference.
+        const ref::real diff = ref::real(d.coupled_angle) - expected;
+        const double gap = static_cast<double>(abs(atan2(sin(diff), cos(diff))));
+        ASSERT_LE(gap, tol) << "coupling " << c << " delta " << delta;
+        // And it equals the returned angles' combination where those are well conditioned.
+        if (delta >= 1e-3) {
+          const T combo = orient::wrap_angle(d.angles.a0 + T(c) * d.angles.a2);
+          const double gap2 = std::abs(std::remainder(static_cast<double>(combo - d.coupled_angle), 6.283185307179586));
+          ASSERT_LE(gap2, tol);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
