@@ -30,6 +30,7 @@ void on_glfw_error(int code, const char* description) {
 }
 
 constexpr int max_keys = 6;
+constexpr double nose_radius = 1.75;  // interpolation mode: the traced point on the nose's line
 const gd::rgb method_color[gd::method_count] = {{1.0f, 0.55f, 0.10f}, {0.10f, 0.90f, 0.95f}, {0.95f, 0.25f, 0.90f}};
 
 struct app {
@@ -232,10 +233,16 @@ void panel(app& s, float width, float height, double frame_ms) {
   ImGui::Text("rotation matrix");
   for (std::size_t r = 0; r < 3; ++r) ImGui::Text("  [ %+.4f  %+.4f  %+.4f ]", m(r, 0), m(r, 1), m(r, 2));
   if (s.ex.available) {
-    ImGui::Text("to_euler (canonical)   %8.3f %8.3f %8.3f", s.ex.canonical[0], s.ex.canonical[1], s.ex.canonical[2]);
-    ImGui::Text("to_euler (continuous)  %8.3f %8.3f %8.3f", s.ex.continuous[0], s.ex.continuous[1], s.ex.continuous[2]);
-    ImGui::Text("to_euler reports lock: %s%s", s.ex.gimbal_lock ? "yes" : "no",
-                s.ex.gimbal_lock && s.ex.lost_angle >= 0 ? (", a" + std::to_string(s.ex.lost_angle) + " set to 0").c_str() : "");
+    ImGui::Text("to_euler(q, order)            %8.3f %8.3f %8.3f", s.ex.canonical[0], s.ex.canonical[1], s.ex.canonical[2]);
+    ImGui::Text("to_euler(q, order, previous)  %8.3f %8.3f %8.3f", s.ex.continuous[0], s.ex.continuous[1], s.ex.continuous[2]);
+    ImGui::TextDisabled("  canonical: a0, a2 in [-180, 180], a1 in %s", s.conv.proper() ? "[0, 180]" : "[-90, 90]");
+    ImGui::TextDisabled("  previous: the triple nearest to the last frame's");
+    ImGui::Text("to_euler_ex: gimbal_lock=%s (tolerance 1e-9 rad)", s.ex.gimbal_lock ? "yes" : "no");
+    ImGui::Text("  with orient's default tolerance (1 eps): %s", s.ex.lock_at_default_tolerance ? "yes" : "no");
+    ImGui::Text("  distance from lock %.3g deg", s.ex.lock_distance_deg);
+    ImGui::Text("  determined near lock: a0 %c a2 = %.3f deg", s.ex.coupling > 0 ? '+' : '-', s.ex.coupled_deg);
+    if (s.ex.gimbal_lock)
+      ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.15f, 1.0f), "  lost: a0 %c a2 (to_euler returns a%d = 0)", s.ex.coupling > 0 ? '-' : '+', s.ex.lost_angle);
   } else {
     ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.4f, 1.0f), "to_euler: n/a");
   }
@@ -319,7 +326,7 @@ gd::scene_input build_scene(app& s, int fb_w, int fb_h, int scene_x) {
   }
   // Interpolation: the rings follow the Euler-lerp angles (dimmed); the three methods side by side
   // on one sphere, their nose paths traced over the whole key range.
-  gd::key_set ks{s.conv, s.keys};
+  const gd::interpolator interp(gd::key_set{s.conv, s.keys});
   const double last = static_cast<double>(s.keys.size() - 1);
   const double t = std::min(std::max(s.anim_t, 0.0), last);
   {
@@ -331,7 +338,7 @@ gd::scene_input build_scene(app& s, int fb_w, int fb_h, int scene_x) {
   }
   in.show_rings = true;
   in.ring_brightness = 0.35f;
-  const gd::vec3 nose{1.0, 0, 0};
+  const gd::vec3 nose{nose_radius, 0, 0};
   for (int k = 0; k < gd::method_count; ++k) {
     const gd::method mk = static_cast<gd::method>(k);
     if (!gd::method_available(mk) || !s.show_method[k]) continue;
@@ -339,13 +346,17 @@ gd::scene_input build_scene(app& s, int fb_w, int fb_h, int scene_x) {
     p.color = method_color[k];
     const int samples = 60 * static_cast<int>(s.keys.size() - 1);
     for (int j = 0; j <= samples; ++j)
-      p.points.push_back(gd::rotate(gd::interpolate(ks, mk, last * j / samples), 1.02 * nose));
+      p.points.push_back(gd::rotate(interp.at(mk, last * j / samples), nose));
     in.paths.push_back(p);
-    const gd::quat q = gd::interpolate(ks, mk, t);
-    in.objects.push_back({q, gd::rgb{0.35f + 0.6f * method_color[k][0], 0.35f + 0.6f * method_color[k][1], 0.35f + 0.6f * method_color[k][2]}, false});
-    in.dots.push_back({gd::rotate(q, 1.02 * nose), method_color[k]});
+    const gd::quat q = interp.at(mk, t);
+    gd::object_draw o{q, gd::rgb{0.3f + 0.6f * method_color[k][0], 0.3f + 0.6f * method_color[k][1], 0.3f + 0.6f * method_color[k][2]}, false};
+    o.scale = 0.6;
+    o.needle = nose_radius;
+    o.needle_color = method_color[k];
+    in.objects.push_back(o);
+    in.dots.push_back({gd::rotate(q, nose), method_color[k]});
   }
-  for (const auto& key : s.keys) in.markers.push_back(gd::rotate(gd::from_angles(key, s.conv), 1.02 * nose));
+  for (const auto& key : s.keys) in.markers.push_back(gd::rotate(gd::from_angles(key, s.conv), nose));
   return in;
 }
 
@@ -353,7 +364,7 @@ void labels(const gd::renderer& r, const app& s, float scale_x, float scale_y) {
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   auto put = [&](const gd::vec3& p, ImU32 col, const char* text) {
     float x = 0, y = 0;
-    if (r.project(p, x, y)) dl->AddText(ImVec2(x / scale_x + 4, y / scale_y - 8), col, text);
+    if (r.project(p, x, y)) dl->AddText(ImVec2(x / scale_x + 9, y / scale_y - 8), col, text);
   };
   auto col = [](const gd::rgb& c) { return IM_COL32(static_cast<int>(c[0] * 255), static_cast<int>(c[1] * 255), static_cast<int>(c[2] * 255), 255); };
   if (s.mode == gd::demo_mode::gimbal) {
@@ -371,7 +382,7 @@ void labels(const gd::renderer& r, const app& s, float scale_x, float scale_y) {
     for (std::size_t k = 0; k < s.keys.size(); ++k) {
       char text[32];
       std::snprintf(text, sizeof text, "key %zu", k);
-      put(gd::rotate(gd::from_angles(s.keys[k], s.conv), gd::vec3{1.1, 0, 0}), IM_COL32(240, 240, 240, 255), text);
+      put(gd::rotate(gd::from_angles(s.keys[k], s.conv), gd::vec3{nose_radius + 0.05, 0, 0}), IM_COL32(240, 240, 240, 255), text);
     }
   }
 }

@@ -8,20 +8,23 @@
 namespace gimbal_demo {
 
 namespace {
-constexpr real pi = orient::pi_v<real>;
-
 vec3 unit_axis(int a) noexcept {
   return {a == 0 ? real(1) : real(0), a == 1 ? real(1) : real(0), a == 2 ? real(1) : real(0)};
 }
 }  // namespace
 
-real deg(real r) noexcept { return r * (real(180) / pi); }
-real rad(real d) noexcept { return d * (pi / real(180)); }
+real deg(real r) noexcept { return orient::rad_to_deg(r); }
+real rad(real d) noexcept { return orient::deg_to_rad(d); }
 real wrap_deg(real a) noexcept {
   real r = std::fmod(a, real(360));
   if (r <= real(-180)) r += real(360);
   if (r > real(180)) r -= real(360);
   return r;
+}
+
+orient::euler_order to_order(const convention& c) noexcept {
+  return {static_cast<std::size_t>(c.axes[0]), static_cast<std::size_t>(c.axes[1]), static_cast<std::size_t>(c.axes[2]),
+          c.intrinsic ? orient::euler_frame::intrinsic : orient::euler_frame::extrinsic};
 }
 
 const std::array<std::array<int, 3>, 12>& sequences() noexcept {
@@ -31,56 +34,49 @@ const std::array<std::array<int, 3>, 12>& sequences() noexcept {
 }
 
 bool parse_convention(const std::string& name, convention& out, std::string& error) {
-  if (name.size() != 3) {
-    error = "order '" + name + "' must be three axis letters, e.g. ZYX (intrinsic) or zyx (extrinsic)";
+  const orient::checked<orient::euler_order> parsed = orient::parse_euler_order(name);
+  if (parsed.error != orient::status::ok) {
+    error = "order '" + name + "': " + orient::to_string(parsed.error) +
+            "; expected three axes, uppercase intrinsic (ZYX) or lowercase extrinsic (zyx), consecutive axes different";
     return false;
   }
-  const bool upper = std::isupper(static_cast<unsigned char>(name[0])) != 0;
-  convention c;
-  c.intrinsic = upper;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const char ch = name[i];
-    const bool is_upper = std::isupper(static_cast<unsigned char>(ch)) != 0;
-    const int lower = std::tolower(static_cast<unsigned char>(ch));
-    if (is_upper != upper || (lower != 'x' && lower != 'y' && lower != 'z')) {
-      error = "order '" + name + "': use x, y, z, all uppercase (intrinsic) or all lowercase (extrinsic)";
-      return false;
-    }
-    c.axes[i] = lower - 'x';
-  }
-  if (c.axes[0] == c.axes[1] || c.axes[1] == c.axes[2]) {
-    error = "order '" + name + "': consecutive axes must differ (12 valid sequences: xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz)";
-    return false;
-  }
-  out = c;
+  const orient::euler_order& o = parsed.value;
+  out.axes = {static_cast<int>(o.axis(0)), static_cast<int>(o.axis(1)), static_cast<int>(o.axis(2))};
+  out.intrinsic = o.is_intrinsic();
   return true;
 }
 
-std::string name_of(const convention& c) {
-  std::string s(3, 'x');
-  for (std::size_t i = 0; i < 3; ++i) s[i] = static_cast<char>((c.intrinsic ? 'X' : 'x') + c.axes[i]);
-  return s;
-}
+std::string name_of(const convention& c) { return to_order(c).name(); }
 
 quat axis_angle(const vec3& unit_axis_, real angle_rad) { return orient::from_axis_angle(unit_axis_, angle_rad); }
 vec3 rotate(const quat& q, const vec3& v) { return orient::rotate(q, v); }
 mat4 to_mat4(const quat& q) { return orient::to_mat4(q); }
 mat3 to_mat3(const quat& q) { return orient::to_mat3(q); }
 
-// ---- Euler angles -------------------------------------------------------------------------------
-// PROVISIONAL until orient/euler.hpp lands: from_angles composes three orient::from_axis_angle
-// quaternions in the convention's order; extract() reports "not available".
-quat from_angles(const angles_deg& a, const convention& c) {
-  const quat q0 = orient::from_axis_angle(unit_axis(c.axes[0]), rad(a[0]));
-  const quat q1 = orient::from_axis_angle(unit_axis(c.axes[1]), rad(a[1]));
-  const quat q2 = orient::from_axis_angle(unit_axis(c.axes[2]), rad(a[2]));
-  return c.intrinsic ? q0 * q1 * q2 : q2 * q1 * q0;
+// ---- Euler angles (orient/euler.hpp) ------------------------------------------------------------
+namespace {
+orient::euler<real> to_rad(const angles_deg& a) { return orient::deg_to_rad(orient::euler<real>{a[0], a[1], a[2]}); }
+angles_deg to_deg(const orient::euler<real>& e) {
+  const orient::euler<real> d = orient::rad_to_deg(e);
+  return {d.a0, d.a1, d.a2};
 }
+}  // namespace
 
-extraction extract(const quat&, const convention&, const angles_deg&) {
+quat from_angles(const angles_deg& a, const convention& c) { return orient::from_euler(to_rad(a), to_order(c)); }
+
+extraction extract(const quat& q, const convention& c, const angles_deg& previous_deg) {
   extraction e;
-  e.available = false;
-  e.note = "to_euler is not in this build of orient (orient/euler.hpp missing)";
+  const orient::euler_order order = to_order(c);
+  const orient::euler_decomposition<real> d = orient::to_euler_ex(q, order, lock_tolerance_rad);
+  e.available = true;
+  e.canonical = to_deg(d.angles);
+  e.continuous = to_deg(orient::to_euler(q, order, to_rad(previous_deg), lock_tolerance_rad));
+  e.lock_at_default_tolerance = orient::to_euler_ex(q, order).gimbal_lock;
+  e.gimbal_lock = d.gimbal_lock;
+  e.lost_angle = d.gimbal_lock ? 2 : -1;
+  e.lock_distance_deg = deg(d.lock_distance);
+  e.coupling = d.coupling;
+  e.coupled_deg = deg(d.coupled_angle);
   return e;
 }
 
@@ -106,14 +102,11 @@ gimbal_chain make_chain(const angles_deg& a, const convention& c) {
 }
 
 lock_state lock_of(const angles_deg& a, const convention& c) {
+  // What orient reports for the rotation the angles describe: to_euler_ex with lock_tolerance_rad.
   lock_state s;
-  // The demo's criterion: the middle angle within 0.01 degree of a lock value (what a user can set
-  // with the slider or the keys); see extract() for what orient itself reports.
-  const real tolerance = real(0.01);
-  const real d0 = std::fabs(wrap_deg(a[1] - lock_angle_deg(c, 0)));
-  const real d1 = std::fabs(wrap_deg(a[1] - lock_angle_deg(c, 1)));
-  s.locked = d0 <= tolerance || d1 <= tolerance;
-  s.source = "middle angle";
+  const orient::euler_decomposition<real> d = orient::to_euler_ex(from_angles(a, c), to_order(c), lock_tolerance_rad);
+  s.locked = d.gimbal_lock;
+  s.source = "to_euler_ex";
   if (s.locked) {
     s.lost_angle = 2;  // scipy's rule: the third angle is set to 0, its motion folded into the first
     s.coplanar_rings = {0, 1};
@@ -131,33 +124,33 @@ const char* method_name(method m) noexcept {
   return "?";
 }
 
-bool method_available(method m) noexcept { return m != method::spline; }
+bool method_available(method) noexcept { return true; }
 
-quat interpolate(const key_set& ks, method m, real t) {
-  const std::size_t n = ks.keys.size();
+interpolator::interpolator(const key_set& ks) : keys_(ks) {
+  std::vector<quat> q;
+  for (const angles_deg& k : ks.keys) q.push_back(from_angles(k, ks.conv));
+  quats_ = q;
+  if (q.size() >= 2) spline_ = orient::bezier_spline<real>(q);
+}
+
+quat interpolator::at(method m, real t) const {
+  const std::size_t n = quats_.size();
   if (n == 0) return quat::identity();
-  if (n == 1) return from_angles(ks.keys[0], ks.conv);
-  if (t < 0) t = 0;
+  if (n == 1) return quats_[0];
   const real last = static_cast<real>(n - 1);
-  if (t > last) t = last;
+  t = t < 0 ? real(0) : (t > last ? last : t);
   std::size_t i = static_cast<std::size_t>(std::floor(t));
   if (i >= n - 1) i = n - 2;
   const real u = t - static_cast<real>(i);
   switch (m) {
     case method::euler_lerp: {
+      // The naive way: interpolate the three numbers, then build the rotation.
       angles_deg a{};
-      for (std::size_t k = 0; k < 3; ++k) a[k] = (1 - u) * ks.keys[i][k] + u * ks.keys[i + 1][k];
-      return from_angles(a, ks.conv);
+      for (std::size_t k = 0; k < 3; ++k) a[k] = (1 - u) * keys_.keys[i][k] + u * keys_.keys[i + 1][k];
+      return from_angles(a, keys_.conv);
     }
-    case method::slerp:
-    case method::spline: {
-      // PROVISIONAL until orient's slerp lands: a (a^-1 b')^u through orient::pow, b' the
-      // shortest-arc sign of b.
-      const quat qa = from_angles(ks.keys[i], ks.conv);
-      quat qb = from_angles(ks.keys[i + 1], ks.conv);
-      if (orient::dot(qa, qb) < 0) qb = -qb;
-      return qa * orient::pow(orient::conjugate(qa) * qb, u);
-    }
+    case method::slerp: return orient::slerp(quats_[i], quats_[i + 1], u);
+    case method::spline: return spline_.evaluate(t);
   }
   return quat::identity();
 }

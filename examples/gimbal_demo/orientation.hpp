@@ -59,14 +59,24 @@ struct gimbal_chain {
 };
 gimbal_chain make_chain(const angles_deg& a, const convention& c);
 
+/// The lock tolerance the demo passes to to_euler_ex / to_euler (radians of middle angle). The demo's
+/// angles have a resolution of 0.001 degree (1.7e-5 rad), so only the exact lock values fall within
+/// 1e-9 rad; orient's default (1 eps) misses about 9% of them in double, because from_euler of an
+/// exact lock angle (e.g. XYZ -91,90,-105) lands up to 1.8 eps from the locked set.
+constexpr real lock_tolerance_rad = 1e-9;
+
 /// What to_euler says about a quaternion, as the panel shows it.
 struct extraction {
   bool available = false;          // false when this build's orient has no to_euler
   angles_deg canonical{};          // to_euler(q, order), degrees, canonical ranges
   angles_deg continuous{};         // to_euler(q, order, previous), degrees
-  bool gimbal_lock = false;        // as reported by orient
-  int lost_angle = -1;             // which angle's degree of freedom is lost at lock (0..2), -1 if none
-  std::string note;                // free text from the library (e.g. the lock tolerance) or a gap note
+  bool gimbal_lock = false;        // as reported by orient (to_euler_ex)
+  int lost_angle = -1;             // the angle to_euler sets to 0 at lock (scipy's rule), -1 if none
+  real lock_distance_deg = 0;      // |a1 - nearest lock value|
+  int coupling = 1;                // near lock only a0 + coupling * a2 is determined
+  real coupled_deg = 0;            // that combination
+  bool lock_at_default_tolerance = false;  // to_euler_ex with orient's default tolerance (1 eps)
+  std::string note;                // a gap note when this build has no to_euler
 };
 extraction extract(const quat& q, const convention& c, const angles_deg& previous_deg);
 
@@ -88,10 +98,23 @@ struct key_set {
 enum class method { euler_lerp = 0, slerp = 1, spline = 2 };
 constexpr int method_count = 3;
 const char* method_name(method m) noexcept;
-/// True when this build of orient provides the method (the spline needs orient's curve header).
+/// True when this build of orient provides the method.
 bool method_available(method m) noexcept;
-/// The orientation at time t in [0, n-1]; keys at integer times.
-quat interpolate(const key_set& ks, method m, real t);
+/// The three interpolations of one key set, keys at times 0, 1, ..., n-1:
+///   euler_lerp  lerp of the angle triples, then from_euler (what not to do)
+///   slerp       orient::slerp between consecutive keys (piecewise great circles, constant speed)
+///   spline      orient::bezier_spline through all keys (Shoemake's C1 construction)
+class interpolator {
+ public:
+  explicit interpolator(const key_set& ks);
+  /// The orientation at time t (clamped to [0, n-1]).
+  quat at(method m, real t) const;
+
+ private:
+  key_set keys_;
+  std::vector<quat> quats_;
+  orient::bezier_spline<real> spline_;
+};
 
 /// Rotates v (used for the object's nose, its axes and the camera).
 vec3 rotate(const quat& q, const vec3& v);

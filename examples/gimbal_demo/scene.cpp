@@ -345,7 +345,8 @@ void renderer::draw(const scene_input& in) {
   }
 
   for (const object_draw& o : in.objects) {
-    const mat4 r = to_mat4(o.orientation);
+    const mat4 r = to_mat4(o.orientation) * scale(o.scale, o.scale, o.scale);
+    if (o.needle > 0) draw_tube({rotate(o.orientation, vec3{0.9 * o.scale, 0, 0}), rotate(o.orientation, vec3{o.needle, 0, 0})}, 0.012, o.needle_color);
     const rgb& b = o.body;
     draw_mesh(sphere_, to_float(r * scale(0.95, 0.15, 0.15)), b, true);                              // fuselage (nose +x)
     draw_mesh(sphere_, to_float(r * move(0.18, 0.08, 0) * scale(0.22, 0.08, 0.09)), rgb{0.35f, 0.55f, 0.75f}, true);  // canopy

@@ -23,6 +23,9 @@ struct object_draw {
   quat orientation;
   rgb body;
   bool triad = false;  // draw the body axes (x, y, z) through the object
+  real scale = 1.0;
+  real needle = 0;     // > 0: a thin line along the nose (+x) out to this distance
+  rgb needle_color{1, 1, 1};
 };
 
 struct path_draw {
