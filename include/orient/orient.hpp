@@ -13,3 +13,7 @@
 #include "transform.hpp"
 #include "euler.hpp"
 #include "slerp.hpp"
+#include "curve_support.hpp"
+#include "bezier.hpp"
+#include "squad.hpp"
+#include "bspline.hpp"

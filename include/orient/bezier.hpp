@@ -1,0 +1,221 @@
+// orient: Shoemake's Bézier curves on the unit-quaternion sphere.
+//
+// Shoemake, "Animating Rotation with Quaternion Curves", SIGGRAPH '85 (Computer Graphics 19(3):245-254):
+// a cubic Bézier segment on the sphere is evaluated by de Casteljau's construction with slerp in place
+// of linear interpolation, and a spline through keys gets its inner control points from the
+// neighbouring keys by the "Double" and "Bisect" constructions.
+//
+//   reflect_through(p, q)   Shoemake's Double(p, q) = 2 (p . q) q - p, the reflection of p through q
+//   bisect(p, q)            Shoemake's Bisect(p, q) = (p + q') / |p + q'|, the midpoint of the short arc
+//   bezier_point(...)       one cubic segment, de Casteljau with slerp (6 slerps)
+//   bezier_segment<T>       a segment with value and analytic angular velocity
+//   bezier_spline<T>        C1 spline through keys at increasing times (Catmull-Rom analogue)
+//
+// Continuity: the spline is C1 in time (angular velocity continuous at keys, measured jump ~1e-12 relative
+// in double); the angular acceleration jumps at keys. Keys are interpolated exactly (the de Casteljau
+// chain returns its end points bit-for-bit). Storage: bezier_spline owns std::vectors of its times,
+// keys and control points (the only heap allocation, at construction); evaluation allocates nothing and
+// throws nothing.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "config.hpp"
+#include "curve_support.hpp"
+#include "exp_log.hpp"
+#include "quaternion.hpp"
+#include "slerp.hpp"
+
+namespace orient {
+
+/// Shoemake's Double(p, q) = 2 (p . q) q - p: the reflection of p through q on the great circle through
+/// both, i.e. slerp_as_given(p, q, 2). Unit for unit p, q (|.|^2 = 1 exactly in real arithmetic).
+template <class T>
+constexpr quat<T> reflect_through(const quat<T>& p, const quat<T>& q) noexcept {
+  return (T(2) * dot(p, q)) * q - p;
+}
+
+/// Shoemake's Bisect(p, q): the point halfway along the shortest arc, normalize(p + q') with q' the
+/// shortest-arc sign of q (= slerp(p, q, 1/2)). Never 0/0 for unit inputs: |p + q'| >= sqrt 2.
+template <class T>
+inline quat<T> bisect(const quat<T>& p, const quat<T>& q) noexcept {
+  return normalize(p + detail::same_hemisphere(p, q));
+}
+
+/// The cubic Bézier segment with control points p0..p3 at u in [0, 1] (outside it extrapolates),
+/// by de Casteljau's construction with shortest-arc slerp:
+///   p01 = slerp(p0, p1, u), p12 = slerp(p1, p2, u), p23 = slerp(p2, p3, u),
+///   p012 = slerp(p01, p12, u), p123 = slerp(p12, p23, u), result = slerp(p012, p123, u).
+/// The chain's rounding (up to ~4.5 eps off unit, measured) is removed by detail::renormalize, which
+/// leaves an already unit result bit-for-bit alone: returns p0 exactly at u = 0 and p3 (or -p3) exactly
+/// at u = 1 (for control points unit to 1 eps). Domain: consecutive control points less than 180
+/// degrees apart (rotation angle), as for slerp.
+template <class T>
+inline quat<T> bezier_point(const quat<T>& p0, const quat<T>& p1, const quat<T>& p2, const quat<T>& p3, T u) noexcept {
+  const quat<T> p01 = slerp(p0, p1, u), p12 = slerp(p1, p2, u), p23 = slerp(p2, p3, u);
+  return detail::renormalize(slerp(slerp(p01, p12, u), slerp(p12, p23, u), u));
+}
+
+/// A cubic Bézier segment on the quaternion sphere (control polygon p0, p1, p2, p3), parameter u in [0, 1].
+template <class T>
+struct bezier_segment {
+  quat<T> p0, p1, p2, p3;
+
+  /// bezier_point(p0, p1, p2, p3, u).
+  quat<T> evaluate(T u) const noexcept { return bezier_point(p0, p1, p2, p3, u); }
+
+  /// Value and body angular velocity (rad per unit u) by differentiating the de Casteljau chain
+  /// (detail::slerp_with_rate). At u = 0 it is 3 Log(p0* p1), at u = 1 it is 3 Log(p2* p3).
+  detail::rotation_rate<T> evaluate_with_rate(T u) const noexcept {
+    using detail::at_rest;
+    using detail::slerp_with_rate;
+    const auto a = slerp_with_rate(at_rest(p0), at_rest(p1), u, T(1));
+    const auto b = slerp_with_rate(at_rest(p1), at_rest(p2), u, T(1));
+    const auto c = slerp_with_rate(at_rest(p2), at_rest(p3), u, T(1));
+    return slerp_with_rate(slerp_with_rate(a, b, u, T(1)), slerp_with_rate(b, c, u, T(1)), u, T(1));
+  }
+
+  /// Body angular velocity 2 vec(q* dq/du), rad per unit u.
+  vec3<T> body_angular_velocity(T u) const noexcept { return evaluate_with_rate(u).omega; }
+  /// World angular velocity 2 vec(dq/du q*), rad per unit u.
+  vec3<T> angular_velocity(T u) const noexcept {
+    const auto r = evaluate_with_rate(u);
+    return rotate(r.q, r.omega);
+  }
+};
+
+/// The inner control points Shoemake's construction gives key q between prev and next:
+///   abar = Bisect(Double(prev, q), next)           (the tangent direction at q)
+///   out  = slerp(q, abar, scale_out)               (control point after q)
+///   in   = slerp(q, abar, -scale_in)               (control point before q)
+/// With keys equally spaced in time the Catmull-Rom-consistent scales are 1/3 and 1/3: Shoemake's paper
+/// uses a = abar itself, which makes the tangents 3 times too long for a cubic Bézier (ALGORITHMS.md
+/// pitfall). For keys at times with gaps d_prev, d_next before and after q, the scales are
+/// (2/3) d_next / (d_prev + d_next) and (2/3) d_prev / (d_prev + d_next), which keeps the angular
+/// velocity continuous at q and reproduces a constant-speed geodesic exactly.
+template <class T>
+struct shoemake_controls {
+  quat<T> in, out;
+};
+
+template <class T>
+inline shoemake_controls<T> shoemake_control_points(const quat<T>& prev, const quat<T>& q, const quat<T>& next,
+                                                     T scale_in = T(1) / T(3), T scale_out = T(1) / T(3)) noexcept {
+  const quat<T> qq = q;
+  const quat<T> abar = bisect(reflect_through(detail::same_hemisphere(qq, prev), qq), detail::same_hemisphere(qq, next));
+  return {slerp(qq, abar, -scale_in), slerp(qq, abar, scale_out)};
+}
+
+/// C1 Bézier spline through keys q_0..q_n at increasing times t_0..t_n (Shoemake's construction, the
+/// quaternion analogue of a Catmull-Rom spline).
+///
+/// Construction: keys are made hemisphere-consistent (each flipped to its predecessor's side), so negating
+/// any key leaves the rotations unchanged. Interior key i gets shoemake_control_points with the time-
+/// weighted scales above; segment i on [t_i, t_{i+1}] is the Bézier (q_i, out_i, in_{i+1}, q_{i+1}) at
+/// u = (t - t_i)/(t_{i+1} - t_i).
+/// End conditions ("natural", zero second derivative in the Euclidean limit): out_0 = Bisect(q_0, in_1),
+/// in_n = Bisect(q_n, out_{n-1}). With two keys the segment is slerp(q_0, q_1, u) exactly in value.
+/// Evaluation at t outside [t_0, t_n] is clamped to the end keys (angular velocity: the end segment's
+/// value at the end). Invalid input (fewer than two keys, sizes differ, times not finite and strictly
+/// increasing) gives valid() == false and NaN results.
+/// Measured (tests/curves_test.cpp): keys exact; unit to 2 eps; great circles reproduced at constant speed.
+template <class T>
+class bezier_spline {
+ public:
+  bezier_spline() = default;
+
+  /// Keys at times 0, 1, 2, ...
+  explicit bezier_spline(const std::vector<quat<T>>& keys) : bezier_spline(default_times(keys.size()), keys) {}
+
+  bezier_spline(const std::vector<T>& times, const std::vector<quat<T>>& keys) {
+    if (!detail::valid_key_times(times, keys.size())) return;
+    times_ = times;
+    keys_ = detail::align_hemispheres(keys);
+    const std::size_t n = keys_.size() - 1;  // segments
+    out_.resize(n);
+    in_.resize(n);  // in_[i] is the control point before key i+1
+    for (std::size_t i = 1; i < n; ++i) {
+      const T d_prev = times_[i] - times_[i - 1], d_next = times_[i + 1] - times_[i];
+      const T sum = d_prev + d_next;
+      const auto c = shoemake_control_points(keys_[i - 1], keys_[i], keys_[i + 1], (T(2) / T(3)) * (d_prev / sum),
+                                             (T(2) / T(3)) * (d_next / sum));
+      out_[i] = c.out;
+      in_[i - 1] = c.in;
+    }
+    if (n == 1) {
+      out_[0] = slerp(keys_[0], keys_[1], T(1) / T(3));
+      in_[0] = slerp(keys_[0], keys_[1], T(2) / T(3));
+    } else {
+      out_[0] = bisect(keys_[0], in_[0]);
+      in_[n - 1] = bisect(keys_[n], out_[n - 1]);
+    }
+    valid_ = true;
+  }
+
+  bool valid() const noexcept { return valid_; }
+  /// The key times (the segment boundaries).
+  const std::vector<T>& times() const noexcept { return times_; }
+  /// The hemisphere-aligned keys.
+  const std::vector<quat<T>>& keys() const noexcept { return keys_; }
+  std::size_t segment_count() const noexcept { return valid_ ? keys_.size() - 1 : 0; }
+
+  /// The control polygon of segment i (i < segment_count()).
+  bezier_segment<T> segment(std::size_t i) const noexcept { return {keys_[i], out_[i], in_[i], keys_[i + 1]}; }
+
+  /// The rotation at time t (clamped to [t_0, t_n]).
+  quat<T> evaluate(T t) const noexcept {
+    if (!valid_) return nan_quat();
+    const T tc = detail::clamp_time(times_, t);
+    return evaluate_in(detail::find_segment(times_, tc), tc);
+  }
+  /// Body angular velocity at t (rad per unit time; clamped like evaluate).
+  vec3<T> body_angular_velocity(T t) const noexcept {
+    if (!valid_) return nan_vec();
+    const T tc = detail::clamp_time(times_, t);
+    return body_angular_velocity_in(detail::find_segment(times_, tc), tc);
+  }
+  /// World angular velocity at t: rotate(evaluate(t), body_angular_velocity(t)).
+  vec3<T> angular_velocity(T t) const noexcept {
+    if (!valid_) return nan_vec();
+    const T tc = detail::clamp_time(times_, t);
+    const auto r = rate_in(detail::find_segment(times_, tc), tc);
+    return rotate(r.q, r.omega);
+  }
+
+  /// Segment i's formula at time t (not clamped): one-sided values at the keys for continuity checks.
+  quat<T> evaluate_in(std::size_t i, T t) const noexcept {
+    const T u = (t - times_[i]) / (times_[i + 1] - times_[i]);
+    return segment(i).evaluate(u);
+  }
+  vec3<T> body_angular_velocity_in(std::size_t i, T t) const noexcept { return rate_in(i, t).omega; }
+
+ private:
+  detail::rotation_rate<T> rate_in(std::size_t i, T t) const noexcept {
+    const T dt = times_[i + 1] - times_[i];
+    auto r = segment(i).evaluate_with_rate((t - times_[i]) / dt);
+    r.omega /= dt;
+    return r;
+  }
+  static std::vector<T> default_times(std::size_t n) {
+    std::vector<T> t(n);
+    for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<T>(i);
+    return t;
+  }
+  static quat<T> nan_quat() noexcept {
+    const T n = std::numeric_limits<T>::quiet_NaN();
+    return {n, n, n, n};
+  }
+  static vec3<T> nan_vec() noexcept {
+    const T n = std::numeric_limits<T>::quiet_NaN();
+    return {n, n, n};
+  }
+
+  std::vector<T> times_;
+  std::vector<quat<T>> keys_, out_, in_;
+  bool valid_ = false;
+};
+
+}  // namespace orient

@@ -1,0 +1,150 @@
+// orient: shared machinery of the quaternion curves (bezier.hpp, squad.hpp, bspline.hpp).
+//
+// - key-time validation and segment lookup for keys at increasing times;
+// - hemisphere alignment of a key sequence (each key flipped to the side of its predecessor);
+// - the right Jacobian of SO(3) and its inverse, applied to a vector, with small-angle series;
+// - slerp with rates: the value and the body angular velocity of r(u) = slerp(p(u), q(u), w(u)) when
+//   p and q move, which makes the angular velocity of de Casteljau / squad chains analytic.
+//
+// Conventions: rotation vectors are full-angle (angle * axis, as to_rotation_vector). The body angular
+// velocity of a curve q(t) is omega_b = 2 vec(q* dq/dt); the world (spatial) one is omega = 2 vec(dq/dt q*)
+// = rotate(q, omega_b). Both are in radians per unit of the curve parameter.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "config.hpp"
+#include "exp_log.hpp"
+#include "quaternion.hpp"
+#include "slerp.hpp"
+#include "vector.hpp"
+
+namespace orient {
+namespace detail {
+
+/// True when times has at least two entries, all finite and strictly increasing, and keys has as many.
+template <class T>
+inline bool valid_key_times(const std::vector<T>& times, std::size_t key_count) noexcept {
+  if (times.size() < 2 || times.size() != key_count) return false;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (!std::isfinite(times[i])) return false;
+    if (i > 0 && !(times[i] > times[i - 1])) return false;
+  }
+  return true;
+}
+
+/// The segment i with times[i] <= t < times[i+1] (i = n-2 for t >= times[n-1], 0 for t < times[0]),
+/// by binary search. times must be increasing with n >= 2 entries.
+template <class T>
+inline std::size_t find_segment(const std::vector<T>& times, T t) noexcept {
+  const std::size_t n = times.size();
+  const auto it = std::upper_bound(times.begin(), times.end(), t);
+  std::size_t i = it == times.begin() ? 0 : static_cast<std::size_t>(it - times.begin()) - 1;
+  return std::min(i, n - 2);
+}
+
+/// t clamped to [times.front(), times.back()] (NaN stays NaN).
+template <class T>
+inline T clamp_time(const std::vector<T>& times, T t) noexcept {
+  return t < times.front() ? times.front() : (t > times.back() ? times.back() : t);
+}
+
+/// keys with each key after the first replaced by -key when its dot with the (aligned) previous key
+/// is negative, so that consecutive keys are on one hemisphere and every curve built from them takes
+/// the short way between them. Negating any input key changes at most the global sign of the result.
+template <class T>
+inline std::vector<quat<T>> align_hemispheres(const std::vector<quat<T>>& keys) {
+  std::vector<quat<T>> out(keys);
+  for (std::size_t i = 1; i < out.size(); ++i) out[i] = same_hemisphere(out[i - 1], out[i]);
+  return out;
+}
+
+/// (theta - sin theta) / theta^3, by its series below 0.25 (the direct form loses ~6 eps/theta^2).
+template <class T>
+inline T jac_k2(T th) noexcept {
+  if (th < T(0.25)) {
+    const T x = th * th;
+    return T(1) / T(6) - x * (T(1) / T(120) - x * (T(1) / T(5040) - x * (T(1) / T(362880) - x / T(39916800))));
+  }
+  return (th - std::sin(th)) / (th * th * th);
+}
+
+/// (1 - (theta/2) cot(theta/2)) / theta^2, by its series below 0.25. Pole at theta = 2 pi (callers pass
+/// canonical logarithms, theta <= pi).
+template <class T>
+inline T jac_kinv(T th) noexcept {
+  if (th < T(0.25)) {
+    const T x = th * th;
+    return T(1) / T(12) + x * (T(1) / T(720) + x * (T(1) / T(30240) + x * (T(1) / T(1209600) + x / T(47900160))));
+  }
+  const T h = th / T(2);
+  return (T(1) - h * std::cos(h) / std::sin(h)) / (th * th);
+}
+
+/// J_r(theta) v = v - k1 theta x v + k2 theta x (theta x v), k1 = (1 - cos theta)/theta^2 =
+/// (sinc(theta/2))^2 / 2, k2 = (theta - sin theta)/theta^3: the body angular velocity of Exp(theta(u))
+/// is J_r(theta) dtheta/du.
+template <class T>
+inline vec3<T> right_jacobian_apply(const vec3<T>& theta, const vec3<T>& v) noexcept {
+  const T th = norm(theta);
+  const T s = sinc(th / T(2));
+  const T k1 = s * s / T(2);
+  const T k2 = jac_k2(th);
+  const vec3<T> c = cross(theta, v);
+  return v - k1 * c + k2 * cross(theta, c);
+}
+
+/// J_r(theta)^-1 v = v + (1/2) theta x v + k theta x (theta x v), k = (1 - (theta/2) cot(theta/2))/theta^2.
+template <class T>
+inline vec3<T> right_jacobian_inverse_apply(const vec3<T>& theta, const vec3<T>& v) noexcept {
+  const T th = norm(theta);
+  const vec3<T> c = cross(theta, v);
+  return v + T(0.5) * c + jac_kinv(th) * cross(theta, c);
+}
+
+/// A point of a curve and its body angular velocity (rad per unit parameter).
+template <class T>
+struct rotation_rate {
+  quat<T> q;
+  vec3<T> omega;  // body frame: 2 vec(q* dq/du)
+};
+
+template <class T>
+inline rotation_rate<T> at_rest(const quat<T>& q) noexcept {
+  return {q, {T(0), T(0), T(0)}};
+}
+
+/// r(u) = slerp(p(u), q(u), w(u)) (shortest arc) and its body angular velocity, given those of p and q
+/// and w' = dw/du. With g = p* q, theta = Log(g) (canonical), r = p Exp(w theta):
+///   omega_g     = omega_q - R(g)^T omega_p
+///   theta'      = J_r(theta)^-1 omega_g
+///   V = w theta, V' = w' theta + w theta'
+///   omega_r     = R(Exp V)^T omega_p + J_r(V) V'
+/// The value is computed by slerp itself (so it is as accurate as slerp), the rate by the formulas.
+template <class T>
+inline rotation_rate<T> slerp_with_rate(const rotation_rate<T>& p, const rotation_rate<T>& q, T w, T w_dot) noexcept {
+  const quat<T> g = conjugate(p.q) * q.q;
+  const vec3<T> theta = to_rotation_vector(g);
+  const vec3<T> omega_g = q.omega - rotate(conjugate(g), p.omega);
+  const vec3<T> theta_dot = right_jacobian_inverse_apply(theta, omega_g);
+  const vec3<T> v = w * theta;
+  const vec3<T> v_dot = w_dot * theta + w * theta_dot;
+  const quat<T> e = from_rotation_vector(v);
+  return {slerp(p.q, q.q, w), rotate(conjugate(e), p.omega) + right_jacobian_apply(v, v_dot)};
+}
+
+/// q with its norm pulled back to 1 by one Newton step for 1/sqrt(|q|^2), q (3 - |q|^2)/2, when |q|^2
+/// is more than 2 eps from 1; q itself (bit for bit) otherwise, so that exactly interpolated keys stay
+/// exact. For q unit to a few eps the result is unit to ~1.5 eps (the step's own error is O(defect^2)).
+template <class T>
+inline quat<T> renormalize(const quat<T>& q) noexcept {
+  const T n2 = norm_squared(q);
+  if (std::abs(n2 - T(1)) <= T(2) * eps_v<T>) return q;
+  return q * ((T(3) - n2) / T(2));
+}
+
+}  // namespace detail
+}  // namespace orient

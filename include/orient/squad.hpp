@@ -1,0 +1,160 @@
+// orient: squad, Shoemake's spherical quadrangle interpolation, and a C1 squad spline.
+//
+// Shoemake, "Quaternion Calculus and Fast Animation", SIGGRAPH '87 course notes (as given by Watt & Watt
+// 1992, p. 366); complete C1 proofs in Kim, Kim & Shin 1996 and Dam, Koch & Lillholm, DIKU-TR-98/5.
+//
+//   squad(q1, q2, s1, s2, h) = slerp(slerp(q1, q2, h), slerp(s1, s2, h), 2h(1-h))
+//   squad_intermediate(prev, q, next) = q Exp(-(Log(q* prev) + Log(q* next)) / 4)
+//
+// (Exp/Log are the full-angle rotation-vector maps, from_rotation_vector / to_rotation_vector; the
+// half-angle quaternion log form exp(-(log(q^-1 prev) + log(q^-1 next))/4) is the same point.)
+//
+// Two defects of common implementations are avoided (PEERS.md, GLM 0.9.9.8 measured):
+// - GLM's intermediate() returns a zero quaternion for keys at constant angular velocity, where the
+//   correct intermediate is q itself; here the logarithms are canonical (atan2-based) and the exponential
+//   of the zero vector is the identity, so the result is q.
+// - GLM's squad() takes the given signs: keys in opposite hemispheres give errors up to pi. Here every
+//   slerp is shortest-arc and squad_intermediate / squad_spline align the neighbours' hemispheres first,
+//   so negating any input leaves every rotation unchanged.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "config.hpp"
+#include "curve_support.hpp"
+#include "exp_log.hpp"
+#include "quaternion.hpp"
+#include "slerp.hpp"
+
+namespace orient {
+
+/// squad(q1, q2, s1, s2, h) = slerp(slerp(q1, q2, h), slerp(s1, s2, h), 2h(1-h)), every slerp
+/// shortest-arc (so the sign of each argument is irrelevant), then detail::renormalize (the three slerps
+/// leave up to ~2.5 eps of norm defect; an already unit result is left bit-for-bit alone). h in [0, 1];
+/// returns q1 exactly at h = 0 and q2 (up to sign) exactly at h = 1 for keys unit to 1 eps. s1, s2 are the inner control points (squad_intermediate).
+template <class T>
+inline quat<T> squad(const quat<T>& q1, const quat<T>& q2, const quat<T>& s1, const quat<T>& s2, T h) noexcept {
+  return detail::renormalize(slerp(slerp(q1, q2, h), slerp(s1, s2, h), T(2) * h * (T(1) - h)));
+}
+
+/// Shoemake's inner control point of key q between prev and next:
+///   s = q Exp(-(Log(q* prev) + Log(q* next)) / 4),
+/// with canonical logarithms (so prev and next are taken on q's hemisphere whatever their signs). Makes a
+/// squad spline through uniformly timed keys C1 at q. For keys at constant angular velocity (next =
+/// q (q* prev)^-1) the two logarithms cancel and s = q exactly: no zero quaternion, unlike GLM.
+template <class T>
+inline quat<T> squad_intermediate(const quat<T>& prev, const quat<T>& q, const quat<T>& next) noexcept {
+  const quat<T> qc = conjugate(q);
+  const vec3<T> r = to_rotation_vector(qc * prev) + to_rotation_vector(qc * next);
+  return q * from_rotation_vector(T(-0.25) * r);
+}
+
+/// C1 squad spline through keys q_0..q_n at increasing times t_0..t_n.
+///
+/// Segment i on [t_i, t_{i+1}] is squad(q_i, q_{i+1}, s_i^+, s_{i+1}^-, h), h = (t - t_i)/(t_{i+1} - t_i).
+/// One intermediate per key (Shoemake) makes the curve C1 only in h: with unequal gaps the angular
+/// velocity jumps at the key by the ratio of the gaps. This spline uses two per key, chosen so that the
+/// time derivative is continuous: with r+- = Log(q_i* q_{i+-1}), gaps d- = t_i - t_{i-1}, d+ = t_{i+1} - t_i,
+/// the body angular velocity at q_i is the three-point (parabolic) estimate
+///   v_i = (d- r+ / d+  -  d+ r- / d-) / (d- + d+),
+/// and Log(q_i* s_i^+) = (v_i d+ - r+)/2, Log(q_i* s_i^-) = -(v_i d- + r-)/2 (both -(r+ + r-)/4, Shoemake's
+/// point, for equal gaps). End conditions: s_0^+ = q_0 and s_n^- = q_n (end velocity = the end chord's).
+/// Keys are made hemisphere-consistent first. Evaluation outside [t_0, t_n] is clamped. Invalid input
+/// gives valid() == false and NaN results. Owns std::vectors (allocated at construction only).
+template <class T>
+class squad_spline {
+ public:
+  squad_spline() = default;
+  explicit squad_spline(const std::vector<quat<T>>& keys) : squad_spline(default_times(keys.size()), keys) {}
+
+  squad_spline(const std::vector<T>& times, const std::vector<quat<T>>& keys) {
+    if (!detail::valid_key_times(times, keys.size())) return;
+    times_ = times;
+    keys_ = detail::align_hemispheres(keys);
+    const std::size_t n = keys_.size() - 1;
+    s_out_.resize(n + 1);
+    s_in_.resize(n + 1);
+    s_out_[0] = keys_[0];
+    s_in_[n] = keys_[n];
+    s_in_[0] = keys_[0];    // unused
+    s_out_[n] = keys_[n];   // unused
+    for (std::size_t i = 1; i < n; ++i) {
+      const T dm = times_[i] - times_[i - 1], dp = times_[i + 1] - times_[i];
+      const quat<T> qc = conjugate(keys_[i]);
+      const vec3<T> rp = to_rotation_vector(qc * keys_[i + 1]);
+      const vec3<T> rm = to_rotation_vector(qc * keys_[i - 1]);
+      const vec3<T> v = ((dm / dp) * rp - (dp / dm) * rm) / (dm + dp);
+      s_out_[i] = keys_[i] * from_rotation_vector(T(0.5) * (dp * v - rp));
+      s_in_[i] = keys_[i] * from_rotation_vector(T(-0.5) * (dm * v + rm));
+    }
+    valid_ = true;
+  }
+
+  bool valid() const noexcept { return valid_; }
+  const std::vector<T>& times() const noexcept { return times_; }
+  const std::vector<quat<T>>& keys() const noexcept { return keys_; }
+  std::size_t segment_count() const noexcept { return valid_ ? keys_.size() - 1 : 0; }
+  /// The inner control points of segment i: s_i^+ (after key i) and s_{i+1}^- (before key i+1).
+  quat<T> control_after(std::size_t i) const noexcept { return s_out_[i]; }
+  quat<T> control_before(std::size_t i) const noexcept { return s_in_[i]; }
+
+  quat<T> evaluate(T t) const noexcept {
+    if (!valid_) return nan_quat();
+    const T tc = detail::clamp_time(times_, t);
+    return evaluate_in(detail::find_segment(times_, tc), tc);
+  }
+  vec3<T> body_angular_velocity(T t) const noexcept {
+    if (!valid_) return nan_vec();
+    const T tc = detail::clamp_time(times_, t);
+    return body_angular_velocity_in(detail::find_segment(times_, tc), tc);
+  }
+  vec3<T> angular_velocity(T t) const noexcept {
+    if (!valid_) return nan_vec();
+    const T tc = detail::clamp_time(times_, t);
+    const auto r = rate_in(detail::find_segment(times_, tc), tc);
+    return rotate(r.q, r.omega);
+  }
+
+  /// Segment i's formula at time t (not clamped).
+  quat<T> evaluate_in(std::size_t i, T t) const noexcept {
+    const T h = (t - times_[i]) / (times_[i + 1] - times_[i]);
+    return squad(keys_[i], keys_[i + 1], s_out_[i], s_in_[i + 1], h);
+  }
+  vec3<T> body_angular_velocity_in(std::size_t i, T t) const noexcept { return rate_in(i, t).omega; }
+
+ private:
+  // Value and body rate of the squad chain, differentiated with detail::slerp_with_rate.
+  detail::rotation_rate<T> rate_in(std::size_t i, T t) const noexcept {
+    using detail::at_rest;
+    using detail::slerp_with_rate;
+    const T dt = times_[i + 1] - times_[i];
+    const T h = (t - times_[i]) / dt;
+    const auto a = slerp_with_rate(at_rest(keys_[i]), at_rest(keys_[i + 1]), h, T(1));
+    const auto b = slerp_with_rate(at_rest(s_out_[i]), at_rest(s_in_[i + 1]), h, T(1));
+    auto r = slerp_with_rate(a, b, T(2) * h * (T(1) - h), T(2) - T(4) * h);
+    r.omega /= dt;
+    return r;
+  }
+  static std::vector<T> default_times(std::size_t n) {
+    std::vector<T> t(n);
+    for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<T>(i);
+    return t;
+  }
+  static quat<T> nan_quat() noexcept {
+    const T n = std::numeric_limits<T>::quiet_NaN();
+    return {n, n, n, n};
+  }
+  static vec3<T> nan_vec() noexcept {
+    const T n = std::numeric_limits<T>::quiet_NaN();
+    return {n, n, n};
+  }
+
+  std::vector<T> times_;
+  std::vector<quat<T>> keys_, s_out_, s_in_;
+  bool valid_ = false;
+};
+
+}  // namespace orient
