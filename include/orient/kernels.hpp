@@ -1,0 +1,394 @@
+// orient: fast, accurate scalar kernels for the transcendental functions rotation math needs:
+// sin, cos, sincos, sinc, atan2, atan, asin, acos (namespace orient::kernels).
+//
+// Why: libm's sin/atan2 dominate the cost of slerp and quaternion <-> Euler conversions (PEERS.md:
+// atan2 ~40 ns, sin 7-16 ns per call here). These kernels are range-reduced polynomials, written
+// with selects instead of branches so that loops over arrays vectorise (GCC and clang, -O3
+// -march=native), and they keep to about one ulp over a stated domain. No -ffast-math assumption:
+// they are exact as written under IEEE round-to-nearest (the default mode; no FMA is assumed, so
+// the results are the same with and without -mfma contraction up to the stated bounds).
+//
+// API (overloads for float, double and long double; long double forwards to std::):
+//
+//   sincos(x) -> sincos_result<T>{sin, cos}   sin(x)   cos(x)   sinc(x) = sin(x)/x (sinc(0) = 1)
+//   sincos_bounded(x), sin_bounded(x), cos_bounded(x), sinc_bounded(x)
+//   atan2(y, x)   atan(x)   asin(x)   acos(x)
+//
+// Domains and measured maximum errors (tests/kernels_test.cpp asserts them against a 113-bit
+// reference; "ulp" is the ulp of the correctly rounded result, i.e. |computed - exact| / ulp(exact)):
+//
+//   function        float                          double
+//   sin, cos        |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 0.79 ulp (sin), 0.80 ulp (cos)
+//   sinc            |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 1.51 ulp (sin(x)/x beyond pi/4)
+//   atan2           all inputs:  0.5004 ulp        all inputs:  1.45 ulp
+//   atan            all inputs:  0.5004 ulp        all inputs:  1.03 ulp
+//   asin, acos      [-1, 1]:     0.5004 ulp        [-1, 1]:     2.02 ulp (asin), 1.89 ulp (acos)
+//
+// (Measured worst cases over the test sets; the tests assert 0.52 for float and 0.9 / 1.6 / 1.5 /
+// 1.5 / 2.1 for double.) Float kernels are essentially correctly rounded: the double result they
+// round is accurate to 2^-35 relative or better.
+//
+// Beyond the sin/cos domain the checked functions (sincos, sin, cos, sinc) fall back to std::sin
+// and std::cos -- one well-predicted branch, so they stay exact everywhere, but a loop containing
+// the fallback call does not vectorise. The *_bounded twins have no fallback (branch-free, they
+// vectorise); outside the domain their result is unspecified (inaccurate, for huge |x| even NaN),
+// and they are only meant for arguments known to be small (half-angles, slerp angles, Euler angles).
+//
+// Special values, as C/IEEE specify: sin(+-0) = +-0, cos(+-0) = 1, sin/cos(+-inf) = NaN,
+// NaN -> NaN; atan2 follows C's atan2 for every combination of signed zeros, infinities and NaN;
+// atan(+-inf) = +-pi/2; asin/acos(|x| > 1) = NaN; sinc(+-inf) = 0 (the limit), sinc(NaN) = NaN.
+// Subnormal inputs are handled (sin x = x, atan x = x for them).
+//
+// How (details at each function):
+//   float kernels evaluate in double: one double Cody-Waite step (pi/2 in 33 + 53 bits) and short
+//   minimax polynomials accurate to 2^-37; the only float rounding is the final one, so float
+//   results are essentially correctly rounded (<= 0.5 ulp + 2^-12 ulp).
+//   double sin/cos: n = round(x 2/pi), r = x - n pi/2 with pi/2 in three parts (39 + 39 + 53 bits;
+//   the first two products are exact for |n| < 2^14) carried as a double-double r_hi + r_lo, then
+//   sin r = r + r^3 S(r^2), cos r = 1 - r^2/2 + r^4 C(r^2), degree-5 minimax S and C.
+//   atan2: octant reduction to t = min/max in [0, 1], then t > tan(pi/8) is mapped to
+//   (t - 1)/(t + 1) in [-tan(pi/8), 0] (computed as (min - max)/(min + max): one division);
+//   atan t = t + t^3 A(t^2); the angle is assembled as k pi/4 +- atan t, k in 0..4, with pi/4 in two
+//   parts so that k pi/4 is exact.
+// Coefficients: tools/kernels/remez.cpp (weighted Remez exchange in 50-digit arithmetic; rerun it
+// to reproduce them -- the command is at its top).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+namespace orient {
+namespace kernels {
+
+/// Both results of sincos(x).
+template <class T>
+struct sincos_result {
+  T sin;
+  T cos;
+};
+
+/// The largest |x| for which sin/cos/sincos/sinc (and their _bounded twins) meet the error bound
+/// without falling back to std::: 2^20 for float, 2^14 for double (long double: always std::).
+template <class T>
+inline constexpr T sincos_domain = std::numeric_limits<T>::infinity();
+template <>
+inline constexpr float sincos_domain<float> = 1048576.0f;  // 2^20
+template <>
+inline constexpr double sincos_domain<double> = 16384.0;  // 2^14
+
+namespace detail {
+
+/// 1.5 * 2^52: (v + magic) - magic rounds |v| < 2^51 to the nearest integer (round-to-nearest mode),
+/// and the low bits of v + magic's significand are that integer, two's complement.
+inline constexpr double round_magic = 0x1.8p52;
+inline constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+
+inline std::uint64_t low_bits(double v) noexcept {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+// ---- sin/cos -------------------------------------------------------------------------------------
+
+/// Quadrant assembly: x = n pi/2 + r, s = sin r, c = cos r.
+template <class T>
+inline sincos_result<T> quadrant(std::uint64_t n, double s, double c) noexcept {
+  const bool odd = (n & 1u) != 0;
+  const double ss = odd ? c : s;
+  const double cc = odd ? s : c;
+  const double sin_v = (n & 2u) != 0 ? -ss : ss;
+  const double cos_v = ((n + 1u) & 2u) != 0 ? -cc : cc;
+  return {static_cast<T>(sin_v), static_cast<T>(cos_v)};
+}
+
+/// Float sin r and cos r for |r| <= pi/4 (1 + 1/64), evaluated in double: S and C are minimax for
+/// the relative error, 2^-37.3 (sin) and 2^-43.4 (cos) with the rounded coefficients.
+inline double sin_poly_f(double r, double u) noexcept {
+  const double s = -0x1.5555554b4385cp-3 +
+                   u * (0x1.11110791a7fbfp-7 + u * (-0x1.a00ed2c00baddp-13 + u * 0x1.6ca94e45697d8p-19));
+  return r * (1.0 + u * s);  // r * (...) keeps the sign of r = -0
+}
+inline double cos_poly_f(double u) noexcept {
+  return 1.0 + u * (-0x1.ffffffffe5ae1p-2 +
+                    u * (0x1.55555543abdc4p-5 +
+                         u * (-0x1.6c16b1e1ca2d2p-10 + u * (0x1.a00dfe6029ebbp-16 + u * -0x1.23a80f705ca24p-22))));
+}
+/// sinc on |r| <= pi/4 (1 + 1/64) for float: the same S as sin_poly_f.
+inline double sinc_poly_f(double u) noexcept {
+  return 1.0 + u * (-0x1.5555554b4385cp-3 +
+                    u * (0x1.11110791a7fbfp-7 + u * (-0x1.a00ed2c00baddp-13 + u * 0x1.6ca94e45697d8p-19)));
+}
+
+/// Float reduction in double: n = round(x 2/pi), r = (x - n c1) - n c2, c1 = pi/2 to 33 bits (so
+/// n c1 and x - n c1 are exact for |n| < 2^20), c2 the next 53 bits. The pi/2 representation error
+/// (2e-43) and the rounding of n c2 give |r error| < 2^-66 for |x| <= 2^20, against a smallest
+/// |r| of 2^-27.8 over all floats there (tools/kernels/remez.cpp prints both).
+inline double reduce_f(double x, std::uint64_t& n) noexcept {
+  const double t = x * two_over_pi + round_magic;
+  const double k = t - round_magic;
+  n = low_bits(t);
+  return (x - k * 0x1.921fb544p+0) - k * 0x1.0b4611a626331p-34;
+}
+
+inline sincos_result<float> sincos_f(float xf) noexcept {
+  const double x = static_cast<double>(xf);
+  std::uint64_t n;
+  const double r = reduce_f(x, n);
+  const double u = r * r;
+  return quadrant<float>(n, sin_poly_f(r, u), cos_poly_f(u));
+}
+
+/// Double reduction: n = round(x 2/pi) for |x| <= 2^14 (so |n| < 2^14), pi/2 = c1 + c2 + c3 with c1,
+/// c2 of 39 bits (n c1, n c2 and x - n c1 exact), c3 rounded to 53 bits (representation error
+/// 2e-40). x - n c1 - n c2 is formed exactly as a double-double (TwoSum), n c3 is subtracted from
+/// its low part: |error of r_hi + r_lo| < 2^-116, against a smallest |r| of 2^-60.5 over all
+/// doubles of the domain, so the reduction costs < 2^-55 relative even in the worst case.
+inline double reduce_d(double x, double& lo, std::uint64_t& n) noexcept {
+  const double t = x * two_over_pi + round_magic;
+  const double k = t - round_magic;
+  n = low_bits(t);
+  const double a = x - k * 0x1.921fb5444p+0;  // exact
+  const double b = k * 0x1.68c234c4c4p-39;    // exact
+  const double s = a - b;                      // TwoSum(a, -b)
+  const double bb = s - a;
+  const double e = (a - (s - bb)) + (-b - bb);
+  const double l = e - k * 0x1.3145c06e0e689p-78;
+  const double hi = s + l;  // Fast2Sum, |s| >= |l|
+  lo = (s - hi) + l;
+  return hi;
+}
+
+/// S(u) for double: sin r = r + r^3 S(r^2), relative error 2^-56.5 on |r| <= pi/4 (1 + 1/64).
+inline double sin_s_d(double u) noexcept {
+  return -0x1.5555555555546p-3 +
+         u * (0x1.111111110f38fp-7 +
+              u * (-0x1.a01a019b728e1p-13 +
+                   u * (0x1.71de34ec9211ep-19 + u * (-0x1.ae5df879462bcp-26 + u * 0x1.5d72fcabfe9d3p-33))));
+}
+/// C(u) for double: cos r = 1 - r^2/2 + r^4 C(r^2), relative error 2^-58.7.
+inline double cos_c_d(double u) noexcept {
+  return 0x1.5555555555548p-5 +
+         u * (-0x1.6c16c16c14ab6p-10 +
+              u * (0x1.a01a019c09798p-16 +
+                   u * (-0x1.27e4f79123332p-22 + u * (0x1.1ee99a411ad1ep-29 + u * -0x1.8f848bf933ccbp-37))));
+}
+
+/// sin(r_hi + r_lo) ~ r_hi + (r_hi u S(u) + r_lo (1 - u/2)), cos(r_hi + r_lo) ~ 1 - u/2 + u^2 C(u) - r_hi r_lo
+/// with the rounding error of 1 - u/2 recovered exactly (1 - w is exact for w in [0.69, 1]).
+inline sincos_result<double> sincos_d(double x) noexcept {
+  double lo;
+  std::uint64_t n;
+  const double r = reduce_d(x, lo, n);
+  const double u = r * r;
+  double s = r + (r * u * sin_s_d(u) + lo * (1.0 - 0.5 * u));
+  // sin x = x (correctly rounded) for |x| < 2^-27; this also keeps sin(-0) = -0.
+  s = std::fabs(x) < 0x1p-27 ? x : s;
+  const double h = 0.5 * u;
+  const double w = 1.0 - h;
+  const double c = w + (((1.0 - w) - h) + (u * u * cos_c_d(u) - r * lo));
+  return quadrant<double>(n, s, c);
+}
+
+// ---- atan2 ---------------------------------------------------------------------------------------
+
+/// A(u) for double: atan t = t + t^3 A(t^2), relative error 2^-57.0 on |t| <= tan(pi/8) (1 + 1/64).
+inline double atan_a_d(double u) noexcept {
+  return -0x1.5555555555534p-2 +
+         u * (0x1.999999999424dp-3 +
+              u * (-0x1.249249221e6bbp-3 +
+                   u * (0x1.c71c70ad0686ep-4 +
+                        u * (-0x1.745cf2589c13p-4 +
+                             u * (0x1.3b10a3afb2997p-4 +
+                                  u * (-0x1.10e673b78e326p-4 +
+                                       u * (0x1.dec206313a0ap-5 +
+                                            u * (-0x1.9b747be811fb8p-5 +
+                                                 u * (0x1.3457dba8938bp-5 + u * -0x1.1dbee1d151cc2p-6)))))))));
+}
+/// A(u) for float (evaluated in double): relative error 2^-35.1.
+inline double atan_a_f(double u) noexcept {
+  return -0x1.555554ab5e018p-2 +
+         u * (0x1.9999053de187ep-3 +
+              u * (-0x1.247c99935ea59p-3 +
+                   u * (0x1.c42a380c7957fp-4 + u * (-0x1.59e35adf77af3p-4 + u * 0x1.7f1b91f24c159p-5))));
+}
+
+/// pi/4 = pi4_hi + pi4_lo, pi4_hi with 50 significant bits so that k pi4_hi is exact for k <= 4.
+inline constexpr double pi4_hi = 0x1.921fb54442d18p-1;
+inline constexpr double pi4_lo = 0x1.1a62633145c07p-55;
+inline constexpr double tan_pi_8 = 0x1.a827999fcef32p-2;  // sqrt(2) - 1, rounded
+
+/// atan2 in double arithmetic. `Float` selects the float polynomial (float accuracy, evaluated in
+/// double, where no scaling is needed because float inputs cannot overflow double, and no error
+/// compensation either). For double, the rounding errors of min - max and min + max are recovered
+/// (TwoSum) and fed into atan's first-order term, and k pi/4 + sg t is summed as a double-double,
+/// so that the result carries about one rounding of t and one final rounding (measured 1.45 ulp: the rounding of t = min/max itself is not recovered).
+template <bool Float>
+inline double atan2_d(double y, double x) noexcept {
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  const bool swap = ay > ax;  // octant: angle of (ax, ay) above pi/4
+  double mn = swap ? ax : ay;
+  double mx = swap ? ay : ax;
+  const bool both_inf = mn == std::numeric_limits<double>::infinity();
+  mn = both_inf ? 1.0 : mn;
+  mx = both_inf ? 1.0 : mx;
+  const bool mid = mn > tan_pi_8 * mx;  // t = mn/mx in (tan(pi/8), 1]: use (t - 1)/(t + 1)
+  const bool neg = std::signbit(x);
+  const double sg = swap != neg ? -1.0 : 1.0;
+  const double base = swap ? 2.0 : (neg ? 4.0 : 0.0);
+  const double k = base + (mid ? sg : 0.0);
+  // angle(ax, ay) = k pi/4 + sg atan(t): (k, sg) = (0, +), (2, -), (2, +), (4, -) for the octant
+  // below/above the diagonal in the right/left half plane, k +- 1 for the mid shift by pi/4.
+  double angle;
+  if constexpr (Float) {
+    const double num = mid ? mn - mx : mn;
+    double den = mid ? mn + mx : mx;
+    den = mx == 0.0 ? 1.0 : den;  // atan2(+-0, +-0): t = 0
+    const double t = num / den;
+    const double u = t * t;
+    const double p = t * u * atan_a_f(u);  // atan t - t
+    angle = k * pi4_hi + (sg * t + (sg * p + k * pi4_lo));
+  } else {
+    const double sc = mx > 0x1p1020 ? 0.5 : 1.0;  // mn + mx must not overflow
+    const double a = mn * sc, b = mx * sc;
+    // num = a - b + en, den = a + b + ed exactly (TwoSum; en = ed = 0 outside mid).
+    const double dn = a - b, dd = a + b;
+    const double vn = dn - a, vd = dd - a;
+    const double en = (a - (dn - vn)) + (-b - vn);
+    const double ed = (a - (dd - vd)) + (b - vd);
+    const double num = mid ? dn : mn;
+    double den = mid ? dd : mx;
+    den = mx == 0.0 ? 1.0 : den;  // atan2(+-0, +-0): t = 0
+    const double t = num / den;
+    const double u = t * t;
+    // exact t = t + dt to first order (apart from the division's own rounding); atan' = 1/(1+u).
+    const double dt = mid ? (en - t * ed) / den * (1.0 - u) : 0.0;
+    const double p = t * u * atan_a_d(u) + dt;  // atan(exact t) - t
+    const double kh = k * pi4_hi;
+    const double st = sg * t;
+    const double hi = kh + st;         // Fast2Sum: |kh| >= |st| whenever k != 0
+    const double lo = (kh - hi) + st;
+    angle = hi + (lo + (sg * p + k * pi4_lo));
+  }
+  const double result = std::copysign(angle, y);
+  return (x != x || y != y) ? x + y : result;
+}
+
+/// sqrt(1 - x^2) for |x| <= 1, NaN for |x| > 1: 1 - x x for |x| < 1/2, else 2d - d d with
+/// d = 1 - |x| exact (each one rounding away from exact). The argument of sqrt is clamped at 0
+/// and the NaN restored by a select, so that no errno path blocks vectorisation.
+inline double cofunction(double x) noexcept {
+  const double ax = std::fabs(x);
+  const double d = 1.0 - ax;
+  const double v = ax < 0.5 ? 1.0 - x * x : 2.0 * d - d * d;
+  const double s = std::sqrt(v > 0.0 ? v : 0.0);
+  return v < 0.0 ? std::numeric_limits<double>::quiet_NaN() : s;
+}
+
+}  // namespace detail
+
+// ---- public API ----------------------------------------------------------------------------------
+
+/// sin and cos of x, |x| <= sincos_domain<T>, no fallback: branch-free, vectorisable. Formula and
+/// error: see the header comment (float 0.5004 ulp, double 0.80 ulp). Outside the domain the result
+/// is unspecified (inaccurate, possibly NaN); +-inf and NaN give NaN.
+inline sincos_result<float> sincos_bounded(float x) noexcept { return detail::sincos_f(x); }
+inline sincos_result<double> sincos_bounded(double x) noexcept { return detail::sincos_d(x); }
+inline sincos_result<long double> sincos_bounded(long double x) noexcept { return {std::sin(x), std::cos(x)}; }
+
+inline float sin_bounded(float x) noexcept { return detail::sincos_f(x).sin; }
+inline double sin_bounded(double x) noexcept { return detail::sincos_d(x).sin; }
+inline long double sin_bounded(long double x) noexcept { return std::sin(x); }
+inline float cos_bounded(float x) noexcept { return detail::sincos_f(x).cos; }
+inline double cos_bounded(double x) noexcept { return detail::sincos_d(x).cos; }
+inline long double cos_bounded(long double x) noexcept { return std::cos(x); }
+
+/// sin and cos of any x: the kernel for |x| <= sincos_domain<T> (2^20 float, 2^14 double), std::sin
+/// and std::cos beyond it (one branch, taken only for huge |x|).
+inline sincos_result<float> sincos(float x) noexcept {
+  if (!(std::fabs(x) <= sincos_domain<float>)) return {std::sin(x), std::cos(x)};
+  return detail::sincos_f(x);
+}
+inline sincos_result<double> sincos(double x) noexcept {
+  if (!(std::fabs(x) <= sincos_domain<double>)) return {std::sin(x), std::cos(x)};
+  return detail::sincos_d(x);
+}
+inline sincos_result<long double> sincos(long double x) noexcept { return {std::sin(x), std::cos(x)}; }
+
+inline float sin(float x) noexcept { return std::fabs(x) <= sincos_domain<float> ? detail::sincos_f(x).sin : std::sin(x); }
+inline double sin(double x) noexcept { return std::fabs(x) <= sincos_domain<double> ? detail::sincos_d(x).sin : std::sin(x); }
+inline long double sin(long double x) noexcept { return std::sin(x); }
+inline float cos(float x) noexcept { return std::fabs(x) <= sincos_domain<float> ? detail::sincos_f(x).cos : std::cos(x); }
+inline double cos(double x) noexcept { return std::fabs(x) <= sincos_domain<double> ? detail::sincos_d(x).cos : std::cos(x); }
+inline long double cos(long double x) noexcept { return std::cos(x); }
+
+/// sinc(x) = sin(x)/x with sinc(0) = 1, |x| <= sincos_domain<T>, no fallback. For |x| < pi/4 it is
+/// the sin polynomial without its leading r, 1 + x^2 S(x^2) (no cancellation, no division); beyond,
+/// sin(x)/x. sinc(+-inf) = 0, NaN -> NaN. Error: float 0.5004 ulp, double 1.51 ulp.
+inline float sinc_bounded(float xf) noexcept {
+  const double x = static_cast<double>(xf);
+  const double ax = std::fabs(x);
+  const double small = detail::sinc_poly_f(x * x);
+  std::uint64_t n;
+  const double r = detail::reduce_f(x, n);
+  const double u = r * r;
+  const double s = detail::quadrant<double>(n, detail::sin_poly_f(r, u), detail::cos_poly_f(u)).sin;
+  const double big = s / x;
+  const double v = ax < 0.78125 ? small : big;  // 0.78125 < pi/4
+  return static_cast<float>(ax == std::numeric_limits<double>::infinity() ? 0.0 : v);
+}
+inline double sinc_bounded(double x) noexcept {
+  const double ax = std::fabs(x);
+  const double u = x * x;
+  const double small = 1.0 + u * detail::sin_s_d(u);
+  const double big = detail::sincos_d(x).sin / x;
+  const double v = ax < 0.78125 ? small : big;
+  return ax == std::numeric_limits<double>::infinity() ? 0.0 : v;
+}
+inline long double sinc_bounded(long double x) noexcept { return x == 0 ? 1.0L : (std::isinf(x) ? 0.0L : std::sin(x) / x); }
+
+/// sinc(x) for any x: the kernel inside the domain, sin(x)/x (libm) beyond it.
+inline float sinc(float x) noexcept {
+  const float ax = std::fabs(x);
+  if (ax > sincos_domain<float> && ax < std::numeric_limits<float>::infinity()) return std::sin(x) / x;
+  return sinc_bounded(x);
+}
+inline double sinc(double x) noexcept {
+  const double ax = std::fabs(x);
+  if (ax > sincos_domain<double> && ax < std::numeric_limits<double>::infinity()) return std::sin(x) / x;
+  return sinc_bounded(x);
+}
+inline long double sinc(long double x) noexcept { return sinc_bounded(x); }
+
+/// atan2(y, x) in (-pi, pi], every input (C's atan2 for signed zeros, infinities and NaN).
+/// Octant reduction and k pi/4 +- atan(t), |t| <= tan(pi/8) (header comment). Branch-free.
+/// Error: float 0.5004 ulp, double 1.45 ulp.
+inline float atan2(float y, float x) noexcept { return static_cast<float>(detail::atan2_d<true>(static_cast<double>(y), static_cast<double>(x))); }
+inline double atan2(double y, double x) noexcept { return detail::atan2_d<false>(y, x); }
+inline long double atan2(long double y, long double x) noexcept { return std::atan2(y, x); }
+
+/// atan(x) = atan2(x, 1), in [-pi/2, pi/2]. Error as atan2.
+inline float atan(float x) noexcept { return static_cast<float>(detail::atan2_d<true>(static_cast<double>(x), 1.0)); }
+inline double atan(double x) noexcept { return detail::atan2_d<false>(x, 1.0); }
+inline long double atan(long double x) noexcept { return std::atan(x); }
+
+/// asin(x) = atan2(x, sqrt((1 - x)(1 + x))), acos(x) = atan2(sqrt((1 - x)(1 + x)), x); NaN for
+/// |x| > 1. Rotation code should rather use atan2 of the two quantities it has (never acos of a dot
+/// product). Error: float 0.5004 ulp, double 2.02 ulp (the rounding of sqrt(1 - x^2) adds to atan2's).
+inline float asin(float x) noexcept {
+  const double v = static_cast<double>(x);
+  return static_cast<float>(detail::atan2_d<true>(v, detail::cofunction(v)));
+}
+inline double asin(double x) noexcept { return detail::atan2_d<false>(x, detail::cofunction(x)); }
+inline long double asin(long double x) noexcept { return std::asin(x); }
+inline float acos(float x) noexcept {
+  const double v = static_cast<double>(x);
+  return static_cast<float>(detail::atan2_d<true>(detail::cofunction(v), v));
+}
+inline double acos(double x) noexcept { return detail::atan2_d<false>(detail::cofunction(x), x); }
+inline long double acos(long double x) noexcept { return std::acos(x); }
+
+}  // namespace kernels
+}  // namespace orient

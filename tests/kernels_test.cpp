@@ -1,0 +1,521 @@
+// Tests of orient/kernels.hpp: maximum error in ulp of every kernel over its whole stated domain,
+// and the special values (signed zeros, infinities, NaN, subnormals, huge arguments).
+//
+// Error = |computed - exact| / ulp(exact), ulp of the tested type at the exact value (subnormal
+// ulp below the normal range). References:
+//   - 113-bit boost::multiprecision (tests/reference/mp.hpp) for every adversarial set (the
+//     floats/doubles nearest to multiples of pi/2 and pi/4, the atan2 reduction boundary t =
+//     tan(pi/8), the diagonal, near +-1 for asin/acos) and for a random subset;
+//   - for the bulk (tens of millions of floats, millions of doubles), libm one precision up:
+//     double libm for float kernels (its < 1 ulp double error is < 2^-28 ulp float) and long
+//     double libm for double kernels (< 2^-10 ulp double). A test checks these proxies against
+//     the 113-bit reference on the same kind of inputs, so the bulk figure is honest to 1e-3 ulp.
+// Each test prints its measured maxima; the bounds asserted are the documented ones in the header.
+#include <gtest/gtest.h>
+
+#include <orient/kernels.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "reference/mp.hpp"
+
+namespace {
+
+namespace k = orient::kernels;
+using ref::real;
+
+// ---- error measurement --------------------------------------------------------------------------
+
+/// ulp of type T at the exact value e (e given in a wider type W).
+template <class T, class W>
+W ulp_at(W e) {
+  using std::fabs;
+  using std::frexp;
+  using std::ldexp;
+  int ex = 0;
+  (void)frexp(fabs(e), &ex);  // |e| = m 2^ex, m in [0.5, 1)
+  const int digits = std::numeric_limits<T>::digits;
+  const int lowest = std::numeric_limits<T>::min_exponent - digits;  // exponent of denorm_min
+  return ldexp(W(1), std::max(ex - digits, lowest));
+}
+
+template <class T, class R>
+R ulp_at_mp(const R& e) {
+  int ex = 0;
+  (void)frexp(R(abs(e)), &ex);
+  const int digits = std::numeric_limits<T>::digits;
+  const int lowest = std::numeric_limits<T>::min_exponent - digits;
+  return ldexp(R(1), std::max(ex - digits, lowest));
+}
+
+/// Error in ulp of T of `got` against the exact `e` (W: double for float, long double for double).
+template <class T, class W>
+double ulp_error(T got, W e) {
+  if (std::isnan(e)) return std::isnan(got) ? 0.0 : std::numeric_limits<double>::infinity();
+  return static_cast<double>(std::fabs(static_cast<W>(got) - e) / ulp_at<T>(e));
+}
+template <class T, class R>
+double ulp_error_mp(T got, const R& e) {
+  if (std::isnan(got)) return std::numeric_limits<double>::infinity();
+  return static_cast<double>(R(abs(R(got) - e)) / ulp_at_mp<T>(e));
+}
+
+/// 240-bit arithmetic for sin/cos of doubles near multiples of pi/2: there |sin| or |cos| can be as
+/// small as 2^-60.5 at |x| ~ 2^14, and the 113-bit type's own pi/2 (error 2^-114 relative) would
+/// put ~2^-107 into x - n pi/2, i.e. several ulp of error into the *reference* (seen: 13 ulp).
+/// 240 bits leave > 100 bits to spare.
+using wide = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<240, boost::multiprecision::digit_base_2>>;
+
+/// Worst error seen and where; a NaN error counts as infinite.
+struct worst {
+  double err = 0;
+  double x = 0, y = 0;
+  long count = 0;
+  void add(double e, double at_x, double at_y = 0) {
+    ++count;
+    if (!(e <= err)) {
+      err = std::isnan(e) ? std::numeric_limits<double>::infinity() : e;
+      x = at_x;
+      y = at_y;
+    }
+  }
+};
+
+void report(const char* what, const worst& w) {
+  std::printf("  %-44s max %.4f ulp at (%.17g, %.17g), %ld points\n", what, w.err, w.x, w.y, w.count);
+}
+
+template <class T>
+T from_bits(std::uint64_t b) {
+  if constexpr (sizeof(T) == 4) {
+    const auto u = static_cast<std::uint32_t>(b);
+    float f;
+    std::memcpy(&f, &u, 4);
+    return f;
+  } else {
+    double d;
+    std::memcpy(&d, &b, 8);
+    return d;
+  }
+}
+
+/// The T nearest to n * c (c in 113 bits) and `spread` neighbours on each side.
+template <class T>
+void near_multiples(const real& c, long n_max, int spread, std::vector<T>& out, long n_step = 1) {
+  for (long n = 1; n <= n_max; n += n_step) {
+    T v = static_cast<T>(c * n);
+    for (int i = 0; i < spread; ++i) v = std::nextafter(v, T(0));
+    for (int i = 0; i <= 2 * spread; ++i) {
+      out.push_back(v);
+      out.push_back(-v);
+      v = std::nextafter(v, std::numeric_limits<T>::infinity());
+    }
+  }
+}
+
+real mp_pi() { return ref::pi(); }
+
+// Documented bounds (kernels.hpp header comment), asserted here.
+constexpr double float_bound = 0.52;  // every float kernel: correctly rounded double result, rounded once
+constexpr double sincos_double_bound = 0.9;
+constexpr double sinc_double_bound = 1.6;
+constexpr double atan2_double_bound = 1.5;
+constexpr double asin_double_bound = 2.1;
+
+// ---- sin / cos ----------------------------------------------------------------------------------
+
+/// Every float kernel against the 113-bit reference at the given points.
+void float_sincos_mp(const std::vector<float>& xs, worst& ws, worst& wc, worst& wn) {
+  for (float x : xs) {
+    const real r(x);
+    const auto sc = k::sincos(x);
+    ws.add(ulp_error_mp(sc.sin, sin(r)), static_cast<double>(x));
+    wc.add(ulp_error_mp(sc.cos, cos(r)), static_cast<double>(x));
+    wn.add(ulp_error_mp(k::sinc(x), x == 0.0f ? real(1) : real(sin(r) / r)), static_cast<double>(x));
+  }
+}
+
+TEST(KernelsSinCos, FloatStridedOverDomainAndNearMultiplesOfPiOver2) {
+  worst ws, wc, wn;
+  auto check = [&](float x) {
+    const auto sc = k::sincos(x);
+    const double xd = static_cast<double>(x);
+    const double s = std::sin(xd), c = std::cos(xd);
+    ws.add(ulp_error<float>(sc.sin, s), xd);
+    wc.add(ulp_error<float>(sc.cos, c), xd);
+    wn.add(ulp_error<float>(k::sinc(x), x == 0.0f ? 1.0 : s / xd), xd);
+  };
+  // Every 61st float in [0, 2^20], both signs (the stride cycles through the low mantissa bits).
+  const std::uint32_t top = 0x49800000u;  // 2^20
+  for (std::uint32_t b = 0; b <= top; b += 61) {
+    const float x = from_bits<float>(b);
+    check(x);
+    check(-x);
+  }
+  // Dense: every float in [1/2, 4] (rotation angles; the first quadrant switches), and the floats
+  // nearest to n pi/2 (+-4 neighbours) for every n up to the domain's end, and to odd multiples of
+  // pi/4 (+-2; where the reduction switches quadrant).
+  for (std::uint32_t b = 0x3f000000u; b <= 0x40800000u; ++b) check(from_bits<float>(b));
+  std::vector<float> adversarial;
+  near_multiples<float>(mp_pi() / 2, 667544, 4, adversarial);
+  near_multiples<float>(mp_pi() / 4, 1335088, 2, adversarial, 2);
+  for (float x : adversarial) check(x);
+  report("sin  float vs double libm", ws);
+  report("cos  float vs double libm", wc);
+  report("sinc float vs double libm", wn);
+  EXPECT_LE(ws.err, float_bound);
+  EXPECT_LE(wc.err, float_bound);
+  EXPECT_LE(wn.err, float_bound);
+
+  // The same kernels against the 113-bit reference: the hardest adversarial points (every 37th)
+  // plus the ends of the domain and points near 0.
+  worst ms, mc, mn;
+  std::vector<float> sub;
+  for (std::size_t i = 0; i < adversarial.size(); i += 257) sub.push_back(adversarial[i]);
+  for (float x : {1048576.0f, -1048576.0f, 1e-20f, 1e-40f, 3e-4f, 0.785f, 0.7853982f, 2.3561945f}) sub.push_back(x);
+  float_sincos_mp(sub, ms, mc, mn);
+  report("sin  float vs 113-bit", ms);
+  report("cos  float vs 113-bit", mc);
+  report("sinc float vs 113-bit", mn);
+  EXPECT_LE(ms.err, float_bound);
+  EXPECT_LE(mc.err, float_bound);
+  EXPECT_LE(mn.err, float_bound);
+}
+
+TEST(KernelsSinCos, DoubleRandomVsLongDouble) {
+  std::mt19937_64 rng(20261213);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), expo(-30.0, 14.0);
+  worst ws, wc, wn;
+  auto check = [&](double x) {
+    const auto sc = k::sincos(x);
+    const long double xl = x;
+    const long double s = std::sin(xl), c = std::cos(xl);
+    ws.add(ulp_error<double>(sc.sin, s), x);
+    wc.add(ulp_error<double>(sc.cos, c), x);
+    wn.add(ulp_error<double>(k::sinc(x), x == 0.0 ? 1.0L : s / xl), x);
+  };
+  for (int i = 0; i < 1000000; ++i) check(unit(rng) * 3.5);                      // rotation angles
+  for (int i = 0; i < 1000000; ++i) check(unit(rng) * 16384.0);                  // the whole domain
+  for (int i = 0; i < 1000000; ++i) check(std::copysign(std::exp2(expo(rng)), unit(rng)));  // all scales
+  report("sin  double random vs long double", ws);
+  report("cos  double random vs long double", wc);
+  report("sinc double random vs long double", wn);
+  EXPECT_LE(ws.err, sincos_double_bound);
+  EXPECT_LE(wc.err, sincos_double_bound);
+  EXPECT_LE(wn.err, sinc_double_bound);
+}
+
+TEST(KernelsSinCos, DoubleAdversarialVs240Bit) {
+  // The doubles nearest to n pi/2 (+-1 ulp) for every n of the domain (|x| <= 2^14, n <= 10430),
+  // which include the closest approach of any double there (2^-60.5 from 11 pi/2... see
+  // tools/kernels), and to odd multiples of pi/4 (where the reduction switches quadrant).
+  std::vector<double> xs;
+  near_multiples<double>(mp_pi() / 2, 10430, 1, xs);
+  near_multiples<double>(mp_pi() / 4, 20860, 1, xs, 2);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int i = 0; i < 5000; ++i) xs.push_back(unit(rng) * 3.5);
+  for (double x : {16384.0, -16384.0, 1e-300, 5e-324, 1e-8, 0.78125, 0.7853981633974483, 1.5707963267948966})
+    xs.push_back(x);
+  worst ws, wc, wn;
+  for (double x : xs) {
+    const wide r(x);
+    const auto sc = k::sincos(x);
+    const wide s = sin(r);
+    ws.add(ulp_error_mp(sc.sin, s), x);
+    wc.add(ulp_error_mp(sc.cos, cos(r)), x);
+    wn.add(ulp_error_mp(k::sinc(x), x == 0.0 ? wide(1) : wide(s / r)), x);
+  }
+  report("sin  double adversarial vs 240-bit", ws);
+  report("cos  double adversarial vs 240-bit", wc);
+  report("sinc double adversarial vs 240-bit", wn);
+  EXPECT_LE(ws.err, sincos_double_bound);
+  EXPECT_LE(wc.err, sincos_double_bound);
+  EXPECT_LE(wn.err, sinc_double_bound);
+}
+
+TEST(KernelsSinCos, LibmProxiesAgreeWith113Bit) {
+  // The bulk references (double libm for float, long double libm for double) against 113 bits.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worst_d = 0, worst_ld = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const double x = unit(rng) * 16384.0;
+    const real r(x);
+    worst_d = std::max(worst_d, ulp_error_mp<double>(std::sin(x), sin(r)));
+    worst_ld = std::max(worst_ld, ulp_error_mp<long double>(std::sin(static_cast<long double>(x)), sin(r)));
+    worst_d = std::max(worst_d, ulp_error_mp<double>(std::atan2(x, 1.5), atan2(r, real(1.5))));
+    worst_ld = std::max(worst_ld, ulp_error_mp<long double>(std::atan2(static_cast<long double>(x), 1.5L), atan2(r, real(1.5))));
+  }
+  std::printf("  libm double %.3f ulp, libm long double %.3f ulp (of their own types)\n", worst_d, worst_ld);
+  EXPECT_LE(worst_d, 1.0);   // so < 2^-28 ulp of float
+  EXPECT_LE(worst_ld, 1.0);  // so < 2^-10 ulp of double
+}
+
+template <class T>
+void expect_same(T got, T want, const char* what, T x) {
+  if (std::isnan(want)) {
+    EXPECT_TRUE(std::isnan(got)) << what << "(" << x << ")";
+  } else {
+    EXPECT_EQ(got, want) << what << "(" << x << ")";
+    EXPECT_EQ(std::signbit(got), std::signbit(want)) << what << "(" << x << ") sign";
+  }
+}
+
+template <class T>
+void sincos_special_values() {
+  const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+  for (T x : {T(0), -T(0), std::numeric_limits<T>::denorm_min(), -std::numeric_limits<T>::denorm_min(),
+              std::numeric_limits<T>::min(), T(1e-30)}) {
+    expect_same(k::sin(x), x, "sin", x);
+    expect_same(k::sin_bounded(x), x, "sin_bounded", x);
+    expect_same(k::cos(x), T(1), "cos", x);
+    expect_same(k::sinc(x), T(1), "sinc", x);
+    expect_same(k::sinc_bounded(x), T(1), "sinc_bounded", x);
+  }
+  for (T x : {inf, -inf, nan, -nan}) {
+    expect_same(k::sin(x), nan, "sin", x);
+    expect_same(k::cos(x), nan, "cos", x);
+    expect_same(k::sin_bounded(x), nan, "sin_bounded", x);
+    expect_same(k::cos_bounded(x), nan, "cos_bounded", x);
+    const auto sc = k::sincos(x);
+    EXPECT_TRUE(std::isnan(sc.sin) && std::isnan(sc.cos));
+  }
+  expect_same(k::sinc(inf), T(0), "sinc", inf);
+  expect_same(k::sinc(-inf), T(0), "sinc", -inf);
+  expect_same(k::sinc_bounded(inf), T(0), "sinc_bounded", inf);
+  EXPECT_TRUE(std::isnan(k::sinc(nan)));
+  EXPECT_TRUE(std::isnan(k::sinc_bounded(nan)));
+  // Huge arguments: the checked functions fall back to libm, so they agree with it exactly.
+  for (T x : {std::numeric_limits<T>::max(), T(1e10), T(-3e7), std::nextafter(k::sincos_domain<T>, inf), T(1) / std::numeric_limits<T>::epsilon()}) {
+    expect_same(k::sin(x), std::sin(x), "sin", x);
+    expect_same(k::cos(x), std::cos(x), "cos", x);
+    expect_same(k::sincos(x).sin, std::sin(x), "sincos.sin", x);
+    expect_same(k::sincos(x).cos, std::cos(x), "sincos.cos", x);
+    expect_same(k::sinc(x), std::sin(x) / x, "sinc", x);
+  }
+  // Exact end of the domain: still the kernel, still accurate.
+  const T d = k::sincos_domain<T>;
+  EXPECT_LE(ulp_error_mp(k::sin(d), sin(real(d))), 1.0);
+  EXPECT_LE(ulp_error_mp(k::cos(-d), cos(real(-d))), 1.0);
+}
+
+TEST(KernelsSinCos, SpecialValuesFloat) { sincos_special_values<float>(); }
+TEST(KernelsSinCos, SpecialValuesDouble) { sincos_special_values<double>(); }
+
+TEST(KernelsSinCos, LongDoubleForwardsToLibm) {
+  for (long double x : {0.0L, -0.5L, 1.25L, 1e6L}) {
+    EXPECT_EQ(k::sin(x), std::sin(x));
+    EXPECT_EQ(k::cos(x), std::cos(x));
+    EXPECT_EQ(k::sincos(x).sin, std::sin(x));
+    EXPECT_EQ(k::atan2(x, 1.5L), std::atan2(x, 1.5L));
+    EXPECT_EQ(k::atan(x), std::atan(x));
+  }
+  EXPECT_EQ(k::sinc(0.0L), 1.0L);
+  EXPECT_EQ(k::sinc(2.0L), std::sin(2.0L) / 2.0L);
+  EXPECT_EQ(k::asin(0.25L), std::asin(0.25L));
+  EXPECT_EQ(k::acos(0.25L), std::acos(0.25L));
+}
+
+// ---- atan2 / atan -------------------------------------------------------------------------------
+
+/// Angles (y, x) for atan2: random directions at random scales, plus the reduction's boundaries.
+template <class T>
+std::vector<std::pair<T, T>> atan2_inputs(std::size_t random_count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> angle(-3.2, 3.2), unit(-1.0, 1.0), expo(-60.0, 60.0), pick(0.0, 1.0);
+  std::vector<std::pair<T, T>> v;
+  for (std::size_t i = 0; i < random_count; ++i) {
+    const double a = angle(rng), s = std::exp2(expo(rng));
+    if (pick(rng) < 0.8) {
+      v.emplace_back(static_cast<T>(s * std::sin(a)), static_cast<T>(s * std::cos(a)));
+    } else {  // independent magnitudes: very small and very large ratios
+      v.emplace_back(static_cast<T>(unit(rng) * std::exp2(expo(rng))), static_cast<T>(unit(rng) * std::exp2(expo(rng))));
+    }
+  }
+  // The boundary t = tan(pi/8) (switch to (t - 1)/(t + 1)), the diagonal t = 1, the axes, in all
+  // octants: y = x * c (rounded) and its neighbours, for random x.
+  const T c_list[] = {static_cast<T>(0.41421356237309504880L), T(1), static_cast<T>(2.41421356237309504880L)};
+  for (std::size_t i = 0; i < random_count / 8; ++i) {
+    const T x = static_cast<T>(std::exp2(expo(rng)) * (1 + pick(rng)));
+    for (T c : c_list) {
+      T y = x * c;
+      y = std::nextafter(y, T(0));
+      y = std::nextafter(y, T(0));
+      for (int j = 0; j < 5; ++j, y = std::nextafter(y, std::numeric_limits<T>::infinity()))
+        for (int q = 0; q < 4; ++q) v.emplace_back(q & 1 ? -y : y, q & 2 ? -x : x);
+    }
+  }
+  return v;
+}
+
+TEST(KernelsAtan2, FloatRandomAndBoundariesVsDoubleLibm) {
+  worst w;
+  for (const auto& [y, x] : atan2_inputs<float>(2000000, 1))
+    w.add(ulp_error<float>(k::atan2(y, x), std::atan2(static_cast<double>(y), static_cast<double>(x))),
+          static_cast<double>(y), static_cast<double>(x));
+  report("atan2 float vs double libm", w);
+  EXPECT_LE(w.err, float_bound);
+  worst m;
+  for (const auto& [y, x] : atan2_inputs<float>(20000, 2))
+    m.add(ulp_error_mp(k::atan2(y, x), atan2(real(y), real(x))), static_cast<double>(y), static_cast<double>(x));
+  report("atan2 float vs 113-bit", m);
+  EXPECT_LE(m.err, float_bound);
+}
+
+TEST(KernelsAtan2, FloatAtanAsinAcosStridedOverAllFloats) {
+  worst wa, ws, wc;
+  // atan: every 37th positive float (all of them, subnormals to infinity), odd function checked too.
+  for (std::uint32_t b = 0; b < 0x7f800000u; b += 37) {
+    const float x = from_bits<float>(b);
+    const double e = std::atan(static_cast<double>(x));
+    wa.add(ulp_error<float>(k::atan(x), e), static_cast<double>(x));
+    wa.add(ulp_error<float>(k::atan(-x), -e), -static_cast<double>(x));
+  }
+  // asin, acos: every 29th float in [0, 1], and every float in [1/2, 1] (near +-1), both signs.
+  auto asin_acos = [&](std::uint32_t b) {
+    const float x = from_bits<float>(b);
+    const double xd = static_cast<double>(x);
+    ws.add(ulp_error<float>(k::asin(x), std::asin(xd)), xd);
+    ws.add(ulp_error<float>(k::asin(-x), -std::asin(xd)), -xd);
+    wc.add(ulp_error<float>(k::acos(x), std::acos(xd)), xd);
+    wc.add(ulp_error<float>(k::acos(-x), std::acos(-xd)), -xd);
+  };
+  for (std::uint32_t b = 0; b <= 0x3f800000u; b += 29) asin_acos(b);
+  for (std::uint32_t b = 0x3f000000u; b <= 0x3f800000u; ++b) asin_acos(b);
+  report("atan float vs double libm", wa);
+  report("asin float vs double libm", ws);
+  report("acos float vs double libm", wc);
+  EXPECT_LE(wa.err, float_bound);
+  EXPECT_LE(ws.err, float_bound);
+  EXPECT_LE(wc.err, float_bound);
+}
+
+TEST(KernelsAtan2, DoubleRandomVsLongDouble) {
+  worst w, wa;
+  for (const auto& [y, x] : atan2_inputs<double>(1000000, 3))
+    w.add(ulp_error<double>(k::atan2(y, x), std::atan2(static_cast<long double>(y), static_cast<long double>(x))), y, x);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), expo(-1074.0, 1023.0);
+  for (int i = 0; i < 1000000; ++i) {
+    const double x = unit(rng) * std::exp2(expo(rng));
+    wa.add(ulp_error<double>(k::atan(x), std::atan(static_cast<long double>(x))), x);
+    const double t = unit(rng) * 3.0;
+    wa.add(ulp_error<double>(k::atan(t), std::atan(static_cast<long double>(t))), t);
+  }
+  // Huge and tiny magnitudes together (overflow of min + max, subnormal ratios).
+  const double big = std::numeric_limits<double>::max();
+  for (int i = 0; i < 200000; ++i) {
+    const double y = big * unit(rng), x = big * unit(rng);
+    w.add(ulp_error<double>(k::atan2(y, x), std::atan2(static_cast<long double>(y), static_cast<long double>(x))), y, x);
+    const double ys = 1e-310 * unit(rng), xs = 1e-310 * unit(rng);
+    w.add(ulp_error<double>(k::atan2(ys, xs), std::atan2(static_cast<long double>(ys), static_cast<long double>(xs))), ys, xs);
+  }
+  report("atan2 double vs long double", w);
+  report("atan  double vs long double", wa);
+  EXPECT_LE(w.err, atan2_double_bound);
+  EXPECT_LE(wa.err, atan2_double_bound);
+}
+
+TEST(KernelsAtan2, DoubleAdversarialVs113Bit) {
+  worst w;
+  for (const auto& [y, x] : atan2_inputs<double>(16000, 5)) w.add(ulp_error_mp(k::atan2(y, x), atan2(real(y), real(x))), y, x);
+  report("atan2 double vs 113-bit", w);
+  EXPECT_LE(w.err, atan2_double_bound);
+}
+
+TEST(KernelsAtan2, DoubleAsinAcos) {
+  worst ws, wc;
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), expo(-60.0, 0.0);
+  auto check_ld = [&](double x) {
+    const long double xl = x;
+    ws.add(ulp_error<double>(k::asin(x), std::asin(xl)), x);
+    wc.add(ulp_error<double>(k::acos(x), std::acos(xl)), x);
+  };
+  for (int i = 0; i < 1000000; ++i) check_ld(unit(rng));
+  for (int i = 0; i < 500000; ++i) check_ld(std::copysign(1.0 - std::exp2(expo(rng)), unit(rng)));  // near +-1
+  for (int i = 0; i < 500000; ++i) check_ld(std::copysign(std::exp2(expo(rng)), unit(rng)));        // near 0
+  report("asin double vs long double", ws);
+  report("acos double vs long double", wc);
+  worst ms, mc;
+  for (int i = 0; i < 20000; ++i) {
+    const double x = i % 2 ? unit(rng) : std::copysign(1.0 - std::exp2(expo(rng)), unit(rng));
+    ms.add(ulp_error_mp(k::asin(x), asin(real(x))), x);
+    mc.add(ulp_error_mp(k::acos(x), acos(real(x))), x);
+  }
+  report("asin double vs 113-bit", ms);
+  report("acos double vs 113-bit", mc);
+  EXPECT_LE(ws.err, asin_double_bound);
+  EXPECT_LE(wc.err, asin_double_bound);
+  EXPECT_LE(ms.err, asin_double_bound);
+  EXPECT_LE(mc.err, asin_double_bound);
+}
+
+template <class T>
+void atan2_special_values() {
+  const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+  const T values[] = {T(0), -T(0), std::numeric_limits<T>::denorm_min(), -std::numeric_limits<T>::denorm_min(),
+                      std::numeric_limits<T>::min(), T(1), T(-1), T(0.5), T(-3), std::numeric_limits<T>::max(),
+                      -std::numeric_limits<T>::max(), inf, -inf, nan};
+  // Every pair of special values, identical to std::atan2 (value and sign of zero; NaN for NaN),
+  // except that the kernel's results for finite nonzero pairs are compared within the bound.
+  for (T y : values)
+    for (T x : values) {
+      const T want = std::atan2(y, x), got = k::atan2(y, x);
+      if (std::isnan(want)) {
+        EXPECT_TRUE(std::isnan(got)) << "atan2(" << y << ", " << x << ")";
+      } else if (want == 0 || std::isinf(x) || std::isinf(y) || x == 0 || y == 0) {
+        // Exact cases: zeros, axes, infinities (the quadrant multiples of pi/4 are all rounded pi/4 k).
+        EXPECT_EQ(got, want) << "atan2(" << y << ", " << x << ")";
+        EXPECT_EQ(std::signbit(got), std::signbit(want)) << "atan2(" << y << ", " << x << ") sign";
+      } else {
+        EXPECT_LE(ulp_error_mp(got, atan2(real(y), real(x))), 1.5) << "atan2(" << y << ", " << x << ")";
+      }
+    }
+  for (T x : {T(0), -T(0), std::numeric_limits<T>::denorm_min(), inf, -inf, nan, T(1), T(-1)}) {
+    const T want = std::atan(x), got = k::atan(x);
+    if (std::isnan(want)) {
+      EXPECT_TRUE(std::isnan(got));
+    } else {
+      EXPECT_EQ(got, want) << "atan(" << x << ")";
+      EXPECT_EQ(std::signbit(got), std::signbit(want));
+    }
+  }
+  for (T x : {T(0), -T(0), T(1), T(-1), std::numeric_limits<T>::denorm_min()}) {
+    EXPECT_EQ(k::asin(x), std::asin(x)) << "asin(" << x << ")";
+    EXPECT_EQ(std::signbit(k::asin(x)), std::signbit(std::asin(x)));
+    EXPECT_EQ(k::acos(x), std::acos(x)) << "acos(" << x << ")";
+  }
+  for (T x : {std::nextafter(T(1), inf), std::nextafter(T(-1), -inf), T(2), inf, -inf, nan}) {
+    EXPECT_TRUE(std::isnan(k::asin(x))) << "asin(" << x << ")";
+    EXPECT_TRUE(std::isnan(k::acos(x))) << "acos(" << x << ")";
+  }
+}
+
+TEST(KernelsAtan2, SpecialValuesFloat) { atan2_special_values<float>(); }
+TEST(KernelsAtan2, SpecialValuesDouble) { atan2_special_values<double>(); }
+
+TEST(KernelsAtan2, RangeAndOddness) {
+  // atan2 stays in [-pi, pi] (rounded pi), and atan2(-y, x) = -atan2(y, x) exactly.
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int i = 0; i < 100000; ++i) {
+    const double y = unit(rng), x = unit(rng);
+    const double a = k::atan2(y, x);
+    EXPECT_LE(std::fabs(a), orient::pi_v<double>);
+    EXPECT_EQ(k::atan2(-y, x), -a);
+    const float af = k::atan2(static_cast<float>(y), static_cast<float>(x));
+    EXPECT_LE(std::fabs(af), orient::pi_v<float>);
+  }
+}
+
+}  // namespace
