@@ -49,6 +49,7 @@ struct app {
   bool playing = true;
   double speed = 0.4;   // key intervals per second
   bool show_method[gd::method_count] = {true, true, true};
+  bool interp_rings = false;  // interpolation mode: also show the gimbal driven by the Euler lerp
 
   // continuity-preserving extraction keeps its previous result
   gd::angles_deg previous_extraction{};
@@ -156,6 +157,51 @@ std::string formula(const gd::convention& c) {
 
 const char* ring_word(int r) { return r == 0 ? "outer" : (r == 1 ? "middle" : "inner"); }
 
+void interpolation_panel(app& s, float width) {
+  ImGui::Separator();
+  ImGui::Text("%zu keys, angles in %s", s.keys.size(), gd::name_of(s.conv).c_str());
+  for (int k = 0; k < gd::method_count; ++k) {
+    const gd::rgb& c = method_color[k];
+    const gd::method mk = static_cast<gd::method>(k);
+    ImGui::ColorButton(gd::method_name(mk), ImVec4(c[0], c[1], c[2], 1.0f), ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
+    ImGui::SameLine();
+    if (gd::method_available(mk)) {
+      ImGui::Checkbox(gd::method_name(mk), &s.show_method[k]);
+    } else {
+      ImGui::TextDisabled("%s: not in this build of orient", gd::method_name(mk));
+    }
+  }
+  float t = static_cast<float>(s.anim_t);
+  ImGui::SetNextItemWidth(width * 0.55f);
+  if (ImGui::SliderFloat("time (keys)", &t, 0.0f, static_cast<float>(s.keys.size() - 1), "%.2f")) s.anim_t = static_cast<double>(t);
+  ImGui::Checkbox("gimbal rings (Euler lerp)", &s.interp_rings);
+  ImGui::Checkbox("play", &s.playing);
+  ImGui::SameLine();
+  float sp = static_cast<float>(s.speed);
+  ImGui::SetNextItemWidth(width * 0.3f);
+  if (ImGui::SliderFloat("speed", &sp, 0.05f, 2.0f, "%.2f")) s.speed = static_cast<double>(sp);
+  for (std::size_t k = 0; k < s.keys.size(); ++k) {
+    float v[3] = {static_cast<float>(s.keys[k][0]), static_cast<float>(s.keys[k][1]), static_cast<float>(s.keys[k][2])};
+    char label[32];
+    std::snprintf(label, sizeof label, "key %zu", k);
+    ImGui::SetNextItemWidth(width * 0.55f);
+    if (ImGui::DragFloat3(label, v, 0.5f, -360.0f, 360.0f, "%.1f"))
+      s.keys[k] = {static_cast<double>(v[0]), static_cast<double>(v[1]), static_cast<double>(v[2])};
+    ImGui::SameLine();
+    ImGui::PushID(static_cast<int>(k));
+    if (ImGui::SmallButton("= sliders")) s.keys[k] = s.angles;
+    ImGui::PopID();
+  }
+  if (s.keys.size() < max_keys && ImGui::Button("add key (from sliders)")) s.keys.push_back(s.angles);
+  if (s.keys.size() > 2) {
+    ImGui::SameLine();
+    if (ImGui::Button("remove last key")) s.keys.pop_back();
+  }
+  if (s.anim_t > static_cast<double>(s.keys.size() - 1)) s.anim_t = static_cast<double>(s.keys.size() - 1);
+  ImGui::TextWrapped("Nose paths: the Euler-angle lerp (orange) wanders off the great circles that slerp (cyan) "
+                     "follows at constant speed; orient's bezier_spline (magenta) passes smoothly through all keys.");
+}
+
 void panel(app& s, float width, float height, double frame_ms) {
   ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_Always);
@@ -186,6 +232,7 @@ void panel(app& s, float width, float height, double frame_ms) {
   ImGui::RadioButton("extrinsic", &frame, 1);
   s.conv.intrinsic = frame == 0;
   ImGui::Text("order %s:  %s", gd::name_of(s.conv).c_str(), formula(s.conv).c_str());
+  if (s.mode == gd::demo_mode::interpolate) interpolation_panel(s, width);
 
   // Angles.
   ImGui::Separator();
@@ -213,7 +260,7 @@ void panel(app& s, float width, float height, double frame_ms) {
   ImGui::Separator();
   if (s.lock.locked) {
     const int outer = s.chain.axis[0], inner = s.chain.axis[2];
-    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.15f, 1.0f), "GIMBAL LOCK  (middle angle a1 = %g)", s.angles[1]);
+    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.15f, 1.0f), "GIMBAL LOCK  (a1 = %g)", s.angles[1]);
     ImGui::TextWrapped("The %s ring (%c) and the %s ring (%c) are coplanar (highlighted): the inner axis %c now "
                        "lies on the outer axis %c, so a%d and a%d turn the object about the same line. "
                        "Lost: rotation about the dashed yellow axis. to_euler folds the motion into a0 and "
@@ -226,70 +273,27 @@ void panel(app& s, float width, float height, double frame_ms) {
     ImGui::TextDisabled("no gimbal lock (lock at a1 = %g or %g)", gd::lock_angle_deg(s.conv, 0), gd::lock_angle_deg(s.conv, 1));
   }
 
-  // Readouts.
+  // Readouts (lines kept under ~44 characters so that the 345 px panel of a 960 px window fits them).
   ImGui::Separator();
-  ImGui::Text("quaternion  w %+.4f  x %+.4f  y %+.4f  z %+.4f", s.q.w, s.q.x, s.q.y, s.q.z);
+  ImGui::Text("q = %+.4f %+.4fi %+.4fj %+.4fk", s.q.w, s.q.x, s.q.y, s.q.z);
   const gd::mat3 m = gd::to_mat3(s.q);
-  ImGui::Text("rotation matrix");
-  for (std::size_t r = 0; r < 3; ++r) ImGui::Text("  [ %+.4f  %+.4f  %+.4f ]", m(r, 0), m(r, 1), m(r, 2));
+  for (std::size_t r = 0; r < 3; ++r) ImGui::Text("%s [ %+.4f  %+.4f  %+.4f ]", r == 1 ? "R =" : "   ", m(r, 0), m(r, 1), m(r, 2));
   if (s.ex.available) {
-    ImGui::Text("to_euler(q, order)            %8.3f %8.3f %8.3f", s.ex.canonical[0], s.ex.canonical[1], s.ex.canonical[2]);
-    ImGui::Text("to_euler(q, order, previous)  %8.3f %8.3f %8.3f", s.ex.continuous[0], s.ex.continuous[1], s.ex.continuous[2]);
-    ImGui::TextDisabled("  canonical: a0, a2 in [-180, 180], a1 in %s", s.conv.proper() ? "[0, 180]" : "[-90, 90]");
-    ImGui::TextDisabled("  previous: the triple nearest to the last frame's");
-    ImGui::Text("to_euler_ex: gimbal_lock=%s (tolerance 1e-9 rad)", s.ex.gimbal_lock ? "yes" : "no");
-    ImGui::Text("  with orient's default tolerance (1 eps): %s", s.ex.lock_at_default_tolerance ? "yes" : "no");
+    ImGui::Text("to_euler       a0       a1       a2");
+    ImGui::Text("canonical %8.3f %8.3f %8.3f", s.ex.canonical[0], s.ex.canonical[1], s.ex.canonical[2]);
+    ImGui::Text("previous  %8.3f %8.3f %8.3f", s.ex.continuous[0], s.ex.continuous[1], s.ex.continuous[2]);
+    ImGui::TextDisabled("canonical: a0,a2 in [-180,180], a1 in %s", s.conv.proper() ? "[0,180]" : "[-90,90]");
+    ImGui::TextDisabled("previous: to_euler(q, order, last frame's)");
+    ImGui::Text("to_euler_ex: lock %s (tolerance 1e-9 rad)", s.ex.gimbal_lock ? "YES" : "no");
+    ImGui::Text("  at default tolerance (1 eps): %s", s.ex.lock_at_default_tolerance ? "yes" : "no");
     ImGui::Text("  distance from lock %.3g deg", s.ex.lock_distance_deg);
-    ImGui::Text("  determined near lock: a0 %c a2 = %.3f deg", s.ex.coupling > 0 ? '+' : '-', s.ex.coupled_deg);
+    ImGui::Text("  determined: a0 %c a2 = %.3f", s.ex.coupling > 0 ? '+' : '-', s.ex.coupled_deg);
     if (s.ex.gimbal_lock)
-      ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.15f, 1.0f), "  lost: a0 %c a2 (to_euler returns a%d = 0)", s.ex.coupling > 0 ? '-' : '+', s.ex.lost_angle);
+      ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.15f, 1.0f), "  lost: a0 %c a2 (returned a%d = 0)", s.ex.coupling > 0 ? '-' : '+', s.ex.lost_angle);
   } else {
     ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.4f, 1.0f), "to_euler: n/a");
   }
   if (!s.ex.note.empty()) ImGui::TextWrapped("%s", s.ex.note.c_str());
-
-  // Interpolation.
-  if (s.mode == gd::demo_mode::interpolate) {
-    ImGui::Separator();
-    ImGui::Text("Interpolation through %zu keys (angles in %s)", s.keys.size(), gd::name_of(s.conv).c_str());
-    for (int k = 0; k < gd::method_count; ++k) {
-      const gd::rgb& c = method_color[k];
-      const gd::method mk = static_cast<gd::method>(k);
-      ImGui::ColorButton(gd::method_name(mk), ImVec4(c[0], c[1], c[2], 1.0f), ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
-      ImGui::SameLine();
-      if (gd::method_available(mk)) {
-        ImGui::Checkbox(gd::method_name(mk), &s.show_method[k]);
-      } else {
-        ImGui::TextDisabled("%s: not in this build of orient", gd::method_name(mk));
-      }
-    }
-    float t = static_cast<float>(s.anim_t);
-    ImGui::SetNextItemWidth(width * 0.55f);
-    if (ImGui::SliderFloat("time (keys)", &t, 0.0f, static_cast<float>(s.keys.size() - 1), "%.2f")) s.anim_t = static_cast<double>(t);
-    ImGui::Checkbox("play", &s.playing);
-    ImGui::SameLine();
-    float sp = static_cast<float>(s.speed);
-    ImGui::SetNextItemWidth(width * 0.3f);
-    if (ImGui::SliderFloat("speed", &sp, 0.05f, 2.0f, "%.2f")) s.speed = static_cast<double>(sp);
-    for (std::size_t k = 0; k < s.keys.size(); ++k) {
-      float v[3] = {static_cast<float>(s.keys[k][0]), static_cast<float>(s.keys[k][1]), static_cast<float>(s.keys[k][2])};
-      char label[32];
-      std::snprintf(label, sizeof label, "key %zu", k);
-      ImGui::SetNextItemWidth(width * 0.55f);
-      if (ImGui::DragFloat3(label, v, 0.5f, -360.0f, 360.0f, "%.1f"))
-        s.keys[k] = {static_cast<double>(v[0]), static_cast<double>(v[1]), static_cast<double>(v[2])};
-      ImGui::SameLine();
-      ImGui::PushID(static_cast<int>(k));
-      if (ImGui::SmallButton("= sliders")) s.keys[k] = s.angles;
-      ImGui::PopID();
-    }
-    if (s.keys.size() < max_keys && ImGui::Button("add key (from sliders)")) s.keys.push_back(s.angles);
-    if (s.keys.size() > 2) {
-      ImGui::SameLine();
-      if (ImGui::Button("remove last key")) s.keys.pop_back();
-    }
-    if (s.anim_t > static_cast<double>(s.keys.size() - 1)) s.anim_t = static_cast<double>(s.keys.size() - 1);
-  }
 
   ImGui::Separator();
   if (ImGui::CollapsingHeader("keyboard shortcuts")) {
@@ -336,8 +340,8 @@ gd::scene_input build_scene(app& s, int fb_w, int fb_h, int scene_x) {
     for (std::size_t k = 0; k < 3; ++k) a[k] = (1 - u) * s.keys[i][k] + u * s.keys[i + 1][k];
     in.chain = gd::make_chain(a, s.conv);
   }
-  in.show_rings = true;
-  in.ring_brightness = 0.35f;
+  in.show_rings = s.interp_rings;
+  in.ring_brightness = 0.45f;
   const gd::vec3 nose{nose_radius, 0, 0};
   for (int k = 0; k < gd::method_count; ++k) {
     const gd::method mk = static_cast<gd::method>(k);
@@ -360,11 +364,11 @@ gd::scene_input build_scene(app& s, int fb_w, int fb_h, int scene_x) {
   return in;
 }
 
-void labels(const gd::renderer& r, const app& s, float scale_x, float scale_y) {
+void labels(const gd::renderer& r, const app& s, const gd::scene_input& in, float scale_x, float scale_y) {
   ImDrawList* dl = ImGui::GetForegroundDrawList();
-  auto put = [&](const gd::vec3& p, ImU32 col, const char* text) {
+  auto put = [&](const gd::vec3& p, ImU32 col, const char* text, float dy = 0) {
     float x = 0, y = 0;
-    if (r.project(p, x, y)) dl->AddText(ImVec2(x / scale_x + 9, y / scale_y - 8), col, text);
+    if (r.project(p, x, y)) dl->AddText(ImVec2(x / scale_x + 9, y / scale_y - 8 + dy), col, text);
   };
   auto col = [](const gd::rgb& c) { return IM_COL32(static_cast<int>(c[0] * 255), static_cast<int>(c[1] * 255), static_cast<int>(c[2] * 255), 255); };
   if (s.mode == gd::demo_mode::gimbal) {
@@ -384,6 +388,10 @@ void labels(const gd::renderer& r, const app& s, float scale_x, float scale_y) {
       std::snprintf(text, sizeof text, "key %zu", k);
       put(gd::rotate(gd::from_angles(s.keys[k], s.conv), gd::vec3{nose_radius + 0.05, 0, 0}), IM_COL32(240, 240, 240, 255), text);
     }
+    // Name the moving nose points; stacked (by method) so that nearby points stay readable.
+    for (const auto& d : in.dots)
+      for (int k = 0; k < gd::method_count; ++k)
+        if (d.second == method_color[k]) put(d.first, col(d.second), gd::method_name(static_cast<gd::method>(k)), 15.0f * static_cast<float>(k - 1));
   }
 }
 
@@ -515,6 +523,7 @@ int main(int argc, char** argv) {
     const float sx = win_w > 0 ? static_cast<float>(fb_w) / static_cast<float>(win_w) : 1.0f;
     const float sy = win_h > 0 ? static_cast<float>(fb_h) / static_cast<float>(win_h) : 1.0f;
 
+    const float panel_w = std::min(430.0f, std::max(260.0f, static_cast<float>(win_w) * 0.36f));
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
@@ -526,12 +535,11 @@ int main(int argc, char** argv) {
       }
       if (io.MouseWheel != 0.0f) s.cam.distance = std::min(30.0, std::max(3.0, s.cam.distance * std::pow(0.9, static_cast<double>(io.MouseWheel))));
     }
-    const float panel_w = std::min(430.0f, std::max(260.0f, static_cast<float>(win_w) * 0.36f));
     panel(s, panel_w, static_cast<float>(win_h), last_ms);
 
     gd::scene_input in = build_scene(s, fb_w, fb_h, static_cast<int>(panel_w * sx));
     renderer.draw(in);
-    labels(renderer, s, sx, sy);
+    labels(renderer, s, in, sx, sy);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
