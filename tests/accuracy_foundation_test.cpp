@@ -292,7 +292,7 @@ TYPED_TEST(AccuracyFoundation, MetricsDetectKnownBadResults) {
   {
     ref::error_stats naive;
     for (const auto& set : ref::to_quat_sets<T>(50))
-      if (set.name.rfind("exactly pi", 0) == 0)
+      if (set.name.find("exactly pi") != std::string::npos)
         for (const auto& c : set.cases) {
           const T w = std::sqrt(std::fmax(T(0), T(1) + c.m(0, 0) + c.m(1, 1) + c.m(2, 2))) / T(2);
           const orient::quat<T> q{w, (c.m(2, 1) - c.m(1, 2)) / (T(4) * w), (c.m(0, 2) - c.m(2, 0)) / (T(4) * w),

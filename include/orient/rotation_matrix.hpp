@@ -19,19 +19,23 @@
 
 namespace orient {
 
-/// The rotation matrix of q (formula in the header comment). The 2/|q|^2 factor makes it exact in
+/// The rotation matrix of q (formula in the header comment). The 1/|q|^2 factor makes it exact in
 /// real arithmetic for any non-zero q, so a q a few eps off unit length still gives an orthonormal
-/// matrix. Measured <= 3.5 eps per element for q unit to 2 eps (docs/accuracy.md).
+/// matrix. The diagonal is evaluated in the homogeneous form r00 = (w^2 + x^2 - y^2 - z^2) / |q|^2
+/// rather than 1 - s (y^2 + z^2), and the off-diagonal entries as (xy - wz) s with s = 2 / |q|^2
+/// applied once after the difference: fewer roundings are amplified by s ~ 2. Measured worst 1.65
+/// eps per element (the formula 1 - s (y^2 + z^2) with q pre-scaled by s measured 3.54 eps, GLM's
+/// 1 - 2 (y^2 + z^2) 2.2 eps for unit q and 8.6 eps for q 2 eps off unit), docs/accuracy.md.
 template <class T>
 constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
-  const T s = T(2) / norm_squared(q);
-  const T xs = q.x * s, ys = q.y * s, zs = q.z * s;
-  const T wx = q.w * xs, wy = q.w * ys, wz = q.w * zs;
-  const T xx = q.x * xs, xy = q.x * ys, xz = q.x * zs;
-  const T yy = q.y * ys, yz = q.y * zs, zz = q.z * zs;
-  return mat3<T>::from_rows(T(1) - (yy + zz), xy - wz, xz + wy,
-                            xy + wz, T(1) - (xx + zz), yz - wx,
-                            xz - wy, yz + wx, T(1) - (xx + yy));
+  const T ww = q.w * q.w, xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+  const T h = T(1) / ((ww + xx) + (yy + zz));
+  const T s = h + h;  // 2 / |q|^2, exact
+  const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+  const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+  return mat3<T>::from_rows(((ww + xx) - (yy + zz)) * h, (xy - wz) * s, (xz + wy) * s,
+                            (xy + wz) * s, ((ww + yy) - (xx + zz)) * h, (yz - wx) * s,
+                            (xz - wy) * s, (yz + wx) * s, ((ww + zz) - (xx + yy)) * h);
 }
 
 /// The homogeneous 4x4 rotation matrix of q: R(q) in the upper-left block, no translation.

@@ -362,7 +362,9 @@ struct exp_log_case {
 
 // ---- input sets -----------------------------------------------------------------------------------
 //
-// Every set is deterministic (seeded). `n` is the number of random samples; enumerated sets (exact
+// Every set is deterministic (seeded). Names start with "random:" (uniformly drawn inputs) or
+// "adversarial:" (chosen values: tiny angles, near and exactly 180 degrees, antipodal vectors, exact
+// half turns, ...), so the test log and the table say which is which. `n` is the number of random samples; enumerated sets (exact
 // half turns, coordinate axes) have their own size. Inputs are exact 113-bit values rounded once to T.
 
 namespace detail {
@@ -409,12 +411,12 @@ inline std::vector<case_set<orient::quat<T>>> unit_quat_sets(std::size_t n, std:
   std::vector<case_set<orient::quat<T>>> sets;
   const real e = eps_of<T>();
   {
-    case_set<orient::quat<T>> s{"random, rounded", {}};
+    case_set<orient::quat<T>> s{"random: uniform rotations, rounded", {}};
     for (std::size_t i = 0; i < n; ++i) s.cases.push_back(r.unit_quat_of<T>());
     sets.push_back(std::move(s));
   }
   {
-    case_set<orient::quat<T>> s{"random, -q (w < 0 half)", {}};
+    case_set<orient::quat<T>> s{"random: uniform rotations, -q (w < 0 half)", {}};
     for (std::size_t i = 0; i < n; ++i) {
       const orient::quat<T> q = r.unit_quat_of<T>();
       s.cases.push_back(q.w < T(0) ? q : -q);
@@ -422,12 +424,12 @@ inline std::vector<case_set<orient::quat<T>>> unit_quat_sets(std::size_t n, std:
     sets.push_back(std::move(s));
   }
   {
-    case_set<orient::quat<T>> s{"random, |q| off 1 by up to 2 eps", {}};
+    case_set<orient::quat<T>> s{"random: uniform, |q| off 1 by up to 2 eps", {}};
     for (std::size_t i = 0; i < n; ++i) s.cases.push_back(detail::quat_with_defect<T>(r, r.unit_quat(), 2.0, 2.0));
     sets.push_back(std::move(s));
   }
   {
-    case_set<orient::quat<T>> s{"angles 1e-12, 1e-10, 1e-8, +-q", {}};
+    case_set<orient::quat<T>> s{"adversarial: angles 1e-12, 1e-10, 1e-8, +-q", {}};
     const double angles[] = {1e-12, 1e-10, 1e-8};
     for (std::size_t i = 0; i < n; ++i) {
       const orient::quat<T> q = to<T>(rotation_by(r, real(angles[i % 3])));
@@ -436,7 +438,7 @@ inline std::vector<case_set<orient::quat<T>>> unit_quat_sets(std::size_t n, std:
     sets.push_back(std::move(s));
   }
   {
-    case_set<orient::quat<T>> s{"angles pi - 1e-12, pi - 4 eps, pi, +-q, |q| off by up to 2 eps", {}};
+    case_set<orient::quat<T>> s{"adversarial: angles pi - 1e-12, pi - 4 eps, pi, +-q, |q| off by up to 2 eps", {}};
     const real angles[] = {pi() - real(1e-12), pi() - 4 * e, pi()};
     for (std::size_t i = 0; i < n; ++i) {
       const orient::quat<T> q = detail::quat_with_defect<T>(r, rotation_by(r, angles[i % 3]), i % 2 ? 2.0 : 0.0, 2.0);
@@ -445,7 +447,7 @@ inline std::vector<case_set<orient::quat<T>>> unit_quat_sets(std::size_t n, std:
     sets.push_back(std::move(s));
   }
   {
-    case_set<orient::quat<T>> s{"24 cube rotations (axis quarter/half turns), +-q", {}};
+    case_set<orient::quat<T>> s{"adversarial: 24 cube rotations (axis quarter/half turns), +-q", {}};
     for (const mat3& m : detail::cube_rotations()) {
       const orient::quat<T> q = to<T>(to_quat(m));
       s.cases.push_back(q);
@@ -482,7 +484,7 @@ inline std::vector<case_set<rotate_case<T>>> rotate_sets(std::size_t n) {
       orient::vec3<T> v = to<T>(scale * r.unit_vec3());
       if (i % 4 == 3 && (q.x != T(0) || q.y != T(0) || q.z != T(0))) v = q.vec();  // along the axis
       c.cases.push_back(rotate_case<T>::make(q, v));
-      if (s.name.rfind("24 cube", 0) == 0)
+      if (s.name.find("24 cube") != std::string::npos)
         for (std::size_t k = 0; k < 3; ++k) {
           orient::vec3<T> axis{T(0), T(0), T(0)};
           axis[k] = T(1);
@@ -505,18 +507,18 @@ inline std::vector<case_set<to_quat_case<T>>> to_quat_sets(std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) s.cases.push_back(to_quat_case<T>::make(to<T>(to_mat3(angle_of(i)))));
     out.push_back(std::move(s));
   };
-  add("random, rounded", [&](std::size_t) { return r.unit_quat(); });
-  add("angles 1e-12, 1e-10, 1e-8", [&](std::size_t i) {
+  add("random: uniform rotations, rounded", [&](std::size_t) { return r.unit_quat(); });
+  add("adversarial: angles 1e-12, 1e-10, 1e-8", [&](std::size_t i) {
     const double a[] = {1e-12, 1e-10, 1e-8};
     return rotation_by(r, real(a[i % 3]));
   });
-  add("angles pi - 1e-12, pi - 4 eps, pi - 1e-6", [&](std::size_t i) {
+  add("adversarial: angles pi - 1e-12, pi - 4 eps, pi - 1e-6", [&](std::size_t i) {
     const real a[] = {pi() - real(1e-12), pi() - 4 * e, pi() - real(1e-6)};
     return rotation_by(r, a[i % 3]);
   });
-  add("exactly pi, random axis (rounded matrix)", [&](std::size_t) { return rotation_by(r, pi()); });
+  add("adversarial: exactly pi, random axis (rounded matrix)", [&](std::size_t) { return rotation_by(r, pi()); });
   {
-    case_set<to_quat_case<T>> s{"24 cube rotations (exact, incl. axis half turns)", {}};
+    case_set<to_quat_case<T>> s{"adversarial: 24 cube rotations (exact, incl. axis half turns)", {}};
     for (const mat3& m : detail::cube_rotations()) s.cases.push_back(to_quat_case<T>::make(to<T>(m)));
     out.push_back(std::move(s));
   }
@@ -542,20 +544,20 @@ inline std::vector<case_set<two_vectors_case<T>>> two_vectors_sets(std::size_t n
     out.push_back(std::move(s));
   };
   {
-    case_set<two_vectors_case<T>> s{"random", {}};
+    case_set<two_vectors_case<T>> s{"random: uniform directions", {}};
     for (std::size_t i = 0; i < n; ++i) s.cases.push_back(two_vectors_case<T>::make(r.unit_vec3_of<T>(), r.unit_vec3_of<T>()));
     out.push_back(std::move(s));
   }
-  add_apart("nearly parallel: 1e-14 .. 1e-4 rad and 2 eps apart", [&](std::size_t i) {
+  add_apart("adversarial: nearly parallel: 1e-14 .. 1e-4 rad and 2 eps apart", [&](std::size_t i) {
     const real a[] = {real(1e-14), real(1e-12), real(1e-10), real(1e-8), real(1e-6), real(1e-4), 2 * e};
     return a[i % 7];
   }, false);
-  add_apart("nearly antipodal: pi - (1e-14 .. 1e-4) and pi - 2 eps", [&](std::size_t i) {
+  add_apart("adversarial: nearly antipodal: pi - (1e-14 .. 1e-4) and pi - 2 eps", [&](std::size_t i) {
     const real a[] = {real(1e-14), real(1e-12), real(1e-10), real(1e-8), real(1e-6), real(1e-4), 2 * e};
     return a[i % 7];
   }, true);
   {
-    case_set<two_vectors_case<T>> s{"exactly antipodal b = -a, and a = b", {}};
+    case_set<two_vectors_case<T>> s{"adversarial: exactly antipodal b = -a, and a = b", {}};
     for (std::size_t i = 0; i < n; ++i) {
       const orient::vec3<T> a = r.unit_vec3_of<T>();
       s.cases.push_back(two_vectors_case<T>::make(a, i % 8 == 7 ? a : -a));
@@ -563,7 +565,7 @@ inline std::vector<case_set<two_vectors_case<T>>> two_vectors_sets(std::size_t n
     out.push_back(std::move(s));
   }
   {
-    case_set<two_vectors_case<T>> s{"coordinate axes +-e_i to +-e_j (exact)", {}};
+    case_set<two_vectors_case<T>> s{"adversarial: coordinate axes +-e_i to +-e_j (exact)", {}};
     for (std::size_t i = 0; i < 6; ++i)
       for (std::size_t j = 0; j < 6; ++j) {
         orient::vec3<T> a{T(0), T(0), T(0)}, b{T(0), T(0), T(0)};
@@ -587,20 +589,20 @@ inline std::vector<case_set<to_rotation_vector_case<T>>> to_rotation_vector_sets
     for (std::size_t i = 0; i < n; ++i) s.cases.push_back(to_rotation_vector_case<T>::make(quat_of(i)));
     out.push_back(std::move(s));
   };
-  add("random rotations, +-q", [&](std::size_t i) {
+  add("random: uniform rotations, +-q", [&](std::size_t i) {
     const orient::quat<T> q = r.unit_quat_of<T>();
     return i % 2 ? -q : q;
   });
-  add("angles log-uniform in [1e-10, pi], +-q, |q| off by up to 2 eps", [&](std::size_t i) {
+  add("random: angles log-uniform in [1e-10, pi], +-q, |q| off by up to 2 eps", [&](std::size_t i) {
     const orient::quat<T> q = detail::quat_with_defect<T>(r, rotation_by(r, detail::log_uniform(r, 1e-10, 3.14159)), 2.0, 2.0);
     return i % 2 ? -q : q;
   });
-  add("angles 1e-10, 1e-8, 1e-6, +-q", [&](std::size_t i) {
+  add("adversarial: angles 1e-10, 1e-8, 1e-6, +-q", [&](std::size_t i) {
     const double a[] = {1e-10, 1e-8, 1e-6};
     const orient::quat<T> q = to<T>(rotation_by(r, real(a[i % 3])));
     return (i / 3) % 2 ? -q : q;
   });
-  add("angles pi - 1e-6, pi - 4 eps, pi, +-q", [&](std::size_t i) {
+  add("adversarial: angles pi - 1e-6, pi - 4 eps, pi, +-q", [&](std::size_t i) {
     const real a[] = {pi() - real(1e-6), pi() - 4 * e, pi()};
     const orient::quat<T> q = to<T>(rotation_by(r, a[i % 3]));
     return (i / 3) % 2 ? -q : q;
@@ -620,13 +622,13 @@ inline std::vector<case_set<from_rotation_vector_case<T>>> from_rotation_vector_
       s.cases.push_back(from_rotation_vector_case<T>::make(to<T>(angle_of(i) * r.unit_vec3())));
     out.push_back(std::move(s));
   };
-  add("angles log-uniform in [1e-10, pi]", [&](std::size_t) { return detail::log_uniform(r, 1e-10, 3.14159); });
-  add("angles uniform in [0.1, pi]", [&](std::size_t) { return real(r.uniform(0.1, 3.14159)); });
-  add("angles 1e-10, 1e-8, 1e-4", [&](std::size_t i) {
+  add("random: angles log-uniform in [1e-10, pi]", [&](std::size_t) { return detail::log_uniform(r, 1e-10, 3.14159); });
+  add("random: angles uniform in [0.1, pi]", [&](std::size_t) { return real(r.uniform(0.1, 3.14159)); });
+  add("adversarial: angles 1e-10, 1e-8, 1e-4", [&](std::size_t i) {
     const double a[] = {1e-10, 1e-8, 1e-4};
     return real(a[i % 3]);
   });
-  add("angles pi - 1e-6, pi - 4 eps, pi", [&](std::size_t i) {
+  add("adversarial: angles pi - 1e-6, pi - 4 eps, pi", [&](std::size_t i) {
     const real a[] = {pi() - real(1e-6), pi() - 4 * e, pi()};
     return a[i % 3];
   });
@@ -652,16 +654,16 @@ inline std::vector<case_set<angle_between_case<T>>> angle_between_sets(std::size
   };
   const quat identity{real(1), real(0), real(0), real(0)};
   const quat x_half_turn{real(0), real(1), real(0), real(0)};
-  add("random base, angles log-uniform in [1e-8, pi], +-p", [&](std::size_t) { return r.unit_quat(); },
+  add("random: base uniform, angles log-uniform in [1e-8, pi], +-p", [&](std::size_t) { return r.unit_quat(); },
       [&](std::size_t) { return detail::log_uniform(r, 1e-8, 3.14159); });
-  add("random pairs", [&](std::size_t) { return r.unit_quat(); }, [&](std::size_t) { return real(r.uniform(0.0, 3.14159)); });
-  add("base identity or x half turn (exact), angles 1e-8, 1e-6, 1e-4, +-p",
+  add("random: independent uniform pairs", [&](std::size_t) { return r.unit_quat(); }, [&](std::size_t) { return real(r.uniform(0.0, 3.14159)); });
+  add("adversarial: base identity or x half turn (exact), angles 1e-8, 1e-6, 1e-4, +-p",
       [&](std::size_t i) { return (i / 2) % 2 ? x_half_turn : identity; },
       [&](std::size_t i) {
         const double a[] = {1e-8, 1e-6, 1e-4};
         return real(a[i % 3]);
       });
-  add("random base, angles pi - 1e-8, pi - 1e-4, pi, +-p", [&](std::size_t) { return r.unit_quat(); },
+  add("adversarial: random base, angles pi - 1e-8, pi - 1e-4, pi, +-p", [&](std::size_t) { return r.unit_quat(); },
       [&](std::size_t i) {
         const double d[] = {1e-8, 1e-4, 0.0};
         return pi() - real(d[i % 3]);
@@ -680,8 +682,8 @@ inline std::vector<case_set<from_axis_angle_case<T>>> from_axis_angle_sets(std::
       s.cases.push_back(from_axis_angle_case<T>::make(r.unit_vec3_of<T>(), static_cast<T>(angle_of(i))));
     out.push_back(std::move(s));
   };
-  add("angles uniform in [-2 pi, 2 pi]", [&](std::size_t) { return r.uniform(-6.28, 6.28); });
-  add("angles 1e-10, 1e-8, 1e-4, and pi, pi - 1e-6 (rounded)", [&](std::size_t i) {
+  add("random: angles uniform in [-2 pi, 2 pi]", [&](std::size_t) { return r.uniform(-6.28, 6.28); });
+  add("adversarial: angles 1e-10, 1e-8, 1e-4, and pi, pi - 1e-6 (rounded)", [&](std::size_t i) {
     const double a[] = {1e-10, 1e-8, 1e-4, 3.141592653589793, 3.141591653589793};
     return a[i % 5];
   });
@@ -694,7 +696,7 @@ inline std::vector<case_set<normalize_case<T>>> normalize_sets(std::size_t n) {
   rng r(81);
   std::vector<case_set<normalize_case<T>>> out;
   {
-    case_set<normalize_case<T>> s{"random direction, length 2^[-20, 20]", {}};
+    case_set<normalize_case<T>> s{"random: direction uniform, length 2^[-20, 20]", {}};
     for (std::size_t i = 0; i < n; ++i) {
       const real scale = real(std::exp2(r.uniform(-20.0, 20.0)));
       s.cases.push_back(normalize_case<T>::make(to<T>(scale * r.unit_quat())));
@@ -702,7 +704,7 @@ inline std::vector<case_set<normalize_case<T>>> normalize_sets(std::size_t n) {
     out.push_back(std::move(s));
   }
   {
-    case_set<normalize_case<T>> s{"unit to 2 eps (re-normalising)", {}};
+    case_set<normalize_case<T>> s{"random: unit to 2 eps (re-normalising)", {}};
     for (std::size_t i = 0; i < n; ++i) s.cases.push_back(normalize_case<T>::make(detail::quat_with_defect<T>(r, r.unit_quat(), 2.0, 2.0)));
     out.push_back(std::move(s));
   }
@@ -716,7 +718,7 @@ inline std::vector<case_set<nearest_case<T>>> nearest_sets(std::size_t n) {
   rng r(91);
   std::vector<case_set<nearest_case<T>>> out;
   const std::pair<double, const char*> noise[] = {
-      {0.0, "rotation rounded to T (no noise)"}, {1e-6, "noise sigma = 1e-6"}, {1e-3, "noise sigma = 1e-3"}, {1e-1, "noise sigma = 0.1"}};
+      {0.0, "random: rotation rounded to T (no noise)"}, {1e-6, "random: noise sigma = 1e-6"}, {1e-3, "random: noise sigma = 1e-3"}, {1e-1, "random: noise sigma = 0.1"}};
   for (const auto& [sigma, name] : noise) {
     case_set<nearest_case<T>> s{name, {}};
     for (std::size_t i = 0; i < n; ++i) {
@@ -729,7 +731,7 @@ inline std::vector<case_set<nearest_case<T>>> nearest_sets(std::size_t n) {
     out.push_back(std::move(s));
   }
   {
-    case_set<nearest_case<T>> s{"uniform scale 2.5 and 1e-3 of a rotation", {}};
+    case_set<nearest_case<T>> s{"random: uniform scale 2.5 and 1e-3 of a rotation", {}};
     for (std::size_t i = 0; i < n; ++i) {
       const mat3 m = to_mat3(r.unit_quat());
       mat3 scaled;
@@ -763,9 +765,9 @@ inline std::vector<case_set<decompose_case<T>>> decompose_sets(std::size_t n) {
     }
     out.push_back(std::move(s));
   };
-  add("random rotation, scales log-uniform in [1e-3, 1e3]", [&](std::size_t) { return r.unit_quat(); },
+  add("random: rotation uniform, scales log-uniform in [1e-3, 1e3]", [&](std::size_t) { return r.unit_quat(); },
       [&](std::size_t) { return vec3{detail::log_uniform(r, 1e-3, 1e3), detail::log_uniform(r, 1e-3, 1e3), detail::log_uniform(r, 1e-3, 1e3)}; });
-  add("exactly pi rotations, unit and uniform scale", [&](std::size_t) { return rotation_by(r, pi()); },
+  add("adversarial: exactly pi rotations, unit and uniform scale", [&](std::size_t) { return rotation_by(r, pi()); },
       [&](std::size_t i) {
         const real k = i % 2 ? real(1) : real(7.5);
         return vec3{k, k, k};
@@ -786,8 +788,8 @@ inline std::vector<case_set<exp_log_case<T>>> exp_log_sets(std::size_t n) {
     }
     out.push_back(std::move(s));
   };
-  add("random unit, both signs", [&](std::size_t) { return r.unit_quat_of<T>(); });
-  add("angles log-uniform in [1e-10, pi], both signs", [&](std::size_t i) {
+  add("random: uniform unit, both signs", [&](std::size_t) { return r.unit_quat_of<T>(); });
+  add("random: angles log-uniform in [1e-10, pi], both signs", [&](std::size_t i) {
     const orient::quat<T> q = to<T>(rotation_by(r, detail::log_uniform(r, 1e-10, 3.14159)));
     return i % 2 ? -q : q;
   });
