@@ -8,6 +8,10 @@
 // a finite-difference step, and each says why. Measured maxima are printed for docs/interpolation.md.
 #include <gtest/gtest.h>
 
+#define GLM_ENABLE_EXPERIMENTAL
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/quaternion.hpp>
+
 #include <orient/orient.hpp>
 
 #include <algorithm>
@@ -265,6 +269,249 @@ TYPED_TEST(Curves, BezierSegmentEndpointsAreExactAndTwoKeysGiveSlerp) {
       // Six slerps of points on one great circle: each within 2.5 eps, errors partly cancel: 10 eps.
       EXPECT_LE(ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate(t)), want)), 10.0);
     }
+  }
+}
+
+// ---- C2 curve specifics ----------------------------------------------------------------------------
+
+TYPED_TEST(Curves, BsplineAngularAccelerationIsContinuousAndMatchesFiniteDifferences) {
+  using T = TypeParam;
+  ref::rng r(208);
+  const T h = static_cast<T>(std::cbrt(eps<T>()));
+  for (const bool uniform : {true, false}) {
+    const key_set<T> k = random_keys<T>(r, 8, uniform);
+    const auto c = orient::cumulative_bspline<T>::interpolate(k.times, k.keys);
+    ASSERT_TRUE(c.valid());
+    EXPECT_TRUE(c.converged()) << c.residual();
+    double jump = 0, fd = 0, scale = 0;
+    for (std::size_t i = 0; i + 1 < k.keys.size(); ++i) scale = std::max(scale, vnorm(c.body_angular_acceleration_in(i, k.times[i])));
+    for (std::size_t i = 1; i + 1 < k.keys.size(); ++i) {
+      const auto left = c.body_angular_acceleration_in(i - 1, k.times[i]);
+      const auto right = c.body_angular_acceleration_in(i, k.times[i]);
+      jump = std::max(jump, vnorm(left - right) / scale / eps<T>());
+    }
+    for (std::size_t i = 0; i + 1 < k.keys.size(); ++i)
+      for (const double f : {0.2, 0.5, 0.7}) {
+        const T t = k.times[i] + static_cast<T>(f) * (k.times[i + 1] - k.times[i]);
+        // The body acceleration is the time derivative of the body angular velocity.
+        const auto d = (c.body_angular_velocity_in(i, t + h) - c.body_angular_velocity_in(i, t - h)) / (T(2) * h);
+        fd = std::max(fd, vnorm(d - c.body_angular_acceleration_in(i, t)) / scale);
+      }
+    // Natural end conditions: zero angular acceleration at both ends (Newton's residual ~ eps / gap^2).
+    const double end0 = vnorm(c.angular_acceleration(k.times.front())) / scale / eps<T>();
+    const double end1 = vnorm(c.angular_acceleration(k.times.back())) / scale / eps<T>();
+    std::printf("[cumulative_bspline %s %s] acceleration jump at keys %.1f eps, vs finite differences %.2g, ends %.1f %.1f eps "
+                "(relative to max |alpha|), %d Newton iterations\n",
+                type_name<T>(), uniform ? "uniform" : "non-uniform", jump, fd, end0, end1, c.iterations());
+    // C2: the one-sided accelerations at a knot come from different spans' basis derivatives and
+    // products; exactly equal in real arithmetic, ~10-100 eps apart in floating point.
+    EXPECT_LE(jump, 1000.0);
+    EXPECT_LE(fd, 100 * std::pow(eps<T>(), 2.0 / 3.0));  // as for the velocity (central differences)
+    EXPECT_LE(end0, 1000.0);
+    EXPECT_LE(end1, 1000.0);
+  }
+}
+
+TYPED_TEST(Curves, C1CurvesHaveAccelerationJumpsTheC2CurveDoesNot) {
+  using T = TypeParam;
+  if constexpr (std::is_same_v<T, double>) {
+    // A documented contrast, not a defect: Bézier and squad splines are C1; their angular acceleration
+    // (finite differences of the analytic velocity on each side of a key) jumps by O(1).
+    ref::rng r(209);
+    const key_set<T> k = random_keys<T>(r, 6, true);
+    const T h = T(1e-5);
+    const orient::bezier_spline<T> bz(k.times, k.keys);
+    const orient::squad_spline<T> sq(k.times, k.keys);
+    const auto bs = orient::cumulative_bspline<T>::interpolate(k.times, k.keys);
+    const auto acc_jump = [&](const auto& c, std::size_t i) {
+      const auto left = (c.body_angular_velocity_in(i - 1, k.times[i]) - c.body_angular_velocity_in(i - 1, k.times[i] - h)) / h;
+      const auto right = (c.body_angular_velocity_in(i, k.times[i] + h) - c.body_angular_velocity_in(i, k.times[i])) / h;
+      return vnorm(left - right);
+    };
+    for (std::size_t i = 1; i + 1 < k.keys.size(); ++i) {
+      EXPECT_GT(acc_jump(bz, i), 1e-2);
+      EXPECT_GT(acc_jump(sq, i), 1e-2);
+      EXPECT_LT(acc_jump(bs, i), 1e-3);  // one-sided differences: O(h) = 1e-5 x |jerk|
+    }
+  }
+}
+
+TYPED_TEST(Curves, UniformBsplineMatchesKimKimShinClosedForm) {
+  using T = TypeParam;
+  ref::rng r(210);
+  std::vector<orient::quat<T>> ctrl;
+  for (int i = 0; i < 6; ++i) ctrl.push_back(r.unit_quat_of<T>());
+  const auto c = orient::cumulative_bspline<T>::uniform(ctrl, T(0), T(1));
+  ASSERT_TRUE(c.valid());
+  ASSERT_EQ(c.segment_count(), 3u);
+  double worst = 0;
+  for (std::size_t seg = 0; seg < 3; ++seg)
+    for (const T u : {T(0), T(0.25), T(0.5), T(0.9)}) {
+      // q(u) = p_i Exp(B1 d_{i+1}) Exp(B2 d_{i+2}) Exp(B3 d_{i+3}), ALGORITHMS.md section 4.
+      const T b1 = (T(5) + T(3) * u - T(3) * u * u + u * u * u) / T(6);
+      const T b2 = (T(1) + T(3) * u + T(3) * u * u - T(2) * u * u * u) / T(6);
+      const T b3 = u * u * u / T(6);
+      const auto d = [&](std::size_t j) { return orient::to_rotation_vector(orient::conjugate(ctrl[j - 1]) * ctrl[j]); };
+      const orient::quat<T> want = ctrl[seg] * orient::from_rotation_vector(b1 * d(seg + 1)) *
+                                   orient::from_rotation_vector(b2 * d(seg + 2)) * orient::from_rotation_vector(b3 * d(seg + 3));
+      worst = std::max(worst, ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate(static_cast<T>(seg) + u)), ref::from(want))));
+    }
+  // Two evaluations of the same product with differently rounded basis values: a few eps each.
+  EXPECT_LE(worst, 16.0);
+  // Sign of control points is irrelevant (canonical logarithms).
+  std::vector<orient::quat<T>> flipped = ctrl;
+  flipped[2] = -flipped[2];
+  flipped[5] = -flipped[5];
+  const auto cf = orient::cumulative_bspline<T>::uniform(flipped, T(0), T(1));
+  for (const T t : {T(0), T(0.7), T(1.5), T(2.99)}) EXPECT_TRUE(same_up_to_sign(c.evaluate(t), cf.evaluate(t)));
+}
+
+// ---- evaluation outside the range, invalid input ---------------------------------------------------------
+
+TYPED_TEST(Curves, OutsideTheKeyRangeEvaluationIsClampedAndBadInputIsReported) {
+  using T = TypeParam;
+  ref::rng r(211);
+  const key_set<T> k = random_keys<T>(r, 5, false);
+  for_each_curve(k, [&](const auto& c, const char* name) {
+    EXPECT_EQ(c.evaluate(k.times.front() - T(3)), c.evaluate(k.times.front())) << name;
+    EXPECT_EQ(c.evaluate(k.times.back() + T(3)), c.evaluate(k.times.back())) << name;
+  });
+  key_set<T> bad = k;
+  bad.times[2] = bad.times[1];  // not strictly increasing
+  for_each_curve(bad, [&](const auto& c, const char* name) {
+    EXPECT_FALSE(c.valid()) << name;
+    EXPECT_TRUE(std::isnan(c.evaluate(T(0.5)).w)) << name;
+  });
+  key_set<T> one{{T(0)}, {k.keys[0]}};
+  for_each_curve(one, [&](const auto& c, const char* name) { EXPECT_FALSE(c.valid()) << name; });
+}
+
+// ---- arc length ----------------------------------------------------------------------------------------
+
+TYPED_TEST(Curves, ArcLengthReparametrisationHasUnitSpeed) {
+  using T = TypeParam;
+  ref::rng r(212);
+  const key_set<T> k = random_keys<T>(r, 6, false);
+  for_each_curve(k, [&](const auto& c, const char* name) {
+    const orient::arc_length_parametrization<std::decay_t<decltype(c)>> a(c);
+    const T total = a.total_length();
+    // Reference length: the sum of rotation angles over many small steps (chords), in 113 bits; chord
+    // vs arc differs by O(step^2) relative, ~2e-7 at 5000 steps for these curves.
+    ref::real chords = 0;
+    const int steps = 5000;
+    ref::quat prev = ref::from(c.evaluate(k.times.front()));
+    for (int s = 1; s <= steps; ++s) {
+      const T t = k.times.front() + (k.times.back() - k.times.front()) * static_cast<T>(s) / static_cast<T>(steps);
+      const ref::quat cur = ref::from(c.evaluate(t));
+      chords += ref::rotation_angle(prev, cur);
+      prev = cur;
+    }
+    const double length_err = std::abs(static_cast<double>(chords) / to_d(total) - 1);
+    // Unit speed follows from (1) s'(t) = sigma(t) and (2) t(s) inverting s(t). (1) by central
+    // differences of length_at (smooth in t, unlike t(s), which is steep where the curve is slow);
+    // (2) directly. (3) the reparametrised curve turns by ds over a small step ds.
+    double deriv_err = 0, inverse_err = 0, step_err = 0;
+    const T h = static_cast<T>(std::cbrt(eps<T>()));
+    const T ds = total * T(1e-4);
+    for (int j = 1; j < 40; ++j) {
+      const T s = total * static_cast<T>(j) / T(40);
+      const T t = a.parameter_at(s);
+      const T sigma = orient::norm(c.angular_velocity(t));
+      const T dsdt = (a.length_at(t + h) - a.length_at(t - h)) / (T(2) * h);
+      deriv_err = std::max(deriv_err, to_d(std::abs(dsdt - sigma) / std::fmax(sigma, T(1))));
+      inverse_err = std::max(inverse_err, to_d(std::abs(a.length_at(t) - s)) / to_d(total) / eps<T>());
+      const T turned = orient::angle_between(a.evaluate(s), a.evaluate(s + ds));
+      step_err = std::max(step_err, to_d(std::abs(turned / ds - T(1))));
+    }
+    std::printf("[%s %s] arc length %.6g rad: vs chord sum %.2g relative; s'(t) - sigma %.2g; s(t(s)) - s %.1f eps; "
+                "angle/ds - 1 %.2g\n", name, type_name<T>(), to_d(total), length_err, deriv_err, inverse_err, step_err);
+    // Chord sum: 2e-7 from the chords, plus float's rounding of the 5000 sampled points: 1e-4 float.
+    EXPECT_LE(length_err, (std::is_same_v<T, float> ? 1e-4 : 1e-6)) << name;
+    // Central differences: eps^(2/3) relative, x100.
+    EXPECT_LE(deriv_err, 100 * std::pow(eps<T>(), 2.0 / 3.0)) << name;
+    // Newton stops within 2 eps of the target length; the quadrature adds its rounding: 16 eps.
+    EXPECT_LE(inverse_err, 16.0) << name;
+    // The composition: over ds = 1e-4 of the total the chord is shorter than the arc by (ds kappa)^2 / 24
+    // relative; near-stops of these random curves have geodesic curvature kappa up to ~50 rad^-1 (measured
+    // 1.6e-3 at ds = 1e-3 total), so <= 2e-5: 1e-4. In float the two evaluated points carry ~2 eps of
+    // rounding each, i.e. 4 eps / ds ~ 1.3e-3 relative: 3e-3.
+    EXPECT_LE(step_err, (std::is_same_v<T, float> ? 3e-3 : 1e-4)) << name;
+    EXPECT_EQ(a.parameter_at(T(0)), k.times.front());
+    EXPECT_EQ(a.parameter_at(total * T(2)), k.times.back());
+  });
+}
+
+// ---- squad and GLM ---------------------------------------------------------------------------------------
+
+TYPED_TEST(Curves, SquadIntermediateOfConstantAngularVelocityKeysIsTheKeyItself) {
+  using T = TypeParam;
+  ref::rng r(213);
+  for (int i = 0; i < 20; ++i) {
+    const ref::quat q0 = r.unit_quat();
+    const ref::quat step = ref::rotation_by(r, ref::real(r.uniform(0.1, 1.5)));
+    const orient::quat<T> a = ref::to<T>(q0), b = ref::to<T>(q0 * step), c = ref::to<T>(q0 * step * step);
+    const orient::quat<T> s = orient::squad_intermediate(a, b, -c);  // sign of a neighbour is irrelevant
+    // Log(b* a) + Log(b* c) cancels up to the keys' rounding (1 eps each, amplified by Log): 8 eps.
+    EXPECT_LE(ref::in_eps<T>(ref::rotation_angle(ref::from(s), ref::from(b))), 8.0);
+    EXPECT_LE(ref::in_eps<T>(ref::unit_defect(ref::from(s))), 2.0);
+    if constexpr (!std::is_same_v<T, long double>) {
+      // GLM 0.9.9.8: intermediate() = exp(-(log(next q^-1) + log(prev q^-1))/4) q, and GLM's exp of the
+      // zero quaternion is 0 (not 1), so it returns the zero quaternion exactly (PEERS.md).
+      using G = glm::qua<T, glm::defaultp>;
+      const G ga(a.w, a.x, a.y, a.z), gb(b.w, b.x, b.y, b.z), gc(c.w, c.x, c.y, c.z);
+      const G gs = glm::intermediate(ga, gb, gc);
+      const T glm_norm = glm::length(gs);
+      if (i == 0) std::printf("[glm::intermediate %s] constant angular velocity keys: |result| = %g\n", type_name<T>(), to_d(glm_norm));
+      // Rounding of the keys leaves a log sum of ~eps, whose GLM exp is ~eps-sized: far from unit.
+      EXPECT_LT(glm_norm, T(0.5));
+    }
+  }
+}
+
+TYPED_TEST(Curves, SquadIsSignInvariantWhereGlmSquadIsNot) {
+  using T = TypeParam;
+  ref::rng r(214);
+  double glm_worst_mixed = 0, glm_worst_aligned = 0, orient_mixed = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const key_set<T> k = random_keys<T>(r, 4, true);
+    const std::vector<orient::quat<T>> q = orient::detail::align_hemispheres(k.keys);
+    const orient::quat<T> s1 = orient::squad_intermediate(q[0], q[1], q[2]);
+    const orient::quat<T> s2 = orient::squad_intermediate(q[1], q[2], q[3]);
+    // Mixed signs: the second key negated (the same rotation).
+    const orient::quat<T> q2m = -q[2];
+    for (const T h : {T(0.2), T(0.5), T(0.8)}) {
+      const orient::quat<T> want = orient::squad(q[1], q[2], s1, s2, h);
+      orient_mixed = std::max(orient_mixed, to_d(orient::angle_between(orient::squad(q[1], q2m, s1, -s2, h), want)));
+      if constexpr (!std::is_same_v<T, long double>) {
+        using G = glm::qua<T, glm::defaultp>;
+        const auto g = [](const orient::quat<T>& x) { return G(x.w, x.x, x.y, x.z); };
+        const auto back = [](const G& x) { return orient::quat<T>{x.w, x.x, x.y, x.z}; };
+        glm_worst_aligned = std::max(glm_worst_aligned, to_d(orient::angle_between(back(glm::squad(g(q[1]), g(q[2]), g(s1), g(s2), h)), want)));
+        glm_worst_mixed = std::max(glm_worst_mixed, to_d(orient::angle_between(back(glm::squad(g(q[1]), g(q2m), g(s1), g(s2), h)), want)));
+      }
+    }
+  }
+  std::printf("[squad %s] mixed-sign keys: orient %.2g rad; glm::squad aligned %.2g rad, mixed %.3g rad\n", type_name<T>(),
+              orient_mixed, glm_worst_aligned, glm_worst_mixed);
+  // orient: every slerp is shortest-arc and exactly odd in its inputs: the same rotation bit for bit.
+  EXPECT_EQ(orient_mixed, 0.0);
+  if constexpr (!std::is_same_v<T, long double>) {
+    EXPECT_LE(glm_worst_aligned, 64 * eps<T>());  // GLM agrees when the caller aligned the keys
+    EXPECT_GT(glm_worst_mixed, 1.0);              // and takes the long way round when not (PEERS.md)
+  }
+}
+
+TYPED_TEST(Curves, SquadSplineWithUniformTimesUsesShoemakesIntermediates) {
+  using T = TypeParam;
+  ref::rng r(215);
+  const key_set<T> k = random_keys<T>(r, 6, true);
+  const orient::squad_spline<T> c(k.times, k.keys);
+  const std::vector<orient::quat<T>> q = orient::detail::align_hemispheres(k.keys);
+  for (std::size_t i = 1; i + 1 < q.size(); ++i) {
+    const orient::quat<T> s = orient::squad_intermediate(q[i - 1], q[i], q[i + 1]);
+    // Equal gaps: both one-sided control points reduce to Shoemake's; different rounding paths: 16 eps.
+    EXPECT_LE(ref::in_eps<T>(ref::rotation_angle(ref::from(c.control_after(i)), ref::from(s))), 16.0);
+    EXPECT_LE(ref::in_eps<T>(ref::rotation_angle(ref::from(c.control_before(i)), ref::from(s))), 16.0);
   }
 }
 

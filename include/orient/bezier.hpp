@@ -125,6 +125,7 @@ inline shoemake_controls<T> shoemake_control_points(const quat<T>& prev, const q
 template <class T>
 class bezier_spline {
  public:
+  using value_type = T;
   bezier_spline() = default;
 
   /// Keys at times 0, 1, 2, ...

@@ -49,6 +49,7 @@ namespace orient {
 template <class T>
 class cumulative_bspline {
  public:
+  using value_type = T;
   /// Value, body angular velocity and body angular acceleration at one time.
   struct state {
     quat<T> q;

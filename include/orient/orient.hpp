@@ -17,3 +17,4 @@
 #include "bezier.hpp"
 #include "squad.hpp"
 #include "bspline.hpp"
+#include "arc_length.hpp"

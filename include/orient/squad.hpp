@@ -67,6 +67,7 @@ inline quat<T> squad_intermediate(const quat<T>& prev, const quat<T>& q, const q
 template <class T>
 class squad_spline {
  public:
+  using value_type = T;
   squad_spline() = default;
   explicit squad_spline(const std::vector<quat<T>>& keys) : squad_spline(default_times(keys.size()), keys) {}
 
