@@ -36,8 +36,9 @@ constexpr T rad_to_deg(T radians) noexcept {
 }
 
 /// The angle congruent to x (mod 2 pi) in [-pi, pi]: x - 2 pi round(x / 2 pi), with 2 pi split in a
-/// high and a low part (Cody & Waite) so that the reduction adds no more than about one ulp of the
-/// result for |x| up to a few thousand turns. wrap_angle(x) == x exactly when |x| <= pi.
+/// high and a low part (Cody & Waite) and the high product fused (fma), so the reduction adds no
+/// more than about one ulp of the result for |x| up to many thousand turns. wrap_angle(x) == x
+/// exactly when |x| <= pi (the T-rounded pi).
 template <class T>
 inline T wrap_angle(T x) noexcept {
   ORIENT_REQUIRE_FLOATING_POINT(T);
@@ -46,7 +47,7 @@ inline T wrap_angle(T x) noexcept {
   constexpr T two_pi_lo = static_cast<T>(two_pi_ld - static_cast<long double>(two_pi_hi));
   if (std::abs(x) <= pi_v<T>) return x;
   const T k = std::nearbyint(x / two_pi_hi);
-  T r = (x - k * two_pi_hi) - k * two_pi_lo;
+  T r = std::fma(-k, two_pi_hi, x) - k * two_pi_lo;
   // Rounding can leave r a hair outside [-pi, pi] when x is an odd multiple of pi.
   if (r > pi_v<T>) r = pi_v<T>;
   if (r < -pi_v<T>) r = -pi_v<T>;

@@ -500,20 +500,59 @@ inline euler_decomposition<T> to_euler_ex(const mat3<T>& m, const euler_order& o
 
 namespace detail {
 
-/// x + 2 pi n with n the integer that brings it nearest to p (|result - p| <= pi); exact when n = 0.
+/// 2 pi as hi + lo (lo = the rounding error of hi, to long double precision).
+template <class T>
+struct two_pi_parts {
+  static constexpr long double exact = 6.283185307179586476925286766559005768L;
+  static constexpr T hi = static_cast<T>(exact);
+  static constexpr T lo = static_cast<T>(exact - static_cast<long double>(hi));
+};
+
+/// x + 2 pi n with n the integer that brings it nearest to p (|result - p| <= pi, up to rounding);
+/// exact when n = 0, else one rounding of the result (fma) plus n * 2e-19 relative.
 template <class T>
 inline T unwrap_near(T x, T p) noexcept {
-  constexpr long double two_pi_ld = 6.283185307179586476925286766559005768L;
-  constexpr T two_pi_hi = static_cast<T>(two_pi_ld);
-  constexpr T two_pi_lo = static_cast<T>(two_pi_ld - static_cast<long double>(two_pi_hi));
-  const T n = std::nearbyint((p - x) / two_pi_hi);
+  const T n = std::nearbyint((p - x) / two_pi_parts<T>::hi);
   if (n == T(0)) return x;
-  return (x + n * two_pi_hi) + n * two_pi_lo;
+  return std::fma(n, two_pi_parts<T>::hi, x + n * two_pi_parts<T>::lo);
+}
+
+/// Knuth's TwoSum: a + b = s + err exactly (round to nearest, no overflow).
+template <class T>
+inline T two_sum(T a, T b, T& err) noexcept {
+  const T s = a + b;
+  const T bb = s - a;
+  err = (a - (s - bb)) + (b - bb);
+  return s;
 }
 
 template <class T>
 inline T distance_squared(const euler<T>& a, const euler<T>& b) noexcept {
   return square(a.a0 - b.a0) + square(a.a1 - b.a1) + square(a.a2 - b.a2);
+}
+
+/// to_euler(q, order, previous) in working precision T (double for float input).
+template <class T>
+inline euler<T> nearest_euler(const quat<T>& q, const euler_order& order, const euler<T>& p, T lock_tolerance,
+                              T snap_tolerance) noexcept {
+  euler<T> second{};
+  const euler_decomposition<T> d = decompose_in(q, order, lock_tolerance, snap_tolerance, true, &second);
+  if (d.gimbal_lock) {
+    // The point of the line a0 + c a2 = coupled (mod 2 pi) nearest to p: move p along (1, c) by
+    // half the wrapped gap. The gap is formed with error-free sums, so the only roundings are
+    // those of the wrap (<= 1 ulp of pi) and of the two returned angles.
+    const T c = T(d.coupling);
+    T e1, e2;
+    const T s = two_sum(p.a0, c * p.a2, e1);             // p0 + c p2 = s + e1
+    const T t = two_sum(d.coupled_angle, -s, e2);        // coupled - s = t + e2
+    const T gap = wrap_angle(t) + (e2 - e1);
+    return {p.a0 + gap / T(2), unwrap_near(d.angles.a1, p.a1), p.a2 + c * (gap / T(2))};
+  }
+  const euler<T>& e = d.angles;  // NaN for an invalid order or a zero q, and so is the result
+  euler<T> best{unwrap_near(e.a0, p.a0), unwrap_near(e.a1, p.a1), unwrap_near(e.a2, p.a2)};
+  const euler<T> other{unwrap_near(second.a0, p.a0), unwrap_near(second.a1, p.a1), unwrap_near(second.a2, p.a2)};
+  if (distance_squared(other, p) < distance_squared(best, p)) best = other;
+  return best;
 }
 
 }  // namespace detail
@@ -530,26 +569,19 @@ inline T distance_squared(const euler<T>& a, const euler<T>& b) noexcept {
 ///   d = wrap(coupled - (p0 + c p2)),  a0 = p0 + d/2,  a2 = p2 + c d/2.
 /// The result need not be canonical: angles accumulate past +-pi as the curve turns. The second
 /// solution is formed by atan2 with negated / swapped arguments, not by adding a rounded pi, so it
-/// is as accurate as the first; the 2 pi shifts use a two-part 2 pi. Rotation error: that of
-/// to_euler plus the rounding of angles of magnitude |a| (about ulp(|a|) / 2 per angle), so
-/// <= 4 eps while |angles| < 2 pi (measured: tests/euler_test.cpp, Continuity*).
+/// is as accurate as the first; 2 pi shifts use fma and a two-part 2 pi; float works in double.
+/// Rotation error: to_euler's plus the final rounding of each returned angle (half an ulp of its
+/// magnitude: 1 eps per angle below 4 rad, 2 eps below 8 rad). Measured <= 4 eps while all
+/// |angles| < 4 and <= 6 eps below 8 (tests/euler_test.cpp, Continuity* and *Nearest*).
 template <class T>
 inline euler<T> to_euler(const quat<T>& q, const euler_order& order, const euler<T>& previous,
                          T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
-  const euler<T>& p = previous;
-  euler<T> second{};
-  const euler_decomposition<T> d = detail::decompose(q, order, lock_tolerance, true, &second);
-  if (d.gimbal_lock) {
-    const T c = T(d.coupling);
-    const T gap = wrap_angle(d.coupled_angle - (p.a0 + c * p.a2));
-    return {p.a0 + gap / T(2), detail::unwrap_near(d.angles.a1, p.a1), p.a2 + c * (gap / T(2))};
-  }
-  const euler<T>& e = d.angles;  // NaN for an invalid order or a zero q, and so is the result
-  euler<T> best{detail::unwrap_near(e.a0, p.a0), detail::unwrap_near(e.a1, p.a1), detail::unwrap_near(e.a2, p.a2)};
-  const euler<T> other{detail::unwrap_near(second.a0, p.a0), detail::unwrap_near(second.a1, p.a1),
-                       detail::unwrap_near(second.a2, p.a2)};
-  if (detail::distance_squared(other, p) < detail::distance_squared(best, p)) best = other;
-  return best;
+  using W = detail::euler_work_t<T>;
+  const euler<W> r = detail::nearest_euler(
+      quat<W>{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)}, order,
+      euler<W>{static_cast<W>(previous.a0), static_cast<W>(previous.a1), static_cast<W>(previous.a2)},
+      static_cast<W>(lock_tolerance), static_cast<W>(detail::default_lock_tolerance<T>));
+  return {static_cast<T>(r.a0), static_cast<T>(r.a1), static_cast<T>(r.a2)};
 }
 
 /// Continuity-preserving extraction from a rotation matrix: to_euler(to_quat(m), order, previous).

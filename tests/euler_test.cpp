@@ -1,0 +1,390 @@
+// Functional tests of orient/euler.hpp: conventions and names, agreement with the elementary
+// rotation matrices of transform.hpp, lock reporting, degenerate input, and the continuity-
+// preserving extraction on sampled animation paths. Accuracy against the 113-bit reference is in
+// euler_accuracy_test.cpp; these tests use it where they assert that a triple reproduces its
+// rotation. Tolerances are in eps of the tested type, each with its reason.
+#include <orient/orient.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "reference/euler_cases.hpp"
+#include "reference/euler_ref.hpp"
+#include "reference/random.hpp"
+
+namespace {
+
+using orient::euler;
+using orient::euler_order;
+using orient::quat;
+
+// ---- conventions, names, constexpr ---------------------------------------------------------------
+
+static_assert(orient::intrinsic::xyz != orient::extrinsic::xyz, "frames differ");
+static_assert(orient::intrinsic::zyx.axis(0) == 2 && orient::intrinsic::zyx.axis(2) == 0, "axis order");
+static_assert(orient::extrinsic::zxz.is_proper_euler() && orient::extrinsic::zyx.is_tait_bryan(), "classes");
+static_assert(orient::intrinsic::xyz.reversed() == orient::extrinsic::zyx, "intrinsic XYZ = extrinsic zyx reversed");
+static_assert(orient::parse_euler_order("ZYX").value == orient::intrinsic::zyx, "constexpr parsing");
+static_assert(!orient::parse_euler_order("XyZ"), "mixed case is refused at compile time too");
+static_assert(orient::deg_to_rad(180.0) == orient::pi_v<double>, "constexpr degrees");
+static_assert(orient::euler_orders[13] == orient::intrinsic::xzy && orient::intrinsic::xzy.index() == 13, "index");
+
+TEST(EulerOrder, TwentyFourDistinctValidConventionsWithScipyNames) {
+  const char* expected[24] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz",
+                              "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"};
+  for (std::size_t n = 0; n < 24; ++n) {
+    const euler_order o = orient::euler_orders[n];
+    EXPECT_TRUE(o.valid());
+    EXPECT_EQ(o.index(), n);
+    EXPECT_STREQ(o.name(), expected[n]);
+    EXPECT_STREQ(orient::to_string(o), expected[n]);
+    EXPECT_EQ(o.is_intrinsic(), n >= 12);
+    EXPECT_EQ(o.is_proper_euler(), n % 12 >= 6);
+    for (std::size_t m = 0; m < n; ++m) EXPECT_NE(o, orient::euler_orders[m]);
+  }
+}
+
+TEST(EulerOrder, ParseRoundTripsAllNames) {
+  for (const euler_order o : orient::euler_orders) {
+    const auto parsed = orient::parse_euler_order(o.name());
+    ASSERT_TRUE(parsed) << o.name();
+    EXPECT_EQ(parsed.error, orient::status::ok);
+    EXPECT_EQ(parsed.value, o) << o.name();
+  }
+}
+
+TEST(EulerOrder, BadNamesAreRefusedWithUnknownName) {
+  for (const char* bad : {"XyZ", "xYz", "xxy", "XXY", "xyy", "zzz", "ab", "", "xyzx", "abc", "x y", "XY Z", "123", "xyz "}) {
+    const auto parsed = orient::parse_euler_order(bad);
+    EXPECT_FALSE(parsed) << '"' << bad << '"';
+    EXPECT_EQ(parsed.error, orient::status::unknown_name) << '"' << bad << '"';
+  }
+  EXPECT_STREQ(orient::to_string(orient::status::unknown_name), "unknown name");
+}
+
+TEST(EulerOrder, InvalidOrderGivesNaNNotGarbage) {
+  const euler_order bad{0, 0, 1, orient::euler_frame::extrinsic};
+  EXPECT_FALSE(bad.valid());
+  EXPECT_EQ(bad.index(), 24u);
+  EXPECT_STREQ(bad.name(), "invalid");
+  const quat<double> q = orient::from_euler(euler<double>{0.1, 0.2, 0.3}, bad);
+  EXPECT_TRUE(std::isnan(q.w));
+  const euler<double> e = orient::to_euler(quat<double>::identity(), bad);
+  EXPECT_TRUE(std::isnan(e.a0) && std::isnan(e.a1) && std::isnan(e.a2));
+}
+
+TEST(EulerAngles, AggregateIndexingAndDegrees) {
+  euler<float> e{0.25f, 0.5f, 0.75f};
+  EXPECT_EQ(e[0], 0.25f);
+  EXPECT_EQ(e[1], 0.5f);
+  EXPECT_EQ(e[2], 0.75f);
+  e[1] = 2.0f;
+  EXPECT_EQ(e.a1, 2.0f);
+  EXPECT_EQ(orient::deg_to_rad(90.0f), orient::pi_v<float> / 2);
+  EXPECT_EQ(orient::deg_to_rad(-180.0), -orient::pi_v<double>);
+  EXPECT_EQ(orient::rad_to_deg(orient::pi_v<double>), 180.0);
+  EXPECT_EQ(orient::rad_to_deg(orient::pi_v<float> / 2), 90.0f);
+  const euler<double> d = orient::deg_to_rad(euler<double>{90, -45, 180});
+  EXPECT_EQ(d.a0, orient::pi_v<double> / 2);
+  EXPECT_EQ(d.a2, orient::pi_v<double>);
+  EXPECT_EQ(orient::rad_to_deg(d).a1, -45.0);
+}
+
+TEST(EulerAngles, WrapAngle) {
+  EXPECT_EQ(orient::wrap_angle(1.0), 1.0);  // exact inside [-pi, pi]
+  EXPECT_EQ(orient::wrap_angle(-orient::pi_v<double>), -orient::pi_v<double>);
+  EXPECT_NEAR(orient::wrap_angle(1.0 + 2 * 3.141592653589793), 1.0, 4e-16);
+  EXPECT_NEAR(orient::wrap_angle(-1.0 - 6 * 3.141592653589793), -1.0, 4e-15);
+  EXPECT_LE(std::abs(orient::wrap_angle(3 * 3.141592653589793)), orient::pi_v<double>);
+}
+
+// ---- typed tests over (T, convention) ------------------------------------------------------------
+
+template <class C>
+class Euler : public ::testing::Test {};
+using AllCases = ::testing::Types<ORIENT_EULER_CASES_24(float), ORIENT_EULER_CASES_24(double),
+                                  ORIENT_EULER_CASES_24(long double)>;
+TYPED_TEST_SUITE(Euler, AllCases, ref::euler_case_names);
+
+template <class T>
+T uniform(ref::rng& r, double lo, double hi) {
+  return static_cast<T>(r.uniform(lo, hi));
+}
+
+/// |a - b| in eps of T, computed in T (exact for nearby values): tolerances read as "n eps".
+template <class T>
+double diff_eps(T a, T b) {
+  return static_cast<double>(std::abs(a - b) / orient::eps_v<T>);
+}
+
+/// The rotation error in eps of T of a triple against the exact rotation of q.
+template <class T>
+double error_eps(const euler<T>& e, const euler_order& order, const quat<T>& q) {
+  return ref::in_eps<T>(ref::euler_rotation_error(e, order, ref::from(q)));
+}
+
+/// The elementary 4x4 rotation of transform.hpp about axis n.
+template <class T>
+orient::mat4<T> elementary(std::size_t n, T angle) {
+  return n == 0 ? orient::rotation_x(angle) : (n == 1 ? orient::rotation_y(angle) : orient::rotation_z(angle));
+}
+
+TYPED_TEST(Euler, FromEulerIsTheProductOfElementaryRotationsInTheStatedOrder) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(100 + TypeParam::index);
+  for (int n = 0; n < 100; ++n) {
+    const euler<T> e{uniform<T>(r, -3.5, 3.5), uniform<T>(r, -3.5, 3.5), uniform<T>(r, -3.5, 3.5)};
+    const orient::mat4<T> m0 = elementary(order.axis(0), e.a0), m1 = elementary(order.axis(1), e.a1),
+                          m2 = elementary(order.axis(2), e.a2);
+    // DESIGN.md: extrinsic xyz is Rz(a2) Ry(a1) Rx(a0), intrinsic xyz is Rx(a0) Ry(a1) Rz(a2).
+    const orient::mat4<T> expected = order.is_intrinsic() ? m0 * m1 * m2 : m2 * m1 * m0;
+    const orient::mat4<T> from_q = orient::to_mat4(orient::from_euler(e, order));
+    const orient::mat4<T> direct = orient::euler_to_mat4(e, order);
+    for (std::size_t i = 0; i < 4; ++i)
+      for (std::size_t j = 0; j < 4; ++j) {
+        // Each side is within ~4 eps per element of the exact matrix (from_euler 2.2 eps rotation
+        // error + to_mat3 3.5 eps; the elementary product ~2 eps): 10 eps apart at most.
+        ASSERT_LE(diff_eps(from_q(i, j), expected(i, j)), 10.0) << i << "," << j;
+        ASSERT_LE(diff_eps(direct(i, j), expected(i, j)), 6.0) << i << "," << j;
+      }
+  }
+}
+
+TYPED_TEST(Euler, RoundTripReturnsTheInputAnglesInsideTheCanonicalRanges) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(200 + TypeParam::index);
+  const double pi = 3.14159265358979;
+  for (int n = 0; n < 200; ++n) {
+    // Away from lock (|middle - lock| >= 0.1) the triple is unique and well conditioned:
+    // the angles come back to a few eps / sin(0.1).
+    const double lo = order.is_tait_bryan() ? -pi / 2 + 0.1 : 0.1, hi = order.is_tait_bryan() ? pi / 2 - 0.1 : pi - 0.1;
+    const euler<T> e{uniform<T>(r, -pi, pi), uniform<T>(r, lo, hi), uniform<T>(r, -pi, pi)};
+    const euler<T> back = orient::to_euler(orient::from_euler(e, order), order);
+    ASSERT_LE(diff_eps(back.a0, e.a0), 64.0);
+    ASSERT_LE(diff_eps(back.a1, e.a1), 64.0);
+    ASSERT_LE(diff_eps(back.a2, e.a2), 64.0);
+  }
+}
+
+TYPED_TEST(Euler, AtExactLockTheThirdAngleIsZeroAndTheCombinationIsKept) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(300 + TypeParam::index);
+  for (const int lock : {-1, 1}) {
+    for (int n = 0; n < 30; ++n) {
+      const ref::real a0 = ref::real(r.uniform(-3.1, 3.1)), a2 = ref::real(r.uniform(-3.1, 3.1));
+      const quat<T> q = ref::to<T>(ref::euler_quat(a0, ref::lock_value(order, lock), a2, order));
+      const auto d = orient::to_euler_ex(q, order);
+      ASSERT_TRUE(d.gimbal_lock);
+      EXPECT_EQ(d.lock_distance, T(0));
+      EXPECT_EQ(d.angles.a2, T(0));
+      EXPECT_EQ(d.angles.a1, static_cast<T>(ref::lock_value(order, lock)));
+      EXPECT_EQ(d.angles.a0, d.coupled_angle);
+      // The rotation is right (contract: 4 eps).
+      EXPECT_LE(error_eps(d.angles, order, q), 4.0);
+    }
+  }
+}
+
+TYPED_TEST(Euler, LargerLockToleranceSnapsNearLockAtTheStatedCost) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(400 + TypeParam::index);
+  const double tolerance = std::is_same<T, float>::value ? 1e-4 : 1e-9;
+  for (int n = 0; n < 30; ++n) {
+    const double delta = tolerance * r.uniform(0.05, 0.9);
+    const ref::real middle = ref::lock_value(order, 1) - ref::real(delta);
+    const quat<T> q = ref::to<T>(ref::euler_quat(ref::real(r.uniform(-3, 3)), middle, ref::real(r.uniform(-3, 3)), order));
+    const auto loose = orient::to_euler_ex(q, order, static_cast<T>(tolerance));
+    const auto strict = orient::to_euler_ex(q, order);
+    ASSERT_TRUE(loose.gimbal_lock);
+    ASSERT_FALSE(strict.gimbal_lock);
+    EXPECT_EQ(loose.angles.a2, T(0));
+    // Snapping costs exactly the lock distance in rotation (plus the few eps of the formulas).
+    const double err = static_cast<double>(ref::euler_rotation_error(loose.angles, order, ref::from(q)));
+    EXPECT_LE(err, delta * (1 + 1e-3) + 4 * static_cast<double>(orient::eps_v<T>));
+    EXPECT_LE(error_eps(strict.angles, order, q), 4.0);
+  }
+}
+
+TYPED_TEST(Euler, ZeroAndNaNQuaternionsGiveNaN) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  const euler<T> z = orient::to_euler(quat<T>{0, 0, 0, 0}, order);
+  EXPECT_TRUE(std::isnan(z.a0) && std::isnan(z.a1) && std::isnan(z.a2));
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  const euler<T> n = orient::to_euler(quat<T>{nan, 0, 0, 0}, order);
+  EXPECT_TRUE(std::isnan(n.a0) || std::isnan(n.a1) || std::isnan(n.a2));
+}
+
+TYPED_TEST(Euler, IdentityAndElementaryRotationsGiveExactAngles) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  if (order.is_tait_bryan()) {
+    const euler<T> e = orient::to_euler(quat<T>::identity(), order);
+    EXPECT_EQ(e.a0, T(0));
+    EXPECT_EQ(e.a1, T(0));
+    EXPECT_EQ(e.a2, T(0));
+  } else {
+    // The identity is a proper-Euler lock (middle angle 0): a2 = 0 and a0 = 0.
+    const auto d = orient::to_euler_ex(quat<T>::identity(), order);
+    EXPECT_TRUE(d.gimbal_lock);
+    EXPECT_EQ(d.angles.a0, T(0));
+    EXPECT_EQ(d.angles.a1, T(0));
+    EXPECT_EQ(d.angles.a2, T(0));
+  }
+}
+
+// ---- continuity-preserving extraction ------------------------------------------------------------
+
+TYPED_TEST(Euler, EveryTripleIsItsOwnNearestRepresentation) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(500 + TypeParam::index);
+  for (int n = 0; n < 200; ++n) {
+    // Non-canonical triples too: outer angles past +-pi, middle past the canonical range.
+    const euler<T> p{uniform<T>(r, -9, 9), uniform<T>(r, -4, 4), uniform<T>(r, -9, 9)};
+    // Skip the neighbourhood of lock, where outer angles are individually ill-conditioned.
+    const double s = std::sin(static_cast<double>(p.a1));
+    const double c = std::cos(static_cast<double>(p.a1));
+    if ((order.is_tait_bryan() ? std::abs(c) : std::abs(s)) < 0.05) continue;
+    const quat<T> q = orient::from_euler(p, order);
+    const euler<T> e = orient::to_euler(q, order, p);
+    // Condition number <= 1 / 0.05 = 20, angle magnitudes up to 9 (ulp 8 eps): 1024 eps covers it.
+    ASSERT_LE(diff_eps(e.a0, p.a0), 1024.0) << n;
+    ASSERT_LE(diff_eps(e.a1, p.a1), 1024.0) << n;
+    ASSERT_LE(diff_eps(e.a2, p.a2), 1024.0) << n;
+  }
+}
+
+TYPED_TEST(Euler, AtLockTheNearestPointOfTheFamilyIsChosen) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(600 + TypeParam::index);
+  for (int n = 0; n < 40; ++n) {
+    const ref::real a0 = ref::real(r.uniform(-3, 3)), a2 = ref::real(r.uniform(-3, 3));
+    const quat<T> q = ref::to<T>(ref::euler_quat(a0, ref::lock_value(order, n % 2 ? 1 : -1), a2, order));
+    const auto d = orient::to_euler_ex(q, order);
+    ASSERT_TRUE(d.gimbal_lock);
+    const euler<T> previous{uniform<T>(r, -5, 5), d.angles.a1 + uniform<T>(r, -0.2, 0.2), uniform<T>(r, -5, 5)};
+    const euler<T> e = orient::to_euler(q, order, previous);
+    // It describes q ...
+    // Angles up to |5 + pi/2| < 8 carry half an ulp = 2 eps of rounding each, and at lock the two
+    // outer errors add: 2 + 2 + to_euler's ~1 eps for the combination: 6 eps.
+    EXPECT_LE(error_eps(e, order, q), 6.0);
+    // ... the middle angle is the lock value nearest to previous.a1 ...
+    EXPECT_EQ(e.a1, d.angles.a1);
+    // ... and the move from previous is along the lost combination's normal: (e - p) is
+    // proportional to (1, coupling), i.e. e0 - p0 == coupling * (e2 - p2), and at most pi/sqrt(2).
+    const T c = T(d.coupling);
+    EXPECT_LE(diff_eps(e.a0 - previous.a0, c * (e.a2 - previous.a2)), 16.0);
+    EXPECT_LE(std::abs(e.a0 - previous.a0), orient::pi_v<T> / 2 + 16 * orient::eps_v<T>);
+  }
+}
+
+/// Samples a path given in exact (113-bit) Euler angles, extracts each sample with the previous
+/// result as hint, and checks: no jump between consecutive triples larger than `max_jump`, every
+/// triple reproduces its sample to `max_error_eps`, and the triples stay within `track` of the
+/// path's own angles where the path is away from lock. Returns the largest jump of plain
+/// (canonical) to_euler on the same samples, for comparison.
+template <class T, class Path>
+double check_path(const euler_order& order, Path path, int samples, double max_jump, double max_error_eps, double track,
+                  double* worst_error_eps = nullptr) {
+  double canonical_jump = 0, worst = 0;
+  euler<T> prev{}, prev_canonical{};
+  for (int k = 0; k <= samples; ++k) {
+    const double t = static_cast<double>(k) / samples;
+    ref::real a[3];
+    bool near_lock = false;
+    path(t, a, &near_lock);
+    const quat<T> q = ref::to<T>(ref::euler_quat(a[0], a[1], a[2], order));
+    const euler<T> canonical = orient::to_euler(q, order);
+    const euler<T> e = k == 0 ? canonical : orient::to_euler(q, order, prev);
+    const double err = error_eps(e, order, q);
+    worst = std::max(worst, err);
+    EXPECT_LE(err, max_error_eps) << "t = " << t;
+    if (k > 0) {
+      for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_LE(std::abs(static_cast<double>(e[i] - prev[i])), max_jump) << "angle " << i << " at t = " << t;
+        canonical_jump = std::max(canonical_jump, std::abs(static_cast<double>(canonical[i] - prev_canonical[i])));
+      }
+    }
+    if (!near_lock && k > 0) {
+      for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(static_cast<double>(e[i]), static_cast<double>(a[i]), track) << i << " t = " << t;
+    }
+    prev = e;
+    prev_canonical = canonical;
+  }
+  if (worst_error_eps) *worst_error_eps = worst;
+  return canonical_jump;
+}
+
+TYPED_TEST(Euler, ContinuityAcrossPlusMinusPiHasNoTwoPiJump) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  const double mid = order.is_tait_bryan() ? 0.4 : 1.2;
+  // a0 from 2.6 to 4.2 and a2 from -2.8 to -4.0: both cross +-pi; the middle angle wanders.
+  auto path = [mid](double t, ref::real* a, bool* near_lock) {
+    a[0] = ref::real(2.6 + 1.6 * t);
+    a[1] = ref::real(mid + 0.3 * std::sin(6 * t));
+    a[2] = ref::real(-2.8 - 1.2 * t);
+    *near_lock = false;
+  };
+  // 400 steps: per-step change <= 1.6 / 400 * 1.1; 0.01 bounds it. Angles up to 4.2 carry
+  // ulp(4.2) / 2 = 2 eps of rounding each: 6 eps for the rotation.
+  const double jump = check_path<T>(order, path, 400, 0.01, 6.0, 1e-3);
+  // Plain to_euler wraps at +-pi: that is the jump this API exists to avoid.
+  EXPECT_GT(jump, 6.0);
+}
+
+TYPED_TEST(Euler, ContinuityThroughGimbalLockHasNoFlip) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  const ref::real lock = ref::lock_value(order, 1);
+  // The middle angle crosses its lock value at t = 1/2 exactly (a sample), going beyond the
+  // canonical range; the outer angles keep turning. Beyond the lock, the path's own triple is the
+  // other solution (not canonical), and the extraction must follow it instead of flipping.
+  auto path = [lock](double t, ref::real* a, bool* near_lock) {
+    a[0] = ref::real(0.3 + 0.8 * t);
+    a[1] = lock + ref::real(0.6 * (t - 0.5));
+    a[2] = ref::real(-0.5 + 0.6 * t);
+    *near_lock = std::abs(t - 0.5) < 0.02;
+  };
+  double worst = 0;
+  // 200 steps of 0.005: the outer angles move <= 0.004 per step; at the lock sample the lost
+  // combination (rate 0.8 - c 0.6 <= 1.4) is spread over both angles: <= 0.005 * 1.4 / 2 + ...
+  // 0.02 bounds every step. Away from lock the triples follow the path to 1e-3.
+  const double jump = check_path<T>(order, path, 200, 0.02, 4.0, 1e-3, &worst);
+  (void)jump;
+  EXPECT_LE(worst, 4.0);
+}
+
+TEST(EulerContinuity, CanonicalExtractionFlipsThroughLockWhileContinuousDoesNot) {
+  // Intrinsic ZYX (yaw, pitch, roll): pitch going over +90 degrees. Canonical to_euler must keep
+  // pitch <= 90 degrees, so yaw and roll flip by pi; the continuous extraction keeps going.
+  const euler_order order = orient::intrinsic::zyx;
+  euler<double> prev = orient::to_euler(orient::from_euler(euler<double>{0.2, 1.4, 0.1}, order), order);
+  double max_canonical_jump = 0;
+  euler<double> prev_canonical = prev;
+  for (int k = 1; k <= 100; ++k) {
+    const euler<double> truth{0.2, 1.4 + 0.004 * k, 0.1};  // pitch 1.404 .. 1.8 (> pi/2)
+    const quat<double> q = orient::from_euler(truth, order);
+    const euler<double> e = orient::to_euler(q, order, prev);
+    const euler<double> c = orient::to_euler(q, order);
+    EXPECT_NEAR(e.a0, truth.a0, 1e-9);
+    EXPECT_NEAR(e.a1, truth.a1, 1e-9);
+    EXPECT_NEAR(e.a2, truth.a2, 1e-9);
+    for (std::size_t i = 0; i < 3; ++i) max_canonical_jump = std::max(max_canonical_jump, std::abs(c[i] - prev_canonical[i]));
+    prev = e;
+    prev_canonical = c;
+  }
+  EXPECT_GT(max_canonical_jump, 3.0);  // the flip: yaw and roll jump by ~pi
+}
+
+}  // namespace
