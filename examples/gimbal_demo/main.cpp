@@ -442,7 +442,9 @@ int main(int argc, char** argv) {
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
-  GLFWwindow* window = glfwCreateWindow(s.opt.width, s.opt.height, "orient gimbal demo", nullptr, nullptr);
+  // The title gets its final form after the first frame is on screen, so that tools driving the
+  // window (xdotool search --name '^orient gimbal demo$') know when input will be handled.
+  GLFWwindow* window = glfwCreateWindow(s.opt.width, s.opt.height, "orient gimbal demo (starting)", nullptr, nullptr);
   if (!window) {
     std::fprintf(stderr, "gimbal_demo: cannot create an OpenGL 3.3 core window: %s\n", g_glfw_error.c_str());
     glfwTerminate();
@@ -555,6 +557,7 @@ int main(int argc, char** argv) {
       rc = 1;
     }
     glfwSwapBuffers(window);
+    if (frame_index == 0) glfwSetWindowTitle(window, "orient gimbal demo");
     if (wait_frames > 0) --wait_frames;
     ++frame_index;
     last_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();

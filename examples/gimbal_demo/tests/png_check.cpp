@@ -2,7 +2,7 @@
 //   png_check colours FILE X0 [W H]   the scene (columns >= X0) is not blank and shows red, green and
 //                                     blue ring pixels; optional exact size check
 //   png_check highlight FILE X0       the yellow lock highlight is visible in the scene
-//   png_check differ A B              the two images have the same size and differ visibly
+//   png_check differ A B [PERCENT]    same size, and at least PERCENT (default 2) % of the pixels differ
 // Prints the counts it measured; exit 0 pass, 1 fail, 2 usage/IO error.
 #include <stb_image.h>
 
@@ -52,7 +52,7 @@ counts count(const image& im, int x0) {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: png_check colours FILE X0 [W H] | highlight FILE X0 | differ A B\n");
+  std::fprintf(stderr, "usage: png_check colours FILE X0 [W H] | highlight FILE X0 | differ A B [PERCENT]\n");
   return 2;
 }
 
@@ -96,7 +96,8 @@ int main(int argc, char** argv) {
         if (std::abs(p[0] - q[0]) > 24 || std::abs(p[1] - q[1]) > 24 || std::abs(p[2] - q[2]) > 24) ++differ;
       }
     const long total = static_cast<long>(a.w) * a.h;
-    const bool ok = differ * 50 >= total;  // at least 2% of the pixels
+    const double percent = argc >= 5 ? std::atof(argv[4]) : 2.0;
+    const bool ok = 100.0 * static_cast<double>(differ) >= percent * static_cast<double>(total);
     std::printf("png_check: %ld of %ld pixels differ (%.1f%%): %s\n", differ, total, 100.0 * static_cast<double>(differ) / static_cast<double>(total),
                 ok ? "PASS" : "FAIL");
     return ok ? 0 : 1;

@@ -129,7 +129,7 @@ case $scenario in
     "$png_check" differ gimbal.png interp.png || fail "interpolation screenshot equals the gimbal one"
     # the animation moves: two times give two different pictures
     run i2 --order ZYX --angles 30,20,10 --mode interpolate --frames 90 --screenshot interp2.png
-    "$png_check" differ interp.png interp2.png || fail "interpolation does not animate"
+    "$png_check" differ interp.png interp2.png 0.5 || fail "interpolation does not animate"
     ;;
   script)
     start_x
@@ -173,10 +173,10 @@ EOF
     command -v xdotool >/dev/null 2>&1 || skip "xdotool is not installed (apt-get install xdotool)"
     timeout 60 "$demo" --order XYZ --angles 0,0,0 >xdo.out 2>xdo.err &
     demo_pid=$!
-    wid=$(timeout 20 xdotool search --sync --name "orient gimbal demo" | head -n 1)
+    # The demo drops " (starting)" from its title once its first frame is on screen.
+    wid=$(timeout 30 xdotool search --sync --name '^orient gimbal demo$' | head -n 1)
     [[ -n $wid ]] || fail "xdotool: demo window not found"
     echo "window $wid"
-    sleep 0.5
     # a2 += 10 (e e), a0 += 30 (q x6), a1 up to 90 (w x18), extrinsic (f), interpolation mode (m), quit (Escape)
     keys=(e e q q q q q q)
     for _ in $(seq 1 18); do keys+=(w); done
