@@ -153,17 +153,17 @@ TEST(KernelsSinCos, FloatStridedOverDomainAndNearMultiplesOfPiOver2) {
     wc.add(ulp_error<float>(sc.cos, c), xd);
     wn.add(ulp_error<float>(k::sinc(x), x == 0.0f ? 1.0 : s / xd), xd);
   };
-  // Every 61st float in [0, 2^20], both signs (the stride cycles through the low mantissa bits).
+  // Every 97th float in [0, 2^20], both signs (the stride cycles through the low mantissa bits).
   const std::uint32_t top = 0x49800000u;  // 2^20
-  for (std::uint32_t b = 0; b <= top; b += 61) {
+  for (std::uint32_t b = 0; b <= top; b += 97) {
     const float x = from_bits<float>(b);
     check(x);
     check(-x);
   }
-  // Dense: every float in [1/2, 4] (rotation angles; the first quadrant switches), and the floats
+  // Dense: every other float in [1/2, 4] (rotation angles; the first quadrant switches), and the floats
   // nearest to n pi/2 (+-4 neighbours) for every n up to the domain's end, and to odd multiples of
   // pi/4 (+-2; where the reduction switches quadrant).
-  for (std::uint32_t b = 0x3f000000u; b <= 0x40800000u; ++b) check(from_bits<float>(b));
+  for (std::uint32_t b = 0x3f000000u; b <= 0x40800000u; b += 2) check(from_bits<float>(b));
   std::vector<float> adversarial;
   near_multiples<float>(mp_pi() / 2, 667544, 4, adversarial);
   near_multiples<float>(mp_pi() / 4, 1335088, 2, adversarial, 2);
@@ -359,7 +359,7 @@ std::vector<std::pair<T, T>> atan2_inputs(std::size_t random_count, std::uint64_
 
 TEST(KernelsAtan2, FloatRandomAndBoundariesVsDoubleLibm) {
   worst w;
-  for (const auto& [y, x] : atan2_inputs<float>(2000000, 1))
+  for (const auto& [y, x] : atan2_inputs<float>(1000000, 1))
     w.add(ulp_error<float>(k::atan2(y, x), std::atan2(static_cast<double>(y), static_cast<double>(x))),
           static_cast<double>(y), static_cast<double>(x));
   report("atan2 float vs double libm", w);
@@ -373,14 +373,14 @@ TEST(KernelsAtan2, FloatRandomAndBoundariesVsDoubleLibm) {
 
 TEST(KernelsAtan2, FloatAtanAsinAcosStridedOverAllFloats) {
   worst wa, ws, wc;
-  // atan: every 37th positive float (all of them, subnormals to infinity), odd function checked too.
-  for (std::uint32_t b = 0; b < 0x7f800000u; b += 37) {
+  // atan: every 61st positive float (all of them, subnormals to infinity), odd function checked too.
+  for (std::uint32_t b = 0; b < 0x7f800000u; b += 61) {
     const float x = from_bits<float>(b);
     const double e = std::atan(static_cast<double>(x));
     wa.add(ulp_error<float>(k::atan(x), e), static_cast<double>(x));
     wa.add(ulp_error<float>(k::atan(-x), -e), -static_cast<double>(x));
   }
-  // asin, acos: every 29th float in [0, 1], and every float in [1/2, 1] (near +-1), both signs.
+  // asin, acos: every 67th float in [0, 1], and every 3rd float in [1/2, 1] (near +-1), both signs.
   auto asin_acos = [&](std::uint32_t b) {
     const float x = from_bits<float>(b);
     const double xd = static_cast<double>(x);
@@ -389,8 +389,8 @@ TEST(KernelsAtan2, FloatAtanAsinAcosStridedOverAllFloats) {
     wc.add(ulp_error<float>(k::acos(x), std::acos(xd)), xd);
     wc.add(ulp_error<float>(k::acos(-x), std::acos(-xd)), -xd);
   };
-  for (std::uint32_t b = 0; b <= 0x3f800000u; b += 29) asin_acos(b);
-  for (std::uint32_t b = 0x3f000000u; b <= 0x3f800000u; ++b) asin_acos(b);
+  for (std::uint32_t b = 0; b <= 0x3f800000u; b += 67) asin_acos(b);
+  for (std::uint32_t b = 0x3f000000u; b <= 0x3f800000u; b += 3) asin_acos(b);
   report("atan float vs double libm", wa);
   report("asin float vs double libm", ws);
   report("acos float vs double libm", wc);

@@ -90,6 +90,21 @@ inline std::uint64_t low_bits(double v) noexcept {
   std::memcpy(&b, &v, sizeof b);
   return b;
 }
+inline double from_bits(std::uint64_t b) noexcept {
+  double v;
+  std::memcpy(&v, &b, sizeof v);
+  return v;
+}
+
+/// Branch-free select c ? a : b, by bit masks. Plain ternaries on doubles become unpredictable
+/// branches in GCC's scalar code (-O2: quadrant and octant choices mispredict half the time);
+/// the masks cost a few integer operations and vectorise.
+inline double pick(bool c, double a, double b) noexcept {
+  const std::uint64_t m = std::uint64_t{0} - static_cast<std::uint64_t>(c);
+  return from_bits((low_bits(a) & m) | (low_bits(b) & ~m));
+}
+/// v with its sign flipped where bit 1 of q is set (q & 2 shifted to the sign bit).
+inline double flip_if_bit1(double v, std::uint64_t q) noexcept { return from_bits(low_bits(v) ^ ((q & 2u) << 62)); }
 
 // ---- sin/cos -------------------------------------------------------------------------------------
 
@@ -97,10 +112,8 @@ inline std::uint64_t low_bits(double v) noexcept {
 template <class T>
 inline sincos_result<T> quadrant(std::uint64_t n, double s, double c) noexcept {
   const bool odd = (n & 1u) != 0;
-  const double ss = odd ? c : s;
-  const double cc = odd ? s : c;
-  const double sin_v = (n & 2u) != 0 ? -ss : ss;
-  const double cos_v = ((n + 1u) & 2u) != 0 ? -cc : cc;
+  const double sin_v = flip_if_bit1(pick(odd, c, s), n);
+  const double cos_v = flip_if_bit1(pick(odd, s, c), n + 1u);
   return {static_cast<T>(sin_v), static_cast<T>(cos_v)};
 }
 
@@ -185,7 +198,7 @@ inline sincos_result<double> sincos_d(double x) noexcept {
   const double u = r * r;
   double s = r + (r * u * sin_s_d(u) + lo * (1.0 - 0.5 * u));
   // sin x = x (correctly rounded) for |x| < 2^-27; this also keeps sin(-0) = -0.
-  s = std::fabs(x) < 0x1p-27 ? x : s;
+  s = pick(std::fabs(x) < 0x1p-27, x, s);
   const double h = 0.5 * u;
   const double w = 1.0 - h;
   const double c = w + (((1.0 - w) - h) + (u * u * cos_c_d(u) - r * lo));
@@ -229,42 +242,47 @@ template <bool Float>
 inline double atan2_d(double y, double x) noexcept {
   const double ax = std::fabs(x), ay = std::fabs(y);
   const bool swap = ay > ax;  // octant: angle of (ax, ay) above pi/4
-  double mn = swap ? ax : ay;
-  double mx = swap ? ay : ax;
+  double mn = pick(swap, ax, ay);
+  double mx = pick(swap, ay, ax);
   const bool both_inf = mn == std::numeric_limits<double>::infinity();
-  mn = both_inf ? 1.0 : mn;
-  mx = both_inf ? 1.0 : mx;
+  mn = pick(both_inf, 1.0, mn);
+  mx = pick(both_inf, 1.0, mx);
   const bool mid = mn > tan_pi_8 * mx;  // t = mn/mx in (tan(pi/8), 1]: use (t - 1)/(t + 1)
-  const bool neg = std::signbit(x);
-  const double sg = swap != neg ? -1.0 : 1.0;
-  const double base = swap ? 2.0 : (neg ? 4.0 : 0.0);
-  const double k = base + (mid ? sg : 0.0);
+  const bool neg = (low_bits(x) >> 63) != 0;  // signbit(x); std::signbit does not vectorise (GCC 12)
+  // sg = -1 iff swap != neg; k = base + (mid ? sg : 0), base = 2 (swap), 4 (!swap, neg) or 0:
+  // small integers, formed in integer arithmetic (no branches) and converted once.
+  const int flip = static_cast<int>(swap) ^ static_cast<int>(neg);
+  const int sgi = 1 - 2 * flip;
+  const int ki = 2 * static_cast<int>(swap) + 4 * (static_cast<int>(neg) & ~static_cast<int>(swap) & 1) +
+                 static_cast<int>(mid) * sgi;
+  const double sg = static_cast<double>(sgi);
+  const double k = static_cast<double>(ki);
   // angle(ax, ay) = k pi/4 + sg atan(t): (k, sg) = (0, +), (2, -), (2, +), (4, -) for the octant
   // below/above the diagonal in the right/left half plane, k +- 1 for the mid shift by pi/4.
   double angle;
   if constexpr (Float) {
-    const double num = mid ? mn - mx : mn;
-    double den = mid ? mn + mx : mx;
-    den = mx == 0.0 ? 1.0 : den;  // atan2(+-0, +-0): t = 0
+    const double num = pick(mid, mn - mx, mn);
+    double den = pick(mid, mn + mx, mx);
+    den = pick(mx == 0.0, 1.0, den);  // atan2(+-0, +-0): t = 0
     const double t = num / den;
     const double u = t * t;
     const double p = t * u * atan_a_f(u);  // atan t - t
     angle = k * pi4_hi + (sg * t + (sg * p + k * pi4_lo));
   } else {
-    const double sc = mx > 0x1p1020 ? 0.5 : 1.0;  // mn + mx must not overflow
+    const double sc = pick(mx > 0x1p1020, 0.5, 1.0);  // mn + mx must not overflow
     const double a = mn * sc, b = mx * sc;
     // num = a - b + en, den = a + b + ed exactly (TwoSum; en = ed = 0 outside mid).
     const double dn = a - b, dd = a + b;
     const double vn = dn - a, vd = dd - a;
     const double en = (a - (dn - vn)) + (-b - vn);
     const double ed = (a - (dd - vd)) + (b - vd);
-    const double num = mid ? dn : mn;
-    double den = mid ? dd : mx;
-    den = mx == 0.0 ? 1.0 : den;  // atan2(+-0, +-0): t = 0
+    const double num = pick(mid, dn, mn);
+    double den = pick(mid, dd, mx);
+    den = pick(mx == 0.0, 1.0, den);  // atan2(+-0, +-0): t = 0
     const double t = num / den;
     const double u = t * t;
     // exact t = t + dt to first order (apart from the division's own rounding); atan' = 1/(1+u).
-    const double dt = mid ? (en - t * ed) / den * (1.0 - u) : 0.0;
+    const double dt = pick(mid, (en - t * ed) / den * (1.0 - u), 0.0);
     const double p = t * u * atan_a_d(u) + dt;  // atan(exact t) - t
     const double kh = k * pi4_hi;
     const double st = sg * t;
@@ -273,7 +291,7 @@ inline double atan2_d(double y, double x) noexcept {
     angle = hi + (lo + (sg * p + k * pi4_lo));
   }
   const double result = std::copysign(angle, y);
-  return (x != x || y != y) ? x + y : result;
+  return pick((x != x) | (y != y), x + y, result);
 }
 
 /// sqrt(1 - x^2) for |x| <= 1, NaN for |x| > 1: 1 - x x for |x| < 1/2, else 2d - d d with
@@ -282,9 +300,9 @@ inline double atan2_d(double y, double x) noexcept {
 inline double cofunction(double x) noexcept {
   const double ax = std::fabs(x);
   const double d = 1.0 - ax;
-  const double v = ax < 0.5 ? 1.0 - x * x : 2.0 * d - d * d;
-  const double s = std::sqrt(v > 0.0 ? v : 0.0);
-  return v < 0.0 ? std::numeric_limits<double>::quiet_NaN() : s;
+  const double v = pick(ax < 0.5, 1.0 - x * x, 2.0 * d - d * d);
+  const double s = std::sqrt(v > 0.0 ? v : 0.0);  // maxsd, not a branch
+  return pick(v < 0.0, std::numeric_limits<double>::quiet_NaN(), s);
 }
 
 }  // namespace detail
@@ -336,16 +354,16 @@ inline float sinc_bounded(float xf) noexcept {
   const double u = r * r;
   const double s = detail::quadrant<double>(n, detail::sin_poly_f(r, u), detail::cos_poly_f(u)).sin;
   const double big = s / x;
-  const double v = ax < 0.78125 ? small : big;  // 0.78125 < pi/4
-  return static_cast<float>(ax == std::numeric_limits<double>::infinity() ? 0.0 : v);
+  const double v = detail::pick(ax < 0.78125, small, big);  // 0.78125 < pi/4
+  return static_cast<float>(detail::pick(ax == std::numeric_limits<double>::infinity(), 0.0, v));
 }
 inline double sinc_bounded(double x) noexcept {
   const double ax = std::fabs(x);
   const double u = x * x;
   const double small = 1.0 + u * detail::sin_s_d(u);
   const double big = detail::sincos_d(x).sin / x;
-  const double v = ax < 0.78125 ? small : big;
-  return ax == std::numeric_limits<double>::infinity() ? 0.0 : v;
+  const double v = detail::pick(ax < 0.78125, small, big);
+  return detail::pick(ax == std::numeric_limits<double>::infinity(), 0.0, v);
 }
 inline long double sinc_bounded(long double x) noexcept { return x == 0 ? 1.0L : (std::isinf(x) ? 0.0L : std::sin(x) / x); }
 
