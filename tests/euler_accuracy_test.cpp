@@ -263,4 +263,58 @@ TYPED_TEST(EulerAccuracy, GimbalLockReportAndCoupledAngle) {
   }
 }
 
+// ---- method comparison: Bernardes & Viollet as published / as in scipy ------------------------------
+
+/// Bernardes & Viollet's algorithm as scipy implements it (atan2/hypot for the middle angle, the
+/// outer angles as theta+ -+ theta- with wrapping, Tait-Bryan middle angle minus a rounded pi/2),
+/// with an exact-zero lock test, for the comparison with orient's product-of-complex form.
+template <class T>
+euler<T> bernardes_viollet_plain(const quat<T>& q, const euler_order& order) {
+  const bool in = order.is_intrinsic();
+  const std::size_t i = order.axis(in ? 2 : 0), j = order.axis(1);
+  std::size_t k = order.axis(in ? 0 : 2);
+  const T v[3] = {q.x, q.y, q.z};
+  const bool proper = i == k;
+  if (proper) k = 3 - i - j;
+  const T e = static_cast<T>((static_cast<int>(i) - static_cast<int>(j)) * (static_cast<int>(j) - static_cast<int>(k)) *
+                             (static_cast<int>(k) - static_cast<int>(i)) / 2);
+  T a, b, c, d;
+  if (proper) { a = q.w; b = v[i]; c = v[j]; d = e * v[k]; }
+  else { a = q.w - v[j]; b = v[i] + e * v[k]; c = v[j] + q.w; d = e * v[k] - v[i]; }
+  T t2 = 2 * std::atan2(std::hypot(c, d), std::hypot(a, b));
+  const T tp = std::atan2(b, a), tm = std::atan2(d, c);
+  T t1, t3;
+  if (std::hypot(c, d) == 0) { t1 = 2 * tp; t3 = 0; }
+  else if (std::hypot(a, b) == 0) { t1 = -2 * tm; t3 = 0; }
+  else { t1 = tp - tm; t3 = tp + tm; }
+  if (!proper) { t3 *= e; t2 -= orient::pi_v<T> / 2; }
+  t1 = orient::wrap_angle(t1);
+  t3 = orient::wrap_angle(t3);
+  return in ? euler<T>{t3, t2, t1} : euler<T>{t1, t2, t3};
+}
+
+TYPED_TEST(EulerAccuracy, MethodComparisonWithPlainBernardesViollet) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(8000 + TypeParam::index);
+  double worst_plain = 0, worst_orient = 0;
+  for (const double delta : {-1.0, 0.0, 1e-15, 1e-9, 1e-3}) {
+    for (int n = 0; n < 100; ++n) {
+      quat<T> q;
+      if (delta < 0) {
+        q = r.unit_quat_of<T>();
+      } else {
+        const ref::real middle = ref::lock_value(order, n % 2 ? 1 : -1) + ref::real(n % 2 ? -delta : delta);
+        q = ref::to<T>(ref::euler_quat(ref::real(r.uniform(-3.1, 3.1)), middle, ref::real(r.uniform(-3.1, 3.1)), order));
+      }
+      worst_plain = std::max(worst_plain, ref::in_eps<T>(ref::euler_rotation_error(bernardes_viollet_plain(q, order), order, ref::from(q))));
+      const double eo = ref::in_eps<T>(ref::euler_rotation_error(orient::to_euler(q, order), order, ref::from(q)));
+      worst_orient = std::max(worst_orient, eo);
+      ASSERT_LE(eo, contract_eps);
+    }
+  }
+  report("method: Bernardes-Viollet as in scipy", order, type_name<T>(), worst_plain);
+  report("method: orient (product form)", order, type_name<T>(), worst_orient);
+}
+
 }  // namespace
