@@ -13,5 +13,19 @@ foreach(scenario IN LISTS gimbal_demo_scenarios)
   set_tests_properties(gui.gimbal_demo.${scenario} PROPERTIES
     LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 180)
 endforeach()
+# The adapter (orientation math) without a window.
+add_executable(gimbal_demo_adapter_test adapter_test.cpp ../orientation.cpp ../cli.cpp)
+target_include_directories(gimbal_demo_adapter_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(gimbal_demo_adapter_test PRIVATE orient::orient orient_warnings)
+add_test(NAME gui.gimbal_demo.adapter COMMAND gimbal_demo_adapter_test)
+set_tests_properties(gui.gimbal_demo.adapter PROPERTIES LABELS gui TIMEOUT 120)
+
 # The frame-time measurement is only meaningful when the machine is not also running the others.
-set_tests_properties(gui.gimbal_demo.frame_time PROPERTIES RUN_SERIAL ON)
+# The bound it asserts is loose (shared CI machines; far looser for unoptimised or sanitizer builds).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  set(gimbal_demo_max_frame_ms 250)
+else()
+  set(gimbal_demo_max_frame_ms 1000)
+endif()
+set_tests_properties(gui.gimbal_demo.frame_time PROPERTIES RUN_SERIAL ON
+  ENVIRONMENT "GIMBAL_DEMO_MAX_FRAME_MS=${gimbal_demo_max_frame_ms}")

@@ -197,7 +197,9 @@ EOF
     echo "$line"
     mean=$(sed -n 's/.*mean_ms=\([0-9.]*\).*/\1/p' <<<"$line")
     # Loose bound (shared CI machines): the target is well under 50 ms on an idle llvmpipe.
-    awk -v m="$mean" 'BEGIN { exit !(m < 250) }' || fail "mean frame time $mean ms"
+    max=${GIMBAL_DEMO_MAX_FRAME_MS:-250}
+    awk -v m="$mean" -v x="$max" 'BEGIN { exit !(m < x) }' || fail "mean frame time $mean ms (bound $max ms)"
+    echo "mean frame time $mean ms at 1280x720 (bound $max ms)"
     ;;
   *)
     echo "unknown scenario $scenario"
