@@ -565,6 +565,7 @@ int main(int argc, char** argv) {
     if (last_frame) break;
   }
 
+  update_derived(s);  // the state of the final angles, whatever the last frame's panel saw
   std::printf("state order=%s angles=%s,%s,%s gimbal_lock=%d mode=%s\n", gd::name_of(s.conv).c_str(),
               gd::format_angle(s.angles[0]).c_str(), gd::format_angle(s.angles[1]).c_str(),
               gd::format_angle(s.angles[2]).c_str(), s.lock.locked ? 1 : 0, gd::mode_name(s.mode));

@@ -75,6 +75,13 @@ case $scenario in
     [[ ! -s nodisplay.out ]] || fail "no display: unexpected stdout"
     [[ $(wc -l <nodisplay.err) -eq 1 ]] || fail "no display: expected a one-line message, got: $(cat nodisplay.err)"
     grep -q "cannot open a window" nodisplay.err || fail "no display: message does not say what is wrong"
+    # DISPLAY set, but no server behind it (a display number nobody uses)
+    DISPLAY=:9876 timeout 20 "$demo" --frames 1 >deadx.out 2>deadx.err
+    rc=$?
+    echo "\$ DISPLAY=:9876 gimbal_demo --frames 1 -> rc=$rc"
+    sed 's/^/  stderr: /' deadx.err
+    [[ $rc -ne 0 && $rc -lt 124 ]] || fail "dead display: exit code $rc"
+    [[ ! -s deadx.out && $(wc -l <deadx.err) -eq 1 ]] || fail "dead display: expected one stderr line and no stdout"
     ;;
   bad_arguments)
     run badorder --order XYY --frames 1
