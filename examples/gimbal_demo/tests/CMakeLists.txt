@@ -5,7 +5,7 @@ target_include_directories(gimbal_demo_png_check SYSTEM PRIVATE ${STB_INCLUDE_DI
 target_link_libraries(gimbal_demo_png_check PRIVATE orient_warnings ${STB_LIBRARY})
 
 set(gimbal_demo_scenarios
-  no_display bad_arguments gimbal_colours lock_at_90 no_lock_at_20 interpolate_differs script xdotool_keys frame_time)
+  no_display bad_arguments gimbal_colours lock_at_90 no_lock_at_20 interpolate_differs script xdotool_keys xdotool_mouse frame_time)
 foreach(scenario IN LISTS gimbal_demo_scenarios)
   add_test(NAME gui.gimbal_demo.${scenario}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.sh ${scenario} $<TARGET_FILE:gimbal_demo>

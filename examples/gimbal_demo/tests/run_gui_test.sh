@@ -196,6 +196,30 @@ EOF
     sed 's/^/  stderr: /' xdo.err
     expect_state xdo "state order=xyz angles=30,90,10 gimbal_lock=1 mode=interpolate"
     ;;
+  xdotool_mouse)
+    # Mouse input: click the panel's "lock (a1=90)" button, then drag in the scene to orbit the camera.
+    # The button's position is that of the panel's layout at 1280x720 (ImGui 1.86 default font and
+    # style): the row under the three angle sliders.
+    start_x
+    command -v xdotool >/dev/null 2>&1 || skip "xdotool is not installed (apt-get install xdotool)"
+    run still --order ZYX --angles 0,90,0 --frames 3 --screenshot still.png
+    timeout 60 "$demo" --order ZYX --angles 0,0,0 --screenshot orbit.png >mouse.out 2>mouse.err &
+    demo_pid=$!
+    wid=$(timeout 30 xdotool search --sync --name '^orient gimbal demo$' | head -n 1)
+    [[ -n $wid ]] || fail "xdotool: demo window not found"
+    xdotool mousemove --window "$wid" 52 196 sleep 0.3 click 1 sleep 0.3 \
+      mousemove --window "$wid" 850 400 sleep 0.3 mousedown 1 sleep 0.2 \
+      mousemove --window "$wid" 900 420 sleep 0.2 mousemove --window "$wid" 960 440 sleep 0.2 \
+      mousemove --window "$wid" 1000 450 sleep 0.2 mouseup 1 sleep 0.3 || fail "xdotool mouse failed"
+    xdotool key --window "$wid" Escape || fail "xdotool key failed"
+    wait "$demo_pid"
+    rc=$?
+    demo_pid=
+    sed 's/^/  stdout: /' mouse.out
+    sed 's/^/  stderr: /' mouse.err
+    expect_state mouse "state order=ZYX angles=0,90,0 gimbal_lock=1 mode=gimbal"
+    "$png_check" differ still.png orbit.png 1 || fail "the drag did not move the camera"
+    ;;
   frame_time)
     start_x
     run timing --size 1280x720 --frames 90 --timing
