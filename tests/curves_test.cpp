@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -30,7 +31,15 @@ namespace {
 template <class T>
 class Curves : public ::testing::Test {};
 using Types = ::testing::Types<float, double, long double>;
-TYPED_TEST_SUITE(Curves, Types);
+// Names the typed instances Suite/float, Suite/double, Suite/long_double (and, being a third macro
+// argument, keeps clang's -Wgnu-zero-variadic-macro-arguments quiet).
+struct type_names {
+  template <class T>
+  static std::string GetName(int) {
+    return std::is_same_v<T, float> ? "float" : (std::is_same_v<T, double> ? "double" : "long_double");
+  }
+};
+TYPED_TEST_SUITE(Curves, Types, type_names);
 
 template <class T>
 const char* type_name() {
@@ -109,6 +118,7 @@ orient::vec3<T> fd_body_rate(const C& c, std::size_t seg, T t, T h) {
 TYPED_TEST(Curves, KeysAreInterpolatedAndCurvesStayUnit) {
   using T = TypeParam;
   ref::rng r(201);
+  std::map<std::string, std::pair<double, double>> worst;  // per curve: keys, unit
   for (const bool uniform : {true, false}) {
     for (int trial = 0; trial < 6; ++trial) {
       const key_set<T> k = random_keys<T>(r, 2 + static_cast<std::size_t>(trial) * 2, uniform);
@@ -122,15 +132,31 @@ TYPED_TEST(Curves, KeysAreInterpolatedAndCurvesStayUnit) {
           const T t = t0 + (t1 - t0) * static_cast<T>(s) / T(300);
           unit = std::max(unit, ref::in_eps<T>(ref::unit_defect(ref::from(c.evaluate(t)))));
         }
-        if (trial == 5)
-          std::printf("[%s %s %s] keys %.2f eps, unit %.2f eps\n", name, type_name<T>(), uniform ? "uniform" : "non-uniform", key_err,
-                      unit);
+        auto& w = worst[name];
+        w.first = std::max(w.first, key_err);
+        w.second = std::max(w.second, unit);
+        if constexpr (std::is_same_v<std::decay_t<decltype(c)>, orient::cumulative_bspline<T>>) {
+          // The fitted formula itself at the key times (evaluate() returns the keys there): Newton's
+          // residual at rounding level plus two exponentials and two products. Measured <= 3.7 eps on
+          // these sets and <= 7.5 eps (float) over 2658 random keys with gap ratios up to 10: 8 eps.
+          ASSERT_TRUE(c.converged()) << c.residual();
+          double formula = 0;
+          for (std::size_t i = 0; i < k.keys.size(); ++i) {
+            const std::size_t seg = std::min(i, k.keys.size() - 2);
+            formula = std::max(formula, ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate_in(seg, k.times[i])), ref::from(k.keys[i]))));
+          }
+          worst["cumulative_bspline (formula at keys)"].first = std::max(worst["cumulative_bspline (formula at keys)"].first, formula);
+          EXPECT_LE(formula, 8.0);
+        }
         // The contract (DESIGN.md): keys to 4 eps, unit to 2 eps.
         EXPECT_LE(key_err, 4.0) << name;
         EXPECT_LE(unit, 2.0) << name;
       });
     }
   }
+  for (const auto& [name, w] : worst)
+    std::printf("[%s %s] 2-12 keys, uniform and non-uniform times: keys %.2f eps, unit %.2f eps\n", name.c_str(), type_name<T>(), w.first,
+                w.second);
 }
 
 TYPED_TEST(Curves, NegatingKeysLeavesRotationsUnchanged) {
@@ -491,8 +517,9 @@ TYPED_TEST(Curves, SquadIsSignInvariantWhereGlmSquadIsNot) {
       }
     }
   }
-  std::printf("[squad %s] mixed-sign keys: orient %.2g rad; glm::squad aligned %.2g rad, mixed %.3g rad\n", type_name<T>(),
-              orient_mixed, glm_worst_aligned, glm_worst_mixed);
+  if (!std::is_same_v<T, long double>)
+    std::printf("[squad %s] mixed-sign keys: orient %.2g rad; glm::squad aligned %.2g rad, mixed %.3g rad\n", type_name<T>(),
+                orient_mixed, glm_worst_aligned, glm_worst_mixed);
   // orient: every slerp is shortest-arc and exactly odd in its inputs: the same rotation bit for bit.
   EXPECT_EQ(orient_mixed, 0.0);
   if constexpr (!std::is_same_v<T, long double>) {

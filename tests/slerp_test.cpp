@@ -25,7 +25,15 @@ namespace {
 template <class T>
 class Slerp : public ::testing::Test {};
 using Types = ::testing::Types<float, double, long double>;
-TYPED_TEST_SUITE(Slerp, Types);
+// Names the typed instances Suite/float, Suite/double, Suite/long_double (and, being a third macro
+// argument, keeps clang's -Wgnu-zero-variadic-macro-arguments quiet).
+struct type_names {
+  template <class T>
+  static std::string GetName(int) {
+    return std::is_same_v<T, float> ? "float" : (std::is_same_v<T, double> ? "double" : "long_double");
+  }
+};
+TYPED_TEST_SUITE(Slerp, Types, type_names);
 
 template <class T>
 const char* type_name() {
