@@ -416,6 +416,12 @@ bool write_screenshot(const std::string& path, int w, int h, std::string& error)
 int main(int argc, char** argv) {
   app s;
   std::string error;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::printf("%s\nKeys: Q/A W/S E/D angles +-5 (Shift: 1), L lock, R zero, O order, F frame, M mode, Space play, "
+                  "C camera, Esc quit. See docs/demo.md.\n", gd::usage());
+      return 0;
+    }
   if (!gd::parse_options(argc, argv, s.opt, error)) {
     std::fprintf(stderr, "gimbal_demo: %s\n", error.c_str());
     return 2;
