@@ -44,7 +44,18 @@ void check(const std::string& function, const std::string& metric, const std::st
 template <class T>
 class AccuracyFoundation : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double, long double>;
-TYPED_TEST_SUITE(AccuracyFoundation, Scalars);
+/// Test names say the type ("AccuracyFoundation/long_double.Rotate"); an explicit generator also
+/// keeps clang's -Wgnu-zero-variadic-macro-arguments quiet about the macro's empty variadic part.
+struct scalar_names {
+  template <class T>
+  static std::string GetName(int) {
+    std::string name = type_name<T>();
+    for (char& ch : name)
+      if (ch == ' ') ch = '_';
+    return name;
+  }
+};
+TYPED_TEST_SUITE(AccuracyFoundation, Scalars, scalar_names);
 
 // ---- matrix -> quaternion ------------------------------------------------------------------------
 

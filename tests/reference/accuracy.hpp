@@ -362,7 +362,8 @@ struct exp_log_case {
 
 // ---- input sets -----------------------------------------------------------------------------------
 //
-// Every set is deterministic (seeded). Names start with "random:" (uniformly drawn inputs) or
+// Every set is deterministic (seeded), also across compilers: each statement draws from the
+// generator at most once where C++ leaves the evaluation order of operands unspecified. Names start with "random:" (uniformly drawn inputs) or
 // "adversarial:" (chosen values: tiny angles, near and exactly 180 degrees, antipodal vectors, exact
 // half turns, ...), so the test log and the table say which is which. `n` is the number of random samples; enumerated sets (exact
 // half turns, coordinate axes) have their own size. Inputs are exact 113-bit values rounded once to T.
@@ -545,7 +546,11 @@ inline std::vector<case_set<two_vectors_case<T>>> two_vectors_sets(std::size_t n
   };
   {
     case_set<two_vectors_case<T>> s{"random: uniform directions", {}};
-    for (std::size_t i = 0; i < n; ++i) s.cases.push_back(two_vectors_case<T>::make(r.unit_vec3_of<T>(), r.unit_vec3_of<T>()));
+    for (std::size_t i = 0; i < n; ++i) {
+      const orient::vec3<T> a = r.unit_vec3_of<T>();  // one draw per statement (argument order is unspecified)
+      const orient::vec3<T> b = r.unit_vec3_of<T>();
+      s.cases.push_back(two_vectors_case<T>::make(a, b));
+    }
     out.push_back(std::move(s));
   }
   add_apart("adversarial: nearly parallel: 1e-14 .. 1e-4 rad and 2 eps apart", [&](std::size_t i) {
@@ -618,8 +623,12 @@ inline std::vector<case_set<from_rotation_vector_case<T>>> from_rotation_vector_
   const real e = eps_of<T>();
   auto add = [&](const std::string& name, auto&& angle_of) {
     case_set<from_rotation_vector_case<T>> s{name, {}};
-    for (std::size_t i = 0; i < n; ++i)
-      s.cases.push_back(from_rotation_vector_case<T>::make(to<T>(angle_of(i) * r.unit_vec3())));
+    for (std::size_t i = 0; i < n; ++i) {
+      // Separate statements: the order in which operands draw from r must not depend on the compiler.
+      const real angle = angle_of(i);
+      const vec3 axis = r.unit_vec3();
+      s.cases.push_back(from_rotation_vector_case<T>::make(to<T>(angle * axis)));
+    }
     out.push_back(std::move(s));
   };
   add("random: angles log-uniform in [1e-10, pi]", [&](std::size_t) { return detail::log_uniform(r, 1e-10, 3.14159); });
@@ -678,8 +687,11 @@ inline std::vector<case_set<from_axis_angle_case<T>>> from_axis_angle_sets(std::
   std::vector<case_set<from_axis_angle_case<T>>> out;
   auto add = [&](const std::string& name, auto&& angle_of) {
     case_set<from_axis_angle_case<T>> s{name, {}};
-    for (std::size_t i = 0; i < n; ++i)
-      s.cases.push_back(from_axis_angle_case<T>::make(r.unit_vec3_of<T>(), static_cast<T>(angle_of(i))));
+    for (std::size_t i = 0; i < n; ++i) {
+      const orient::vec3<T> axis = r.unit_vec3_of<T>();  // one draw per statement (argument order is unspecified)
+      const T angle = static_cast<T>(angle_of(i));
+      s.cases.push_back(from_axis_angle_case<T>::make(axis, angle));
+    }
     out.push_back(std::move(s));
   };
   add("random: angles uniform in [-2 pi, 2 pi]", [&](std::size_t) { return r.uniform(-6.28, 6.28); });
