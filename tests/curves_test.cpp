@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -336,6 +337,43 @@ TYPED_TEST(Curves, BsplineAngularAccelerationIsContinuousAndMatchesFiniteDiffere
     EXPECT_LE(end0, 1000.0);
     EXPECT_LE(end1, 1000.0);
   }
+}
+
+TYPED_TEST(Curves, BsplineFitOnHarderKeySetsConvergesOrSaysSo) {
+  using T = TypeParam;
+  // Wider than the other tests: 2-16 keys 0.05-1.5 rad apart, gaps 0.3-3.0 (ratios up to 10).
+  int converged = 0, total = 0;
+  double formula = 0;
+  for (int seed = 0; seed < 60; ++seed) {
+    ref::rng r(1000 + static_cast<std::uint64_t>(seed));
+    const std::size_t n = 2 + static_cast<std::size_t>(seed % 15);
+    const bool uniform = seed % 2 != 0;
+    key_set<T> k;
+    ref::quat q = r.unit_quat();
+    T t = T(0);
+    for (std::size_t i = 0; i < n; ++i) {
+      k.keys.push_back(ref::to<T>(r.uniform() < 0.5 ? q : -q));
+      k.times.push_back(t);
+      q = q * ref::rotation_by(r, ref::real(r.uniform(0.05, 1.5)));
+      t += uniform ? T(1) : static_cast<T>(r.uniform(0.3, 3.0));
+    }
+    const auto c = orient::cumulative_bspline<T>::interpolate(k.times, k.keys);
+    ++total;
+    // converged() must agree with the residual it reports (64 eps is its threshold).
+    EXPECT_EQ(c.converged(), c.residual() <= T(64) * std::numeric_limits<T>::epsilon());
+    if (!c.converged()) continue;
+    ++converged;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t seg = std::min(i, n - 2);
+      formula = std::max(formula, ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate_in(seg, k.times[i])), ref::from(k.keys[i]))));
+      EXPECT_TRUE(same_up_to_sign(c.evaluate(k.times[i]), k.keys[i]));  // keys returned at the key times
+    }
+  }
+  std::printf("[cumulative_bspline %s] harder key sets: %d of %d fits converged; formula at keys <= %.2f eps\n", type_name<T>(), converged,
+              total, formula);
+  // Measured 297 of 300 over a larger sweep (docs/interpolation.md); 57 of 60 allows for this subset.
+  EXPECT_GE(converged, 57);
+  EXPECT_LE(formula, 8.0);  // as in KeysAreInterpolatedAndCurvesStayUnit
 }
 
 TYPED_TEST(Curves, C1CurvesHaveAccelerationJumpsTheC2CurveDoesNot) {

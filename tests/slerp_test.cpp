@@ -40,6 +40,14 @@ const char* type_name() {
   return std::is_same_v<T, float> ? "float" : (std::is_same_v<T, double> ? "double" : "long double");
 }
 
+// Unoptimised (sanitizer) builds evaluate the 113-bit reference ~30x slower: they run a fifth of the
+// random samples (the adversarial angles are all kept).
+#ifdef NDEBUG
+constexpr int kDiv = 1;
+#else
+constexpr int kDiv = 5;
+#endif
+
 // Rotation angles (radians) between the two keys: 0, tiny, small, moderate, near and at 180 degrees.
 const std::vector<double> kAngles = {0.0, 1e-12, 1e-6, 1e-3, 0.5, 2.0, 3.141592653589793 - 1e-3,
                                      3.141592653589793 - 1e-6, 3.141592653589793};
@@ -86,7 +94,7 @@ TYPED_TEST(Slerp, MatchesReferenceAtAllAnglesForTInside01) {
   worst all;
   for (const double angle : kAngles) {
     worst w;
-    for (int pair = 0; pair < 60; ++pair) {
+    for (int pair = 0; pair < 60 / kDiv; ++pair) {
       orient::quat<T> a, b;
       make_pair(r, angle, a, b);
       // The reference follows orient's choice of arc (it only differs from the exact sign of a . b
@@ -101,7 +109,7 @@ TYPED_TEST(Slerp, MatchesReferenceAtAllAnglesForTInside01) {
     all.add(w.angle, w.unit);
   }
   {  // uniformly random pairs
-    for (int pair = 0; pair < 300; ++pair) {
+    for (int pair = 0; pair < 300 / kDiv; ++pair) {
       orient::quat<T> a, b;
       make_pair(r, -1, a, b);
       const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
@@ -282,7 +290,7 @@ TYPED_TEST(Slerp, FastSlerpIsWithinItsStatedBound) {
   std::vector<double> angles = kAngles;
   angles.push_back(3.141592653589793 / 2);  // the split puts the largest 4D angle (pi/4) here
   for (const double angle : angles) {
-    for (int i = 0; i < 40; ++i) {
+    for (int i = 0; i < 40 / kDiv; ++i) {
       orient::quat<T> a, b;
       make_pair(r, angle, a, b);
       const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);

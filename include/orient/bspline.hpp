@@ -6,8 +6,9 @@
 // becomes on the rotation group
 //   q(t) = p_0 prod_j Exp(B~_j(t) d_j),   d_j = Log(p_{j-1}* p_j)   (full-angle rotation vectors).
 // On the knot span [u_k, u_{k+1}) only B_{k-3..k} are non-zero, so q(t) = p_{k-3} prod_{j=k-2..k} Exp(B~_j d_j).
-// The curve is C2 (angular velocity and angular acceleration continuous everywhere), local, and
-// independent of the control points' signs (canonical logarithms).
+// The curve is C2 (angular velocity and angular acceleration continuous everywhere) and local. Control
+// points are made hemisphere-consistent at construction and d_j is the principal logarithm of the arc
+// between neighbours as stored, so negating control points (or keys) leaves the rotations unchanged.
 //
 // Derivatives (Sommer, Usenko, Schubert, Demmel & Cremers, "Efficient Derivative Computation for Cumulative
 // B-Splines on Lie Groups", CVPR 2020): with A_j = Exp(B~_j d_j) and w_j = B~_j' d_j,
@@ -22,8 +23,11 @@
 //       ends), control points solved for so that q(t_i) = q_i, with natural end conditions (angular
 //       acceleration 0 at t_0 and t_n). The system is nonlinear and block-tridiagonal (3x3 blocks); it is
 //       solved by Newton's method on world-frame corrections p_j <- Exp(delta_j) p_j, Jacobian blocks by
-//       central differences, from the keys' slerp at the Greville abscissae (measured: 2-15 iterations
-//       to rounding level for 2-12 keys 0.2-1.2 rad apart); converged() and residual() report it.
+//       central differences, block Thomas elimination and a backtracking line search, from the keys'
+//       slerp at the Greville abscissae. Measured: 2-15 iterations; 297 of 300 random key sets (2-16 keys
+//       0.05-1.5 rad apart, gap ratios up to 10) converge to rounding level, the 3 others (gap ratios
+//       5.7-8.5 with 1.5 rad steps) stop at a residual of 0.02-0.09 rad with converged() == false.
+//       At exactly the key times evaluate() returns the keys (see evaluate_state).
 // Why this C2 scheme: it has closed-form value, angular velocity and acceleration (cheap, O(1) per
 // evaluation), is C2 by construction for any knot spacing, and is local; scipy's RotationSpline (also C2)
 // needs a global solve with Jacobian corrections and has no closed form for the acceleration's continuity.
