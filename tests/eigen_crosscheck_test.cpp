@@ -52,7 +52,7 @@ double residual(const quat<T>& q, const vec3<T>& a, const vec3<T>& b) {
 
 template <class T>
 class EigenCrossCheck : public ::testing::Test {};
-TYPED_TEST_SUITE(EigenCrossCheck, ft::PeerScalars);
+TYPED_TEST_SUITE(EigenCrossCheck, ft::PeerScalars, ft::ScalarNames);
 
 TYPED_TEST(EigenCrossCheck, QuaternionConventions) {
   using T = TypeParam;

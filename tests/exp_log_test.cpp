@@ -10,7 +10,7 @@ using orient::vec3;
 
 template <class T>
 class ExpLog : public ::testing::Test {};
-TYPED_TEST_SUITE(ExpLog, ft::AllScalars);
+TYPED_TEST_SUITE(ExpLog, ft::AllScalars, ft::ScalarNames);
 
 template <class T>
 T pi() {

@@ -87,11 +87,11 @@ double residual(const quat<T>& q, const vec3<T>& a, const vec3<T>& b) {
 
 template <class T>
 class GlmCrossCheck : public ::testing::Test {};
-TYPED_TEST_SUITE(GlmCrossCheck, ft::PeerScalars);
+TYPED_TEST_SUITE(GlmCrossCheck, ft::PeerScalars, ft::ScalarNames);
 
 template <class T>
 class GlmDefect : public ::testing::Test {};
-TYPED_TEST_SUITE(GlmDefect, ft::PeerScalars);
+TYPED_TEST_SUITE(GlmDefect, ft::PeerScalars, ft::ScalarNames);
 
 // ---- conventions ---------------------------------------------------------------------------------
 
@@ -389,6 +389,30 @@ TYPED_TEST(GlmDefect, RotationSnapsNearlyParallelVectorsToIdentity) {
               " orient <= %.2g eps\n", angle, snapped, kInputs, angle, angle / static_cast<double>(ft::eps<T>), worst_orient);
 }
 
+TYPED_TEST(GlmDefect, TwoVectorConstructorSnapsNearlyAntipodalToArbitraryHalfTurn) {
+  using T = TypeParam;
+  // glm::qua(u, v) treats 1 + u.v < 1e-6 |u||v| as exactly antipodal, i.e. every angle above
+  // pi - 1.4e-3 rad, and returns a half turn about an arbitrary axis perpendicular to u: it maps u
+  // to -u instead of v, a direction residual of about d = pi - angle (here 1e-4 rad: ~1e3 eps in
+  // float, ~5e11 eps in double).
+  const double d = 1e-4;
+  ref::rng r(308);
+  double worst_glm = 1e300, worst_orient = 0;
+  for (int n = 0; n < kInputs; ++n) {
+    const vec3<T> a = r.unit_vec3_of<T>();
+    const vec3<T> b = at_angle_from(r, a, ref::pi() - ref::real(d));
+    const quat<T> g = from_glm(glm::qua<T>(to_glm(a), to_glm(b)));
+    const quat<T> o = orient::from_two_vectors(a, b);
+    const double rg = residual(g, a, b), ro = residual(o, a, b);
+    worst_glm = std::min(worst_glm, rg);
+    worst_orient = std::max(worst_orient, ro / static_cast<double>(ft::eps<T>));
+    EXPECT_GT(rg, 0.5 * d) << "GLM fixed?";
+    EXPECT_LE(ro, 4 * static_cast<double>(ft::eps<T>));
+  }
+  std::printf("[ glm ] qua(u, v) at pi - %.0e: GLM residual >= %.3g (%.3g eps); orient <= %.2g eps\n", d, worst_glm,
+              worst_glm / static_cast<double>(ft::eps<T>), worst_orient);
+}
+
 TYPED_TEST(GlmDefect, AngleReturnsTwoPiMinusAngleForNegativeW) {
   using T = TypeParam;
   // glm::angle(q) = 2 acos(w) for |w| <= cos(1/2): for w < 0 that is 2 pi - angle, not the rotation
@@ -469,7 +493,8 @@ TYPED_TEST(GlmDefect, MixOfQAndMinusQIsNaN) {
   using T = TypeParam;
   // glm::mix(x, y, a) takes acos(dot(x, y)) without clamping: for y = -x with |x|^2 rounding above
   // 1, dot < -1 and the result is NaN. The two are the same rotation, so any interpolation between
-  // them is that rotation. orient's geodesic q (q^-1 p)^t through the canonical logarithm is right.
+  // them is that rotation. orient::slerp picks the shortest arc (b -> -b) and returns q; so does
+  // the geodesic q (q^-1 p)^t through the canonical logarithm.
   ref::rng r(307);
   int found = 0;
   for (int n = 0; n < kInputs; ++n) {
@@ -479,6 +504,8 @@ TYPED_TEST(GlmDefect, MixOfQAndMinusQIsNaN) {
     ++found;
     const quat<T> g = from_glm(glm::mix(gq, -gq, T(0.5)));
     EXPECT_FALSE(ft::all_finite(g)) << "GLM fixed?";
+    EXPECT_TRUE(orient::same_rotation(orient::slerp(q, -q, T(0.5)), q));
+    EXPECT_LE(ft::unit_error_eps(orient::slerp(q, -q, T(0.5))), 2.0);
     const quat<T> o = q * orient::pow(canonical(conjugate(q) * -q), T(0.5));
     EXPECT_TRUE(orient::same_rotation(o, q));
   }

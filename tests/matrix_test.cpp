@@ -13,7 +13,7 @@ using orient::vec4;
 
 template <class T>
 class Matrix : public ::testing::Test {};
-TYPED_TEST_SUITE(Matrix, ft::AllScalars);
+TYPED_TEST_SUITE(Matrix, ft::AllScalars, ft::ScalarNames);
 
 // A = [[1 2 3] [4 5 6] [7 8 10]] (rows), det = 1(50-48) - 2(40-42) + 3(32-35) = 2 + 4 - 9 = -3.
 template <class T>

@@ -11,7 +11,7 @@ using orient::vec3;
 
 template <class T>
 class Quaternion : public ::testing::Test {};
-TYPED_TEST_SUITE(Quaternion, ft::AllScalars);
+TYPED_TEST_SUITE(Quaternion, ft::AllScalars, ft::ScalarNames);
 
 template <class T> constexpr quat<T> one() { return {T(1), T(0), T(0), T(0)}; }
 template <class T> constexpr quat<T> qi() { return {T(0), T(1), T(0), T(0)}; }

@@ -12,7 +12,7 @@ using orient::vec3;
 
 template <class T>
 class RotationMatrix : public ::testing::Test {};
-TYPED_TEST_SUITE(RotationMatrix, ft::AllScalars);
+TYPED_TEST_SUITE(RotationMatrix, ft::AllScalars, ft::ScalarNames);
 
 TYPED_TEST(RotationMatrix, ToMat3OfBasisQuaternionsByHand) {
   using T = TypeParam;

@@ -14,7 +14,7 @@ using orient::vec4;
 
 template <class T>
 class Transform : public ::testing::Test {};
-TYPED_TEST_SUITE(Transform, ft::AllScalars);
+TYPED_TEST_SUITE(Transform, ft::AllScalars, ft::ScalarNames);
 
 template <class T>
 vec3<T> e(std::size_t i) {

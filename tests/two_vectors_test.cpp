@@ -13,7 +13,7 @@ using orient::vec3;
 
 template <class T>
 class TwoVectors : public ::testing::Test {};
-TYPED_TEST_SUITE(TwoVectors, ft::AllScalars);
+TYPED_TEST_SUITE(TwoVectors, ft::AllScalars, ft::ScalarNames);
 
 /// The exact shortest-arc rotation from a / |a| to b / |b| (Melax's normalize(|a||b| + a.b, a x b),
 /// in 113-bit arithmetic; not for exactly antipodal inputs).

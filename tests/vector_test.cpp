@@ -9,7 +9,7 @@ using orient::vec4;
 
 template <class T>
 class Vector : public ::testing::Test {};
-TYPED_TEST_SUITE(Vector, ft::AllScalars);
+TYPED_TEST_SUITE(Vector, ft::AllScalars, ft::ScalarNames);
 
 TYPED_TEST(Vector, Vec3IsAggregateWithIndexing) {
   using T = TypeParam;
