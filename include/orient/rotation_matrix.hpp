@@ -60,8 +60,9 @@ constexpr mat4<T> to_mat4(const quat<T>& q) noexcept {
 /// |q_k| >= 1/2) is taken positive and every other q_i gets the sign of K's entry 4 q_k q_i, a
 /// large, well-determined number. Then q is canonicalised to w >= 0.
 /// Measured <= 1.5 eps rotation error against the nearest rotation and unit to 1 eps, including
-/// exactly 180 degrees (docs/accuracy.md); the whole-column normalisation of Markley (2008) measured
-/// 1.56 eps and unit 1.4 eps on the same inputs. For a matrix that is not orthonormal the magnitudes
+/// exactly 180 degrees (docs/accuracy.md: worst 1.22 eps, unit 0.59 eps); the whole-column
+/// normalisation of Markley (2008), q = col_k / |col_k|, measured 1.49 eps and unit 1.38 eps on the
+/// same inputs (4000 per set), i.e. no margin under 1.5 eps and over the 1-eps unit bound. For a matrix that is not orthonormal the magnitudes
 /// are those of a nearby rotation to first order in the defect, and q is unit only to that order:
 /// use to_quat_nearest() when M may be far from orthonormal, and checked_to_quat() for untrusted
 /// data (reflections, NaN).

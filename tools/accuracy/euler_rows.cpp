@@ -90,7 +90,9 @@ orient::mat3<T> upper3(const gmat4<T>& m) {
 template <class T>
 void euler_family(accuracy::report& r, std::size_t per_order) {
   auto& from = r.at("from_euler(e, order)", "<= 4 eps rotation error, all 24 conventions",
-                    "GLM `eulerAngleXYZ` ... `eulerAngleZYZ` (gtx/euler_angles, a matrix); Eigen has no from-Euler function");
+                    "GLM `eulerAngleXYZ` ... `eulerAngleZYZ` (gtx/euler_angles; it returns a matrix, judged as the rotation "
+                    "nearest to it, which hides its non-orthogonal part); extrinsic conventions through the reversed intrinsic "
+                    "sequence; Eigen has no from-Euler function");
   for (const auto& set : ref::from_euler_sets<T>(per_order)) {
     accuracy::trio rot;
     rot.present[glm_impl] = true;
@@ -104,7 +106,8 @@ void euler_family(accuracy::report& r, std::size_t per_order) {
   }
   auto& to = r.at("to_euler(q, order)",
                   "<= 4 eps error of the rotation the returned angles describe, all 24 conventions, incl. exact gimbal lock",
-                  "GLM `extractEulerAngleXYZ` ... `ZYZ` on `mat4_cast(q)`; Eigen `toRotationMatrix().eulerAngles(i, j, k)`");
+                  "GLM `extractEulerAngleXYZ` ... `ZYZ` on `mat4_cast(q)`; Eigen `toRotationMatrix().eulerAngles(i, j, k)` "
+                  "(non-canonical ranges, judged by rotation only); extrinsic conventions through the reversed intrinsic sequence");
   for (const auto& set : ref::to_euler_sets<T>(per_order)) {
     accuracy::trio rot;
     rot.present[glm_impl] = rot.present[eigen_impl] = true;

@@ -20,6 +20,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "report.hpp"
 
@@ -90,6 +91,31 @@ void write_markdown(std::ostream& out, const accuracy::report& r, const std::str
       << "rounded input (what the function actually receives). \"+-q\" sets contain q and -q; \"|q| off by 2 eps\"\n"
       << "sets contain quaternions scaled by 1 + k eps. Errors are rotation angles unless the metric says otherwise\n"
       << "(element: max abs matrix element difference; relative: abs(r - e) / abs(e); unit: abs(abs(q) - 1)).\n";
+  // Summary: per function and metric, the worst case over all its input sets.
+  out << "\n## Summary: worst case over all input sets\n\n"
+      << "Worst error in eps over every input set of the function (details and medians in the sections below).\n\n"
+      << "| function | metric | orient float | GLM float | Eigen float | orient double | GLM double | Eigen double |\n"
+      << "|---|---|---|---|---|---|---|---|\n";
+  for (const accuracy::section& s : r.sections()) {
+    std::vector<std::string> metrics;
+    for (const accuracy::row& row : s.rows)
+      if (std::find(metrics.begin(), metrics.end(), row.metric) == metrics.end()) metrics.push_back(row.metric);
+    for (const std::string& metric : metrics) {
+      out << "| " << escape(s.function) << " | " << escape(metric);
+      for (int t = 0; t < 2; ++t)
+        for (int i = 0; i < 3; ++i) {
+          bool present = false;
+          double worst = 0;
+          for (const accuracy::row& row : s.rows)
+            if (row.metric == metric && row.cells[t][i].present) {
+              present = true;
+              worst = std::max(worst, row.cells[t][i].worst);
+            }
+          out << " | " << (present ? format_error(worst) : std::string("—"));
+        }
+      out << " |\n";
+    }
+  }
   for (const accuracy::section& s : r.sections()) {
     out << "\n## " << s.function << "\n\n"
         << "Contract: " << s.bound << ".  \n"
