@@ -116,20 +116,34 @@ inline constexpr long double slerp_fast_mu[25] = {
     1.16306536882051872575L, 1.16348868942179093414L, 1.16388021088982478915L, 1.16424369740562253163L,
     1.16458206915621419761L, 1.16489793160749841170L, 1.16519347898076277527L, 1.16542995585967399550L};
 
+/// The series' constants for N terms in T: u_i = 1/(i(2i+1)), v_i = i/(2i+1), the last pair scaled by
+/// 1 + mu_N, so that b_i = v_i - u_i t^2 = (i^2 - t^2)/(i(2i+1)) costs one multiply-add (no division).
+template <int N, class T>
+struct slerp_fast_table {
+  T u[N + 1], v[N + 1];
+  constexpr slerp_fast_table() : u{}, v{} {
+    for (int i = 1; i <= N; ++i) {
+      const long double scale = i == N ? slerp_fast_mu[N] : 1.0L;
+      u[i] = static_cast<T>(scale / static_cast<long double>(i * (2 * i + 1)));
+      v[i] = static_cast<T>(scale * static_cast<long double>(i) / static_cast<long double>(2 * i + 1));
+    }
+  }
+};
+
+template <int N, class T>
+inline constexpr slerp_fast_table<N, T> slerp_fast_constants{};
+
 /// sin(tA)/sin(A) by the N-term series in Horner form:
-///   f = t (1 + b_1 y (1 + b_2 y (... (1 + (1+mu_N) b_N y)))),  b_i = (i^2 - t^2) / (i (2i+1)),
-/// which is exactly 0 at t = 0 and exactly 1 at t = 1 (b_1 = (1 - t^2)/3 vanishes there).
+///   f = t (1 + b_1 y (1 + b_2 y (... (1 + (1+mu_N) b_N y)))),  b_i = v_i - u_i t^2,
+/// which is exactly 0 at t = 0 and exactly 1 at t = 1 (b_1 = 1/3 - t^2/3 vanishes there: u_1 and v_1
+/// are the same rounded constant 1/3).
 template <int N, class T>
 inline T chebyshev_ratio(T t, T y) noexcept {
   static_assert(N >= 1 && N <= 24, "slerp_fast supports N = 1 .. 24 terms");
+  const auto& c = slerp_fast_constants<N, T>;
   const T t2 = t * t;
   T acc = T(1);
-  for (int i = N; i >= 1; --i) {
-    const T den = T(i * (2 * i + 1));
-    T b = (T(i * i) - t2) / den;
-    if (i == N) b *= static_cast<T>(slerp_fast_mu[N]);
-    acc = T(1) + b * y * acc;
-  }
+  for (int i = N; i >= 1; --i) acc = T(1) + (c.v[i] - c.u[i] * t2) * y * acc;
   return t * acc;
 }
 
