@@ -1,4 +1,4 @@
-// Benchmarks of orient/kernels.hpp against libm (std::sin, std::cos, std::atan2, ...): arrays of 4096
+// Benchmarks of orient/kernels.hpp against libm (std::sin, std::cos, std::atan2, std::atan): arrays of 4096
 // seeded inputs, one call per element, names <function>/<f32|f64>/<orient|orient_bounded|libm>.
 // items_per_second counts elements, so ns/op = 1e9 / items_per_second. main() is orient_bench.cpp's.
 //
@@ -7,7 +7,6 @@
 //   sinc      inputs uniform in [-pi, pi]; libm variant is x == 0 ? 1 : sin(x)/x
 //   atan2     (y, x) independent standard normals
 //   atan      inputs normal with sigma 3
-//   asin/acos inputs uniform in [-1, 1]
 // "orient" is the checked function (fallback to libm beyond the domain: one branch per call, which
 // keeps GCC from vectorising the loop); "orient_bounded" is the branch-free twin.
 #include <benchmark/benchmark.h>
@@ -142,14 +141,6 @@ template <class T>
 void atan_orient(benchmark::State& s) { unary<T>(s, kernel_data<T>().normal3, [](T x) { return kn::atan(x); }); }
 template <class T>
 void atan_libm(benchmark::State& s) { unary<T>(s, kernel_data<T>().normal3, [](T x) { return std::atan(x); }); }
-template <class T>
-void asin_orient(benchmark::State& s) { unary<T>(s, kernel_data<T>().unit, [](T x) { return kn::asin(x); }); }
-template <class T>
-void asin_libm(benchmark::State& s) { unary<T>(s, kernel_data<T>().unit, [](T x) { return std::asin(x); }); }
-template <class T>
-void acos_orient(benchmark::State& s) { unary<T>(s, kernel_data<T>().unit, [](T x) { return kn::acos(x); }); }
-template <class T>
-void acos_libm(benchmark::State& s) { unary<T>(s, kernel_data<T>().unit, [](T x) { return std::acos(x); }); }
 
 #define ORIENT_KERNEL_BENCH(fn, lib)                                     \
   BENCHMARK_TEMPLATE(fn##_##lib, float)->Name(#fn "/f32/" #lib);         \
@@ -171,9 +162,5 @@ ORIENT_KERNEL_BENCH(atan2, orient);
 ORIENT_KERNEL_BENCH(atan2, libm);
 ORIENT_KERNEL_BENCH(atan, orient);
 ORIENT_KERNEL_BENCH(atan, libm);
-ORIENT_KERNEL_BENCH(asin, orient);
-ORIENT_KERNEL_BENCH(asin, libm);
-ORIENT_KERNEL_BENCH(acos, orient);
-ORIENT_KERNEL_BENCH(acos, libm);
 
 }  // namespace

@@ -5,7 +5,7 @@
 // ulp below the normal range). References:
 //   - 113-bit boost::multiprecision (tests/reference/mp.hpp) for every adversarial set (the
 //     floats/doubles nearest to multiples of pi/2 and pi/4, the atan2 reduction boundary t =
-//     tan(pi/8), the diagonal, near +-1 for asin/acos) and for a random subset;
+//     tan(pi/8), the diagonal) and for a random subset;
 //   - for the bulk (tens of millions of floats, millions of doubles), libm one precision up:
 //     double libm for float kernels (its < 1 ulp double error is < 2^-28 ulp float) and long
 //     double libm for double kernels (< 2^-10 ulp double). A test checks these proxies against
@@ -128,7 +128,6 @@ constexpr double float_bound = 0.52;  // every float kernel: correctly rounded d
 constexpr double sincos_double_bound = 0.9;
 constexpr double sinc_double_bound = 1.6;
 constexpr double atan2_double_bound = 1.5;
-constexpr double asin_double_bound = 2.1;
 
 // ---- sin / cos ----------------------------------------------------------------------------------
 
@@ -321,8 +320,6 @@ TEST(KernelsSinCos, LongDoubleForwardsToLibm) {
   }
   EXPECT_EQ(k::sinc(0.0L), 1.0L);
   EXPECT_EQ(k::sinc(2.0L), std::sin(2.0L) / 2.0L);
-  EXPECT_EQ(k::asin(0.25L), std::asin(0.25L));
-  EXPECT_EQ(k::acos(0.25L), std::acos(0.25L));
 }
 
 // ---- atan2 / atan -------------------------------------------------------------------------------
@@ -371,8 +368,8 @@ TEST(KernelsAtan2, FloatRandomAndBoundariesVsDoubleLibm) {
   EXPECT_LE(m.err, float_bound);
 }
 
-TEST(KernelsAtan2, FloatAtanAsinAcosStridedOverAllFloats) {
-  worst wa, ws, wc;
+TEST(KernelsAtan2, FloatAtanStridedOverAllFloats) {
+  worst wa;
   // atan: every 61st positive float (all of them, subnormals to infinity), odd function checked too.
   for (std::uint32_t b = 0; b < 0x7f800000u; b += 61) {
     const float x = from_bits<float>(b);
@@ -380,23 +377,8 @@ TEST(KernelsAtan2, FloatAtanAsinAcosStridedOverAllFloats) {
     wa.add(ulp_error<float>(k::atan(x), e), static_cast<double>(x));
     wa.add(ulp_error<float>(k::atan(-x), -e), -static_cast<double>(x));
   }
-  // asin, acos: every 67th float in [0, 1], and every 3rd float in [1/2, 1] (near +-1), both signs.
-  auto asin_acos = [&](std::uint32_t b) {
-    const float x = from_bits<float>(b);
-    const double xd = static_cast<double>(x);
-    ws.add(ulp_error<float>(k::asin(x), std::asin(xd)), xd);
-    ws.add(ulp_error<float>(k::asin(-x), -std::asin(xd)), -xd);
-    wc.add(ulp_error<float>(k::acos(x), std::acos(xd)), xd);
-    wc.add(ulp_error<float>(k::acos(-x), std::acos(-xd)), -xd);
-  };
-  for (std::uint32_t b = 0; b <= 0x3f800000u; b += 67) asin_acos(b);
-  for (std::uint32_t b = 0x3f000000u; b <= 0x3f800000u; b += 3) asin_acos(b);
   report("atan float vs double libm", wa);
-  report("asin float vs double libm", ws);
-  report("acos float vs double libm", wc);
   EXPECT_LE(wa.err, float_bound);
-  EXPECT_LE(ws.err, float_bound);
-  EXPECT_LE(wc.err, float_bound);
 }
 
 TEST(KernelsAtan2, DoubleRandomVsLongDouble) {
@@ -432,34 +414,6 @@ TEST(KernelsAtan2, DoubleAdversarialVs113Bit) {
   EXPECT_LE(w.err, atan2_double_bound);
 }
 
-TEST(KernelsAtan2, DoubleAsinAcos) {
-  worst ws, wc;
-  std::mt19937_64 rng(6);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), expo(-60.0, 0.0);
-  auto check_ld = [&](double x) {
-    const long double xl = x;
-    ws.add(ulp_error<double>(k::asin(x), std::asin(xl)), x);
-    wc.add(ulp_error<double>(k::acos(x), std::acos(xl)), x);
-  };
-  for (int i = 0; i < 1000000; ++i) check_ld(unit(rng));
-  for (int i = 0; i < 500000; ++i) check_ld(std::copysign(1.0 - std::exp2(expo(rng)), unit(rng)));  // near +-1
-  for (int i = 0; i < 500000; ++i) check_ld(std::copysign(std::exp2(expo(rng)), unit(rng)));        // near 0
-  report("asin double vs long double", ws);
-  report("acos double vs long double", wc);
-  worst ms, mc;
-  for (int i = 0; i < 20000; ++i) {
-    const double x = i % 2 ? unit(rng) : std::copysign(1.0 - std::exp2(expo(rng)), unit(rng));
-    ms.add(ulp_error_mp(k::asin(x), asin(real(x))), x);
-    mc.add(ulp_error_mp(k::acos(x), acos(real(x))), x);
-  }
-  report("asin double vs 113-bit", ms);
-  report("acos double vs 113-bit", mc);
-  EXPECT_LE(ws.err, asin_double_bound);
-  EXPECT_LE(wc.err, asin_double_bound);
-  EXPECT_LE(ms.err, asin_double_bound);
-  EXPECT_LE(mc.err, asin_double_bound);
-}
-
 template <class T>
 void atan2_special_values() {
   const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
@@ -489,15 +443,6 @@ void atan2_special_values() {
       EXPECT_EQ(got, want) << "atan(" << x << ")";
       EXPECT_EQ(std::signbit(got), std::signbit(want));
     }
-  }
-  for (T x : {T(0), -T(0), T(1), T(-1), std::numeric_limits<T>::denorm_min()}) {
-    EXPECT_EQ(k::asin(x), std::asin(x)) << "asin(" << x << ")";
-    EXPECT_EQ(std::signbit(k::asin(x)), std::signbit(std::asin(x)));
-    EXPECT_EQ(k::acos(x), std::acos(x)) << "acos(" << x << ")";
-  }
-  for (T x : {std::nextafter(T(1), inf), std::nextafter(T(-1), -inf), T(2), inf, -inf, nan}) {
-    EXPECT_TRUE(std::isnan(k::asin(x))) << "asin(" << x << ")";
-    EXPECT_TRUE(std::isnan(k::acos(x))) << "acos(" << x << ")";
   }
 }
 

@@ -1,5 +1,5 @@
 // orient: fast, accurate scalar kernels for the transcendental functions rotation math needs:
-// sin, cos, sincos, sinc, atan2, atan, asin, acos (namespace orient::kernels).
+// sin, cos, sincos, sinc, atan2, atan (namespace orient::kernels).
 //
 // Why: libm's sin/atan2 dominate the cost of slerp and quaternion <-> Euler conversions (PEERS.md:
 // atan2 ~40 ns, sin 7-16 ns per call here). These kernels are range-reduced polynomials, written
@@ -12,20 +12,19 @@
 //
 //   sincos(x) -> sincos_result<T>{sin, cos}   sin(x)   cos(x)   sinc(x) = sin(x)/x (sinc(0) = 1)
 //   sincos_bounded(x), sin_bounded(x), cos_bounded(x), sinc_bounded(x)
-//   atan2(y, x)   atan(x)   asin(x)   acos(x)
+//   atan2(y, x)   atan(x)
 //
 // Domains and measured maximum errors (tests/kernels_test.cpp asserts them against a 113-bit
 // reference; "ulp" is the ulp of the correctly rounded result, i.e. |computed - exact| / ulp(exact)):
 //
 //   function        float                          double
-//   sin, cos        |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 0.79 ulp (sin), 0.80 ulp (cos)
-//   sinc            |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 1.51 ulp (sin(x)/x beyond pi/4)
-//   atan2           all inputs:  0.5004 ulp        all inputs:  1.45 ulp
+//   sin, cos        |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 0.81 ulp (sin), 0.83 ulp (cos)
+//   sinc            |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 1.56 ulp (sin(x)/x beyond pi/4)
+//   atan2           all inputs:  0.5004 ulp        all inputs:  1.47 ulp
 //   atan            all inputs:  0.5004 ulp        all inputs:  1.03 ulp
-//   asin, acos      [-1, 1]:     0.5004 ulp        [-1, 1]:     2.02 ulp (asin), 1.89 ulp (acos)
 //
 // (Measured worst cases over the test sets; the tests assert 0.52 for float and 0.9 / 1.6 / 1.5 /
-// 1.5 / 2.1 for double.) Float kernels are essentially correctly rounded: the double result they
+// 1.5 for double.) Float kernels are essentially correctly rounded: the double result they
 // round is accurate to 2^-35 relative or better.
 //
 // Beyond the sin/cos domain the checked functions (sincos, sin, cos, sinc) fall back to std::sin
@@ -36,7 +35,7 @@
 //
 // Special values, as C/IEEE specify: sin(+-0) = +-0, cos(+-0) = 1, sin/cos(+-inf) = NaN,
 // NaN -> NaN; atan2 follows C's atan2 for every combination of signed zeros, infinities and NaN;
-// atan(+-inf) = +-pi/2; asin/acos(|x| > 1) = NaN; sinc(+-inf) = 0 (the limit), sinc(NaN) = NaN.
+// atan(+-inf) = +-pi/2; sinc(+-inf) = 0 (the limit), sinc(NaN) = NaN.
 // Subnormal inputs are handled (sin x = x, atan x = x for them).
 //
 // How (details at each function):
@@ -50,6 +49,9 @@
 //   (t - 1)/(t + 1) in [-tan(pi/8), 0] (computed as (min - max)/(min + max): one division);
 //   atan t = t + t^3 A(t^2); the angle is assembled as k pi/4 +- atan t, k in 0..4, with pi/4 in two
 //   parts so that k pi/4 is exact.
+// No asin/acos: built on atan2 and sqrt(1 - x^2) they measured 1.9-2.0 ulp (double) but 5-7x
+// slower than glibc's asin/acos in scalar code, and sqrt's errno path keeps GCC from vectorising
+// them without -fno-math-errno. Rotation code uses atan2 of the two quantities it has instead.
 // Coefficients: tools/kernels/remez.cpp (weighted Remez exchange in 50-digit arithmetic; rerun it
 // to reproduce them -- the command is at its top).
 #pragma once
@@ -58,6 +60,14 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+
+/// Every kernel is forced inline (GCC at -O2 otherwise keeps atan2's body out of line, which loses
+/// the constant folding of atan(x) = atan2(x, 1) and costs a factor 2-3 in scalar loops).
+#if defined(__GNUC__) || defined(__clang__)
+#  define ORIENT_KERNELS_INLINE inline __attribute__((always_inline))
+#else
+#  define ORIENT_KERNELS_INLINE inline
+#endif
 
 namespace orient {
 namespace kernels {
@@ -85,12 +95,12 @@ namespace detail {
 inline constexpr double round_magic = 0x1.8p52;
 inline constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
 
-inline std::uint64_t low_bits(double v) noexcept {
+ORIENT_KERNELS_INLINE std::uint64_t low_bits(double v) noexcept {
   std::uint64_t b;
   std::memcpy(&b, &v, sizeof b);
   return b;
 }
-inline double from_bits(std::uint64_t b) noexcept {
+ORIENT_KERNELS_INLINE double from_bits(std::uint64_t b) noexcept {
   double v;
   std::memcpy(&v, &b, sizeof v);
   return v;
@@ -99,18 +109,18 @@ inline double from_bits(std::uint64_t b) noexcept {
 /// Branch-free select c ? a : b, by bit masks. Plain ternaries on doubles become unpredictable
 /// branches in GCC's scalar code (-O2: quadrant and octant choices mispredict half the time);
 /// the masks cost a few integer operations and vectorise.
-inline double pick(bool c, double a, double b) noexcept {
+ORIENT_KERNELS_INLINE double pick(bool c, double a, double b) noexcept {
   const std::uint64_t m = std::uint64_t{0} - static_cast<std::uint64_t>(c);
   return from_bits((low_bits(a) & m) | (low_bits(b) & ~m));
 }
 /// v with its sign flipped where bit 1 of q is set (q & 2 shifted to the sign bit).
-inline double flip_if_bit1(double v, std::uint64_t q) noexcept { return from_bits(low_bits(v) ^ ((q & 2u) << 62)); }
+ORIENT_KERNELS_INLINE double flip_if_bit1(double v, std::uint64_t q) noexcept { return from_bits(low_bits(v) ^ ((q & 2u) << 62)); }
 
 // ---- sin/cos -------------------------------------------------------------------------------------
 
 /// Quadrant assembly: x = n pi/2 + r, s = sin r, c = cos r.
 template <class T>
-inline sincos_result<T> quadrant(std::uint64_t n, double s, double c) noexcept {
+ORIENT_KERNELS_INLINE sincos_result<T> quadrant(std::uint64_t n, double s, double c) noexcept {
   const bool odd = (n & 1u) != 0;
   const double sin_v = flip_if_bit1(pick(odd, c, s), n);
   const double cos_v = flip_if_bit1(pick(odd, s, c), n + 1u);
@@ -119,34 +129,37 @@ inline sincos_result<T> quadrant(std::uint64_t n, double s, double c) noexcept {
 
 /// Float sin r and cos r for |r| <= pi/4 (1 + 1/64), evaluated in double: S and C are minimax for
 /// the relative error, 2^-37.3 (sin) and 2^-43.4 (cos) with the rounded coefficients.
-inline double sin_poly_f(double r, double u) noexcept {
-  const double s = -0x1.5555554b4385cp-3 +
-                   u * (0x1.11110791a7fbfp-7 + u * (-0x1.a00ed2c00baddp-13 + u * 0x1.6ca94e45697d8p-19));
-  return r * (1.0 + u * s);  // r * (...) keeps the sign of r = -0
+/// (The polynomials are evaluated by Estrin's scheme -- pairs c_i + c_{i+1} u combined with powers
+/// u^2, u^4, ... -- which halves the dependency chain against Horner's rule; on these small u the
+/// rounding is the same to within the measured bounds.)
+ORIENT_KERNELS_INLINE double sin_s_f(double u) noexcept {
+  const double u2 = u * u;
+  return (-0x1.5555554b4385cp-3 + u * 0x1.11110791a7fbfp-7) + u2 * (-0x1.a00ed2c00baddp-13 + u * 0x1.6ca94e45697d8p-19);
 }
-inline double cos_poly_f(double u) noexcept {
-  return 1.0 + u * (-0x1.ffffffffe5ae1p-2 +
-                    u * (0x1.55555543abdc4p-5 +
-                         u * (-0x1.6c16b1e1ca2d2p-10 + u * (0x1.a00dfe6029ebbp-16 + u * -0x1.23a80f705ca24p-22))));
+ORIENT_KERNELS_INLINE double sin_poly_f(double r, double u) noexcept {
+  return r * (1.0 + u * sin_s_f(u));  // r * (...) keeps the sign of r = -0
+}
+ORIENT_KERNELS_INLINE double cos_poly_f(double u) noexcept {
+  const double u2 = u * u;
+  const double c = (-0x1.ffffffffe5ae1p-2 + u * 0x1.55555543abdc4p-5) +
+                   u2 * ((-0x1.6c16b1e1ca2d2p-10 + u * 0x1.a00dfe6029ebbp-16) + u2 * -0x1.23a80f705ca24p-22);
+  return 1.0 + u * c;
 }
 /// sinc on |r| <= pi/4 (1 + 1/64) for float: the same S as sin_poly_f.
-inline double sinc_poly_f(double u) noexcept {
-  return 1.0 + u * (-0x1.5555554b4385cp-3 +
-                    u * (0x1.11110791a7fbfp-7 + u * (-0x1.a00ed2c00baddp-13 + u * 0x1.6ca94e45697d8p-19)));
-}
+ORIENT_KERNELS_INLINE double sinc_poly_f(double u) noexcept { return 1.0 + u * sin_s_f(u); }
 
 /// Float reduction in double: n = round(x 2/pi), r = (x - n c1) - n c2, c1 = pi/2 to 33 bits (so
 /// n c1 and x - n c1 are exact for |n| < 2^20), c2 the next 53 bits. The pi/2 representation error
 /// (2e-43) and the rounding of n c2 give |r error| < 2^-66 for |x| <= 2^20, against a smallest
 /// |r| of 2^-27.8 over all floats there (tools/kernels/remez.cpp prints both).
-inline double reduce_f(double x, std::uint64_t& n) noexcept {
+ORIENT_KERNELS_INLINE double reduce_f(double x, std::uint64_t& n) noexcept {
   const double t = x * two_over_pi + round_magic;
   const double k = t - round_magic;
   n = low_bits(t);
   return (x - k * 0x1.921fb544p+0) - k * 0x1.0b4611a626331p-34;
 }
 
-inline sincos_result<float> sincos_f(float xf) noexcept {
+ORIENT_KERNELS_INLINE sincos_result<float> sincos_f(float xf) noexcept {
   const double x = static_cast<double>(xf);
   std::uint64_t n;
   const double r = reduce_f(x, n);
@@ -159,7 +172,7 @@ inline sincos_result<float> sincos_f(float xf) noexcept {
 /// 2e-40). x - n c1 - n c2 is formed exactly as a double-double (TwoSum), n c3 is subtracted from
 /// its low part: |error of r_hi + r_lo| < 2^-116, against a smallest |r| of 2^-60.5 over all
 /// doubles of the domain, so the reduction costs < 2^-55 relative even in the worst case.
-inline double reduce_d(double x, double& lo, std::uint64_t& n) noexcept {
+ORIENT_KERNELS_INLINE double reduce_d(double x, double& lo, std::uint64_t& n) noexcept {
   const double t = x * two_over_pi + round_magic;
   const double k = t - round_magic;
   n = low_bits(t);
@@ -175,23 +188,21 @@ inline double reduce_d(double x, double& lo, std::uint64_t& n) noexcept {
 }
 
 /// S(u) for double: sin r = r + r^3 S(r^2), relative error 2^-56.5 on |r| <= pi/4 (1 + 1/64).
-inline double sin_s_d(double u) noexcept {
-  return -0x1.5555555555546p-3 +
-         u * (0x1.111111110f38fp-7 +
-              u * (-0x1.a01a019b728e1p-13 +
-                   u * (0x1.71de34ec9211ep-19 + u * (-0x1.ae5df879462bcp-26 + u * 0x1.5d72fcabfe9d3p-33))));
+ORIENT_KERNELS_INLINE double sin_s_d(double u) noexcept {
+  const double u2 = u * u;
+  return (-0x1.5555555555546p-3 + u * 0x1.111111110f38fp-7) +
+         u2 * ((-0x1.a01a019b728e1p-13 + u * 0x1.71de34ec9211ep-19) + u2 * (-0x1.ae5df879462bcp-26 + u * 0x1.5d72fcabfe9d3p-33));
 }
 /// C(u) for double: cos r = 1 - r^2/2 + r^4 C(r^2), relative error 2^-58.7.
-inline double cos_c_d(double u) noexcept {
-  return 0x1.5555555555548p-5 +
-         u * (-0x1.6c16c16c14ab6p-10 +
-              u * (0x1.a01a019c09798p-16 +
-                   u * (-0x1.27e4f79123332p-22 + u * (0x1.1ee99a411ad1ep-29 + u * -0x1.8f848bf933ccbp-37))));
+ORIENT_KERNELS_INLINE double cos_c_d(double u) noexcept {
+  const double u2 = u * u;
+  return (0x1.5555555555548p-5 + u * -0x1.6c16c16c14ab6p-10) +
+         u2 * ((0x1.a01a019c09798p-16 + u * -0x1.27e4f79123332p-22) + u2 * (0x1.1ee99a411ad1ep-29 + u * -0x1.8f848bf933ccbp-37));
 }
 
 /// sin(r_hi + r_lo) ~ r_hi + (r_hi u S(u) + r_lo (1 - u/2)), cos(r_hi + r_lo) ~ 1 - u/2 + u^2 C(u) - r_hi r_lo
 /// with the rounding error of 1 - u/2 recovered exactly (1 - w is exact for w in [0.69, 1]).
-inline sincos_result<double> sincos_d(double x) noexcept {
+ORIENT_KERNELS_INLINE sincos_result<double> sincos_d(double x) noexcept {
   double lo;
   std::uint64_t n;
   const double r = reduce_d(x, lo, n);
@@ -208,24 +219,21 @@ inline sincos_result<double> sincos_d(double x) noexcept {
 // ---- atan2 ---------------------------------------------------------------------------------------
 
 /// A(u) for double: atan t = t + t^3 A(t^2), relative error 2^-57.0 on |t| <= tan(pi/8) (1 + 1/64).
-inline double atan_a_d(double u) noexcept {
-  return -0x1.5555555555534p-2 +
-         u * (0x1.999999999424dp-3 +
-              u * (-0x1.249249221e6bbp-3 +
-                   u * (0x1.c71c70ad0686ep-4 +
-                        u * (-0x1.745cf2589c13p-4 +
-                             u * (0x1.3b10a3afb2997p-4 +
-                                  u * (-0x1.10e673b78e326p-4 +
-                                       u * (0x1.dec206313a0ap-5 +
-                                            u * (-0x1.9b747be811fb8p-5 +
-                                                 u * (0x1.3457dba8938bp-5 + u * -0x1.1dbee1d151cc2p-6)))))))));
+ORIENT_KERNELS_INLINE double atan_a_d(double u) noexcept {
+  const double u2 = u * u, u4 = u2 * u2, u8 = u4 * u4;
+  const double e0 = -0x1.5555555555534p-2 + u * 0x1.999999999424dp-3;
+  const double e1 = -0x1.249249221e6bbp-3 + u * 0x1.c71c70ad0686ep-4;
+  const double e2 = -0x1.745cf2589c13p-4 + u * 0x1.3b10a3afb2997p-4;
+  const double e3 = -0x1.10e673b78e326p-4 + u * 0x1.dec206313a0ap-5;
+  const double e4 = -0x1.9b747be811fb8p-5 + u * 0x1.3457dba8938bp-5;
+  const double f0 = e0 + u2 * e1, f1 = e2 + u2 * e3, f2 = e4 + u2 * -0x1.1dbee1d151cc2p-6;
+  return (f0 + u4 * f1) + u8 * f2;
 }
 /// A(u) for float (evaluated in double): relative error 2^-35.1.
-inline double atan_a_f(double u) noexcept {
-  return -0x1.555554ab5e018p-2 +
-         u * (0x1.9999053de187ep-3 +
-              u * (-0x1.247c99935ea59p-3 +
-                   u * (0x1.c42a380c7957fp-4 + u * (-0x1.59e35adf77af3p-4 + u * 0x1.7f1b91f24c159p-5))));
+ORIENT_KERNELS_INLINE double atan_a_f(double u) noexcept {
+  const double u2 = u * u;
+  return (-0x1.555554ab5e018p-2 + u * 0x1.9999053de187ep-3) +
+         u2 * ((-0x1.247c99935ea59p-3 + u * 0x1.c42a380c7957fp-4) + u2 * (-0x1.59e35adf77af3p-4 + u * 0x1.7f1b91f24c159p-5));
 }
 
 /// pi/4 = pi4_hi + pi4_lo, pi4_hi with 50 significant bits so that k pi4_hi is exact for k <= 4.
@@ -237,115 +245,113 @@ inline constexpr double tan_pi_8 = 0x1.a827999fcef32p-2;  // sqrt(2) - 1, rounde
 /// double, where no scaling is needed because float inputs cannot overflow double, and no error
 /// compensation either). For double, the rounding errors of min - max and min + max are recovered
 /// (TwoSum) and fed into atan's first-order term, and k pi/4 + sg t is summed as a double-double,
-/// so that the result carries about one rounding of t and one final rounding (measured 1.45 ulp: the rounding of t = min/max itself is not recovered).
+/// so that the result carries about one rounding of t and one final rounding (measured 1.47 ulp:
+/// the rounding of the division itself is not recovered).
+///
+/// Branch-free by construction: min/max (minsd/maxsd), octant bits combined in integers, the
+/// mid-range choice as a 0/1 factor (m * v is exact), and one final select for infinities/NaN,
+/// whose results are exact multiples of pi/4 computed apart.
 template <bool Float>
-inline double atan2_d(double y, double x) noexcept {
+ORIENT_KERNELS_INLINE double atan2_d(double y, double x) noexcept {
+  constexpr double inf = std::numeric_limits<double>::infinity();
   const double ax = std::fabs(x), ay = std::fabs(y);
-  const bool swap = ay > ax;  // octant: angle of (ax, ay) above pi/4
-  double mn = pick(swap, ax, ay);
-  double mx = pick(swap, ay, ax);
-  const bool both_inf = mn == std::numeric_limits<double>::infinity();
-  mn = pick(both_inf, 1.0, mn);
-  mx = pick(both_inf, 1.0, mx);
-  const bool mid = mn > tan_pi_8 * mx;  // t = mn/mx in (tan(pi/8), 1]: use (t - 1)/(t + 1)
+  const bool swap = ay > ax;              // octant: angle of (ax, ay) above pi/4
+  const double mn = ay < ax ? ay : ax;  // minsd
+  const double mx = ay < ax ? ax : ay;  // maxsd
+  const bool mid = mn > tan_pi_8 * mx;    // t = mn/mx in (tan(pi/8), 1]: use (t - 1)/(t + 1)
   const bool neg = (low_bits(x) >> 63) != 0;  // signbit(x); std::signbit does not vectorise (GCC 12)
-  // sg = -1 iff swap != neg; k = base + (mid ? sg : 0), base = 2 (swap), 4 (!swap, neg) or 0:
-  // small integers, formed in integer arithmetic (no branches) and converted once.
-  const int flip = static_cast<int>(swap) ^ static_cast<int>(neg);
-  const int sgi = 1 - 2 * flip;
-  const int ki = 2 * static_cast<int>(swap) + 4 * (static_cast<int>(neg) & ~static_cast<int>(swap) & 1) +
-                 static_cast<int>(mid) * sgi;
+  // angle(ax, ay) = k pi/4 + sg atan(t): (base, sg) = (0, +), (2, -), (2, +), (4, -) below/above the
+  // diagonal in the right/left half plane; k = base + (mid ? sg : 0) for the mid shift by pi/4.
+  // Small integers, formed without branches and converted once.
+  const int sw = static_cast<int>(swap), ng = static_cast<int>(neg), md = static_cast<int>(mid);
+  const int sgi = 1 - 2 * (sw ^ ng);
+  const int base = 2 * sw + 4 * (ng & (1 - sw));
   const double sg = static_cast<double>(sgi);
-  const double k = static_cast<double>(ki);
-  // angle(ax, ay) = k pi/4 + sg atan(t): (k, sg) = (0, +), (2, -), (2, +), (4, -) for the octant
-  // below/above the diagonal in the right/left half plane, k +- 1 for the mid shift by pi/4.
+  const double k = static_cast<double>(base + md * sgi);
+  const double m = static_cast<double>(md);
+  const double zero_fix = static_cast<double>(mx == 0.0);  // atan2(+-0, +-0): den = 1, t = 0
   double angle;
   if constexpr (Float) {
-    const double num = pick(mid, mn - mx, mn);
-    double den = pick(mid, mn + mx, mx);
-    den = pick(mx == 0.0, 1.0, den);  // atan2(+-0, +-0): t = 0
+    const double num = mn - m * mx;  // mid: mn - mx; else mn
+    const double den = mx + m * mn + zero_fix;
     const double t = num / den;
     const double u = t * t;
     const double p = t * u * atan_a_f(u);  // atan t - t
     angle = k * pi4_hi + (sg * t + (sg * p + k * pi4_lo));
   } else {
-    const double sc = pick(mx > 0x1p1020, 0.5, 1.0);  // mn + mx must not overflow
+    const double sc = 1.0 - 0.5 * static_cast<double>(mx > 0x1p1020);  // mn + mx must not overflow
     const double a = mn * sc, b = mx * sc;
-    // num = a - b + en, den = a + b + ed exactly (TwoSum; en = ed = 0 outside mid).
+    // a - b = dn + en and a + b = dd + ed exactly (TwoSum).
     const double dn = a - b, dd = a + b;
     const double vn = dn - a, vd = dd - a;
     const double en = (a - (dn - vn)) + (-b - vn);
     const double ed = (a - (dd - vd)) + (b - vd);
-    const double num = pick(mid, dn, mn);
-    double den = pick(mid, dd, mx);
-    den = pick(mx == 0.0, 1.0, den);  // atan2(+-0, +-0): t = 0
+    const double num = a - m * b;  // mid: dn; else a
+    const double den = b + m * a + zero_fix;
     const double t = num / den;
     const double u = t * t;
     // exact t = t + dt to first order (apart from the division's own rounding); atan' = 1/(1+u).
-    const double dt = pick(mid, (en - t * ed) / den * (1.0 - u), 0.0);
+    const double dt = m * ((en - t * ed) / den * (1.0 - u));
     const double p = t * u * atan_a_d(u) + dt;  // atan(exact t) - t
     const double kh = k * pi4_hi;
     const double st = sg * t;
-    const double hi = kh + st;         // Fast2Sum: |kh| >= |st| whenever k != 0
+    const double hi = kh + st;  // Fast2Sum: |kh| >= |st| whenever k != 0
     const double lo = (kh - hi) + st;
     angle = hi + (lo + (sg * p + k * pi4_lo));
   }
-  const double result = std::copysign(angle, y);
-  return pick((x != x) | (y != y), x + y, result);
+  // Infinite or NaN input: both infinite -> the diagonal (k = base + sg), one infinite -> its axis
+  // (t = 0, k = base); NaN -> NaN.
+  const bool both_inf = mn == inf;
+  const double ks = static_cast<double>(base + static_cast<int>(both_inf) * sgi);
+  const double special = pick((x != x) | (y != y), x + y, ks * pi4_hi + ks * pi4_lo);
+  return std::copysign(pick(!(mx < inf), special, angle), y);
 }
 
-/// sqrt(1 - x^2) for |x| <= 1, NaN for |x| > 1: 1 - x x for |x| < 1/2, else 2d - d d with
-/// d = 1 - |x| exact (each one rounding away from exact). The argument of sqrt is clamped at 0
-/// and the NaN restored by a select, so that no errno path blocks vectorisation.
-inline double cofunction(double x) noexcept {
-  const double ax = std::fabs(x);
-  const double d = 1.0 - ax;
-  const double v = pick(ax < 0.5, 1.0 - x * x, 2.0 * d - d * d);
-  const double s = std::sqrt(v > 0.0 ? v : 0.0);  // maxsd, not a branch
-  return pick(v < 0.0, std::numeric_limits<double>::quiet_NaN(), s);
-}
+/// 1.0, as a variable the optimiser cannot see through: atan(x) = atan2(x, one). With a literal 1,
+/// GCC threads the constant through the min/max comparison into a branch that blocks vectorisation.
+inline double atan_one = 1.0;
 
 }  // namespace detail
 
 // ---- public API ----------------------------------------------------------------------------------
 
 /// sin and cos of x, |x| <= sincos_domain<T>, no fallback: branch-free, vectorisable. Formula and
-/// error: see the header comment (float 0.5004 ulp, double 0.80 ulp). Outside the domain the result
+/// error: see the header comment (float 0.5004 ulp, double 0.83 ulp). Outside the domain the result
 /// is unspecified (inaccurate, possibly NaN); +-inf and NaN give NaN.
-inline sincos_result<float> sincos_bounded(float x) noexcept { return detail::sincos_f(x); }
-inline sincos_result<double> sincos_bounded(double x) noexcept { return detail::sincos_d(x); }
-inline sincos_result<long double> sincos_bounded(long double x) noexcept { return {std::sin(x), std::cos(x)}; }
+ORIENT_KERNELS_INLINE sincos_result<float> sincos_bounded(float x) noexcept { return detail::sincos_f(x); }
+ORIENT_KERNELS_INLINE sincos_result<double> sincos_bounded(double x) noexcept { return detail::sincos_d(x); }
+ORIENT_KERNELS_INLINE sincos_result<long double> sincos_bounded(long double x) noexcept { return {std::sin(x), std::cos(x)}; }
 
-inline float sin_bounded(float x) noexcept { return detail::sincos_f(x).sin; }
-inline double sin_bounded(double x) noexcept { return detail::sincos_d(x).sin; }
-inline long double sin_bounded(long double x) noexcept { return std::sin(x); }
-inline float cos_bounded(float x) noexcept { return detail::sincos_f(x).cos; }
-inline double cos_bounded(double x) noexcept { return detail::sincos_d(x).cos; }
-inline long double cos_bounded(long double x) noexcept { return std::cos(x); }
+ORIENT_KERNELS_INLINE float sin_bounded(float x) noexcept { return detail::sincos_f(x).sin; }
+ORIENT_KERNELS_INLINE double sin_bounded(double x) noexcept { return detail::sincos_d(x).sin; }
+ORIENT_KERNELS_INLINE long double sin_bounded(long double x) noexcept { return std::sin(x); }
+ORIENT_KERNELS_INLINE float cos_bounded(float x) noexcept { return detail::sincos_f(x).cos; }
+ORIENT_KERNELS_INLINE double cos_bounded(double x) noexcept { return detail::sincos_d(x).cos; }
+ORIENT_KERNELS_INLINE long double cos_bounded(long double x) noexcept { return std::cos(x); }
 
 /// sin and cos of any x: the kernel for |x| <= sincos_domain<T> (2^20 float, 2^14 double), std::sin
 /// and std::cos beyond it (one branch, taken only for huge |x|).
-inline sincos_result<float> sincos(float x) noexcept {
+ORIENT_KERNELS_INLINE sincos_result<float> sincos(float x) noexcept {
   if (!(std::fabs(x) <= sincos_domain<float>)) return {std::sin(x), std::cos(x)};
   return detail::sincos_f(x);
 }
-inline sincos_result<double> sincos(double x) noexcept {
+ORIENT_KERNELS_INLINE sincos_result<double> sincos(double x) noexcept {
   if (!(std::fabs(x) <= sincos_domain<double>)) return {std::sin(x), std::cos(x)};
   return detail::sincos_d(x);
 }
-inline sincos_result<long double> sincos(long double x) noexcept { return {std::sin(x), std::cos(x)}; }
+ORIENT_KERNELS_INLINE sincos_result<long double> sincos(long double x) noexcept { return {std::sin(x), std::cos(x)}; }
 
-inline float sin(float x) noexcept { return std::fabs(x) <= sincos_domain<float> ? detail::sincos_f(x).sin : std::sin(x); }
-inline double sin(double x) noexcept { return std::fabs(x) <= sincos_domain<double> ? detail::sincos_d(x).sin : std::sin(x); }
-inline long double sin(long double x) noexcept { return std::sin(x); }
-inline float cos(float x) noexcept { return std::fabs(x) <= sincos_domain<float> ? detail::sincos_f(x).cos : std::cos(x); }
-inline double cos(double x) noexcept { return std::fabs(x) <= sincos_domain<double> ? detail::sincos_d(x).cos : std::cos(x); }
-inline long double cos(long double x) noexcept { return std::cos(x); }
+ORIENT_KERNELS_INLINE float sin(float x) noexcept { return std::fabs(x) <= sincos_domain<float> ? detail::sincos_f(x).sin : std::sin(x); }
+ORIENT_KERNELS_INLINE double sin(double x) noexcept { return std::fabs(x) <= sincos_domain<double> ? detail::sincos_d(x).sin : std::sin(x); }
+ORIENT_KERNELS_INLINE long double sin(long double x) noexcept { return std::sin(x); }
+ORIENT_KERNELS_INLINE float cos(float x) noexcept { return std::fabs(x) <= sincos_domain<float> ? detail::sincos_f(x).cos : std::cos(x); }
+ORIENT_KERNELS_INLINE double cos(double x) noexcept { return std::fabs(x) <= sincos_domain<double> ? detail::sincos_d(x).cos : std::cos(x); }
+ORIENT_KERNELS_INLINE long double cos(long double x) noexcept { return std::cos(x); }
 
 /// sinc(x) = sin(x)/x with sinc(0) = 1, |x| <= sincos_domain<T>, no fallback. For |x| < pi/4 it is
 /// the sin polynomial without its leading r, 1 + x^2 S(x^2) (no cancellation, no division); beyond,
-/// sin(x)/x. sinc(+-inf) = 0, NaN -> NaN. Error: float 0.5004 ulp, double 1.51 ulp.
-inline float sinc_bounded(float xf) noexcept {
+/// sin(x)/x. sinc(+-inf) = 0, NaN -> NaN. Error: float 0.5004 ulp, double 1.56 ulp.
+ORIENT_KERNELS_INLINE float sinc_bounded(float xf) noexcept {
   const double x = static_cast<double>(xf);
   const double ax = std::fabs(x);
   const double small = detail::sinc_poly_f(x * x);
@@ -357,7 +363,7 @@ inline float sinc_bounded(float xf) noexcept {
   const double v = detail::pick(ax < 0.78125, small, big);  // 0.78125 < pi/4
   return static_cast<float>(detail::pick(ax == std::numeric_limits<double>::infinity(), 0.0, v));
 }
-inline double sinc_bounded(double x) noexcept {
+ORIENT_KERNELS_INLINE double sinc_bounded(double x) noexcept {
   const double ax = std::fabs(x);
   const double u = x * x;
   const double small = 1.0 + u * detail::sin_s_d(u);
@@ -365,48 +371,32 @@ inline double sinc_bounded(double x) noexcept {
   const double v = detail::pick(ax < 0.78125, small, big);
   return detail::pick(ax == std::numeric_limits<double>::infinity(), 0.0, v);
 }
-inline long double sinc_bounded(long double x) noexcept { return x == 0 ? 1.0L : (std::isinf(x) ? 0.0L : std::sin(x) / x); }
+ORIENT_KERNELS_INLINE long double sinc_bounded(long double x) noexcept { return x == 0 ? 1.0L : (std::isinf(x) ? 0.0L : std::sin(x) / x); }
 
 /// sinc(x) for any x: the kernel inside the domain, sin(x)/x (libm) beyond it.
-inline float sinc(float x) noexcept {
+ORIENT_KERNELS_INLINE float sinc(float x) noexcept {
   const float ax = std::fabs(x);
   if (ax > sincos_domain<float> && ax < std::numeric_limits<float>::infinity()) return std::sin(x) / x;
   return sinc_bounded(x);
 }
-inline double sinc(double x) noexcept {
+ORIENT_KERNELS_INLINE double sinc(double x) noexcept {
   const double ax = std::fabs(x);
   if (ax > sincos_domain<double> && ax < std::numeric_limits<double>::infinity()) return std::sin(x) / x;
   return sinc_bounded(x);
 }
-inline long double sinc(long double x) noexcept { return sinc_bounded(x); }
+ORIENT_KERNELS_INLINE long double sinc(long double x) noexcept { return sinc_bounded(x); }
 
 /// atan2(y, x) in (-pi, pi], every input (C's atan2 for signed zeros, infinities and NaN).
 /// Octant reduction and k pi/4 +- atan(t), |t| <= tan(pi/8) (header comment). Branch-free.
-/// Error: float 0.5004 ulp, double 1.45 ulp.
-inline float atan2(float y, float x) noexcept { return static_cast<float>(detail::atan2_d<true>(static_cast<double>(y), static_cast<double>(x))); }
-inline double atan2(double y, double x) noexcept { return detail::atan2_d<false>(y, x); }
-inline long double atan2(long double y, long double x) noexcept { return std::atan2(y, x); }
+/// Error: float 0.5004 ulp, double 1.47 ulp.
+ORIENT_KERNELS_INLINE float atan2(float y, float x) noexcept { return static_cast<float>(detail::atan2_d<true>(static_cast<double>(y), static_cast<double>(x))); }
+ORIENT_KERNELS_INLINE double atan2(double y, double x) noexcept { return detail::atan2_d<false>(y, x); }
+ORIENT_KERNELS_INLINE long double atan2(long double y, long double x) noexcept { return std::atan2(y, x); }
 
 /// atan(x) = atan2(x, 1), in [-pi/2, pi/2]. Error as atan2.
-inline float atan(float x) noexcept { return static_cast<float>(detail::atan2_d<true>(static_cast<double>(x), 1.0)); }
-inline double atan(double x) noexcept { return detail::atan2_d<false>(x, 1.0); }
-inline long double atan(long double x) noexcept { return std::atan(x); }
-
-/// asin(x) = atan2(x, sqrt((1 - x)(1 + x))), acos(x) = atan2(sqrt((1 - x)(1 + x)), x); NaN for
-/// |x| > 1. Rotation code should rather use atan2 of the two quantities it has (never acos of a dot
-/// product). Error: float 0.5004 ulp, double 2.02 ulp (the rounding of sqrt(1 - x^2) adds to atan2's).
-inline float asin(float x) noexcept {
-  const double v = static_cast<double>(x);
-  return static_cast<float>(detail::atan2_d<true>(v, detail::cofunction(v)));
-}
-inline double asin(double x) noexcept { return detail::atan2_d<false>(x, detail::cofunction(x)); }
-inline long double asin(long double x) noexcept { return std::asin(x); }
-inline float acos(float x) noexcept {
-  const double v = static_cast<double>(x);
-  return static_cast<float>(detail::atan2_d<true>(detail::cofunction(v), v));
-}
-inline double acos(double x) noexcept { return detail::atan2_d<false>(detail::cofunction(x), x); }
-inline long double acos(long double x) noexcept { return std::acos(x); }
+ORIENT_KERNELS_INLINE float atan(float x) noexcept { return static_cast<float>(detail::atan2_d<true>(static_cast<double>(x), detail::atan_one)); }
+ORIENT_KERNELS_INLINE double atan(double x) noexcept { return detail::atan2_d<false>(x, detail::atan_one); }
+ORIENT_KERNELS_INLINE long double atan(long double x) noexcept { return std::atan(x); }
 
 }  // namespace kernels
 }  // namespace orient
