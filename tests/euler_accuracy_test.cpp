@@ -196,6 +196,24 @@ TYPED_TEST(EulerAccuracy, ToEulerNearAndAtGimbalLockWithinContract) {
   }
 }
 
+TYPED_TEST(EulerAccuracy, ToEulerAroundTheLockToleranceWithinContract) {
+  // The worst case of the snapping rule: just inside the default tolerance (2 eps) the rotation
+  // moves by the lock distance; just outside, the regular formulas run on nearly-locked input.
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  const double eps = static_cast<double>(orient::eps_v<T>);
+  for (const double k : {0.5, 1.0, 1.9, 2.1, 3.0, 8.0}) {
+    double worst = 0;
+    for (const int lock_sign : {-1, 1}) {
+      near_lock<TypeParam>(k * eps, lock_sign, &worst);
+      if (::testing::Test::HasFatalFailure()) return;
+    }
+    char what[64];
+    std::snprintf(what, sizeof what, "to_euler, middle angle %.1f eps from lock", k);
+    report(what, order, type_name<T>(), worst);
+  }
+}
+
 TYPED_TEST(EulerAccuracy, ToEulerFromMatrixIncludingLock) {
   using T = typename TypeParam::scalar;
   constexpr euler_order order = TypeParam::order;

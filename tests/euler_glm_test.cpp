@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "reference/euler_ref.hpp"
 #include "reference/random.hpp"
@@ -82,7 +83,11 @@ std::array<glm_convention<T>, 12> glm_conventions() {
 template <class T>
 class EulerGlm : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(EulerGlm, Scalars);
+struct scalar_names {
+  template <class T>
+  static std::string GetName(int) { return std::is_same<T, float>::value ? "float" : "double"; }
+};
+TYPED_TEST_SUITE(EulerGlm, Scalars, scalar_names);
 
 TYPED_TEST(EulerGlm, BuildersMatchTheIntrinsicConventions) {
   using T = TypeParam;

@@ -192,6 +192,24 @@ TYPED_TEST(Euler, AtExactLockTheThirdAngleIsZeroAndTheCombinationIsKept) {
   }
 }
 
+TYPED_TEST(Euler, NominalLockFromRoundedAnglesAndMatricesIsRecognised) {
+  // from_euler with the T-rounded lock value, or a rounded locked matrix, lands within a couple of
+  // eps of lock; the default tolerance (2 eps) is chosen to recognise every such input.
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  ref::rng r(350 + TypeParam::index);
+  for (int n = 0; n < 200; ++n) {
+    const T lock = order.is_tait_bryan() ? (n % 2 ? orient::pi_v<T> / 2 : -orient::pi_v<T> / 2) : (n % 2 ? orient::pi_v<T> : T(0));
+    const euler<T> e{uniform<T>(r, -3, 3), lock, uniform<T>(r, -3, 3)};
+    const auto dq = orient::to_euler_ex(orient::from_euler(e, order), order);
+    ASSERT_TRUE(dq.gimbal_lock) << "lock distance " << dq.lock_distance / orient::eps_v<T> << " eps";
+    EXPECT_EQ(dq.angles.a2, T(0));
+    EXPECT_EQ(dq.angles.a1, lock);
+    const auto dm = orient::to_euler_ex(orient::euler_to_mat3(e, order), order);
+    ASSERT_TRUE(dm.gimbal_lock) << "lock distance " << dm.lock_distance / orient::eps_v<T> << " eps";
+  }
+}
+
 TYPED_TEST(Euler, LargerLockToleranceSnapsNearLockAtTheStatedCost) {
   using T = typename TypeParam::scalar;
   constexpr euler_order order = TypeParam::order;

@@ -237,8 +237,8 @@ inline quat<T> nan_quat() noexcept {
 /// with q_n(a) = cos(a/2) + sin(a/2) e_n, multiplied as sparse quaternions (every component of the
 /// result is one product per factor, summed in two terms: no matrix, no renormalisation). Any
 /// finite angles (large angles lose what sin/cos of large arguments lose); NaN for an invalid order.
-/// Measured rotation error <= 2.4 eps (float and double, all 24 conventions, |a| <= pi + 1),
-/// unit to 2 eps (tests/euler_accuracy_test.cpp).
+/// Measured rotation error <= 2.2 eps (float, double, long double, all 24 conventions, |a| < 4.2),
+/// unit to 1.3 eps (tests/euler_accuracy_test.cpp).
 template <class T>
 inline quat<T> from_euler(const euler<T>& e, const euler_order& order) noexcept {
   if (!order.valid()) return detail::nan_quat<T>();
@@ -269,7 +269,7 @@ constexpr mat3<T> axis_mat3(std::size_t n, T c, T s) noexcept {
 /// elementary matrices (extrinsic (i, j, k): R_k(a2) R_j(a1) R_i(a0); intrinsic: R_i(a0) R_j(a1)
 /// R_k(a2)), built from sin/cos of the full angles; the zeros of the elementary matrices stay exact.
 /// Equal to to_mat3(from_euler(e, order)) up to rounding. NaN for an invalid order.
-/// Measured <= 2.5 eps per element (tests/euler_accuracy_test.cpp).
+/// Measured <= 1.2 eps per element (tests/euler_accuracy_test.cpp).
 template <class T>
 inline mat3<T> euler_to_mat3(const euler<T>& e, const euler_order& order) noexcept {
   if (!order.valid()) {
@@ -298,9 +298,9 @@ struct euler_decomposition {
   /// True when lock_distance <= the lock tolerance: then a1 is exactly the lock value (+-pi/2,
   /// resp. 0 or pi, rounded to T), a2 == 0 and a0 == coupled_angle.
   bool gimbal_lock;
-  /// How far the rotation is from gimbal lock: |a1 - nearest lock value| in [0, pi/2] (Tait-Bryan)
-  /// or [0, pi/2] (proper Euler; lock values 0 and pi), which is also the rotation angle from q to
-  /// the nearest gimbal-locked rotation. Accurate to a few eps absolute at every distance.
+  /// How far the rotation is from gimbal lock: |a1 - nearest lock value| in [0, pi/2] (lock values
+  /// +-pi/2 for Tait-Bryan, 0 and pi for proper Euler), which is also the rotation angle from q to
+  /// the nearest gimbal-locked rotation. Accurate to ~1 eps absolute at every distance.
   T lock_distance;
   /// Which combination of the outer angles the rotation determines near the nearest lock:
   /// +1 for a0 + a2, -1 for a0 - a2. The lost degree of freedom is the other combination.
@@ -312,16 +312,17 @@ struct euler_decomposition {
 
 namespace detail {
 
-/// The default lock tolerance, in radians of middle angle: 1 eps. Derivation: snapping the middle
+/// The default lock tolerance, in radians of middle angle: 2 eps. Derivation: snapping the middle
 /// angle to the lock value moves the rotation by exactly lock_distance (the rotation distance to
-/// the locked set, see euler_decomposition), and only a0 + -a2 matters there, which we compute to
-/// ~1 eps; so snapping within eps costs <= 1 eps on top of the <= 2.x eps of the regular formulas,
-/// inside the 4-eps contract. Any quaternion built exactly at lock and rounded to T stays exactly
-/// at lock (the lock conditions are equalities |components| that rounding preserves), so exact lock
-/// is recognised without a tolerance; the tolerance catches results of arithmetic (to_quat of a
-/// matrix, products) that land within an eps of lock.
+/// the locked set, see euler_decomposition), and at lock only a0 +- a2 matters, which we compute
+/// to ~1.4 eps; so snapping within 2 eps costs <= 3.4 eps, inside the 4-eps contract. A quaternion
+/// built exactly at lock and rounded to T stays exactly at lock (the lock conditions are
+/// equalities of |components|, which rounding preserves), so exact lock needs no tolerance at all;
+/// the tolerance catches what arithmetic puts within a few eps of lock: from_euler of the rounded
+/// pi/2 lands up to 1.8 eps away (double; 0.7 float), to_quat of a rounded locked matrix up to
+/// 1.3 eps (measured over all 24 conventions). 2 eps recognises all of those, 1 eps only 91 %.
 template <class T>
-inline constexpr T default_lock_tolerance = eps_v<T>;
+inline constexpr T default_lock_tolerance = T(2) * eps_v<T>;
 
 /// The Bernardes-Viollet coordinates of q for an extrinsic sequence (i, j, k): q in the frame where
 /// the sequence is the proper-Euler (i, j, i). Scale-invariant (only ratios are used later).
@@ -459,7 +460,7 @@ inline euler_decomposition<T> decompose(const quat<T>& q, const euler_order& ord
 ///
 /// Method: Bernardes & Viollet's direct formulation with product-of-complex outer angles (header
 /// comment). Ranges: a0, a2 in [-pi, pi]; a1 in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper).
-/// Gimbal lock: when lock_distance <= lock_tolerance (radians of middle angle, default 1 eps; see
+/// Gimbal lock: when lock_distance <= lock_tolerance (radians of middle angle, default 2 eps; see
 /// detail::default_lock_tolerance for the derivation), a1 is set to the exact lock value, a2 = 0
 /// and a0 carries the determined combination (scipy's rule). Larger tolerances trade up to
 /// `lock_tolerance` radians of rotation error for a guaranteed a2 = 0 near lock.
@@ -467,7 +468,9 @@ inline euler_decomposition<T> decompose(const quat<T>& q, const euler_order& ord
 /// of components are used); components must stay within sqrt of T's range (no hypot scaling).
 /// A zero or NaN quaternion or an invalid order gives NaN angles. q and -q give identical results.
 /// Measured rotation error of the returned angles, all 24 conventions, float and double, random,
-/// near lock (1e-15 .. 1e-3) and exactly at lock: <= 2.6 eps for unit q (tests/euler_accuracy_test.cpp).
+/// near lock (1e-15 .. 1e-3 and just inside / outside the tolerance) and exactly at lock, unit and
+/// non-unit q: <= 3.4 eps (the bound derived above; measured maxima in docs/euler.md, ~2.9 eps;
+/// float ~2.1 eps since it is computed in double). tests/euler_accuracy_test.cpp.
 template <class T>
 inline euler_decomposition<T> to_euler_ex(const quat<T>& q, const euler_order& order,
                                           T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
