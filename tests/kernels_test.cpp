@@ -195,7 +195,7 @@ TEST(KernelsSinCos, DoubleRandomVsLongDouble) {
   worst ws, wc, wn;
   auto check = [&](double x) {
     const auto sc = k::sincos(x);
-    const long double xl = x;
+    const long double xl = static_cast<long double>(x);
     const long double s = std::sin(xl), c = std::cos(xl);
     ws.add(ulp_error<double>(sc.sin, s), x);
     wc.add(ulp_error<double>(sc.cos, c), x);
