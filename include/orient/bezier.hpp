@@ -11,8 +11,8 @@
 //   bezier_segment<T>       a segment with value and analytic angular velocity
 //   bezier_spline<T>        C1 spline through keys at increasing times (Catmull-Rom analogue)
 //
-// Continuity: the spline is C1 in time (angular velocity continuous at keys, measured jump ~1e-12 relative
-// in double); the angular acceleration jumps at keys. Keys are interpolated exactly (the de Casteljau
+// Continuity: the spline is C1 in time (angular velocity continuous at keys: measured one-sided difference
+// 5-100 eps relative, rounding); the angular acceleration jumps at keys. Keys are interpolated exactly (the de Casteljau
 // chain returns its end points bit-for-bit). Storage: bezier_spline owns std::vectors of its times,
 // keys and control points (the only heap allocation, at construction); evaluation allocates nothing and
 // throws nothing.
