@@ -27,6 +27,17 @@
 // 1.5 for double.) Float kernels are essentially correctly rounded: the double result they
 // round is accurate to 2^-35 relative or better.
 //
+// Speed (bench/kernels_bench.cpp, arrays of 4096, ns per element, ratio to libm; g++ 12, shared
+// 2-core EPYC VM, best of 7 -- expect +-30% noise):
+//   -O3 -march=native (loops vectorise): sincos_bounded f32 0.59 ns (0.11x libm), f64 0.97 (0.07x);
+//     sin/cos_bounded 0.22x / 0.10x; sinc_bounded 0.24x / 0.11x; atan2 0.13x / 0.10x; atan
+//     0.25x / 0.16x. The checked sin/cos/sincos/sinc do not vectorise (libm fallback call):
+//     f32 1.0-1.9x libm, f64 0.6-0.9x.
+//   -O2 (scalar): double sincos 0.7x libm, sin/cos 0.75-0.8x, atan2 0.6x; float atan2 0.9x; but
+//     glibc's float sinf/cosf/atanf are faster than these kernels in scalar code (sincos f32 1.7x,
+//     sin/cos f32 1-2.7x, atan 2x) -- the float kernels pay for their double evaluation and the
+//     bit-mask selects that make them vectorise.
+//
 // Beyond the sin/cos domain the checked functions (sincos, sin, cos, sinc) fall back to std::sin
 // and std::cos -- one well-predicted branch, so they stay exact everywhere, but a loop containing
 // the fallback call does not vectorise. The *_bounded twins have no fallback (branch-free, they
