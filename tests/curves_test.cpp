@@ -450,6 +450,40 @@ TYPED_TEST(Curves, OutsideTheKeyRangeEvaluationIsClampedAndBadInputIsReported) {
   for_each_curve(one, [&](const auto& c, const char* name) { EXPECT_FALSE(c.valid()) << name; });
 }
 
+TYPED_TEST(Curves, RestingAndRepeatedKeysGiveFiniteCurves) {
+  using T = TypeParam;
+  ref::rng r(216);
+  const orient::quat<T> a = r.unit_quat_of<T>(), b = ref::to<T>(ref::from(a) * ref::rotation_by(r, ref::real(0.8)));
+  const std::vector<T> times{T(0), T(1), T(2), T(3), T(4)};
+  for (const auto& keys : {std::vector<orient::quat<T>>{a, a, a, a, a}, std::vector<orient::quat<T>>{a, a, b, -b, a}}) {
+    const bool resting = keys[2] == a;
+    for_each_curve(key_set<T>{times, keys}, [&](const auto& c, const char* name) {
+      ASSERT_TRUE(c.valid()) << name;
+      for (int s = 0; s <= 40; ++s) {
+        const T t = T(4) * static_cast<T>(s) / T(40);
+        const orient::quat<T> q = c.evaluate(t);
+        const orient::vec3<T> w = c.angular_velocity(t);
+        ASSERT_TRUE(std::isfinite(q.w) && std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)) << name << " t=" << to_d(t);
+        // Keys at rest: the curve stays at the key and the speed is rounding-level. (The Bézier's control
+        // points are bisect()/slerp() of equal keys, normalised, so they may differ from the key by ~1 eps:
+        // speeds up to ~3 x 3 eps per unit time; squad and the B-spline have exactly zero logarithms.)
+        if (resting) {
+          EXPECT_LE(ref::in_eps<T>(ref::rotation_angle(ref::from(q), ref::from(a))), 4.0) << name;
+          EXPECT_LE(to_d(orient::norm(w)), 16 * eps<T>()) << name;
+        }
+      }
+      const orient::arc_length_parametrization<std::decay_t<decltype(c)>> al(c);
+      if (resting) {
+        // The integral of a rounding-level speed over 4 time units.
+        EXPECT_LE(to_d(al.total_length()), 64 * eps<T>()) << name;
+        EXPECT_EQ(al.parameter_at(T(0.5)), T(4)) << name;  // s beyond the (near-zero) length clamps to the end
+      } else {
+        EXPECT_GT(al.total_length(), T(1.6)) << name;  // at least 2 x 0.8 rad
+      }
+    });
+  }
+}
+
 // ---- arc length ----------------------------------------------------------------------------------------
 
 TYPED_TEST(Curves, ArcLengthReparametrisationHasUnitSpeed) {
