@@ -5,8 +5,9 @@
 // atan2 ~40 ns, sin 7-16 ns per call here). These kernels are range-reduced polynomials, written
 // with selects instead of branches so that loops over arrays vectorise (GCC and clang, -O3
 // -march=native), and they keep to about one ulp over a stated domain. No -ffast-math assumption:
-// they are exact as written under IEEE round-to-nearest (the default mode; no FMA is assumed, so
-// the results are the same with and without -mfma contraction up to the stated bounds).
+// they are exact as written under IEEE round-to-nearest (the default mode). No FMA is assumed; with
+// GCC's default contraction under -march=native (FMA) the bounds hold as well (the test suite was run
+// both ways, and with clang).
 //
 // API (overloads for float, double and long double; long double forwards to std::):
 //
