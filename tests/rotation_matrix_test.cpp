@@ -43,7 +43,9 @@ TYPED_TEST(RotationMatrix, ToMat3IsSignInsensitiveAndScaleInvariant) {
   ref::rng r(92);
   for (int n = 0; n < 500; ++n) {
     const quat<T> q = r.unit_quat_of<T>();
-    EXPECT_EQ(orient::to_mat3(-q), orient::to_mat3(q));  // every product sees the sign twice
+    // Every entry is a product of two components, so the sign cancels (exactly, with the current
+    // formula; 1 eps allowed so that a reordering of the arithmetic does not break the test).
+    EXPECT_LE(ft::max_abs_diff(orient::to_mat3(-q), orient::to_mat3(q)), ft::n_eps<T>(1));
     EXPECT_LE(ft::max_abs_diff(orient::to_mat3(T(5) * q), orient::to_mat3(q)), ft::n_eps<T>(8));
   }
 }
