@@ -413,6 +413,30 @@ TYPED_TEST(GlmDefect, TwoVectorConstructorSnapsNearlyAntipodalToArbitraryHalfTur
               worst_glm / static_cast<double>(ft::eps<T>), worst_orient);
 }
 
+TYPED_TEST(GlmDefect, AxisOfSmallRotationIsArbitraryZ) {
+  using T = TypeParam;
+  // glm::axis(q) divides the vector part by sqrt(1 - w^2). Below angles of ~sqrt(eps) (1e-4 rad in
+  // float, 1e-8 in double) w rounds to 1 and GLM returns (0, 0, 1) whatever the axis; just above,
+  // 1 - w^2 cancels and the axis is off unit length. orient's to_axis_angle divides by |v|.
+  const double lo = std::is_same_v<T, float> ? 1e-5 : 1e-9, hi = std::is_same_v<T, float> ? 1e-4 : 1e-8;
+  ref::rng r(309);
+  int wrong_by_a_lot = 0;
+  double worst_orient = 0;
+  for (int n = 0; n < kInputs; ++n) {
+    const vec3<T> axis = r.unit_vec3_of<T>();
+    const quat<T> q = orient::from_axis_angle(axis, static_cast<T>(r.uniform(lo, hi)));
+    const vec3<T> g = from_glm(glm::axis(to_glm(q)));
+    EXPECT_EQ(g, (vec3<T>{T(0), T(0), T(1)})) << "GLM fixed?";
+    wrong_by_a_lot += ft::dist(g, axis) > T(0.1);
+    const double oe = static_cast<double>(ft::dist(orient::to_axis_angle(q).axis, axis) / ft::eps<T>);
+    worst_orient = std::max(worst_orient, oe);
+    EXPECT_LE(oe, 4.0);
+  }
+  EXPECT_GT(wrong_by_a_lot, kInputs * 9 / 10);  // a random axis is rarely within 0.1 of z
+  std::printf("[ glm ] axis(q) for angles %.0e .. %.0e: GLM off by > 0.1 in %d of %d cases; orient axis error <= %.2g eps\n",
+              lo, hi, wrong_by_a_lot, kInputs, worst_orient);
+}
+
 TYPED_TEST(GlmDefect, AngleReturnsTwoPiMinusAngleForNegativeW) {
   using T = TypeParam;
   // glm::angle(q) = 2 acos(w) for |w| <= cos(1/2): for w < 0 that is 2 pi - angle, not the rotation
