@@ -5,6 +5,7 @@
 
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/euler_angles.hpp>
 #include <glm/gtx/quaternion.hpp>
 
 #include <Eigen/Geometry>
@@ -29,6 +30,7 @@ struct inputs {
   std::vector<orient::vec3<T>> a, b;
   std::vector<orient::mat3<T>> m;
   std::vector<T> t;
+  std::vector<orient::euler<T>> e;  // a0, a2 uniform in [-pi, pi], a1 in [-pi/2, pi/2]
 };
 
 template <class T>
@@ -48,6 +50,8 @@ inputs<T> make_inputs() {
     in.b.push_back(unit_vec());
     in.m.push_back(orient::to_mat3(in.q.back()));
     in.t.push_back(T(uniform(engine)));
+    const double pi = 3.14159265358979323846;
+    in.e.push_back({T(pi * (2 * uniform(engine) - 1)), T(0.5 * pi * (2 * uniform(engine) - 1)), T(pi * (2 * uniform(engine) - 1))});
   }
   return in;
 }
@@ -137,6 +141,70 @@ void register_all() {
     std::vector<evec> o(count);
     run(s, o, [&](std::size_t i) { const Eigen::AngleAxis<T> aa(eq[i]); return evec(aa.axis() * aa.angle()); });
   });
+
+  // ---- interpolation: same (q, p, t) triples for every library -------------------------------------
+  add("slerp", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::slerp(in.q[i], in.p[i], in.t[i]); }); });
+  add("slerp", ty, "glm", [&](benchmark::State& s) { std::vector<gquat> o(count); run(s, o, [&](std::size_t i) { return glm::slerp(gq[i], gp[i], in.t[i]); }); });
+  add("slerp", ty, "eigen", [&](benchmark::State& s) { std::vector<equat> o(count); run(s, o, [&](std::size_t i) { return equat(eq[i].slerp(in.t[i], ep[i])); }); });
+
+  // GLM has no shortest-arc nlerp: fastMix (normalised lerp) with the sign choice written out, as a
+  // GLM user would. Eigen has no nlerp.
+  add("nlerp", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::nlerp(in.q[i], in.p[i], in.t[i]); }); });
+  add("nlerp", ty, "glm", [&](benchmark::State& s) {
+    std::vector<gquat> o(count);
+    run(s, o, [&](std::size_t i) { return glm::fastMix(gq[i], glm::dot(gq[i], gp[i]) < T(0) ? -gp[i] : gp[i], in.t[i]); });
+  });
+
+  add("slerp_fast", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::slerp_fast(in.q[i], in.p[i], in.t[i]); }); });
+
+  // ---- Euler angles, intrinsic xyz (R = Rx Ry Rz, GLM's eulerAngleXYZ) and intrinsic zyx --------------
+  add("euler_to_quat_xyz", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::from_euler(in.e[i], orient::intrinsic::xyz); }); });
+  add("euler_to_quat_xyz", ty, "glm", [&](benchmark::State& s) {
+    std::vector<gquat> o(count);
+    run(s, o, [&](std::size_t i) { return glm::quat_cast(glm::eulerAngleXYZ(in.e[i].a0, in.e[i].a1, in.e[i].a2)); });
+  });
+  add("euler_to_quat_xyz", ty, "eigen", [&](benchmark::State& s) {
+    std::vector<equat> o(count);
+    run(s, o, [&](std::size_t i) {
+      using aa = Eigen::AngleAxis<T>;
+      return equat(aa(in.e[i].a0, evec::UnitX()) * aa(in.e[i].a1, evec::UnitY()) * aa(in.e[i].a2, evec::UnitZ()));
+    });
+  });
+  add("euler_to_quat_zyx", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::from_euler(in.e[i], orient::intrinsic::zyx); }); });
+  add("euler_to_quat_zyx", ty, "glm", [&](benchmark::State& s) {
+    std::vector<gquat> o(count);
+    run(s, o, [&](std::size_t i) { return glm::quat_cast(glm::eulerAngleZYX(in.e[i].a0, in.e[i].a1, in.e[i].a2)); });
+  });
+  add("euler_to_quat_zyx", ty, "eigen", [&](benchmark::State& s) {
+    std::vector<equat> o(count);
+    run(s, o, [&](std::size_t i) {
+      using aa = Eigen::AngleAxis<T>;
+      return equat(aa(in.e[i].a0, evec::UnitZ()) * aa(in.e[i].a1, evec::UnitY()) * aa(in.e[i].a2, evec::UnitX()));
+    });
+  });
+
+  add("quat_to_euler_xyz", ty, "orient", [&](benchmark::State& s) { std::vector<orient::euler<T>> o(count); run(s, o, [&](std::size_t i) { return orient::to_euler(in.q[i], orient::intrinsic::xyz); }); });
+  add("quat_to_euler_xyz", ty, "glm", [&](benchmark::State& s) {
+    std::vector<gvec> o(count);
+    run(s, o, [&](std::size_t i) { gvec r; glm::extractEulerAngleXYZ(glm::mat4_cast(gq[i]), r.x, r.y, r.z); return r; });
+  });
+  add("quat_to_euler_xyz", ty, "eigen", [&](benchmark::State& s) { std::vector<evec> o(count); run(s, o, [&](std::size_t i) { return evec(eq[i].toRotationMatrix().eulerAngles(0, 1, 2)); }); });
+  add("quat_to_euler_zyx", ty, "orient", [&](benchmark::State& s) { std::vector<orient::euler<T>> o(count); run(s, o, [&](std::size_t i) { return orient::to_euler(in.q[i], orient::intrinsic::zyx); }); });
+  add("quat_to_euler_zyx", ty, "glm", [&](benchmark::State& s) {
+    std::vector<gvec> o(count);
+    run(s, o, [&](std::size_t i) { gvec r; glm::extractEulerAngleZYX(glm::mat4_cast(gq[i]), r.x, r.y, r.z); return r; });
+  });
+  add("quat_to_euler_zyx", ty, "eigen", [&](benchmark::State& s) { std::vector<evec> o(count); run(s, o, [&](std::size_t i) { return evec(eq[i].toRotationMatrix().eulerAngles(2, 1, 0)); }); });
+
+  // ---- curves (orient only: peers have no comparable spline), 64 keys, one evaluation per element ----
+  static const std::vector<orient::quat<T>> keys(in.q.begin(), in.q.begin() + 64);
+  static const std::vector<T> curve_t = convert_all<T>(in.t, [](T x) { return x * T(63); });
+  static const orient::bezier_spline<T> bezier(keys);
+  static const orient::squad_spline<T> squad(keys);
+  static const orient::cumulative_bspline<T> bspline = orient::cumulative_bspline<T>::uniform(keys, T(0), T(63) / T(61));
+  add("bezier_spline", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return bezier.evaluate(curve_t[i]); }); });
+  add("squad_spline", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return squad.evaluate(curve_t[i]); }); });
+  add("cumulative_bspline", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return bspline.evaluate(curve_t[i]); }); });
 }
 
 }  // namespace
