@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -403,6 +404,35 @@ TEST(EulerContinuity, CanonicalExtractionFlipsThroughLockWhileContinuousDoesNot)
     prev_canonical = c;
   }
   EXPECT_GT(max_canonical_jump, 3.0);  // the flip: yaw and roll jump by ~pi
+}
+
+template <class T>
+void near_lock_path(double closest, double max_jump) {
+  // A path whose pitch comes within `closest` of +90 degrees (intrinsic zyx) without reaching it,
+  // sampled 200 times, built and measured in the 113-bit reference. The exact triples' yaw and roll
+  // carry noise ~eps / closest there; the extraction must not show it as jumps.
+  const euler_order order = orient::intrinsic::zyx;
+  euler<T> prev{};
+  double jump = 0, worst = 0;
+  for (int k = 0; k <= 200; ++k) {
+    const double t = k / 200.0;
+    const ref::real pitch = ref::pi() / 2 - ref::real(closest) - ref::real(0.4 * (t - 0.5) * (t - 0.5));
+    const quat<T> q = ref::to<T>(ref::euler_quat(ref::real(0.3 + 0.5 * t), pitch, ref::real(0.2 - 0.3 * t), order));
+    const euler<T> e = k == 0 ? orient::to_euler(q, order) : orient::to_euler(q, order, prev);
+    worst = std::max(worst, error_eps(e, order, q));
+    if (k > 0)
+      for (std::size_t i = 0; i < 3; ++i) jump = std::max(jump, static_cast<double>(std::abs(e[i] - prev[i])));
+    prev = e;
+  }
+  std::printf("  closest approach %g: max jump %.3g rad, worst rotation error %.2f eps\n", closest, jump, worst);
+  // The path's own motion is <= 0.5 / 200 = 0.0025 per step and per angle.
+  EXPECT_LE(jump, max_jump) << "closest approach " << closest;
+  EXPECT_LE(worst, 4.0);
+}
+
+TEST(EulerContinuity, PathPassingJustOutsideTheLockToleranceHasNoNoiseJumps) {
+  for (const double closest : {1e-3, 1e-10, 1e-14, 4e-16, 1e-16}) near_lock_path<double>(closest, 0.004);
+  for (const double closest : {1e-3, 1e-6, 3e-7, 1e-7}) near_lock_path<float>(closest, 0.004);
 }
 
 }  // namespace

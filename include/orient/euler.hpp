@@ -537,7 +537,7 @@ inline T distance_squared(const euler<T>& a, const euler<T>& b) noexcept {
 /// to_euler(q, order, previous) in working precision T (double for float input).
 template <class T>
 inline euler<T> nearest_euler(const quat<T>& q, const euler_order& order, const euler<T>& p, T lock_tolerance,
-                              T snap_tolerance) noexcept {
+                              T snap_tolerance, T budget) noexcept {
   euler<T> second{};
   const euler_decomposition<T> d = decompose_in(q, order, lock_tolerance, snap_tolerance, true, &second);
   if (d.gimbal_lock) {
@@ -555,6 +555,20 @@ inline euler<T> nearest_euler(const quat<T>& q, const euler_order& order, const 
   euler<T> best{unwrap_near(e.a0, p.a0), unwrap_near(e.a1, p.a1), unwrap_near(e.a2, p.a2)};
   const euler<T> other{unwrap_near(second.a0, p.a0), unwrap_near(second.a1, p.a1), unwrap_near(second.a2, p.a2)};
   if (distance_squared(other, p) < distance_squared(best, p)) best = other;
+  // Near (not at) lock the outer angles are individually ill-conditioned (noise ~ eps /
+  // lock_distance) while the rotation hardly depends on the lost combination: shifting a0 by s and
+  // a2 by -c s keeps a0 + c a2 and moves the rotation by 4 sin(lock_distance / 2) |sin(s / 2)|
+  // <= lock_distance |s|. Move towards previous along that line as far as it costs at most
+  // `budget` radians (half an eps of the caller's type), which absorbs the noise near lock and is
+  // negligible (s_max ~ eps / lock_distance) everywhere else.
+  const T c = T(d.coupling);
+  const T s_opt = ((p.a0 - best.a0) - c * (p.a2 - best.a2)) / T(2);
+  const T s_max = budget / d.lock_distance;
+  const T shift = std::fmax(-s_max, std::fmin(s_max, s_opt));
+  if (shift != T(0)) {
+    best.a0 += shift;
+    best.a2 -= c * shift;
+  }
   return best;
 }
 
@@ -570,6 +584,9 @@ inline euler<T> nearest_euler(const quat<T>& q, const euler_order& order, const 
 /// lock (lock_distance <= lock_tolerance, as in to_euler_ex), the whole line a0 + coupling a2 =
 /// coupled_angle (mod 2 pi), of which we take the point nearest to previous:
 ///   d = wrap(coupled - (p0 + c p2)),  a0 = p0 + d/2,  a2 = p2 + c d/2.
+/// Near (not at) lock, where the exact triples' outer angles carry noise ~eps / lock_distance, the
+/// result is moved along the lost combination towards previous by as much as costs <= eps/2 of
+/// rotation, so sampled paths that pass within a few eps of lock do not show that noise as jumps.
 /// The result need not be canonical: angles accumulate past +-pi as the curve turns. The second
 /// solution is formed by atan2 with negated / swapped arguments, not by adding a rounded pi, so it
 /// is as accurate as the first; 2 pi shifts use fma and a two-part 2 pi; float works in double.
@@ -583,7 +600,7 @@ inline euler<T> to_euler(const quat<T>& q, const euler_order& order, const euler
   const euler<W> r = detail::nearest_euler(
       quat<W>{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)}, order,
       euler<W>{static_cast<W>(previous.a0), static_cast<W>(previous.a1), static_cast<W>(previous.a2)},
-      static_cast<W>(lock_tolerance), static_cast<W>(detail::default_lock_tolerance<T>));
+      static_cast<W>(lock_tolerance), static_cast<W>(detail::default_lock_tolerance<T>), static_cast<W>(eps_v<T>) / W(2));
   return {static_cast<T>(r.a0), static_cast<T>(r.a1), static_cast<T>(r.a2)};
 }
 
