@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "config.hpp"
+#include "kernels.hpp"
 #include "quaternion.hpp"
 #include "vector.hpp"
 
@@ -23,49 +24,57 @@ struct axis_angle {
 };
 
 /// q = (cos(angle/2), sin(angle/2) axis). `axis` must be unit length (debug-asserted); any angle,
-/// including negative and beyond 2 pi. Error <= 1.5 eps plus the axis' own deviation from unit.
+/// including negative and beyond 2 pi. Error <= 1.5 eps plus the axis' own deviation from unit
+/// (measured with kernels::sincos: 1.03 eps float, 0.96 double; unit 0.67 / 0.68).
 template <class T>
 inline quat<T> from_axis_angle(const vec3<T>& axis, T angle) noexcept {
   ORIENT_ASSERT(!(std::abs(dot(axis, axis) - T(1)) > T(16) * eps_v<T>), "from_axis_angle: axis must be unit length");
-  const T half = angle / T(2);
-  return make_quat(std::cos(half), std::sin(half) * axis);
+  // Checked kernel: user angles may exceed sincos_domain, where it falls back to std::.
+  const kernels::sincos_result<T> sc = kernels::sincos(angle / T(2));
+  return make_quat(sc.cos, sc.sin * axis);
 }
 
 /// Axis and angle of the rotation q (any non-zero q), with angle in [0, pi]:
 ///   q is canonicalised to w >= 0, angle = 2 atan2(|v|, w), axis = v / |v|.
 /// For the identity (v = 0) the axis is (1, 0, 0) and the angle 0. Stable for tiny angles and at pi.
+/// The angle uses kernels::atan2 (<= 0.5004 ulp float, 1.47 ulp double, all inputs).
 template <class T>
 inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
   const quat<T> c = q.w < T(0) ? -q : q;
   const vec3<T> v = c.vec();
   const T vn = norm(v);
   if (vn == T(0)) return {{T(1), T(0), T(0)}, T(0)};
-  return {v / vn, T(2) * std::atan2(vn, c.w)};
+  return {v / vn, T(2) * kernels::atan2(vn, c.w)};
 }
 
 /// Exponential map: the unit quaternion of the rotation vector r (angle |r| about r / |r|),
 ///   q = (cos(|r|/2), (sin(|r|/2) / |r|) r).
 /// sin(x)/x is accurate in IEEE arithmetic down to the smallest normals, so only r = 0 needs a branch.
-/// Measured <= 3 eps for angles 1e-10 .. pi (docs/accuracy.md).
+/// Measured <= 3 eps for angles 1e-10 .. pi (docs/accuracy.md; with kernels::sincos 2.27 eps float,
+/// 2.52 double, unit 1.06 / 1.23).
 template <class T>
 inline quat<T> from_rotation_vector(const vec3<T>& r) noexcept {
   const T angle = norm(r);
-  const T half = angle / T(2);
-  const T k = angle == T(0) ? T(0.5) : std::sin(half) / angle;
-  return make_quat(std::cos(half), k * r);
+  // Checked kernel: |r| is a user value and may exceed sincos_domain (then std:: is used).
+  const kernels::sincos_result<T> sc = kernels::sincos(angle / T(2));
+  const T k = angle == T(0) ? T(0.5) : sc.sin / angle;
+  return make_quat(sc.cos, k * r);
 }
 
 /// Logarithm map: the rotation vector r = angle * axis of q, with angle in [0, pi]:
 ///   q is canonicalised to w >= 0, angle = 2 atan2(|v|, w), r = (angle / |v|) v.
 /// Works for non-unit q (the angle is that of q / |q|). At exactly pi both +r and -r are valid; the
-/// sign of the given vector part is kept. Measured <= 2 eps relative for angles 1e-10 .. pi.
+/// sign of the given vector part is kept. Measured <= 2 eps relative for angles 1e-10 .. pi (with
+/// kernels::atan2: 1.23 eps float, 1.24 double). Speed (-O2, ns, medians of 5, noisy shared VM):
+/// float 24 -> 14, double 27 -> 22 with the kernel instead of libm; Eigen 17-19, GLM 5-6 (GLM's
+/// acos-based angle and axis are inaccurate near 0 and pi, PEERS.md).
 template <class T>
 inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
   const quat<T> c = q.w < T(0) ? -q : q;
   const vec3<T> v = c.vec();
   const T vn = norm(v);
   // For vn == 0 the limit of 2 atan2(vn, w) / vn is 2 / w (w > 0 here).
-  const T k = vn == T(0) ? T(2) / c.w : T(2) * std::atan2(vn, c.w) / vn;
+  const T k = vn == T(0) ? T(2) / c.w : T(2) * kernels::atan2(vn, c.w) / vn;
   return k * v;
 }
 

@@ -6,7 +6,8 @@
 // constant angular rate, reaching b at t = 1.
 //
 //   name                      arc                         cost                      error (docs/interpolation.md)
-//   slerp(a, b, t)            shortest (b and -b same)    atan2 + 3 sin + 2 sqrt    <= 2.5 eps, unit to 2 eps
+//   slerp(a, b, t)            shortest (b and -b same)    atan2 + 3 sinc + 2 sqrt   <= 2.5 eps, unit to 2 eps
+//                             (orient::kernels, not libm: see slerp_as_given for speed)
 //   slerp_as_given(a, b, t)   the 4D arc from a to b      same                      same for a . b >= 0; long arc 4 eps
 //   nlerp(a, b, t)            shortest                    1 sqrt                    <= 2.5 eps from its formula
 //   slerp_fast(a, b, t)       shortest                    1 sqrt, ~2N fma, no trig  <= 3 eps (measured 1.6-1.8), unit 2 eps
@@ -21,14 +22,15 @@
 #include <cmath>
 
 #include "config.hpp"
+#include "kernels.hpp"
 #include "quaternion.hpp"
 
 namespace orient {
 
 namespace detail {
 
-/// sin(x) / x, with the limit 1 at x = 0. IEEE sin is accurate for tiny arguments (sin x rounds
-/// to x below ~sqrt(eps)), so no series is needed; only 0 / 0 is avoided.
+/// sin(x) / x, with the limit 1 at x = 0, via std::sin (kept for curve_support.hpp; slerp itself
+/// uses kernels::sinc). IEEE sin is accurate for tiny arguments, so only 0 / 0 is avoided.
 template <class T>
 inline T sinc(T x) noexcept {
   return x == T(0) ? T(1) : std::sin(x) / x;
@@ -57,16 +59,25 @@ constexpr quat<T> same_hemisphere(const quat<T>& a, const quat<T>& b) noexcept {
 /// circle). Exact at t = 0 and t = 1 (s0, s1 are exactly 1 and 0) and for a == b (returns a). As
 /// b -> -a (A -> pi) the great circle is undetermined: the result is ill-conditioned (error ~ eps/(pi - A)).
 /// Measured error for A <= pi/2, t in [0, 1]: <= 2.5 eps (rotation angle), unit to 2 eps; on the long
-/// arc (A up to pi - 1): <= 4 eps, unit to 3 eps (measured 3.4, 2.6); see docs/interpolation.md.
+/// arc (A up to pi/2 + 0.5, tests/slerp_test.cpp): <= 4 eps, unit to 3 eps (measured with the kernels
+/// 2.8 / 3.2 / 2.9 eps, unit 1.9 / 2.6 / 2.4 for float / double / long double); see docs/interpolation.md.
+/// Speed (bench/orient_bench.cpp, ns per call, medians of 5, shared 2-core VM, +-30% noise): with
+/// kernels::atan2 / sinc instead of libm, -O2 float 81 -> 62-64, double 114 -> 78-82. GLM and Eigen
+/// measure 17-23 (float) and 31 (double) in the same run, so slerp is still ~2.5-3.5x slower than the
+/// faster peer (the DESIGN target is 2x faster): the remaining cost is not libm (see issue 6).
 template <class T>
 inline quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
   if (a == b) return a;
-  const T angle = T(2) * std::atan2(norm(a - b), norm(a + b));
+  // orient's kernels (kernels.hpp; long double forwards to std::). The angle is 2 atan2 of two
+  // non-negative numbers, so 0 <= angle <= pi: inside sincos_domain, the branch-free sinc_bounded is
+  // exact to its bound there. (1-t) A and t A grow with |t| (extrapolation), so they take the
+  // checked sinc, which falls back to std:: beyond the domain.
+  const T angle = T(2) * kernels::atan2(norm(a - b), norm(a + b));
   const T u = T(1) - t;
-  const T sa = detail::sinc(angle);
+  const T sa = kernels::sinc_bounded(angle);
   // Divisions, not a shared reciprocal: x / x == 1 exactly, so the endpoints are exact.
-  const T s0 = u * (detail::sinc(u * angle) / sa);
-  const T s1 = t * (detail::sinc(t * angle) / sa);
+  const T s0 = u * (kernels::sinc(u * angle) / sa);
+  const T s1 = t * (kernels::sinc(t * angle) / sa);
   return s0 * a + s1 * b;
 }
 
@@ -78,9 +89,10 @@ inline quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept 
 /// fallback: accurate at A = 0, 1e-12, 1e-6 ... pi/2).
 /// Domain: unit a, b; any finite t (extrapolation outside [0, 1] stays on the same great circle).
 /// Exact: slerp(a, b, 0) == a, slerp(a, b, 1) == b', slerp(a, a, t) == a.
-/// Measured (tests/slerp_test.cpp, 113-bit reference): rotation-angle error <= 2.5 eps for t in [0, 1]
-/// at every angle including 0, 1e-12, 1e-6, random and pi - 1e-6 (measured max 2.2 eps float, double
-/// and long double); unit to 2 eps (measured 1.85). For t in [-1, 3]: <= 7.5 eps (measured 5.5).
+/// Measured (tests/slerp_test.cpp, 113-bit reference, with orient::kernels): rotation-angle error
+/// <= 2.5 eps for t in [0, 1] at every angle including 0, 1e-12, 1e-6, random and pi - 1e-6 (measured
+/// max 2.03 float, 1.94 double, 1.89 long double); unit to 2 eps (measured 1.86). For t in [-1, 3]:
+/// <= 7.5 eps (measured 3.4 float, 5.5 double, 4.7 long double).
 template <class T>
 inline quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
   return slerp_as_given(a, detail::same_hemisphere(a, b), t);
