@@ -35,6 +35,10 @@ endif()
 
 include(cmake/install.cmake)
 
+if(ORIENT_BUILD_TESTS OR ORIENT_BUILD_BENCHMARKS OR ORIENT_BUILD_TOOLS)
+  include(cmake/peer_libraries.cmake)
+endif()
+
 if(ORIENT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

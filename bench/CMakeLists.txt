@@ -2,13 +2,7 @@
 # libbenchmark-dev). Built at -O2 (orient_bench) and at -O3 -march=native (orient_bench_native);
 # timing is never asserted anywhere, ctest only runs a short smoke pass so the benchmark keeps building.
 find_package(benchmark REQUIRED)
-find_package(glm CONFIG QUIET)
-if(NOT TARGET glm::glm)
-  find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
-  add_library(glm::glm INTERFACE IMPORTED)
-  target_include_directories(glm::glm INTERFACE ${GLM_INCLUDE_DIR})
-endif()
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# glm::glm and Eigen3::Eigen come from cmake/peer_libraries.cmake.
 
 # orient_bench.cpp holds main() and the peer comparisons; every other bench/*.cpp adds benchmarks
 # through static registration (BENCHMARK macros), e.g. kernels_bench.cpp.

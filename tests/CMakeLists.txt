@@ -1,14 +1,7 @@
 # Unit tests: every tests/*.cpp is one GoogleTest executable, each test case one ctest test.
 # The high-precision reference (tests/reference/) uses boost::multiprecision (header-only).
 find_package(GTest REQUIRED)
-find_package(Boost 1.70 REQUIRED)
-find_package(glm CONFIG QUIET)
-if(NOT glm_FOUND)
-  find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
-  add_library(glm::glm INTERFACE IMPORTED)
-  target_include_directories(glm::glm INTERFACE ${GLM_INCLUDE_DIR})
-endif()
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Boost, glm::glm and Eigen3::Eigen come from cmake/peer_libraries.cmake.
 include(GoogleTest)
 
 add_library(orient_test_support INTERFACE)

@@ -4,14 +4,7 @@
 #
 # Function families are separate sources (foundation_rows.cpp, ...), registered with
 # ORIENT_ACCURACY_FAMILY (report.hpp): a new family is a new .cpp file in this directory.
-find_package(Boost 1.70 REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(glm CONFIG QUIET)
-if(NOT TARGET glm::glm)
-  find_path(ORIENT_ACCURACY_GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
-  add_library(glm::glm INTERFACE IMPORTED)
-  target_include_directories(glm::glm INTERFACE ${ORIENT_ACCURACY_GLM_INCLUDE_DIR})
-endif()
+# Boost, glm::glm and Eigen3::Eigen come from cmake/peer_libraries.cmake.
 
 file(GLOB ORIENT_ACCURACY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(accuracy_table ${ORIENT_ACCURACY_SOURCES})
@@ -22,9 +15,16 @@ target_compile_definitions(accuracy_table PRIVATE
   ORIENT_ACCURACY_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   ORIENT_ACCURACY_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${ORIENT_ACCURACY_BUILD_TYPE_UPPER}}")
 
+find_package(Python3 COMPONENTS Interpreter QUIET)
+set(readme_update)
+if(Python3_Interpreter_FOUND)
+  # README.md shows the summary table: refresh its copy from the document just written.
+  set(readme_update COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/update_readme.py)
+endif()
 add_custom_target(accuracy_doc
   COMMAND accuracy_table --output ${PROJECT_SOURCE_DIR}/docs/accuracy.md
           --command "cmake --build <build-dir> --target accuracy_doc"
+  ${readme_update}
   DEPENDS accuracy_table
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   COMMENT "Measuring accuracy against the 113-bit reference and writing docs/accuracy.md"
