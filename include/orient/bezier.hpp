@@ -129,7 +129,7 @@ class bezier_spline {
   bezier_spline() = default;
 
   /// Keys at times 0, 1, 2, ...
-  explicit bezier_spline(const std::vector<quat<T>>& keys) : bezier_spline(default_times(keys.size()), keys) {}
+  explicit bezier_spline(const std::vector<quat<T>>& keys) : bezier_spline(detail::uniform_key_times<T>(keys.size()), keys) {}
 
   bezier_spline(const std::vector<T>& times, const std::vector<quat<T>>& keys) {
     if (!detail::valid_key_times(times, keys.size())) return;
@@ -199,11 +199,6 @@ class bezier_spline {
     auto r = segment(i).evaluate_with_rate((t - times_[i]) / dt);
     r.omega /= dt;
     return r;
-  }
-  static std::vector<T> default_times(std::size_t n) {
-    std::vector<T> t(n);
-    for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<T>(i);
-    return t;
   }
   static quat<T> nan_quat() noexcept {
     const T n = std::numeric_limits<T>::quiet_NaN();

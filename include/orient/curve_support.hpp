@@ -25,6 +25,14 @@
 namespace orient {
 namespace detail {
 
+/// The key times 0, 1, ..., n-1 of a spline whose keys are given without times (uniform spacing).
+template <class T>
+inline std::vector<T> uniform_key_times(std::size_t n) {
+  std::vector<T> t(n);
+  for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<T>(i);
+  return t;
+}
+
 /// True when times has at least two entries, all finite and strictly increasing, and keys has as many.
 template <class T>
 inline bool valid_key_times(const std::vector<T>& times, std::size_t key_count) noexcept {

@@ -69,7 +69,7 @@ class squad_spline {
  public:
   using value_type = T;
   squad_spline() = default;
-  explicit squad_spline(const std::vector<quat<T>>& keys) : squad_spline(default_times(keys.size()), keys) {}
+  explicit squad_spline(const std::vector<quat<T>>& keys) : squad_spline(detail::uniform_key_times<T>(keys.size()), keys) {}
 
   squad_spline(const std::vector<T>& times, const std::vector<quat<T>>& keys) {
     if (!detail::valid_key_times(times, keys.size())) return;
@@ -138,11 +138,6 @@ class squad_spline {
     auto r = slerp_with_rate(a, b, T(2) * h * (T(1) - h), T(2) - T(4) * h);
     r.omega /= dt;
     return r;
-  }
-  static std::vector<T> default_times(std::size_t n) {
-    std::vector<T> t(n);
-    for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<T>(i);
-    return t;
   }
   static quat<T> nan_quat() noexcept {
     const T n = std::numeric_limits<T>::quiet_NaN();
