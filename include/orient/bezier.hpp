@@ -168,19 +168,19 @@ class bezier_spline {
 
   /// The rotation at time t (clamped to [t_0, t_n]).
   quat<T> evaluate(T t) const noexcept {
-    if (!valid_) return nan_quat();
+    if (!valid_) return detail::nan_quat<T>();
     const T tc = detail::clamp_time(times_, t);
     return evaluate_in(detail::find_segment(times_, tc), tc);
   }
   /// Body angular velocity at t (rad per unit time; clamped like evaluate).
   vec3<T> body_angular_velocity(T t) const noexcept {
-    if (!valid_) return nan_vec();
+    if (!valid_) return detail::nan_vec3<T>();
     const T tc = detail::clamp_time(times_, t);
     return body_angular_velocity_in(detail::find_segment(times_, tc), tc);
   }
   /// World angular velocity at t: rotate(evaluate(t), body_angular_velocity(t)).
   vec3<T> angular_velocity(T t) const noexcept {
-    if (!valid_) return nan_vec();
+    if (!valid_) return detail::nan_vec3<T>();
     const T tc = detail::clamp_time(times_, t);
     const auto r = rate_in(detail::find_segment(times_, tc), tc);
     return rotate(r.q, r.omega);
@@ -199,14 +199,6 @@ class bezier_spline {
     auto r = segment(i).evaluate_with_rate((t - times_[i]) / dt);
     r.omega /= dt;
     return r;
-  }
-  static quat<T> nan_quat() noexcept {
-    const T n = std::numeric_limits<T>::quiet_NaN();
-    return {n, n, n, n};
-  }
-  static vec3<T> nan_vec() noexcept {
-    const T n = std::numeric_limits<T>::quiet_NaN();
-    return {n, n, n};
   }
 
   std::vector<T> times_;

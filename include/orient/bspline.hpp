@@ -376,8 +376,7 @@ class cumulative_bspline {
   }
 
   static state nan_state() noexcept {
-    const T n = std::numeric_limits<T>::quiet_NaN();
-    return {{n, n, n, n}, {n, n, n}, {n, n, n}};
+    return {detail::nan_quat<T>(), detail::nan_vec3<T>(), detail::nan_vec3<T>()};
   }
 
   std::vector<T> knots_, breaks_;

@@ -224,12 +224,6 @@ inline quat<T> axis_quat(std::size_t axis, T c, T s) noexcept {
   return q;
 }
 
-template <class T>
-inline quat<T> nan_quat() noexcept {
-  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-  return {nan, nan, nan, nan};
-}
-
 }  // namespace detail
 
 /// The unit quaternion of Euler angles e in convention `order`:

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "config.hpp"
 #include "vector.hpp"
@@ -30,6 +31,16 @@ template <class T>
 constexpr quat<T> make_quat(T w, const vec3<T>& v) noexcept {
   return {w, v.x, v.y, v.z};
 }
+
+namespace detail {
+/// The all-NaN quaternion: what functions return for input they cannot give a meaningful result
+/// for (never a zero quaternion or an identity that could pass for a valid rotation).
+template <class T>
+constexpr quat<T> nan_quat() noexcept {
+  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+  return {nan, nan, nan, nan};
+}
+}  // namespace detail
 
 template <class T> constexpr quat<T> operator+(const quat<T>& a, const quat<T>& b) noexcept { return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z}; }
 template <class T> constexpr quat<T> operator-(const quat<T>& a, const quat<T>& b) noexcept { return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z}; }
@@ -151,8 +162,7 @@ namespace orient {
 /// scaled by its largest component, so every other finite, non-zero q is normalised accurately.
 template <class T>
 inline checked<quat<T>> checked_normalize(const quat<T>& q) noexcept {
-  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-  const quat<T> bad{nan, nan, nan, nan};
+  const quat<T> bad = detail::nan_quat<T>();
   if (!(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z))) return {bad, status::not_finite};
   const T n2 = norm_squared(q);
   if (std::isfinite(n2) && n2 >= std::numeric_limits<T>::min()) return {normalize(q), status::ok};

@@ -156,34 +156,36 @@ inline quat<T> to_quat_nearest(const mat3<T>& m) noexcept {
   return to_quat(nearest_rotation(m));
 }
 
+namespace detail {
+/// Why M cannot be turned into a rotation at all: not_finite, singular (|det| below eps times the
+/// cube of the matrix's Frobenius norm, i.e. relative to its scale) or reflection (det < 0).
+template <class T>
+inline status rotation_status(const mat3<T>& m) noexcept {
+  if (!all_finite(m)) return status::not_finite;
+  const T det = determinant(m);
+  const T scale = frobenius_norm(m);
+  if (!(std::abs(det) > eps_v<T> * scale * scale * scale)) return status::singular;
+  if (det < T(0)) return status::reflection;
+  return status::ok;
+}
+}  // namespace detail
+
 /// Validates M as a rotation before converting it: not_finite, singular (|det| below eps times
 /// the cube of the matrix's scale), reflection (det < 0), not_orthonormal (max |M^T M - I| above
 /// `tolerance`, by default 64 eps, which accepts any product of a few dozen exact rotations).
 template <class T>
 inline checked<quat<T>> checked_to_quat(const mat3<T>& m, T tolerance = T(64) * eps_v<T>) noexcept {
-  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-  const quat<T> bad{nan, nan, nan, nan};
-  if (!detail::all_finite(m)) return {bad, status::not_finite};
-  const T det = determinant(m);
-  const T scale = detail::frobenius_norm(m);
-  if (!(std::abs(det) > eps_v<T> * scale * scale * scale)) return {bad, status::singular};
-  if (det < T(0)) return {bad, status::reflection};
-  if (!(detail::orthonormality_defect(m) <= tolerance)) return {bad, status::not_orthonormal};
-  return {to_quat(m), status::ok};
+  status s = detail::rotation_status(m);
+  if (s == status::ok && !(detail::orthonormality_defect(m) <= tolerance)) s = status::not_orthonormal;
+  return {s == status::ok ? to_quat(m) : detail::nan_quat<T>(), s};
 }
 
 /// Like checked_to_quat(), but accepts any non-singular M with det > 0 and returns the quaternion
 /// of the nearest rotation: not_finite, singular and reflection are still reported.
 template <class T>
 inline checked<quat<T>> checked_to_quat_nearest(const mat3<T>& m) noexcept {
-  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-  const quat<T> bad{nan, nan, nan, nan};
-  if (!detail::all_finite(m)) return {bad, status::not_finite};
-  const T det = determinant(m);
-  const T scale = detail::frobenius_norm(m);
-  if (!(std::abs(det) > eps_v<T> * scale * scale * scale)) return {bad, status::singular};
-  if (det < T(0)) return {bad, status::reflection};
-  return {to_quat_nearest(m), status::ok};
+  const status s = detail::rotation_status(m);
+  return {s == status::ok ? to_quat_nearest(m) : detail::nan_quat<T>(), s};
 }
 
 }  // namespace orient

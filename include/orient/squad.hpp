@@ -103,17 +103,17 @@ class squad_spline {
   quat<T> control_before(std::size_t i) const noexcept { return s_in_[i]; }
 
   quat<T> evaluate(T t) const noexcept {
-    if (!valid_) return nan_quat();
+    if (!valid_) return detail::nan_quat<T>();
     const T tc = detail::clamp_time(times_, t);
     return evaluate_in(detail::find_segment(times_, tc), tc);
   }
   vec3<T> body_angular_velocity(T t) const noexcept {
-    if (!valid_) return nan_vec();
+    if (!valid_) return detail::nan_vec3<T>();
     const T tc = detail::clamp_time(times_, t);
     return body_angular_velocity_in(detail::find_segment(times_, tc), tc);
   }
   vec3<T> angular_velocity(T t) const noexcept {
-    if (!valid_) return nan_vec();
+    if (!valid_) return detail::nan_vec3<T>();
     const T tc = detail::clamp_time(times_, t);
     const auto r = rate_in(detail::find_segment(times_, tc), tc);
     return rotate(r.q, r.omega);
@@ -138,14 +138,6 @@ class squad_spline {
     auto r = slerp_with_rate(a, b, T(2) * h * (T(1) - h), T(2) - T(4) * h);
     r.omega /= dt;
     return r;
-  }
-  static quat<T> nan_quat() noexcept {
-    const T n = std::numeric_limits<T>::quiet_NaN();
-    return {n, n, n, n};
-  }
-  static vec3<T> nan_vec() noexcept {
-    const T n = std::numeric_limits<T>::quiet_NaN();
-    return {n, n, n};
   }
 
   std::vector<T> times_;

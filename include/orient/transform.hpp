@@ -126,8 +126,7 @@ constexpr mat4<T> compose_trs(const trs<T>& x) noexcept {
 /// nearest-rotation fit.
 template <class T>
 inline checked<trs<T>> decompose_trs(const mat4<T>& m) noexcept {
-  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-  const trs<T> bad{{nan, nan, nan}, {nan, nan, nan, nan}, {nan, nan, nan}};
+  const trs<T> bad{detail::nan_vec3<T>(), detail::nan_quat<T>(), detail::nan_vec3<T>()};
   for (std::size_t i = 0; i < 16; ++i)
     if (!std::isfinite(m.data_[i])) return {bad, status::not_finite};
   const T affine_tolerance = T(16) * eps_v<T>;

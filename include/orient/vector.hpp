@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "config.hpp"
 
@@ -34,6 +35,14 @@ struct vec4 {
     return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
   }
 };
+
+namespace detail {
+/// The all-NaN vector: what functions return for input they cannot give a meaningful result for.
+template <class T>
+constexpr vec3<T> nan_vec3() noexcept {
+  return {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::quiet_NaN()};
+}
+}  // namespace detail
 
 // ---- vec3 ----------------------------------------------------------------------------------------
 template <class T> constexpr vec3<T> operator+(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
