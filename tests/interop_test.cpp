@@ -8,12 +8,19 @@
 
 #include "reference/random.hpp"
 
+#include <string>
+
 namespace {
 
 template <class T>
 class Interop : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(Interop, Scalars);
+// A name generator: clang's -Wpedantic rejects TYPED_TEST_SUITE without the third argument.
+struct ScalarName {
+  template <class T>
+  static std::string GetName(int) { return sizeof(T) == sizeof(float) ? "float" : "double"; }
+};
+TYPED_TEST_SUITE(Interop, Scalars, ScalarName);
 
 TYPED_TEST(Interop, RoundTripsAreExact) {
   using T = TypeParam;
