@@ -245,20 +245,6 @@ inline quat<T> from_euler(const euler<T>& e, const euler_order& order) noexcept 
   return detail::axis_times(last, std::cos(h2), std::sin(h2), q);
 }
 
-namespace detail {
-/// The 3x3 rotation by angle (cosine c, sine s) about coordinate axis n, the transform.hpp formula.
-template <class T>
-constexpr mat3<T> axis_mat3(std::size_t n, T c, T s) noexcept {
-  mat3<T> m = mat3<T>::identity();
-  const std::size_t i = (n + 1) % 3, j = (n + 2) % 3;
-  m(i, i) = c;
-  m(i, j) = -s;
-  m(j, i) = s;
-  m(j, j) = c;
-  return m;
-}
-}  // namespace detail
-
 /// The rotation matrix of Euler angles e in convention `order`, as the product of the three
 /// elementary matrices (extrinsic (i, j, k): R_k(a2) R_j(a1) R_i(a0); intrinsic: R_i(a0) R_j(a1)
 /// R_k(a2)), built from sin/cos of the full angles; the zeros of the elementary matrices stay exact.

@@ -187,6 +187,22 @@ constexpr mat4<T> inverse(const mat4<T>& m) noexcept {
   return r;
 }
 
+namespace detail {
+/// The 3x3 rotation by an angle with cosine c and sine s about coordinate axis n (0 = x, 1 = y,
+/// 2 = z): c and s sit in the plane of the next two axes in cyclic order, so the zeros stay exact.
+/// Shared by rotation_x/y/z (transform.hpp) and euler_to_mat3 (euler.hpp).
+template <class T>
+constexpr mat3<T> axis_mat3(std::size_t n, T c, T s) noexcept {
+  mat3<T> m = mat3<T>::identity();
+  const std::size_t i = (n + 1) % 3, j = (n + 2) % 3;
+  m(i, i) = c;
+  m(i, j) = -s;
+  m(j, i) = s;
+  m(j, j) = c;
+  return m;
+}
+}  // namespace detail
+
 /// The upper-left 3x3 block of a 4x4 matrix.
 template <class T>
 constexpr mat3<T> upper_left(const mat4<T>& m) noexcept {

@@ -44,14 +44,7 @@ namespace detail {
 /// The 4x4 rotation by `angle` about coordinate axis `axis` (0 = x, 1 = y, 2 = z).
 template <class T>
 inline mat4<T> axis_rotation(std::size_t axis, T angle) noexcept {
-  const T c = std::cos(angle), s = std::sin(angle);
-  const std::size_t i = (axis + 1) % 3, j = (axis + 2) % 3;  // the rotated plane, in cyclic order
-  mat4<T> m = mat4<T>::identity();
-  m(i, i) = c;
-  m(i, j) = -s;
-  m(j, i) = s;
-  m(j, j) = c;
-  return m;
+  return to_mat4(axis_mat3(axis, std::cos(angle), std::sin(angle)));
 }
 }  // namespace detail
 
