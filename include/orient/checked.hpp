@@ -4,6 +4,10 @@
 // behaviour on invalid input is documented (mostly NaN out), never undefined. The checked_*
 // functions validate untrusted data (matrices and quaternions read from files or the network) and
 // say why they refuse it. A checked<V> converts to true when the value is valid.
+// The full list (docs/robustness.md): checked_unit, checked_normalize (quaternion.hpp),
+// checked_from_axis_angle (exp_log.hpp), checked_from_two_vectors (two_vectors.hpp), checked_inverse
+// (matrix.hpp), checked_to_quat, checked_to_quat_nearest (rotation_matrix.hpp), decompose_trs
+// (transform.hpp), parse_euler_order (euler.hpp), checked_keys (curve_support.hpp).
 #pragma once
 
 #include "config.hpp"
@@ -21,6 +25,7 @@ enum class status {
   singular,         ///< a matrix with (numerically) zero determinant
   not_affine,       ///< a 4x4 matrix whose last row is not (0 0 0 1)
   unknown_name,     ///< a convention or other name that could not be parsed
+  bad_times,        ///< curve keys: fewer than two, count differs from the times, or times not finite and strictly increasing
 };
 
 /// A short English description of s, for error messages.
@@ -35,6 +40,7 @@ constexpr const char* to_string(status s) noexcept {
     case status::singular: return "singular matrix";
     case status::not_affine: return "not affine (last row is not 0 0 0 1)";
     case status::unknown_name: return "unknown name";
+    case status::bad_times: return "bad key times (fewer than two, or not finite and strictly increasing)";
   }
   return "unknown status";
 }

@@ -144,15 +144,26 @@ inline rotation_rate<T> slerp_with_rate(const rotation_rate<T>& p, const rotatio
   return {slerp(p.q, q.q, w), rotate(conjugate(e), p.omega) + right_jacobian_apply(v, v_dot)};
 }
 
-/// q with its norm pulled back to 1 by one Newton step for 1/sqrt(|q|^2), q (3 - |q|^2)/2, when |q|^2
-/// is more than 2 eps from 1; q itself (bit for bit) otherwise, so that exactly interpolated keys stay
-/// exact. For q unit to a few eps the result is unit to ~1.5 eps (the step's own error is O(defect^2)).
-template <class T>
-inline quat<T> renormalize(const quat<T>& q) noexcept {
-  const T n2 = norm_squared(q);
-  if (std::abs(n2 - T(1)) <= T(2) * eps_v<T>) return q;
-  return q * ((T(3) - n2) / T(2));
-}
+/// The renormalisation of the curves' de Casteljau / squad chains: orient::renormalize (quaternion.hpp).
+using ::orient::renormalize;
 
 }  // namespace detail
+/// Validates the input of a curve constructor (bezier_spline, squad_spline,
+/// cumulative_bspline::interpolate) before building it. The constructors check only the times
+/// (valid() == false for bad times); keys are used as given, so a NaN key gives NaN near it and a
+/// non-unit or zero key a curve that is not unit. This check refuses, in order: bad_times (fewer than
+/// two keys, counts differ, times not finite and strictly increasing), then for the first offending
+/// key what checked_unit(key, tolerance) refuses (not_finite, zero_norm, not_unit). value is the index
+/// of the offending key (keys.size() when ok, or when the times are at fault).
+template <class T>
+inline checked<std::size_t> checked_keys(const std::vector<T>& times, const std::vector<quat<T>>& keys,
+                                         T tolerance = T(64) * eps_v<T>) noexcept {
+  if (!detail::valid_key_times(times, keys.size())) return {keys.size(), status::bad_times};
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const status s = checked_unit(keys[i], tolerance).error;
+    if (s != status::ok) return {i, s};
+  }
+  return {keys.size(), status::ok};
+}
+
 }  // namespace orient

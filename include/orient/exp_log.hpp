@@ -4,10 +4,15 @@
 // The rotation vector (exponential coordinates, "scaled axis") is r = angle * n.
 // Angles are recovered with atan2 of the vector norm and the scalar part, never acos or asin,
 // which lose sqrt(eps) of accuracy near 0 and near pi (ALGORITHMS.md section 6).
+// Bad input (docs/robustness.md): NaN in gives NaN out; the zero quaternion gives NaN from
+// to_axis_angle / to_rotation_vector / log; from_axis_angle needs a unit axis (debug-asserted;
+// checked_from_axis_angle validates it).
 #pragma once
 
 #include <cmath>
+#include <limits>
 
+#include "checked.hpp"
 #include "config.hpp"
 #include "kernels.hpp"
 #include "quaternion.hpp"
@@ -36,14 +41,19 @@ inline quat<T> from_axis_angle(const vec3<T>& axis, T angle) noexcept {
 
 /// Axis and angle of the rotation q (any non-zero q), with angle in [0, pi]:
 ///   q is canonicalised to w >= 0, angle = 2 atan2(|v|, w), axis = v / |v|.
-/// For the identity (v = 0) the axis is (1, 0, 0) and the angle 0. Stable for tiny angles and at pi.
+/// For the identity (v = 0) the axis is (1, 0, 0) and the angle 0; the zero quaternion gives NaN.
+/// Stable for tiny angles and at pi.
 /// The angle uses kernels::atan2 (<= 0.5004 ulp float, 1.47 ulp double, all inputs).
 template <class T>
 inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
   const quat<T> c = q.w < T(0) ? -q : q;
   const vec3<T> v = c.vec();
   const T vn = norm(v);
-  if (vn == T(0)) return {{T(1), T(0), T(0)}, T(0)};
+  if (vn == T(0)) {
+    // The zero quaternion is no rotation: NaN, not an identity that would hide the failure.
+    if (!(c.w > T(0))) return {detail::nan_vec3<T>(), std::numeric_limits<T>::quiet_NaN()};
+    return {{T(1), T(0), T(0)}, T(0)};
+  }
   return {v / vn, T(2) * kernels::atan2(vn, c.w)};
 }
 
@@ -112,6 +122,20 @@ inline quat<T> log(const quat<T>& q) noexcept {
 template <class T>
 inline quat<T> pow(const quat<T>& q, T t) noexcept {
   return exp(t * log(q));
+}
+
+/// from_axis_angle(axis, angle), refusing what it cannot turn into a unit quaternion: not_finite for
+/// a NaN or infinite axis component or angle, zero_norm for a zero axis, not_unit when
+/// ||axis|^2 - 1| > tolerance (default 64 eps: any normalised vector passes; the unchecked function
+/// would scale the vector part by |axis| and return a non-unit quaternion).
+template <class T>
+inline checked<quat<T>> checked_from_axis_angle(const vec3<T>& axis, T angle, T tolerance = T(64) * eps_v<T>) noexcept {
+  if (!(std::isfinite(axis.x) && std::isfinite(axis.y) && std::isfinite(axis.z) && std::isfinite(angle)))
+    return {detail::nan_quat<T>(), status::not_finite};
+  const T n2 = dot(axis, axis);
+  if (n2 == T(0)) return {detail::nan_quat<T>(), status::zero_norm};
+  if (!(std::abs(n2 - T(1)) <= tolerance)) return {detail::nan_quat<T>(), status::not_unit};
+  return {from_axis_angle(axis, angle), status::ok};
 }
 
 }  // namespace orient

@@ -3,11 +3,15 @@
 // Storage is column-major (the OpenGL / GLM memory layout: data() can be handed to glUniformMatrix*
 // with transpose = GL_FALSE); elements are addressed m(row, col), 0-based. Matrices act on column
 // vectors: v' = M v, and (A * B) v = A (B v).
+// Bad input (docs/robustness.md): arithmetic propagates NaN and infinity; inverse() of a singular
+// matrix gives infinities or NaN (validate with checked_inverse()).
 #pragma once
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
+#include "checked.hpp"
 #include "config.hpp"
 #include "vector.hpp"
 
@@ -121,6 +125,23 @@ constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
   return mat3<T>::from_rows(r0.x * inv_det, r0.y * inv_det, r0.z * inv_det,
                             r1.x * inv_det, r1.y * inv_det, r1.z * inv_det,
                             r2.x * inv_det, r2.y * inv_det, r2.z * inv_det);
+}
+
+/// inverse(M), refusing a matrix it cannot invert meaningfully: not_finite for a NaN or infinite
+/// element, singular when |det M| <= eps |M|_F^3 (relative to the matrix's scale, the same test as
+/// checked_to_quat: the inverse would then carry relative errors ~ eps / (|det| / |M|_F^3) >= 1).
+template <class T>
+inline checked<mat3<T>> checked_inverse(const mat3<T>& m) noexcept {
+  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+  const mat3<T> bad{{nan, nan, nan, nan, nan, nan, nan, nan, nan}};
+  T f2 = T(0);
+  for (std::size_t i = 0; i < 9; ++i) {
+    if (!std::isfinite(m.data_[i])) return {bad, status::not_finite};
+    f2 += m.data_[i] * m.data_[i];
+  }
+  const T f = std::sqrt(f2);
+  if (!(std::abs(determinant(m)) > eps_v<T> * f * f * f)) return {bad, status::singular};
+  return {inverse(m), status::ok};
 }
 
 // ---- mat4 ----------------------------------------------------------------------------------------

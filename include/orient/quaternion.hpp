@@ -4,6 +4,9 @@
 // A unit quaternion acts on column vectors as the active rotation v' = q v q*, right-handed, and
 // q * p means "apply p, then q", the same order as the matrix product R(q) R(p).
 // q and -q are the same rotation: compare rotations with same_rotation() or angle_between(), not ==.
+// Bad input (docs/robustness.md): NaN in gives NaN out; a zero quaternion gives NaN wherever a
+// direction is needed (normalize, inverse, rotate); normalize() rescales components whose squares
+// over- or underflow; validate untrusted quaternions with checked_unit() / checked_normalize().
 #pragma once
 
 #include <cmath>
@@ -78,12 +81,56 @@ template <class T> constexpr T norm_squared(const quat<T>& q) noexcept { return 
 /// |q| = sqrt(w^2 + x^2 + y^2 + z^2). Not overflow-protected: components must stay below sqrt(max of T)/2.
 template <class T> inline T norm(const quat<T>& q) noexcept { return std::sqrt(dot(q, q)); }
 
+namespace detail {
+/// normalize() for |q|^2 outside the normal range [min, max] of T: q is first divided by its largest
+/// |component| m (exact for m a power of two, else one rounding per component), so that |q/m|^2 is in
+/// [1, 4]. A zero q gives 0/0 = NaN, an infinite component inf/inf = NaN, NaN stays NaN (fmax
+/// ignores NaN, but NaN / m is NaN and so is the norm).
+template <class T>
+inline quat<T> normalize_scaled(const quat<T>& q) noexcept {
+  const T m = std::fmax(std::fmax(std::abs(q.w), std::abs(q.x)), std::fmax(std::abs(q.y), std::abs(q.z)));
+  const quat<T> p = q / m;
+  return p * (T(1) / std::sqrt(dot(p, p)));
+}
+}  // namespace detail
+
 /// q / |q|. Result unit to 1.5 eps (one rounded reciprocal square root, four products).
 /// A zero quaternion gives NaN (0 * inf), never a silent identity; validate with checked_normalize().
+/// When |q|^2 over- or underflows (components beyond ~sqrt(max of T) / 2 = 9e18 float, 6.7e153
+/// double, or all below ~sqrt(min of T) = 1.1e-19 float, 1.5e-154 double), q is scaled by its
+/// largest component first (detail::normalize_scaled, a rarely taken branch), so every finite non-zero q gives a
+/// unit result, never 0 (overflow) or infinity (underflow). tests/robustness_quaternion_test.cpp.
 template <class T>
 inline quat<T> normalize(const quat<T>& q) noexcept {
-  return q * (T(1) / norm(q));
+  const T n2 = dot(q, q);
+  if (!(n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max())) return detail::normalize_scaled(q);
+  return q * (T(1) / std::sqrt(n2));
 }
+
+/// One cheap Newton step towards unit length, for long chains of products (q = q * dq) that drift:
+///   renormalize(q) = q (3 - |q|^2) / 2  when ||q|^2 - 1| > 2 eps,  else q itself (bit for bit).
+/// With |q|^2 = 1 + d the result has |.|^2 = (1 + d)(1 - d/2)^2 = 1 - 3 d^2 / 4 + d^3 / 4: the defect
+/// is squared, so one step suffices for |d| up to ~sqrt(eps), plus ~2 eps of rounding. No square root,
+/// no division. For |d| >= 1 it does not converge (|q|^2 >= 3 gives a zero or negated q): use
+/// normalize() for quaternions that are not already nearly unit. Measured in tests/drift_test.cpp:
+/// applied after every one of 10^6 products |q| - 1 stays within 2 eps (docs/robustness.md).
+template <class T>
+constexpr quat<T> renormalize(const quat<T>& q) noexcept {
+  const T n2 = dot(q, q);
+  const T d = n2 - T(1);
+  if (d <= T(2) * eps_v<T> && d >= -T(2) * eps_v<T>) return q;
+  return q * ((T(3) - n2) / T(2));
+}
+
+namespace detail {
+/// The debug-assertion test of a unit-quaternion precondition: true unless ||q|^2 - 1| exceeds
+/// assert_unit_tolerance (64 eps); NaN passes (NaN in, NaN out is documented, not a violation).
+template <class T>
+constexpr bool unit_or_nan(const quat<T>& q) noexcept {
+  const T d = dot(q, q) - T(1);
+  return !(d > assert_unit_tolerance<T> || d < -assert_unit_tolerance<T>);
+}
+}  // namespace detail
 
 /// q* = w - xi - yj - zk; the inverse rotation for a unit q. Exact.
 template <class T> constexpr quat<T> conjugate(const quat<T>& q) noexcept { return {q.w, -q.x, -q.y, -q.z}; }
@@ -130,9 +177,13 @@ template <> struct angle_work<float> { using type = double; };
 /// eps |d| absolute, i.e. relative eps * (length mismatch / angle): negligible for double at 1e-8,
 /// but not for float, which is therefore computed in double (float inputs are exact in double).
 /// For q, p unit to a few eps: <= 4 eps relative error for angles 1e-8 .. pi (docs/accuracy.md).
+/// A zero q or p gives NaN (so same_rotation() is false), NaN gives NaN.
 template <class T>
 inline T angle_between(const quat<T>& q, const quat<T>& p) noexcept {
   using W = typename detail::angle_work<T>::type;
+  // A zero quaternion is no rotation (the projection below would remove all of the difference and
+  // report angle 0): NaN.
+  if (norm_squared(q) == T(0) || norm_squared(p) == T(0)) return std::numeric_limits<T>::quiet_NaN();
   const quat<W> a{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
   const W sign = dot(q, p) < T(0) ? W(-1) : W(1);
   const quat<W> b{sign * static_cast<W>(p.w), sign * static_cast<W>(p.x), sign * static_cast<W>(p.y), sign * static_cast<W>(p.z)};
@@ -169,6 +220,20 @@ inline checked<quat<T>> checked_normalize(const quat<T>& q) noexcept {
   const T m = std::fmax(std::fmax(std::abs(q.w), std::abs(q.x)), std::fmax(std::abs(q.y), std::abs(q.z)));
   if (m == T(0)) return {bad, status::zero_norm};
   return {normalize(q / m), status::ok};
+}
+
+/// Validates q as a unit quaternion without changing it: not_finite for a NaN or infinite
+/// component, zero_norm for the zero quaternion (|q|^2 == 0, also when the squares underflow),
+/// not_unit when ||q|^2 - 1| > tolerance. The default tolerance, 64 eps of |q|^2 (32 eps of |q|),
+/// accepts every output of orient (each unit to <= 4 eps) and products of a few dozen of them, and
+/// refuses data that was never normalised. On success value is q itself (bit for bit).
+template <class T>
+inline checked<quat<T>> checked_unit(const quat<T>& q, T tolerance = T(64) * eps_v<T>) noexcept {
+  if (!(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z))) return {detail::nan_quat<T>(), status::not_finite};
+  const T n2 = norm_squared(q);
+  if (n2 == T(0)) return {detail::nan_quat<T>(), status::zero_norm};
+  if (!(std::abs(n2 - T(1)) <= tolerance)) return {detail::nan_quat<T>(), status::not_unit};
+  return {q, status::ok};
 }
 
 }  // namespace orient

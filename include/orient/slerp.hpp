@@ -17,6 +17,10 @@
 // (the rotations are 180 degrees apart, both arcs are equally short), b' = canonical(b), so b and -b
 // still give the same result. Near 180 degrees the choice of arc flips discontinuously; that is
 // inherent to "shortest", not an accident of rounding.
+//
+// Bad input (docs/robustness.md): a, b must be unit (debug-asserted, 64 eps of |q|^2; validate with
+// checked_unit); NaN in any argument gives NaN; t outside [0, 1] extrapolates (slerp, slerp_as_given:
+// accurately along the great circle; nlerp, slerp_fast: with growing error); infinite t gives NaN.
 #pragma once
 
 #include <cmath>
@@ -67,6 +71,7 @@ constexpr quat<T> same_hemisphere(const quat<T>& a, const quat<T>& b) noexcept {
 /// faster peer (the DESIGN target is 2x faster): the remaining cost is not libm (see issue 6).
 template <class T>
 inline quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
   if (a == b) return a;
   // orient's kernels (kernels.hpp; long double forwards to std::). The angle is 2 atan2 of two
   // non-negative numbers, so 0 <= angle <= pi: inside sincos_domain, the branch-free sinc_bounded is
@@ -106,6 +111,7 @@ inline quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
 /// to 1.5 eps. For a . b' == 0 and t = 1/2 the sum is not small (|sum| >= 1/sqrt 2), so never 0 / 0.
 template <class T>
 inline quat<T> nlerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "nlerp: a and b must be unit quaternions");
   const quat<T> bb = detail::same_hemisphere(a, b);
   return normalize((T(1) - t) * a + t * bb);
 }
@@ -180,6 +186,7 @@ inline constexpr int slerp_fast_terms = sizeof(T) <= sizeof(float) ? 6 : (sizeof
 /// Error: coefficient truncation error as listed at detail::slerp_fast_mu, plus rounding.
 template <int N, class T>
 inline quat<T> slerp_fast_n(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp_fast: a and b must be unit quaternions");
   const quat<T> bb = detail::same_hemisphere(a, b);
   const quat<T> h = normalize(a + bb);
   const T y = T(1) - dot(a, h);

@@ -1,8 +1,10 @@
 // orient: the shortest-arc rotation between two directions, and orthonormal bases.
+// Bad input: docs/robustness.md (zero / NaN / infinite vectors give NaN; checked_from_two_vectors).
 #pragma once
 
 #include <cmath>
 
+#include "checked.hpp"
 #include "config.hpp"
 #include "quaternion.hpp"
 #include "vector.hpp"
@@ -29,14 +31,16 @@ inline vec3<T> any_perpendicular(const vec3<T>& n) noexcept {
 /// Near antipodal h = a + b is exact (Sterbenz), so the axis a x h stays accurate down to
 /// |h| = eps; below that (exactly or within rounding of antipodal) the result is the half turn
 /// about any_perpendicular(a), whose residual |R a - b| = |h| is then below eps.
-/// Inputs of other lengths are normalised first. A zero or non-finite input gives NaN.
+/// Inputs of other lengths are normalised first (with scaling, so huge and tiny finite lengths work).
+/// A zero or non-finite input gives NaN; validate untrusted input with checked_from_two_vectors().
 /// Measured direction residual <= 3 eps, unit to 2 eps (docs/accuracy.md).
 template <class T>
 inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcept {
   const T unit_tolerance = T(4) * eps_v<T>;
   const T a2 = dot(a, a), b2 = dot(b, b);
-  if (!(std::abs(a2 - T(1)) <= unit_tolerance)) a = a / std::sqrt(a2);
-  if (!(std::abs(b2 - T(1)) <= unit_tolerance)) b = b / std::sqrt(b2);
+  // normalize(), not a / sqrt(a2): a2 may overflow (a / inf = 0 would then yield a wrong half turn).
+  if (!(std::abs(a2 - T(1)) <= unit_tolerance)) a = normalize(a);
+  if (!(std::abs(b2 - T(1)) <= unit_tolerance)) b = normalize(b);
   const vec3<T> h = a + b;
   const T hn = norm(h);
   if (!(hn > eps_v<T>)) {
@@ -47,6 +51,17 @@ inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcept {
     return make_quat(T(0), any_perpendicular(a));
   }
   return normalize(make_quat(hn / T(2), cross(a, h) / hn));
+}
+
+/// from_two_vectors(a, b), refusing what it would turn into NaN: not_finite for a NaN or infinite
+/// component, zero_norm for a zero vector. Any other lengths, however huge or tiny, are accepted.
+template <class T>
+inline checked<quat<T>> checked_from_two_vectors(const vec3<T>& a, const vec3<T>& b) noexcept {
+  const auto finite = [](const vec3<T>& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  if (!finite(a) || !finite(b)) return {detail::nan_quat<T>(), status::not_finite};
+  const vec3<T> zero{T(0), T(0), T(0)};
+  if (a == zero || b == zero) return {detail::nan_quat<T>(), status::zero_norm};
+  return {from_two_vectors(a, b), status::ok};
 }
 
 }  // namespace orient

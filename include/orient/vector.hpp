@@ -2,6 +2,8 @@
 //
 // vec3<T>{x, y, z} and vec4<T>{x, y, z, w} are aggregates (brace-initialised, trivially copyable)
 // with v[i] indexing, component-wise arithmetic, dot, cross, norm and normalize.
+// Bad input (docs/robustness.md): NaN in gives NaN out; normalize() of a zero vector is NaN and of a
+// vector whose squared length over- or underflows is computed with scaling; norm() is not scaled.
 #pragma once
 
 #include <cmath>
@@ -66,8 +68,28 @@ template <class T> constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) n
 }
 /// Euclidean length sqrt(x^2 + y^2 + z^2). Not overflow-protected: |v| must stay below sqrt(max of T).
 template <class T> inline T norm(const vec3<T>& a) noexcept { return std::sqrt(dot(a, a)); }
-/// a / |a|. A zero vector gives NaN components (0 * inf), never a silent default direction.
-template <class T> inline vec3<T> normalize(const vec3<T>& a) noexcept { return a * (T(1) / norm(a)); }
+namespace detail {
+/// a / |a| computed as (a / m) / |a / m| with m the largest |component|, for |a|^2 outside the
+/// normal range of T (over- or underflowing squares). Zero gives 0/0 = NaN, infinity inf/inf = NaN.
+template <class V>
+inline V normalize_scaled(const V& a) noexcept {
+  using T = typename V::value_type;
+  T m = T(0);
+  for (std::size_t i = 0; i < sizeof(V) / sizeof(T); ++i) m = std::fmax(m, std::abs(a[i]));
+  const V p = a / m;
+  return p * (T(1) / std::sqrt(dot(p, p)));
+}
+}  // namespace detail
+
+/// a / |a|. A zero vector gives NaN components (0 * inf), never a silent default direction. When
+/// |a|^2 over- or underflows (components beyond ~sqrt(max of T), or all below ~sqrt(min of T)) a
+/// is scaled by its largest component first, so any finite non-zero a gives a unit vector (never 0
+/// or infinity). tests/robustness_vector_test.cpp.
+template <class T> inline vec3<T> normalize(const vec3<T>& a) noexcept {
+  const T n2 = dot(a, a);
+  if (!(n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max())) return detail::normalize_scaled(a);
+  return a * (T(1) / std::sqrt(n2));
+}
 
 // ---- vec4 ----------------------------------------------------------------------------------------
 template <class T> constexpr vec4<T> operator+(const vec4<T>& a, const vec4<T>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w}; }
@@ -81,6 +103,11 @@ template <class T> constexpr bool operator!=(const vec4<T>& a, const vec4<T>& b)
 
 template <class T> constexpr T dot(const vec4<T>& a, const vec4<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
 template <class T> inline T norm(const vec4<T>& a) noexcept { return std::sqrt(dot(a, a)); }
-template <class T> inline vec4<T> normalize(const vec4<T>& a) noexcept { return a * (T(1) / norm(a)); }
+/// a / |a|, with the same zero (NaN) and over- / underflow (scaled) behaviour as the vec3 normalize.
+template <class T> inline vec4<T> normalize(const vec4<T>& a) noexcept {
+  const T n2 = dot(a, a);
+  if (!(n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max())) return detail::normalize_scaled(a);
+  return a * (T(1) / std::sqrt(n2));
+}
 
 }  // namespace orient

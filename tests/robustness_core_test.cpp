@@ -1,0 +1,277 @@
+// Bad-input contract, part 1 (docs/robustness.md): quaternion.hpp, vector.hpp, exp_log.hpp,
+// two_vectors.hpp and their checked entry points. Each test backs one row (or a small group) of the
+// tables; the row names the test.
+#include "robustness_support.hpp"
+
+namespace {
+
+using orient::quat;
+using orient::status;
+using orient::vec3;
+
+template <class T>
+class RobustCore : public ::testing::Test {};
+TYPED_TEST_SUITE(RobustCore, ft::AllScalars, ft::ScalarNames);
+
+// ---- quaternion.hpp ------------------------------------------------------------------------------
+
+TYPED_TEST(RobustCore, NaNPropagatesThroughQuaternionAlgebra) {
+  using T = TypeParam;
+  const quat<T> n{rb::nan<T>, T(0), T(0), T(0)};
+  const quat<T> u = quat<T>::identity();
+  EXPECT_TRUE(rb::any_nan(n * u) && rb::any_nan(u * n));
+  EXPECT_TRUE(ft::all_nan(orient::normalize(n)));
+  EXPECT_TRUE(rb::any_nan(orient::inverse(n)));
+  EXPECT_TRUE(rb::all_nan(orient::rotate(n, vec3<T>{T(1), T(0), T(0)})));
+  EXPECT_TRUE(std::isnan(orient::angle_between(n, u)));
+  EXPECT_FALSE(orient::same_rotation(n, u));  // NaN compares false: never "the same"
+  EXPECT_FALSE(n == n);
+  EXPECT_TRUE(ft::all_nan(orient::renormalize(n)));
+}
+
+TYPED_TEST(RobustCore, ZeroQuaternionGivesNaNNotIdentity) {
+  using T = TypeParam;
+  const quat<T> z{T(0), T(0), T(0), T(0)};
+  EXPECT_TRUE(ft::all_nan(orient::normalize(z)));
+  EXPECT_TRUE(ft::all_nan(orient::inverse(z)));
+  EXPECT_TRUE(rb::all_nan(orient::rotate(z, vec3<T>{T(1), T(2), T(3)})));
+  EXPECT_EQ(orient::norm(z), T(0));
+  // angle_between has no direction to measure: NaN (fixed in this change: it returned 0, so
+  // same_rotation(0, q) was true for every q).
+  EXPECT_TRUE(std::isnan(orient::angle_between(z, quat<T>::identity())));
+  EXPECT_TRUE(std::isnan(orient::angle_between(quat<T>::identity(), z)));
+  EXPECT_FALSE(orient::same_rotation(z, quat<T>::identity()));
+  const auto c = orient::checked_normalize(z);
+  EXPECT_EQ(c.error, status::zero_norm);
+}
+
+TYPED_TEST(RobustCore, InfiniteComponentsGiveNaN) {
+  using T = TypeParam;
+  const quat<T> q{rb::inf<T>, T(1), T(0), T(0)};
+  EXPECT_TRUE(rb::any_nan(orient::normalize(q)));  // inf / inf
+  EXPECT_TRUE(rb::any_nan(orient::rotate(q, vec3<T>{T(1), T(0), T(0)})));
+  EXPECT_EQ(orient::checked_normalize(q).error, status::not_finite);
+  EXPECT_EQ(orient::checked_unit(q).error, status::not_finite);
+}
+
+// |q|^2 overflows for components ~4 sqrt(max) (float 7e19) and underflows below sqrt(min)/4
+// (float 2.7e-20): normalize() then scales by the largest component (fixed in this change: it used
+// to return a zero quaternion on overflow and infinities on underflow).
+TYPED_TEST(RobustCore, NormalizeHugeAndTinyIsUnit) {
+  using T = TypeParam;
+  for (const T s : {rb::huge<T>, rb::tiny<T>, rb::subnormal<T>, std::numeric_limits<T>::max() / T(2),
+                    std::numeric_limits<T>::min()}) {
+    const quat<T> q{s, -s, s / T(2), T(0)};
+    const quat<T> n = orient::normalize(q);
+    ASSERT_TRUE(ft::all_finite(n)) << s;
+    // The subnormal case: s / 2 rounds (denorm_min / 2 = 0), so compare with the rounded input.
+    EXPECT_LE(rb::unit_defect_eps(n), 2.0L) << s;
+    EXPECT_GT(n.w, T(0));
+    EXPECT_EQ(n.w, -n.x);
+    const auto c = orient::checked_normalize(q);
+    ASSERT_TRUE(c) << s;
+    EXPECT_LE(rb::unit_defect_eps(c.value), 2.0L);
+  }
+  // The sizes the issue names: float 1e20 / 1e-25, double and long double 1e30 / 1e-30 (no over- or
+  // underflow in double there; the huge / tiny values above are the ones that do overflow).
+  const T big = std::is_same_v<T, float> ? T(1e20f) : T(1e30);
+  const T small = std::is_same_v<T, float> ? T(1e-25f) : T(1e-30);
+  for (const T s : {big, small}) {
+    const quat<T> n = orient::normalize(quat<T>{s, s, s, s});
+    EXPECT_LE(rb::unit_defect_eps(n), 2.0L) << s;
+    EXPECT_NEAR(static_cast<double>(n.w), 0.5, 2 * static_cast<double>(ft::eps<T>)) << s;
+  }
+}
+
+TYPED_TEST(RobustCore, NormAndNormSquaredAreNotScaled) {
+  using T = TypeParam;
+  // Documented: norm() / norm_squared() overflow to inf for huge components and underflow to 0 for
+  // tiny ones (the library's own normalize / checked_normalize scale; these do not).
+  const quat<T> h{rb::huge<T>, T(0), T(0), T(0)};
+  const quat<T> t{std::sqrt(rb::subnormal<T>) / T(4), T(0), T(0), T(0)};  // square below denorm_min / 2
+  EXPECT_TRUE(std::isinf(orient::norm(h)));
+  EXPECT_EQ(orient::norm_squared(t), T(0));
+}
+
+TYPED_TEST(RobustCore, NonUnitQuaternionRotateAndMatrixAreScaleInvariant) {
+  using T = TypeParam;
+  // rotate() and to_mat3() divide by |q|^2: any finite non-zero scale gives the rotation of q/|q|.
+  const quat<T> u = orient::normalize(quat<T>{T(1), T(2), T(3), T(4)});
+  const vec3<T> v{T(0.5), T(-1), T(2)};
+  const vec3<T> ref = orient::rotate(u, v);
+  for (const T s : {T(1e-10), T(3), T(1e10)}) {
+    EXPECT_LE(ft::dist(orient::rotate(s * u, v), ref), T(16) * ft::eps<T>) << s;
+    EXPECT_LE(ft::max_abs_diff(orient::to_mat3(s * u), orient::to_mat3(u)), T(8) * ft::eps<T>) << s;
+  }
+}
+
+TYPED_TEST(RobustCore, CheckedUnitAcceptsUnitRefusesTheRest) {
+  using T = TypeParam;
+  ref::rng r(7);
+  for (int i = 0; i < 200; ++i) {
+    const quat<T> q = r.unit_quat_of<T>();
+    const auto c = orient::checked_unit(q);
+    ASSERT_TRUE(c);
+    EXPECT_EQ(c.value, q);  // unchanged, bit for bit
+  }
+  const T tol = T(64) * ft::eps<T>;
+  // |q|^2 = (1 + e)^2 ~ 1 + 2e: just inside and just outside the default tolerance.
+  EXPECT_TRUE(orient::checked_unit(quat<T>{T(1) + T(0.45) * tol, T(0), T(0), T(0)}));
+  const auto off = orient::checked_unit(quat<T>{T(1) + T(0.55) * tol, T(0), T(0), T(0)});
+  EXPECT_EQ(off.error, status::not_unit);
+  EXPECT_TRUE(ft::all_nan(off.value));
+  EXPECT_EQ(orient::checked_unit(quat<T>{T(2), T(0), T(0), T(0)}).error, status::not_unit);
+  EXPECT_EQ(orient::checked_unit(quat<T>{T(0), T(0), T(0), T(0)}).error, status::zero_norm);
+  EXPECT_EQ(orient::checked_unit(quat<T>{rb::subnormal<T>, T(0), T(0), T(0)}).error, status::zero_norm);
+  EXPECT_EQ(orient::checked_unit(quat<T>{T(1), rb::nan<T>, T(0), T(0)}).error, status::not_finite);
+  // A stated looser tolerance accepts what the default refuses.
+  EXPECT_TRUE(orient::checked_unit(quat<T>{T(1.001), T(0), T(0), T(0)}, T(0.01)));
+}
+
+TYPED_TEST(RobustCore, RenormalizeBoundsAndLimits) {
+  using T = TypeParam;
+  // |q|^2 = 1 + d  ->  1 - 3d^2/4 + d^3/4 (+ rounding): defect squared.
+  for (const T d : {T(1e-3), T(-1e-3), T(100) * ft::eps<T>, T(-100) * ft::eps<T>}) {
+    const quat<T> q = std::sqrt(T(1) + d) * orient::normalize(quat<T>{T(1), T(-2), T(0.5), T(3)});
+    const quat<T> r = orient::renormalize(q);
+    const long double dl = static_cast<long double>(d);
+    const long double expected =  // | |r| - 1 | of the exact step, sqrt((1 + d)(1 - d/2)^2) - 1 ~ -3 d^2 / 8
+        std::fabs(std::sqrt((1.0L + dl) * (1.0L - dl / 2.0L) * (1.0L - dl / 2.0L)) - 1.0L) / static_cast<long double>(ft::eps<T>);
+    EXPECT_LE(rb::unit_defect_eps(r), expected + 3.0L) << d;
+  }
+  // Within 2 eps of |q|^2 = 1 nothing changes.
+  const quat<T> u = quat<T>::identity();
+  EXPECT_EQ(orient::renormalize(u), u);
+  // Far from unit it does not converge (documented: use normalize()).
+  // |q| = 1.5: one step gives 1.5 (3 - 2.25) / 2 = 0.5625, still 0.44 off unit.
+  EXPECT_GT(rb::unit_defect_eps(orient::renormalize(quat<T>{T(1.5), T(0), T(0), T(0)})), 0.4L / static_cast<long double>(ft::eps<T>));
+}
+
+// ---- vector.hpp ----------------------------------------------------------------------------------
+
+TYPED_TEST(RobustCore, VectorNormalizeZeroNaNHugeTiny) {
+  using T = TypeParam;
+  EXPECT_TRUE(rb::all_nan(orient::normalize(vec3<T>{T(0), T(0), T(0)})));
+  EXPECT_TRUE(rb::any_nan(orient::normalize(vec3<T>{rb::nan<T>, T(1), T(0)})));
+  EXPECT_TRUE(rb::any_nan(orient::normalize(vec3<T>{rb::inf<T>, T(1), T(0)})));
+  for (const T s : {rb::huge<T>, rb::tiny<T>, rb::subnormal<T>}) {
+    const vec3<T> n = orient::normalize(vec3<T>{s, T(0), -s});
+    ASSERT_TRUE(ft::all_finite(n)) << s;
+    EXPECT_NEAR(static_cast<double>(orient::norm(n)), 1.0, 2 * static_cast<double>(ft::eps<T>)) << s;
+  }
+  const orient::vec4<T> n4 = orient::normalize(orient::vec4<T>{rb::huge<T>, T(0), T(0), rb::huge<T>});
+  EXPECT_NEAR(static_cast<double>(orient::norm(n4)), 1.0, 2 * static_cast<double>(ft::eps<T>));
+}
+
+// ---- exp_log.hpp ---------------------------------------------------------------------------------
+
+TYPED_TEST(RobustCore, AxisAngleBadInput) {
+  using T = TypeParam;
+  // Zero quaternion: NaN axis and angle (fixed in this change: it returned the identity's axis
+  // (1, 0, 0) and angle 0, a valid-looking answer for no rotation at all).
+  const auto z = orient::to_axis_angle(quat<T>{T(0), T(0), T(0), T(0)});
+  EXPECT_TRUE(rb::all_nan(z.axis) && std::isnan(z.angle));
+  const auto n = orient::to_axis_angle(quat<T>{rb::nan<T>, T(0), T(0), T(0)});
+  EXPECT_TRUE(std::isnan(n.angle));
+  // The identity itself still has axis (1, 0, 0), angle 0; non-unit scale is ignored.
+  const auto id = orient::to_axis_angle(quat<T>{T(5), T(0), T(0), T(0)});
+  EXPECT_EQ(id.angle, T(0));
+  EXPECT_EQ(id.axis, (vec3<T>{T(1), T(0), T(0)}));
+  const auto s = orient::to_axis_angle(T(1e3) * orient::from_axis_angle(vec3<T>{T(0), T(1), T(0)}, T(1)));
+  EXPECT_NEAR(static_cast<double>(s.angle), 1.0, 4 * static_cast<double>(ft::eps<T>));
+  // from_axis_angle: NaN / infinite angle gives NaN; a zero axis (precondition violation, debug-
+  // asserted) gives a non-unit (cos, 0, 0, 0): checked_from_axis_angle refuses it.
+  EXPECT_TRUE(rb::any_nan(orient::from_axis_angle(vec3<T>{T(1), T(0), T(0)}, rb::nan<T>)));
+  EXPECT_TRUE(rb::any_nan(orient::from_axis_angle(vec3<T>{T(1), T(0), T(0)}, rb::inf<T>)));
+  // Huge angle: finite and unit (std:: fallback beyond the kernel domain).
+  const quat<T> big = orient::from_axis_angle(vec3<T>{T(0), T(0), T(1)}, T(1e6) * T(1e6));
+  EXPECT_LE(rb::unit_defect_eps(big), 2.0L);
+}
+
+TYPED_TEST(RobustCore, CheckedFromAxisAngle) {
+  using T = TypeParam;
+  const vec3<T> x{T(1), T(0), T(0)};
+  const auto ok = orient::checked_from_axis_angle(x, T(0.5));
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(ok.value, orient::from_axis_angle(x, T(0.5)));
+  EXPECT_TRUE(orient::checked_from_axis_angle(orient::normalize(vec3<T>{T(1), T(2), T(3)}), T(-7)));
+  EXPECT_EQ(orient::checked_from_axis_angle(vec3<T>{T(0), T(0), T(0)}, T(1)).error, status::zero_norm);
+  EXPECT_EQ(orient::checked_from_axis_angle(vec3<T>{T(1), T(1), T(0)}, T(1)).error, status::not_unit);
+  EXPECT_EQ(orient::checked_from_axis_angle(x, rb::nan<T>).error, status::not_finite);
+  EXPECT_EQ(orient::checked_from_axis_angle(x, rb::inf<T>).error, status::not_finite);
+  const auto bad = orient::checked_from_axis_angle(vec3<T>{rb::nan<T>, T(0), T(0)}, T(1));
+  EXPECT_EQ(bad.error, status::not_finite);
+  EXPECT_TRUE(ft::all_nan(bad.value));
+}
+
+TYPED_TEST(RobustCore, RotationVectorAndLogBadInput) {
+  using T = TypeParam;
+  const quat<T> z{T(0), T(0), T(0), T(0)};
+  EXPECT_TRUE(rb::any_nan(orient::to_rotation_vector(z)));
+  EXPECT_TRUE(rb::any_nan(orient::to_rotation_vector(quat<T>{rb::nan<T>, T(0), T(0), T(0)})));
+  EXPECT_TRUE(rb::any_nan(orient::from_rotation_vector(vec3<T>{rb::nan<T>, T(0), T(0)})));
+  EXPECT_TRUE(rb::any_nan(orient::from_rotation_vector(vec3<T>{rb::inf<T>, T(0), T(0)})));
+  // log(0) = (-inf, NaN...): ln 0 and an undefined direction; exp(log(0)) is not 0.
+  const quat<T> l = orient::log(z);
+  EXPECT_TRUE(std::isinf(l.w) && l.w < T(0));
+  EXPECT_TRUE(std::isnan(l.x));
+  EXPECT_TRUE(rb::any_nan(orient::pow(z, T(0.5))));
+  // exp of a huge scalar part overflows to infinity (e^w), documented.
+  EXPECT_TRUE(std::isinf(orient::exp(quat<T>{T(1e5), T(0), T(0), T(0)}).w));
+  // Non-unit input: to_rotation_vector uses the angle of q / |q|.
+  const vec3<T> r{T(0.3), T(-0.2), T(0.1)};
+  const vec3<T> back = orient::to_rotation_vector(T(7) * orient::from_rotation_vector(r));
+  EXPECT_LE(ft::dist(back, r), T(8) * ft::eps<T>);
+}
+
+// ---- two_vectors.hpp -----------------------------------------------------------------------------
+
+TYPED_TEST(RobustCore, FromTwoVectorsBadInput) {
+  using T = TypeParam;
+  const vec3<T> x{T(1), T(0), T(0)}, y{T(0), T(1), T(0)}, zero{T(0), T(0), T(0)};
+  EXPECT_TRUE(ft::all_nan(orient::from_two_vectors(zero, y)));
+  EXPECT_TRUE(ft::all_nan(orient::from_two_vectors(x, zero)));
+  EXPECT_TRUE(ft::all_nan(orient::from_two_vectors(vec3<T>{rb::nan<T>, T(0), T(0)}, y)));
+  EXPECT_TRUE(ft::all_nan(orient::from_two_vectors(x, vec3<T>{rb::inf<T>, T(0), T(0)})));
+  // Parallel: the identity; antiparallel: a half turn about a perpendicular axis (a valid answer,
+  // any perpendicular axis is one).
+  const quat<T> same = orient::from_two_vectors(x, T(3) * x);
+  EXPECT_EQ(same, quat<T>::identity());
+  const quat<T> opposite = orient::from_two_vectors(x, -x);
+  EXPECT_EQ(opposite.w, T(0));
+  EXPECT_LE(ft::dist(orient::rotate(opposite, x), -x), T(4) * ft::eps<T>);
+  // Huge and tiny lengths (fixed in this change: squared lengths that overflowed made both
+  // vectors zero and returned a wrong half turn).
+  for (const T s : {rb::huge<T>, rb::tiny<T>, rb::subnormal<T>}) {
+    const quat<T> q = orient::from_two_vectors(s * x, s * y);
+    ASSERT_TRUE(ft::all_finite(q)) << s;
+    EXPECT_LE(ft::dist(orient::rotate(q, x), y), T(4) * ft::eps<T>) << s;
+  }
+}
+
+TYPED_TEST(RobustCore, CheckedFromTwoVectors) {
+  using T = TypeParam;
+  const vec3<T> x{T(1), T(0), T(0)}, y{T(0), T(2), T(0)}, zero{T(0), T(0), T(0)};
+  const auto ok = orient::checked_from_two_vectors(x, y);
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(ok.value, orient::from_two_vectors(x, y));
+  EXPECT_TRUE(orient::checked_from_two_vectors(rb::huge<T> * x, rb::tiny<T> * y));
+  EXPECT_TRUE(orient::checked_from_two_vectors(x, -x));
+  EXPECT_EQ(orient::checked_from_two_vectors(zero, y).error, status::zero_norm);
+  EXPECT_EQ(orient::checked_from_two_vectors(x, zero).error, status::zero_norm);
+  EXPECT_EQ(orient::checked_from_two_vectors(vec3<T>{rb::nan<T>, T(0), T(0)}, y).error, status::not_finite);
+  const auto bad = orient::checked_from_two_vectors(x, vec3<T>{T(0), -rb::inf<T>, T(0)});
+  EXPECT_EQ(bad.error, status::not_finite);
+  EXPECT_TRUE(ft::all_nan(bad.value));
+}
+
+TYPED_TEST(RobustCore, AnyPerpendicularBadInput) {
+  using T = TypeParam;
+  // Unit input required; NaN gives NaN; for -z (n.z = -0 handled by copysign) it stays finite.
+  EXPECT_TRUE(rb::any_nan(orient::any_perpendicular(vec3<T>{rb::nan<T>, T(0), T(0)})));
+  const vec3<T> p = orient::any_perpendicular(vec3<T>{T(0), T(0), T(-1)});
+  EXPECT_TRUE(ft::all_finite(p));
+  EXPECT_EQ(orient::dot(p, vec3<T>{T(0), T(0), T(-1)}), T(0));
+}
+
+}  // namespace
