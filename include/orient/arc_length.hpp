@@ -22,6 +22,8 @@
 // 1e-9 in double, 2e-4 in float by finite differences). Requirements on Curve: value_type, times()
 // (segment boundaries), evaluate(t), body_angular_velocity_in(segment, t). The parametrisation keeps a
 // pointer to the curve, which must outlive it, and owns a std::vector table (allocated at construction).
+// Bad input (docs/robustness.md): t and s outside the range are clamped, NaN gives NaN; an invalid
+// curve (no times) gives an empty table: lengths 0, parameter_at 0, evaluate that of the curve (NaN).
 #pragma once
 
 #include <algorithm>
@@ -62,6 +64,7 @@ class arc_length_parametrization {
   /// s(t): the arc length from the start to time t (t clamped to the curve's range).
   T length_at(T t) const noexcept {
     if (s_.empty()) return T(0);
+    if (std::isnan(t)) return t;  // NaN in, NaN out (not the length at an end)
     const T tc = t < t_.front() ? t_.front() : (t > t_.back() ? t_.back() : t);
     const std::size_t p = piece_of_time(tc);
     return s_[p] + integrate(seg_[p + 1], t_[p], tc);
@@ -70,6 +73,7 @@ class arc_length_parametrization {
   /// t(s): the time at which the arc length reaches s (s clamped to [0, total_length()]).
   T parameter_at(T s) const noexcept {
     if (s_.empty()) return T(0);
+    if (std::isnan(s)) return s;  // NaN in, NaN out (it used to give the start of the curve)
     if (!(s > T(0))) return t_.front();
     if (s >= s_.back()) return t_.back();
     // Piece p with s_[p] <= s < s_[p+1].
