@@ -188,6 +188,35 @@ TYPED_TEST(RobustCore, AxisAngleBadInput) {
   EXPECT_LE(rb::unit_defect_eps(big), 2.0L);
 }
 
+// Components whose squares over- or underflow (fixed in this change: a tiny q = s (cos 0.3, sin 0.3 n)
+// gave the identity from to_axis_angle, and to_rotation_vector returned (2 / w) v, e.g. 2 instead of
+// pi/2 for s (1, 1, 0, 0)).
+TYPED_TEST(RobustCore, AxisAngleAndLogOfHugeAndTinyQuaternions) {
+  using T = TypeParam;
+  const vec3<T> n = orient::normalize(vec3<T>{T(1), T(-2), T(2)});
+  const quat<T> u = orient::from_axis_angle(n, T(0.6));
+  const vec3<T> r = orient::to_rotation_vector(u);
+  for (const T s : {rb::huge<T>, rb::tiny<T>, std::numeric_limits<T>::max() / T(2), T(64) * rb::subnormal<T>}) {
+    const quat<T> q = s * u;
+    const auto aa = orient::to_axis_angle(q);
+    // 64 denorm_min keeps 6 significant bits per component: compare at that precision there.
+    const T tol = s < std::numeric_limits<T>::min() ? T(0.05) : T(8) * ft::eps<T>;
+    EXPECT_NEAR(static_cast<double>(aa.angle), 0.6, static_cast<double>(tol)) << s;
+    EXPECT_LE(ft::dist(aa.axis, n), tol) << s;
+    EXPECT_LE(ft::dist(orient::to_rotation_vector(q), r), tol) << s;
+  }
+  // A rotation angle below the underflow threshold of |v|^2: angle 2 s, axis exact.
+  const T s = rb::tiny<T>;
+  const quat<T> small{T(1), s, T(0), T(0)};
+  const auto aa = orient::to_axis_angle(small);
+  EXPECT_EQ(aa.axis, (vec3<T>{T(1), T(0), T(0)}));
+  EXPECT_NEAR(static_cast<double>(aa.angle / s), 2.0, 4 * static_cast<double>(ft::eps<T>));
+  EXPECT_NEAR(static_cast<double>(orient::to_rotation_vector(small).x / s), 2.0, 4 * static_cast<double>(ft::eps<T>));
+  const quat<T> ninety = s * quat<T>{T(1), T(1), T(0), T(0)};
+  EXPECT_NEAR(static_cast<double>(orient::to_rotation_vector(ninety).x), static_cast<double>(orient::pi_v<T>) / 2,
+              4 * static_cast<double>(ft::eps<T>));
+}
+
 TYPED_TEST(RobustCore, CheckedFromAxisAngle) {
   using T = TypeParam;
   const vec3<T> x{T(1), T(0), T(0)};

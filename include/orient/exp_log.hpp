@@ -42,18 +42,46 @@ inline quat<T> from_axis_angle(const vec3<T>& axis, T angle) noexcept {
 /// Axis and angle of the rotation q (any non-zero q), with angle in [0, pi]:
 ///   q is canonicalised to w >= 0, angle = 2 atan2(|v|, w), axis = v / |v|.
 /// For the identity (v = 0) the axis is (1, 0, 0) and the angle 0; the zero quaternion gives NaN.
-/// Stable for tiny angles and at pi.
+/// Stable for tiny angles and at pi. Components whose squares over- or underflow are rescaled (a
+/// rarely taken branch), so huge, tiny and subnormal q give the rotation of q / |q|.
 /// The angle uses kernels::atan2 (<= 0.5004 ulp float, 1.47 ulp double, all inputs).
+namespace detail {
+/// The vector part of c divided by its largest |component| m, its norm, and c.w / m: for the rare
+/// q whose |v|^2 over- or underflows (then atan2(un, w) is the angle and u / un the axis, with no
+/// overflow: un is in [1, sqrt 3]). NaN and infinite components give NaN (inf / inf).
+template <class T>
+struct rescaled_vector_part {
+  vec3<T> u;
+  T un, w;
+};
+template <class T>
+inline rescaled_vector_part<T> rescale_vector_part(const quat<T>& c) noexcept {
+  const T m = std::fmax(std::abs(c.x), std::fmax(std::abs(c.y), std::abs(c.z)));
+  const vec3<T> u = c.vec() / m;
+  return {u, norm(u), c.w / m};
+}
+/// True when |v|^2 is in T's normal range (not zero, not subnormal, no overflow, not NaN).
+template <class T>
+constexpr bool normal_square(T v2) noexcept {
+  return v2 >= std::numeric_limits<T>::min() && v2 <= std::numeric_limits<T>::max();
+}
+}  // namespace detail
+
 template <class T>
 inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
   const quat<T> c = q.w < T(0) ? -q : q;
   const vec3<T> v = c.vec();
-  const T vn = norm(v);
-  if (vn == T(0)) {
-    // The zero quaternion is no rotation: NaN, not an identity that would hide the failure.
-    if (!(c.w > T(0))) return {detail::nan_vec3<T>(), std::numeric_limits<T>::quiet_NaN()};
-    return {{T(1), T(0), T(0)}, T(0)};
+  const T v2 = dot(v, v);
+  if (!detail::normal_square(v2)) {  // rare: v = 0, NaN, or |v|^2 over- / underflows
+    if (v.x == T(0) && v.y == T(0) && v.z == T(0)) {
+      // The zero quaternion is no rotation: NaN, not an identity that would hide the failure.
+      if (!(c.w > T(0))) return {detail::nan_vec3<T>(), std::numeric_limits<T>::quiet_NaN()};
+      return {{T(1), T(0), T(0)}, T(0)};
+    }
+    const detail::rescaled_vector_part<T> s = detail::rescale_vector_part(c);
+    return {s.u / s.un, T(2) * kernels::atan2(s.un, s.w)};
   }
+  const T vn = std::sqrt(v2);
   return {v / vn, T(2) * kernels::atan2(vn, c.w)};
 }
 
@@ -73,7 +101,8 @@ inline quat<T> from_rotation_vector(const vec3<T>& r) noexcept {
 
 /// Logarithm map: the rotation vector r = angle * axis of q, with angle in [0, pi]:
 ///   q is canonicalised to w >= 0, angle = 2 atan2(|v|, w), r = (angle / |v|) v.
-/// Works for non-unit q (the angle is that of q / |q|). At exactly pi both +r and -r are valid; the
+/// Works for non-unit q (the angle is that of q / |q|), including components whose squares over- or
+/// underflow (rescaled, as in to_axis_angle); the zero quaternion gives NaN. At exactly pi both +r and -r are valid; the
 /// sign of the given vector part is kept. Measured <= 2 eps relative for angles 1e-10 .. pi (with
 /// kernels::atan2: 1.23 eps float, 1.24 double). Speed (-O2, ns, medians of 5, noisy shared VM):
 /// float 24 -> 14, double 27 -> 22 with the kernel instead of libm; Eigen 17-19, GLM 5-6 (GLM's
@@ -82,10 +111,16 @@ template <class T>
 inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
   const quat<T> c = q.w < T(0) ? -q : q;
   const vec3<T> v = c.vec();
-  const T vn = norm(v);
-  // For vn == 0 the limit of 2 atan2(vn, w) / vn is 2 / w (w > 0 here).
-  const T k = vn == T(0) ? T(2) / c.w : T(2) * kernels::atan2(vn, c.w) / vn;
-  return k * v;
+  const T v2 = dot(v, v);
+  if (!detail::normal_square(v2)) {  // rare: v = 0, NaN, or |v|^2 over- / underflows
+    // For v = 0 the limit of 2 atan2(vn, w) / vn is 2 / w: r = 0 for w > 0, NaN (inf * 0) for the
+    // zero quaternion.
+    if (v.x == T(0) && v.y == T(0) && v.z == T(0)) return (T(2) / c.w) * v;
+    const detail::rescaled_vector_part<T> s = detail::rescale_vector_part(c);
+    return (T(2) * kernels::atan2(s.un, s.w) / s.un) * s.u;
+  }
+  const T vn = std::sqrt(v2);
+  return (T(2) * kernels::atan2(vn, c.w) / vn) * v;
 }
 
 /// The quaternion exponential exp(w + v) = e^w (cos|v|, (sin|v| / |v|) v), for any quaternion.
