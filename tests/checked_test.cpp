@@ -11,7 +11,8 @@ namespace {
 using orient::status;
 
 constexpr status kAll[] = {status::ok,         status::not_finite, status::zero_norm,  status::not_unit,    status::not_orthonormal,
-                           status::reflection, status::singular,   status::not_affine, status::unknown_name};
+                           status::reflection, status::singular,   status::not_affine, status::unknown_name,
+                           status::bad_times};
 
 TEST(Checked, EveryStatusHasADistinctDescription) {
   std::set<std::string> seen;

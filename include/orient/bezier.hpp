@@ -16,6 +16,8 @@
 // chain returns its end points bit-for-bit). Storage: bezier_spline owns std::vectors of its times,
 // keys and control points (the only heap allocation, at construction); evaluation allocates nothing and
 // throws nothing.
+// Bad input (docs/robustness.md): bad key times give valid() == false and NaN; keys are not
+// validated (a NaN key gives NaN near it): check untrusted keys with checked_keys (curve_support.hpp).
 #pragma once
 
 #include <cmath>

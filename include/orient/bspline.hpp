@@ -34,6 +34,8 @@
 //
 // Storage: owns std::vectors (knots, control points, d_j), allocated at construction; evaluation
 // allocates nothing and throws nothing. Invalid input gives valid() == false and NaN results.
+// Bad input (docs/robustness.md): bad times / knots or fewer than 4 control points give
+// valid() == false and NaN; keys are not validated: check them with checked_keys (curve_support.hpp).
 #pragma once
 
 #include <cmath>

@@ -9,6 +9,8 @@
 // Conventions: rotation vectors are full-angle (angle * axis, as to_rotation_vector). The body angular
 // velocity of a curve q(t) is omega_b = 2 vec(q* dq/dt); the world (spatial) one is omega = 2 vec(dq/dt q*)
 // = rotate(q, omega_b). Both are in radians per unit of the curve parameter.
+// Bad input: checked_keys() validates curve input (times and keys) before construction; see
+// docs/robustness.md.
 #pragma once
 
 #include <algorithm>

@@ -29,6 +29,9 @@
 // but their error enters the rotation multiplied by sin(b/2) (resp. cos(b/2)), so the rotation the
 // returned angles describe stays accurate all the way to exact lock. No asin, no fixed threshold.
 // Measured rotation error (tests/euler_accuracy_test.cpp, 113-bit reference) in the doc comments.
+// Bad input (docs/robustness.md): an invalid order, a zero or NaN quaternion give NaN angles (and
+// NaN quaternions / matrices from angles that are NaN or infinite); parse_euler_order reports
+// unknown_name for anything but the 24 scipy spellings.
 #pragma once
 
 #include <array>

@@ -66,6 +66,8 @@
 // them without -fno-math-errno. Rotation code uses atan2 of the two quantities it has instead.
 // Coefficients: tools/kernels/remez.cpp (weighted Remez exchange in 50-digit arithmetic; rerun it
 // to reproduce them -- the command is at its top).
+// Bad input (docs/robustness.md): NaN and +-inf give NaN from sin/cos/sincos, sinc(+-inf) = 0,
+// atan2 / atan follow IEEE atan2 at infinities and zeros; huge arguments take the std:: fallback.
 #pragma once
 
 #include <cmath>

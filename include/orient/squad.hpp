@@ -16,6 +16,8 @@
 // - GLM's squad() takes the given signs: keys in opposite hemispheres give errors up to pi. Here every
 //   slerp is shortest-arc and squad_intermediate / squad_spline align the neighbours' hemispheres first,
 //   so negating any input leaves every rotation unchanged.
+// Bad input (docs/robustness.md): bad key times give valid() == false and NaN; keys are not
+// validated: check untrusted keys with checked_keys (curve_support.hpp). NaN t gives NaN.
 #pragma once
 
 #include <cmath>

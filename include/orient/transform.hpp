@@ -8,6 +8,8 @@
 //   rotation_x(a)  = [[1,0,0,0],[0,c,-s,0],[0,s,c,0],[0,0,0,1]]  (c = cos a, s = sin a; right-handed,
 //   rotation_y(a)  = [[c,0,s,0],[0,1,0,0],[-s,0,c,0],[0,0,0,1]]   counter-clockwise looking down
 //   rotation_z(a)  = [[c,-s,0,0],[s,c,0,0],[0,0,1,0],[0,0,0,1]]   the axis towards the origin)
+// Bad input (docs/robustness.md): NaN propagates; project_point with w = 0 gives inf / NaN;
+// decompose_trs reports not_finite, not_affine, singular and reflection.
 #pragma once
 
 #include <cmath>
