@@ -30,8 +30,8 @@ struct drift_result {
 
 template <class T>
 long double signed_defect_eps(const quat<T>& q) {
-  const long double n2 = static_cast<long double>(q.w) * q.w + static_cast<long double>(q.x) * q.x +
-                         static_cast<long double>(q.y) * q.y + static_cast<long double>(q.z) * q.z;
+  const long double n2 = static_cast<long double>(q.w) * static_cast<long double>(q.w) + static_cast<long double>(q.x) * static_cast<long double>(q.x) +
+                         static_cast<long double>(q.y) * static_cast<long double>(q.y) + static_cast<long double>(q.z) * static_cast<long double>(q.z);
   return (std::sqrt(n2) - 1.0L) / static_cast<long double>(std::numeric_limits<T>::epsilon());
 }
 
