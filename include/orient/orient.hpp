@@ -18,3 +18,4 @@
 #include "squad.hpp"
 #include "bspline.hpp"
 #include "arc_length.hpp"
+#include "batch.hpp"

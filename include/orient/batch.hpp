@@ -1,0 +1,715 @@
+// orient: the batch layer -- the rotation operations over many elements at once, on
+// structure-of-arrays views (separate w, x, y, z arrays) or on arrays of orient's own structs
+// (namespace orient::batch).
+//
+// Why: engines rotate thousands of vectors per frame and robotics code converts streams of
+// orientations. Each op here is one plain loop whose body is branch-free (selects, not branches) and
+// calls no libm function (sqrt is orient's own Newton iteration, sin/cos/atan2 are kernels.hpp's
+// *_bounded / branch-free kernels), so GCC and clang vectorise it at -O3 with or without -march; no
+// intrinsics, no -march needed for correctness, -march=native (AVX2 / AVX-512) makes it faster.
+//
+// Views (aggregates, pointer(s) + element count; T is float or double, const T for inputs):
+//   span<E>          E* data, size          E = T, quat<T>, vec3<T>, mat3<T>, euler<T> (arrays of structs)
+//   quat_view<T>     T *w, *x, *y, *z, size (structure of arrays)
+//   vec3_view<T>     T *x, *y, *z, size
+//   euler_view<T>    T *a0, *a1, *a2, size
+//   mat3_view<T>     T* m[9], size          m[col * 3 + row], the column-major order of mat3::data_
+// A mutable view converts to its const view. Every function takes any mix of the matching views:
+// e.g. multiply(quat_view<const float>, span<const quat<float>>, quat_view<float>).
+//
+// Functions (free, noexcept; `out` last; element i of the output is the scalar op on element i of
+// the inputs):
+//   multiply(a, b, out)              out[i] = a[i] * b[i]            (Hamilton product)
+//   rotate(q, v, out)                out[i] = rotate(q, v[i])        one quat<T> q for all vectors
+//   rotate(qs, v, out)               out[i] = rotate(qs[i], v[i])    one quaternion per vector
+//   to_mat3(q, out)                  quat -> mat3, out a mat3_view or span<mat3<T>>
+//   to_quat(m, out)                  mat3 -> quat (w >= 0)
+//   normalize(q, out)
+//   slerp(a, b, t, out)              t a span<const T>, per element (shortest arc, as orient::slerp)
+//   nlerp(a, b, t, out)
+//   from_euler(e, order, out)        any of the 24 conventions; `order` is a runtime argument, the
+//   to_euler(q, order, out)          dispatch is done once, outside the loop (24 loop instances)
+//
+// Preconditions, and how they are handled:
+//   - Sizes: every view of one call must have the same size. Checked by ORIENT_ASSERT (debug
+//     builds); in every build the loop runs over the smallest size, so a mismatch never reads or
+//     writes out of bounds. validate(out, inputs...) reports size_mismatch / overlap for untrusted
+//     views in release builds too (the ops themselves then return without doing anything only if
+//     you test its result: they are unchecked).
+//   - Aliasing: an output array may be exactly an input array (same pointer; in-place, e.g.
+//     normalize(q, q), or to_euler writing a0..a2 over q's x, y, z), because every element is read
+//     completely before it is written; any other overlap of an output with an input, or of two
+//     outputs, is undefined (the loops are marked free of loop-carried dependences: GCC ivdep,
+//     clang vectorize(assume_safety)). validate() reports it as overlap.
+//   - Values: as the scalar ops (unit quaternions, rotation matrices, finite t in [0, 1] for the
+//     accuracy statements). NaN elements give NaN in their own output element only. Argument
+//     ranges of the bounded kernels: Euler angles |a| <= 2^21 (float) / 2^15 (double); slerp
+//     |t| <= 2^18 (float) / 2^12 (double); beyond, results are unspecified (not UB). An invalid
+//     euler_order gives NaN everywhere, as the scalar functions do.
+//
+// Accuracy (tests/batch_test.cpp compares every element with the scalar API, float and double,
+// random and adversarial batches): multiply, to_mat3, rotate (per quaternion) use the scalar
+// formulas -- they differ from the scalar API only by FMA contraction (<= 2 eps per component).
+// normalize / nlerp use a Newton reciprocal square root (<= 2 eps from the scalar result);
+// to_quat, slerp, to_euler, from_euler use orient's kernels instead of libm (<= 4 eps, stated per
+// test). rotate with one quaternion applies its matrix (<= 8 eps |v| from the scalar rotate, both
+// being within 5 eps of the exact rotation).
+//
+// Vectorisation (checked with g++ 12 -O3 -march=native -fopt-info-vec and clang++ 14 -O3
+// -march=native -Rpass=loop-vectorize on tests/batch_test.cpp's and bench/batch_bench.cpp's
+// instantiations): with GCC every loop vectorises, on SoA views and on arrays of structs; with
+// clang every SoA loop vectorises, the arrays-of-structs loops stay scalar (clang 14's interleaving
+// cost model) -- use SoA views with clang. Speed: docs/performance.md, "Batch" section.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+#include <utility>
+
+#include "config.hpp"
+#include "euler.hpp"
+#include "kernels.hpp"
+#include "matrix.hpp"
+#include "quaternion.hpp"
+#include "rotation_matrix.hpp"
+#include "slerp.hpp"
+#include "vector.hpp"
+
+/// The loop annotation: no loop-carried dependences through memory (see "Aliasing" above).
+#if defined(__clang__)
+#  define ORIENT_BATCH_LOOP _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#  define ORIENT_BATCH_LOOP _Pragma("GCC ivdep")
+#else
+#  define ORIENT_BATCH_LOOP
+#endif
+
+#if defined(__GNUC__) || defined(__clang__)
+#  define ORIENT_BATCH_INLINE inline __attribute__((always_inline))
+#else
+#  define ORIENT_BATCH_INLINE inline
+#endif
+
+namespace orient {
+namespace batch {
+
+// ---- views ---------------------------------------------------------------------------------------
+
+/// A contiguous array of E (E = T, quat<T>, vec3<T>, mat3<T>, euler<T>, or const of those).
+template <class E>
+struct span {
+  E* data;
+  std::size_t size;
+  constexpr E& operator[](std::size_t i) const noexcept { return data[i]; }
+  constexpr operator span<const E>() const noexcept { return {data, size}; }
+};
+
+/// Quaternions as four arrays w[i] + x[i] i + y[i] j + z[i] k.
+template <class T>
+struct quat_view {
+  T* w;
+  T* x;
+  T* y;
+  T* z;
+  std::size_t size;
+  constexpr operator quat_view<const T>() const noexcept { return {w, x, y, z, size}; }
+};
+
+/// Vectors as three arrays.
+template <class T>
+struct vec3_view {
+  T* x;
+  T* y;
+  T* z;
+  std::size_t size;
+  constexpr operator vec3_view<const T>() const noexcept { return {x, y, z, size}; }
+};
+
+/// Euler triples as three arrays (angle i about axis i of the convention's sequence).
+template <class T>
+struct euler_view {
+  T* a0;
+  T* a1;
+  T* a2;
+  std::size_t size;
+  constexpr operator euler_view<const T>() const noexcept { return {a0, a1, a2, size}; }
+};
+
+/// 3x3 matrices as nine arrays, m[col * 3 + row][i] = element (row, col) of matrix i (mat3's
+/// column-major order).
+template <class T>
+struct mat3_view {
+  T* m[9];
+  std::size_t size;
+  constexpr operator mat3_view<const T>() const noexcept {
+    return {{m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]}, size};
+  }
+};
+
+/// What validate() found.
+enum class view_error {
+  ok,
+  size_mismatch,  ///< the views of one call do not all have the same size
+  overlap,        ///< an output overlaps an input other than exactly, or another output
+};
+
+constexpr const char* to_string(view_error e) noexcept {
+  switch (e) {
+    case view_error::ok: return "ok";
+    case view_error::size_mismatch: return "views of different sizes";
+    case view_error::overlap: return "output overlaps an input or another output";
+  }
+  return "unknown view error";
+}
+
+namespace detail {
+
+// ---- access to the views: load / store one element ------------------------------------------------
+
+template <class V>
+struct access;
+
+template <class T>
+struct access<quat_view<T>> {
+  using S = std::remove_const_t<T>;
+  using value = quat<S>;
+  static constexpr std::size_t arrays = 4;
+  ORIENT_BATCH_INLINE static value load(const quat_view<T>& v, std::size_t i) noexcept { return {v.w[i], v.x[i], v.y[i], v.z[i]}; }
+  ORIENT_BATCH_INLINE static void store(const quat_view<T>& v, std::size_t i, const value& q) noexcept {
+    v.w[i] = q.w; v.x[i] = q.x; v.y[i] = q.y; v.z[i] = q.z;
+  }
+  static const void* array(const quat_view<T>& v, std::size_t k) noexcept { return k == 0 ? v.w : k == 1 ? v.x : k == 2 ? v.y : v.z; }
+  static constexpr std::size_t element_bytes = sizeof(S);
+};
+
+template <class T>
+struct access<vec3_view<T>> {
+  using S = std::remove_const_t<T>;
+  using value = vec3<S>;
+  static constexpr std::size_t arrays = 3;
+  ORIENT_BATCH_INLINE static value load(const vec3_view<T>& v, std::size_t i) noexcept { return {v.x[i], v.y[i], v.z[i]}; }
+  ORIENT_BATCH_INLINE static void store(const vec3_view<T>& v, std::size_t i, const value& a) noexcept {
+    v.x[i] = a.x; v.y[i] = a.y; v.z[i] = a.z;
+  }
+  static const void* array(const vec3_view<T>& v, std::size_t k) noexcept { return k == 0 ? v.x : k == 1 ? v.y : v.z; }
+  static constexpr std::size_t element_bytes = sizeof(S);
+};
+
+template <class T>
+struct access<euler_view<T>> {
+  using S = std::remove_const_t<T>;
+  using value = euler<S>;
+  static constexpr std::size_t arrays = 3;
+  ORIENT_BATCH_INLINE static value load(const euler_view<T>& v, std::size_t i) noexcept { return {v.a0[i], v.a1[i], v.a2[i]}; }
+  ORIENT_BATCH_INLINE static void store(const euler_view<T>& v, std::size_t i, const value& e) noexcept {
+    v.a0[i] = e.a0; v.a1[i] = e.a1; v.a2[i] = e.a2;
+  }
+  static const void* array(const euler_view<T>& v, std::size_t k) noexcept { return k == 0 ? v.a0 : k == 1 ? v.a1 : v.a2; }
+  static constexpr std::size_t element_bytes = sizeof(S);
+};
+
+template <class T>
+struct access<mat3_view<T>> {
+  using S = std::remove_const_t<T>;
+  using value = mat3<S>;
+  static constexpr std::size_t arrays = 9;
+  ORIENT_BATCH_INLINE static value load(const mat3_view<T>& v, std::size_t i) noexcept {
+    return {{v.m[0][i], v.m[1][i], v.m[2][i], v.m[3][i], v.m[4][i], v.m[5][i], v.m[6][i], v.m[7][i], v.m[8][i]}};
+  }
+  ORIENT_BATCH_INLINE static void store(const mat3_view<T>& v, std::size_t i, const value& a) noexcept {
+    for (std::size_t k = 0; k < 9; ++k) v.m[k][i] = a.data_[k];
+  }
+  static const void* array(const mat3_view<T>& v, std::size_t k) noexcept { return v.m[k]; }
+  static constexpr std::size_t element_bytes = sizeof(S);
+};
+
+/// Arrays of structs: components are copied one by one (GCC vectorises that with interleaving
+/// permutes; a whole-struct copy is a memcpy it treats less well).
+template <class S>
+ORIENT_BATCH_INLINE quat<S> copy_of(const quat<S>& q) noexcept { return {q.w, q.x, q.y, q.z}; }
+template <class S>
+ORIENT_BATCH_INLINE vec3<S> copy_of(const vec3<S>& v) noexcept { return {v.x, v.y, v.z}; }
+template <class S>
+ORIENT_BATCH_INLINE euler<S> copy_of(const euler<S>& e) noexcept { return {e.a0, e.a1, e.a2}; }
+template <class S>
+ORIENT_BATCH_INLINE mat3<S> copy_of(const mat3<S>& m) noexcept {
+  return {{m.data_[0], m.data_[1], m.data_[2], m.data_[3], m.data_[4], m.data_[5], m.data_[6], m.data_[7], m.data_[8]}};
+}
+template <class S>
+ORIENT_BATCH_INLINE void assign(quat<S>& d, const quat<S>& q) noexcept { d.w = q.w; d.x = q.x; d.y = q.y; d.z = q.z; }
+template <class S>
+ORIENT_BATCH_INLINE void assign(vec3<S>& d, const vec3<S>& v) noexcept { d.x = v.x; d.y = v.y; d.z = v.z; }
+template <class S>
+ORIENT_BATCH_INLINE void assign(euler<S>& d, const euler<S>& e) noexcept { d.a0 = e.a0; d.a1 = e.a1; d.a2 = e.a2; }
+template <class S>
+ORIENT_BATCH_INLINE void assign(mat3<S>& d, const mat3<S>& m) noexcept {
+  for (std::size_t k = 0; k < 9; ++k) d.data_[k] = m.data_[k];
+}
+template <class S>
+ORIENT_BATCH_INLINE S copy_of(const S& s) noexcept { return s; }
+template <class S>
+ORIENT_BATCH_INLINE void assign(S& d, const S& s) noexcept { d = s; }
+
+template <class E>
+struct access<span<E>> {
+  using value = std::remove_const_t<E>;
+  static constexpr std::size_t arrays = 1;
+  ORIENT_BATCH_INLINE static value load(const span<E>& v, std::size_t i) noexcept { return copy_of(v.data[i]); }
+  ORIENT_BATCH_INLINE static void store(const span<E>& v, std::size_t i, const value& a) noexcept {
+    static_assert(!std::is_const<E>::value, "an output view must be mutable (span<E>, not span<const E>)");
+    assign(v.data[i], a);
+  }
+  static const void* array(const span<E>& v, std::size_t) noexcept { return v.data; }
+  static constexpr std::size_t element_bytes = sizeof(E);
+};
+
+template <class V>
+using value_t = typename access<V>::value;
+
+template <class V, class Expected>
+inline constexpr bool holds_v = std::is_same<value_t<V>, Expected>::value;
+
+template <class V>
+constexpr std::size_t size_of(const V& v) noexcept { return v.size; }
+
+/// The number of elements a call processes: the smallest size (asserted equal in debug builds).
+template <class Out, class... In>
+constexpr std::size_t common_size(const Out& out, const In&... in) noexcept {
+  std::size_t n = size_of(out);
+  bool same = true;
+  ((same = same && size_of(in) == n, n = size_of(in) < n ? size_of(in) : n), ...);
+  ORIENT_ASSERT(same, "orient::batch: all views of one call must have the same size");
+  (void)same;
+  return n;
+}
+
+/// The loop itself: out[i] = f(in[i]...), every element read before it is written.
+template <class F, class Out, class... In>
+ORIENT_BATCH_INLINE void map(F f, const Out& out, const In&... in) noexcept {
+  const std::size_t n = common_size(out, in...);
+  ORIENT_BATCH_LOOP
+  for (std::size_t i = 0; i < n; ++i) access<Out>::store(out, i, f(access<In>::load(in, i)...));
+}
+
+// ---- overlap check (validate) ---------------------------------------------------------------------
+
+struct byte_range {
+  std::uintptr_t begin, end;
+};
+
+template <class V>
+void ranges_of(const V& v, std::size_t n, byte_range* r, std::size_t& count) noexcept {
+  for (std::size_t k = 0; k < access<V>::arrays; ++k) {
+    const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(access<V>::array(v, k));
+    r[count++] = {b, b + n * access<V>::element_bytes};
+  }
+}
+
+inline bool overlaps(const byte_range& a, const byte_range& b) noexcept { return a.begin < b.end && b.begin < a.end; }
+inline bool same(const byte_range& a, const byte_range& b) noexcept { return a.begin == b.begin && a.end == b.end; }
+
+// ---- branch-free square root and reciprocal square root -----------------------------------------
+
+template <class T> struct bits_of;
+template <> struct bits_of<float> { using type = std::uint32_t; };
+template <> struct bits_of<double> { using type = std::uint64_t; };
+
+template <class T>
+ORIENT_BATCH_INLINE typename bits_of<T>::type to_bits(T v) noexcept {
+  typename bits_of<T>::type b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+template <class T>
+ORIENT_BATCH_INLINE T from_bits(typename bits_of<T>::type b) noexcept {
+  T v;
+  std::memcpy(&v, &b, sizeof v);
+  return v;
+}
+
+/// Constants of the Newton reciprocal square root for T:
+///   guess   y0 = bits^-1(magic - bits(x) / 2), relative error < 3.5 % for every normal x (the
+///           exponent is halved and negated, the linear interpolation of the significand is off
+///           by at most that; Lomont 2003, "Fast inverse square root", gives the constants)
+///   steps   y <- y (3/2 - (x/2) y^2): the relative error e goes to ~(3/2) e^2, so
+///           3.5e-2 -> 1.8e-3 -> 5e-6 -> 4e-11 -> 2e-21; float needs 3 steps (below its rounding),
+///           double 4.
+///   tiny    below `tiny` (subnormal range and just above) x is first scaled by 2^(2 s), which
+///           the guess needs (subnormal bits are not log-linear), and the result by 2^-s.
+template <class T> struct rsqrt_constants;
+template <> struct rsqrt_constants<float> {
+  static constexpr std::uint32_t magic = 0x5f375a86u;
+  static constexpr int steps = 3;
+  static constexpr float tiny = 0x1p-100f, up = 0x1p60f, back = 0x1p30f;
+};
+template <> struct rsqrt_constants<double> {
+  static constexpr std::uint64_t magic = 0x5fe6eb50c7b537a9u;
+  static constexpr int steps = 4;
+  static constexpr double tiny = 0x1p-900, up = 0x1p200, back = 0x1p100;
+};
+
+/// 1/sqrt(xs) of the scaled argument xs (x itself, or x 2^(2s) for tiny x), finite for x = 0;
+/// no special cases (see rsqrt/sqrt).
+template <class T>
+ORIENT_BATCH_INLINE T rsqrt_scaled(T x, T& xs, bool& tiny) noexcept {
+  using C = rsqrt_constants<T>;
+  tiny = x < C::tiny;
+  xs = tiny ? x * C::up : x;
+  T y = from_bits<T>(static_cast<typename bits_of<T>::type>(C::magic - (to_bits(xs) >> 1)));
+  const T h = T(0.5) * xs;
+  for (int k = 0; k < C::steps; ++k) y = y * (T(1.5) - h * y * y);
+  return y;
+}
+
+/// std::copysign(m, s) for m >= 0 (or NaN) by bit masks: clang 14 does not vectorise the call.
+template <class T>
+ORIENT_BATCH_INLINE T copy_sign(T m, T s) noexcept {
+  using U = typename bits_of<T>::type;
+  constexpr U sign_bit = U(1) << (sizeof(U) * 8 - 1);
+  return from_bits<T>(static_cast<U>((to_bits(m) & ~sign_bit) | (to_bits(s) & sign_bit)));
+}
+
+/// 1/sqrt(x): +inf for +-0, 0 for +inf, NaN for x < 0 and NaN (IEEE's 1/sqrt). Branch-free.
+/// Error (rsqrt_constants): the Newton steps converge below T's rounding, so the result carries the
+/// rounding of the last step only: <= 1.5 ulp (tests/batch_test.cpp checks it against 1/std::sqrt).
+template <class T>
+ORIENT_BATCH_INLINE T rsqrt(T x) noexcept {
+  constexpr T inf = std::numeric_limits<T>::infinity();
+  T xs;
+  bool tiny;
+  const T ys = rsqrt_scaled(x, xs, tiny);
+  const T y = tiny ? ys * rsqrt_constants<T>::back : ys;
+  const T r = x == T(0) ? inf : (x == inf ? T(0) : y);
+  return x < T(0) ? std::numeric_limits<T>::quiet_NaN() : r;
+}
+
+/// sqrt(x) = x / sqrt(x), with one Newton correction s + (x - s^2) y/2 of s = x y, done on the
+/// scaled argument (so that subnormal x keep full precision): <= 1 ulp. sqrt(+-0) = +-0,
+/// sqrt(+inf) = +inf, NaN for x < 0 and NaN. Branch-free.
+template <class T>
+ORIENT_BATCH_INLINE T sqrt(T x) noexcept {
+  constexpr T inf = std::numeric_limits<T>::infinity();
+  T xs;
+  bool tiny;
+  const T y = rsqrt_scaled(x, xs, tiny);  // finite for x = 0, so 0 * y = 0 below
+  const T s0 = xs * y;
+  const T s1 = s0 + (xs - s0 * s0) * (T(0.5) * y);
+  const T s = tiny ? s1 * (T(1) / rsqrt_constants<T>::back) : s1;  // exact power-of-two scaling
+  const T r = x == inf ? inf : (x == T(0) ? x : s);
+  return x < T(0) ? std::numeric_limits<T>::quiet_NaN() : r;
+}
+
+/// The working type of the Euler extraction (as the scalar to_euler: float is computed in double).
+template <class T>
+using work_t = orient::detail::euler_work_t<T>;
+
+// ---- element functions (the scalar formulas, branch-free) -----------------------------------------
+
+/// nlerp / slerp's b' = sign(a . b) b, canonical(b) when a . b == 0 (detail::same_hemisphere),
+/// as one sign factor.
+template <class T>
+ORIENT_BATCH_INLINE quat<T> same_hemisphere_v(const quat<T>& a, const quat<T>& b) noexcept {
+  const T d = dot(a, b);
+  // Flat selects (a nested ternary chain is control flow GCC does not always if-convert).
+  T lead = b.z;
+  lead = b.y != T(0) ? b.y : lead;
+  lead = b.x != T(0) ? b.x : lead;
+  lead = b.w != T(0) ? b.w : lead;
+  const T key = ((d < T(0)) | (d > T(0))) ? d : lead;
+  const T s = key < T(0) ? T(-1) : T(1);
+  return s * b;
+}
+
+template <class T>
+ORIENT_BATCH_INLINE quat<T> normalize_v(const quat<T>& q) noexcept {
+  return q * rsqrt(dot(q, q));
+}
+
+/// to_quat(mat3) with the four magnitudes computed together and the largest-component choice as
+/// selects (rotation_matrix.hpp has the derivation).
+template <class T>
+ORIENT_BATCH_INLINE quat<T> to_quat_v(const mat3<T>& m) noexcept {
+  const T r00 = m(0, 0), r11 = m(1, 1), r22 = m(2, 2);
+  const T wx = m(2, 1) - m(1, 2), wy = m(0, 2) - m(2, 0), wz = m(1, 0) - m(0, 1);
+  const T xy = m(1, 0) + m(0, 1), xz = m(0, 2) + m(2, 0), yz = m(2, 1) + m(1, 2);
+  const T dw = r00 + r11 + r22, dx = r00 - r11 - r22, dy = r11 - r00 - r22, dz = r22 - r00 - r11;
+  const auto magnitude = [](T d, T a, T b, T c) {
+    const T big = T(1) + d, small = (a * a + b * b + c * c) / (T(3) - d);
+    return T(0.5) * sqrt(d > T(0) ? big : small);
+  };
+  const T w = magnitude(dw, wx, wy, wz), x = magnitude(dx, wx, xy, xz);
+  const T y = magnitude(dy, wy, xy, yz), z = magnitude(dz, wz, xz, yz);
+  const bool kw = dw >= dx && dw >= dy && dw >= dz;
+  const bool kx = !kw && dx >= dy && dx >= dz;
+  const bool ky = !kw && !kx && dy >= dz;
+  const T sw = kw ? T(1) : (kx ? wx : (ky ? wy : wz));
+  const T sx = kw ? wx : (kx ? T(1) : (ky ? xy : xz));
+  const T sy = kw ? wy : (kx ? xy : (ky ? T(1) : yz));
+  const T sz = kw ? wz : (kx ? xz : (ky ? yz : T(1)));
+  const quat<T> q{copy_sign(w, sw), copy_sign(x, sx), copy_sign(y, sy), copy_sign(z, sz)};
+  const T flip = q.w < T(0) ? T(-1) : T(1);
+  return flip * q;
+}
+
+template <class T>
+ORIENT_BATCH_INLINE quat<T> nlerp_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  const quat<T> bb = same_hemisphere_v(a, b);
+  return normalize_v((T(1) - t) * a + t * bb);
+}
+
+/// orient::slerp with kernels::sinc_bounded for all three sinc (the scalar takes the checked sinc
+/// for (1-t) A and t A; they agree for |t A| <= sincos_domain).
+template <class T>
+ORIENT_BATCH_INLINE quat<T> slerp_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  const quat<T> bb = same_hemisphere_v(a, b);
+  const quat<T> d = a - bb, s = a + bb;
+  const T angle = T(2) * kernels::atan2(sqrt(dot(d, d)), sqrt(dot(s, s)));
+  const T u = T(1) - t;
+  const T sa = kernels::sinc_bounded(angle);
+  const T s0 = u * (kernels::sinc_bounded(u * angle) / sa);
+  const T s1 = t * (kernels::sinc_bounded(t * angle) / sa);
+  const quat<T> r = s0 * a + s1 * bb;
+  // Bitwise & of the comparisons: && would be control flow that GCC does not if-convert here.
+  const bool equal = (a.w == bb.w) & (a.x == bb.x) & (a.y == bb.y) & (a.z == bb.z);
+  return {equal ? a.w : r.w, equal ? a.x : r.x, equal ? a.y : r.y, equal ? a.z : r.z};
+}
+
+/// from_euler for the convention euler_orders[I] (axes known at compile time).
+template <std::size_t I, class T>
+ORIENT_BATCH_INLINE quat<T> from_euler_v(const euler<T>& e) noexcept {
+  constexpr euler_order order = euler_orders[I];
+  constexpr bool in = order.is_intrinsic();
+  constexpr std::size_t first = order.axis(in ? 2 : 0), mid = order.axis(1), last = order.axis(in ? 0 : 2);
+  const auto c0 = kernels::sincos_bounded((in ? e.a2 : e.a0) / T(2));
+  const auto c1 = kernels::sincos_bounded(e.a1 / T(2));
+  const auto c2 = kernels::sincos_bounded((in ? e.a0 : e.a2) / T(2));
+  quat<T> q = orient::detail::axis_quat(first, c0.cos, c0.sin);
+  q = orient::detail::axis_times(mid, c1.cos, c1.sin, q);
+  return orient::detail::axis_times(last, c2.cos, c2.sin, q);
+}
+
+/// atan2 in the Euler working precision: for float input (W = double) the float-accuracy kernel
+/// evaluated in double (its 2^-35 relative error is far below float's rounding), for double the
+/// double kernel.
+template <class T>
+ORIENT_BATCH_INLINE work_t<T> euler_atan2(work_t<T> y, work_t<T> x) noexcept {
+  if constexpr (std::is_same<T, float>::value) return kernels::detail::atan2_d<true>(y, x);
+  else return kernels::atan2(y, x);
+}
+
+/// to_euler (detail::decompose_in with the default lock tolerance, full = false) for the
+/// convention euler_orders[I], every choice a select. The scalar's lock branch takes one atan2 of
+/// (2AB, (A-B)(A+B)) or (2CD, (C-D)(C+D)); here its arguments are selected into the atan2 that
+/// computes the outer angle otherwise, so an element costs three atan2 whether locked or not.
+template <std::size_t I, class T>
+ORIENT_BATCH_INLINE euler<T> to_euler_v(const quat<T>& qt) noexcept {
+  using W = work_t<T>;
+  constexpr euler_order order = euler_orders[I];
+  constexpr bool in = order.is_intrinsic();
+  constexpr std::size_t i = order.axis(in ? 2 : 0), j = order.axis(1), k = order.axis(in ? 0 : 2);
+  constexpr std::size_t l = 3 - i - j;
+  constexpr bool tait_bryan = k != i;
+  constexpr W eps = (j == (i + 1) % 3) ? W(1) : W(-1);
+  constexpr W sign = tait_bryan ? eps : W(1);
+  const W qw = static_cast<W>(qt.w);
+  const W v[3] = {static_cast<W>(qt.x), static_cast<W>(qt.y), static_cast<W>(qt.z)};
+  W A, B, C, D;
+  if constexpr (!tait_bryan) {
+    A = qw; B = v[i]; C = v[j]; D = eps * v[l];
+  } else {
+    A = qw - v[j]; B = v[i] + eps * v[l]; C = v[j] + qw; D = eps * v[l] - v[i];
+  }
+  const W rab = sqrt(A * A + B * B), rcd = sqrt(C * C + D * D);
+  const bool valid = rab + rcd > W(0);
+  const bool near_zero = rcd <= rab;
+  const W small = near_zero ? rcd : rab, large = near_zero ? rab : rcd;
+  constexpr W half_tol = static_cast<W>(orient::detail::default_lock_tolerance<T>) / W(2);
+  const bool lock = small <= large * half_tol;
+  constexpr W half_pi = pi_v<W> / W(2);
+  const W lock_a1 = tait_bryan ? (near_zero ? -half_pi : half_pi) : (near_zero ? W(0) : pi_v<W>);
+  const W free_a1 = tait_bryan ? W(2) * euler_atan2<T>(rcd - rab, rcd + rab) : W(2) * euler_atan2<T>(rcd, rab);
+  const W a1 = lock ? lock_a1 : free_a1;
+  // At lock: 2p = arg((A + iB)^2) near b = 0, 2m = arg((C + iD)^2) near b = pi.
+  const W ly = near_zero ? W(2) * A * B : W(2) * C * D;
+  const W lx = near_zero ? (A - B) * (A + B) : (C - D) * (C + D);
+  const W y0 = B * C - A * D, x0 = A * C + B * D, y2 = B * C + A * D, x2 = A * C - B * D;
+  W e0, e2;
+  if constexpr (!in) {
+    // Extrinsic: E2 = 0 and E0 = 2p (near 0) or -2m (near pi) at lock.
+    const W t0 = euler_atan2<T>(lock ? ly : y0, lock ? lx : x0);
+    e0 = (lock & !near_zero) ? -t0 : t0;
+    e2 = lock ? W(0) : sign * euler_atan2<T>(y2, x2);
+  } else {
+    // Intrinsic: E0 = 0 and E2 = sign 2p (near 0) or sign 2m (near pi) at lock.
+    e0 = lock ? W(0) : euler_atan2<T>(y0, x0);
+    e2 = sign * euler_atan2<T>(lock ? ly : y2, lock ? lx : x2);
+  }
+  constexpr W nan = std::numeric_limits<W>::quiet_NaN();
+  const W u0 = in ? e2 : e0, u2 = in ? e0 : e2;
+  return {static_cast<T>(valid ? u0 : nan), static_cast<T>(valid ? a1 : nan), static_cast<T>(valid ? u2 : nan)};
+}
+
+/// Calls f(std::integral_constant<std::size_t, order.index()>) once: the convention becomes a
+/// template argument, so the loop inside f has no per-element dispatch. false for an invalid order.
+template <class F, std::size_t... I>
+inline bool with_order(const euler_order& order, F&& f, std::index_sequence<I...>) noexcept {
+  const std::size_t idx = order.index();
+  return ((idx == I ? (f(std::integral_constant<std::size_t, I>{}), true) : false) || ...);
+}
+
+template <class Out>
+inline void fill_nan(const Out& out) noexcept {
+  using V = value_t<Out>;
+  using S = typename V::value_type;
+  constexpr S nan = std::numeric_limits<S>::quiet_NaN();
+  V value{};
+  if constexpr (std::is_same<V, quat<S>>::value) value = {nan, nan, nan, nan};
+  else value = {nan, nan, nan};
+  for (std::size_t i = 0; i < out.size; ++i) access<Out>::store(out, i, value);
+}
+
+}  // namespace detail
+
+// ---- validation -----------------------------------------------------------------------------------
+
+/// Checks one call's views: view_error::size_mismatch unless all have out's size; view_error::overlap
+/// when an output array overlaps an input array without being exactly it (same start, same size),
+/// or overlaps another output array. Pass the output view(s) first, as in the call.
+/// Example: if (batch::validate(out, a, b) == batch::view_error::ok) batch::multiply(a, b, out);
+template <class Out, class... In>
+inline view_error validate(const Out& out, const In&... in) noexcept {
+  const std::size_t n = out.size;
+  if (!((in.size == n) && ...)) return view_error::size_mismatch;
+  detail::byte_range outs[9], ins[9 * (sizeof...(In) + 1)];
+  std::size_t n_out = 0, n_in = 0;
+  detail::ranges_of(out, n, outs, n_out);
+  (detail::ranges_of(in, n, ins, n_in), ...);
+  if (n == 0) return view_error::ok;
+  for (std::size_t a = 0; a < n_out; ++a) {
+    for (std::size_t b = a + 1; b < n_out; ++b)
+      if (detail::overlaps(outs[a], outs[b])) return view_error::overlap;
+    for (std::size_t b = 0; b < n_in; ++b)
+      if (detail::overlaps(outs[a], ins[b]) && !detail::same(outs[a], ins[b])) return view_error::overlap;
+  }
+  return view_error::ok;
+}
+
+// ---- operations -----------------------------------------------------------------------------------
+
+/// out[i] = a[i] * b[i], the Hamilton product (quaternion.hpp): 16 multiplications, 12 additions.
+template <class A, class B, class Out>
+inline void multiply(const A& a, const B& b, const Out& out) noexcept {
+  using Q = detail::value_t<Out>;
+  static_assert(detail::holds_v<A, Q> && detail::holds_v<B, Q>, "multiply: quaternion views of one scalar type");
+  detail::map([](const Q& p, const Q& q) { return p * q; }, out, a, b);
+}
+
+/// out[i] = rotate(q, v[i]) for one quaternion q (non-zero, not necessarily unit): q's rotation
+/// matrix R = to_mat3(q) is formed once and applied as R v (9 multiplications, 6 additions).
+template <class S, class V, class Out>
+inline void rotate(const quat<S>& q, const V& v, const Out& out) noexcept {
+  static_assert(detail::holds_v<V, vec3<S>> && detail::holds_v<Out, vec3<S>>, "rotate: vector views of q's scalar type");
+  const mat3<S> m = to_mat3(q);
+  const S m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2), m20 = m(2, 0), m21 = m(2, 1), m22 = m(2, 2);
+  detail::map(
+      [=](const vec3<S>& a) {
+        return vec3<S>{m00 * a.x + m01 * a.y + m02 * a.z, m10 * a.x + m11 * a.y + m12 * a.z, m20 * a.x + m21 * a.y + m22 * a.z};
+      },
+      out, v);
+}
+
+/// out[i] = rotate(q[i], v[i]), orient::rotate's formula (t = s (u x v), v' = v + w t + u x t,
+/// s = 2/|q|^2): one division and 36 multiply/add per element.
+/// (Overload resolution picks the one-quaternion rotate above for a quat<S>: it is more specialised.)
+template <class Q, class V, class Out>
+inline void rotate(const Q& q, const V& v, const Out& out) noexcept {
+  using S = typename detail::value_t<Out>::value_type;
+  static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<V, vec3<S>> && detail::holds_v<Out, vec3<S>>,
+                "rotate: a quaternion view and vector views of one scalar type");
+  detail::map([](const quat<S>& p, const vec3<S>& a) { return orient::rotate(p, a); }, out, q, v);
+}
+
+/// out[i] = to_mat3(q[i]) (rotation_matrix.hpp: homogeneous diagonal, 1/|q|^2 applied once), to a
+/// mat3_view (nine arrays) or a span<mat3<T>>.
+template <class Q, class Out>
+inline void to_mat3(const Q& q, const Out& out) noexcept {
+  using S = typename detail::value_t<Out>::value_type;
+  static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, mat3<S>>, "to_mat3: quaternion view in, matrix view out");
+  detail::map([](const quat<S>& p) { return orient::to_mat3(p); }, out, q);
+}
+
+/// out[i] = to_quat(m[i]) for rotation matrices: the scalar to_quat's method (Sarabandi-Thomas
+/// magnitudes, signs from the largest component, w >= 0), with the choice of the largest
+/// component made by selects and orient's branch-free sqrt. Same domain as the scalar (use the
+/// scalar checked_to_quat for untrusted matrices).
+template <class M, class Out>
+inline void to_quat(const M& m, const Out& out) noexcept {
+  using S = typename detail::value_t<Out>::value_type;
+  static_assert(detail::holds_v<M, mat3<S>> && detail::holds_v<Out, quat<S>>, "to_quat: matrix view in, quaternion view out");
+  detail::map([](const mat3<S>& a) { return detail::to_quat_v(a); }, out, m);
+}
+
+/// out[i] = q[i] / |q[i]| by a Newton reciprocal square root (detail::rsqrt, <= 1.5 ulp); a zero
+/// quaternion gives NaN (0 * inf), as the scalar normalize.
+template <class Q, class Out>
+inline void normalize(const Q& q, const Out& out) noexcept {
+  using S = typename detail::value_t<Out>::value_type;
+  static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, quat<S>>, "normalize: quaternion views");
+  detail::map([](const quat<S>& p) { return detail::normalize_v(p); }, out, q);
+}
+
+/// out[i] = nlerp(a[i], b[i], t[i]) (shortest arc, slerp.hpp), t a span<const T>.
+template <class A, class B, class Tv, class Out>
+inline void nlerp(const A& a, const B& b, const Tv& t, const Out& out) noexcept {
+  using S = typename detail::value_t<Out>::value_type;
+  static_assert(detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
+                "nlerp: quaternion views and a span of parameters of one scalar type");
+  detail::map([](const quat<S>& p, const quat<S>& q, S u) { return detail::nlerp_v(p, q, u); }, out, a, b, t);
+}
+
+/// out[i] = slerp(a[i], b[i], t[i]) (shortest arc; A = 2 atan2(|a - b'|, |a + b'|), sinc
+/// coefficients; slerp.hpp). kernels::atan2 and sinc_bounded, so |t| <= 2^18 (float) / 2^12
+/// (double) keeps t A inside the kernels' domain.
+template <class A, class B, class Tv, class Out>
+inline void slerp(const A& a, const B& b, const Tv& t, const Out& out) noexcept {
+  using S = typename detail::value_t<Out>::value_type;
+  static_assert(detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
+                "slerp: quaternion views and a span of parameters of one scalar type");
+  detail::map([](const quat<S>& p, const quat<S>& q, S u) { return detail::slerp_v(p, q, u); }, out, a, b, t);
+}
+
+/// out[i] = from_euler(e[i], order) (euler.hpp: product of the three elementary half-angle
+/// quaternions), sin/cos by kernels::sincos_bounded: |angles| <= 2^21 (float) / 2^15 (double).
+/// The convention is dispatched once (24 loop instantiations); an invalid order fills out with NaN.
+template <class E, class Out>
+inline void from_euler(const E& e, const euler_order& order, const Out& out) noexcept {
+  using S = typename detail::value_t<Out>::value_type;
+  static_assert(detail::holds_v<E, euler<S>> && detail::holds_v<Out, quat<S>>, "from_euler: Euler view in, quaternion view out");
+  const bool done = detail::with_order(order, [&](auto index) {
+    constexpr std::size_t I = decltype(index)::value;
+    detail::map([](const euler<S>& a) { return detail::from_euler_v<I>(a); }, out, e);
+  }, std::make_index_sequence<24>{});
+  if (!done) detail::fill_nan(out);
+}
+
+/// out[i] = to_euler(q[i], order) (euler.hpp: Bernardes-Viollet with product-of-complex outer
+/// angles, canonical ranges, gimbal lock at the default tolerance with a2 = 0), float computed in
+/// double as the scalar does, atan2 by orient's kernel. Convention dispatched once; an invalid
+/// order fills out with NaN.
+template <class Q, class Out>
+inline void to_euler(const Q& q, const euler_order& order, const Out& out) noexcept {
+  using S = typename detail::value_t<Out>::value_type;
+  static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, euler<S>>, "to_euler: quaternion view in, Euler view out");
+  const bool done = detail::with_order(order, [&](auto index) {
+    constexpr std::size_t I = decltype(index)::value;
+    detail::map([](const quat<S>& a) { return detail::to_euler_v<I>(a); }, out, q);
+  }, std::make_index_sequence<24>{});
+  if (!done) detail::fill_nan(out);
+}
+
+}  // namespace batch
+}  // namespace orient
