@@ -14,6 +14,8 @@
 #include <orient/glm.hpp>
 #include <orient/orient.hpp>
 
+#include "bench_inputs.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <random>
@@ -21,73 +23,7 @@
 #include <vector>
 
 namespace {
-
-constexpr std::size_t count = 4096;
-
-template <class T>
-struct inputs {
-  std::vector<orient::quat<T>> q, p;
-  std::vector<orient::vec3<T>> a, b;
-  std::vector<orient::mat3<T>> m;
-  std::vector<T> t;
-  std::vector<orient::euler<T>> e;  // a0, a2 uniform in [-pi, pi], a1 in [-pi/2, pi/2]
-};
-
-template <class T>
-inputs<T> make_inputs() {
-  std::mt19937_64 engine(20261213);
-  std::normal_distribution<double> normal;
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  auto unit_quat = [&] {
-    return orient::normalize(orient::quat<T>{T(normal(engine)), T(normal(engine)), T(normal(engine)), T(normal(engine))});
-  };
-  auto unit_vec = [&] { return orient::normalize(orient::vec3<T>{T(normal(engine)), T(normal(engine)), T(normal(engine))}); };
-  inputs<T> in;
-  for (std::size_t i = 0; i < count; ++i) {
-    in.q.push_back(unit_quat());
-    in.p.push_back(unit_quat());
-    in.a.push_back(unit_vec());
-    in.b.push_back(unit_vec());
-    in.m.push_back(orient::to_mat3(in.q.back()));
-    in.t.push_back(T(uniform(engine)));
-    const double pi = 3.14159265358979323846;
-    in.e.push_back({T(pi * (2 * uniform(engine) - 1)), T(0.5 * pi * (2 * uniform(engine) - 1)), T(pi * (2 * uniform(engine) - 1))});
-  }
-  return in;
-}
-
-template <class T>
-const inputs<T>& shared_inputs() {
-  static const inputs<T> in = make_inputs<T>();
-  return in;
-}
-
-template <class To, class From, class Convert>
-std::vector<To> convert_all(const std::vector<From>& from, Convert convert) {
-  std::vector<To> to;
-  to.reserve(from.size());
-  for (const From& x : from) to.push_back(convert(x));
-  return to;
-}
-
-/// Times `kernel(i)` over i in [0, count) and reports elements per second.
-template <class Kernel, class Out>
-void run(benchmark::State& state, std::vector<Out>& out, Kernel kernel) {
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < count; ++i) out[i] = kernel(i);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(count));
-}
-
-template <class T>
-const char* type_name() { return sizeof(T) == 4 ? "f32" : "f64"; }
-
-template <class F>
-void add(const std::string& op, const char* type, const char* lib, F f) {
-  benchmark::RegisterBenchmark((op + "/" + type + "/" + lib).c_str(), f);
-}
+using namespace bench_support;
 
 template <class T>
 void register_all() {

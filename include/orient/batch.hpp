@@ -90,8 +90,12 @@
 
 #if defined(__GNUC__) || defined(__clang__)
 #  define ORIENT_BATCH_INLINE inline __attribute__((always_inline))
+/// On the element lambdas: clang 14 otherwise keeps the larger ones (slerp, to_quat) out of line,
+/// and a loop with a call does not vectorise.
+#  define ORIENT_BATCH_LAMBDA __attribute__((always_inline))
 #else
 #  define ORIENT_BATCH_INLINE inline
+#  define ORIENT_BATCH_LAMBDA
 #endif
 
 namespace orient {
@@ -247,7 +251,9 @@ template <class S>
 ORIENT_BATCH_INLINE void assign(euler<S>& d, const euler<S>& e) noexcept { d.a0 = e.a0; d.a1 = e.a1; d.a2 = e.a2; }
 template <class S>
 ORIENT_BATCH_INLINE void assign(mat3<S>& d, const mat3<S>& m) noexcept {
-  for (std::size_t k = 0; k < 9; ++k) d.data_[k] = m.data_[k];
+  d.data_[0] = m.data_[0]; d.data_[1] = m.data_[1]; d.data_[2] = m.data_[2];
+  d.data_[3] = m.data_[3]; d.data_[4] = m.data_[4]; d.data_[5] = m.data_[5];
+  d.data_[6] = m.data_[6]; d.data_[7] = m.data_[7]; d.data_[8] = m.data_[8];
 }
 template <class S>
 ORIENT_BATCH_INLINE S copy_of(const S& s) noexcept { return s; }
@@ -289,10 +295,20 @@ constexpr std::size_t common_size(const Out& out, const In&... in) noexcept {
 
 /// The loop itself: out[i] = f(in[i]...), every element read before it is written.
 template <class F, class Out, class... In>
-ORIENT_BATCH_INLINE void map(F f, const Out& out, const In&... in) noexcept {
+inline void map(F f, const Out& out, const In&... in) noexcept {
   const std::size_t n = common_size(out, in...);
   ORIENT_BATCH_LOOP
   for (std::size_t i = 0; i < n; ++i) access<Out>::store(out, i, f(access<In>::load(in, i)...));
+}
+
+/// map as a function of its own, for the Euler dispatch: with 24 loops inlined into one function
+/// GCC 12 left some of them scalar (float from_euler); one loop per function vectorises each.
+template <class F, class Out, class... In>
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+void map_outlined(F f, const Out& out, const In&... in) noexcept {
+  map(f, out, in...);
 }
 
 // ---- overlap check (validate) ---------------------------------------------------------------------
@@ -331,6 +347,16 @@ ORIENT_BATCH_INLINE T from_bits(typename bits_of<T>::type b) noexcept {
   return v;
 }
 
+/// Branch-free select c ? a : b by bit masks (kernels.hpp's pick, for float and double). Plain
+/// ternaries here let GCC thread the conditions into the caller's (atan2 of a square root
+/// became control flow that blocked vectorisation); masks stay data flow.
+template <class T>
+ORIENT_BATCH_INLINE T sel(bool c, T a, T b) noexcept {
+  using U = typename bits_of<T>::type;
+  const U m = static_cast<U>(U(0) - static_cast<U>(c));
+  return from_bits<T>(static_cast<U>((to_bits(a) & m) | (to_bits(b) & static_cast<U>(~m))));
+}
+
 /// Constants of the Newton reciprocal square root for T:
 ///   guess   y0 = bits^-1(magic - bits(x) / 2), relative error < 3.5 % for every normal x (the
 ///           exponent is halved and negated, the linear interpolation of the significand is off
@@ -358,7 +384,7 @@ template <class T>
 ORIENT_BATCH_INLINE T rsqrt_scaled(T x, T& xs, bool& tiny) noexcept {
   using C = rsqrt_constants<T>;
   tiny = x < C::tiny;
-  xs = tiny ? x * C::up : x;
+  xs = sel(tiny, x * C::up, x);
   T y = from_bits<T>(static_cast<typename bits_of<T>::type>(C::magic - (to_bits(xs) >> 1)));
   const T h = T(0.5) * xs;
   for (int k = 0; k < C::steps; ++k) y = y * (T(1.5) - h * y * y);
@@ -382,9 +408,9 @@ ORIENT_BATCH_INLINE T rsqrt(T x) noexcept {
   T xs;
   bool tiny;
   const T ys = rsqrt_scaled(x, xs, tiny);
-  const T y = tiny ? ys * rsqrt_constants<T>::back : ys;
-  const T r = x == T(0) ? inf : (x == inf ? T(0) : y);
-  return x < T(0) ? std::numeric_limits<T>::quiet_NaN() : r;
+  const T y = sel(tiny, ys * rsqrt_constants<T>::back, ys);
+  const T r = sel(x == T(0), inf, sel(x == inf, T(0), y));
+  return sel(x < T(0), std::numeric_limits<T>::quiet_NaN(), r);
 }
 
 /// sqrt(x) = x / sqrt(x), with one Newton correction s + (x - s^2) y/2 of s = x y, done on the
@@ -398,9 +424,9 @@ ORIENT_BATCH_INLINE T sqrt(T x) noexcept {
   const T y = rsqrt_scaled(x, xs, tiny);  // finite for x = 0, so 0 * y = 0 below
   const T s0 = xs * y;
   const T s1 = s0 + (xs - s0 * s0) * (T(0.5) * y);
-  const T s = tiny ? s1 * (T(1) / rsqrt_constants<T>::back) : s1;  // exact power-of-two scaling
-  const T r = x == inf ? inf : (x == T(0) ? x : s);
-  return x < T(0) ? std::numeric_limits<T>::quiet_NaN() : r;
+  const T s = sel(tiny, s1 * (T(1) / rsqrt_constants<T>::back), s1);  // exact power-of-two scaling
+  const T r = sel(x == inf, inf, sel(x == T(0), x, s));
+  return sel(x < T(0), std::numeric_limits<T>::quiet_NaN(), r);
 }
 
 /// The working type of the Euler extraction (as the scalar to_euler: float is computed in double).
@@ -416,11 +442,11 @@ ORIENT_BATCH_INLINE quat<T> same_hemisphere_v(const quat<T>& a, const quat<T>& b
   const T d = dot(a, b);
   // Flat selects (a nested ternary chain is control flow GCC does not always if-convert).
   T lead = b.z;
-  lead = b.y != T(0) ? b.y : lead;
-  lead = b.x != T(0) ? b.x : lead;
-  lead = b.w != T(0) ? b.w : lead;
-  const T key = ((d < T(0)) | (d > T(0))) ? d : lead;
-  const T s = key < T(0) ? T(-1) : T(1);
+  lead = sel(b.y != T(0), b.y, lead);
+  lead = sel(b.x != T(0), b.x, lead);
+  lead = sel(b.w != T(0), b.w, lead);
+  const T key = sel((d < T(0)) | (d > T(0)), d, lead);
+  const T s = sel(key < T(0), T(-1), T(1));
   return s * b;
 }
 
@@ -475,7 +501,7 @@ ORIENT_BATCH_INLINE quat<T> slerp_v(const quat<T>& a, const quat<T>& b, T t) noe
   const quat<T> r = s0 * a + s1 * bb;
   // Bitwise & of the comparisons: && would be control flow that GCC does not if-convert here.
   const bool equal = (a.w == bb.w) & (a.x == bb.x) & (a.y == bb.y) & (a.z == bb.z);
-  return {equal ? a.w : r.w, equal ? a.x : r.x, equal ? a.y : r.y, equal ? a.z : r.z};
+  return {sel(equal, a.w, r.w), sel(equal, a.x, r.x), sel(equal, a.y, r.y), sel(equal, a.z, r.z)};
 }
 
 /// from_euler for the convention euler_orders[I] (axes known at compile time).
@@ -526,31 +552,31 @@ ORIENT_BATCH_INLINE euler<T> to_euler_v(const quat<T>& qt) noexcept {
   const W rab = sqrt(A * A + B * B), rcd = sqrt(C * C + D * D);
   const bool valid = rab + rcd > W(0);
   const bool near_zero = rcd <= rab;
-  const W small = near_zero ? rcd : rab, large = near_zero ? rab : rcd;
+  const W small = sel(near_zero, rcd, rab), large = sel(near_zero, rab, rcd);
   constexpr W half_tol = static_cast<W>(orient::detail::default_lock_tolerance<T>) / W(2);
   const bool lock = small <= large * half_tol;
   constexpr W half_pi = pi_v<W> / W(2);
-  const W lock_a1 = tait_bryan ? (near_zero ? -half_pi : half_pi) : (near_zero ? W(0) : pi_v<W>);
+  const W lock_a1 = tait_bryan ? sel(near_zero, -half_pi, half_pi) : sel(near_zero, W(0), pi_v<W>);
   const W free_a1 = tait_bryan ? W(2) * euler_atan2<T>(rcd - rab, rcd + rab) : W(2) * euler_atan2<T>(rcd, rab);
-  const W a1 = lock ? lock_a1 : free_a1;
+  const W a1 = sel(lock, lock_a1, free_a1);
   // At lock: 2p = arg((A + iB)^2) near b = 0, 2m = arg((C + iD)^2) near b = pi.
-  const W ly = near_zero ? W(2) * A * B : W(2) * C * D;
-  const W lx = near_zero ? (A - B) * (A + B) : (C - D) * (C + D);
+  const W ly = sel(near_zero, W(2) * A * B, W(2) * C * D);
+  const W lx = sel(near_zero, (A - B) * (A + B), (C - D) * (C + D));
   const W y0 = B * C - A * D, x0 = A * C + B * D, y2 = B * C + A * D, x2 = A * C - B * D;
   W e0, e2;
   if constexpr (!in) {
     // Extrinsic: E2 = 0 and E0 = 2p (near 0) or -2m (near pi) at lock.
-    const W t0 = euler_atan2<T>(lock ? ly : y0, lock ? lx : x0);
-    e0 = (lock & !near_zero) ? -t0 : t0;
-    e2 = lock ? W(0) : sign * euler_atan2<T>(y2, x2);
+    const W t0 = euler_atan2<T>(sel(lock, ly, y0), sel(lock, lx, x0));
+    e0 = sel(lock & !near_zero, -t0, t0);
+    e2 = sel(lock, W(0), sign * euler_atan2<T>(y2, x2));
   } else {
     // Intrinsic: E0 = 0 and E2 = sign 2p (near 0) or sign 2m (near pi) at lock.
-    e0 = lock ? W(0) : euler_atan2<T>(y0, x0);
-    e2 = sign * euler_atan2<T>(lock ? ly : y2, lock ? lx : x2);
+    e0 = sel(lock, W(0), euler_atan2<T>(y0, x0));
+    e2 = sign * euler_atan2<T>(sel(lock, ly, y2), sel(lock, lx, x2));
   }
   constexpr W nan = std::numeric_limits<W>::quiet_NaN();
   const W u0 = in ? e2 : e0, u2 = in ? e0 : e2;
-  return {static_cast<T>(valid ? u0 : nan), static_cast<T>(valid ? a1 : nan), static_cast<T>(valid ? u2 : nan)};
+  return {static_cast<T>(sel(valid, u0, nan)), static_cast<T>(sel(valid, a1, nan)), static_cast<T>(sel(valid, u2, nan))};
 }
 
 /// Calls f(std::integral_constant<std::size_t, order.index()>) once: the convention becomes a
@@ -605,7 +631,7 @@ template <class A, class B, class Out>
 inline void multiply(const A& a, const B& b, const Out& out) noexcept {
   using Q = detail::value_t<Out>;
   static_assert(detail::holds_v<A, Q> && detail::holds_v<B, Q>, "multiply: quaternion views of one scalar type");
-  detail::map([](const Q& p, const Q& q) { return p * q; }, out, a, b);
+  detail::map([](const Q& p, const Q& q) ORIENT_BATCH_LAMBDA { return p * q; }, out, a, b);
 }
 
 /// out[i] = rotate(q, v[i]) for one quaternion q (non-zero, not necessarily unit): q's rotation
@@ -616,7 +642,7 @@ inline void rotate(const quat<S>& q, const V& v, const Out& out) noexcept {
   const mat3<S> m = to_mat3(q);
   const S m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2), m20 = m(2, 0), m21 = m(2, 1), m22 = m(2, 2);
   detail::map(
-      [=](const vec3<S>& a) {
+      [=](const vec3<S>& a) ORIENT_BATCH_LAMBDA {
         return vec3<S>{m00 * a.x + m01 * a.y + m02 * a.z, m10 * a.x + m11 * a.y + m12 * a.z, m20 * a.x + m21 * a.y + m22 * a.z};
       },
       out, v);
@@ -630,7 +656,7 @@ inline void rotate(const Q& q, const V& v, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<V, vec3<S>> && detail::holds_v<Out, vec3<S>>,
                 "rotate: a quaternion view and vector views of one scalar type");
-  detail::map([](const quat<S>& p, const vec3<S>& a) { return orient::rotate(p, a); }, out, q, v);
+  detail::map([](const quat<S>& p, const vec3<S>& a) ORIENT_BATCH_LAMBDA { return orient::rotate(p, a); }, out, q, v);
 }
 
 /// out[i] = to_mat3(q[i]) (rotation_matrix.hpp: homogeneous diagonal, 1/|q|^2 applied once), to a
@@ -639,7 +665,7 @@ template <class Q, class Out>
 inline void to_mat3(const Q& q, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, mat3<S>>, "to_mat3: quaternion view in, matrix view out");
-  detail::map([](const quat<S>& p) { return orient::to_mat3(p); }, out, q);
+  detail::map([](const quat<S>& p) ORIENT_BATCH_LAMBDA { return orient::to_mat3(p); }, out, q);
 }
 
 /// out[i] = to_quat(m[i]) for rotation matrices: the scalar to_quat's method (Sarabandi-Thomas
@@ -650,7 +676,7 @@ template <class M, class Out>
 inline void to_quat(const M& m, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<M, mat3<S>> && detail::holds_v<Out, quat<S>>, "to_quat: matrix view in, quaternion view out");
-  detail::map([](const mat3<S>& a) { return detail::to_quat_v(a); }, out, m);
+  detail::map([](const mat3<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_quat_v(a); }, out, m);
 }
 
 /// out[i] = q[i] / |q[i]| by a Newton reciprocal square root (detail::rsqrt, <= 1.5 ulp); a zero
@@ -659,7 +685,7 @@ template <class Q, class Out>
 inline void normalize(const Q& q, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, quat<S>>, "normalize: quaternion views");
-  detail::map([](const quat<S>& p) { return detail::normalize_v(p); }, out, q);
+  detail::map([](const quat<S>& p) ORIENT_BATCH_LAMBDA { return detail::normalize_v(p); }, out, q);
 }
 
 /// out[i] = nlerp(a[i], b[i], t[i]) (shortest arc, slerp.hpp), t a span<const T>.
@@ -668,7 +694,7 @@ inline void nlerp(const A& a, const B& b, const Tv& t, const Out& out) noexcept 
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
                 "nlerp: quaternion views and a span of parameters of one scalar type");
-  detail::map([](const quat<S>& p, const quat<S>& q, S u) { return detail::nlerp_v(p, q, u); }, out, a, b, t);
+  detail::map([](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::nlerp_v(p, q, u); }, out, a, b, t);
 }
 
 /// out[i] = slerp(a[i], b[i], t[i]) (shortest arc; A = 2 atan2(|a - b'|, |a + b'|), sinc
@@ -679,7 +705,7 @@ inline void slerp(const A& a, const B& b, const Tv& t, const Out& out) noexcept 
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
                 "slerp: quaternion views and a span of parameters of one scalar type");
-  detail::map([](const quat<S>& p, const quat<S>& q, S u) { return detail::slerp_v(p, q, u); }, out, a, b, t);
+  detail::map([](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::slerp_v(p, q, u); }, out, a, b, t);
 }
 
 /// out[i] = from_euler(e[i], order) (euler.hpp: product of the three elementary half-angle
@@ -691,7 +717,7 @@ inline void from_euler(const E& e, const euler_order& order, const Out& out) noe
   static_assert(detail::holds_v<E, euler<S>> && detail::holds_v<Out, quat<S>>, "from_euler: Euler view in, quaternion view out");
   const bool done = detail::with_order(order, [&](auto index) {
     constexpr std::size_t I = decltype(index)::value;
-    detail::map([](const euler<S>& a) { return detail::from_euler_v<I>(a); }, out, e);
+    detail::map_outlined([](const euler<S>& a) ORIENT_BATCH_LAMBDA { return detail::from_euler_v<I>(a); }, out, e);
   }, std::make_index_sequence<24>{});
   if (!done) detail::fill_nan(out);
 }
@@ -706,7 +732,7 @@ inline void to_euler(const Q& q, const euler_order& order, const Out& out) noexc
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, euler<S>>, "to_euler: quaternion view in, Euler view out");
   const bool done = detail::with_order(order, [&](auto index) {
     constexpr std::size_t I = decltype(index)::value;
-    detail::map([](const quat<S>& a) { return detail::to_euler_v<I>(a); }, out, q);
+    detail::map_outlined([](const quat<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_euler_v<I>(a); }, out, q);
   }, std::make_index_sequence<24>{});
   if (!done) detail::fill_nan(out);
 }
