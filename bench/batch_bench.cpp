@@ -32,40 +32,40 @@ namespace {
 using namespace bench_support;
 namespace batch = orient::batch;
 
-/// The shared inputs as structure-of-arrays.
+/// The shared inputs as structure-of-arrays. All arrays live in one pool, each starting 4 cache
+/// lines further into the 4 KiB page than the previous one: 4096-element arrays
+/// allocated one by one start at the same offset within a page, and a loop over a dozen of them
+/// then fights over the same L1 sets (measured: quat_mul f64 1.6 ns instead of 0.9).
 template <class T>
 struct soa_inputs {
-  std::vector<T> qw, qx, qy, qz, pw, px, py, pz, ax, ay, az, e0, e1, e2, t;
-  std::vector<T> m[9];
-  // outputs
-  std::vector<T> ow, ox, oy, oz, vx, vy, vz, o0, o1, o2;
-  std::vector<T> om[9];
+  static constexpr std::size_t arrays = 15 + 9 + 10 + 9;
+  static constexpr std::size_t stride = count + 256 / sizeof(T);  // 4 cache lines further each
+  std::vector<T> pool = std::vector<T>(arrays * stride);
+  T* arr(std::size_t k) { return pool.data() + k * stride; }
+  const T* arr(std::size_t k) const { return pool.data() + k * stride; }
+  // 0-3 q, 4-7 p, 8-10 a, 11-13 e, 14 t, 15-23 m, 24-27 out q, 28-30 out v, 31-33 out e, 34-42 out m
   soa_inputs() {
     const inputs<T>& in = shared_inputs<T>();
     for (std::size_t i = 0; i < count; ++i) {
-      qw.push_back(in.q[i].w); qx.push_back(in.q[i].x); qy.push_back(in.q[i].y); qz.push_back(in.q[i].z);
-      pw.push_back(in.p[i].w); px.push_back(in.p[i].x); py.push_back(in.p[i].y); pz.push_back(in.p[i].z);
-      ax.push_back(in.a[i].x); ay.push_back(in.a[i].y); az.push_back(in.a[i].z);
-      e0.push_back(in.e[i].a0); e1.push_back(in.e[i].a1); e2.push_back(in.e[i].a2);
-      t.push_back(in.t[i]);
-      for (std::size_t k = 0; k < 9; ++k) m[k].push_back(in.m[i].data()[k]);
+      const T v[15] = {in.q[i].w, in.q[i].x, in.q[i].y, in.q[i].z, in.p[i].w, in.p[i].x, in.p[i].y, in.p[i].z,
+                       in.a[i].x, in.a[i].y, in.a[i].z, in.e[i].a0, in.e[i].a1, in.e[i].a2, in.t[i]};
+      for (std::size_t k = 0; k < 15; ++k) arr(k)[i] = v[k];
+      for (std::size_t k = 0; k < 9; ++k) arr(15 + k)[i] = in.m[i].data()[k];
     }
-    for (auto* v : {&ow, &ox, &oy, &oz, &vx, &vy, &vz, &o0, &o1, &o2}) v->resize(count);
-    for (auto& v : om) v.resize(count);
   }
-  batch::quat_view<const T> q() const { return {qw.data(), qx.data(), qy.data(), qz.data(), count}; }
-  batch::quat_view<const T> p() const { return {pw.data(), px.data(), py.data(), pz.data(), count}; }
-  batch::vec3_view<const T> a() const { return {ax.data(), ay.data(), az.data(), count}; }
-  batch::euler_view<const T> e() const { return {e0.data(), e1.data(), e2.data(), count}; }
-  batch::span<const T> ts() const { return {t.data(), count}; }
+  batch::quat_view<const T> q() const { return {arr(0), arr(1), arr(2), arr(3), count}; }
+  batch::quat_view<const T> p() const { return {arr(4), arr(5), arr(6), arr(7), count}; }
+  batch::vec3_view<const T> a() const { return {arr(8), arr(9), arr(10), count}; }
+  batch::euler_view<const T> e() const { return {arr(11), arr(12), arr(13), count}; }
+  batch::span<const T> ts() const { return {arr(14), count}; }
   batch::mat3_view<const T> mats() const {
-    return {{m[0].data(), m[1].data(), m[2].data(), m[3].data(), m[4].data(), m[5].data(), m[6].data(), m[7].data(), m[8].data()}, count};
+    return {{arr(15), arr(16), arr(17), arr(18), arr(19), arr(20), arr(21), arr(22), arr(23)}, count};
   }
-  batch::quat_view<T> out_q() { return {ow.data(), ox.data(), oy.data(), oz.data(), count}; }
-  batch::vec3_view<T> out_v() { return {vx.data(), vy.data(), vz.data(), count}; }
-  batch::euler_view<T> out_e() { return {o0.data(), o1.data(), o2.data(), count}; }
+  batch::quat_view<T> out_q() { return {arr(24), arr(25), arr(26), arr(27), count}; }
+  batch::vec3_view<T> out_v() { return {arr(28), arr(29), arr(30), count}; }
+  batch::euler_view<T> out_e() { return {arr(31), arr(32), arr(33), count}; }
   batch::mat3_view<T> out_m() {
-    return {{om[0].data(), om[1].data(), om[2].data(), om[3].data(), om[4].data(), om[5].data(), om[6].data(), om[7].data(), om[8].data()}, count};
+    return {{arr(34), arr(35), arr(36), arr(37), arr(38), arr(39), arr(40), arr(41), arr(42)}, count};
   }
 };
 

@@ -487,15 +487,20 @@ ORIENT_BATCH_INLINE quat<T> nlerp_v(const quat<T>& a, const quat<T>& b, T t) noe
   return normalize_v((T(1) - t) * a + t * bb);
 }
 
-/// orient::slerp with kernels::sinc_bounded for all three sinc (the scalar takes the checked sinc
-/// for (1-t) A and t A; they agree for |t A| <= sincos_domain).
+/// orient::slerp's formula with kernels::sinc_bounded for sinc((1-t) A) and sinc(t A) (the scalar
+/// takes the checked sinc; they agree for |t A| <= sincos_domain) and sinc(A) from the norms.
 template <class T>
 ORIENT_BATCH_INLINE quat<T> slerp_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
   const quat<T> bb = same_hemisphere_v(a, b);
   const quat<T> d = a - bb, s = a + bb;
-  const T angle = T(2) * kernels::atan2(sqrt(dot(d, d)), sqrt(dot(s, s)));
+  const T nd = sqrt(dot(d, d)), ns = sqrt(dot(s, s));
+  const T angle = T(2) * kernels::atan2(nd, ns);
   const T u = T(1) - t;
-  const T sa = kernels::sinc_bounded(angle);
+  // sinc(A) without a third kernel call: A/2 = atan2(nd, ns), so sin A = 2 sin(A/2) cos(A/2)
+  // = 2 nd ns / (nd^2 + ns^2) exactly in real arithmetic (a few roundings, all relative: no
+  // cancellation at any A); sinc(0) = 1 where nd = 0. Saves a third of the transcendental work.
+  const T sin_a = (T(2) * nd) * ns / (nd * nd + ns * ns);
+  const T sa = sel(angle == T(0), T(1), sin_a / angle);
   const T s0 = u * (kernels::sinc_bounded(u * angle) / sa);
   const T s1 = t * (kernels::sinc_bounded(t * angle) / sa);
   const quat<T> r = s0 * a + s1 * bb;

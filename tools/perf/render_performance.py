@@ -107,6 +107,123 @@ plot '{dat}' using 2:xtic(1) title 'orient', '' using 3 title 'GLM', '' using 4 
     return True
 
 
+# ---- batch (structure-of-arrays) section: tools/perf owner of this block is the batch layer -------
+
+# Flops per element of orient's batch loops (adds + muls; an FMA counts 2, a division or compare 1,
+# selects and integer bit operations 0), counted by hand from include/orient/batch.hpp and
+# kernels.hpp -- estimates to +-15 %. Per op: (float flops, double flops) for f32 (the float ops
+# evaluate sin/cos/atan2 in double, at half the lanes), and the double flops for f64. Breakdown:
+#   quat_mul        16 mul + 12 add
+#   rotate          |q|^2 7, 2/|q|^2 1, two cross products 18, scalings 6, sums 6
+#   rotate_one      R v: 9 mul + 6 add (the matrix is made once per batch)
+#   quat_to_mat3    4 squares, |q|^2 3, 1/|q|^2 1, 6 products, diagonal 10, off-diagonal 12
+#   mat3_to_quat    sums 14; per component 1 + d, N/(3 - d) 7, 0.5 sqrt; sqrt = Newton rsqrt
+#                   (3 steps float / 4 double, 4 flops each) + correction 6 + scalings 3
+#   normalize       |q|^2 7, rsqrt 15 / 19, 4 products
+#   nlerp           dot 7, sign 4, lerp 13, normalize 26 / 30
+#   slerp           hemisphere 11, a -+ b' 8, two norms 14 + 2 sqrt, atan2 (28 in double for
+#                   float, ~60 for double), three sinc (~40 / ~72), coefficients 6, sum 12
+#   euler_to_quat   3 sincos (29 in double for float, ~57 for double) + 2 sparse products 24 + 3
+#   quat_to_euler   in double for both: Hopf coordinates 10, two sqrt 50, lock test 2,
+#                   atan2 arguments 25, three atan2 (28 each for float, ~60 for double)
+BATCH_FLOPS = {
+    "batch_quat_mul": ((28, 0), 28),
+    "batch_rotate": ((38, 0), 38),
+    "batch_rotate_one": ((15, 0), 15),
+    "batch_quat_to_mat3": ((37, 0), 37),
+    "batch_mat3_to_quat": ((138, 0), 154),
+    "batch_normalize": ((26, 0), 30),
+    "batch_nlerp": ((50, 0), 54),
+    "batch_slerp": ((95, 148), 379),
+    "batch_euler_to_quat_xyz": ((27, 87), 198),
+    "batch_quat_to_euler_xyz": ((0, 172), 268),
+}
+# Elements of T read + written per element (the memory traffic of the SoA loop).
+BATCH_SCALARS_MOVED = {
+    "batch_quat_mul": 12, "batch_rotate": 10, "batch_rotate_one": 6, "batch_quat_to_mat3": 13,
+    "batch_mat3_to_quat": 13, "batch_normalize": 8, "batch_nlerp": 13, "batch_slerp": 13,
+    "batch_euler_to_quat_xyz": 7, "batch_quat_to_euler_xyz": 7,
+}
+# Ops the issue calls arithmetic (target: within 2x of max(arithmetic limit, memory floor)); the
+# others (slerp, Euler) have the target "5x faster per element than GLM's scalar loop".
+BATCH_ARITHMETIC = ("batch_quat_mul", "batch_rotate", "batch_rotate_one", "batch_quat_to_mat3",
+                    "batch_mat3_to_quat", "batch_normalize", "batch_nlerp")
+
+
+def cpu_ghz():
+    """The nominal clock from /proc/cpuinfo ("cpu MHz"), in GHz; None when unknown."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("cpu MHz"):
+                    return float(line.split(":", 1)[1]) / 1000.0
+    except (OSError, ValueError):
+        pass
+    return None
+
+
+def batch_section(results_by_flags):
+    """Markdown lines for the batch ops: ns/element, AVX2 arithmetic limit (2 FMA ports x 8 float
+    or 4 double lanes x 2 flops per cycle = 32 / 16 flops per cycle), memory floor (bytes moved /
+    bandwidth of batch_copy), fraction of the higher of the two, and speed-up over GLM's scalar loop."""
+    ghz = cpu_ghz()
+    lines = ["## Batch (structure-of-arrays) ops", "",
+             "`orient::batch` (include/orient/batch.hpp) on arrays of 4096, ns per element. *limit* is the",
+             "AVX2 arithmetic limit of orient's loop, flops per element / (32 float or 16 double flops per",
+             f"cycle) at the nominal {ghz:.3f} GHz (/proc/cpuinfo); the flop counts are estimates, see" if ghz else
+             "cycle) (clock unknown: limits omitted); the flop counts are estimates, see",
+             "`BATCH_FLOPS` in tools/perf/render_performance.py. *floor* is the memory floor: scalars",
+             "read and written per element / the bandwidth of `batch_copy` (8 arrays copied in the same",
+             "cache level). *of bound* = max(limit, floor) / measured (1 = at the bound; the issue's",
+             "target for the arithmetic ops is >= 0.5 at -O3 -march=native). *vs GLM* = GLM's scalar loop",
+             "/ orient's batch (the target for slerp and Euler is >= 5). AVX-512 machines can beat the",
+             "AVX2 limit (of bound > 1).", ""]
+    for flags, results in results_by_flags.items():
+        ops = []
+        for (op, ty, _lib) in results:
+            if op in BATCH_FLOPS and (op, ty) not in ops:
+                ops.append((op, ty))
+        if not ops:
+            continue
+        lines += [f"### {flags}", "",
+                  "| op | type | orient | orient_aos | orient scalar | GLM | Eigen | limit | floor | of bound | vs GLM |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for op, ty in ops:
+            def cell(lib):
+                v = results.get((op, ty, lib))
+                return f"{v:.2f}" if v is not None else "-"
+            ours = results.get((op, ty, "orient"))
+            limit = None
+            if ghz:
+                (ff, fd), d = BATCH_FLOPS[op]
+                cycles = ff / 32.0 + fd / 16.0 if ty == "f32" else d / 16.0
+                limit = cycles / ghz
+            floor = None
+            copy = results.get(("batch_copy", ty, "memory"))
+            if copy:
+                size = 4 if ty == "f32" else 8
+                bandwidth = 16 * size / copy  # bytes per ns
+                floor = BATCH_SCALARS_MOVED[op] * size / bandwidth
+            bound = max(x for x in (limit, floor) if x is not None) if (limit or floor) else None
+            frac = f"{bound / ours:.2f}" if bound and ours else "-"
+            if op in BATCH_ARITHMETIC and bound and ours:
+                frac = f"**{frac}**"
+            glm_ns = results.get((op, ty, "glm"))
+            speedup = f"{glm_ns / ours:.1f}x" if glm_ns and ours else "-"
+            if op not in BATCH_ARITHMETIC and glm_ns and ours:
+                speedup = f"**{speedup}**"
+            lines.append(f"| {op[len('batch_'):]} | {ty} | {cell('orient')} | {cell('orient_aos')} | {cell('orient_scalar')} | "
+                         f"{cell('glm')} | {cell('eigen')} | {f'{limit:.2f}' if limit else '-'} | "
+                         f"{f'{floor:.2f}' if floor else '-'} | {frac} | {speedup} |")
+        lines.append("")
+    return lines
+
+
+def without_batch(results):
+    """The scalar-op results only (the batch ops have their own section)."""
+    return {k: v for k, v in results.items() if not k[0].startswith("batch_")}
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("build_dir")
@@ -122,7 +239,7 @@ def main():
             sys.exit(f"missing {path}: build the targets orient_bench and orient_bench_native first")
         context, results_by_flags[flags] = run(path, args.min_time, args.repetitions)
     png = os.path.join(ROOT, "docs", "performance.png")
-    have_chart = chart(results_by_flags, png)
+    have_chart = chart({f: without_batch(r) for f, r in results_by_flags.items()}, png)
     now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     lines = [
         "# orient performance",
@@ -143,7 +260,8 @@ def main():
     if have_chart:
         lines += ["![ns per operation](performance.png)", ""]
     for flags, results in results_by_flags.items():
-        lines += [f"## {flags}", "", table(results), ""]
+        lines += [f"## {flags}", "", table(without_batch(results)), ""]
+    lines += batch_section(results_by_flags)
     with open(os.path.join(ROOT, "docs", "performance.md"), "w") as f:
         f.write("\n".join(lines))
     print("wrote docs/performance.md" + (" and docs/performance.png" if have_chart else ""))
