@@ -33,9 +33,8 @@
 // Preconditions, and how they are handled:
 //   - Sizes: every view of one call must have the same size. Checked by ORIENT_ASSERT (debug
 //     builds); in every build the loop runs over the smallest size, so a mismatch never reads or
-//     writes out of bounds. validate(out, inputs...) reports size_mismatch / overlap for untrusted
-//     views in release builds too (the ops themselves then return without doing anything only if
-//     you test its result: they are unchecked).
+//     writes out of bounds. For untrusted views call validate(out, inputs...) first: it returns
+//     view_error::size_mismatch / overlap / ok in every build (the ops themselves are unchecked).
 //   - Aliasing: an output array may be exactly an input array (same pointer; in-place, e.g.
 //     normalize(q, q), or to_euler writing a0..a2 over q's x, y, z), because every element is read
 //     completely before it is written; any other overlap of an output with an input, or of two
@@ -51,15 +50,23 @@
 // random and adversarial batches): multiply, to_mat3, rotate (per quaternion) use the scalar
 // formulas -- they differ from the scalar API only by FMA contraction (<= 2 eps per component).
 // normalize / nlerp use a Newton reciprocal square root (<= 2 eps from the scalar result);
-// to_quat, slerp, to_euler, from_euler use orient's kernels instead of libm (<= 4 eps, stated per
-// test). rotate with one quaternion applies its matrix (<= 8 eps |v| from the scalar rotate, both
+// to_quat (2 eps), from_euler (4 eps) and slerp (5 eps) use orient's sqrt and kernels instead of
+// libm; to_euler's angles describe rotations within 12 eps of the scalar's (near gimbal lock the
+// angles themselves are ill-conditioned, so the test compares rotations; at lock the middle angle
+// is the same exact lock value). rotate with one quaternion applies its matrix (<= 8 eps |v| from
+// the scalar rotate, both
 // being within 5 eps of the exact rotation).
 //
-// Vectorisation (checked with g++ 12 -O3 -march=native -fopt-info-vec and clang++ 14 -O3
-// -march=native -Rpass=loop-vectorize on tests/batch_test.cpp's and bench/batch_bench.cpp's
-// instantiations): with GCC every loop vectorises, on SoA views and on arrays of structs; with
-// clang every SoA loop vectorises, the arrays-of-structs loops stay scalar (clang 14's interleaving
-// cost model) -- use SoA views with clang. Speed: docs/performance.md, "Batch" section.
+// Vectorisation, checked per op and type with g++ 12 -O3 -march=native -fopt-info-vec and
+// clang++ 14 -O3 -march=native -Rpass=loop-vectorize: every SoA loop vectorises with both
+// compilers (GCC: 64-byte vectors on this AVX-512 machine, plus a 32-byte epilogue; all 24
+// from_euler / to_euler instances), and so do the arrays-of-structs loops (span<quat<T>> ...),
+// except to_mat3 into span<mat3<T>> with GCC (a 9-element store group; use a mat3_view). Three
+// things were needed, all written down where they are: mask selects (sel) instead of ternaries
+// in the sqrt and the slerp / Euler bodies (GCC threaded the ternaries into control flow), the
+// element lambdas forced inline (clang kept the big ones as calls), and one outlined loop per
+// Euler convention (GCC left some of 24 inlined loops scalar).
+// Speed (bench/batch_bench.cpp, ns per element, -O3 -march=native): docs/batch.md.
 #pragma once
 
 #include <cmath>
