@@ -61,7 +61,8 @@
 // clang++ 14 -O3 -march=native -Rpass=loop-vectorize: every SoA loop vectorises with both
 // compilers (GCC: 64-byte vectors on this AVX-512 machine, plus a 32-byte epilogue; all 24
 // from_euler / to_euler instances), and so do the arrays-of-structs loops (span<quat<T>> ...),
-// except to_mat3 into span<mat3<T>> with GCC (a 9-element store group; use a mat3_view). Three
+// except, with GCC, the loops over span<mat3<T>> (to_mat3 into, to_quat from: 9-element access
+// groups; use a mat3_view). Three
 // things were needed, all written down where they are: mask selects (sel) instead of ternaries
 // in the sqrt and the slerp / Euler bodies (GCC threaded the ternaries into control flow), the
 // element lambdas forced inline (clang kept the big ones as calls), and one outlined loop per
