@@ -66,7 +66,12 @@
 // things were needed, all written down where they are: mask selects (sel) instead of ternaries
 // in the sqrt and the slerp / Euler bodies (GCC threaded the ternaries into control flow), the
 // element lambdas forced inline (clang kept the big ones as calls), and one outlined loop per
-// Euler convention (GCC left some of 24 inlined loops scalar).
+// Euler convention (GCC left some of 24 inlined loops scalar). That is at -O3 -march=native on
+// an AVX-512 machine; GCC 12 at -O3 -mavx2 -mfma leaves slerp f64, to_quat and to_euler f64
+// scalar, with no -march (SSE2) also normalize / nlerp / from_euler f64, and at -O2 (very-cheap
+// cost model) most loops stay scalar -- and then the Newton sqrt and mask selects make them slower
+// than the scalar API's loop (docs/batch.md has the -O2 numbers). Correct everywhere; fast with
+// -O3 and AVX2 or better.
 // Speed (bench/batch_bench.cpp, ns per element, -O3 -march=native): docs/batch.md.
 #pragma once
 
