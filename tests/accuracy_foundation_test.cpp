@@ -14,15 +14,9 @@
 #include <string>
 
 #include "reference/accuracy.hpp"
+#include "scalar_names.hpp"
 
 namespace {
-
-template <class T>
-const char* type_name() {
-  if constexpr (std::is_same_v<T, float>) return "float";
-  else if constexpr (std::is_same_v<T, double>) return "double";
-  else return "long double";
-}
 
 // Samples per random set: a few hundred keep each test case well under a second even for long
 // double, and every adversarial value appears at least ~100 times (sets cycle through their values).
@@ -34,28 +28,17 @@ void check(const std::string& function, const std::string& metric, const std::st
            double bound) {
   char line[512];
   std::snprintf(line, sizeof line, "[accuracy] %-22s %-11s %-9s worst %8.3f eps  median %7.3f eps  (bound %.2f, n=%zu)  %s",
-                function.c_str(), type_name<T>(), metric.c_str(), s.worst(), s.median(), bound, s.count(), set.c_str());
+                function.c_str(), ft::type_name<T>(), metric.c_str(), s.worst(), s.median(), bound, s.count(), set.c_str());
   std::printf("%s\n", line);
   ::testing::Test::RecordProperty(function + " " + metric + " [" + set + "]", std::to_string(s.worst()));
   EXPECT_GT(s.count(), 0u) << function << ": empty input set " << set;
-  EXPECT_LE(s.worst(), bound) << function << " " << metric << " on " << set << " (" << type_name<T>() << ")";
+  EXPECT_LE(s.worst(), bound) << function << " " << metric << " on " << set << " (" << ft::type_name<T>() << ")";
 }
 
 template <class T>
 class AccuracyFoundation : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double, long double>;
-/// Test names say the type ("AccuracyFoundation/long_double.Rotate"); an explicit generator also
-/// keeps clang's -Wgnu-zero-variadic-macro-arguments quiet about the macro's empty variadic part.
-struct scalar_names {
-  template <class T>
-  static std::string GetName(int) {
-    std::string name = type_name<T>();
-    for (char& ch : name)
-      if (ch == ' ') ch = '_';
-    return name;
-  }
-};
-TYPED_TEST_SUITE(AccuracyFoundation, Scalars, scalar_names);
+TYPED_TEST_SUITE(AccuracyFoundation, Scalars, ft::ScalarNames);
 
 // ---- matrix -> quaternion ------------------------------------------------------------------------
 

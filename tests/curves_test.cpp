@@ -26,26 +26,15 @@
 #include "reference/mp.hpp"
 #include "reference/random.hpp"
 #include "reference/slerp_ref.hpp"
+#include "scalar_names.hpp"
 
 namespace {
 
 template <class T>
 class Curves : public ::testing::Test {};
 using Types = ::testing::Types<float, double, long double>;
-// Names the typed instances Suite/float, Suite/double, Suite/long_double (and, being a third macro
-// argument, keeps clang's -Wgnu-zero-variadic-macro-arguments quiet).
-struct type_names {
-  template <class T>
-  static std::string GetName(int) {
-    return std::is_same_v<T, float> ? "float" : (std::is_same_v<T, double> ? "double" : "long_double");
-  }
-};
-TYPED_TEST_SUITE(Curves, Types, type_names);
+TYPED_TEST_SUITE(Curves, Types, ft::ScalarNames);
 
-template <class T>
-const char* type_name() {
-  return std::is_same_v<T, float> ? "float" : (std::is_same_v<T, double> ? "double" : "long double");
-}
 template <class T>
 constexpr double eps() {
   return static_cast<double>(std::numeric_limits<T>::epsilon());
@@ -156,7 +145,7 @@ TYPED_TEST(Curves, KeysAreInterpolatedAndCurvesStayUnit) {
     }
   }
   for (const auto& [name, w] : worst)
-    std::printf("[%s %s] 2-12 keys, uniform and non-uniform times: keys %.2f eps, unit %.2f eps\n", name.c_str(), type_name<T>(), w.first,
+    std::printf("[%s %s] 2-12 keys, uniform and non-uniform times: keys %.2f eps, unit %.2f eps\n", name.c_str(), ft::type_name<T>(), w.first,
                 w.second);
 }
 
@@ -207,7 +196,7 @@ TYPED_TEST(Curves, GreatCircleIsReproducedAtConstantSpeed) {
         pos = std::max(pos, ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate(ts)), want)));
         speed = std::max(speed, to_d(std::abs(orient::norm(c.angular_velocity(ts)) / static_cast<T>(rate) - T(1))) / eps<T>());
       }
-      std::printf("[%s %s %s] great circle: position %.2f eps, relative speed %.2f eps\n", name, type_name<T>(),
+      std::printf("[%s %s %s] great circle: position %.2f eps, relative speed %.2f eps\n", name, ft::type_name<T>(),
                   uniform ? "uniform" : "non-uniform", pos, speed);
       // Position: the keys carry 1 eps of rounding each, and the curve's chain of slerps (6 for the
       // Bézier) or products of exponentials adds a few eps: 16 eps allows for keys up to 6 rad away
@@ -231,7 +220,7 @@ TYPED_TEST(Curves, AngularVelocityIsContinuousAtKeys) {
         const auto right = c.body_angular_velocity_in(i, k.times[i]);
         jump = std::max(jump, vnorm(left - right) / std::max(vnorm(left), 1e-30) / eps<T>());
       }
-      std::printf("[%s %s %s] angular velocity jump at keys: %.1f eps relative\n", name, type_name<T>(),
+      std::printf("[%s %s %s] angular velocity jump at keys: %.1f eps relative\n", name, ft::type_name<T>(),
                   uniform ? "uniform" : "non-uniform", jump);
       // Exactly continuous in real arithmetic; the two one-sided values go through different chains of
       // products, logarithms and Jacobians (~100 eps each for rotations up to 1.2 rad between keys).
@@ -258,7 +247,7 @@ TYPED_TEST(Curves, AngularVelocityMatchesFiniteDifferences) {
           const auto fd = fd_body_rate(c, i, t, h);
           worst = std::max(worst, vnorm(w - fd) / std::max(vnorm(w), 1e-3));
         }
-      std::printf("[%s %s %s] angular velocity vs finite differences: %.2g relative\n", name, type_name<T>(),
+      std::printf("[%s %s %s] angular velocity vs finite differences: %.2g relative\n", name, ft::type_name<T>(),
                   uniform ? "uniform" : "non-uniform", worst);
       EXPECT_LE(worst, tol) << name;
     });
@@ -329,7 +318,7 @@ TYPED_TEST(Curves, BsplineAngularAccelerationIsContinuousAndMatchesFiniteDiffere
     const double end1 = vnorm(c.angular_acceleration(k.times.back())) / scale / eps<T>();
     std::printf("[cumulative_bspline %s %s] acceleration jump at keys %.1f eps, vs finite differences %.2g, ends %.1f %.1f eps "
                 "(relative to max |alpha|), %d Newton iterations\n",
-                type_name<T>(), uniform ? "uniform" : "non-uniform", jump, fd, end0, end1, c.iterations());
+                ft::type_name<T>(), uniform ? "uniform" : "non-uniform", jump, fd, end0, end1, c.iterations());
     // C2: the one-sided accelerations at a knot come from different spans' basis derivatives and
     // products; exactly equal in real arithmetic, ~10-100 eps apart in floating point.
     EXPECT_LE(jump, 1000.0);
@@ -369,7 +358,7 @@ TYPED_TEST(Curves, BsplineFitOnHarderKeySetsConvergesOrSaysSo) {
       EXPECT_TRUE(same_up_to_sign(c.evaluate(k.times[i]), k.keys[i]));  // keys returned at the key times
     }
   }
-  std::printf("[cumulative_bspline %s] harder key sets: %d of %d fits converged; formula at keys <= %.2f eps\n", type_name<T>(), converged,
+  std::printf("[cumulative_bspline %s] harder key sets: %d of %d fits converged; formula at keys <= %.2f eps\n", ft::type_name<T>(), converged,
               total, formula);
   // Measured 297 of 300 over a larger sweep (docs/interpolation.md); 57 of 60 allows for this subset.
   EXPECT_GE(converged, 57);
@@ -404,6 +393,7 @@ TYPED_TEST(Curves, UniformBsplineMatchesKimKimShinClosedForm) {
   using T = TypeParam;
   ref::rng r(210);
   std::vector<orient::quat<T>> ctrl;
+  ctrl.reserve(6);
   for (int i = 0; i < 6; ++i) ctrl.push_back(r.unit_quat_of<T>());
   const auto c = orient::cumulative_bspline<T>::uniform(ctrl, T(0), T(1));
   ASSERT_TRUE(c.valid());
@@ -522,7 +512,7 @@ TYPED_TEST(Curves, ArcLengthReparametrisationHasUnitSpeed) {
       step_err = std::max(step_err, to_d(std::abs(turned / ds - T(1))));
     }
     std::printf("[%s %s] arc length %.6g rad: vs chord sum %.2g relative; s'(t) - sigma %.2g; s(t(s)) - s %.1f eps; "
-                "angle/ds - 1 %.2g\n", name, type_name<T>(), to_d(total), length_err, deriv_err, inverse_err, step_err);
+                "angle/ds - 1 %.2g\n", name, ft::type_name<T>(), to_d(total), length_err, deriv_err, inverse_err, step_err);
     // Chord sum: 2e-7 from the chords, plus float's rounding of the 5000 sampled points: 1e-4 float.
     EXPECT_LE(length_err, (std::is_same_v<T, float> ? 1e-4 : 1e-6)) << name;
     // Central differences: eps^(2/3) relative, x100.
@@ -559,7 +549,7 @@ TYPED_TEST(Curves, SquadIntermediateOfConstantAngularVelocityKeysIsTheKeyItself)
       const G ga(a.w, a.x, a.y, a.z), gb(b.w, b.x, b.y, b.z), gc(c.w, c.x, c.y, c.z);
       const G gs = glm::intermediate(ga, gb, gc);
       const T glm_norm = glm::length(gs);
-      if (i == 0) std::printf("[glm::intermediate %s] constant angular velocity keys: |result| = %g\n", type_name<T>(), to_d(glm_norm));
+      if (i == 0) std::printf("[glm::intermediate %s] constant angular velocity keys: |result| = %g\n", ft::type_name<T>(), to_d(glm_norm));
       // Rounding of the keys leaves a log sum of ~eps, whose GLM exp is ~eps-sized: far from unit.
       EXPECT_LT(glm_norm, T(0.5));
     }
@@ -590,7 +580,7 @@ TYPED_TEST(Curves, SquadIsSignInvariantWhereGlmSquadIsNot) {
     }
   }
   if (!std::is_same_v<T, long double>)
-    std::printf("[squad %s] mixed-sign keys: orient %.2g rad; glm::squad aligned %.2g rad, mixed %.3g rad\n", type_name<T>(),
+    std::printf("[squad %s] mixed-sign keys: orient %.2g rad; glm::squad aligned %.2g rad, mixed %.3g rad\n", ft::type_name<T>(),
                 orient_mixed, glm_worst_aligned, glm_worst_mixed);
   // orient: every slerp is shortest-arc and exactly odd in its inputs: the same rotation bit for bit.
   EXPECT_EQ(orient_mixed, 0.0);

@@ -20,6 +20,7 @@
 #include "reference/euler_cases.hpp"
 #include "reference/euler_ref.hpp"
 #include "reference/random.hpp"
+#include "scalar_names.hpp"
 
 namespace {
 
@@ -30,8 +31,7 @@ using orient::quat;
 template <class C>
 class EulerAccuracy : public ::testing::Test {};
 
-using AllCases = ::testing::Types<ORIENT_EULER_CASES_24(float), ORIENT_EULER_CASES_24(double),
-                                  ORIENT_EULER_CASES_24(long double)>;
+using AllCases = ref::euler_cases<float, double, long double>;
 TYPED_TEST_SUITE(EulerAccuracy, AllCases, ref::euler_case_names);
 
 // The contract bound, in eps of T.
@@ -44,11 +44,6 @@ T uniform(ref::rng& r, double lo, double hi) {
 
 void report(const char* what, const euler_order& order, const char* type, double worst_eps) {
   std::printf("  %-6s %-4s %-44s worst %.2f eps\n", type, order.name(), what, worst_eps);
-}
-
-template <class T>
-const char* type_name() {
-  return std::is_same<T, float>::value ? "float" : (std::is_same<T, double>::value ? "double" : "ldbl");
 }
 
 /// Checks the canonical ranges of a to_euler result. Tait-Bryan a1 in [-pi/2, pi/2], proper [0, pi],
@@ -82,8 +77,8 @@ TYPED_TEST(EulerAccuracy, FromEulerRandomWithinContract) {
     ASSERT_LE(err, contract_eps) << "angles " << e.a0 << " " << e.a1 << " " << e.a2;
     ASSERT_LE(unit, 2.0) << "from_euler is unit to 2 eps (three half-angle sincos, two products per component)";
   }
-  report("from_euler random |a| < 4.2", order, type_name<T>(), worst);
-  report("from_euler unit defect", order, type_name<T>(), worst_unit);
+  report("from_euler random |a| < 4.2", order, ft::type_name<T>(), worst);
+  report("from_euler unit defect", order, ft::type_name<T>(), worst_unit);
 }
 
 TYPED_TEST(EulerAccuracy, MatrixFromEulerPerElement) {
@@ -101,7 +96,7 @@ TYPED_TEST(EulerAccuracy, MatrixFromEulerPerElement) {
     // bounds it with room; measured below 2.5.
     ASSERT_LE(err, 4.0);
   }
-  report("euler_to_mat3 per element", order, type_name<T>(), worst);
+  report("euler_to_mat3 per element", order, ft::type_name<T>(), worst);
 }
 
 // ---- to_euler: random rotations --------------------------------------------------------------------
@@ -121,7 +116,7 @@ TYPED_TEST(EulerAccuracy, ToEulerRandomWithinContract) {
     // q and -q are the same rotation and give bit-identical angles.
     ASSERT_EQ(orient::to_euler(-q, order), e);
   }
-  report("to_euler random", order, type_name<T>(), worst);
+  report("to_euler random", order, ft::type_name<T>(), worst);
 }
 
 TYPED_TEST(EulerAccuracy, ToEulerNonUnitQuaternionUsesItsDirection) {
@@ -141,7 +136,7 @@ TYPED_TEST(EulerAccuracy, ToEulerNonUnitQuaternionUsesItsDirection) {
       ASSERT_LE(err, contract_eps) << "scale " << scale;
     }
   }
-  report("to_euler non-unit q (|q| 1e-6 .. 1e6)", order, type_name<T>(), worst);
+  report("to_euler non-unit q (|q| 1e-6 .. 1e6)", order, ft::type_name<T>(), worst);
 }
 
 // ---- to_euler near and at gimbal lock --------------------------------------------------------------
@@ -192,7 +187,7 @@ TYPED_TEST(EulerAccuracy, ToEulerNearAndAtGimbalLockWithinContract) {
     char what[64];
     if (delta == 0) std::snprintf(what, sizeof what, "to_euler, middle angle exactly at lock");
     else std::snprintf(what, sizeof what, "to_euler, middle angle %g from lock", delta);
-    report(what, order, type_name<T>(), worst);
+    report(what, order, ft::type_name<T>(), worst);
   }
 }
 
@@ -210,7 +205,7 @@ TYPED_TEST(EulerAccuracy, ToEulerAroundTheLockToleranceWithinContract) {
     }
     char what[64];
     std::snprintf(what, sizeof what, "to_euler, middle angle %.1f eps from lock", k);
-    report(what, order, type_name<T>(), worst);
+    report(what, order, ft::type_name<T>(), worst);
   }
 }
 
@@ -234,7 +229,7 @@ TYPED_TEST(EulerAccuracy, ToEulerFromMatrixIncludingLock) {
     // to_quat's <= 1.5 eps plus to_euler's <= 2.6 eps, against the nearest rotation.
     ASSERT_LE(err, 4.5) << "n " << n;
   }
-  report("to_euler(mat3) random + at lock", order, type_name<T>(), worst);
+  report("to_euler(mat3) random + at lock", order, ft::type_name<T>(), worst);
 }
 
 TYPED_TEST(EulerAccuracy, GimbalLockReportAndCoupledAngle) {
@@ -294,8 +289,10 @@ euler<T> bernardes_viollet_plain(const quat<T>& q, const euler_order& order) {
   const T v[3] = {q.x, q.y, q.z};
   const bool proper = i == k;
   if (proper) k = 3 - i - j;
-  const T e = static_cast<T>((static_cast<int>(i) - static_cast<int>(j)) * (static_cast<int>(j) - static_cast<int>(k)) *
-                             (static_cast<int>(k) - static_cast<int>(i)) / 2);
+  // The Levi-Civita symbol: the product is +-2 for distinct i, j, k, so the integer division is exact.
+  const int levi_civita = (static_cast<int>(i) - static_cast<int>(j)) * (static_cast<int>(j) - static_cast<int>(k)) *
+                          (static_cast<int>(k) - static_cast<int>(i)) / 2;
+  const T e = static_cast<T>(levi_civita);
   T a, b, c, d;
   if (proper) { a = q.w; b = v[i]; c = v[j]; d = e * v[k]; }
   else { a = q.w - v[j]; b = v[i] + e * v[k]; c = v[j] + q.w; d = e * v[k] - v[i]; }
@@ -331,8 +328,8 @@ TYPED_TEST(EulerAccuracy, MethodComparisonWithPlainBernardesViollet) {
       ASSERT_LE(eo, contract_eps);
     }
   }
-  report("method: Bernardes-Viollet as in scipy", order, type_name<T>(), worst_plain);
-  report("method: orient (product form)", order, type_name<T>(), worst_orient);
+  report("method: Bernardes-Viollet as in scipy", order, ft::type_name<T>(), worst_plain);
+  report("method: orient (product form)", order, ft::type_name<T>(), worst_orient);
 }
 
 }  // namespace

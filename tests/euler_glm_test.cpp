@@ -27,6 +27,7 @@
 
 #include "reference/euler_ref.hpp"
 #include "reference/random.hpp"
+#include "scalar_names.hpp"
 
 namespace {
 
@@ -83,11 +84,7 @@ std::array<glm_convention<T>, 12> glm_conventions() {
 template <class T>
 class EulerGlm : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-struct scalar_names {
-  template <class T>
-  static std::string GetName(int) { return std::is_same<T, float>::value ? "float" : "double"; }
-};
-TYPED_TEST_SUITE(EulerGlm, Scalars, scalar_names);
+TYPED_TEST_SUITE(EulerGlm, Scalars, ft::ScalarNames);
 
 TYPED_TEST(EulerGlm, BuildersMatchTheIntrinsicConventions) {
   using T = TypeParam;

@@ -107,8 +107,7 @@ TEST(EulerAngles, WrapAngle) {
 
 template <class C>
 class Euler : public ::testing::Test {};
-using AllCases = ::testing::Types<ORIENT_EULER_CASES_24(float), ORIENT_EULER_CASES_24(double),
-                                  ORIENT_EULER_CASES_24(long double)>;
+using AllCases = ref::euler_cases<float, double, long double>;
 TYPED_TEST_SUITE(Euler, AllCases, ref::euler_case_names);
 
 template <class T>

@@ -18,6 +18,7 @@
 
 #include "reference/mp.hpp"
 #include "reference/random.hpp"
+#include "scalar_names.hpp"
 
 namespace ft {
 
@@ -25,18 +26,6 @@ namespace ft {
 using AllScalars = ::testing::Types<float, double, long double>;
 /// The scalars GLM and Eigen cross-checks run on (their float/double paths are the ones users have).
 using PeerScalars = ::testing::Types<float, double>;
-
-/// Readable typed-test names (Vector/float.Cross... instead of Vector/0.Cross...). Passing a name
-/// generator also keeps TYPED_TEST_SUITE's variadic argument non-empty, which clang's -Wpedantic
-/// requires.
-struct ScalarNames {
-  template <class T>
-  static std::string GetName(int) {
-    if (std::is_same_v<T, float>) return "float";
-    if (std::is_same_v<T, double>) return "double";
-    return "long_double";
-  }
-};
 
 template <class T>
 constexpr T eps = std::numeric_limits<T>::epsilon();

@@ -7,6 +7,7 @@
 #include <orient/orient.hpp>
 
 #include "reference/random.hpp"
+#include "scalar_names.hpp"
 
 #include <string>
 
@@ -15,12 +16,7 @@ namespace {
 template <class T>
 class Interop : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-// A name generator: clang's -Wpedantic rejects TYPED_TEST_SUITE without the third argument.
-struct ScalarName {
-  template <class T>
-  static std::string GetName(int) { return sizeof(T) == sizeof(float) ? "float" : "double"; }
-};
-TYPED_TEST_SUITE(Interop, Scalars, ScalarName);
+TYPED_TEST_SUITE(Interop, Scalars, ft::ScalarNames);
 
 TYPED_TEST(Interop, RoundTripsAreExact) {
   using T = TypeParam;

@@ -9,19 +9,14 @@
 #include <string>
 #include <type_traits>
 
+#include "scalar_names.hpp"
+
 namespace {
 
 template <class T>
 class PublicApi : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double, long double>;
-// A name generator: readable names, and a non-empty variadic argument for clang's -Wpedantic.
-struct Names {
-  template <class T>
-  static std::string GetName(int) {
-    return std::is_same_v<T, float> ? "float" : (std::is_same_v<T, double> ? "double" : "long_double");
-  }
-};
-TYPED_TEST_SUITE(PublicApi, Scalars, Names);
+TYPED_TEST_SUITE(PublicApi, Scalars, ft::ScalarNames);
 
 template <class A, class B>
 constexpr bool same = std::is_same_v<A, B>;

@@ -19,26 +19,14 @@
 #include "reference/mp.hpp"
 #include "reference/random.hpp"
 #include "reference/slerp_ref.hpp"
+#include "scalar_names.hpp"
 
 namespace {
 
 template <class T>
 class Slerp : public ::testing::Test {};
 using Types = ::testing::Types<float, double, long double>;
-// Names the typed instances Suite/float, Suite/double, Suite/long_double (and, being a third macro
-// argument, keeps clang's -Wgnu-zero-variadic-macro-arguments quiet).
-struct type_names {
-  template <class T>
-  static std::string GetName(int) {
-    return std::is_same_v<T, float> ? "float" : (std::is_same_v<T, double> ? "double" : "long_double");
-  }
-};
-TYPED_TEST_SUITE(Slerp, Types, type_names);
-
-template <class T>
-const char* type_name() {
-  return std::is_same_v<T, float> ? "float" : (std::is_same_v<T, double> ? "double" : "long double");
-}
+TYPED_TEST_SUITE(Slerp, Types, ft::ScalarNames);
 
 // Unoptimised (sanitizer) builds evaluate the 113-bit reference ~30x slower: they run a fifth of the
 // random samples (the adversarial angles are all kept).
@@ -105,7 +93,7 @@ TYPED_TEST(Slerp, MatchesReferenceAtAllAnglesForTInside01) {
         w.add(angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t))), unit_eps(q));
       }
     }
-    std::printf("[slerp %s] rotation angle %.3g: max error %.2f eps, unit %.2f eps\n", type_name<T>(), angle, w.angle, w.unit);
+    std::printf("[slerp %s] rotation angle %.3g: max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), angle, w.angle, w.unit);
     all.add(w.angle, w.unit);
   }
   {  // uniformly random pairs
@@ -119,7 +107,7 @@ TYPED_TEST(Slerp, MatchesReferenceAtAllAnglesForTInside01) {
       }
     }
   }
-  std::printf("[slerp %s] t in [0,1], all angles: max error %.2f eps, unit %.2f eps\n", type_name<T>(), all.angle, all.unit);
+  std::printf("[slerp %s] t in [0,1], all angles: max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), all.angle, all.unit);
   // 2.5 eps is the accuracy contract (DESIGN.md); unit to 2 eps likewise.
   EXPECT_LE(all.angle, 2.5);
   EXPECT_LE(all.unit, 2.0);
@@ -140,7 +128,7 @@ TYPED_TEST(Slerp, ExtrapolatesAlongTheSameGreatCircle) {
       }
     }
   }
-  std::printf("[slerp %s] t in [-1,3]: max error %.2f eps, unit %.2f eps\n", type_name<T>(), w.angle, w.unit);
+  std::printf("[slerp %s] t in [-1,3]: max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), w.angle, w.unit);
   // Extrapolation to |t| <= 3 rounds t*A and the larger coefficients (|s| <= 3): the error grows
   // roughly with |t|; 3 x the in-range contract (7.5 eps) and unit to 3 x 2 eps bound what we promise.
   EXPECT_LE(w.angle, 7.5);
@@ -214,7 +202,7 @@ TYPED_TEST(Slerp, AsGivenTakesTheLongArcWhenAskedTo) {
     // Halfway along the long arc is a different rotation than halfway along the short one.
     EXPECT_GT(orient::angle_between(orient::slerp_as_given(a, b, T(0.5)), orient::slerp(a, b, T(0.5))), T(3));
   }
-  std::printf("[slerp_as_given %s] 4D angle pi/2+0.5: max error %.2f eps, unit %.2f eps\n", type_name<T>(), w.angle, w.unit);
+  std::printf("[slerp_as_given %s] 4D angle pi/2+0.5: max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), w.angle, w.unit);
   // 4D angle pi - 1 = 2.14 rad: sin A = 0.84 amplifies the coefficient rounding by 1/sin A, and the
   // angle itself (atan2 of two norms that are no longer balanced) adds an eps: measured 3.4 eps and
   // unit 2.6 eps, so the long arc is promised to 4 eps and 3 eps (docs/interpolation.md).
@@ -239,7 +227,7 @@ TYPED_TEST(Slerp, AgreesWithThePowerForm) {
       }
     }
   }
-  std::printf("[slerp %s] vs a*pow(a* b', t): max difference %.2f eps\n", type_name<T>(), worst_err);
+  std::printf("[slerp %s] vs a*pow(a* b', t): max difference %.2f eps\n", ft::type_name<T>(), worst_err);
   // Two products (~1.5 eps each), log and exp (<= 2 and 3 eps), and slerp's 2.5 eps: 10 eps.
   EXPECT_LE(worst_err, 10.0);
 }
@@ -262,7 +250,7 @@ TYPED_TEST(Slerp, NlerpMatchesItsFormula) {
       }
     }
   }
-  std::printf("[nlerp %s] max error %.2f eps, unit %.2f eps\n", type_name<T>(), w.angle, w.unit);
+  std::printf("[nlerp %s] max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), w.angle, w.unit);
   EXPECT_LE(w.angle, 2.5);  // the contract (DESIGN.md)
   EXPECT_LE(w.unit, 2.0);
 }
@@ -300,7 +288,7 @@ TYPED_TEST(Slerp, FastSlerpIsWithinItsStatedBound) {
       }
     }
   }
-  std::printf("[slerp_fast %s, N=%d] max error %.2f eps, unit %.2f eps\n", type_name<T>(), orient::slerp_fast_terms<T>, all.angle,
+  std::printf("[slerp_fast %s, N=%d] max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), orient::slerp_fast_terms<T>, all.angle,
               all.unit);
   // Stated bound (slerp.hpp): 3 eps, unit to 2 eps. Truncation is < 0.1 eps; the rest is the
   // half-angle normalisation (1.5 eps) and the Horner rounding.
@@ -322,7 +310,7 @@ TYPED_TEST(Slerp, FastSlerpTruncationErrorShrinksWithTerms) {
       e4 = std::max(e4, static_cast<double>(ref::rotation_angle(ref::from(orient::slerp_fast_n<4>(a, b, t)), want)));
       e8 = std::max(e8, static_cast<double>(ref::rotation_angle(ref::from(orient::slerp_fast_n<8>(a, b, t)), want)));
     }
-    std::printf("[slerp_fast_n %s] 180 degrees: N=4 %.3g rad, N=8 %.3g rad\n", type_name<T>(), e4, e8);
+    std::printf("[slerp_fast_n %s] 180 degrees: N=4 %.3g rad, N=8 %.3g rad\n", ft::type_name<T>(), e4, e8);
     // Rotation angle error ~ 2 x coefficient error; the fit bounds are 6.5e-7 and 1.2e-10.
     EXPECT_LE(e4, 2 * 6.5e-7);
     EXPECT_GT(e4, 1e-8);  // N = 4 really is approximate
@@ -353,7 +341,7 @@ TYPED_TEST(Slerp, AgreesWithGlmWhereGlmIsRight) {
         }
       }
     }
-    std::printf("[glm::slerp %s] max error %.2f eps (orient %.2f eps)\n", type_name<T>(), worst_glm, worst_orient);
+    std::printf("[glm::slerp %s] max error %.2f eps (orient %.2f eps)\n", ft::type_name<T>(), worst_glm, worst_orient);
     EXPECT_LE(worst_glm, 4.0);  // GLM's acos slerp is accurate away from tiny angles (PEERS.md: 1-3 eps)
     EXPECT_LE(worst_orient, 2.5);
   }

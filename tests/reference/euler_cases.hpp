@@ -9,6 +9,10 @@
 
 #include <cstddef>
 #include <string>
+#include <tuple>
+#include <utility>
+
+#include "../scalar_names.hpp"
 
 namespace ref {
 
@@ -25,17 +29,26 @@ struct euler_case_names {
   template <class C>
   static std::string GetName(int) {
     using T = typename C::scalar;
-    const char* t = std::is_same<T, float>::value ? "float" : (std::is_same<T, double>::value ? "double" : "long_double");
-    return std::string(t) + "_" + C::order.name();
+    return ft::ScalarNames::GetName<T>(0) + "_" + C::order.name();
   }
 };
 
+namespace detail {
+template <class Indices, class... Scalars>
+struct euler_case_list;
+template <std::size_t... I, class... Scalars>
+struct euler_case_list<std::index_sequence<I...>, Scalars...> {
+  static constexpr std::size_t per_scalar = orient::euler_orders.size();
+  using scalars = std::tuple<Scalars...>;
+  using type = ::testing::Types<euler_case<std::tuple_element_t<I / per_scalar, scalars>, I % per_scalar>...>;
+};
+}  // namespace detail
+
+/// The typed-test list of the 24 conventions for each scalar, in the order Scalars... then
+/// orient::euler_orders: euler_cases<float, double> = Types<case<float, 0..23>, case<double, 0..23>>.
+template <class... Scalars>
+using euler_cases =
+    typename detail::euler_case_list<std::make_index_sequence<orient::euler_orders.size() * sizeof...(Scalars)>, Scalars...>::type;
+
 }  // namespace ref
 
-#define ORIENT_EULER_CASES_12(T, base)                                                                   \
-  ref::euler_case<T, base + 0>, ref::euler_case<T, base + 1>, ref::euler_case<T, base + 2>,            \
-      ref::euler_case<T, base + 3>, ref::euler_case<T, base + 4>, ref::euler_case<T, base + 5>,        \
-      ref::euler_case<T, base + 6>, ref::euler_case<T, base + 7>, ref::euler_case<T, base + 8>,        \
-      ref::euler_case<T, base + 9>, ref::euler_case<T, base + 10>, ref::euler_case<T, base + 11>
-/// The 24 conventions for scalar T.
-#define ORIENT_EULER_CASES_24(T) ORIENT_EULER_CASES_12(T, 0), ORIENT_EULER_CASES_12(T, 12)
