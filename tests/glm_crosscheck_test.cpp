@@ -117,7 +117,7 @@ TYPED_TEST(GlmCrossCheck, MatrixMemoryLayoutIsIdentical) {
   // data() can go wherever glm::value_ptr goes.
   const glm::mat<4, 4, T> g = glm::translate(glm::mat<4, 4, T>(T(1)), glm::vec<3, T>(T(1), T(2), T(3)));
   const mat4<T> o = orient::translation(vec3<T>{T(1), T(2), T(3)});
-  EXPECT_EQ(std::memcmp(&g[0][0], o.data(), 16 * sizeof(T)), 0);
+  for (int i = 0; i < 16; ++i) EXPECT_EQ((&g[0][0])[i], o.data()[i]) << "element " << i;
 }
 
 // ---- cross-checks on random inputs ---------------------------------------------------------------

@@ -130,6 +130,7 @@ TYPED_TEST(TwoVectors, ExactlyAntipodalIsHalfTurnAboutPerpendicular) {
   using T = TypeParam;
   ref::rng r(77);
   std::vector<vec3<T>> inputs;
+  inputs.reserve(500 + 8);
   for (int n = 0; n < 500; ++n) inputs.push_back(r.unit_vec3_of<T>());
   // The coordinate axes, both signs, are the classic trouble makers (cross with a fixed axis = 0).
   for (std::size_t i = 0; i < 3; ++i) {
@@ -200,6 +201,7 @@ TYPED_TEST(TwoVectors, AnyPerpendicularIsUnitAndPerpendicular) {
   using T = TypeParam;
   ref::rng r(80);
   std::vector<vec3<T>> inputs;
+  inputs.reserve(2000 + 8);
   for (int n = 0; n < 2000; ++n) inputs.push_back(r.unit_vec3_of<T>());
   for (const T s : {T(1), T(-1)}) {
     inputs.push_back(vec3<T>{T(0), T(0), s});

@@ -97,7 +97,8 @@ bool parse_options(int argc, char** argv, options& out, std::string& error) {
     if (arg == "--help" || arg == "-h") {
       error = usage();
       return false;
-    } else if (arg == "--timing") {
+    }
+    if (arg == "--timing") {
       o.timing = true;
     } else if (arg == "--order") {
       if (!need("an axis sequence such as ZYX or zyx")) return false;
@@ -162,7 +163,9 @@ bool load_script(const std::string& path, std::vector<command>& out, std::string
     if (!(words >> c.verb)) continue;
     for (std::string w; words >> w;) c.args.push_back(w);
     auto fail = [&](const std::string& why) {
-      error = path + ":" + std::to_string(line) + ": " + why;
+      error = path;
+      error += ':' + std::to_string(line) + ": ";
+      error += why;
       return false;
     };
     const std::size_t n = c.args.size();

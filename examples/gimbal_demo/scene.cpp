@@ -109,8 +109,11 @@ renderer::mesh renderer::upload(const std::vector<vertex>& v) {
   glBindVertexArray(m.vao);
   glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
   glEnableVertexAttribArray(0);
+  // OpenGL takes a vertex attribute's byte offset disguised as a pointer; there is no other spelling.
+  // NOLINTNEXTLINE(performance-no-int-to-ptr)
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(vertex), reinterpret_cast<const void*>(offsetof(vertex, p)));
   glEnableVertexAttribArray(1);
+  // NOLINTNEXTLINE(performance-no-int-to-ptr)
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(vertex), reinterpret_cast<const void*>(offsetof(vertex, n)));
   update(m, v);
   glBindVertexArray(0);

@@ -71,9 +71,9 @@ class cumulative_bspline {
   /// Approximating cubic B-spline with uniform knots t0 + (i - 3) dt (Kim, Kim & Shin's uniform case):
   /// domain [t0, t0 + (control.size() - 3) dt], segment j uses control points j .. j+3.
   static cumulative_bspline uniform(std::vector<quat<T>> control, T t0 = T(0), T dt = T(1)) {
-    std::vector<T> knots(control.size() + 4);
-    for (std::size_t i = 0; i < knots.size(); ++i) knots[i] = t0 + (static_cast<T>(i) - T(3)) * dt;
-    return cumulative_bspline(std::move(knots), std::move(control));
+    std::vector<T> knot_times(control.size() + 4);
+    for (std::size_t i = 0; i < knot_times.size(); ++i) knot_times[i] = t0 + (static_cast<T>(i) - T(3)) * dt;
+    return cumulative_bspline(std::move(knot_times), std::move(control));
   }
 
   /// Interpolating C2 curve through keys at strictly increasing times (see the file comment).
@@ -82,20 +82,21 @@ class cumulative_bspline {
     if (!detail::valid_key_times(times, keys.size())) return c;
     const std::vector<quat<T>> q = detail::align_hemispheres(keys);
     const std::size_t n = q.size() - 1;  // number of intervals
-    std::vector<T> knots;
-    for (int i = 0; i < 3; ++i) knots.push_back(times.front());
-    for (const T t : times) knots.push_back(t);
-    for (int i = 0; i < 3; ++i) knots.push_back(times.back());
+    std::vector<T> knot_times;
+    knot_times.reserve(times.size() + 6);
+    for (int i = 0; i < 3; ++i) knot_times.push_back(times.front());
+    for (const T t : times) knot_times.push_back(t);
+    for (int i = 0; i < 3; ++i) knot_times.push_back(times.back());
     // Initial control points: the keys' piecewise slerp at the Greville abscissae.
     std::vector<quat<T>> p(n + 3);
     for (std::size_t j = 0; j < p.size(); ++j) {
-      const T xi = (knots[j + 1] + knots[j + 2] + knots[j + 3]) / T(3);
+      const T xi = (knot_times[j + 1] + knot_times[j + 2] + knot_times[j + 3]) / T(3);
       const std::size_t s = detail::find_segment(times, xi);
       p[j] = slerp(q[s], q[s + 1], (xi - times[s]) / (times[s + 1] - times[s]));
     }
     p.front() = q.front();
     p.back() = q.back();
-    c.init(knots, p);
+    c.init(knot_times, p);
     if (!c.valid_) return c;
 
     // Unknowns: world-frame corrections x_c of the control points p_{c+1}, c = 0..n (p_0 = q_0 and
@@ -168,6 +169,7 @@ class cumulative_bspline {
             const std::size_t r = col + rr;
             if (r == 0 || r > n + 1) continue;
             const vec3<T> dcol = (plus[rr] - minus[rr]) / (T(2) * h);
+            // cppcheck-suppress constVariable ; blk is written through blk(row, col) below
             mat3<T>& blk = rr == 0 ? up[r - 1] : (rr == 1 ? di[r - 1] : lo[r - 1]);
             blk(0, a) = dcol.x;
             blk(1, a) = dcol.y;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "checked.hpp"
 #include "config.hpp"
 #include "vector.hpp"
 
@@ -150,12 +151,6 @@ inline bool same_rotation(const quat<T>& q, const quat<T>& p, T tolerance = T(8)
   return angle_between(q, p) <= tolerance;
 }
 
-}  // namespace orient
-
-#include <limits>
-#include "checked.hpp"
-
-namespace orient {
 
 /// q / |q|, refusing what normalize() would turn into NaN: not_finite for a NaN or infinite
 /// component, zero_norm for the zero quaternion. A q whose |q|^2 overflows or underflows is first

@@ -389,6 +389,7 @@ inline orient::quat<T> quat_with_defect(rng& r, const quat& exact, double defect
 inline std::vector<mat3> cube_rotations() {
   std::vector<mat3> out;
   const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  // cppcheck-suppress constVariable ; p is already a reference to const int[3]
   for (const auto& p : perms)
     for (int signs = 0; signs < 8; ++signs) {
       mat3 m;

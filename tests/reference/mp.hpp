@@ -27,7 +27,8 @@ struct vec3 {
 struct quat {
   real w, x, y, z;
 };
-struct mat3 {
+// clang-tidy 14 reports the implicit copy of the array member as a reserved identifier (__i0).
+struct mat3 {  // NOLINT(bugprone-reserved-identifier)
   real m[3][3];  // m[row][col]
 };
 

@@ -12,7 +12,7 @@ namespace ref {
 /// Exact slerp along the 4D arc from a to b as given (no sign flip), for any real t:
 ///   A = 2 atan2(|a - b|, |a + b|),  result = sin((1-t)A)/sin A a + sin(tA)/sin A b.
 inline quat slerp_as_given(const quat& a0, const quat& b0, const real& t) {
-  const quat a = normalize(a0), b = normalize(b0);
+  quat a = normalize(a0), b = normalize(b0);  // not const: `return a` moves
   const real angle = 2 * atan2(norm(a - b), norm(a + b));
   if (angle == 0) return a;
   const real s = sin(angle);

@@ -47,7 +47,7 @@ std::string format_cell(const accuracy::cell& c) {
 }
 
 /// Markdown table cells must not contain '|'.
-std::string escape(std::string s) {
+std::string escape(const std::string& s) {
   std::string out;
   for (char ch : s) {
     if (ch == '|') out += "\\|";
