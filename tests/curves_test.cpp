@@ -514,7 +514,8 @@ TYPED_TEST(Curves, ArcLengthReparametrisationHasUnitSpeed) {
     std::printf("[%s %s] arc length %.6g rad: vs chord sum %.2g relative; s'(t) - sigma %.2g; s(t(s)) - s %.1f eps; "
                 "angle/ds - 1 %.2g\n", name, ft::type_name<T>(), to_d(total), length_err, deriv_err, inverse_err, step_err);
     // Chord sum: 2e-7 from the chords, plus float's rounding of the 5000 sampled points: 1e-4 float.
-    EXPECT_LE(length_err, (std::is_same_v<T, float> ? 1e-4 : 1e-6)) << name;
+    const double length_tolerance = std::is_same_v<T, float> ? 1e-4 : 1e-6;
+    EXPECT_LE(length_err, length_tolerance) << name;
     // Central differences: eps^(2/3) relative, x100.
     EXPECT_LE(deriv_err, 100 * std::pow(eps<T>(), 2.0 / 3.0)) << name;
     // Newton stops within 2 eps of the target length; the quadrature adds its rounding: 16 eps.

@@ -299,10 +299,10 @@ constexpr std::size_t size_of(const V& v) noexcept { return v.size; }
 template <class Out, class... In>
 constexpr std::size_t common_size(const Out& out, const In&... in) noexcept {
   std::size_t n = size_of(out);
-  bool same = true;
-  ((same = same && size_of(in) == n, n = size_of(in) < n ? size_of(in) : n), ...);
-  ORIENT_ASSERT(same, "orient::batch: all views of one call must have the same size");
-  (void)same;
+  bool sizes_agree = true;
+  ((sizes_agree = sizes_agree && size_of(in) == n, n = size_of(in) < n ? size_of(in) : n), ...);
+  ORIENT_ASSERT(sizes_agree, "orient::batch: all views of one call must have the same size");
+  (void)sizes_agree;
   return n;
 }
 
@@ -585,7 +585,7 @@ ORIENT_BATCH_INLINE euler<T> to_euler_v(const quat<T>& qt) noexcept {
   if constexpr (!in) {
     // Extrinsic: E2 = 0 and E0 = 2p (near 0) or -2m (near pi) at lock.
     const W t0 = euler_atan2<T>(sel(lock, ly, y0), sel(lock, lx, x0));
-    e0 = sel(lock & !near_zero, -t0, t0);
+    e0 = sel(lock & (!near_zero), -t0, t0);
     e2 = sel(lock, W(0), sign * euler_atan2<T>(y2, x2));
   } else {
     // Intrinsic: E0 = 0 and E2 = sign 2p (near 0) or sign 2m (near pi) at lock.

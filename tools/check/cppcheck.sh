@@ -7,6 +7,7 @@
 #   assignBoolToFloat   it types `std::is_same_v<T, float> ? 1e-4 : 1e-10` as bool
 #   unreadVariable      writes through operator[] / proxy references are read back by EXPECT_EQ
 #   unusedStructMember  members used through aggregate initialisation and pointers to members
+#   knownConditionTrueFalse  the constexpr and assertions-off tests check conditions known at compile time on purpose
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cppcheck --std=c++17 --language=c++ \
@@ -15,7 +16,7 @@ cppcheck --std=c++17 --language=c++ \
   --suppress=missingIncludeSystem --suppress=missingInclude \
   --suppress=useStlAlgorithm \
   --suppress='assignBoolToFloat:tests/*' --suppress='unreadVariable:tests/*' \
-  --suppress='unusedStructMember:tests/*' \
+  --suppress='unusedStructMember:tests/*' --suppress='knownConditionTrueFalse:tests/*' \
   --template='{file}:{line}: {severity} [{id}] {message}' \
   -I include -I tests \
   include/orient/*.hpp tests/*.cpp
