@@ -13,6 +13,7 @@ option(ORIENT_BUILD_TESTS "Build orient's unit tests" ${ORIENT_IS_TOP_LEVEL})
 option(ORIENT_BUILD_EXAMPLES "Build orient's examples" ${ORIENT_IS_TOP_LEVEL})
 option(ORIENT_BUILD_BENCHMARKS "Build orient's benchmarks" ${ORIENT_IS_TOP_LEVEL})
 option(ORIENT_BUILD_TOOLS "Build orient's tools (accuracy table generator)" ${ORIENT_IS_TOP_LEVEL})
+option(ORIENT_BUILD_FUZZERS "Build orient's libFuzzer targets (needs clang++; see fuzz/README.md)" OFF)
 
 include(GNUInstallDirs)
 
@@ -25,7 +26,7 @@ target_include_directories(orient INTERFACE
 
 # Warnings are errors in the project's own targets (never imposed on consumers of the library
 # target, and not even defined when orient is a subproject).
-if(ORIENT_BUILD_TESTS OR ORIENT_BUILD_EXAMPLES OR ORIENT_BUILD_BENCHMARKS OR ORIENT_BUILD_TOOLS)
+if(ORIENT_BUILD_TESTS OR ORIENT_BUILD_EXAMPLES OR ORIENT_BUILD_BENCHMARKS OR ORIENT_BUILD_TOOLS OR ORIENT_BUILD_FUZZERS)
   add_library(orient_warnings INTERFACE)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(orient_warnings INTERFACE
@@ -51,4 +52,7 @@ if(ORIENT_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLis
 endif()
 if(ORIENT_BUILD_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
   add_subdirectory(tools)
+endif()
+if(ORIENT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

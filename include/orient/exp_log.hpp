@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "config.hpp"
 #include "kernels.hpp"
@@ -38,13 +39,23 @@ inline quat<T> from_axis_angle(const vec3<T>& axis, T angle) noexcept {
 ///   q is canonicalised to w >= 0, angle = 2 atan2(|v|, w), axis = v / |v|.
 /// For the identity (v = 0) the axis is (1, 0, 0) and the angle 0. Stable for tiny angles and at pi.
 /// The angle uses kernels::atan2 (<= 0.5004 ulp float, 1.47 ulp double, all inputs).
+/// The zero quaternion (and a NaN or infinite w with v = 0) gives NaN, not the identity (fuzz/fuzz_exp_log).
 template <class T>
 inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
   const quat<T> c = q.w < T(0) ? -q : q;
   const vec3<T> v = c.vec();
   const T vn = norm(v);
-  if (vn == T(0)) return {{T(1), T(0), T(0)}, T(0)};
-  return {v / vn, T(2) * kernels::atan2(vn, c.w)};
+  if (vn == T(0)) {
+    if (!(c.w > T(0) && c.w <= std::numeric_limits<T>::max())) return {detail::nan_vec3<T>(), std::numeric_limits<T>::quiet_NaN()};
+    return {{T(1), T(0), T(0)}, T(0)};
+  }
+  // Where |v|^2 is subnormal (angles below ~1e-19 float, 1e-154 double) v / |v| is off unit by up
+  // to 2^-12 relative (fuzz/fuzz_exp_log): scale v by its largest component first.
+  const vec3<T> axis = vn >= std::sqrt(std::numeric_limits<T>::min())
+                           ? v / vn
+                           : normalize(v / std::fmax(std::fmax(std::abs(v.x), std::abs(v.y)), std::abs(v.z)));
+  // + (w - w): NaN for an infinite w, which atan2 alone would turn into the angle 0.
+  return {axis, T(2) * kernels::atan2(vn, c.w) + (c.w - c.w)};
 }
 
 /// Exponential map: the unit quaternion of the rotation vector r (angle |r| about r / |r|),
@@ -73,8 +84,12 @@ inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
   const quat<T> c = q.w < T(0) ? -q : q;
   const vec3<T> v = c.vec();
   const T vn = norm(v);
-  // For vn == 0 the limit of 2 atan2(vn, w) / vn is 2 / w (w > 0 here).
-  const T k = vn == T(0) ? T(2) / c.w : T(2) * kernels::atan2(vn, c.w) / vn;
+  // For vn == 0 the limit of 2 atan2(vn, w) / vn is 2 / w (w > 0 here); v = 0, so any finite k
+  // gives the zero vector, and 2 / w would overflow for a subnormal w (NaN for the identity scaled
+  // by 1e-44, fuzz/fuzz_exp_log). w == 0, infinite or NaN (no rotation): NaN.
+  // (+ (w - w): NaN for an infinite w, which atan2 would turn into the zero vector.)
+  const T k = vn == T(0) ? (c.w > T(0) && c.w <= std::numeric_limits<T>::max() ? T(1) : std::numeric_limits<T>::quiet_NaN())
+                         : T(2) * kernels::atan2(vn, c.w) / vn + (c.w - c.w);
   return k * v;
 }
 

@@ -130,9 +130,12 @@ template <> struct angle_work<float> { using type = double; };
 /// eps |d| absolute, i.e. relative eps * (length mismatch / angle): negligible for double at 1e-8,
 /// but not for float, which is therefore computed in double (float inputs are exact in double).
 /// For q, p unit to a few eps: <= 4 eps relative error for angles 1e-8 .. pi (docs/accuracy.md).
+/// A zero quaternion is no rotation: angle NaN (the chord formula alone would give 0 against any p,
+/// so same_rotation(0, p) would hold; found by fuzz/fuzz_quaternion). NaN or infinity in: NaN.
 template <class T>
 inline T angle_between(const quat<T>& q, const quat<T>& p) noexcept {
   using W = typename detail::angle_work<T>::type;
+  if (q == quat<T>{} || p == quat<T>{}) return std::numeric_limits<T>::quiet_NaN();
   const quat<W> a{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
   const W sign = dot(q, p) < T(0) ? W(-1) : W(1);
   const quat<W> b{sign * static_cast<W>(p.w), sign * static_cast<W>(p.x), sign * static_cast<W>(p.y), sign * static_cast<W>(p.z)};

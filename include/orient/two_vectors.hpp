@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "config.hpp"
 #include "quaternion.hpp"
@@ -29,15 +30,35 @@ inline vec3<T> any_perpendicular(const vec3<T>& n) noexcept {
 /// Near antipodal h = a + b is exact (Sterbenz), so the axis a x h stays accurate down to
 /// |h| = eps; below that (exactly or within rounding of antipodal) the result is the half turn
 /// about any_perpendicular(a), whose residual |R a - b| = |h| is then below eps.
-/// Inputs of other lengths are normalised first. A zero or non-finite input gives NaN.
+/// Inputs of other lengths are normalised first (scaled by their largest component when |v|^2
+/// overflows or is subnormal, so that huge and tiny inputs work too: fuzz/fuzz_two_vectors found
+/// that |a|^2 = inf turned a into 0 and the result into the identity). A zero or non-finite input
+/// gives NaN.
 /// Measured direction residual <= 3 eps, unit to 2 eps (docs/accuracy.md).
 template <class T>
 inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcept {
   const T unit_tolerance = T(4) * eps_v<T>;
+  const auto to_unit = [](vec3<T> v, T v2) {
+    if (!(v2 >= std::numeric_limits<T>::min() && v2 <= std::numeric_limits<T>::max())) {
+      // fmax ignores NaN, so a NaN component survives the division; m = 0 or inf gives NaN.
+      v = v / std::fmax(std::fmax(std::abs(v.x), std::abs(v.y)), std::abs(v.z));
+      v2 = dot(v, v);
+    }
+    return v / std::sqrt(v2);
+  };
   const T a2 = dot(a, a), b2 = dot(b, b);
-  if (!(std::abs(a2 - T(1)) <= unit_tolerance)) a = a / std::sqrt(a2);
-  if (!(std::abs(b2 - T(1)) <= unit_tolerance)) b = b / std::sqrt(b2);
-  const vec3<T> h = a + b;
+  if (!(std::abs(a2 - T(1)) <= unit_tolerance)) a = to_unit(a, a2);
+  if (!(std::abs(b2 - T(1)) <= unit_tolerance)) b = to_unit(b, b2);
+  vec3<T> h = a + b;
+  // Beyond 90 degrees, remove h's component along d = a - b (h . d = |a|^2 - |b|^2 in reals: zero
+  // for unit inputs). For inputs unit only to the 4-eps tolerance it is their length mismatch, which
+  // near antipodal dominates h and tilted the rotation by ~eps / |h| (fuzz/fuzz_two_vectors:
+  // 2.7e4 eps); to first order the projection leaves h along the bisector. (|d|^2 > 2 keeps the
+  // division tame; for nearly parallel inputs d carries no direction.)
+  const vec3<T> d = a - b;
+  const T dd = dot(d, d);
+  const T c = dd > T(2) ? dot(h, d) / dd : T(0);
+  h = h - c * d;
   const T hn = norm(h);
   if (!(hn > eps_v<T>)) {
     // NaN inputs also land here (a zero input becomes NaN when normalised). The fallback axis is
