@@ -266,7 +266,15 @@ inline constexpr double tan_pi_8 = 0x1.a827999fcef32p-2;  // sqrt(2) - 1, rounde
 template <bool Float>
 ORIENT_KERNELS_INLINE double atan2_d(double y, double x) noexcept {
   constexpr double inf = std::numeric_limits<double>::infinity();
-  const double ax = std::fabs(x), ay = std::fabs(y);
+  double ax = std::fabs(x), ay = std::fabs(y);
+  if constexpr (!Float) {
+    // Both tiny: the octant tests below would round in the subnormal range (atan2(4, 2 denorm_min)
+    // took the wrong reduction, 3400 ulp; fuzz/fuzz_kernels). atan2 is scale-invariant, so such
+    // pairs are scaled up by 2^600 (exact). Float inputs are never subnormal in double.
+    const double up = pick((ax < 0x1p-900) & (ay < 0x1p-900), 0x1p600, 1.0);
+    ax *= up;
+    ay *= up;
+  }
   const bool swap = ay > ax;              // octant: angle of (ax, ay) above pi/4
   const double mn = ay < ax ? ay : ax;  // minsd
   const double mx = ay < ax ? ax : ay;  // maxsd

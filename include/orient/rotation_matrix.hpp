@@ -115,6 +115,21 @@ inline bool all_finite(const mat3<T>& m) noexcept {
   return true;
 }
 
+/// M times the power of two that brings its largest |element| into [1, 2): exact, and harmless for
+/// scale-invariant questions (sign and relative size of det, the polar factor), whose products would
+/// otherwise over- or underflow for huge or tiny M (fuzz/fuzz_to_quat: a float matrix of scale 1e-13
+/// passed checked_to_quat_nearest with det subnormal and gave NaN). M itself when it is 0 or not finite.
+template <class T>
+inline mat3<T> scaled_by_power_of_two(const mat3<T>& m) noexcept {
+  T big = T(0);
+  for (std::size_t i = 0; i < 9; ++i) big = std::fmax(big, std::abs(m.data_[i]));
+  if (!(big > T(0) && big <= std::numeric_limits<T>::max())) return m;
+  const T f = std::ldexp(T(1), -std::ilogb(big));
+  mat3<T> r = m;
+  for (std::size_t i = 0; i < 9; ++i) r.data_[i] *= f;
+  return r;
+}
+
 /// max |(M^T M - I)_ij|, how far M is from orthonormal.
 template <class T>
 inline T orthonormality_defect(const mat3<T>& m) noexcept {
@@ -134,7 +149,7 @@ inline T orthonormality_defect(const mat3<T>& m) noexcept {
 /// checked_to_quat_nearest() to have both reported.
 template <class T>
 inline mat3<T> nearest_rotation(const mat3<T>& m) noexcept {
-  mat3<T> x = m;
+  mat3<T> x = detail::scaled_by_power_of_two(m);  // the polar factor does not depend on the scale
   // Stop when a step changes X by less than a few eps (quadratic convergence: the step after that
   // would change it by ~eps^2); 30 steps bound the work for wildly non-orthonormal input.
   const T tolerance = T(8) * eps_v<T>;
@@ -160,8 +175,9 @@ namespace detail {
 /// Why M cannot be turned into a rotation at all: not_finite, singular (|det| below eps times the
 /// cube of the matrix's Frobenius norm, i.e. relative to its scale) or reflection (det < 0).
 template <class T>
-inline status rotation_status(const mat3<T>& m) noexcept {
-  if (!all_finite(m)) return status::not_finite;
+inline status rotation_status(const mat3<T>& m0) noexcept {
+  if (!all_finite(m0)) return status::not_finite;
+  const mat3<T> m = scaled_by_power_of_two(m0);  // the test is scale-invariant; avoids over/underflow
   const T det = determinant(m);
   const T scale = frobenius_norm(m);
   if (!(std::abs(det) > eps_v<T> * scale * scale * scale)) return status::singular;

@@ -67,7 +67,8 @@ constexpr quat<T> same_hemisphere(const quat<T>& a, const quat<T>& b) noexcept {
 /// faster peer (the DESIGN target is 2x faster): the remaining cost is not libm (see issue 6).
 template <class T>
 inline quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
-  if (a == b) return a;
+  // (t - t == 0: finite t only, so that slerp(a, a, NaN) is NaN, not a; fuzz/fuzz_slerp.)
+  if (a == b && t - t == T(0)) return a;
   // orient's kernels (kernels.hpp; long double forwards to std::). The angle is 2 atan2 of two
   // non-negative numbers, so 0 <= angle <= pi: inside sincos_domain, the branch-free sinc_bounded is
   // exact to its bound there. (1-t) A and t A grow with |t| (extrapolation), so they take the
