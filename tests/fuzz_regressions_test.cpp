@@ -1,0 +1,118 @@
+// Regression tests for the bugs the libFuzzer targets (fuzz/) found, one test per finding, each
+// reproducing the fuzzer's input (or the same input pattern scaled to the type). The inputs are also
+// in the seed corpus as fuzz/corpus/<target>/repro-*.
+#include "functional_support.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace {
+
+template <class T>
+class FuzzRegressions : public ::testing::Test {};
+TYPED_TEST_SUITE(FuzzRegressions, ft::AllScalars, ft::ScalarNames);
+
+template <class T>
+using L = std::numeric_limits<T>;
+
+// fuzz_quaternion: the chord formula gave angle 0 between the zero quaternion and anything, so
+// same_rotation(0, p) held.
+TYPED_TEST(FuzzRegressions, AngleBetweenZeroQuaternionIsNaN) {
+  using T = TypeParam;
+  const orient::quat<T> zero{T(0), T(0), T(0), T(0)}, p{T(0.5), T(0.5), T(0.5), T(0.5)};
+  EXPECT_TRUE(std::isnan(orient::angle_between(zero, p)));
+  EXPECT_TRUE(std::isnan(orient::angle_between(p, zero)));
+  EXPECT_FALSE(orient::same_rotation(zero, p));
+  EXPECT_EQ(orient::angle_between(p, p), T(0));  // valid input unchanged
+}
+
+// fuzz_two_vectors: |a|^2 overflowed to inf, a / inf became 0 and the result the identity.
+TYPED_TEST(FuzzRegressions, FromTwoVectorsHugeAndTinyInputs) {
+  using T = TypeParam;
+  const orient::vec3<T> x{T(1), T(0), T(0)}, z{T(0), T(0), T(1)};
+  for (const T scale : {L<T>::max(), L<T>::min(), L<T>::denorm_min() * T(8)}) {
+    // The fuzzer's input (eps, 0, max) for the huge case; (0, 0, tiny) for the tiny ones. a's
+    // direction is z to within eps / scale: R z must be x to a few eps.
+    const orient::quat<T> q = orient::from_two_vectors(orient::vec3<T>{scale > T(1) ? ft::eps<T> : T(0), T(0), scale}, x);
+    EXPECT_LE(ft::dist(orient::rotate(q, z), x), ft::n_eps<T>(4)) << "scale " << scale;
+  }
+}
+
+// fuzz_two_vectors: inputs unit only to the 4-eps tolerance (used without renormalising), nearly
+// antipodal: a + b was dominated by the length mismatch and the rotation was off by 2.7e4 eps.
+TYPED_TEST(FuzzRegressions, FromTwoVectorsNonUnitNearlyAntipodal) {
+  using T = TypeParam;
+  const T tiny = ft::eps<T> * ft::eps<T> / T(64);  // angle from antipodal far below eps
+  const orient::vec3<T> a{T(1) + ft::eps<T>, -tiny, -tiny}, b{T(-1), tiny, T(0)};
+  const orient::quat<T> q = orient::from_two_vectors(a, b);
+  const orient::vec3<T> r = orient::rotate(q, orient::normalize(a));
+  // 8 eps: the fuzzer's tolerance (4 eps for unit input + 2 eps length deviation of each input).
+  EXPECT_LE(ft::dist(r, orient::normalize(b)), ft::n_eps<T>(8));
+}
+
+// fuzz_exp_log: to_axis_angle(0) was the identity, to_rotation_vector / to_axis_angle of an
+// infinite w were the identity, and a subnormal w (the identity scaled by 1e-44) gave NaN.
+TYPED_TEST(FuzzRegressions, ExpLogZeroInfiniteAndTinyQuaternions) {
+  using T = TypeParam;
+  const orient::quat<T> zero{T(0), T(0), T(0), T(0)};
+  const auto aa = orient::to_axis_angle(zero);
+  EXPECT_TRUE(std::isnan(aa.angle));
+  EXPECT_TRUE(std::isnan(aa.axis.x));
+  const orient::quat<T> inf_w{L<T>::infinity(), T(-0.5), T(0), T(0)};
+  EXPECT_TRUE(std::isnan(orient::to_rotation_vector(inf_w).x));
+  EXPECT_TRUE(std::isnan(orient::to_axis_angle(inf_w).angle));
+  EXPECT_TRUE(std::isnan(orient::to_rotation_vector(orient::quat<T>{L<T>::infinity(), T(0), T(0), T(0)}).x));
+  const orient::vec3<T> r = orient::to_rotation_vector(orient::quat<T>{L<T>::denorm_min() * T(10), T(0), T(0), T(0)});
+  EXPECT_EQ(r.x, T(0));
+  EXPECT_EQ(r.y, T(0));
+  EXPECT_EQ(r.z, T(0));
+  // The identity itself is unchanged.
+  const auto id = orient::to_axis_angle(orient::quat<T>::identity());
+  EXPECT_EQ(id.angle, T(0));
+  EXPECT_EQ(id.axis.x, T(1));
+}
+
+// fuzz_exp_log: for angles whose |v|^2 is subnormal, v / |v| was off unit by up to 2^-12.
+TYPED_TEST(FuzzRegressions, ToAxisAngleTinyAngleAxisIsUnit) {
+  using T = TypeParam;
+  for (const T v : {L<T>::min(), L<T>::denorm_min() * T(3), std::sqrt(L<T>::min()) / T(3)}) {
+    const auto aa = orient::to_axis_angle(orient::quat<T>{T(1), v, v / T(2), T(0)});
+    EXPECT_LE(std::abs(orient::norm(aa.axis) - T(1)), ft::n_eps<T>(2)) << "v " << v;
+  }
+}
+
+// fuzz_to_quat: a float rotation scaled by 1e-13 passed checked_to_quat_nearest (det subnormal but
+// positive) and the polar iteration overflowed to NaN, with status ok.
+TYPED_TEST(FuzzRegressions, CheckedToQuatNearestTinyAndHugeMatrices) {
+  using T = TypeParam;
+  const orient::quat<T> q = orient::normalize(orient::quat<T>{T(0.3), T(-0.7), T(0.1), T(0.6)});
+  const orient::mat3<T> r = orient::to_mat3(q);
+  for (const T s : {T(1e-13), std::sqrt(std::sqrt(L<T>::min())), std::cbrt(L<T>::max()) * T(4)}) {
+    const auto c = orient::checked_to_quat_nearest(s * r);
+    ASSERT_TRUE(c.ok()) << "scale " << s << ": " << orient::to_string(c.error);
+    EXPECT_LE(orient::angle_between(c.value, q), ft::n_eps<T>(8)) << "scale " << s;
+  }
+}
+
+// fuzz_slerp: slerp(a, a, NaN) returned a (the a == b shortcut), hiding a NaN parameter.
+TYPED_TEST(FuzzRegressions, SlerpEqualKeysNonFiniteParameterIsNaN) {
+  using T = TypeParam;
+  const orient::quat<T> a = orient::normalize(orient::quat<T>{T(1), T(2), T(3), T(4)});
+  EXPECT_TRUE(std::isnan(orient::slerp(a, a, L<T>::quiet_NaN()).w));
+  EXPECT_TRUE(std::isnan(orient::slerp_as_given(a, a, L<T>::infinity()).w));
+  EXPECT_EQ(orient::slerp(a, a, T(0.25)), a);  // the shortcut stays for finite t
+}
+
+// fuzz_kernels: atan2 of two subnormal doubles (4 and 2 denorm_min) took the wrong octant
+// reduction (the test mn > tan(pi/8) mx rounded in the subnormal range): 3400 ulp.
+TEST(FuzzRegressionsKernels, Atan2SubnormalPairs) {
+  const double dm = std::numeric_limits<double>::denorm_min();
+  for (const auto& yx : {std::pair<double, double>{4 * dm, 2 * dm}, {3 * dm, 7 * dm}, {-5 * dm, 2 * dm}, {dm, -dm}, {1e-310, 3e-310}}) {
+    const long double exact = std::atan2(static_cast<long double>(yx.first), static_cast<long double>(yx.second));
+    const double got = orient::kernels::atan2(yx.first, yx.second);
+    const long double ulp = std::ldexp(1.0L, std::ilogb(exact) - 52);
+    EXPECT_LE(std::fabs(static_cast<long double>(got) - exact) / ulp, 1.5L) << yx.first << " " << yx.second;
+  }
+}
+
+}  // namespace
