@@ -20,12 +20,17 @@ void check_curve(const Curve& c, bool valid, bool tame, const std::vector<T>& pr
   for (const T t : probes) {
     const quat<T> q = c.evaluate(t);
     if (!valid || std::isnan(t)) {
-      if (!valid) FUZZ_CHECK(fz::all_nan(q), "%s %s: invalid curve evaluates to a number", fz::type_name<T>(), what);
+      if (!valid)
+        FUZZ_CHECK(fz::all_nan(q) && fz::all_nan(c.angular_velocity(t)), "%s %s: invalid curve evaluates to a number", fz::type_name<T>(), what);
       continue;
     }
     if (tame || !fz::any_nan(q))
       FUZZ_CHECK(fz::finite(q) && fz::unit_error(q) <= 8.0L, "%s %s: evaluate(%g) = (%g %g %g %g), unit %Lg eps", fz::type_name<T>(), what, d(t), d(q.w),
                  d(q.x), d(q.y), d(q.z), fz::unit_error(q));
+    // Angular velocity: finite for tame curves (the analytic rates of the de Casteljau / squad /
+    // cumulative chains), never finite-looking for an invalid curve.
+    const orient::vec3<T> w = c.angular_velocity(t), wb = c.body_angular_velocity(t);
+    if (tame) FUZZ_CHECK(fz::finite(w) && fz::finite(wb), "%s %s: angular velocity at %g not finite", fz::type_name<T>(), what, d(t));
   }
 }
 
@@ -42,6 +47,11 @@ void run(fz::input& in, std::uint8_t selector) {
     valid = valid && std::isfinite(times[i]) && (i == 0 || times[i] > times[i - 1]);
     tame = tame && std::fabs(times[i]) < T(1e6);
   }
+  // Consecutive keys within pi - 1e-3 of rotation angle: bezier_point's documented domain is
+  // "consecutive control points less than 180 degrees apart". (Found: keys exactly 180 degrees
+  // apart give a continuous value but an analytic angular velocity 3x too small on that segment,
+  // and squad's value jumps there -- the arc between antipodal rotations is undetermined.)
+  for (std::size_t i = 1; i < n; ++i) tame = tame && angle_between(keys[i - 1], keys[i]) <= pi_v<T> - T(1e-3);
   if (valid) {
     T gmin = std::numeric_limits<T>::max(), gmax = T(0);
     for (std::size_t i = 1; i < n; ++i) gmin = std::fmin(gmin, times[i] - times[i - 1]), gmax = std::fmax(gmax, times[i] - times[i - 1]);

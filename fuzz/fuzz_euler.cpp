@@ -88,6 +88,51 @@ void run(fz::input& in, std::uint8_t selector) {
     FUZZ_CHECK(a.a2 == T(0) && a.a0 == x.coupled_angle, "%s %s: at lock a2 = %g, a0 %g vs coupled %g", fz::type_name<T>(), order.name(), d(a.a2),
                d(a.a0), d(x.coupled_angle));
 
+  // From the rotation matrix: to_euler(to_quat(m)) -- to_mat3 1.65 eps per element, to_quat
+  // 1.5 eps, to_euler 3.4 eps, from_euler 2.2 eps: 12 eps.
+  {
+    const mat3<T> m = to_mat3(q);
+    const LD em = fz::angle_error(from_euler(to_euler(m, order), order), q);
+    FUZZ_CHECK(em <= 12.0L && to_euler_ex(m, order).angles == to_euler(m, order), "%s %s: to_euler(mat3) off by %Lg eps", fz::type_name<T>(),
+               order.name(), em);
+  }
+  // A caller's lock tolerance in [0, pi/2]: lock reported exactly when lock_distance <= it (up to the
+  // tangent's rounding), and snapping costs at most the tolerance in rotation (doc): 8 eps + tol.
+  {
+    const T tol = std::fabs(prev.a1);
+    if (tol <= pi / T(2)) {
+      const euler_decomposition<T> y = to_euler_ex(q, order, tol);
+      const LD ey = fz::angle_error(from_euler(y.angles, order), q);
+      FUZZ_CHECK(ey <= 8.0L + 2.0L * static_cast<LD>(tol) / static_cast<LD>(E), "%s %s: lock tolerance %g: rotation off by %Lg eps", fz::type_name<T>(),
+                 order.name(), d(tol), ey);
+      if (y.gimbal_lock) FUZZ_CHECK(y.angles.a2 == T(0), "%s %s: lock with a2 = %g", fz::type_name<T>(), order.name(), d(y.angles.a2));
+    }
+  }
+  // wrap_angle (angles.hpp): in [-pi, pi], x itself for |x| <= pi, congruent to x mod 2 pi
+  // (Cody-Waite, about one ulp of the result, plus |k| times the two-part 2 pi's residual
+  // 2^-(2 digits) relative, for |x| < 2^20).
+  {
+    const T ax = e.a0;
+    const T w = wrap_angle(ax);
+    if (std::isfinite(ax)) {
+      FUZZ_CHECK(std::fabs(w) <= pi && (std::fabs(ax) > pi || w == ax), "%s: wrap_angle(%g) = %g", fz::type_name<T>(), d(ax), d(w));
+      if (std::fabs(ax) < T(1048576)) {
+        // Reference atan2l(sinl x, cosl x): libm's sinl/cosl reduce with a many-digit pi, unlike
+        // x - k 2pi in long double, whose rounded 2pi is off by k * 3e-19 (found: x = -131071.8,
+        // k = -20861, a false 12-eps report).
+        const LD two_pi = 6.283185307179586476925286766559005768L;
+        const LD k = std::nearbyint(static_cast<LD>(ax) / two_pi);
+        const LD ref = std::atan2(std::sin(static_cast<LD>(ax)), std::cos(static_cast<LD>(ax)));
+        LD diff = std::fabs(static_cast<LD>(w) - ref);
+        diff = std::fmin(diff, std::fabs(diff - two_pi));  // +-pi are the same point
+        FUZZ_CHECK(diff <= 4.0L * static_cast<LD>(E) * (1.0L + std::fabs(k) * static_cast<LD>(E)), "%s: wrap_angle(%.17g) = %.17g off by %Lg", fz::type_name<T>(),
+                   d(ax), d(w), diff);
+      }
+    } else {
+      FUZZ_CHECK(std::isnan(w), "%s: wrap_angle(%g) = %g", fz::type_name<T>(), d(ax), d(w));
+    }
+  }
+
   // Continuity extraction: finite previous with |angles| < 1e6 -> the result describes q to
   // (8 + 4 max|angle|) eps (doc: to_euler's + half an ulp of each returned angle's magnitude), and
   // each angle is within pi + 1/4 (the near-lock shift <= budget / lock_distance <= 1/4) of previous.

@@ -69,6 +69,21 @@ void run(fz::input& in, std::uint8_t selector) {
     }
   }
 
+  // transform_point / transform_vector / project_point of a rigid transform agree with rotate + t
+  // (|t| and |v| moderate: 8 eps (|v| + |t|) absolute).
+  {
+    const orient::vec3<T> v = in.vec3<T>();
+    const T vm = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
+    if (fz::finite(v) && fz::finite(t) && vm <= T(1e6) && std::fabs(t.x) <= T(1e6) && std::fabs(t.y) <= T(1e6) && std::fabs(t.z) <= T(1e6)) {
+      const mat4<T> m = compose_trs(trs<T>{t, q, {T(1), T(1), T(1)}});
+      const orient::vec3<LD> ref = rotate(fz::widen(q), fz::widen(v)) + fz::widen(t);
+      const LD tol = 8.0L * static_cast<LD>(fz::eps<T>) * (norm(fz::widen(v)) + norm(fz::widen(t))) + 16.0L * static_cast<LD>(std::numeric_limits<T>::denorm_min());
+      FUZZ_CHECK(norm(fz::widen(transform_point(m, v)) - ref) <= tol && norm(fz::widen(project_point(m, v)) - ref) <= tol &&
+                     norm(fz::widen(transform_vector(m, v)) - rotate(fz::widen(q), fz::widen(v))) <= tol,
+                 "%s: transform_point / project_point / transform_vector disagree with rotate + t", fz::type_name<T>());
+    }
+  }
+
   // decompose_trs of a raw (or raw-perturbed) matrix: whatever it accepts is a valid TRS.
   mat4<T> m{};
   if (selector & 1u) {

@@ -40,7 +40,7 @@ for t in "${targets[@]}"; do
   if ((rc != 0)) || grep -qE 'ERROR: (AddressSanitizer|UndefinedBehaviorSanitizer|libFuzzer)|runtime error:|FUZZ_CHECK failed' "$log"; then
     failed+=("$t")
     echo "--- $t FAILED (exit $rc); log tail:"
-    grep -E 'FUZZ_CHECK|runtime error|ERROR:|SUMMARY|Test unit written' "$log" | head -20 || true
+    grep -A1 -E "FUZZ_CHECK|runtime error|ERROR:|SUMMARY|Test unit written" "$log" | head -20 || true
     tail -5 "$log"
     printf '%-22s %12s %14s %8s\n' "$t" "${rate:-?}" "${execs:-?}" FAIL >>"$work/summary"
   else

@@ -50,6 +50,29 @@ TYPED_TEST(FuzzRegressions, FromTwoVectorsNonUnitNearlyAntipodal) {
   EXPECT_LE(ft::dist(r, orient::normalize(b)), ft::n_eps<T>(8));
 }
 
+// fuzz_two_vectors: exactly antipodal inputs, a unit only to the 4-eps tolerance: the half-turn
+// axis any_perpendicular(a) was 4 eps off perpendicular to a, a residual of 8 eps.
+TYPED_TEST(FuzzRegressions, FromTwoVectorsAntipodalFallbackAxisIsPerpendicular) {
+  using T = TypeParam;
+  const orient::vec3<T> a{-(T(1) - ft::eps<T>), T(0), L<T>::denorm_min()}, b{T(1), T(0), T(0)};
+  const orient::quat<T> q = orient::from_two_vectors(a, b);
+  EXPECT_EQ(q.w, T(0));  // the half-turn fallback
+  EXPECT_LE(std::abs(q.x), ft::n_eps<T>(1));  // axis perpendicular to a (= -x) to rounding
+  EXPECT_LE(ft::dist(orient::rotate(q, orient::normalize(a)), b), ft::n_eps<T>(3));
+}
+
+// fuzz_euler (wrap_angle): the low part of the two-part 2 pi came from the 64-bit long double
+// constant, 11 correct bits for double: 9 ulp of error at x = -131071.78 (2e4 turns). Reference:
+// atan2l(sinl x, cosl x), whose argument reduction uses a many-digit pi.
+TEST(FuzzRegressionsAngles, WrapAngleManyTurns) {
+  for (const double x : {-131071.78112792967, 1e5 + 0.5, 987654.321, -3.0e5}) {
+    const long double ref = std::atan2(std::sin(static_cast<long double>(x)), std::cos(static_cast<long double>(x)));
+    const double w = orient::wrap_angle(x);
+    // One ulp of the result (ulp of values in [1, 4) is at most 2 eps) plus the reference's rounding.
+    EXPECT_LE(std::fabs(static_cast<long double>(w) - ref), 4.0L * static_cast<long double>(ft::eps<double>)) << x;
+  }
+}
+
 // fuzz_exp_log: to_axis_angle(0) was the identity, to_rotation_vector / to_axis_angle of an
 // infinite w were the identity, and a subnormal w (the identity scaled by 1e-44) gave NaN.
 TYPED_TEST(FuzzRegressions, ExpLogZeroInfiniteAndTinyQuaternions) {

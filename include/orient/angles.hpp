@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "config.hpp"
 
@@ -43,8 +44,14 @@ template <class T>
 inline T wrap_angle(T x) noexcept {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   constexpr long double two_pi_ld = 6.283185307179586476925286766559005768L;
-  constexpr T two_pi_hi = static_cast<T>(two_pi_ld);
-  constexpr T two_pi_lo = static_cast<T>(two_pi_ld - static_cast<long double>(two_pi_hi));
+  // 2 pi = hi + lo to about twice T's precision. For 53- and 64-bit significands both parts are
+  // literals: lo derived from the 64-bit long double 2 pi had only 11 correct bits, which cost
+  // 9 ulp at 2e4 turns (fuzz/fuzz_euler: wrap_angle(-131071.78)).
+  constexpr int digits = std::numeric_limits<T>::digits;
+  constexpr T two_pi_hi = digits == 53 ? static_cast<T>(0x1.921fb54442d18p+2) : static_cast<T>(two_pi_ld);
+  constexpr T two_pi_lo = digits == 53   ? static_cast<T>(0x1.1a62633145c07p-52)
+                          : digits == 64 ? static_cast<T>(-0xece675d1fc8f8cbbp-127L)
+                                         : static_cast<T>(two_pi_ld - static_cast<long double>(two_pi_hi));
   if (std::abs(x) <= pi_v<T>) return x;
   const T k = std::nearbyint(x / two_pi_hi);
   T r = std::fma(-k, two_pi_hi, x) - k * two_pi_lo;

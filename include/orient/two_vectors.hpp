@@ -65,7 +65,12 @@ inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcept {
     // computed from a alone, so a NaN that came only from b must be propagated explicitly:
     // otherwise from_two_vectors(x, 0) would return a finite half turn.
     if (std::isnan(hn)) return {hn, hn, hn, hn};
-    return make_quat(T(0), any_perpendicular(a));
+    // a may be off unit by the 4-eps tolerance, and any_perpendicular's formula is perpendicular
+    // only for |a| = 1 exactly: its dot with a was up to 4 eps, a residual of 8 (fuzz/
+    // fuzz_two_vectors). One projection step removes that (rare branch, no cost elsewhere).
+    vec3<T> p = any_perpendicular(a);
+    p = p - dot(p, a) * a;
+    return make_quat(T(0), p);
   }
   return normalize(make_quat(hn / T(2), cross(a, h) / hn));
 }
