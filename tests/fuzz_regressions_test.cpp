@@ -42,8 +42,10 @@ TYPED_TEST(FuzzRegressions, FromTwoVectorsHugeAndTinyInputs) {
 // antipodal: a + b was dominated by the length mismatch and the rotation was off by 2.7e4 eps.
 TYPED_TEST(FuzzRegressions, FromTwoVectorsNonUnitNearlyAntipodal) {
   using T = TypeParam;
-  const T tiny = ft::eps<T> * ft::eps<T> / T(64);  // angle from antipodal far below eps
-  const orient::vec3<T> a{T(1) + ft::eps<T>, -tiny, -tiny}, b{T(-1), tiny, T(0)};
+  // The fuzzer's input (double): a = (1 + eps, -5.9e-21, -5.9e-21), b ~ -x. |a + b| is then just
+  // above eps (the length mismatch, not the bisector), so the general path was taken.
+  const T tiny = ft::eps<T> / T(256);
+  const orient::vec3<T> a{T(1) + ft::eps<T>, -tiny, -tiny}, b{-tiny, L<T>::denorm_min(), T(0)};
   const orient::quat<T> q = orient::from_two_vectors(a, b);
   const orient::vec3<T> r = orient::rotate(q, orient::normalize(a));
   // 8 eps: the fuzzer's tolerance (4 eps for unit input + 2 eps length deviation of each input).
@@ -98,9 +100,12 @@ TYPED_TEST(FuzzRegressions, ExpLogZeroInfiniteAndTinyQuaternions) {
 // fuzz_exp_log: for angles whose |v|^2 is subnormal, v / |v| was off unit by up to 2^-12.
 TYPED_TEST(FuzzRegressions, ToAxisAngleTinyAngleAxisIsUnit) {
   using T = TypeParam;
-  for (const T v : {L<T>::min(), L<T>::denorm_min() * T(3), std::sqrt(L<T>::min()) / T(3)}) {
-    const auto aa = orient::to_axis_angle(orient::quat<T>{T(1), v, v / T(2), T(0)});
-    EXPECT_LE(std::abs(orient::norm(aa.axis) - T(1)), ft::n_eps<T>(2)) << "v " << v;
+  // |v|^2 subnormal with 7 and 3 significant bits left, and the fuzzer's x-only vector part.
+  const T r = std::sqrt(L<T>::min());
+  for (const orient::vec3<T> v : {orient::vec3<T>{r / T(256), r / T(512), T(0)}, orient::vec3<T>{r / T(1000), T(0), T(0)},
+                                  orient::vec3<T>{T(0), r / T(3000), r / T(5000)}}) {
+    const auto aa = orient::to_axis_angle(orient::make_quat(T(1), v));
+    EXPECT_LE(std::abs(orient::norm(aa.axis) - T(1)), ft::n_eps<T>(2)) << "v " << v.x << " " << v.y << " " << v.z;
   }
 }
 
