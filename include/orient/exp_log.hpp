@@ -39,12 +39,6 @@ inline quat<T> from_axis_angle(const vec3<T>& axis, T angle) noexcept {
   return make_quat(sc.cos, sc.sin * axis);
 }
 
-/// Axis and angle of the rotation q (any non-zero q), with angle in [0, pi]:
-///   q is canonicalised to w >= 0, angle = 2 atan2(|v|, w), axis = v / |v|.
-/// For the identity (v = 0) the axis is (1, 0, 0) and the angle 0; the zero quaternion gives NaN.
-/// Stable for tiny angles and at pi. Components whose squares over- or underflow are rescaled (a
-/// rarely taken branch), so huge, tiny and subnormal q give the rotation of q / |q|.
-/// The angle uses kernels::atan2 (<= 0.5004 ulp float, 1.47 ulp double, all inputs).
 namespace detail {
 /// The vector part of c divided by its largest |component| m, its norm, and c.w / m: for the rare
 /// q whose |v|^2 over- or underflows (then atan2(un, w) is the angle and u / un the axis, with no
@@ -67,6 +61,13 @@ constexpr bool normal_square(T v2) noexcept {
 }
 }  // namespace detail
 
+/// Axis and angle of the rotation q (any non-zero q), with angle in [0, pi]:
+///   q is canonicalised to w >= 0, angle = 2 atan2(|v|, w), axis = v / |v|.
+/// For the identity (v = 0) the axis is (1, 0, 0) and the angle 0; the zero quaternion and a NaN or
+/// infinite component give NaN.
+/// Stable for tiny angles and at pi. Components whose squares over- or underflow are rescaled (a
+/// rarely taken branch), so huge, tiny and subnormal q give the rotation of q / |q|.
+/// The angle uses kernels::atan2 (<= 0.5004 ulp float, 1.47 ulp double, all inputs).
 template <class T>
 inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
   const quat<T> c = q.w < T(0) ? -q : q;
@@ -74,15 +75,18 @@ inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
   const T v2 = dot(v, v);
   if (!detail::normal_square(v2)) {  // rare: v = 0, NaN, or |v|^2 over- / underflows
     if (v.x == T(0) && v.y == T(0) && v.z == T(0)) {
-      // The zero quaternion is no rotation: NaN, not an identity that would hide the failure.
-      if (!(c.w > T(0))) return {detail::nan_vec3<T>(), std::numeric_limits<T>::quiet_NaN()};
+      // The zero quaternion, and a NaN or infinite w, are no rotation: NaN, not an identity that
+      // would hide the failure (fuzz/fuzz_exp_log).
+      if (!(c.w > T(0) && c.w <= std::numeric_limits<T>::max()))
+        return {detail::nan_vec3<T>(), std::numeric_limits<T>::quiet_NaN()};
       return {{T(1), T(0), T(0)}, T(0)};
     }
     const detail::rescaled_vector_part<T> s = detail::rescale_vector_part(c);
-    return {s.u / s.un, T(2) * kernels::atan2(s.un, s.w)};
+    return {s.u / s.un, T(2) * kernels::atan2(s.un, s.w) + (c.w - c.w)};
   }
   const T vn = std::sqrt(v2);
-  return {v / vn, T(2) * kernels::atan2(vn, c.w)};
+  // + (w - w): NaN for an infinite w, which atan2 alone would turn into the angle 0.
+  return {v / vn, T(2) * kernels::atan2(vn, c.w) + (c.w - c.w)};
 }
 
 /// Exponential map: the unit quaternion of the rotation vector r (angle |r| about r / |r|),
@@ -113,14 +117,17 @@ inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
   const vec3<T> v = c.vec();
   const T v2 = dot(v, v);
   if (!detail::normal_square(v2)) {  // rare: v = 0, NaN, or |v|^2 over- / underflows
-    // For v = 0 the limit of 2 atan2(vn, w) / vn is 2 / w: r = 0 for w > 0, NaN (inf * 0) for the
-    // zero quaternion.
-    if (v.x == T(0) && v.y == T(0) && v.z == T(0)) return (T(2) / c.w) * v;
+    // For v = 0 the limit of 2 atan2(vn, w) / vn is 2 / w (w > 0 here); v = 0, so any finite
+    // factor gives the zero vector, and 2 / w would overflow for a subnormal w (NaN for the
+    // identity scaled by 1e-44, fuzz/fuzz_exp_log). w == 0, infinite or NaN (no rotation): NaN.
+    if (v.x == T(0) && v.y == T(0) && v.z == T(0))
+      return (c.w > T(0) && c.w <= std::numeric_limits<T>::max() ? T(1) : std::numeric_limits<T>::quiet_NaN()) * v;
     const detail::rescaled_vector_part<T> s = detail::rescale_vector_part(c);
-    return (T(2) * kernels::atan2(s.un, s.w) / s.un) * s.u;
+    return (T(2) * kernels::atan2(s.un, s.w) / s.un + (c.w - c.w)) * s.u;
   }
   const T vn = std::sqrt(v2);
-  return (T(2) * kernels::atan2(vn, c.w) / vn) * v;
+  // + (w - w): NaN for an infinite w, which atan2 would turn into the zero vector.
+  return (T(2) * kernels::atan2(vn, c.w) / vn + (c.w - c.w)) * v;
 }
 
 /// The quaternion exponential exp(w + v) = e^w (cos|v|, (sin|v| / |v|) v), for any quaternion.

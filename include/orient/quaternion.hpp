@@ -178,13 +178,12 @@ template <> struct angle_work<float> { using type = double; };
 /// eps |d| absolute, i.e. relative eps * (length mismatch / angle): negligible for double at 1e-8,
 /// but not for float, which is therefore computed in double (float inputs are exact in double).
 /// For q, p unit to a few eps: <= 4 eps relative error for angles 1e-8 .. pi (docs/accuracy.md).
-/// A zero q or p gives NaN (so same_rotation() is false), NaN gives NaN.
+/// A zero quaternion is no rotation: angle NaN, so same_rotation(0, p) is false (the chord formula
+/// alone would give 0 against any p; found by fuzz/fuzz_quaternion). NaN or infinity in: NaN.
 template <class T>
 inline T angle_between(const quat<T>& q, const quat<T>& p) noexcept {
   using W = typename detail::angle_work<T>::type;
-  // A zero quaternion is no rotation (the projection below would remove all of the difference and
-  // report angle 0): NaN.
-  if (norm_squared(q) == T(0) || norm_squared(p) == T(0)) return std::numeric_limits<T>::quiet_NaN();
+  if (q == quat<T>{} || p == quat<T>{}) return std::numeric_limits<T>::quiet_NaN();
   const quat<W> a{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
   const W sign = dot(q, p) < T(0) ? W(-1) : W(1);
   const quat<W> b{sign * static_cast<W>(p.w), sign * static_cast<W>(p.x), sign * static_cast<W>(p.y), sign * static_cast<W>(p.z)};

@@ -72,7 +72,8 @@ constexpr quat<T> same_hemisphere(const quat<T>& a, const quat<T>& b) noexcept {
 template <class T>
 inline quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
   ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
-  if (a == b) return a;
+  // (t - t == 0: finite t only, so that slerp(a, a, NaN) is NaN, not a; fuzz/fuzz_slerp.)
+  if (a == b && t - t == T(0)) return a;
   // orient's kernels (kernels.hpp; long double forwards to std::). The angle is 2 atan2 of two
   // non-negative numbers, so 0 <= angle <= pi: inside sincos_domain, the branch-free sinc_bounded is
   // exact to its bound there. (1-t) A and t A grow with |t| (extrapolation), so they take the

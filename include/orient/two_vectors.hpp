@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "checked.hpp"
 #include "config.hpp"
@@ -38,17 +39,33 @@ template <class T>
 inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcept {
   const T unit_tolerance = T(4) * eps_v<T>;
   const T a2 = dot(a, a), b2 = dot(b, b);
-  // normalize(), not a / sqrt(a2): a2 may overflow (a / inf = 0 would then yield a wrong half turn).
+  // normalize(), not a / sqrt(a2): a2 may overflow (a / inf = 0 would then yield a wrong half turn;
+  // found by fuzz/fuzz_two_vectors). normalize scales by the largest component when |v|^2 over- or
+  // underflows.
   if (!(std::abs(a2 - T(1)) <= unit_tolerance)) a = normalize(a);
   if (!(std::abs(b2 - T(1)) <= unit_tolerance)) b = normalize(b);
-  const vec3<T> h = a + b;
+  vec3<T> h = a + b;
+  // Beyond 90 degrees, remove h's component along d = a - b (h . d = |a|^2 - |b|^2 in reals: zero
+  // for unit inputs). For inputs unit only to the 4-eps tolerance it is their length mismatch, which
+  // near antipodal dominates h and tilted the rotation by ~eps / |h| (fuzz/fuzz_two_vectors:
+  // 2.7e4 eps); to first order the projection leaves h along the bisector. (|d|^2 > 2 keeps the
+  // division tame; for nearly parallel inputs d carries no direction.)
+  const vec3<T> d = a - b;
+  const T dd = dot(d, d);
+  const T c = dd > T(2) ? dot(h, d) / dd : T(0);
+  h = h - c * d;
   const T hn = norm(h);
   if (!(hn > eps_v<T>)) {
     // NaN inputs also land here (a zero input becomes NaN when normalised). The fallback axis is
     // computed from a alone, so a NaN that came only from b must be propagated explicitly:
     // otherwise from_two_vectors(x, 0) would return a finite half turn.
     if (std::isnan(hn)) return {hn, hn, hn, hn};
-    return make_quat(T(0), any_perpendicular(a));
+    // a may be off unit by the 4-eps tolerance, and any_perpendicular's formula is perpendicular
+    // only for |a| = 1 exactly: its dot with a was up to 4 eps, a residual of 8 (fuzz/
+    // fuzz_two_vectors). One projection step removes that (rare branch, no cost elsewhere).
+    vec3<T> p = any_perpendicular(a);
+    p = p - dot(p, a) * a;
+    return make_quat(T(0), p);
   }
   return normalize(make_quat(hn / T(2), cross(a, h) / hn));
 }
