@@ -17,8 +17,9 @@ namespace {
 using orient::quat;
 using orient::vec3;
 
-/// Steps per run: 10^6 in every build (measured ~0.5 s in total for this file at -O2, a few
-/// seconds under the sanitize preset's -O1 with ASan + UBSan, so no reduced count is needed).
+/// Steps per run: 10^6 in every build (measured 0.3 s for this file with g++ -O2, 1.1 s with
+/// clang++ -O3 on a loaded 2-core VM, 3.1 s under the sanitize preset's -O1 with ASan + UBSan, so no
+/// reduced count is needed).
 constexpr int kSteps = 1000000;
 
 template <class T>
