@@ -16,6 +16,8 @@
 
 #include <orient/orient.hpp>
 
+#include "../tests/element_checks.hpp"
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -137,41 +139,12 @@ class input {
 
 // ---- predicates and long double references ---------------------------------------------------
 
-template <class T>
-bool finite(const orient::quat<T>& q) {
-  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
-}
-template <class T>
-bool finite(const orient::vec3<T>& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-template <class T>
-bool any_nan(const orient::quat<T>& q) {
-  return std::isnan(q.w) || std::isnan(q.x) || std::isnan(q.y) || std::isnan(q.z);
-}
-template <class T>
-bool any_nan(const orient::vec3<T>& v) {
-  return std::isnan(v.x) || std::isnan(v.y) || std::isnan(v.z);
-}
-template <class T>
-bool all_nan(const orient::quat<T>& q) {
-  return std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z);
-}
-template <class T>
-bool all_nan(const orient::vec3<T>& v) {
-  return std::isnan(v.x) && std::isnan(v.y) && std::isnan(v.z);
-}
-template <class T>
-bool finite(const orient::mat3<T>& m) {
-  for (std::size_t i = 0; i < 9; ++i)
-    if (!std::isfinite(m.data()[i])) return false;
-  return true;
-}
-template <class T>
-bool finite(const orient::mat4<T>& m) {
-  for (std::size_t i = 0; i < 16; ++i)
-    if (!std::isfinite(m.data()[i])) return false;
-  return true;
+using ft::all_nan;
+using ft::any_nan;
+/// Every component finite (ft::all_finite, tests/element_checks.hpp).
+template <class V>
+bool finite(const V& value) {
+  return ft::all_finite(value);
 }
 
 template <class T>

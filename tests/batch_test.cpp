@@ -28,17 +28,7 @@ TYPED_TEST_SUITE(Batch, BatchScalars, ft::ScalarNames);
 constexpr std::size_t lengths[] = {0, 1, 3, 7, 8, 9, 15, 16, 17, 1000};
 constexpr std::size_t offsets[] = {0, 1, 3};
 
-template <class T>
-bool any_nan(const quat<T>& q) { return std::isnan(q.w) || std::isnan(q.x) || std::isnan(q.y) || std::isnan(q.z); }
-template <class T>
-bool any_nan(const vec3<T>& v) { return std::isnan(v.x) || std::isnan(v.y) || std::isnan(v.z); }
-template <class T>
-bool any_nan(const euler<T>& e) { return std::isnan(e.a0) || std::isnan(e.a1) || std::isnan(e.a2); }
-template <class T>
-bool any_nan(const mat3<T>& m) {
-  for (std::size_t k = 0; k < 9; ++k) if (std::isnan(m.data()[k])) return true;
-  return false;
-}
+using ft::any_nan;
 template <class T>
 T max_diff(const quat<T>& a, const quat<T>& b) { return std::max({std::abs(a.w - b.w), std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)}); }
 template <class T>

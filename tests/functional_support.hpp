@@ -18,6 +18,7 @@
 
 #include "reference/mp.hpp"
 #include "reference/random.hpp"
+#include "element_checks.hpp"
 #include "scalar_names.hpp"
 
 namespace ft {
@@ -72,31 +73,6 @@ template <class T>
 T orthonormality_defect(const orient::mat3<T>& m) {
   return max_abs_diff(orient::transpose(m) * m, orient::mat3<T>::identity());
 }
-template <class T>
-bool all_finite(const orient::quat<T>& q) {
-  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
-}
-template <class T>
-bool all_nan(const orient::quat<T>& q) {
-  return std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z);
-}
-template <class T>
-bool all_finite(const orient::vec3<T>& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-template <class T>
-bool all_finite(const orient::mat3<T>& m) {
-  for (std::size_t i = 0; i < 9; ++i)
-    if (!std::isfinite(m.data()[i])) return false;
-  return true;
-}
-template <class T>
-bool all_finite(const orient::mat4<T>& m) {
-  for (std::size_t i = 0; i < 16; ++i)
-    if (!std::isfinite(m.data()[i])) return false;
-  return true;
-}
-
 /// The rotation-angle error of `got` against the exact rotation `exact`, in units of T's eps.
 template <class T>
 double angle_error_eps(const orient::quat<T>& got, const ref::quat& exact) {

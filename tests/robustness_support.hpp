@@ -18,24 +18,9 @@ template <class T> inline const T huge = T(4) * std::sqrt(std::numeric_limits<T>
 /// sqrt(min of T) / 4: its square is subnormal, below the normal range (float ~2.7e-20).
 template <class T> inline const T tiny = std::sqrt(std::numeric_limits<T>::min()) / T(4);
 
-template <class T>
-bool all_nan(const orient::vec3<T>& v) {
-  return std::isnan(v.x) && std::isnan(v.y) && std::isnan(v.z);
-}
-template <class T>
-bool all_nan(const orient::mat3<T>& m) {
-  for (std::size_t i = 0; i < 9; ++i)
-    if (!std::isnan(m.data()[i])) return false;
-  return true;
-}
-template <class T>
-bool any_nan(const orient::quat<T>& q) {
-  return std::isnan(q.w) || std::isnan(q.x) || std::isnan(q.y) || std::isnan(q.z);
-}
-template <class T>
-bool any_nan(const orient::vec3<T>& v) {
-  return std::isnan(v.x) || std::isnan(v.y) || std::isnan(v.z);
-}
+using ft::all_nan;
+using ft::any_nan;
+
 /// | |q| - 1 | in eps, computed in long double (enough for float and double; for long double the
 /// check is against a few eps, which long double's own rounding of |q|^2 resolves).
 template <class T>
