@@ -464,3 +464,38 @@ TEST(KernelsAtan2, RangeAndOddness) {
 }
 
 }  // namespace
+
+// ---- sqrt ---------------------------------------------------------------------------------------
+
+/// kernels::sqrt against std::sqrt (correctly rounded by IEEE 754): random significands over the
+/// whole exponent range (including subnormals and the rescaled ends), perfect squares, and the
+/// special values. The claim is exact agreement, so any difference fails.
+template <class T>
+void sqrt_matches_ieee() {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> sig(1.0, 2.0);
+  const int lo = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits - 1;
+  const int hi = std::numeric_limits<T>::max_exponent - 1;
+  std::uniform_int_distribution<int> expo(lo, hi);
+  long mismatches = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const T x = static_cast<T>(std::ldexp(sig(rng), expo(rng)));
+    if (k::sqrt(x) != std::sqrt(x)) ++mismatches;
+    const T s = static_cast<T>(sig(rng));  // perfect squares (exact results) and their neighbours
+    const T sq = s * s;
+    if (k::sqrt(sq) != std::sqrt(sq)) ++mismatches;
+    const T up = std::nextafter(sq, T(4));
+    if (k::sqrt(up) != std::sqrt(up)) ++mismatches;
+  }
+  EXPECT_EQ(mismatches, 0);
+  const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+  for (T x : {T(0), -T(0), inf, std::numeric_limits<T>::denorm_min(), std::numeric_limits<T>::min(), std::numeric_limits<T>::max()})
+    expect_same(k::sqrt(x), std::sqrt(x), "sqrt", x);
+  for (T x : {T(-1), -std::numeric_limits<T>::denorm_min(), -inf, nan}) EXPECT_TRUE(std::isnan(k::sqrt(x))) << x;
+}
+
+TEST(KernelsSqrt, FloatIsCorrectlyRounded) { sqrt_matches_ieee<float>(); }
+TEST(KernelsSqrt, DoubleIsCorrectlyRounded) { sqrt_matches_ieee<double>(); }
+TEST(KernelsSqrt, LongDoubleForwardsToLibm) {
+  for (long double x : {0.0L, 2.0L, 1e300L}) EXPECT_EQ(k::sqrt(x), std::sqrt(x));
+}

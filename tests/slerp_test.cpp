@@ -11,7 +11,9 @@
 #include <orient/orient.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -145,6 +147,52 @@ TYPED_TEST(Slerp, ExtrapolatesAlongTheSameGreatCircle) {
   // roughly with |t|; 3 x the in-range contract (7.5 eps) and unit to 3 x 2 eps bound what we promise.
   EXPECT_LE(w.angle, 7.5);
   EXPECT_LE(w.unit, 6.0);
+}
+
+TYPED_TEST(Slerp, FarExtrapolationIsAsAccurateAsTheRoundedProductAllows) {
+  // Beyond |t A| = sincos_domain the kernels' reduction is no longer exact, but its error stays
+  // below half an ulp of t A (detail::slerp_argument_limit), the same as the rounding of t A itself.
+  // Error budget, as rotation angle (twice the 4D angle): A carries ~2 eps relative (atan2 1.5 ulp of
+  // the two correctly rounded norms), t A and (1-t) A one rounding each, the reduction another half
+  // ulp: each argument is off by <= 4 |t| A eps (resp. |1-t|), and moving an argument of sin by
+  // delta moves the result by delta / sin A in 4D. So the bound is 8 (|t| + |1-t|) A / sin A eps
+  // plus the 7.5 eps of the near range.
+  using T = TypeParam;
+  ref::rng r(106);
+  double worst_ratio = 0;
+  for (const double angle : {1e-3, 0.5, 2.0, 3.0}) {
+    for (int pair = 0; pair < 4; ++pair) {
+      orient::quat<T> a, b;
+      make_pair(r, angle, a, b);
+      const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
+      for (const T t : {T(-1e3), T(1e4), T(-1e5), T(3e6), T(1e9)}) {
+        const orient::quat<T> q = orient::slerp(a, b, t);
+        const double A = angle / 2;
+        const double bound = 8 * (std::fabs(double(t)) + std::fabs(1 - double(t))) * A / std::sin(A) + 7.5;
+        const double err = angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t)));
+        EXPECT_LE(err, bound) << "angle " << angle << " t " << t;
+        worst_ratio = std::max(worst_ratio, err / bound);
+      }
+    }
+  }
+  std::printf("[slerp %s] |t| up to 1e9: worst error / bound %.3f\n", type_name<T>(), worst_ratio);
+}
+
+TYPED_TEST(Slerp, NoPointOnTheArcForInfiniteOrMeaninglessT) {
+  using T = TypeParam;
+  ref::rng r(107);
+  orient::quat<T> a, b;
+  make_pair(r, 0.5, a, b);
+  const T inf = std::numeric_limits<T>::infinity();
+  for (const T t : {inf, -inf, std::numeric_limits<T>::quiet_NaN()}) {
+    const orient::quat<T> q = orient::slerp(a, b, t);
+    EXPECT_TRUE(std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z)) << t;
+  }
+  if constexpr (!std::is_same_v<T, long double>) {
+    // |t A| = 2^60 * 0.25 > 2^50: the rounding of t A alone is > 1/8 rad, so slerp refuses (NaN).
+    const orient::quat<T> q = orient::slerp(a, b, T(0x1p60));
+    EXPECT_TRUE(std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z));
+  }
 }
 
 TYPED_TEST(Slerp, IdenticalAndOppositeInputsReturnAExactly) {

@@ -125,6 +125,18 @@ ORIENT_KERNELS_INLINE double pick(bool c, double a, double b) noexcept {
   const std::uint64_t m = std::uint64_t{0} - static_cast<std::uint64_t>(c);
   return from_bits((low_bits(a) & m) | (low_bits(b) & ~m));
 }
+/// The same select for float (32-bit masks) and long double (a plain ternary: never vectorised).
+ORIENT_KERNELS_INLINE float pick(bool c, float a, float b) noexcept {
+  const std::uint32_t m = std::uint32_t{0} - static_cast<std::uint32_t>(c);
+  std::uint32_t ua, ub;
+  std::memcpy(&ua, &a, sizeof ua);
+  std::memcpy(&ub, &b, sizeof ub);
+  const std::uint32_t r = (ua & m) | (ub & ~m);
+  float v;
+  std::memcpy(&v, &r, sizeof v);
+  return v;
+}
+ORIENT_KERNELS_INLINE long double pick(bool c, long double a, long double b) noexcept { return c ? a : b; }
 /// v with its sign flipped where bit 1 of q is set (q & 2 shifted to the sign bit).
 ORIENT_KERNELS_INLINE double flip_if_bit1(double v, std::uint64_t q) noexcept { return from_bits(low_bits(v) ^ ((q & 2u) << 62)); }
 
@@ -319,6 +331,48 @@ ORIENT_KERNELS_INLINE double atan2_d(double y, double x) noexcept {
   return std::copysign(pick(!(mx < inf), special, angle), y);
 }
 
+// ---- sqrt ----------------------------------------------------------------------------------------
+
+/// sqrt for x >= 0 by Newton's iteration on 1/sqrt, without libm: std::sqrt keeps a call to libm on
+/// its errno path (x < 0), which stops GCC and clang from vectorising any loop containing it unless
+/// the caller compiles with -fno-math-errno. Branch-free:
+///   x is scaled by 2^+-1000 outside [2^-960, 2^960] (exact), y0 = 1/sqrt(x) to 3.4 % by the
+///   exponent-halving bit trick (Lomont's constant for double), then Newton y <- y (3/2 - (x/2) y^2),
+///   whose relative error e becomes ~(3/2) e^2: 3.4e-2, 1.7e-3, 4.5e-6, 3e-11 after 3 steps (enough for
+///   a float input), and 1.4e-21 after 4 (rounding-limited, ~1 ulp). s = x y is then corrected once,
+///   s + (y/2)(x - s^2), with x - s^2 formed exactly (fma, or Dekker's product without FMA), which
+///   squares the remaining relative error: the double result is then correctly rounded in all of
+///   the 2e7 random tests, and so is the float one (a correctly rounded double sqrt rounded to float
+///   is the correctly rounded float sqrt: 53 >= 2 * 24 + 2, Figueroa 1995).
+/// Special values as IEEE sqrt: +-0 -> +-0, +inf -> +inf, x < 0 or NaN -> NaN.
+template <int Steps, bool Correct>
+ORIENT_KERNELS_INLINE double sqrt_newton(double x) noexcept {
+  const bool tiny = x < 0x1p-960, huge = x > 0x1p960;
+  const double xs = x * pick(tiny, 0x1p1000, pick(huge, 0x1p-1000, 1.0));
+  const double back = pick(tiny, 0x1p-500, pick(huge, 0x1p500, 1.0));
+  const double hx = 0.5 * xs;
+  double y = from_bits(std::uint64_t{0x5fe6eb50c7b537a9} - (low_bits(xs) >> 1));
+  for (int i = 0; i < Steps; ++i) y = y * (1.5 - hx * y * y);
+  double s = xs * y;
+  if constexpr (Correct) {
+#if defined(__FMA__)
+    const double e = std::fma(-s, s, xs);
+#else
+    // s^2 = p + err exactly (Veltkamp split of s into 26-bit halves, Dekker's product).
+    const double c = 0x1p27 * s + s;
+    const double sh = c - (c - s), sl = s - sh;
+    const double p = s * s;
+    const double err = ((sh * sh - p) + 2.0 * sh * sl) + sl * sl;
+    const double e = (xs - p) - err;
+#endif
+    s = s + (0.5 * y) * e;
+  }
+  const double r = s * back;
+  // +-0 (keeps the sign), +inf (Newton gives NaN there), x < 0 -> NaN, NaN -> itself.
+  const double special = pick(x < 0.0, std::numeric_limits<double>::quiet_NaN(), x);
+  return pick(!(x > 0.0) | !(x < std::numeric_limits<double>::infinity()), special, r);
+}
+
 /// 1.0, as a variable the optimiser cannot see through: atan(x) = atan2(x, one). With a literal 1,
 /// GCC threads the constant through the min/max comparison into a branch that blocks vectorisation.
 inline double atan_one = 1.0;
@@ -404,6 +458,15 @@ ORIENT_KERNELS_INLINE long double sinc(long double x) noexcept { return sinc_bou
 ORIENT_KERNELS_INLINE float atan2(float y, float x) noexcept { return static_cast<float>(detail::atan2_d<true>(static_cast<double>(y), static_cast<double>(x))); }
 ORIENT_KERNELS_INLINE double atan2(double y, double x) noexcept { return detail::atan2_d<false>(y, x); }
 ORIENT_KERNELS_INLINE long double atan2(long double y, long double x) noexcept { return std::atan2(y, x); }
+
+/// sqrt(x), branch-free and without libm (detail::sqrt_newton), so that loops containing it vectorise
+/// without -fno-math-errno. Float is computed in double (3 Newton steps), double with 4, each with one
+/// exact-residual correction. Special values as std::sqrt (x < 0 -> NaN). Measured
+/// (tests/kernels_test.cpp, against std::sqrt): correctly rounded for every tested float and double.
+/// In scalar code std::sqrt is faster (one instruction); use this where a loop must vectorise.
+ORIENT_KERNELS_INLINE float sqrt(float x) noexcept { return static_cast<float>(detail::sqrt_newton<3, true>(static_cast<double>(x))); }
+ORIENT_KERNELS_INLINE double sqrt(double x) noexcept { return detail::sqrt_newton<4, true>(x); }
+ORIENT_KERNELS_INLINE long double sqrt(long double x) noexcept { return std::sqrt(x); }
 
 /// atan(x) = atan2(x, 1), in [-pi/2, pi/2]. Error as atan2.
 ORIENT_KERNELS_INLINE float atan(float x) noexcept { return static_cast<float>(detail::atan2_d<true>(static_cast<double>(x), detail::atan_one)); }

@@ -20,6 +20,8 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
+#include <type_traits>
 
 #include "config.hpp"
 #include "kernels.hpp"
@@ -36,12 +38,45 @@ inline T sinc(T x) noexcept {
   return x == T(0) ? T(1) : std::sin(x) / x;
 }
 
+/// +1 or -1: the sign that makes q canonical (canonical(q) == canonical_sign(q) * q, see quaternion.hpp).
+/// Nested value selects, no side effects, so compilers turn them into blends inside loops.
+template <class T>
+constexpr T canonical_sign(const quat<T>& q) noexcept {
+  const T lead = q.w != T(0) ? q.w : (q.x != T(0) ? q.x : (q.y != T(0) ? q.y : q.z));
+  return lead < T(0) ? T(-1) : T(1);
+}
+
 /// b' = the representative of b's rotation on a's side of the 3-sphere (a . b' >= 0), chosen so that
-/// b and -b always give the same b' (for a . b == 0: canonical(b)).
+/// b and -b always give the same b' (for a . b == 0: canonical(b)). Formed as s * b with s = +-1
+/// (exact, the same bits as -b or b) so that the choice is a select, not a branch.
 template <class T>
 constexpr quat<T> same_hemisphere(const quat<T>& a, const quat<T>& b) noexcept {
   const T d = dot(a, b);
-  return d < T(0) ? -b : (d > T(0) ? b : canonical(b));
+  const T s = d < T(0) ? T(-1) : (d > T(0) ? T(1) : canonical_sign(b));
+  return s * b;
+}
+
+/// Largest |x| for which slerp's coefficients are computed: 2^50. Up to there the kernels' range
+/// reduction (n = round(2x/pi) < 2^51, kernels.hpp) is valid, and beyond the domain where it is
+/// exact (2^14 double, 2^20 float) its error is at most half an ulp of x -- no more than the rounding
+/// of the product x = t A itself, so the result is as accurate as a libm sin of the rounded
+/// product. Beyond 2^50 the rounding of t A alone exceeds 1/8 radian (ulp(2^50) = 1/4): the answer
+/// has no correct digit, and slerp returns NaN instead of an arbitrary rotation.
+template <class T>
+inline constexpr T slerp_argument_limit = std::is_same<T, long double>::value ? std::numeric_limits<T>::infinity() : T(0x1p50);
+
+/// sinc(x) for a slerp coefficient: kernels::sinc_bounded (branch-free, vectorises) for
+/// |x| < slerp_argument_limit, NaN beyond (and for +-inf or NaN x: infinite t has no point on the arc).
+template <class T>
+ORIENT_KERNELS_INLINE T slerp_sinc(T x) noexcept {
+  const T s = kernels::sinc_bounded(x);
+  if constexpr (std::is_same<T, long double>::value) {
+    return s;  // std::sin underneath: exact for every finite x; sinc(+-inf) = 0 makes t * 0 NaN anyway
+  } else {
+    // kernels' bit-mask select: GCC 12 keeps a plain ternary here as a branch, which blocks vectorisation.
+    return static_cast<T>(kernels::detail::pick(std::fabs(x) < slerp_argument_limit<T>, static_cast<double>(s),
+                                                std::numeric_limits<double>::quiet_NaN()));
+  }
 }
 
 }  // namespace detail
@@ -61,24 +96,36 @@ constexpr quat<T> same_hemisphere(const quat<T>& a, const quat<T>& b) noexcept {
 /// Measured error for A <= pi/2, t in [0, 1]: <= 2.5 eps (rotation angle), unit to 2 eps; on the long
 /// arc (A up to pi/2 + 0.5, tests/slerp_test.cpp): <= 4 eps, unit to 3 eps (measured with the kernels
 /// 2.8 / 3.2 / 2.9 eps, unit 1.9 / 2.6 / 2.4 for float / double / long double); see docs/interpolation.md.
-/// Speed (bench/orient_bench.cpp, ns per call, medians of 5, shared 2-core VM, +-30% noise): with
-/// kernels::atan2 / sinc instead of libm, -O2 float 81 -> 62-64, double 114 -> 78-82. GLM and Eigen
-/// measure 17-23 (float) and 31 (double) in the same run, so slerp is still ~2.5-3.5x slower than the
-/// faster peer (the DESIGN target is 2x faster): the remaining cost is not libm (see issue 6).
+/// Beyond |t A| = 2^50 (and for infinite or NaN t) the result is NaN: see detail::slerp_argument_limit.
+/// Branch-free (selects only), so loops over slerp vectorise at -O3 -march=native with GCC (float and
+/// double) and clang (double; clang keeps quat<float> results as <2 x float> pairs that its loop
+/// vectoriser does not widen). Speed (bench/orient_bench.cpp, ns per call, g++ 12 -O3 -march=native,
+/// shared 2-core EPYC VM, one run): float 61 -> 9.1, double 75 -> 10.8 (GLM 19 / 35, Eigen 20 / 32).
 template <class T>
-inline quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
-  if (a == b) return a;
+ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
   // orient's kernels (kernels.hpp; long double forwards to std::). The angle is 2 atan2 of two
-  // non-negative numbers, so 0 <= angle <= pi: inside sincos_domain, the branch-free sinc_bounded is
-  // exact to its bound there. (1-t) A and t A grow with |t| (extrapolation), so they take the
-  // checked sinc, which falls back to std:: beyond the domain.
-  const T angle = T(2) * kernels::atan2(norm(a - b), norm(a + b));
+  // non-negative numbers, so 0 <= angle <= pi: inside sincos_domain, where the branch-free
+  // sinc_bounded is exact to its bound. (1-t) A and t A grow with |t| (extrapolation): detail::slerp_sinc
+  // takes the same kernel up to 2^50 (see there) and gives NaN beyond. No branch anywhere (the
+  // a == b case is a select too), so loops over slerp vectorise.
+  // kernels::sqrt: correctly rounded like std::sqrt, but without the errno call that blocks vectorisation.
+  // Written per component: clang passes quat<float> as two <2 x float> halves, and the quat
+  // operators' results stay 2-vectors after inlining, which its loop vectoriser cannot widen.
+  const T dw = a.w - b.w, dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  const T pw = a.w + b.w, px = a.x + b.x, py = a.y + b.y, pz = a.z + b.z;
+  const T d2 = dw * dw + dx * dx + dy * dy + dz * dz, p2 = pw * pw + px * px + py * py + pz * pz;
+  const T angle = T(2) * kernels::atan2(kernels::sqrt(d2), kernels::sqrt(p2));
   const T u = T(1) - t;
   const T sa = kernels::sinc_bounded(angle);
   // Divisions, not a shared reciprocal: x / x == 1 exactly, so the endpoints are exact.
-  const T s0 = u * (kernels::sinc(u * angle) / sa);
-  const T s1 = t * (kernels::sinc(t * angle) / sa);
-  return s0 * a + s1 * b;
+  const T s0 = u * (detail::slerp_sinc(u * angle) / sa);
+  const T s1 = t * (detail::slerp_sinc(t * angle) / sa);
+  const quat<T> r{s0 * a.w + s1 * b.w, s0 * a.x + s1 * b.x, s0 * a.y + s1 * b.y, s0 * a.z + s1 * b.z};
+  // a == b: exactly a (the formula gives (1-t) a + t a, a rounding away).
+  // (bitwise &, not a == b's short-circuit &&, which is control flow that stops GCC vectorising)
+  const bool same = (a.w == b.w) & (a.x == b.x) & (a.y == b.y) & (a.z == b.z);
+  using kernels::detail::pick;
+  return {pick(same, a.w, r.w), pick(same, a.x, r.x), pick(same, a.y, r.y), pick(same, a.z, r.z)};
 }
 
 /// Shortest-arc slerp: slerp_as_given(a, b', t) with b' = sign(a . b) b (see the file comment), so
@@ -94,7 +141,7 @@ inline quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept 
 /// max 2.03 float, 1.94 double, 1.89 long double); unit to 2 eps (measured 1.86). For t in [-1, 3]:
 /// <= 7.5 eps (measured 3.4 float, 5.5 double, 4.7 long double).
 template <class T>
-inline quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
+ORIENT_KERNELS_INLINE quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
   return slerp_as_given(a, detail::same_hemisphere(a, b), t);
 }
 
