@@ -436,3 +436,21 @@ TEST(EulerContinuity, PathPassingJustOutsideTheLockToleranceHasNoNoiseJumps) {
 }
 
 }  // namespace
+
+namespace {
+// from_euler uses the branch-free kernels::sincos_bounded on the half angles (so loops vectorise):
+// up to |a| = 2^51 the result is a rotation (unit to rounding), beyond it (and for infinite
+// angles) NaN, since there ulp(a/2) >= 1/4 rad and no digit of sin/cos is left.
+template <class T>
+void far_angles() {
+  const T big = T(0x1p40);  // beyond sincos_domain, inside the reduction's range
+  const orient::quat<T> q = orient::from_euler(orient::euler<T>{big, T(0.5), -big}, orient::intrinsic::zyx);
+  EXPECT_NEAR(static_cast<double>(orient::norm(q)), 1.0, 4 * static_cast<double>(orient::eps_v<T>));
+  for (const T a : {T(0x1p52), std::numeric_limits<T>::infinity(), -std::numeric_limits<T>::infinity()}) {
+    const orient::quat<T> r = orient::from_euler(orient::euler<T>{T(0.25), a, T(1)}, orient::extrinsic::xyz);
+    EXPECT_TRUE(std::isnan(r.w) && std::isnan(r.x) && std::isnan(r.y) && std::isnan(r.z)) << a;
+  }
+}
+TEST(EulerFarAngles, FloatIsARotationUpTo2To51AndNaNBeyond) { far_angles<float>(); }
+TEST(EulerFarAngles, DoubleIsARotationUpTo2To51AndNaNBeyond) { far_angles<double>(); }
+}  // namespace

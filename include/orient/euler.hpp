@@ -42,6 +42,7 @@
 #include "angles.hpp"
 #include "checked.hpp"
 #include "config.hpp"
+#include "kernels.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
 #include "rotation_matrix.hpp"
@@ -216,6 +217,23 @@ constexpr quat<T> axis_times(std::size_t axis, T c, T s, const quat<T>& p) noexc
   }
 }
 
+/// sin and cos of a half angle for from_euler: kernels::sincos_bounded, NaN for |h| >= 2^50. Between
+/// sincos_domain and 2^50 the reduction n = round(2h/pi) < 2^51 still works and loses at most half an
+/// ulp of h (kernels.hpp); beyond, ulp(h) >= 1/4 rad and the kernel's result would be arbitrary, so
+/// the angles are refused. long double forwards to std:: (exact everywhere). Both selects are
+/// bit-mask blends (no branch).
+template <class T>
+ORIENT_KERNELS_INLINE kernels::sincos_result<T> half_angle_sincos(T h) noexcept {
+  if constexpr (std::is_same<T, long double>::value) {
+    return kernels::sincos(h);
+  } else {
+    const kernels::sincos_result<T> sc = kernels::sincos_bounded(h);
+    const bool ok = std::fabs(h) < T(0x1p50);
+    constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+    return {kernels::detail::pick(ok, sc.sin, nan), kernels::detail::pick(ok, sc.cos, nan)};
+  }
+}
+
 /// The elementary quaternion cos(h) + sin(h) e_axis.
 template <class T>
 inline quat<T> axis_quat(std::size_t axis, T c, T s) noexcept {
@@ -229,20 +247,27 @@ inline quat<T> axis_quat(std::size_t axis, T c, T s) noexcept {
 /// The unit quaternion of Euler angles e in convention `order`:
 ///   extrinsic (i, j, k):  q = q_k(a2) q_j(a1) q_i(a0),   intrinsic (i, j, k):  q = q_i(a0) q_j(a1) q_k(a2),
 /// with q_n(a) = cos(a/2) + sin(a/2) e_n, multiplied as sparse quaternions (every component of the
-/// result is one product per factor, summed in two terms: no matrix, no renormalisation). Any
-/// finite angles (large angles lose what sin/cos of large arguments lose); NaN for an invalid order.
-/// Measured rotation error <= 2.2 eps (float, double, long double, all 24 conventions, |a| < 4.2),
-/// unit to 1.3 eps (tests/euler_accuracy_test.cpp).
+/// result is one product per factor, summed in two terms: no matrix, no renormalisation). sin/cos
+/// are orient::kernels::sincos_bounded (branch-free, so loops over from_euler vectorise): accurate
+/// for |a| <= 2 sincos_domain (2^15 rad double, 2^21 float); up to |a| = 2^51 the kernels' reduction
+/// adds at most half an ulp of a/2 (relative eps/2 of the angle, like one more rounding of it), and
+/// beyond 2^51, or for infinite angles, the result is NaN (see detail::half_angle_sincos). NaN for an
+/// invalid order. Measured rotation error <= 2.2 eps (float, double, long double, all 24
+/// conventions, |a| < 4.2), unit to 1.3 eps (tests/euler_accuracy_test.cpp), unchanged by the kernels.
+/// Speed (bench/orient_bench.cpp, g++ 12 -O3 -march=native, ratio to the faster of GLM and Eigen in
+/// the same run): 0.14 float, 0.11 double (with libm: 0.65 / 0.97).
 template <class T>
-inline quat<T> from_euler(const euler<T>& e, const euler_order& order) noexcept {
+ORIENT_KERNELS_INLINE quat<T> from_euler(const euler<T>& e, const euler_order& order) noexcept {
   if (!order.valid()) return detail::nan_quat<T>();
   // Extrinsic form: the factor applied first is on the right.
   const bool in = order.is_intrinsic();
   const std::size_t first = order.axis(in ? 2 : 0), last = order.axis(in ? 0 : 2);
   const T h0 = (in ? e.a2 : e.a0) / T(2), h1 = e.a1 / T(2), h2 = (in ? e.a0 : e.a2) / T(2);
-  quat<T> q = detail::axis_quat(first, std::cos(h0), std::sin(h0));
-  q = detail::axis_times(order.axis(1), std::cos(h1), std::sin(h1), q);
-  return detail::axis_times(last, std::cos(h2), std::sin(h2), q);
+  const kernels::sincos_result<T> c0 = detail::half_angle_sincos(h0), c1 = detail::half_angle_sincos(h1),
+                                   c2 = detail::half_angle_sincos(h2);
+  quat<T> q = detail::axis_quat(first, c0.cos, c0.sin);
+  q = detail::axis_times(order.axis(1), c1.cos, c1.sin, q);
+  return detail::axis_times(last, c2.cos, c2.sin, q);
 }
 
 /// The rotation matrix of Euler angles e in convention `order`, as the product of the three
@@ -304,6 +329,21 @@ namespace detail {
 template <class T>
 inline constexpr T default_lock_tolerance = T(2) * eps_v<T>;
 
+/// atan2 and sqrt of the Euler extraction, in working precision W. F (float accuracy, W = double):
+/// the float kernels' polynomial evaluated in double (relative error 2^-35, kernels.hpp) and a
+/// 3-step Newton sqrt -- both far below float's eps, cheaper than the double-accuracy kernels.
+/// kernels:: (not libm) because they are branch-free and vectorise (sqrt without errno).
+template <class W, bool F>
+ORIENT_KERNELS_INLINE W euler_atan2(W y, W x) noexcept {
+  if constexpr (F) return kernels::detail::atan2_d<true>(y, x);
+  else return kernels::atan2(y, x);
+}
+template <class W, bool F>
+ORIENT_KERNELS_INLINE W euler_sqrt(W x) noexcept {
+  if constexpr (F) return kernels::detail::sqrt_newton<3, true>(x);
+  else return kernels::sqrt(x);
+}
+
 /// The Bernardes-Viollet coordinates of q for an extrinsic sequence (i, j, k): q in the frame where
 /// the sequence is the proper-Euler (i, j, i). Scale-invariant (only ratios are used later).
 template <class T>
@@ -314,8 +354,8 @@ struct hopf_coordinates {
   bool tait_bryan;
 };
 
-template <class T>
-inline hopf_coordinates<T> to_hopf(const quat<T>& q, std::size_t i, std::size_t j, std::size_t k) noexcept {
+template <class T, bool F = false>
+ORIENT_KERNELS_INLINE hopf_coordinates<T> to_hopf(const quat<T>& q, std::size_t i, std::size_t j, std::size_t k) noexcept {
   const T v[3] = {q.x, q.y, q.z};
   const std::size_t l = 3 - i - j;                     // the axis not in {i, j}
   const T eps = (j == (i + 1) % 3) ? T(1) : T(-1);     // e_i e_j = eps e_l
@@ -330,14 +370,14 @@ inline hopf_coordinates<T> to_hopf(const quat<T>& q, std::size_t i, std::size_t 
     h.A = q.w - v[j]; h.B = v[i] + eps * v[l]; h.C = v[j] + q.w; h.D = eps * v[l] - v[i];
     h.sign = eps;
   }
-  h.rab = std::sqrt(h.A * h.A + h.B * h.B);
-  h.rcd = std::sqrt(h.C * h.C + h.D * h.D);
+  h.rab = euler_sqrt<T, F>(h.A * h.A + h.B * h.B);
+  h.rcd = euler_sqrt<T, F>(h.C * h.C + h.D * h.D);
   return h;
 }
 
 /// The core of to_euler / to_euler_ex, in the working precision T. `full` also fills
 /// lock_distance and coupled_angle; `second`, when given, receives the other solution.
-template <class T>
+template <class T, bool F = false>
 inline euler_decomposition<T> decompose_in(const quat<T>& q, const euler_order& order, T lock_tolerance, T snap_tolerance,
                                             bool full, euler<T>* second) noexcept {
   constexpr T nan = std::numeric_limits<T>::quiet_NaN();
@@ -346,7 +386,7 @@ inline euler_decomposition<T> decompose_in(const quat<T>& q, const euler_order& 
   const bool in = order.is_intrinsic();
   // Intrinsic (i, j, k) = extrinsic (k, j, i) with reversed angles.
   const std::size_t i = order.axis(in ? 2 : 0), j = order.axis(1), k = order.axis(in ? 0 : 2);
-  const hopf_coordinates<T> h = to_hopf(q, i, j, k);
+  const hopf_coordinates<T> h = to_hopf<T, F>(q, i, j, k);
   const T A = h.A, B = h.B, C = h.C, D = h.D;
   if (!(h.rab + h.rcd > T(0))) return r;  // zero quaternion (or NaN): NaN angles
   // Which lock is nearer: b = 0 (|CD| small) or b = pi (|AB| small), b the proper-form middle angle.
@@ -363,26 +403,26 @@ inline euler_decomposition<T> decompose_in(const quat<T>& q, const euler_order& 
   if (lock) {
     a1 = h.tait_bryan ? (near_zero ? -pi_v<T> / T(2) : pi_v<T> / T(2)) : (near_zero ? T(0) : pi_v<T>);
   } else if (h.tait_bryan) {
-    a1 = T(2) * std::atan2(h.rcd - h.rab, h.rcd + h.rab);  // b - pi/2, b/2 = atan2(rcd, rab)
+    a1 = T(2) * euler_atan2<T, F>(h.rcd - h.rab, h.rcd + h.rab);  // b - pi/2, b/2 = atan2(rcd, rab)
   } else {
-    a1 = T(2) * std::atan2(h.rcd, h.rab);
+    a1 = T(2) * euler_atan2<T, F>(h.rcd, h.rab);
   }
 
   // Outer angles in the extrinsic proper form: P0 = p - m, P2 = p + m; E2 = sign * P2.
   T e0, e2;
   // 2p = arg((A + iB)^2), -2m = arg(conj(C + iD)^2).
-  const auto two_p = [&] { return std::atan2(T(2) * A * B, (A - B) * (A + B)); };
-  const auto two_m = [&] { return std::atan2(T(2) * C * D, (C - D) * (C + D)); };
+  const auto two_p = [&] { return euler_atan2<T, F>(T(2) * A * B, (A - B) * (A + B)); };
+  const auto two_m = [&] { return euler_atan2<T, F>(T(2) * C * D, (C - D) * (C + D)); };
   if (!lock) {
     const T y0 = B * C - A * D, x0 = A * C + B * D, y2 = B * C + A * D, x2 = A * C - B * D;
-    e0 = std::atan2(y0, x0);
-    e2 = h.sign * std::atan2(y2, x2);
+    e0 = euler_atan2<T, F>(y0, x0);
+    e2 = h.sign * euler_atan2<T, F>(y2, x2);
     if (second) {
       // The other solution: b -> -b flips (C, D), i.e. adds pi to both outer angles; as atan2 of
       // negated arguments it is as exact as the first. Middle: -b (proper) or pi - a1 (Tait-Bryan,
       // = 2 atan2(rcd + rab, rcd - rab) by the same half-angle identity), no rounded pi added.
-      const T s0 = std::atan2(-y0, -x0), s2 = h.sign * std::atan2(-y2, -x2);
-      const T s1 = h.tait_bryan ? T(2) * std::atan2(h.rcd + h.rab, h.rcd - h.rab) : -a1;
+      const T s0 = euler_atan2<T, F>(-y0, -x0), s2 = h.sign * euler_atan2<T, F>(-y2, -x2);
+      const T s1 = h.tait_bryan ? T(2) * euler_atan2<T, F>(h.rcd + h.rab, h.rcd - h.rab) : -a1;
       *second = in ? euler<T>{s2, s1, s0} : euler<T>{s0, s1, s2};
     }
   } else if (!in) {
@@ -399,7 +439,7 @@ inline euler_decomposition<T> decompose_in(const quat<T>& q, const euler_order& 
   // Near b = 0: E0 + sign E2 = 2p; near b = pi: E0 - sign E2 = -2m (derivation in docs/euler.md).
   r.coupling = near_zero ? (h.sign > T(0) ? 1 : -1) : (h.sign > T(0) ? -1 : 1);
   if (full) {
-    r.lock_distance = T(2) * std::atan2(small, large);
+    r.lock_distance = T(2) * euler_atan2<T, F>(small, large);
     if (lock) {
       r.coupled_angle = r.angles.a0;
     } else {
@@ -412,8 +452,47 @@ inline euler_decomposition<T> decompose_in(const quat<T>& q, const euler_order& 
   return r;
 }
 
-/// Working precision of the Euler extraction: float is computed in double (libm's atan2 costs the
-/// same in both here, and the result is then limited only by the final rounding to float).
+/// decompose_in(q, order, tol, tol, false, nullptr).angles without a branch on the data: the lock
+/// case is folded into the same three atan2 by selecting their arguments (at lock, the outer angle
+/// that carries the determined combination is atan2 of 2p's or -2m's arguments, the other is 0; the
+/// middle angle is the lock value), and the zero / NaN quaternion into a final select. The same
+/// operations on the same values as decompose_in, so the results agree bit for bit (tested), and
+/// loops over to_euler vectorise. (atan2(-y, x) == -atan2(y, x) exactly, kernels and libm alike, so
+/// -2m is atan2 of the negated argument.)
+template <class T, bool F>
+ORIENT_KERNELS_INLINE euler<T> canonical_euler_in(const quat<T>& q, const euler_order& order, T lock_tolerance) noexcept {
+  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+  if (!order.valid()) return {nan, nan, nan};
+  using kernels::detail::pick;
+  const bool in = order.is_intrinsic();
+  const std::size_t i = order.axis(in ? 2 : 0), j = order.axis(1), k = order.axis(in ? 0 : 2);
+  const hopf_coordinates<T> h = to_hopf<T, F>(q, i, j, k);
+  const T A = h.A, B = h.B, C = h.C, D = h.D;
+  const bool valid = h.rab + h.rcd > T(0);
+  const bool near_zero = h.rcd <= h.rab;
+  const T small = pick(near_zero, h.rcd, h.rab), large = pick(near_zero, h.rab, h.rcd);
+  const bool lock = small <= large * (lock_tolerance / T(2));
+  const T lock_a1 = h.tait_bryan ? pick(near_zero, -pi_v<T> / T(2), pi_v<T> / T(2)) : pick(near_zero, T(0), pi_v<T>);
+  const T free_a1 = h.tait_bryan ? T(2) * euler_atan2<T, F>(h.rcd - h.rab, h.rcd + h.rab) : T(2) * euler_atan2<T, F>(h.rcd, h.rab);
+  const T a1 = pick(lock, lock_a1, free_a1);
+  const T y0 = B * C - A * D, x0 = A * C + B * D, y2 = B * C + A * D, x2 = A * C - B * D;
+  // Lock arguments: 2p near b = 0; near b = pi, -2m for the extrinsic E0 and 2m for the intrinsic E2.
+  const T ly = pick(near_zero, T(2) * A * B, (in ? T(2) : T(-2)) * C * D);
+  const T lx = pick(near_zero, (A - B) * (A + B), (C - D) * (C + D));
+  T e0, e2;
+  if (!in) {
+    e0 = euler_atan2<T, F>(pick(lock, ly, y0), pick(lock, lx, x0));
+    e2 = pick(lock, T(0), h.sign * euler_atan2<T, F>(y2, x2));
+  } else {
+    e0 = pick(lock, T(0), euler_atan2<T, F>(y0, x0));
+    e2 = h.sign * euler_atan2<T, F>(pick(lock, ly, y2), pick(lock, lx, x2));
+  }
+  const euler<T> r = in ? euler<T>{e2, a1, e0} : euler<T>{e0, a1, e2};
+  return {pick(valid, r.a0, nan), pick(valid, r.a1, nan), pick(valid, r.a2, nan)};
+}
+
+/// Working precision of the Euler extraction: float is computed in double (the float kernels
+/// evaluate in double anyway, and the result is then limited only by the final rounding to float).
 template <class T>
 using euler_work_t = std::conditional_t<std::is_same<T, float>::value, double, T>;
 
@@ -422,11 +501,11 @@ inline euler_decomposition<T> decompose(const quat<T>& q, const euler_order& ord
                                          euler<T>* second = nullptr) noexcept {
   using W = euler_work_t<T>;
   if constexpr (std::is_same<W, T>::value) {
-    return decompose_in(q, order, lock_tolerance, default_lock_tolerance<T>, full, second);
+    return decompose_in<T, false>(q, order, lock_tolerance, default_lock_tolerance<T>, full, second);
   } else {
     const quat<W> qw{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
     euler<W> second_w{};
-    const euler_decomposition<W> d = decompose_in(qw, order, static_cast<W>(lock_tolerance),
+    const euler_decomposition<W> d = decompose_in<W, true>(qw, order, static_cast<W>(lock_tolerance),
                                                   static_cast<W>(default_lock_tolerance<T>), full, second ? &second_w : nullptr);
     const auto narrow = [](const euler<W>& e) { return euler<T>{static_cast<T>(e.a0), static_cast<T>(e.a1), static_cast<T>(e.a2)}; };
     if (second) *second = narrow(second_w);
@@ -450,18 +529,32 @@ inline euler_decomposition<T> decompose(const quat<T>& q, const euler_order& ord
 /// Measured rotation error of the returned angles, all 24 conventions, float and double, random,
 /// near lock (1e-15 .. 1e-3 and just inside / outside the tolerance) and exactly at lock, unit and
 /// non-unit q: <= 3.4 eps (the bound derived above; measured maxima in docs/euler.md, ~2.9 eps;
-/// float ~2.1 eps since it is computed in double). tests/euler_accuracy_test.cpp.
+/// float ~2.1 eps since it is computed in double). tests/euler_accuracy_test.cpp. atan2 and sqrt are
+/// orient::kernels (float: the float-accuracy polynomial evaluated in double); the measured maxima
+/// are unchanged by that (3.02 double, 2.80 float, worst over all tests of the file).
 template <class T>
 inline euler_decomposition<T> to_euler_ex(const quat<T>& q, const euler_order& order,
                                           T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
   return detail::decompose(q, order, lock_tolerance, true);
 }
 
-/// Canonical Euler angles of q in convention `order`: to_euler_ex(q, order).angles, without the
-/// two extra atan2 for the lock report. Same ranges, lock rule, domain and error bound.
+/// Canonical Euler angles of q in convention `order`: to_euler_ex(q, order).angles (bit for bit),
+/// without the two extra atan2 for the lock report and without a branch on the data
+/// (detail::canonical_euler_in), so loops over it vectorise. Same ranges, lock rule, domain and error
+/// bound. Speed (bench/orient_bench.cpp, intrinsic xyz / zyx, g++ 12 -O3 -march=native, ratio to the
+/// faster of GLM and Eigen in the same run): 0.08 float, 0.10 double (with libm and branches: 0.68 /
+/// 0.73). At -O2 (scalar) the kernels alone bring it to about half the peers' time.
 template <class T>
-inline euler<T> to_euler(const quat<T>& q, const euler_order& order) noexcept {
-  return detail::decompose(q, order, detail::default_lock_tolerance<T>, false).angles;
+ORIENT_KERNELS_INLINE euler<T> to_euler(const quat<T>& q, const euler_order& order) noexcept {
+  using W = detail::euler_work_t<T>;
+  if constexpr (std::is_same<W, T>::value) {
+    return detail::canonical_euler_in<T, false>(q, order, detail::default_lock_tolerance<T>);
+  } else {
+    const euler<W> e = detail::canonical_euler_in<W, true>(
+        quat<W>{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)}, order,
+        static_cast<W>(detail::default_lock_tolerance<T>));
+    return {static_cast<T>(e.a0), static_cast<T>(e.a1), static_cast<T>(e.a2)};
+  }
 }
 
 /// Canonical Euler angles of a rotation matrix: to_euler(to_quat(m), order). m must be a rotation
