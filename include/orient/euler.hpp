@@ -227,7 +227,15 @@ ORIENT_KERNELS_INLINE kernels::sincos_result<T> half_angle_sincos(T h) noexcept 
   if constexpr (std::is_same<T, long double>::value) {
     return kernels::sincos(h);
   } else {
+#if !defined(__AVX__)
+    // Scalar float code (no AVX: the loop would not vectorise anyway): glibc's sinf / cosf are faster
+    // than the float kernel, which evaluates in double with bit-mask selects (kernels.hpp, -O2 figures).
+    // Both are within 0.5 ulp; the NaN rule below is the same on both paths.
+    const kernels::sincos_result<T> sc =
+        std::is_same<T, float>::value ? kernels::sincos_result<T>{std::sin(h), std::cos(h)} : kernels::sincos_bounded(h);
+#else
     const kernels::sincos_result<T> sc = kernels::sincos_bounded(h);
+#endif
     const bool ok = std::fabs(h) < T(0x1p50);
     constexpr T nan = std::numeric_limits<T>::quiet_NaN();
     return {kernels::detail::pick(ok, sc.sin, nan), kernels::detail::pick(ok, sc.cos, nan)};
@@ -248,14 +256,15 @@ inline quat<T> axis_quat(std::size_t axis, T c, T s) noexcept {
 ///   extrinsic (i, j, k):  q = q_k(a2) q_j(a1) q_i(a0),   intrinsic (i, j, k):  q = q_i(a0) q_j(a1) q_k(a2),
 /// with q_n(a) = cos(a/2) + sin(a/2) e_n, multiplied as sparse quaternions (every component of the
 /// result is one product per factor, summed in two terms: no matrix, no renormalisation). sin/cos
-/// are orient::kernels::sincos_bounded (branch-free, so loops over from_euler vectorise): accurate
+/// are orient::kernels::sincos_bounded (branch-free, so loops over from_euler vectorise; float
+/// without AVX uses std::sin / std::cos, faster in scalar code, see detail::half_angle_sincos): accurate
 /// for |a| <= 2 sincos_domain (2^15 rad double, 2^21 float); up to |a| = 2^51 the kernels' reduction
 /// adds at most half an ulp of a/2 (relative eps/2 of the angle, like one more rounding of it), and
 /// beyond 2^51, or for infinite angles, the result is NaN (see detail::half_angle_sincos). NaN for an
 /// invalid order. Measured rotation error <= 2.2 eps (float, double, long double, all 24
 /// conventions, |a| < 4.2), unit to 1.3 eps (tests/euler_accuracy_test.cpp), unchanged by the kernels.
 /// Speed (bench/orient_bench.cpp, g++ 12 -O3 -march=native, ratio to the faster of GLM and Eigen in
-/// the same run): 0.14 float, 0.11 double (with libm: 0.65 / 0.97).
+/// the same run, CPU time): float 10.3 -> 2.3 ns (ratio 0.63 -> 0.15), double 32.7 -> 4.2 ns (0.97 -> 0.13).
 template <class T>
 ORIENT_KERNELS_INLINE quat<T> from_euler(const euler<T>& e, const euler_order& order) noexcept {
   if (!order.valid()) return detail::nan_quat<T>();
@@ -330,9 +339,9 @@ template <class T>
 inline constexpr T default_lock_tolerance = T(2) * eps_v<T>;
 
 /// atan2 and sqrt of the Euler extraction, in working precision W. F (float accuracy, W = double):
-/// the float kernels' polynomial evaluated in double (relative error 2^-35, kernels.hpp) and a
-/// 3-step Newton sqrt -- both far below float's eps, cheaper than the double-accuracy kernels.
-/// kernels:: (not libm) because they are branch-free and vectorise (sqrt without errno).
+/// the float kernels' atan2 polynomial evaluated in double (relative error 2^-35, kernels.hpp), far
+/// below float's eps and cheaper than the double-accuracy kernel. kernels:: (not libm) because they
+/// are branch-free and vectorise; the sqrt is kernels::detail::loop_sqrt (no errno call with AVX).
 template <class W, bool F>
 ORIENT_KERNELS_INLINE W euler_atan2(W y, W x) noexcept {
   if constexpr (F) return kernels::detail::atan2_d<true>(y, x);
@@ -340,8 +349,7 @@ ORIENT_KERNELS_INLINE W euler_atan2(W y, W x) noexcept {
 }
 template <class W, bool F>
 ORIENT_KERNELS_INLINE W euler_sqrt(W x) noexcept {
-  if constexpr (F) return kernels::detail::sqrt_newton<3, true>(x);
-  else return kernels::sqrt(x);
+  return kernels::detail::loop_sqrt(x);  // correctly rounded either way (kernels.hpp)
 }
 
 /// The Bernardes-Viollet coordinates of q for an extrinsic sequence (i, j, k): q in the frame where
@@ -542,8 +550,8 @@ inline euler_decomposition<T> to_euler_ex(const quat<T>& q, const euler_order& o
 /// without the two extra atan2 for the lock report and without a branch on the data
 /// (detail::canonical_euler_in), so loops over it vectorise. Same ranges, lock rule, domain and error
 /// bound. Speed (bench/orient_bench.cpp, intrinsic xyz / zyx, g++ 12 -O3 -march=native, ratio to the
-/// faster of GLM and Eigen in the same run): 0.08 float, 0.10 double (with libm and branches: 0.68 /
-/// 0.73). At -O2 (scalar) the kernels alone bring it to about half the peers' time.
+/// faster of GLM and Eigen in the same run, CPU time): float 62 -> 6.3 ns (ratio 0.64 -> 0.07), double
+/// 58 -> 8.0 ns (0.72 -> 0.10).
 template <class T>
 ORIENT_KERNELS_INLINE euler<T> to_euler(const quat<T>& q, const euler_order& order) noexcept {
   using W = detail::euler_work_t<T>;

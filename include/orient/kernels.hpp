@@ -14,6 +14,7 @@
 //   sincos(x) -> sincos_result<T>{sin, cos}   sin(x)   cos(x)   sinc(x) = sin(x)/x (sinc(0) = 1)
 //   sincos_bounded(x), sin_bounded(x), cos_bounded(x), sinc_bounded(x)
 //   atan2(y, x)   atan(x)
+//   sqrt(x)       (correctly rounded like std::sqrt, but without its errno call: vectorises)
 //
 // Domains and measured maximum errors (tests/kernels_test.cpp asserts them against a 113-bit
 // reference; "ulp" is the ulp of the correctly rounded result, i.e. |computed - exact| / ulp(exact)):
@@ -467,6 +468,21 @@ ORIENT_KERNELS_INLINE long double atan2(long double y, long double x) noexcept {
 ORIENT_KERNELS_INLINE float sqrt(float x) noexcept { return static_cast<float>(detail::sqrt_newton<3, true>(static_cast<double>(x))); }
 ORIENT_KERNELS_INLINE double sqrt(double x) noexcept { return detail::sqrt_newton<4, true>(x); }
 ORIENT_KERNELS_INLINE long double sqrt(long double x) noexcept { return std::sqrt(x); }
+
+namespace detail {
+/// The square root for code written to vectorise (slerp, to_euler): kernels::sqrt where the target has
+/// AVX (-march=native and similar: there the loops vectorise, and std::sqrt's errno call would stop
+/// that), std::sqrt otherwise (scalar SSE2 code: one instruction, ~4x faster than the Newton chain).
+/// Both are correctly rounded (tests/kernels_test.cpp), so the choice never changes a result.
+template <class T>
+ORIENT_KERNELS_INLINE T loop_sqrt(T x) noexcept {
+#if defined(__AVX__)
+  return kernels::sqrt(x);
+#else
+  return std::sqrt(x);
+#endif
+}
+}  // namespace detail
 
 /// atan(x) = atan2(x, 1), in [-pi/2, pi/2]. Error as atan2.
 ORIENT_KERNELS_INLINE float atan(float x) noexcept { return static_cast<float>(detail::atan2_d<true>(static_cast<double>(x), detail::atan_one)); }

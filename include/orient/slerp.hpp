@@ -100,7 +100,8 @@ ORIENT_KERNELS_INLINE T slerp_sinc(T x) noexcept {
 /// Branch-free (selects only), so loops over slerp vectorise at -O3 -march=native with GCC (float and
 /// double) and clang (double; clang keeps quat<float> results as <2 x float> pairs that its loop
 /// vectoriser does not widen). Speed (bench/orient_bench.cpp, ns per call, g++ 12 -O3 -march=native,
-/// shared 2-core EPYC VM, one run): float 61 -> 9.1, double 75 -> 10.8 (GLM 19 / 35, Eigen 20 / 32).
+/// shared 2-core EPYC VM, CPU time, before and after in one run): float 62 -> 8.6 (ratio to the faster
+/// peer 3.17 -> 0.45), double 75 -> 10.2 (2.29 -> 0.31); GLM / Eigen 19 / 20 float, 33 / 37 double.
 template <class T>
 ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
   // orient's kernels (kernels.hpp; long double forwards to std::). The angle is 2 atan2 of two
@@ -108,13 +109,14 @@ ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b,
   // sinc_bounded is exact to its bound. (1-t) A and t A grow with |t| (extrapolation): detail::slerp_sinc
   // takes the same kernel up to 2^50 (see there) and gives NaN beyond. No branch anywhere (the
   // a == b case is a select too), so loops over slerp vectorise.
-  // kernels::sqrt: correctly rounded like std::sqrt, but without the errno call that blocks vectorisation.
+  // loop_sqrt: kernels::sqrt with AVX (no errno call that blocks vectorisation), else std::sqrt; the
+  // two are correctly rounded alike, so the result does not depend on the choice.
   // Written per component: clang passes quat<float> as two <2 x float> halves, and the quat
   // operators' results stay 2-vectors after inlining, which its loop vectoriser cannot widen.
   const T dw = a.w - b.w, dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
   const T pw = a.w + b.w, px = a.x + b.x, py = a.y + b.y, pz = a.z + b.z;
   const T d2 = dw * dw + dx * dx + dy * dy + dz * dz, p2 = pw * pw + px * px + py * py + pz * pz;
-  const T angle = T(2) * kernels::atan2(kernels::sqrt(d2), kernels::sqrt(p2));
+  const T angle = T(2) * kernels::atan2(kernels::detail::loop_sqrt(d2), kernels::detail::loop_sqrt(p2));
   const T u = T(1) - t;
   const T sa = kernels::sinc_bounded(angle);
   // Divisions, not a shared reciprocal: x / x == 1 exactly, so the endpoints are exact.

@@ -107,6 +107,47 @@ plot '{dat}' using 2:xtic(1) title 'orient', '' using 3 title 'GLM', '' using 4 
     return True
 
 
+# Closing note of docs/performance.md: why the ratios that miss the speed contract (DESIGN.md: <= 1
+# everywhere, <= 0.5 for slerp, from_euler, to_euler) miss it. Prose, kept by hand next to the code
+# it explains; the numbers in it are the ones the tables above show.
+GAPS_TEXT = """## Why the remaining gaps
+
+The contract (DESIGN.md) is orient <= the faster peer everywhere and <= 0.5 for slerp, from_euler and
+to_euler. The transcendental ops now meet it by a wide margin at -O3 -march=native: their loops are
+branch-free (selects, orient::kernels instead of libm, kernels::sqrt instead of std::sqrt, whose errno
+path is a libm call that stops GCC and clang vectorising), so they vectorise, while GLM's and Eigen's
+call libm per element. At -O2 (no AVX) nothing vectorises: there slerp and to_euler take std::sqrt
+(one instruction; kernels::sqrt's Newton chain only pays off in vector loops; both are correctly
+rounded, so results do not change), float from_euler takes glibc's sinf / cosf (faster than the float
+kernel in scalar code), and slerp stays ~2.4-3.3x the peers: it evaluates atan2 and three sinc with
+full-accuracy kernels (measured <= 2.03 eps) where GLM and Eigen use libm acos / sin once each
+(GLM's acos-based angle loses about half the digits near 0).
+
+Where orient is still slower than a peer, it does more arithmetic for a documented property:
+
+- rotate, quat_to_mat3: orient scales by the exact 2/|q|^2 (one division, 11 flops of latency-bound
+  work) so that rotate(3q, v) and to_mat3(5q) are still exact rotations; GLM and Eigen assume |q| = 1
+  and use 2. The division is what the ratio measures (no cheaper exact reciprocal exists; a
+  near-unit shortcut would still have to compute the division for the select).
+- quat_mul: the same 16 multiplies and 12 adds as GLM; the difference is within this machine's noise
+  (w-first storage needs a different shuffle than GLM's x, y, z, w when the loop vectorises).
+- mat3_to_quat: orient computes all four Sarabandi-Thomas magnitudes (each a square root of 1 + d, or
+  for d <= 0 of (a^2 + b^2 + c^2) / (3 - d), i.e. with a division) and takes the signs from the largest
+  component: measured 1.22 eps worst, unit 0.59 eps, including exactly 180 degrees. GLM and Eigen
+  (Shepperd) compute one square root and one division for the largest component only. Four square
+  roots (and up to four divisions) against one is the gap; the largest-of-four choice is still a
+  branch (not yet converted to selects).
+- from_two_vectors, to_rotation_vector: still scalar. Both call std::sqrt (whose errno path is a libm
+  call that blocks vectorisation) and branch: from_two_vectors normalises non-unit inputs and keeps an
+  exact antipodal fallback, then renormalises; to_rotation_vector uses a full-accuracy atan2 where GLM
+  uses acos (which loses half the digits near 0). A branch-free version with kernels::sqrt (as for
+  slerp) vectorises with GCC but was not finished and tested in time; it is the next step.
+- clang: the same loops vectorise for double, but clang keeps quat<float> / vec3<float> values as
+  pairs of <2 x float> (the x86-64 calling convention's split) after inlining, which its loop
+  vectoriser does not widen; float loops stay scalar there.
+"""
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("build_dir")
@@ -144,6 +185,7 @@ def main():
         lines += ["![ns per operation](performance.png)", ""]
     for flags, results in results_by_flags.items():
         lines += [f"## {flags}", "", table(results), ""]
+    lines += [GAPS_TEXT]
     with open(os.path.join(ROOT, "docs", "performance.md"), "w") as f:
         f.write("\n".join(lines))
     print("wrote docs/performance.md" + (" and docs/performance.png" if have_chart else ""))
