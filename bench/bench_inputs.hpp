@@ -5,6 +5,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <glm/gtc/quaternion.hpp>
+
+#include <Eigen/Geometry>
+
+#include <orient/eigen.hpp>
+#include <orient/glm.hpp>
 #include <orient/orient.hpp>
 
 #include <cstddef>
@@ -61,6 +67,44 @@ std::vector<To> convert_all(const std::vector<From>& from, Convert convert) {
   to.reserve(from.size());
   for (const From& x : from) to.push_back(convert(x));
   return to;
+}
+
+/// The inputs in GLM's and Eigen's types, converted once, outside any timed region.
+template <class T>
+struct glm_inputs {
+  std::vector<glm::qua<T>> q, p;
+  std::vector<glm::vec<3, T>> a, b;
+  std::vector<glm::mat<3, 3, T>> m;
+};
+template <class T>
+struct eigen_inputs {
+  std::vector<Eigen::Quaternion<T>> q, p;
+  std::vector<Eigen::Matrix<T, 3, 1>> a, b;
+  std::vector<Eigen::Matrix<T, 3, 3>> m;
+};
+
+template <class T>
+const glm_inputs<T>& shared_glm_inputs() {
+  static const glm_inputs<T> g = [] {
+    const inputs<T>& in = shared_inputs<T>();
+    const auto to = [](auto x) { return orient::to_glm(x); };
+    return glm_inputs<T>{convert_all<glm::qua<T>>(in.q, to), convert_all<glm::qua<T>>(in.p, to),
+                          convert_all<glm::vec<3, T>>(in.a, to), convert_all<glm::vec<3, T>>(in.b, to),
+                          convert_all<glm::mat<3, 3, T>>(in.m, to)};
+  }();
+  return g;
+}
+
+template <class T>
+const eigen_inputs<T>& shared_eigen_inputs() {
+  static const eigen_inputs<T> e = [] {
+    const inputs<T>& in = shared_inputs<T>();
+    const auto to = [](auto x) { return orient::to_eigen(x); };
+    return eigen_inputs<T>{convert_all<Eigen::Quaternion<T>>(in.q, to), convert_all<Eigen::Quaternion<T>>(in.p, to),
+                           convert_all<Eigen::Matrix<T, 3, 1>>(in.a, to), convert_all<Eigen::Matrix<T, 3, 1>>(in.b, to),
+                           convert_all<Eigen::Matrix<T, 3, 3>>(in.m, to)};
+  }();
+  return e;
 }
 
 /// Times `kernel(i)` over i in [0, count) and reports elements per second.

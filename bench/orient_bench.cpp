@@ -35,17 +35,16 @@ void register_all() {
   using equat = Eigen::Quaternion<T>;
   using evec = Eigen::Matrix<T, 3, 1>;
   using emat = Eigen::Matrix<T, 3, 3>;
-  // Library-typed copies, converted once, outside any timed region.
-  static const auto gq = convert_all<gquat>(in.q, [](auto x) { return orient::to_glm(x); });
-  static const auto gp = convert_all<gquat>(in.p, [](auto x) { return orient::to_glm(x); });
-  static const auto ga = convert_all<gvec>(in.a, [](auto x) { return orient::to_glm(x); });
-  static const auto gb = convert_all<gvec>(in.b, [](auto x) { return orient::to_glm(x); });
-  static const auto gm = convert_all<gmat>(in.m, [](auto x) { return orient::to_glm(x); });
-  static const auto eq = convert_all<equat>(in.q, [](auto x) { return orient::to_eigen(x); });
-  static const auto ep = convert_all<equat>(in.p, [](auto x) { return orient::to_eigen(x); });
-  static const auto ea = convert_all<evec>(in.a, [](auto x) { return orient::to_eigen(x); });
-  static const auto eb = convert_all<evec>(in.b, [](auto x) { return orient::to_eigen(x); });
-  static const auto em = convert_all<emat>(in.m, [](auto x) { return orient::to_eigen(x); });
+  static const auto& gq = shared_glm_inputs<T>().q;
+  static const auto& gp = shared_glm_inputs<T>().p;
+  static const auto& ga = shared_glm_inputs<T>().a;
+  static const auto& gb = shared_glm_inputs<T>().b;
+  static const auto& gm = shared_glm_inputs<T>().m;
+  static const auto& eq = shared_eigen_inputs<T>().q;
+  static const auto& ep = shared_eigen_inputs<T>().p;
+  static const auto& ea = shared_eigen_inputs<T>().a;
+  static const auto& eb = shared_eigen_inputs<T>().b;
+  static const auto& em = shared_eigen_inputs<T>().m;
 
   add("quat_mul", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return in.q[i] * in.p[i]; }); });
   add("quat_mul", ty, "glm", [&](benchmark::State& s) { std::vector<gquat> o(count); run(s, o, [&](std::size_t i) { return gq[i] * gp[i]; }); });
