@@ -36,8 +36,7 @@ namespace batch = orient::batch;
 /// lines further into the 4 KiB page than the previous one: 4096-element arrays
 /// allocated one by one start at the same offset within a page, and a loop over a dozen of them
 /// then fights over the same L1 sets (measured: quat_mul f64 1.6 ns instead of 0.9).
-template <class T>
-struct soa_inputs {
+template <class T> struct soa_inputs {
   static constexpr std::size_t arrays = 15 + 9 + 10 + 9;
   static constexpr std::size_t stride = count + 256 / sizeof(T);  // 4 cache lines further each
   std::vector<T> pool = std::vector<T>(arrays * stride);
@@ -47,7 +46,7 @@ struct soa_inputs {
   soa_inputs() {
     const inputs<T>& in = shared_inputs<T>();
     for (std::size_t i = 0; i < count; ++i) {
-      const T v[15] = {in.q[i].w, in.q[i].x, in.q[i].y, in.q[i].z, in.p[i].w, in.p[i].x, in.p[i].y, in.p[i].z,
+      const T v[15] = {in.q[i].w, in.q[i].x, in.q[i].y, in.q[i].z,  in.p[i].w,  in.p[i].x,  in.p[i].y, in.p[i].z,
                        in.a[i].x, in.a[i].y, in.a[i].z, in.e[i].a0, in.e[i].a1, in.e[i].a2, in.t[i]};
       for (std::size_t k = 0; k < 15; ++k) arr(k)[i] = v[k];
       for (std::size_t k = 0; k < 9; ++k) arr(15 + k)[i] = in.m[i].data()[k];
@@ -70,8 +69,7 @@ struct soa_inputs {
 };
 
 /// Times one call of `op()` over the whole batch per iteration.
-template <class Op>
-void run_batch(benchmark::State& state, Op op) {
+template <class Op> void run_batch(benchmark::State& state, Op op) {
   for (auto _ : state) {
     op();
     benchmark::ClobberMemory();
@@ -79,8 +77,7 @@ void run_batch(benchmark::State& state, Op op) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(count));
 }
 
-template <class T>
-void register_batch() {
+template <class T> void register_batch() {
   static soa_inputs<T> s;
   const inputs<T>& in = shared_inputs<T>();
   const char* ty = type_name<T>();
@@ -105,22 +102,50 @@ void register_batch() {
   const batch::span<const orient::vec3<T>> in_a{in.a.data(), count};
 
   // ---- quaternion product ----
-  add("batch_quat_mul", ty, "orient", [&](benchmark::State& st) { run_batch(st, [&] { batch::multiply(s.q(), s.p(), s.out_q()); }); });
-  add("batch_quat_mul", ty, "orient_aos", [=](benchmark::State& st) { run_batch(st, [&] { batch::multiply(in_q, in_p, batch::span<orient::quat<T>>{aos_q.data(), count}); }); });
-  add("batch_quat_mul", ty, "orient_scalar", [&](benchmark::State& st) { std::vector<orient::quat<T>> o(count); run(st, o, [&](std::size_t i) { return in.q[i] * in.p[i]; }); });
-  add("batch_quat_mul", ty, "glm", [&](benchmark::State& st) { std::vector<gquat> o(count); run(st, o, [&](std::size_t i) { return gq[i] * gp[i]; }); });
-  add("batch_quat_mul", ty, "eigen", [&](benchmark::State& st) { std::vector<equat> o(count); run(st, o, [&](std::size_t i) { return equat(eq[i] * ep[i]); }); });
+  add("batch_quat_mul", ty, "orient",
+      [&](benchmark::State& st) { run_batch(st, [&] { batch::multiply(s.q(), s.p(), s.out_q()); }); });
+  add("batch_quat_mul", ty, "orient_aos", [=](benchmark::State& st) {
+    run_batch(st, [&] { batch::multiply(in_q, in_p, batch::span<orient::quat<T>>{aos_q.data(), count}); });
+  });
+  add("batch_quat_mul", ty, "orient_scalar", [&](benchmark::State& st) {
+    std::vector<orient::quat<T>> o(count);
+    run(st, o, [&](std::size_t i) { return in.q[i] * in.p[i]; });
+  });
+  add("batch_quat_mul", ty, "glm", [&](benchmark::State& st) {
+    std::vector<gquat> o(count);
+    run(st, o, [&](std::size_t i) { return gq[i] * gp[i]; });
+  });
+  add("batch_quat_mul", ty, "eigen", [&](benchmark::State& st) {
+    std::vector<equat> o(count);
+    run(st, o, [&](std::size_t i) { return equat(eq[i] * ep[i]); });
+  });
 
   // ---- rotate, one quaternion per vector ----
-  add("batch_rotate", ty, "orient", [&](benchmark::State& st) { run_batch(st, [&] { batch::rotate(s.q(), s.a(), s.out_v()); }); });
-  add("batch_rotate", ty, "orient_aos", [=](benchmark::State& st) { run_batch(st, [&] { batch::rotate(in_q, in_a, batch::span<orient::vec3<T>>{aos_v.data(), count}); }); });
-  add("batch_rotate", ty, "orient_scalar", [&](benchmark::State& st) { std::vector<orient::vec3<T>> o(count); run(st, o, [&](std::size_t i) { return orient::rotate(in.q[i], in.a[i]); }); });
-  add("batch_rotate", ty, "glm", [&](benchmark::State& st) { std::vector<gvec> o(count); run(st, o, [&](std::size_t i) { return gq[i] * ga[i]; }); });
-  add("batch_rotate", ty, "eigen", [&](benchmark::State& st) { std::vector<evec> o(count); run(st, o, [&](std::size_t i) { return evec(eq[i] * ea[i]); }); });
+  add("batch_rotate", ty, "orient",
+      [&](benchmark::State& st) { run_batch(st, [&] { batch::rotate(s.q(), s.a(), s.out_v()); }); });
+  add("batch_rotate", ty, "orient_aos", [=](benchmark::State& st) {
+    run_batch(st, [&] { batch::rotate(in_q, in_a, batch::span<orient::vec3<T>>{aos_v.data(), count}); });
+  });
+  add("batch_rotate", ty, "orient_scalar", [&](benchmark::State& st) {
+    std::vector<orient::vec3<T>> o(count);
+    run(st, o, [&](std::size_t i) { return orient::rotate(in.q[i], in.a[i]); });
+  });
+  add("batch_rotate", ty, "glm", [&](benchmark::State& st) {
+    std::vector<gvec> o(count);
+    run(st, o, [&](std::size_t i) { return gq[i] * ga[i]; });
+  });
+  add("batch_rotate", ty, "eigen", [&](benchmark::State& st) {
+    std::vector<evec> o(count);
+    run(st, o, [&](std::size_t i) { return evec(eq[i] * ea[i]); });
+  });
 
   // ---- rotate many vectors by one quaternion (the peers' natural form: a matrix made once) ----
-  add("batch_rotate_one", ty, "orient", [&](benchmark::State& st) { run_batch(st, [&] { batch::rotate(in.q[0], s.a(), s.out_v()); }); });
-  add("batch_rotate_one", ty, "orient_scalar", [&](benchmark::State& st) { std::vector<orient::vec3<T>> o(count); run(st, o, [&](std::size_t i) { return orient::rotate(in.q[0], in.a[i]); }); });
+  add("batch_rotate_one", ty, "orient",
+      [&](benchmark::State& st) { run_batch(st, [&] { batch::rotate(in.q[0], s.a(), s.out_v()); }); });
+  add("batch_rotate_one", ty, "orient_scalar", [&](benchmark::State& st) {
+    std::vector<orient::vec3<T>> o(count);
+    run(st, o, [&](std::size_t i) { return orient::rotate(in.q[0], in.a[i]); });
+  });
   add("batch_rotate_one", ty, "glm", [&](benchmark::State& st) {
     std::vector<gvec> o(count);
     const gmat r = glm::mat3_cast(gq[0]);
@@ -133,39 +158,88 @@ void register_batch() {
   });
 
   // ---- quat -> mat3 ----
-  add("batch_quat_to_mat3", ty, "orient", [&](benchmark::State& st) { run_batch(st, [&] { batch::to_mat3(s.q(), s.out_m()); }); });
-  add("batch_quat_to_mat3", ty, "orient_aos", [=](benchmark::State& st) { run_batch(st, [&] { batch::to_mat3(in_q, batch::span<orient::mat3<T>>{aos_m.data(), count}); }); });
-  add("batch_quat_to_mat3", ty, "orient_scalar", [&](benchmark::State& st) { std::vector<orient::mat3<T>> o(count); run(st, o, [&](std::size_t i) { return orient::to_mat3(in.q[i]); }); });
-  add("batch_quat_to_mat3", ty, "glm", [&](benchmark::State& st) { std::vector<gmat> o(count); run(st, o, [&](std::size_t i) { return glm::mat3_cast(gq[i]); }); });
-  add("batch_quat_to_mat3", ty, "eigen", [&](benchmark::State& st) { std::vector<emat> o(count); run(st, o, [&](std::size_t i) { return emat(eq[i].toRotationMatrix()); }); });
+  add("batch_quat_to_mat3", ty, "orient",
+      [&](benchmark::State& st) { run_batch(st, [&] { batch::to_mat3(s.q(), s.out_m()); }); });
+  add("batch_quat_to_mat3", ty, "orient_aos", [=](benchmark::State& st) {
+    run_batch(st, [&] { batch::to_mat3(in_q, batch::span<orient::mat3<T>>{aos_m.data(), count}); });
+  });
+  add("batch_quat_to_mat3", ty, "orient_scalar", [&](benchmark::State& st) {
+    std::vector<orient::mat3<T>> o(count);
+    run(st, o, [&](std::size_t i) { return orient::to_mat3(in.q[i]); });
+  });
+  add("batch_quat_to_mat3", ty, "glm", [&](benchmark::State& st) {
+    std::vector<gmat> o(count);
+    run(st, o, [&](std::size_t i) { return glm::mat3_cast(gq[i]); });
+  });
+  add("batch_quat_to_mat3", ty, "eigen", [&](benchmark::State& st) {
+    std::vector<emat> o(count);
+    run(st, o, [&](std::size_t i) { return emat(eq[i].toRotationMatrix()); });
+  });
 
   // ---- mat3 -> quat ----
-  add("batch_mat3_to_quat", ty, "orient", [&](benchmark::State& st) { run_batch(st, [&] { batch::to_quat(s.mats(), s.out_q()); }); });
-  add("batch_mat3_to_quat", ty, "orient_scalar", [&](benchmark::State& st) { std::vector<orient::quat<T>> o(count); run(st, o, [&](std::size_t i) { return orient::to_quat(in.m[i]); }); });
-  add("batch_mat3_to_quat", ty, "glm", [&](benchmark::State& st) { std::vector<gquat> o(count); run(st, o, [&](std::size_t i) { return glm::quat_cast(gm[i]); }); });
-  add("batch_mat3_to_quat", ty, "eigen", [&](benchmark::State& st) { std::vector<equat> o(count); run(st, o, [&](std::size_t i) { return equat(em[i]); }); });
+  add("batch_mat3_to_quat", ty, "orient",
+      [&](benchmark::State& st) { run_batch(st, [&] { batch::to_quat(s.mats(), s.out_q()); }); });
+  add("batch_mat3_to_quat", ty, "orient_scalar", [&](benchmark::State& st) {
+    std::vector<orient::quat<T>> o(count);
+    run(st, o, [&](std::size_t i) { return orient::to_quat(in.m[i]); });
+  });
+  add("batch_mat3_to_quat", ty, "glm", [&](benchmark::State& st) {
+    std::vector<gquat> o(count);
+    run(st, o, [&](std::size_t i) { return glm::quat_cast(gm[i]); });
+  });
+  add("batch_mat3_to_quat", ty, "eigen", [&](benchmark::State& st) {
+    std::vector<equat> o(count);
+    run(st, o, [&](std::size_t i) { return equat(em[i]); });
+  });
 
   // ---- normalize ----
   add("batch_normalize", ty, "orient", [&](benchmark::State& st) { run_batch(st, [&] { batch::normalize(s.q(), s.out_q()); }); });
-  add("batch_normalize", ty, "orient_scalar", [&](benchmark::State& st) { std::vector<orient::quat<T>> o(count); run(st, o, [&](std::size_t i) { return orient::normalize(in.q[i]); }); });
-  add("batch_normalize", ty, "glm", [&](benchmark::State& st) { std::vector<gquat> o(count); run(st, o, [&](std::size_t i) { return glm::normalize(gq[i]); }); });
-  add("batch_normalize", ty, "eigen", [&](benchmark::State& st) { std::vector<equat> o(count); run(st, o, [&](std::size_t i) { return eq[i].normalized(); }); });
+  add("batch_normalize", ty, "orient_scalar", [&](benchmark::State& st) {
+    std::vector<orient::quat<T>> o(count);
+    run(st, o, [&](std::size_t i) { return orient::normalize(in.q[i]); });
+  });
+  add("batch_normalize", ty, "glm", [&](benchmark::State& st) {
+    std::vector<gquat> o(count);
+    run(st, o, [&](std::size_t i) { return glm::normalize(gq[i]); });
+  });
+  add("batch_normalize", ty, "eigen", [&](benchmark::State& st) {
+    std::vector<equat> o(count);
+    run(st, o, [&](std::size_t i) { return eq[i].normalized(); });
+  });
 
   // ---- slerp, nlerp with per-element t ----
-  add("batch_slerp", ty, "orient", [&](benchmark::State& st) { run_batch(st, [&] { batch::slerp(s.q(), s.p(), s.ts(), s.out_q()); }); });
-  add("batch_slerp", ty, "orient_scalar", [&](benchmark::State& st) { std::vector<orient::quat<T>> o(count); run(st, o, [&](std::size_t i) { return orient::slerp(in.q[i], in.p[i], in.t[i]); }); });
-  add("batch_slerp", ty, "glm", [&](benchmark::State& st) { std::vector<gquat> o(count); run(st, o, [&](std::size_t i) { return glm::slerp(gq[i], gp[i], in.t[i]); }); });
-  add("batch_slerp", ty, "eigen", [&](benchmark::State& st) { std::vector<equat> o(count); run(st, o, [&](std::size_t i) { return equat(eq[i].slerp(in.t[i], ep[i])); }); });
-  add("batch_nlerp", ty, "orient", [&](benchmark::State& st) { run_batch(st, [&] { batch::nlerp(s.q(), s.p(), s.ts(), s.out_q()); }); });
-  add("batch_nlerp", ty, "orient_scalar", [&](benchmark::State& st) { std::vector<orient::quat<T>> o(count); run(st, o, [&](std::size_t i) { return orient::nlerp(in.q[i], in.p[i], in.t[i]); }); });
+  add("batch_slerp", ty, "orient",
+      [&](benchmark::State& st) { run_batch(st, [&] { batch::slerp(s.q(), s.p(), s.ts(), s.out_q()); }); });
+  add("batch_slerp", ty, "orient_scalar", [&](benchmark::State& st) {
+    std::vector<orient::quat<T>> o(count);
+    run(st, o, [&](std::size_t i) { return orient::slerp(in.q[i], in.p[i], in.t[i]); });
+  });
+  add("batch_slerp", ty, "glm", [&](benchmark::State& st) {
+    std::vector<gquat> o(count);
+    run(st, o, [&](std::size_t i) { return glm::slerp(gq[i], gp[i], in.t[i]); });
+  });
+  add("batch_slerp", ty, "eigen", [&](benchmark::State& st) {
+    std::vector<equat> o(count);
+    run(st, o, [&](std::size_t i) { return equat(eq[i].slerp(in.t[i], ep[i])); });
+  });
+  add("batch_nlerp", ty, "orient",
+      [&](benchmark::State& st) { run_batch(st, [&] { batch::nlerp(s.q(), s.p(), s.ts(), s.out_q()); }); });
+  add("batch_nlerp", ty, "orient_scalar", [&](benchmark::State& st) {
+    std::vector<orient::quat<T>> o(count);
+    run(st, o, [&](std::size_t i) { return orient::nlerp(in.q[i], in.p[i], in.t[i]); });
+  });
   add("batch_nlerp", ty, "glm", [&](benchmark::State& st) {
     std::vector<gquat> o(count);
     run(st, o, [&](std::size_t i) { return glm::fastMix(gq[i], glm::dot(gq[i], gp[i]) < T(0) ? -gp[i] : gp[i], in.t[i]); });
   });
 
   // ---- Euler angles, intrinsic xyz (GLM's eulerAngleXYZ) ----
-  add("batch_euler_to_quat_xyz", ty, "orient", [&](benchmark::State& st) { run_batch(st, [&] { batch::from_euler(s.e(), orient::intrinsic::xyz, s.out_q()); }); });
-  add("batch_euler_to_quat_xyz", ty, "orient_scalar", [&](benchmark::State& st) { std::vector<orient::quat<T>> o(count); run(st, o, [&](std::size_t i) { return orient::from_euler(in.e[i], orient::intrinsic::xyz); }); });
+  add("batch_euler_to_quat_xyz", ty, "orient",
+      [&](benchmark::State& st) { run_batch(st, [&] { batch::from_euler(s.e(), orient::intrinsic::xyz, s.out_q()); }); });
+  add("batch_euler_to_quat_xyz", ty, "orient_scalar", [&](benchmark::State& st) {
+    std::vector<orient::quat<T>> o(count);
+    run(st, o, [&](std::size_t i) { return orient::from_euler(in.e[i], orient::intrinsic::xyz); });
+  });
   add("batch_euler_to_quat_xyz", ty, "glm", [&](benchmark::State& st) {
     std::vector<gquat> o(count);
     run(st, o, [&](std::size_t i) { return glm::quat_cast(glm::eulerAngleXYZ(in.e[i].a0, in.e[i].a1, in.e[i].a2)); });
@@ -177,13 +251,24 @@ void register_batch() {
       return equat(aa(in.e[i].a0, evec::UnitX()) * aa(in.e[i].a1, evec::UnitY()) * aa(in.e[i].a2, evec::UnitZ()));
     });
   });
-  add("batch_quat_to_euler_xyz", ty, "orient", [&](benchmark::State& st) { run_batch(st, [&] { batch::to_euler(s.q(), orient::intrinsic::xyz, s.out_e()); }); });
-  add("batch_quat_to_euler_xyz", ty, "orient_scalar", [&](benchmark::State& st) { std::vector<orient::euler<T>> o(count); run(st, o, [&](std::size_t i) { return orient::to_euler(in.q[i], orient::intrinsic::xyz); }); });
+  add("batch_quat_to_euler_xyz", ty, "orient",
+      [&](benchmark::State& st) { run_batch(st, [&] { batch::to_euler(s.q(), orient::intrinsic::xyz, s.out_e()); }); });
+  add("batch_quat_to_euler_xyz", ty, "orient_scalar", [&](benchmark::State& st) {
+    std::vector<orient::euler<T>> o(count);
+    run(st, o, [&](std::size_t i) { return orient::to_euler(in.q[i], orient::intrinsic::xyz); });
+  });
   add("batch_quat_to_euler_xyz", ty, "glm", [&](benchmark::State& st) {
     std::vector<gvec> o(count);
-    run(st, o, [&](std::size_t i) { gvec r; glm::extractEulerAngleXYZ(glm::mat4_cast(gq[i]), r.x, r.y, r.z); return r; });
+    run(st, o, [&](std::size_t i) {
+      gvec r;
+      glm::extractEulerAngleXYZ(glm::mat4_cast(gq[i]), r.x, r.y, r.z);
+      return r;
+    });
   });
-  add("batch_quat_to_euler_xyz", ty, "eigen", [&](benchmark::State& st) { std::vector<evec> o(count); run(st, o, [&](std::size_t i) { return evec(eq[i].toRotationMatrix().eulerAngles(0, 1, 2)); }); });
+  add("batch_quat_to_euler_xyz", ty, "eigen", [&](benchmark::State& st) {
+    std::vector<evec> o(count);
+    run(st, o, [&](std::size_t i) { return evec(eq[i].toRotationMatrix().eulerAngles(0, 1, 2)); });
+  });
 
   // ---- memory floor: 8 arrays in, 8 out ----
   add("batch_copy", ty, "memory", [&](benchmark::State& st) {

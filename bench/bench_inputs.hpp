@@ -23,8 +23,7 @@ namespace bench_support {
 
 inline constexpr std::size_t count = 4096;
 
-template <class T>
-struct inputs {
+template <class T> struct inputs {
   std::vector<orient::quat<T>> q, p;
   std::vector<orient::vec3<T>> a, b;
   std::vector<orient::mat3<T>> m;
@@ -32,8 +31,7 @@ struct inputs {
   std::vector<orient::euler<T>> e;  // a0, a2 uniform in [-pi, pi], a1 in [-pi/2, pi/2]
 };
 
-template <class T>
-inputs<T> make_inputs() {
+template <class T> inputs<T> make_inputs() {
   std::mt19937_64 engine(20261213);
   std::normal_distribution<double> normal;
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
@@ -50,19 +48,18 @@ inputs<T> make_inputs() {
     in.m.push_back(orient::to_mat3(in.q.back()));
     in.t.push_back(T(uniform(engine)));
     const double pi = 3.14159265358979323846;
-    in.e.push_back({T(pi * (2 * uniform(engine) - 1)), T(0.5 * pi * (2 * uniform(engine) - 1)), T(pi * (2 * uniform(engine) - 1))});
+    in.e.push_back(
+        {T(pi * (2 * uniform(engine) - 1)), T(0.5 * pi * (2 * uniform(engine) - 1)), T(pi * (2 * uniform(engine) - 1))});
   }
   return in;
 }
 
-template <class T>
-const inputs<T>& shared_inputs() {
+template <class T> const inputs<T>& shared_inputs() {
   static const inputs<T> in = make_inputs<T>();
   return in;
 }
 
-template <class To, class From, class Convert>
-std::vector<To> convert_all(const std::vector<From>& from, Convert convert) {
+template <class To, class From, class Convert> std::vector<To> convert_all(const std::vector<From>& from, Convert convert) {
   std::vector<To> to;
   to.reserve(from.size());
   for (const From& x : from) to.push_back(convert(x));
@@ -70,33 +67,29 @@ std::vector<To> convert_all(const std::vector<From>& from, Convert convert) {
 }
 
 /// The inputs in GLM's and Eigen's types, converted once, outside any timed region.
-template <class T>
-struct glm_inputs {
+template <class T> struct glm_inputs {
   std::vector<glm::qua<T>> q, p;
   std::vector<glm::vec<3, T>> a, b;
   std::vector<glm::mat<3, 3, T>> m;
 };
-template <class T>
-struct eigen_inputs {
+template <class T> struct eigen_inputs {
   std::vector<Eigen::Quaternion<T>> q, p;
   std::vector<Eigen::Matrix<T, 3, 1>> a, b;
   std::vector<Eigen::Matrix<T, 3, 3>> m;
 };
 
-template <class T>
-const glm_inputs<T>& shared_glm_inputs() {
+template <class T> const glm_inputs<T>& shared_glm_inputs() {
   static const glm_inputs<T> g = [] {
     const inputs<T>& in = shared_inputs<T>();
     const auto to = [](auto x) { return orient::to_glm(x); };
     return glm_inputs<T>{convert_all<glm::qua<T>>(in.q, to), convert_all<glm::qua<T>>(in.p, to),
-                          convert_all<glm::vec<3, T>>(in.a, to), convert_all<glm::vec<3, T>>(in.b, to),
-                          convert_all<glm::mat<3, 3, T>>(in.m, to)};
+                         convert_all<glm::vec<3, T>>(in.a, to), convert_all<glm::vec<3, T>>(in.b, to),
+                         convert_all<glm::mat<3, 3, T>>(in.m, to)};
   }();
   return g;
 }
 
-template <class T>
-const eigen_inputs<T>& shared_eigen_inputs() {
+template <class T> const eigen_inputs<T>& shared_eigen_inputs() {
   static const eigen_inputs<T> e = [] {
     const inputs<T>& in = shared_inputs<T>();
     const auto to = [](auto x) { return orient::to_eigen(x); };
@@ -108,8 +101,7 @@ const eigen_inputs<T>& shared_eigen_inputs() {
 }
 
 /// Times `kernel(i)` over i in [0, count) and reports elements per second.
-template <class Kernel, class Out>
-void run(benchmark::State& state, std::vector<Out>& out, Kernel kernel) {
+template <class Kernel, class Out> void run(benchmark::State& state, std::vector<Out>& out, Kernel kernel) {
   for (auto _ : state) {
     for (std::size_t i = 0; i < count; ++i) out[i] = kernel(i);
     benchmark::DoNotOptimize(out.data());
@@ -118,11 +110,9 @@ void run(benchmark::State& state, std::vector<Out>& out, Kernel kernel) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(count));
 }
 
-template <class T>
-const char* type_name() { return sizeof(T) == 4 ? "f32" : "f64"; }
+template <class T> const char* type_name() { return sizeof(T) == 4 ? "f32" : "f64"; }
 
-template <class F>
-void add(const std::string& op, const char* type, const char* lib, F f) {
+template <class F> void add(const std::string& op, const char* type, const char* lib, F f) {
   benchmark::RegisterBenchmark((op + "/" + type + "/" + lib).c_str(), f);
 }
 

@@ -24,13 +24,9 @@ namespace {
 
 constexpr std::size_t kernel_count = 4096;
 
-template <class T>
-struct kernel_inputs {
-  std::vector<T> angle, x, y, normal3, unit;
-};
+template <class T> struct kernel_inputs { std::vector<T> angle, x, y, normal3, unit; };
 
-template <class T>
-const kernel_inputs<T>& kernel_data() {
+template <class T> const kernel_inputs<T>& kernel_data() {
   static const kernel_inputs<T> in = [] {
     std::mt19937_64 engine(20261213);
     std::uniform_real_distribution<double> angle(-3.14159265358979, 3.14159265358979), unit(-1.0, 1.0);
@@ -48,8 +44,7 @@ const kernel_inputs<T>& kernel_data() {
   return in;
 }
 
-template <class T, class F>
-void unary(benchmark::State& state, const std::vector<T>& in, F f) {
+template <class T, class F> void unary(benchmark::State& state, const std::vector<T>& in, F f) {
   std::vector<T> out(kernel_count);
   const T* src = in.data();
   T* dst = out.data();
@@ -61,8 +56,7 @@ void unary(benchmark::State& state, const std::vector<T>& in, F f) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(kernel_count));
 }
 
-template <class T, class F>
-void binary(benchmark::State& state, const std::vector<T>& a, const std::vector<T>& b, F f) {
+template <class T, class F> void binary(benchmark::State& state, const std::vector<T>& a, const std::vector<T>& b, F f) {
   std::vector<T> out(kernel_count);
   const T* pa = a.data();
   const T* pb = b.data();
@@ -76,8 +70,7 @@ void binary(benchmark::State& state, const std::vector<T>& a, const std::vector<
 }
 
 /// sincos: both results stored (two output arrays), as slerp and from_euler use them.
-template <class T, class F>
-void both(benchmark::State& state, const std::vector<T>& in, F f) {
+template <class T, class F> void both(benchmark::State& state, const std::vector<T>& in, F f) {
   std::vector<T> s(kernel_count), c(kernel_count);
   const T* src = in.data();
   T* ps = s.data();
@@ -97,53 +90,63 @@ void both(benchmark::State& state, const std::vector<T>& in, F f) {
 
 namespace kn = orient::kernels;
 
-template <class T>
-void sincos_orient(benchmark::State& s) {
-  both<T>(s, kernel_data<T>().angle, [](T x) { const auto r = kn::sincos(x); return std::pair<T, T>(r.sin, r.cos); });
+template <class T> void sincos_orient(benchmark::State& s) {
+  both<T>(s, kernel_data<T>().angle, [](T x) {
+    const auto r = kn::sincos(x);
+    return std::pair<T, T>(r.sin, r.cos);
+  });
 }
-template <class T>
-void sincos_orient_bounded(benchmark::State& s) {
-  both<T>(s, kernel_data<T>().angle, [](T x) { const auto r = kn::sincos_bounded(x); return std::pair<T, T>(r.sin, r.cos); });
+template <class T> void sincos_orient_bounded(benchmark::State& s) {
+  both<T>(s, kernel_data<T>().angle, [](T x) {
+    const auto r = kn::sincos_bounded(x);
+    return std::pair<T, T>(r.sin, r.cos);
+  });
 }
-template <class T>
-void sincos_libm(benchmark::State& s) {
+template <class T> void sincos_libm(benchmark::State& s) {
   both<T>(s, kernel_data<T>().angle, [](T x) { return std::pair<T, T>(std::sin(x), std::cos(x)); });
 }
-template <class T>
-void sin_orient(benchmark::State& s) { unary<T>(s, kernel_data<T>().angle, [](T x) { return kn::sin(x); }); }
-template <class T>
-void sin_orient_bounded(benchmark::State& s) { unary<T>(s, kernel_data<T>().angle, [](T x) { return kn::sin_bounded(x); }); }
-template <class T>
-void sin_libm(benchmark::State& s) { unary<T>(s, kernel_data<T>().angle, [](T x) { return std::sin(x); }); }
-template <class T>
-void cos_orient(benchmark::State& s) { unary<T>(s, kernel_data<T>().angle, [](T x) { return kn::cos(x); }); }
-template <class T>
-void cos_orient_bounded(benchmark::State& s) { unary<T>(s, kernel_data<T>().angle, [](T x) { return kn::cos_bounded(x); }); }
-template <class T>
-void cos_libm(benchmark::State& s) { unary<T>(s, kernel_data<T>().angle, [](T x) { return std::cos(x); }); }
-template <class T>
-void sinc_orient(benchmark::State& s) { unary<T>(s, kernel_data<T>().angle, [](T x) { return kn::sinc(x); }); }
-template <class T>
-void sinc_orient_bounded(benchmark::State& s) { unary<T>(s, kernel_data<T>().angle, [](T x) { return kn::sinc_bounded(x); }); }
-template <class T>
-void sinc_libm(benchmark::State& s) {
+template <class T> void sin_orient(benchmark::State& s) {
+  unary<T>(s, kernel_data<T>().angle, [](T x) { return kn::sin(x); });
+}
+template <class T> void sin_orient_bounded(benchmark::State& s) {
+  unary<T>(s, kernel_data<T>().angle, [](T x) { return kn::sin_bounded(x); });
+}
+template <class T> void sin_libm(benchmark::State& s) {
+  unary<T>(s, kernel_data<T>().angle, [](T x) { return std::sin(x); });
+}
+template <class T> void cos_orient(benchmark::State& s) {
+  unary<T>(s, kernel_data<T>().angle, [](T x) { return kn::cos(x); });
+}
+template <class T> void cos_orient_bounded(benchmark::State& s) {
+  unary<T>(s, kernel_data<T>().angle, [](T x) { return kn::cos_bounded(x); });
+}
+template <class T> void cos_libm(benchmark::State& s) {
+  unary<T>(s, kernel_data<T>().angle, [](T x) { return std::cos(x); });
+}
+template <class T> void sinc_orient(benchmark::State& s) {
+  unary<T>(s, kernel_data<T>().angle, [](T x) { return kn::sinc(x); });
+}
+template <class T> void sinc_orient_bounded(benchmark::State& s) {
+  unary<T>(s, kernel_data<T>().angle, [](T x) { return kn::sinc_bounded(x); });
+}
+template <class T> void sinc_libm(benchmark::State& s) {
   unary<T>(s, kernel_data<T>().angle, [](T x) { return x == T(0) ? T(1) : std::sin(x) / x; });
 }
-template <class T>
-void atan2_orient(benchmark::State& s) {
+template <class T> void atan2_orient(benchmark::State& s) {
   binary<T>(s, kernel_data<T>().y, kernel_data<T>().x, [](T y, T x) { return kn::atan2(y, x); });
 }
-template <class T>
-void atan2_libm(benchmark::State& s) {
+template <class T> void atan2_libm(benchmark::State& s) {
   binary<T>(s, kernel_data<T>().y, kernel_data<T>().x, [](T y, T x) { return std::atan2(y, x); });
 }
-template <class T>
-void atan_orient(benchmark::State& s) { unary<T>(s, kernel_data<T>().normal3, [](T x) { return kn::atan(x); }); }
-template <class T>
-void atan_libm(benchmark::State& s) { unary<T>(s, kernel_data<T>().normal3, [](T x) { return std::atan(x); }); }
+template <class T> void atan_orient(benchmark::State& s) {
+  unary<T>(s, kernel_data<T>().normal3, [](T x) { return kn::atan(x); });
+}
+template <class T> void atan_libm(benchmark::State& s) {
+  unary<T>(s, kernel_data<T>().normal3, [](T x) { return std::atan(x); });
+}
 
-#define ORIENT_KERNEL_BENCH(fn, lib)                                     \
-  BENCHMARK_TEMPLATE(fn##_##lib, float)->Name(#fn "/f32/" #lib);         \
+#define ORIENT_KERNEL_BENCH(fn, lib)                             \
+  BENCHMARK_TEMPLATE(fn##_##lib, float)->Name(#fn "/f32/" #lib); \
   BENCHMARK_TEMPLATE(fn##_##lib, double)->Name(#fn "/f64/" #lib)
 
 ORIENT_KERNEL_BENCH(sincos, orient);

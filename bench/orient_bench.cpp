@@ -25,8 +25,7 @@
 namespace {
 using namespace bench_support;
 
-template <class T>
-void register_all() {
+template <class T> void register_all() {
   const inputs<T>& in = shared_inputs<T>();
   const char* ty = type_name<T>();
   using gquat = glm::qua<T>;
@@ -46,54 +45,135 @@ void register_all() {
   static const auto& eb = shared_eigen_inputs<T>().b;
   static const auto& em = shared_eigen_inputs<T>().m;
 
-  add("quat_mul", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return in.q[i] * in.p[i]; }); });
-  add("quat_mul", ty, "glm", [&](benchmark::State& s) { std::vector<gquat> o(count); run(s, o, [&](std::size_t i) { return gq[i] * gp[i]; }); });
-  add("quat_mul", ty, "eigen", [&](benchmark::State& s) { std::vector<equat> o(count); run(s, o, [&](std::size_t i) { return equat(eq[i] * ep[i]); }); });
+  add("quat_mul", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::quat<T>> o(count);
+    run(s, o, [&](std::size_t i) { return in.q[i] * in.p[i]; });
+  });
+  add("quat_mul", ty, "glm", [&](benchmark::State& s) {
+    std::vector<gquat> o(count);
+    run(s, o, [&](std::size_t i) { return gq[i] * gp[i]; });
+  });
+  add("quat_mul", ty, "eigen", [&](benchmark::State& s) {
+    std::vector<equat> o(count);
+    run(s, o, [&](std::size_t i) { return equat(eq[i] * ep[i]); });
+  });
 
-  add("rotate", ty, "orient", [&](benchmark::State& s) { std::vector<orient::vec3<T>> o(count); run(s, o, [&](std::size_t i) { return orient::rotate(in.q[i], in.a[i]); }); });
-  add("rotate", ty, "glm", [&](benchmark::State& s) { std::vector<gvec> o(count); run(s, o, [&](std::size_t i) { return gq[i] * ga[i]; }); });
-  add("rotate", ty, "eigen", [&](benchmark::State& s) { std::vector<evec> o(count); run(s, o, [&](std::size_t i) { return evec(eq[i] * ea[i]); }); });
+  add("rotate", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::vec3<T>> o(count);
+    run(s, o, [&](std::size_t i) { return orient::rotate(in.q[i], in.a[i]); });
+  });
+  add("rotate", ty, "glm", [&](benchmark::State& s) {
+    std::vector<gvec> o(count);
+    run(s, o, [&](std::size_t i) { return gq[i] * ga[i]; });
+  });
+  add("rotate", ty, "eigen", [&](benchmark::State& s) {
+    std::vector<evec> o(count);
+    run(s, o, [&](std::size_t i) { return evec(eq[i] * ea[i]); });
+  });
 
-  add("quat_to_mat3", ty, "orient", [&](benchmark::State& s) { std::vector<orient::mat3<T>> o(count); run(s, o, [&](std::size_t i) { return orient::to_mat3(in.q[i]); }); });
-  add("quat_to_mat3", ty, "glm", [&](benchmark::State& s) { std::vector<gmat> o(count); run(s, o, [&](std::size_t i) { return glm::mat3_cast(gq[i]); }); });
-  add("quat_to_mat3", ty, "eigen", [&](benchmark::State& s) { std::vector<emat> o(count); run(s, o, [&](std::size_t i) { return emat(eq[i].toRotationMatrix()); }); });
+  add("quat_to_mat3", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::mat3<T>> o(count);
+    run(s, o, [&](std::size_t i) { return orient::to_mat3(in.q[i]); });
+  });
+  add("quat_to_mat3", ty, "glm", [&](benchmark::State& s) {
+    std::vector<gmat> o(count);
+    run(s, o, [&](std::size_t i) { return glm::mat3_cast(gq[i]); });
+  });
+  add("quat_to_mat3", ty, "eigen", [&](benchmark::State& s) {
+    std::vector<emat> o(count);
+    run(s, o, [&](std::size_t i) { return emat(eq[i].toRotationMatrix()); });
+  });
 
-  add("mat3_to_quat", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::to_quat(in.m[i]); }); });
-  add("mat3_to_quat", ty, "glm", [&](benchmark::State& s) { std::vector<gquat> o(count); run(s, o, [&](std::size_t i) { return glm::quat_cast(gm[i]); }); });
-  add("mat3_to_quat", ty, "eigen", [&](benchmark::State& s) { std::vector<equat> o(count); run(s, o, [&](std::size_t i) { return equat(em[i]); }); });
+  add("mat3_to_quat", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::quat<T>> o(count);
+    run(s, o, [&](std::size_t i) { return orient::to_quat(in.m[i]); });
+  });
+  add("mat3_to_quat", ty, "glm", [&](benchmark::State& s) {
+    std::vector<gquat> o(count);
+    run(s, o, [&](std::size_t i) { return glm::quat_cast(gm[i]); });
+  });
+  add("mat3_to_quat", ty, "eigen", [&](benchmark::State& s) {
+    std::vector<equat> o(count);
+    run(s, o, [&](std::size_t i) { return equat(em[i]); });
+  });
 
-  add("normalize", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::normalize(in.q[i]); }); });
-  add("normalize", ty, "glm", [&](benchmark::State& s) { std::vector<gquat> o(count); run(s, o, [&](std::size_t i) { return glm::normalize(gq[i]); }); });
-  add("normalize", ty, "eigen", [&](benchmark::State& s) { std::vector<equat> o(count); run(s, o, [&](std::size_t i) { return eq[i].normalized(); }); });
+  add("normalize", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::quat<T>> o(count);
+    run(s, o, [&](std::size_t i) { return orient::normalize(in.q[i]); });
+  });
+  add("normalize", ty, "glm", [&](benchmark::State& s) {
+    std::vector<gquat> o(count);
+    run(s, o, [&](std::size_t i) { return glm::normalize(gq[i]); });
+  });
+  add("normalize", ty, "eigen", [&](benchmark::State& s) {
+    std::vector<equat> o(count);
+    run(s, o, [&](std::size_t i) { return eq[i].normalized(); });
+  });
 
-  add("from_two_vectors", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::from_two_vectors(in.a[i], in.b[i]); }); });
-  add("from_two_vectors", ty, "glm", [&](benchmark::State& s) { std::vector<gquat> o(count); run(s, o, [&](std::size_t i) { return glm::rotation(ga[i], gb[i]); }); });
-  add("from_two_vectors", ty, "eigen", [&](benchmark::State& s) { std::vector<equat> o(count); run(s, o, [&](std::size_t i) { return equat(equat::FromTwoVectors(ea[i], eb[i])); }); });
+  add("from_two_vectors", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::quat<T>> o(count);
+    run(s, o, [&](std::size_t i) { return orient::from_two_vectors(in.a[i], in.b[i]); });
+  });
+  add("from_two_vectors", ty, "glm", [&](benchmark::State& s) {
+    std::vector<gquat> o(count);
+    run(s, o, [&](std::size_t i) { return glm::rotation(ga[i], gb[i]); });
+  });
+  add("from_two_vectors", ty, "eigen", [&](benchmark::State& s) {
+    std::vector<equat> o(count);
+    run(s, o, [&](std::size_t i) { return equat(equat::FromTwoVectors(ea[i], eb[i])); });
+  });
 
-  add("to_rotation_vector", ty, "orient", [&](benchmark::State& s) { std::vector<orient::vec3<T>> o(count); run(s, o, [&](std::size_t i) { return orient::to_rotation_vector(in.q[i]); }); });
-  add("to_rotation_vector", ty, "glm", [&](benchmark::State& s) { std::vector<gvec> o(count); run(s, o, [&](std::size_t i) { return glm::axis(gq[i]) * glm::angle(gq[i]); }); });
+  add("to_rotation_vector", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::vec3<T>> o(count);
+    run(s, o, [&](std::size_t i) { return orient::to_rotation_vector(in.q[i]); });
+  });
+  add("to_rotation_vector", ty, "glm", [&](benchmark::State& s) {
+    std::vector<gvec> o(count);
+    run(s, o, [&](std::size_t i) { return glm::axis(gq[i]) * glm::angle(gq[i]); });
+  });
   add("to_rotation_vector", ty, "eigen", [&](benchmark::State& s) {
     std::vector<evec> o(count);
-    run(s, o, [&](std::size_t i) { const Eigen::AngleAxis<T> aa(eq[i]); return evec(aa.axis() * aa.angle()); });
+    run(s, o, [&](std::size_t i) {
+      const Eigen::AngleAxis<T> aa(eq[i]);
+      return evec(aa.axis() * aa.angle());
+    });
   });
 
   // ---- interpolation: same (q, p, t) triples for every library -------------------------------------
-  add("slerp", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::slerp(in.q[i], in.p[i], in.t[i]); }); });
-  add("slerp", ty, "glm", [&](benchmark::State& s) { std::vector<gquat> o(count); run(s, o, [&](std::size_t i) { return glm::slerp(gq[i], gp[i], in.t[i]); }); });
-  add("slerp", ty, "eigen", [&](benchmark::State& s) { std::vector<equat> o(count); run(s, o, [&](std::size_t i) { return equat(eq[i].slerp(in.t[i], ep[i])); }); });
+  add("slerp", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::quat<T>> o(count);
+    run(s, o, [&](std::size_t i) { return orient::slerp(in.q[i], in.p[i], in.t[i]); });
+  });
+  add("slerp", ty, "glm", [&](benchmark::State& s) {
+    std::vector<gquat> o(count);
+    run(s, o, [&](std::size_t i) { return glm::slerp(gq[i], gp[i], in.t[i]); });
+  });
+  add("slerp", ty, "eigen", [&](benchmark::State& s) {
+    std::vector<equat> o(count);
+    run(s, o, [&](std::size_t i) { return equat(eq[i].slerp(in.t[i], ep[i])); });
+  });
 
   // GLM has no shortest-arc nlerp: fastMix (normalised lerp) with the sign choice written out, as a
   // GLM user would. Eigen has no nlerp.
-  add("nlerp", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::nlerp(in.q[i], in.p[i], in.t[i]); }); });
+  add("nlerp", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::quat<T>> o(count);
+    run(s, o, [&](std::size_t i) { return orient::nlerp(in.q[i], in.p[i], in.t[i]); });
+  });
   add("nlerp", ty, "glm", [&](benchmark::State& s) {
     std::vector<gquat> o(count);
     run(s, o, [&](std::size_t i) { return glm::fastMix(gq[i], glm::dot(gq[i], gp[i]) < T(0) ? -gp[i] : gp[i], in.t[i]); });
   });
 
-  add("slerp_fast", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::slerp_fast(in.q[i], in.p[i], in.t[i]); }); });
+  add("slerp_fast", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::quat<T>> o(count);
+    run(s, o, [&](std::size_t i) { return orient::slerp_fast(in.q[i], in.p[i], in.t[i]); });
+  });
 
   // ---- Euler angles, intrinsic xyz (R = Rx Ry Rz, GLM's eulerAngleXYZ) and intrinsic zyx --------------
-  add("euler_to_quat_xyz", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::from_euler(in.e[i], orient::intrinsic::xyz); }); });
+  add("euler_to_quat_xyz", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::quat<T>> o(count);
+    run(s, o, [&](std::size_t i) { return orient::from_euler(in.e[i], orient::intrinsic::xyz); });
+  });
   add("euler_to_quat_xyz", ty, "glm", [&](benchmark::State& s) {
     std::vector<gquat> o(count);
     run(s, o, [&](std::size_t i) { return glm::quat_cast(glm::eulerAngleXYZ(in.e[i].a0, in.e[i].a1, in.e[i].a2)); });
@@ -105,7 +185,10 @@ void register_all() {
       return equat(aa(in.e[i].a0, evec::UnitX()) * aa(in.e[i].a1, evec::UnitY()) * aa(in.e[i].a2, evec::UnitZ()));
     });
   });
-  add("euler_to_quat_zyx", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return orient::from_euler(in.e[i], orient::intrinsic::zyx); }); });
+  add("euler_to_quat_zyx", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::quat<T>> o(count);
+    run(s, o, [&](std::size_t i) { return orient::from_euler(in.e[i], orient::intrinsic::zyx); });
+  });
   add("euler_to_quat_zyx", ty, "glm", [&](benchmark::State& s) {
     std::vector<gquat> o(count);
     run(s, o, [&](std::size_t i) { return glm::quat_cast(glm::eulerAngleZYX(in.e[i].a0, in.e[i].a1, in.e[i].a2)); });
@@ -118,18 +201,38 @@ void register_all() {
     });
   });
 
-  add("quat_to_euler_xyz", ty, "orient", [&](benchmark::State& s) { std::vector<orient::euler<T>> o(count); run(s, o, [&](std::size_t i) { return orient::to_euler(in.q[i], orient::intrinsic::xyz); }); });
+  add("quat_to_euler_xyz", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::euler<T>> o(count);
+    run(s, o, [&](std::size_t i) { return orient::to_euler(in.q[i], orient::intrinsic::xyz); });
+  });
   add("quat_to_euler_xyz", ty, "glm", [&](benchmark::State& s) {
     std::vector<gvec> o(count);
-    run(s, o, [&](std::size_t i) { gvec r; glm::extractEulerAngleXYZ(glm::mat4_cast(gq[i]), r.x, r.y, r.z); return r; });
+    run(s, o, [&](std::size_t i) {
+      gvec r;
+      glm::extractEulerAngleXYZ(glm::mat4_cast(gq[i]), r.x, r.y, r.z);
+      return r;
+    });
   });
-  add("quat_to_euler_xyz", ty, "eigen", [&](benchmark::State& s) { std::vector<evec> o(count); run(s, o, [&](std::size_t i) { return evec(eq[i].toRotationMatrix().eulerAngles(0, 1, 2)); }); });
-  add("quat_to_euler_zyx", ty, "orient", [&](benchmark::State& s) { std::vector<orient::euler<T>> o(count); run(s, o, [&](std::size_t i) { return orient::to_euler(in.q[i], orient::intrinsic::zyx); }); });
+  add("quat_to_euler_xyz", ty, "eigen", [&](benchmark::State& s) {
+    std::vector<evec> o(count);
+    run(s, o, [&](std::size_t i) { return evec(eq[i].toRotationMatrix().eulerAngles(0, 1, 2)); });
+  });
+  add("quat_to_euler_zyx", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::euler<T>> o(count);
+    run(s, o, [&](std::size_t i) { return orient::to_euler(in.q[i], orient::intrinsic::zyx); });
+  });
   add("quat_to_euler_zyx", ty, "glm", [&](benchmark::State& s) {
     std::vector<gvec> o(count);
-    run(s, o, [&](std::size_t i) { gvec r; glm::extractEulerAngleZYX(glm::mat4_cast(gq[i]), r.x, r.y, r.z); return r; });
+    run(s, o, [&](std::size_t i) {
+      gvec r;
+      glm::extractEulerAngleZYX(glm::mat4_cast(gq[i]), r.x, r.y, r.z);
+      return r;
+    });
   });
-  add("quat_to_euler_zyx", ty, "eigen", [&](benchmark::State& s) { std::vector<evec> o(count); run(s, o, [&](std::size_t i) { return evec(eq[i].toRotationMatrix().eulerAngles(2, 1, 0)); }); });
+  add("quat_to_euler_zyx", ty, "eigen", [&](benchmark::State& s) {
+    std::vector<evec> o(count);
+    run(s, o, [&](std::size_t i) { return evec(eq[i].toRotationMatrix().eulerAngles(2, 1, 0)); });
+  });
 
   // ---- curves (orient only: peers have no comparable spline), 64 keys, one evaluation per element ----
   static const std::vector<orient::quat<T>> keys(in.q.begin(), in.q.begin() + 64);
@@ -137,9 +240,18 @@ void register_all() {
   static const orient::bezier_spline<T> bezier(keys);
   static const orient::squad_spline<T> squad(keys);
   static const orient::cumulative_bspline<T> bspline = orient::cumulative_bspline<T>::uniform(keys, T(0), T(63) / T(61));
-  add("bezier_spline", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return bezier.evaluate(curve_t[i]); }); });
-  add("squad_spline", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return squad.evaluate(curve_t[i]); }); });
-  add("cumulative_bspline", ty, "orient", [&](benchmark::State& s) { std::vector<orient::quat<T>> o(count); run(s, o, [&](std::size_t i) { return bspline.evaluate(curve_t[i]); }); });
+  add("bezier_spline", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::quat<T>> o(count);
+    run(s, o, [&](std::size_t i) { return bezier.evaluate(curve_t[i]); });
+  });
+  add("squad_spline", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::quat<T>> o(count);
+    run(s, o, [&](std::size_t i) { return squad.evaluate(curve_t[i]); });
+  });
+  add("cumulative_bspline", ty, "orient", [&](benchmark::State& s) {
+    std::vector<orient::quat<T>> o(count);
+    run(s, o, [&](std::size_t i) { return bspline.evaluate(curve_t[i]); });
+  });
 }
 
 }  // namespace

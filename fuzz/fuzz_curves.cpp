@@ -16,26 +16,28 @@ using fz::LD;
 /// ~1.5 eps; the chains add a few eps before renormalising, which is O(defect^2)).
 template <class T, class Curve>
 void check_curve(const Curve& c, bool valid, bool tame, const std::vector<T>& probes, const char* what) {
-  FUZZ_CHECK(c.valid() == valid, "%s %s: valid() = %d, expected %d", fz::type_name<T>(), what, static_cast<int>(c.valid()), static_cast<int>(valid));
+  FUZZ_CHECK(c.valid() == valid, "%s %s: valid() = %d, expected %d", fz::type_name<T>(), what, static_cast<int>(c.valid()),
+             static_cast<int>(valid));
   for (const T t : probes) {
     const quat<T> q = c.evaluate(t);
     if (!valid || std::isnan(t)) {
       if (!valid)
-        FUZZ_CHECK(fz::all_nan(q) && fz::all_nan(c.angular_velocity(t)), "%s %s: invalid curve evaluates to a number", fz::type_name<T>(), what);
+        FUZZ_CHECK(fz::all_nan(q) && fz::all_nan(c.angular_velocity(t)), "%s %s: invalid curve evaluates to a number",
+                   fz::type_name<T>(), what);
       continue;
     }
     if (tame || !fz::any_nan(q))
-      FUZZ_CHECK(fz::finite(q) && fz::unit_error(q) <= 8.0L, "%s %s: evaluate(%g) = (%g %g %g %g), unit %Lg eps", fz::type_name<T>(), what, d(t), d(q.w),
-                 d(q.x), d(q.y), d(q.z), fz::unit_error(q));
+      FUZZ_CHECK(fz::finite(q) && fz::unit_error(q) <= 8.0L, "%s %s: evaluate(%g) = (%g %g %g %g), unit %Lg eps",
+                 fz::type_name<T>(), what, d(t), d(q.w), d(q.x), d(q.y), d(q.z), fz::unit_error(q));
     // Angular velocity: finite for tame curves (the analytic rates of the de Casteljau / squad /
     // cumulative chains), never finite-looking for an invalid curve.
     const orient::vec3<T> w = c.angular_velocity(t), wb = c.body_angular_velocity(t);
-    if (tame) FUZZ_CHECK(fz::finite(w) && fz::finite(wb), "%s %s: angular velocity at %g not finite", fz::type_name<T>(), what, d(t));
+    if (tame)
+      FUZZ_CHECK(fz::finite(w) && fz::finite(wb), "%s %s: angular velocity at %g not finite", fz::type_name<T>(), what, d(t));
   }
 }
 
-template <class T>
-void run(fz::input& in, std::uint8_t selector) {
+template <class T> void run(fz::input& in, std::uint8_t selector) {
   const std::size_t n = 2 + selector % 5;  // 2..6 keys
   std::vector<quat<T>> keys(n);
   for (auto& k : keys) k = in.unit_quat<T>();
@@ -54,7 +56,8 @@ void run(fz::input& in, std::uint8_t selector) {
   for (std::size_t i = 1; i < n; ++i) tame = tame && angle_between(keys[i - 1], keys[i]) <= pi_v<T> - T(1e-3);
   if (valid) {
     T gmin = std::numeric_limits<T>::max(), gmax = T(0);
-    for (std::size_t i = 1; i < n; ++i) gmin = std::fmin(gmin, times[i] - times[i - 1]), gmax = std::fmax(gmax, times[i] - times[i - 1]);
+    for (std::size_t i = 1; i < n; ++i)
+      gmin = std::fmin(gmin, times[i] - times[i - 1]), gmax = std::fmax(gmax, times[i] - times[i - 1]);
     tame = tame && gmax <= T(1000) * gmin && gmin >= T(1e-3);
   }
   std::vector<T> probes;
@@ -69,9 +72,10 @@ void run(fz::input& in, std::uint8_t selector) {
     // Keys are interpolated: at t_i the curves give key i (to a few eps: exactly for keys unit to
     // 1 eps, ours are unit to 3).
     for (std::size_t i = 0; i < n; ++i) {
-      FUZZ_CHECK(fz::angle_error(bz.evaluate(times[i]), keys[i]) <= 8.0L && fz::angle_error(sq.evaluate(times[i]), keys[i]) <= 8.0L,
-                 "%s: key %zu not interpolated: bezier %Lg eps, squad %Lg eps", fz::type_name<T>(), i, fz::angle_error(bz.evaluate(times[i]), keys[i]),
-                 fz::angle_error(sq.evaluate(times[i]), keys[i]));
+      FUZZ_CHECK(
+          fz::angle_error(bz.evaluate(times[i]), keys[i]) <= 8.0L && fz::angle_error(sq.evaluate(times[i]), keys[i]) <= 8.0L,
+          "%s: key %zu not interpolated: bezier %Lg eps, squad %Lg eps", fz::type_name<T>(), i,
+          fz::angle_error(bz.evaluate(times[i]), keys[i]), fz::angle_error(sq.evaluate(times[i]), keys[i]));
     }
   }
   if (n >= 4) {
@@ -98,7 +102,8 @@ void run(fz::input& in, std::uint8_t selector) {
   }
   for (const T s : probes) {
     const T t = al.parameter_at(s);  // must not read out of bounds (libstdc++ assertions on)
-    if (std::isfinite(total) && !std::isnan(s)) FUZZ_CHECK(t >= times.front() && t <= times.back(), "%s: parameter_at(%g) = %g outside", fz::type_name<T>(), d(s), d(t));
+    if (std::isfinite(total) && !std::isnan(s))
+      FUZZ_CHECK(t >= times.front() && t <= times.back(), "%s: parameter_at(%g) = %g outside", fz::type_name<T>(), d(s), d(t));
   }
   if (tame) {
     const LD geo = angle_between(fz::widen(keys.front()), fz::widen(keys.back()));

@@ -7,14 +7,12 @@ using namespace orient;
 using fz::d;
 using fz::LD;
 
-template <class T>
-LD rel_error(const orient::vec3<T>& r, const orient::vec3<LD>& ref) {
+template <class T> LD rel_error(const orient::vec3<T>& r, const orient::vec3<LD>& ref) {
   const LD rn = norm(ref);
   return rn == 0.0L ? norm(fz::widen(r)) : norm(fz::widen(r) - ref) / rn;
 }
 
-template <class T>
-void run(fz::input& in, std::uint8_t /*selector*/) {
+template <class T> void run(fz::input& in, std::uint8_t /*selector*/) {
   using L = std::numeric_limits<T>;
   const T E = fz::eps<T>;
   const LD El = static_cast<LD>(E);
@@ -33,8 +31,9 @@ void run(fz::input& in, std::uint8_t /*selector*/) {
     const LD a = norm(rl);
     const quat<LD> ref = make_quat(std::cos(a / 2), (a == 0.0L ? 0.5L : std::sin(a / 2) / a) * rl);
     const LD ue = fz::unit_error(fr), ae = fz::angle_error(fr, ref);
-    FUZZ_CHECK(fz::finite(fr) && ue <= 4.0L && ae <= 4.0L + 2.0L * a, "%s: from_rotation_vector(%g %g %g): unit %Lg eps, angle %Lg eps",
-               fz::type_name<T>(), d(r.x), d(r.y), d(r.z), ue, ae);
+    FUZZ_CHECK(fz::finite(fr) && ue <= 4.0L && ae <= 4.0L + 2.0L * a,
+               "%s: from_rotation_vector(%g %g %g): unit %Lg eps, angle %Lg eps", fz::type_name<T>(), d(r.x), d(r.y), d(r.z), ue,
+               ae);
   } else {
     FUZZ_CHECK(fz::any_nan(fr), "%s: from_rotation_vector of a non-finite or overflowing r is finite", fz::type_name<T>());
   }
@@ -48,9 +47,10 @@ void run(fz::input& in, std::uint8_t /*selector*/) {
     const axis_angle<T> aa = to_axis_angle(q);
     if (!fz::finite(q) || zero) {
       // Contract: NaN out, never the identity (no rotation is described).
-      FUZZ_CHECK(fz::any_nan(rv), "%s: to_rotation_vector(%g %g %g %g) is finite (%g %g %g)", fz::type_name<T>(), d(q.w), d(q.x), d(q.y), d(q.z), d(rv.x), d(rv.y), d(rv.z));
-      FUZZ_CHECK(fz::any_nan(aa.axis) || std::isnan(aa.angle), "%s: to_axis_angle(%g %g %g %g) = axis (%g %g %g) angle %g", fz::type_name<T>(),
-                 d(q.w), d(q.x), d(q.y), d(q.z), d(aa.axis.x), d(aa.axis.y), d(aa.axis.z), d(aa.angle));
+      FUZZ_CHECK(fz::any_nan(rv), "%s: to_rotation_vector(%g %g %g %g) is finite (%g %g %g)", fz::type_name<T>(), d(q.w), d(q.x),
+                 d(q.y), d(q.z), d(rv.x), d(rv.y), d(rv.z));
+      FUZZ_CHECK(fz::any_nan(aa.axis) || std::isnan(aa.angle), "%s: to_axis_angle(%g %g %g %g) = axis (%g %g %g) angle %g",
+                 fz::type_name<T>(), d(q.w), d(q.x), d(q.y), d(q.z), d(aa.axis.x), d(aa.axis.y), d(aa.axis.z), d(aa.angle));
       continue;
     }
     // Checked where |q| does not overflow and |v|^2 is 0 or a normal number (documented: norm()
@@ -64,15 +64,16 @@ void run(fz::input& in, std::uint8_t /*selector*/) {
     // Doc: <= 2 eps relative (measured 1.24); a-priori vn 1 eps, atan2 1.5 ulp, the scaling 1.5:
     // 4 eps.
     const LD re = rel_error(rv, ref);
-    FUZZ_CHECK(re <= 4.0L * El, "%s: to_rotation_vector(%g %g %g %g) relative error %Lg eps", fz::type_name<T>(), d(q.w), d(q.x), d(q.y),
-               d(q.z), re / El);
+    FUZZ_CHECK(re <= 4.0L * El, "%s: to_rotation_vector(%g %g %g %g) relative error %Lg eps", fz::type_name<T>(), d(q.w), d(q.x),
+               d(q.y), d(q.z), re / El);
     FUZZ_CHECK(aa.angle >= T(0) && aa.angle <= pi_v<T> * (T(1) + T(4) * E), "%s: to_axis_angle angle %g outside [0, pi]",
                fz::type_name<T>(), d(aa.angle));
-    FUZZ_CHECK(std::fabs(static_cast<LD>(aa.angle) - ang) <= 4.0L * El * ang, "%s: to_axis_angle angle error", fz::type_name<T>());
+    FUZZ_CHECK(std::fabs(static_cast<LD>(aa.angle) - ang) <= 4.0L * El * ang, "%s: to_axis_angle angle error",
+               fz::type_name<T>());
     // The axis is unit to 2 eps (v / |v|: 1.5 eps a priori), also for the identity's (1, 0, 0).
     const LD axe = fz::unit_error(aa.axis);
-    FUZZ_CHECK(axe <= 2.0L, "%s: to_axis_angle(%g %g %g %g) axis unit error %Lg eps", fz::type_name<T>(), d(q.w), d(q.x), d(q.y), d(q.z),
-               axe);
+    FUZZ_CHECK(axe <= 2.0L, "%s: to_axis_angle(%g %g %g %g) axis unit error %Lg eps", fz::type_name<T>(), d(q.w), d(q.x), d(q.y),
+               d(q.z), axe);
     // Round trip on unit q: from_axis_angle(to_axis_angle(q)) is q as a rotation: to_axis_angle's
     // 4 eps relative of an angle <= pi, from_axis_angle's 1.5 eps + the axis' 2 eps: 4 pi + 4 < 17.
     if (&q == &unit) {
@@ -87,8 +88,8 @@ void run(fz::input& in, std::uint8_t /*selector*/) {
       if (std::fabs(t) <= T(8)) {
         const quat<T> pw = orient::pow(q, t);
         const LD pe = fz::unit_error(pw);
-        FUZZ_CHECK(fz::finite(pw) && pe <= 4.0L + 4.0L * std::fabs(static_cast<LD>(t)), "%s: pow(q, %g) unit error %Lg eps", fz::type_name<T>(),
-                   d(t), pe);
+        FUZZ_CHECK(fz::finite(pw) && pe <= 4.0L + 4.0L * std::fabs(static_cast<LD>(t)), "%s: pow(q, %g) unit error %Lg eps",
+                   fz::type_name<T>(), d(t), pe);
       }
     }
   }
@@ -99,8 +100,8 @@ void run(fz::input& in, std::uint8_t /*selector*/) {
     const T v2 = dot(v, v);
     if (v2 < L::min() && !(v == orient::vec3<T>{})) {
       const axis_angle<T> aa = to_axis_angle(unit);
-      FUZZ_CHECK(fz::any_nan(aa.axis) || fz::unit_error(aa.axis) <= 2.0L, "%s: tiny-angle axis (%g %g %g) not unit: %Lg eps", fz::type_name<T>(),
-                 d(aa.axis.x), d(aa.axis.y), d(aa.axis.z), fz::unit_error(aa.axis));
+      FUZZ_CHECK(fz::any_nan(aa.axis) || fz::unit_error(aa.axis) <= 2.0L, "%s: tiny-angle axis (%g %g %g) not unit: %Lg eps",
+                 fz::type_name<T>(), d(aa.axis.x), d(aa.axis.y), d(aa.axis.z), fz::unit_error(aa.axis));
     }
   }
 
@@ -110,8 +111,8 @@ void run(fz::input& in, std::uint8_t /*selector*/) {
     const quat<T> q = from_axis_angle(axis, angle);
     if (std::isfinite(angle)) {
       // 1.5 eps + the axis' deviation from unit (<= 1.5 eps): 4 eps.
-      FUZZ_CHECK(fz::finite(q) && fz::unit_error(q) <= 4.0L, "%s: from_axis_angle(unit axis, %g) unit error %Lg eps", fz::type_name<T>(),
-                 d(angle), fz::unit_error(q));
+      FUZZ_CHECK(fz::finite(q) && fz::unit_error(q) <= 4.0L, "%s: from_axis_angle(unit axis, %g) unit error %Lg eps",
+                 fz::type_name<T>(), d(angle), fz::unit_error(q));
     } else {
       FUZZ_CHECK(fz::any_nan(q), "%s: from_axis_angle with angle %g is finite", fz::type_name<T>(), d(angle));
     }

@@ -10,8 +10,7 @@ using fz::d;
 using fz::LD;
 
 /// |computed - exact| in ulps of T at the exact value (subnormal spacing below the normal range).
-template <class T>
-LD ulp_error(T computed, LD exact) {
+template <class T> LD ulp_error(T computed, LD exact) {
   using L = std::numeric_limits<T>;
   if (std::isnan(exact)) return std::isnan(computed) ? 0.0L : 1e30L;
   if (std::isinf(exact)) return static_cast<LD>(computed) == exact ? 0.0L : 1e30L;
@@ -21,13 +20,11 @@ LD ulp_error(T computed, LD exact) {
   return std::fabs(static_cast<LD>(computed) - exact) / ulp;
 }
 
-template <class T>
-bool same_bits_or_nan(T a, T b) {
+template <class T> bool same_bits_or_nan(T a, T b) {
   return (std::isnan(a) && std::isnan(b)) || (a == b && std::signbit(a) == std::signbit(b));
 }
 
-template <class T>
-void run(fz::input& in, std::uint8_t /*selector*/) {
+template <class T> void run(fz::input& in, std::uint8_t /*selector*/) {
   const bool is_float = std::is_same<T, float>::value;
   const T x = in.value<T>(), y = in.value<T>();
   const LD xl = static_cast<LD>(x), yl = static_cast<LD>(y);
@@ -41,21 +38,27 @@ void run(fz::input& in, std::uint8_t /*selector*/) {
     const LD es = ulp_error(sc.sin, std::sin(xl)), ec = ulp_error(sc.cos, std::cos(xl));
     FUZZ_CHECK(es <= b_sc && ec <= b_sc, "%s: sincos(%.17g): sin %Lg ulp, cos %Lg ulp", fz::type_name<T>(), d(x), es, ec);
     const auto bs = kernels::sincos_bounded(x);
-    FUZZ_CHECK(same_bits_or_nan(bs.sin, sc.sin) && same_bits_or_nan(bs.cos, sc.cos) && same_bits_or_nan(kernels::sin(x), sc.sin) &&
-                   same_bits_or_nan(kernels::cos(x), sc.cos) && same_bits_or_nan(kernels::sin_bounded(x), sc.sin),
+    FUZZ_CHECK(same_bits_or_nan(bs.sin, sc.sin) && same_bits_or_nan(bs.cos, sc.cos) &&
+                   same_bits_or_nan(kernels::sin(x), sc.sin) && same_bits_or_nan(kernels::cos(x), sc.cos) &&
+                   same_bits_or_nan(kernels::sin_bounded(x), sc.sin),
                "%s: sin/cos/sincos(_bounded) disagree at %.17g", fz::type_name<T>(), d(x));
     const T s = kernels::sinc(x);
     const LD ref = xl == 0.0L ? 1.0L : std::sin(xl) / xl;
     const LD esn = ulp_error(s, ref);
-    FUZZ_CHECK(esn <= b_sinc && same_bits_or_nan(kernels::sinc_bounded(x), s), "%s: sinc(%.17g) %Lg ulp", fz::type_name<T>(), d(x), esn);
+    FUZZ_CHECK(esn <= b_sinc && same_bits_or_nan(kernels::sinc_bounded(x), s), "%s: sinc(%.17g) %Lg ulp", fz::type_name<T>(),
+               d(x), esn);
     if (x == T(0)) FUZZ_CHECK(same_bits_or_nan(sc.sin, x) && sc.cos == T(1) && s == T(1), "sin(+-0), cos(0), sinc(0)");
   } else {
     // Beyond the domain (and for inf / NaN): std::, exactly.
-    FUZZ_CHECK(same_bits_or_nan(sc.sin, std::sin(x)) && same_bits_or_nan(sc.cos, std::cos(x)), "%s: sincos(%g) beyond domain != std", fz::type_name<T>(), d(x));
+    FUZZ_CHECK(same_bits_or_nan(sc.sin, std::sin(x)) && same_bits_or_nan(sc.cos, std::cos(x)),
+               "%s: sincos(%g) beyond domain != std", fz::type_name<T>(), d(x));
     const T s = kernels::sinc(x);
-    if (std::isinf(x)) FUZZ_CHECK(s == T(0), "sinc(inf) = %g", d(s));
-    else if (std::isnan(x)) FUZZ_CHECK(std::isnan(s), "sinc(NaN)");
-    else FUZZ_CHECK(same_bits_or_nan(s, std::sin(x) / x), "%s: sinc(%g) beyond domain", fz::type_name<T>(), d(x));
+    if (std::isinf(x))
+      FUZZ_CHECK(s == T(0), "sinc(inf) = %g", d(s));
+    else if (std::isnan(x))
+      FUZZ_CHECK(std::isnan(s), "sinc(NaN)");
+    else
+      FUZZ_CHECK(same_bits_or_nan(s, std::sin(x) / x), "%s: sinc(%g) beyond domain", fz::type_name<T>(), d(x));
   }
 
   // atan2 / atan: every input. Finite non-zero: the ulp bound; zeros, infinities, NaN: C's atan2

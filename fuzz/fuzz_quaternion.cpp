@@ -8,19 +8,16 @@ using namespace orient;
 using fz::d;
 using fz::LD;
 
-template <class T>
-bool is_zero(const quat<T>& q) {
-  return q.w == T(0) && q.x == T(0) && q.y == T(0) && q.z == T(0);
-}
+template <class T> bool is_zero(const quat<T>& q) { return q.w == T(0) && q.x == T(0) && q.y == T(0) && q.z == T(0); }
 
-template <class T>
-void check_normalize(const quat<T>& q) {
+template <class T> void check_normalize(const quat<T>& q) {
   const auto c = checked_normalize(q);
   const quat<T> n = normalize(q);
   if (!fz::finite(q)) {
     // Contract: not_finite, and a NaN-filled value that cannot pass for a rotation.
     FUZZ_CHECK(c.error == status::not_finite && fz::all_nan(c.value), "%s: status %s", fz::type_name<T>(), to_string(c.error));
-    FUZZ_CHECK(fz::any_nan(n), "%s: normalize of a non-finite q is finite (%g %g %g %g)", fz::type_name<T>(), d(n.w), d(n.x), d(n.y), d(n.z));
+    FUZZ_CHECK(fz::any_nan(n), "%s: normalize of a non-finite q is finite (%g %g %g %g)", fz::type_name<T>(), d(n.w), d(n.x),
+               d(n.y), d(n.z));
     return;
   }
   if (is_zero(q)) {
@@ -29,15 +26,15 @@ void check_normalize(const quat<T>& q) {
     return;
   }
   // Every other finite q is accepted (scaled first when |q|^2 over- or underflows).
-  FUZZ_CHECK(c.ok() && fz::finite(c.value), "%s: checked_normalize refused finite non-zero q (%g %g %g %g): %s", fz::type_name<T>(),
-             d(q.w), d(q.x), d(q.y), d(q.z), to_string(c.error));
+  FUZZ_CHECK(c.ok() && fz::finite(c.value), "%s: checked_normalize refused finite non-zero q (%g %g %g %g): %s",
+             fz::type_name<T>(), d(q.w), d(q.x), d(q.y), d(q.z), to_string(c.error));
   // A-priori bound (u = eps/2): |q|^2 carries <= 4u (4 squares, 3 sums), its sqrt 2u + u, the
   // reciprocal u, each product u: 5u; the pre-scaling q / m adds u: |r| - 1 <= 6u = 3 eps. The
   // direction moves by the per-component roundings only (<= 2u each): angle <= 2 eps. (The doc's
   // 1.5 eps is a measured value; this is the guaranteed one.)
   const LD ue = fz::unit_error(c.value), ae = fz::angle_error(c.value, q);
-  FUZZ_CHECK(ue <= 3.0L && ae <= 2.0L, "%s: checked_normalize(%g %g %g %g) unit error %Lg eps, angle %Lg eps", fz::type_name<T>(), d(q.w),
-             d(q.x), d(q.y), d(q.z), ue, ae);
+  FUZZ_CHECK(ue <= 3.0L && ae <= 2.0L, "%s: checked_normalize(%g %g %g %g) unit error %Lg eps, angle %Lg eps", fz::type_name<T>(),
+             d(q.w), d(q.x), d(q.y), d(q.z), ue, ae);
   const T n2 = norm_squared(q);
   if (std::isfinite(n2) && n2 >= std::numeric_limits<T>::min()) {
     // Same path, so bit-identical.
@@ -45,14 +42,14 @@ void check_normalize(const quat<T>& q) {
   }
 }
 
-template <class T>
-void run(fz::input& in, std::uint8_t /*selector*/) {
+template <class T> void run(fz::input& in, std::uint8_t /*selector*/) {
   const quat<T> q = in.quat<T>(), p = in.quat<T>();
   check_normalize(q);
 
   // Exact operations.
   const quat<T> cq = conjugate(q);
-  if (fz::finite(q)) FUZZ_CHECK(cq.w == q.w && cq.x == -q.x && cq.y == -q.y && cq.z == -q.z && conjugate(cq) == q, "conjugate is not exact");
+  if (fz::finite(q))
+    FUZZ_CHECK(cq.w == q.w && cq.x == -q.x && cq.y == -q.y && cq.z == -q.z && conjugate(cq) == q, "conjugate is not exact");
   const quat<T> k = canonical(q);
   if (fz::finite(q) && !is_zero(q)) {
     FUZZ_CHECK(k == q || k == -q, "canonical is not +-q");
@@ -87,11 +84,12 @@ void run(fz::input& in, std::uint8_t /*selector*/) {
     const LD ref = angle_between(fz::widen(a), fz::widen(b));
     // Not clamped to pi: for inputs unit only to a few eps, |a - b'| may exceed |a + b'| by that much
     // at 180 degrees, and 4 atan2 then lands a few ulps above pi -- inside the 4-eps relative bound.
-    FUZZ_CHECK(ang >= T(0) && ang <= pi_v<T> * (T(1) + T(4) * fz::eps<T>), "%s: angle_between out of [0, pi]: %.17g", fz::type_name<T>(), d(ang));
+    FUZZ_CHECK(ang >= T(0) && ang <= pi_v<T> * (T(1) + T(4) * fz::eps<T>), "%s: angle_between out of [0, pi]: %.17g",
+               fz::type_name<T>(), d(ang));
     if (ref >= 1e-8L) {
       const LD err = std::fabs(static_cast<LD>(ang) - ref);
-      FUZZ_CHECK(err <= 4.0L * static_cast<LD>(fz::eps<T>) * ref, "%s: angle_between error %Lg eps relative (angle %Lg)", fz::type_name<T>(),
-                 err / ref / static_cast<LD>(fz::eps<T>), ref);
+      FUZZ_CHECK(err <= 4.0L * static_cast<LD>(fz::eps<T>) * ref, "%s: angle_between error %Lg eps relative (angle %Lg)",
+                 fz::type_name<T>(), err / ref / static_cast<LD>(fz::eps<T>), ref);
     }
     FUZZ_CHECK(angle_between(a, a) == T(0) && angle_between(a, -a) == T(0), "angle_between(q, +-q) != 0");
     FUZZ_CHECK(same_rotation(a, -a) && same_rotation(b, b), "same_rotation(q, -q) is false");

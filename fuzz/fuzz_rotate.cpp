@@ -9,12 +9,9 @@ using fz::d;
 using fz::LD;
 
 /// R(q) v in long double from the exact real formula (valid for any non-zero q).
-orient::vec3<LD> reference_rotate(const quat<LD>& q, const orient::vec3<LD>& v) {
-  return to_mat3(q) * v;
-}
+orient::vec3<LD> reference_rotate(const quat<LD>& q, const orient::vec3<LD>& v) { return to_mat3(q) * v; }
 
-template <class T>
-void check_against_reference(const quat<T>& q, const orient::vec3<T>& v, const char* what) {
+template <class T> void check_against_reference(const quat<T>& q, const orient::vec3<T>& v, const char* what) {
   using L = std::numeric_limits<T>;
   const orient::vec3<T> r = rotate(q, v);
   const orient::vec3<LD> ref = reference_rotate(fz::widen(q), fz::widen(v));
@@ -32,15 +29,15 @@ void check_against_reference(const quat<T>& q, const orient::vec3<T>& v, const c
              err / (vn * static_cast<LD>(fz::eps<T>)), d(q.w), d(q.x), d(q.y), d(q.z), d(v.x), d(v.y), d(v.z));
 }
 
-template <class T>
-void run(fz::input& in, std::uint8_t /*selector*/) {
+template <class T> void run(fz::input& in, std::uint8_t /*selector*/) {
   using L = std::numeric_limits<T>;
   const quat<T> raw = in.quat<T>();
   const quat<T> unit = in.unit_quat<T>();
   const orient::vec3<T> v = in.vec3<T>();
 
   // v within range: no product of the computation can overflow (|s u x v| <= 2 |v|, ... <= 8 |v|).
-  const LD vmax = std::fmax(std::fabs(static_cast<LD>(v.x)), std::fmax(std::fabs(static_cast<LD>(v.y)), std::fabs(static_cast<LD>(v.z))));
+  const LD vmax =
+      std::fmax(std::fabs(static_cast<LD>(v.x)), std::fmax(std::fabs(static_cast<LD>(v.y)), std::fabs(static_cast<LD>(v.z))));
   const bool v_ok = fz::finite(v) && vmax <= static_cast<LD>(L::max()) / 16.0L;
   if (v_ok) check_against_reference(unit, v, "unit q");
 
@@ -49,7 +46,8 @@ void run(fz::input& in, std::uint8_t /*selector*/) {
   const T n2 = norm_squared(raw);
   if (v_ok && fz::finite(raw) && n2 >= L::min() / fz::eps<T> && n2 <= L::max() * fz::eps<T> &&
       std::sqrt(static_cast<LD>(n2)) * vmax <= static_cast<LD>(L::max()) / 16.0L &&
-      vmax / std::sqrt(static_cast<LD>(n2)) <= static_cast<LD>(L::max()) / 16.0L)  // t ~ 2 |v| / |q| (found: |q| 3e-7, |v| 1e34 in float)
+      vmax / std::sqrt(static_cast<LD>(n2)) <=
+          static_cast<LD>(L::max()) / 16.0L)  // t ~ 2 |v| / |q| (found: |q| 3e-7, |v| 1e34 in float)
     check_against_reference(raw, v, "raw q");
 
   // Contract: NaN / infinity in q or v, or a zero q: the result is not finite (never a
@@ -57,7 +55,8 @@ void run(fz::input& in, std::uint8_t /*selector*/) {
   const bool zero = raw == quat<T>{};
   if (!fz::finite(raw) || zero || !fz::finite(v)) {
     const orient::vec3<T> r = rotate(raw, v);
-    FUZZ_CHECK(!fz::finite(r), "%s: rotate of a non-finite input or zero q is finite (%g %g %g)", fz::type_name<T>(), d(r.x), d(r.y), d(r.z));
+    FUZZ_CHECK(!fz::finite(r), "%s: rotate of a non-finite input or zero q is finite (%g %g %g)", fz::type_name<T>(), d(r.x),
+               d(r.y), d(r.z));
   }
 }
 

@@ -9,8 +9,7 @@ using namespace orient;
 using fz::d;
 using fz::LD;
 
-template <class T>
-LD defect_ld(const mat3<T>& m) {
+template <class T> LD defect_ld(const mat3<T>& m) {
   const mat3<LD> w = fz::widen(m);
   const mat3<LD> g = transpose(w) * w - mat3<LD>::identity();
   LD worst = 0;
@@ -18,13 +17,12 @@ LD defect_ld(const mat3<T>& m) {
   return worst;
 }
 
-template <class T>
-void check_checked(const mat3<T>& m) {
+template <class T> void check_checked(const mat3<T>& m) {
   const auto c = checked_to_quat(m);
   const auto n = checked_to_quat_nearest(m);
   if (!fz::finite(m)) {
-    FUZZ_CHECK(c.error == status::not_finite && n.error == status::not_finite, "%s: non-finite matrix: %s / %s", fz::type_name<T>(),
-               to_string(c.error), to_string(n.error));
+    FUZZ_CHECK(c.error == status::not_finite && n.error == status::not_finite, "%s: non-finite matrix: %s / %s",
+               fz::type_name<T>(), to_string(c.error), to_string(n.error));
   }
   const LD det = determinant(fz::widen(m));
   if (c) {
@@ -33,24 +31,26 @@ void check_checked(const mat3<T>& m) {
     // unit to 1 eps + the defect, R(q) within ~2 defect + 4 eps of m per element.
     const LD def = defect_ld(m);
     const LD E = static_cast<LD>(fz::eps<T>);
-    FUZZ_CHECK(fz::finite(m) && det > 0 && def <= 72.0L * E, "%s: checked_to_quat accepted det %Lg, defect %Lg eps", fz::type_name<T>(), det,
+    FUZZ_CHECK(fz::finite(m) && det > 0 && def <= 72.0L * E, "%s: checked_to_quat accepted det %Lg, defect %Lg eps",
+               fz::type_name<T>(), det, def / E);
+    FUZZ_CHECK(fz::finite(c.value) && fz::unit_error(c.value) <= 2.0L + def / E,
+               "%s: checked_to_quat result unit error %Lg eps (defect %Lg)", fz::type_name<T>(), fz::unit_error(c.value),
                def / E);
-    FUZZ_CHECK(fz::finite(c.value) && fz::unit_error(c.value) <= 2.0L + def / E, "%s: checked_to_quat result unit error %Lg eps (defect %Lg)",
-               fz::type_name<T>(), fz::unit_error(c.value), def / E);
     const mat3<LD> r = to_mat3(fz::widen(c.value));
     LD worst = 0;
     for (std::size_t i = 0; i < 9; ++i) worst = std::fmax(worst, std::fabs(r.data()[i] - static_cast<LD>(m.data()[i])));
     // (to_quat is first-order accurate in the defect, not the nearest rotation: measured up to
     // 1.2 defect + 4 eps; tolerance 2 defect + 4 eps.)
-    FUZZ_CHECK(worst <= 2.0L * def + 4.0L * E, "%s: R(checked_to_quat(m)) differs from m by %Lg eps (defect %Lg eps)", fz::type_name<T>(), worst / E,
-               def / E);
+    FUZZ_CHECK(worst <= 2.0L * def + 4.0L * E, "%s: R(checked_to_quat(m)) differs from m by %Lg eps (defect %Lg eps)",
+               fz::type_name<T>(), worst / E, def / E);
   } else {
     FUZZ_CHECK(fz::all_nan(c.value), "%s: refused (%s) but the value is not NaN", fz::type_name<T>(), to_string(c.error));
   }
   if (n) {
     FUZZ_CHECK(fz::finite(m) && det > 0, "%s: checked_to_quat_nearest accepted det %Lg", fz::type_name<T>(), det);
-    FUZZ_CHECK(fz::finite(n.value) && fz::unit_error(n.value) <= 4.0L, "%s: checked_to_quat_nearest accepted, result (%g %g %g %g) unit %Lg eps",
-               fz::type_name<T>(), d(n.value.w), d(n.value.x), d(n.value.y), d(n.value.z), fz::unit_error(n.value));
+    FUZZ_CHECK(fz::finite(n.value) && fz::unit_error(n.value) <= 4.0L,
+               "%s: checked_to_quat_nearest accepted, result (%g %g %g %g) unit %Lg eps", fz::type_name<T>(), d(n.value.w),
+               d(n.value.x), d(n.value.y), d(n.value.z), fz::unit_error(n.value));
   } else {
     FUZZ_CHECK(fz::all_nan(n.value), "%s: refused (%s) but the value is not NaN", fz::type_name<T>(), to_string(n.error));
     // A reflection is reported as such when it is clearly one (det < 0 and far from singular).
@@ -58,8 +58,7 @@ void check_checked(const mat3<T>& m) {
   if (fz::finite(m) && det < 0) FUZZ_CHECK(!c && !n, "%s: a reflection (det %Lg) was accepted", fz::type_name<T>(), det);
 }
 
-template <class T>
-void run(fz::input& in, std::uint8_t selector) {
+template <class T> void run(fz::input& in, std::uint8_t selector) {
   const T E = fz::eps<T>;
   mat3<T> m{};
   const quat<T> q = in.unit_quat<T>();
@@ -74,7 +73,8 @@ void run(fz::input& in, std::uint8_t selector) {
       // to_mat3 1.65 eps per element, to_quat <= 1.5 eps of rotation against the nearest rotation
       // and unit to 1 eps: 8 eps of angle, 2 eps of length.
       FUZZ_CHECK(fz::angle_error(back, q) <= 8.0L && fz::unit_error(back) <= 2.0L && back.w >= T(0),
-                 "%s: to_quat(to_mat3(q)) angle %Lg eps, unit %Lg eps", fz::type_name<T>(), fz::angle_error(back, q), fz::unit_error(back));
+                 "%s: to_quat(to_mat3(q)) angle %Lg eps, unit %Lg eps", fz::type_name<T>(), fz::angle_error(back, q),
+                 fz::unit_error(back));
       FUZZ_CHECK(fz::angle_error(to_quat(to_mat4(m)), q) <= 8.0L, "%s: to_quat(mat4)", fz::type_name<T>());
       break;
     }

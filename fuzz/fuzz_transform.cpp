@@ -8,8 +8,7 @@ using namespace orient;
 using fz::d;
 using fz::LD;
 
-template <class T>
-LD defect(const mat3<T>& m) {
+template <class T> LD defect(const mat3<T>& m) {
   const mat3<LD> w = fz::widen(m);
   const mat3<LD> g = transpose(w) * w - mat3<LD>::identity();
   LD worst = 0;
@@ -17,8 +16,7 @@ LD defect(const mat3<T>& m) {
   return worst / static_cast<LD>(fz::eps<T>);
 }
 
-template <class T>
-void run(fz::input& in, std::uint8_t selector) {
+template <class T> void run(fz::input& in, std::uint8_t selector) {
   const quat<T> raw = in.quat<T>();
   const quat<T> q = in.unit_quat<T>();
   const orient::vec3<T> t = in.vec3<T>(), s = in.vec3<T>();
@@ -26,36 +24,42 @@ void run(fz::input& in, std::uint8_t selector) {
 
   // to_mat3 of a unit q: orthonormal (1.65 eps per element measured -> defect <= 8 eps), det > 0.
   const mat3<T> r = to_mat3(q);
-  FUZZ_CHECK(fz::finite(r) && defect(r) <= 8.0L && determinant(fz::widen(r)) > 0, "%s: to_mat3(unit q) defect %Lg eps", fz::type_name<T>(), defect(r));
+  FUZZ_CHECK(fz::finite(r) && defect(r) <= 8.0L && determinant(fz::widen(r)) > 0, "%s: to_mat3(unit q) defect %Lg eps",
+             fz::type_name<T>(), defect(r));
   const mat4<T> r4 = to_mat4(q);
-  FUZZ_CHECK(r4(3, 0) == T(0) && r4(3, 1) == T(0) && r4(3, 2) == T(0) && r4(3, 3) == T(1) && upper_left(r4) == r, "to_mat4 layout");
+  FUZZ_CHECK(r4(3, 0) == T(0) && r4(3, 1) == T(0) && r4(3, 2) == T(0) && r4(3, 3) == T(1) && upper_left(r4) == r,
+             "to_mat4 layout");
   // Any non-zero q with |q|^2 normal gives an orthonormal matrix (the 1/|q|^2 factor); zero or
   // non-finite q: not a finite matrix.
   const T n2 = norm_squared(raw);
   if (fz::finite(raw) && n2 >= std::numeric_limits<T>::min() / fz::eps<T> && n2 <= std::numeric_limits<T>::max() * fz::eps<T>)
     FUZZ_CHECK(defect(to_mat3(raw)) <= 8.0L, "%s: to_mat3(raw q) defect %Lg eps", fz::type_name<T>(), defect(to_mat3(raw)));
-  if (!fz::finite(raw) || raw == quat<T>{}) FUZZ_CHECK(!fz::finite(to_mat3(raw)), "%s: to_mat3 of a zero / non-finite q is finite", fz::type_name<T>());
+  if (!fz::finite(raw) || raw == quat<T>{})
+    FUZZ_CHECK(!fz::finite(to_mat3(raw)), "%s: to_mat3 of a zero / non-finite q is finite", fz::type_name<T>());
 
   // rotation_x/y/z of a finite angle: orthonormal to 2 eps (cos/sin 1 ulp each).
   if (std::isfinite(angle)) {
     for (const mat4<T>& m : {rotation_x(angle), rotation_y(angle), rotation_z(angle)})
-      FUZZ_CHECK(defect(upper_left(m)) <= 2.0L, "%s: rotation_x/y/z(%g) defect %Lg", fz::type_name<T>(), d(angle), defect(upper_left(m)));
+      FUZZ_CHECK(defect(upper_left(m)) <= 2.0L, "%s: rotation_x/y/z(%g) defect %Lg", fz::type_name<T>(), d(angle),
+                 defect(upper_left(m)));
   }
 
   // compose / decompose: moderate positive scales and translations round-trip.
   const auto moderate = [](T v) { return std::isfinite(v) && std::fabs(v) >= T(1) / T(64) && std::fabs(v) <= T(64); };
   const orient::vec3<T> sc{std::fabs(s.x), std::fabs(s.y), std::fabs(s.z)};
-  if (moderate(sc.x) && moderate(sc.y) && moderate(sc.z) && fz::finite(t) && std::fabs(t.x) <= T(1e6) && std::fabs(t.y) <= T(1e6) && std::fabs(t.z) <= T(1e6)) {
+  if (moderate(sc.x) && moderate(sc.y) && moderate(sc.z) && fz::finite(t) && std::fabs(t.x) <= T(1e6) &&
+      std::fabs(t.y) <= T(1e6) && std::fabs(t.z) <= T(1e6)) {
     const mat4<T> m = compose_trs(trs<T>{t, q, sc});
     const auto x = decompose_trs(m);
     FUZZ_CHECK(x.ok(), "%s: decompose_trs(compose_trs) refused: %s", fz::type_name<T>(), to_string(x.error));
     // Scales: column norms of R S (R 8-eps orthonormal): 8 eps relative; rotation: the columns'
     // nearest rotation, within to_mat3's + to_quat's few eps: 16 eps; translation exact.
     for (std::size_t i = 0; i < 3; ++i)
-      FUZZ_CHECK(std::fabs(static_cast<LD>(x.value.scale[i]) - static_cast<LD>(sc[i])) <= 8.0L * static_cast<LD>(fz::eps<T>) * static_cast<LD>(sc[i]),
+      FUZZ_CHECK(std::fabs(static_cast<LD>(x.value.scale[i]) - static_cast<LD>(sc[i])) <=
+                     8.0L * static_cast<LD>(fz::eps<T>) * static_cast<LD>(sc[i]),
                  "%s: scale %zu: %g vs %g", fz::type_name<T>(), i, d(x.value.scale[i]), d(sc[i]));
-    FUZZ_CHECK(fz::angle_error(x.value.rotation, q) <= 16.0L && x.value.translation == t, "%s: decompose_trs rotation off by %Lg eps",
-               fz::type_name<T>(), fz::angle_error(x.value.rotation, q));
+    FUZZ_CHECK(fz::angle_error(x.value.rotation, q) <= 16.0L && x.value.translation == t,
+               "%s: decompose_trs rotation off by %Lg eps", fz::type_name<T>(), fz::angle_error(x.value.rotation, q));
     // rigid_inverse of [R t] and inverse(): M^-1 M = I within (8 + 8 |t|) eps (|t| <= 1e6 * sqrt 3).
     const mat4<T> rt = compose_trs(trs<T>{t, q, {T(1), T(1), T(1)}});
     const T tn = norm(t);
@@ -64,8 +68,8 @@ void run(fz::input& in, std::uint8_t selector) {
       LD worst = 0;
       for (std::size_t i = 0; i < 16; ++i)
         worst = std::fmax(worst, std::fabs(static_cast<LD>(e.data()[i]) - static_cast<LD>(mat4<T>::identity().data()[i])));
-      FUZZ_CHECK(worst <= (16.0L + 16.0L * static_cast<LD>(tn)) * static_cast<LD>(fz::eps<T>), "%s: inverse * M - I = %Lg eps", fz::type_name<T>(),
-                 worst / static_cast<LD>(fz::eps<T>));
+      FUZZ_CHECK(worst <= (16.0L + 16.0L * static_cast<LD>(tn)) * static_cast<LD>(fz::eps<T>), "%s: inverse * M - I = %Lg eps",
+                 fz::type_name<T>(), worst / static_cast<LD>(fz::eps<T>));
     }
   }
 
@@ -74,10 +78,12 @@ void run(fz::input& in, std::uint8_t selector) {
   {
     const orient::vec3<T> v = in.vec3<T>();
     const T vm = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
-    if (fz::finite(v) && fz::finite(t) && vm <= T(1e6) && std::fabs(t.x) <= T(1e6) && std::fabs(t.y) <= T(1e6) && std::fabs(t.z) <= T(1e6)) {
+    if (fz::finite(v) && fz::finite(t) && vm <= T(1e6) && std::fabs(t.x) <= T(1e6) && std::fabs(t.y) <= T(1e6) &&
+        std::fabs(t.z) <= T(1e6)) {
       const mat4<T> m = compose_trs(trs<T>{t, q, {T(1), T(1), T(1)}});
       const orient::vec3<LD> ref = rotate(fz::widen(q), fz::widen(v)) + fz::widen(t);
-      const LD tol = 8.0L * static_cast<LD>(fz::eps<T>) * (norm(fz::widen(v)) + norm(fz::widen(t))) + 16.0L * static_cast<LD>(std::numeric_limits<T>::denorm_min());
+      const LD tol = 8.0L * static_cast<LD>(fz::eps<T>) * (norm(fz::widen(v)) + norm(fz::widen(t))) +
+                     16.0L * static_cast<LD>(std::numeric_limits<T>::denorm_min());
       FUZZ_CHECK(norm(fz::widen(transform_point(m, v)) - ref) <= tol && norm(fz::widen(project_point(m, v)) - ref) <= tol &&
                      norm(fz::widen(transform_vector(m, v)) - rotate(fz::widen(q), fz::widen(v))) <= tol,
                  "%s: transform_point / project_point / transform_vector disagree with rotate + t", fz::type_name<T>());
@@ -95,18 +101,22 @@ void run(fz::input& in, std::uint8_t selector) {
   }
   const auto x = decompose_trs(m);
   if (x) {
-    const mat3<LD> a = upper_left(mat4<LD>{{static_cast<LD>(m.data()[0]), static_cast<LD>(m.data()[1]), static_cast<LD>(m.data()[2]), static_cast<LD>(m.data()[3]),
-                                             static_cast<LD>(m.data()[4]), static_cast<LD>(m.data()[5]), static_cast<LD>(m.data()[6]), static_cast<LD>(m.data()[7]),
-                                             static_cast<LD>(m.data()[8]), static_cast<LD>(m.data()[9]), static_cast<LD>(m.data()[10]), static_cast<LD>(m.data()[11]),
-                                             static_cast<LD>(m.data()[12]), static_cast<LD>(m.data()[13]), static_cast<LD>(m.data()[14]), static_cast<LD>(m.data()[15])}});
+    const mat3<LD> a = upper_left(mat4<LD>{
+        {static_cast<LD>(m.data()[0]), static_cast<LD>(m.data()[1]), static_cast<LD>(m.data()[2]), static_cast<LD>(m.data()[3]),
+         static_cast<LD>(m.data()[4]), static_cast<LD>(m.data()[5]), static_cast<LD>(m.data()[6]), static_cast<LD>(m.data()[7]),
+         static_cast<LD>(m.data()[8]), static_cast<LD>(m.data()[9]), static_cast<LD>(m.data()[10]), static_cast<LD>(m.data()[11]),
+         static_cast<LD>(m.data()[12]), static_cast<LD>(m.data()[13]), static_cast<LD>(m.data()[14]),
+         static_cast<LD>(m.data()[15])}});
     FUZZ_CHECK(fz::finite(m) && determinant(a) > 0, "%s: decompose_trs accepted det %Lg", fz::type_name<T>(), determinant(a));
-    FUZZ_CHECK(fz::finite(x.value.rotation) && fz::unit_error(x.value.rotation) <= 4.0L && x.value.scale.x > T(0) && x.value.scale.y > T(0) &&
-                   x.value.scale.z > T(0) && fz::finite(x.value.scale),
-               "%s: decompose_trs accepted, invalid result: q (%g %g %g %g) s (%g %g %g)", fz::type_name<T>(), d(x.value.rotation.w), d(x.value.rotation.x),
-               d(x.value.rotation.y), d(x.value.rotation.z), d(x.value.scale.x), d(x.value.scale.y), d(x.value.scale.z));
+    FUZZ_CHECK(fz::finite(x.value.rotation) && fz::unit_error(x.value.rotation) <= 4.0L && x.value.scale.x > T(0) &&
+                   x.value.scale.y > T(0) && x.value.scale.z > T(0) && fz::finite(x.value.scale),
+               "%s: decompose_trs accepted, invalid result: q (%g %g %g %g) s (%g %g %g)", fz::type_name<T>(),
+               d(x.value.rotation.w), d(x.value.rotation.x), d(x.value.rotation.y), d(x.value.rotation.z), d(x.value.scale.x),
+               d(x.value.scale.y), d(x.value.scale.z));
   } else {
     FUZZ_CHECK(fz::all_nan(x.value.rotation) && fz::all_nan(x.value.scale), "refused but not NaN");
-    if (!fz::finite(m)) FUZZ_CHECK(x.error == status::not_finite, "%s: non-finite matrix reported as %s", fz::type_name<T>(), to_string(x.error));
+    if (!fz::finite(m))
+      FUZZ_CHECK(x.error == status::not_finite, "%s: non-finite matrix reported as %s", fz::type_name<T>(), to_string(x.error));
   }
 }
 

@@ -7,13 +7,9 @@ using namespace orient;
 using fz::d;
 using fz::LD;
 
-template <class T>
-LD norm2_ld(const orient::vec3<T>& v) {
-  return dot(fz::widen(v), fz::widen(v));
-}
+template <class T> LD norm2_ld(const orient::vec3<T>& v) { return dot(fz::widen(v), fz::widen(v)); }
 
-template <class T>
-void run(fz::input& in, std::uint8_t /*selector*/) {
+template <class T> void run(fz::input& in, std::uint8_t /*selector*/) {
   using L = std::numeric_limits<T>;
   const orient::vec3<T> a = in.vec3<T>(), b = in.vec3<T>();
   const quat<T> q = from_two_vectors(a, b);
@@ -21,8 +17,8 @@ void run(fz::input& in, std::uint8_t /*selector*/) {
 
   // Contract: a zero or non-finite input gives NaN.
   if (!fz::finite(a) || !fz::finite(b) || zero_a || zero_b) {
-    FUZZ_CHECK(fz::any_nan(q), "%s: from_two_vectors of a zero or non-finite input is (%g %g %g %g)", fz::type_name<T>(), d(q.w), d(q.x),
-               d(q.y), d(q.z));
+    FUZZ_CHECK(fz::any_nan(q), "%s: from_two_vectors of a zero or non-finite input is (%g %g %g %g)", fz::type_name<T>(), d(q.w),
+               d(q.x), d(q.y), d(q.z));
     return;
   }
   // Every other input: NaN (|a|^2 overflows or underflows in T: documented, norm() is not
@@ -43,8 +39,8 @@ void run(fz::input& in, std::uint8_t /*selector*/) {
   const orient::vec3<LD> ah = fz::widen(a) / std::sqrt(norm2_ld(a)), bh = fz::widen(b) / std::sqrt(norm2_ld(b));
   const LD res = norm(rotate(fz::widen(q), ah) - bh) / static_cast<LD>(fz::eps<T>);
   FUZZ_CHECK(fz::finite(q) && ue <= 3.0L && res <= 8.0L,
-             "%s: from_two_vectors(%g %g %g, %g %g %g) = (%g %g %g %g): unit error %Lg eps, residual %Lg eps", fz::type_name<T>(), d(a.x),
-             d(a.y), d(a.z), d(b.x), d(b.y), d(b.z), d(q.w), d(q.x), d(q.y), d(q.z), ue, res);
+             "%s: from_two_vectors(%g %g %g, %g %g %g) = (%g %g %g %g): unit error %Lg eps, residual %Lg eps", fz::type_name<T>(),
+             d(a.x), d(a.y), d(a.z), d(b.x), d(b.y), d(b.z), d(q.w), d(q.x), d(q.y), d(q.z), ue, res);
 
   // any_perpendicular of a unit vector: unit, and perpendicular, each to 3 eps (a handful of
   // roundings on values bounded by 2).
@@ -52,8 +48,8 @@ void run(fz::input& in, std::uint8_t /*selector*/) {
     const orient::vec3<T> n = normalize(a);
     const orient::vec3<T> p = any_perpendicular(n);
     const LD pe = fz::unit_error(p), pd = std::fabs(dot(fz::widen(p), fz::widen(n))) / static_cast<LD>(fz::eps<T>);
-    FUZZ_CHECK(pe <= 3.0L && pd <= 3.0L, "%s: any_perpendicular(%g %g %g): unit error %Lg eps, dot %Lg eps", fz::type_name<T>(), d(n.x),
-               d(n.y), d(n.z), pe, pd);
+    FUZZ_CHECK(pe <= 3.0L && pd <= 3.0L, "%s: any_perpendicular(%g %g %g): unit error %Lg eps, dot %Lg eps", fz::type_name<T>(),
+               d(n.x), d(n.y), d(n.z), pe, pd);
   }
 }
 

@@ -35,8 +35,7 @@ void check(const std::string& function, const std::string& metric, const std::st
   EXPECT_LE(s.worst(), bound) << function << " " << metric << " on " << set << " (" << ft::type_name<T>() << ")";
 }
 
-template <class T>
-class AccuracyFoundation : public ::testing::Test {};
+template <class T> class AccuracyFoundation : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double, long double>;
 TYPED_TEST_SUITE(AccuracyFoundation, Scalars, ft::ScalarNames);
 

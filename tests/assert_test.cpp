@@ -26,8 +26,7 @@ namespace {
 using orient::quat;
 using orient::vec3;
 
-template <class T>
-class Asserts : public ::testing::Test {
+template <class T> class Asserts : public ::testing::Test {
  protected:
   void SetUp() override { assert_capture::failures = 0; }
 };
@@ -65,7 +64,7 @@ TYPED_TEST(Asserts, ValidAndNaNInputsAreNotReported) {
   using T = TypeParam;
   const quat<T> a = quat<T>::identity(), b = orient::normalize(quat<T>{T(1), T(2), T(3), T(4)});
   // Unit to 16 eps (well within the 64-eps tolerance, config.hpp: assert_unit_tolerance).
-  const quat<T> nearly = (T(1) + T(8) * ft::eps<T>) * b;
+  const quat<T> nearly = (T(1) + T(8) * ft::eps<T>)*b;
   (void)orient::slerp(a, nearly, T(0.3));
   (void)orient::nlerp(a, b, T(2));
   (void)orient::slerp_fast(a, b, T(0.7));

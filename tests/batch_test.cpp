@@ -20,8 +20,7 @@ using orient::quat;
 using orient::vec3;
 namespace batch = orient::batch;
 
-template <class T>
-class Batch : public ::testing::Test {};
+template <class T> class Batch : public ::testing::Test {};
 using BatchScalars = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(Batch, BatchScalars, ft::ScalarNames);
 
@@ -29,31 +28,30 @@ constexpr std::size_t lengths[] = {0, 1, 3, 7, 8, 9, 15, 16, 17, 1000};
 constexpr std::size_t offsets[] = {0, 1, 3};
 
 using ft::any_nan;
-template <class T>
-T max_diff(const quat<T>& a, const quat<T>& b) { return std::max({std::abs(a.w - b.w), std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)}); }
-template <class T>
-T max_diff(const vec3<T>& a, const vec3<T>& b) { return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)}); }
-template <class T>
-T max_diff(const mat3<T>& a, const mat3<T>& b) { return ft::max_abs_diff(a, b); }
+template <class T> T max_diff(const quat<T>& a, const quat<T>& b) {
+  return std::max({std::abs(a.w - b.w), std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
+}
+template <class T> T max_diff(const vec3<T>& a, const vec3<T>& b) {
+  return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
+}
+template <class T> T max_diff(const mat3<T>& a, const mat3<T>& b) { return ft::max_abs_diff(a, b); }
 
 /// Quaternions: random unit ones interleaved with adversarial ones, so that every kind of element
 /// lands in every lane position and in the remainder loop.
-template <class T>
-std::vector<quat<T>> test_quats(std::size_t n, std::uint64_t seed, bool with_nan) {
+template <class T> std::vector<quat<T>> test_quats(std::size_t n, std::uint64_t seed, bool with_nan) {
   std::mt19937_64 engine(seed);
   std::normal_distribution<double> normal;
   const T h = static_cast<T>(0.70710678118654752440);
-  const quat<T> special[] = {
-      {T(0), T(1), T(0), T(0)},                 // 180 degrees about x
-      {T(0), h, h, T(0)},                       // 180 degrees about (1, 1, 0)
-      {T(0), T(-0.6), T(0), T(0.8)},            // 180 degrees, leading component negative
-      {T(1), T(0), T(0), T(0)},                 // identity
-      {T(-1), T(0), T(0), T(0)},                // identity as -1
-      {T(1), T(1e-20), T(0), T(0)},             // tiny angle (|q| = 1 to rounding)
-      {T(1), T(0), std::sqrt(ft::eps<T>), T(0)},  // tiny angle sqrt(eps)
-      {h, T(0), h, T(0)},                       // 90 degrees about y: intrinsic xyz gimbal lock
-      {T(0.5), T(0.5), T(0.5), T(0.5)},         // 120 degrees about the diagonal
-      {T(0.5), T(-0.5), T(0.5), T(-0.5)}};
+  const quat<T> special[] = {{T(0), T(1), T(0), T(0)},                   // 180 degrees about x
+                             {T(0), h, h, T(0)},                         // 180 degrees about (1, 1, 0)
+                             {T(0), T(-0.6), T(0), T(0.8)},              // 180 degrees, leading component negative
+                             {T(1), T(0), T(0), T(0)},                   // identity
+                             {T(-1), T(0), T(0), T(0)},                  // identity as -1
+                             {T(1), T(1e-20), T(0), T(0)},               // tiny angle (|q| = 1 to rounding)
+                             {T(1), T(0), std::sqrt(ft::eps<T>), T(0)},  // tiny angle sqrt(eps)
+                             {h, T(0), h, T(0)},                         // 90 degrees about y: intrinsic xyz gimbal lock
+                             {T(0.5), T(0.5), T(0.5), T(0.5)},           // 120 degrees about the diagonal
+                             {T(0.5), T(-0.5), T(0.5), T(-0.5)}};
   std::vector<quat<T>> q(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (i % 3 == 1) {
@@ -66,8 +64,7 @@ std::vector<quat<T>> test_quats(std::size_t n, std::uint64_t seed, bool with_nan
   return q;
 }
 
-template <class T>
-std::vector<vec3<T>> test_vecs(std::size_t n, std::uint64_t seed) {
+template <class T> std::vector<vec3<T>> test_vecs(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 engine(seed);
   std::normal_distribution<double> normal;
   std::vector<vec3<T>> v(n);
@@ -76,42 +73,54 @@ std::vector<vec3<T>> test_vecs(std::size_t n, std::uint64_t seed) {
 }
 
 /// SoA copy of an array of quaternions, starting `offset` elements into its storage.
-template <class T>
-struct soa_quats {
+template <class T> struct soa_quats {
   std::vector<T> w, x, y, z;
   std::size_t offset, n;
-  soa_quats(const std::vector<quat<T>>& q, std::size_t off) : w(q.size() + off), x(q.size() + off), y(q.size() + off), z(q.size() + off), offset(off), n(q.size()) {
-    for (std::size_t i = 0; i < n; ++i) { w[off + i] = q[i].w; x[off + i] = q[i].x; y[off + i] = q[i].y; z[off + i] = q[i].z; }
+  soa_quats(const std::vector<quat<T>>& q, std::size_t off)
+      : w(q.size() + off), x(q.size() + off), y(q.size() + off), z(q.size() + off), offset(off), n(q.size()) {
+    for (std::size_t i = 0; i < n; ++i) {
+      w[off + i] = q[i].w;
+      x[off + i] = q[i].x;
+      y[off + i] = q[i].y;
+      z[off + i] = q[i].z;
+    }
   }
   explicit soa_quats(std::size_t count, std::size_t off) : soa_quats(std::vector<quat<T>>(count), off) {}
   batch::quat_view<T> view() { return {w.data() + offset, x.data() + offset, y.data() + offset, z.data() + offset, n}; }
   quat<T> operator[](std::size_t i) const { return {w[offset + i], x[offset + i], y[offset + i], z[offset + i]}; }
 };
 
-template <class T>
-struct soa_vecs {
+template <class T> struct soa_vecs {
   std::vector<T> x, y, z;
   std::size_t offset, n;
-  soa_vecs(const std::vector<vec3<T>>& v, std::size_t off) : x(v.size() + off), y(v.size() + off), z(v.size() + off), offset(off), n(v.size()) {
-    for (std::size_t i = 0; i < n; ++i) { x[off + i] = v[i].x; y[off + i] = v[i].y; z[off + i] = v[i].z; }
+  soa_vecs(const std::vector<vec3<T>>& v, std::size_t off)
+      : x(v.size() + off), y(v.size() + off), z(v.size() + off), offset(off), n(v.size()) {
+    for (std::size_t i = 0; i < n; ++i) {
+      x[off + i] = v[i].x;
+      y[off + i] = v[i].y;
+      z[off + i] = v[i].z;
+    }
   }
   batch::vec3_view<T> view() { return {x.data() + offset, y.data() + offset, z.data() + offset, n}; }
   vec3<T> operator[](std::size_t i) const { return {x[offset + i], y[offset + i], z[offset + i]}; }
 };
 
-template <class T>
-struct soa_eulers {
+template <class T> struct soa_eulers {
   std::vector<T> a0, a1, a2;
   std::size_t offset, n;
-  soa_eulers(const std::vector<euler<T>>& e, std::size_t off) : a0(e.size() + off), a1(e.size() + off), a2(e.size() + off), offset(off), n(e.size()) {
-    for (std::size_t i = 0; i < n; ++i) { a0[off + i] = e[i].a0; a1[off + i] = e[i].a1; a2[off + i] = e[i].a2; }
+  soa_eulers(const std::vector<euler<T>>& e, std::size_t off)
+      : a0(e.size() + off), a1(e.size() + off), a2(e.size() + off), offset(off), n(e.size()) {
+    for (std::size_t i = 0; i < n; ++i) {
+      a0[off + i] = e[i].a0;
+      a1[off + i] = e[i].a1;
+      a2[off + i] = e[i].a2;
+    }
   }
   batch::euler_view<T> view() { return {a0.data() + offset, a1.data() + offset, a2.data() + offset, n}; }
   euler<T> operator[](std::size_t i) const { return {a0[offset + i], a1[offset + i], a2[offset + i]}; }
 };
 
-template <class T>
-struct soa_mats {
+template <class T> struct soa_mats {
   std::vector<T> m[9];
   std::size_t offset, n;
   soa_mats(const std::vector<mat3<T>>& a, std::size_t off) : offset(off), n(a.size()) {
@@ -136,7 +145,8 @@ struct soa_mats {
 /// Compares batch[i] with scalar[i] for every i: NaN exactly where the scalar has NaN (per
 /// element: a NaN element must not make its neighbours NaN), else within `tol`.
 template <class V, class Get, class Dist>
-void expect_agree(const std::vector<V>& scalar, Get batch_at, Dist dist, double tol, const char* what, std::size_t n, std::size_t off) {
+void expect_agree(const std::vector<V>& scalar, Get batch_at, Dist dist, double tol, const char* what, std::size_t n,
+                  std::size_t off) {
   using T = typename V::value_type;
   double worst = 0;
   for (std::size_t i = 0; i < scalar.size(); ++i) {
@@ -203,39 +213,47 @@ TYPED_TEST(Batch, QuaternionOpsAgreeWithScalar) {
       // code: each of the four terms of a component changes by at most half an ulp of <= 1: 2 eps.
       batch::multiply(a.view(), b.view(), out.view());
       for (std::size_t i = 0; i < n; ++i) ref[i] = qa[i] * qb[i];
-      expect_agree(ref, [&](std::size_t i) { return out[i]; }, qd, 2.0, "multiply", n, off);
+      expect_agree(
+          ref, [&](std::size_t i) { return out[i]; }, qd, 2.0, "multiply", n, off);
       // Arrays of structs, same contract.
       std::vector<quat<T>> aos(n);
-      batch::multiply(batch::span<const quat<T>>{qa.data(), n}, batch::span<const quat<T>>{qb.data(), n}, batch::span<quat<T>>{aos.data(), n});
-      expect_agree(ref, [&](std::size_t i) { return aos[i]; }, qd, 2.0, "multiply (AoS)", n, off);
+      batch::multiply(batch::span<const quat<T>>{qa.data(), n}, batch::span<const quat<T>>{qb.data(), n},
+                      batch::span<quat<T>>{aos.data(), n});
+      expect_agree(
+          ref, [&](std::size_t i) { return aos[i]; }, qd, 2.0, "multiply (AoS)", n, off);
 
       // normalize: Newton rsqrt (<= 1.5 ulp) against 1/sqrt (two roundings): <= 2 eps per component.
       batch::normalize(a.view(), out.view());
       for (std::size_t i = 0; i < n; ++i) ref[i] = orient::normalize(qa[i]);
-      expect_agree(ref, [&](std::size_t i) { return out[i]; }, qd, 2.0, "normalize", n, off);
+      expect_agree(
+          ref, [&](std::size_t i) { return out[i]; }, qd, 2.0, "normalize", n, off);
       // In place (output arrays == input arrays) gives the same.
       soa_quats<T> inplace(qa, off);
       batch::normalize(inplace.view(), inplace.view());
-      expect_agree(ref, [&](std::size_t i) { return inplace[i]; }, qd, 2.0, "normalize in place", n, off);
+      expect_agree(
+          ref, [&](std::size_t i) { return inplace[i]; }, qd, 2.0, "normalize in place", n, off);
 
       // nlerp: same formula, the normalisation as above: 2 eps; the sign choice is identical.
       batch::nlerp(a.view(), b.view(), ts, out.view());
       for (std::size_t i = 0; i < n; ++i) ref[i] = orient::nlerp(qa[i], qb[i], t[i]);
-      expect_agree(ref, [&](std::size_t i) { return out[i]; }, qd, 2.0, "nlerp", n, off);
+      expect_agree(
+          ref, [&](std::size_t i) { return out[i]; }, qd, 2.0, "nlerp", n, off);
 
       // slerp: same formula and kernels, |a - b'| and |a + b'| by orient's sqrt (<= 1 ulp vs
       // std::sqrt): the angle moves by ~1 ulp, the coefficients by ~2 eps; both within 2.5 eps of
       // exact slerp, so 5 eps between them.
       batch::slerp(a.view(), b.view(), ts, out.view());
       for (std::size_t i = 0; i < n; ++i) ref[i] = orient::slerp(qa[i], qb[i], t[i]);
-      expect_agree(ref, [&](std::size_t i) { return out[i]; }, qd, 5.0, "slerp", n, off);
+      expect_agree(
+          ref, [&](std::size_t i) { return out[i]; }, qd, 5.0, "slerp", n, off);
 
       // rotate, one quaternion per vector: orient::rotate itself (contraction only): 3 terms of
       // size <= 2 per component, 4 eps.
       batch::rotate(a.view(), v.view(), vout.view());
       std::vector<vec3<T>> vref(n);
       for (std::size_t i = 0; i < n; ++i) vref[i] = orient::rotate(qa[i], va[i]);
-      expect_agree(vref, [&](std::size_t i) { return vout[i]; }, vd, 4.0, "rotate per quaternion", n, off);
+      expect_agree(
+          vref, [&](std::size_t i) { return vout[i]; }, vd, 4.0, "rotate per quaternion", n, off);
 
       // rotate by one quaternion (the matrix R v): both within 5 eps of the exact rotation of a
       // unit v (docs/accuracy.md; R's 1.65 eps per element times |v|_1 <= sqrt 3, plus 2 roundings),
@@ -243,7 +261,8 @@ TYPED_TEST(Batch, QuaternionOpsAgreeWithScalar) {
       for (const quat<T>& q1 : {qa.empty() ? quat<T>::identity() : qa[0], quat<T>{T(0), T(1), T(0), T(0)}}) {
         batch::rotate(q1, v.view(), vout.view());
         for (std::size_t i = 0; i < n; ++i) vref[i] = orient::rotate(q1, va[i]);
-        expect_agree(vref, [&](std::size_t i) { return vout[i]; }, vd, 8.0, "rotate by one", n, off);
+        expect_agree(
+            vref, [&](std::size_t i) { return vout[i]; }, vd, 8.0, "rotate by one", n, off);
       }
 
       // quat -> mat3, SoA and AoS: the scalar formula (contraction only), 2 eps per element.
@@ -252,16 +271,19 @@ TYPED_TEST(Batch, QuaternionOpsAgreeWithScalar) {
       soa_mats<T> ms(mref, off);
       batch::to_mat3(a.view(), ms.view());
       const auto md = [](const mat3<T>& x, const mat3<T>& y) { return max_diff(x, y); };
-      expect_agree(mref, [&](std::size_t i) { return ms[i]; }, md, 2.0, "to_mat3", n, off);
+      expect_agree(
+          mref, [&](std::size_t i) { return ms[i]; }, md, 2.0, "to_mat3", n, off);
       batch::to_mat3(batch::span<const quat<T>>{qa.data(), n}, batch::span<mat3<T>>{maos.data(), n});
-      expect_agree(mref, [&](std::size_t i) { return maos[i]; }, md, 2.0, "to_mat3 (AoS)", n, off);
+      expect_agree(
+          mref, [&](std::size_t i) { return maos[i]; }, md, 2.0, "to_mat3 (AoS)", n, off);
 
       // mat3 -> quat: the scalar method with orient's sqrt (<= 1 ulp vs std::sqrt): 2 eps, as
       // rotations (at 180 degrees w = +-0 and the two results may be q and -q legitimately).
       soa_mats<T> mq(mref, off);
       batch::to_quat(mq.view(), out.view());
       for (std::size_t i = 0; i < n; ++i) ref[i] = orient::to_quat(mref[i]);
-      expect_agree(ref, [&](std::size_t i) { return out[i]; }, rd, 2.0, "to_quat", n, off);
+      expect_agree(
+          ref, [&](std::size_t i) { return out[i]; }, rd, 2.0, "to_quat", n, off);
     }
   }
 }
@@ -278,8 +300,8 @@ TYPED_TEST(Batch, EulerAgreesWithScalarInAllConventions) {
         std::vector<euler<T>> e(n);
         for (std::size_t i = 0; i < n; ++i) {
           e[i] = {T(angle(engine)), T(angle(engine)) / T(2) + (order.is_tait_bryan() ? T(0) : half_pi), T(angle(engine))};
-          if (i % 4 == 1) e[i].a1 = lock;               // exactly at gimbal lock
-          if (i % 4 == 2) e[i].a1 = -lock + T(1e-3);    // near the other lock value (or near 0 / pi)
+          if (i % 4 == 1) e[i].a1 = lock;                       // exactly at gimbal lock
+          if (i % 4 == 2) e[i].a1 = -lock + T(1e-3);            // near the other lock value (or near 0 / pi)
           if (i % 8 == 3) e[i] = {T(1e-7), T(-1e-8), T(3e-7)};  // tiny angles
         }
         if (n > 4) e[n / 2].a1 = std::numeric_limits<T>::quiet_NaN();
@@ -290,8 +312,9 @@ TYPED_TEST(Batch, EulerAgreesWithScalarInAllConventions) {
         batch::from_euler(es.view(), order, qs.view());
         std::vector<quat<T>> qref(n);
         for (std::size_t i = 0; i < n; ++i) qref[i] = orient::from_euler(e[i], order);
-        expect_agree(qref, [&](std::size_t i) { return qs[i]; }, [](const quat<T>& x, const quat<T>& y) { return ft::rot_dist(x, y); }, 4.0,
-                     order.name(), n, off);
+        expect_agree(
+            qref, [&](std::size_t i) { return qs[i]; }, [](const quat<T>& x, const quat<T>& y) { return ft::rot_dist(x, y); },
+            4.0, order.name(), n, off);
 
         // to_euler: compared as rotations (near lock the outer angles are individually
         // ill-conditioned, the rotation is not): the scalar's std::atan2 and std::sqrt against the
@@ -321,10 +344,12 @@ TYPED_TEST(Batch, InvalidOrderGivesNaN) {
   using T = TypeParam;
   std::vector<euler<T>> e(5, euler<T>{T(0.1), T(0.2), T(0.3)});
   std::vector<quat<T>> q(5);
-  batch::from_euler(batch::span<const euler<T>>{e.data(), 5}, orient::euler_order{0, 0, 1, orient::euler_frame::intrinsic}, batch::span<quat<T>>{q.data(), 5});
+  batch::from_euler(batch::span<const euler<T>>{e.data(), 5}, orient::euler_order{0, 0, 1, orient::euler_frame::intrinsic},
+                    batch::span<quat<T>>{q.data(), 5});
   for (const auto& x : q) EXPECT_TRUE(any_nan(x));
   std::vector<quat<T>> qi(5, quat<T>::identity());
-  batch::to_euler(batch::span<const quat<T>>{qi.data(), 5}, orient::euler_order{3, 1, 2, orient::euler_frame::extrinsic}, batch::span<euler<T>>{e.data(), 5});
+  batch::to_euler(batch::span<const quat<T>>{qi.data(), 5}, orient::euler_order{3, 1, 2, orient::euler_frame::extrinsic},
+                  batch::span<euler<T>>{e.data(), 5});
   for (const auto& x : e) EXPECT_TRUE(any_nan(x));
 }
 

@@ -10,9 +10,9 @@ namespace {
 
 using orient::status;
 
-constexpr status kAll[] = {status::ok,         status::not_finite, status::zero_norm,  status::not_unit,    status::not_orthonormal,
-                           status::reflection, status::singular,   status::not_affine, status::unknown_name,
-                           status::bad_times};
+constexpr status kAll[] = {
+    status::ok,         status::not_finite, status::zero_norm,  status::not_unit,     status::not_orthonormal,
+    status::reflection, status::singular,   status::not_affine, status::unknown_name, status::bad_times};
 
 TEST(Checked, EveryStatusHasADistinctDescription) {
   std::set<std::string> seen;
@@ -42,8 +42,7 @@ TEST(Checked, BoolConversionMeansOk) {
   static_assert(std::is_constructible_v<bool, orient::checked<int>>, "but usable in conditions");
 }
 
-template <class T>
-class CheckedEntryPoints : public ::testing::Test {};
+template <class T> class CheckedEntryPoints : public ::testing::Test {};
 TYPED_TEST_SUITE(CheckedEntryPoints, ft::AllScalars, ft::ScalarNames);
 
 TYPED_TEST(CheckedEntryPoints, AgreeWithUncheckedOnValidInput) {

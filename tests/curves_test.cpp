@@ -30,34 +30,22 @@
 
 namespace {
 
-template <class T>
-class Curves : public ::testing::Test {};
+template <class T> class Curves : public ::testing::Test {};
 using Types = ::testing::Types<float, double, long double>;
 TYPED_TEST_SUITE(Curves, Types, ft::ScalarNames);
 
-template <class T>
-constexpr double eps() {
-  return static_cast<double>(std::numeric_limits<T>::epsilon());
-}
-template <class T>
-double to_d(T x) {
-  return static_cast<double>(x);
-}
-template <class T>
-double vnorm(const orient::vec3<T>& v) {
-  return to_d(orient::norm(v));
-}
+template <class T> constexpr double eps() { return static_cast<double>(std::numeric_limits<T>::epsilon()); }
+template <class T> double to_d(T x) { return static_cast<double>(x); }
+template <class T> double vnorm(const orient::vec3<T>& v) { return to_d(orient::norm(v)); }
 
 // Keys: a random walk of rotations 0.2 .. 1.2 rad apart with random signs; times uniform (0, 1, ...)
 // or with gaps in [0.4, 2.0].
-template <class T>
-struct key_set {
+template <class T> struct key_set {
   std::vector<T> times;
   std::vector<orient::quat<T>> keys;
 };
 
-template <class T>
-key_set<T> random_keys(ref::rng& r, std::size_t n, bool uniform_times) {
+template <class T> key_set<T> random_keys(ref::rng& r, std::size_t n, bool uniform_times) {
   key_set<T> k;
   ref::quat q = r.unit_quat();
   T t = T(0);
@@ -71,8 +59,7 @@ key_set<T> random_keys(ref::rng& r, std::size_t n, bool uniform_times) {
 }
 
 // Calls f(curve, name) for every C1/C2 curve built from the same keys.
-template <class T, class F>
-void for_each_curve(const key_set<T>& k, F&& f) {
+template <class T, class F> void for_each_curve(const key_set<T>& k, F&& f) {
   {
     const orient::bezier_spline<T> c(k.times, k.keys);
     f(c, "bezier_spline");
@@ -87,15 +74,11 @@ void for_each_curve(const key_set<T>& k, F&& f) {
   }
 }
 
-template <class T>
-bool same_up_to_sign(const orient::quat<T>& a, const orient::quat<T>& b) {
-  return a == b || a == -b;
-}
+template <class T> bool same_up_to_sign(const orient::quat<T>& a, const orient::quat<T>& b) { return a == b || a == -b; }
 
 // Finite-difference body angular velocity 2 vec(q(t-h)* q(t+h)) / (2h) via the rotation vector:
 // central, error O(h^2).
-template <class C, class T>
-orient::vec3<T> fd_body_rate(const C& c, std::size_t seg, T t, T h) {
+template <class C, class T> orient::vec3<T> fd_body_rate(const C& c, std::size_t seg, T t, T h) {
   const orient::quat<T> a = c.evaluate_in(seg, t - h), b = c.evaluate_in(seg, t + h);
   const orient::quat<T> mid = c.evaluate_in(seg, t);
   // Rotation vector of a* b is the displacement in a's frame; transport it to mid's frame.
@@ -116,7 +99,8 @@ TYPED_TEST(Curves, KeysAreInterpolatedAndCurvesStayUnit) {
         ASSERT_TRUE(c.valid()) << name;
         double key_err = 0, unit = 0;
         for (std::size_t i = 0; i < k.keys.size(); ++i)
-          key_err = std::max(key_err, ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate(k.times[i])), ref::from(k.keys[i]))));
+          key_err =
+              std::max(key_err, ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate(k.times[i])), ref::from(k.keys[i]))));
         const T t0 = k.times.front(), t1 = k.times.back();
         for (int s = 0; s <= 300; ++s) {
           const T t = t0 + (t1 - t0) * static_cast<T>(s) / T(300);
@@ -133,9 +117,11 @@ TYPED_TEST(Curves, KeysAreInterpolatedAndCurvesStayUnit) {
           double formula = 0;
           for (std::size_t i = 0; i < k.keys.size(); ++i) {
             const std::size_t seg = std::min(i, k.keys.size() - 2);
-            formula = std::max(formula, ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate_in(seg, k.times[i])), ref::from(k.keys[i]))));
+            formula = std::max(
+                formula, ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate_in(seg, k.times[i])), ref::from(k.keys[i]))));
           }
-          worst["cumulative_bspline (formula at keys)"].first = std::max(worst["cumulative_bspline (formula at keys)"].first, formula);
+          worst["cumulative_bspline (formula at keys)"].first =
+              std::max(worst["cumulative_bspline (formula at keys)"].first, formula);
           EXPECT_LE(formula, 8.0);
         }
         // The contract (DESIGN.md): keys to 4 eps, unit to 2 eps.
@@ -145,8 +131,8 @@ TYPED_TEST(Curves, KeysAreInterpolatedAndCurvesStayUnit) {
     }
   }
   for (const auto& [name, w] : worst)
-    std::printf("[%s %s] 2-12 keys, uniform and non-uniform times: keys %.2f eps, unit %.2f eps\n", name.c_str(), ft::type_name<T>(), w.first,
-                w.second);
+    std::printf("[%s %s] 2-12 keys, uniform and non-uniform times: keys %.2f eps, unit %.2f eps\n", name.c_str(),
+                ft::type_name<T>(), w.first, w.second);
 }
 
 TYPED_TEST(Curves, NegatingKeysLeavesRotationsUnchanged) {
@@ -300,7 +286,8 @@ TYPED_TEST(Curves, BsplineAngularAccelerationIsContinuousAndMatchesFiniteDiffere
     ASSERT_TRUE(c.valid());
     EXPECT_TRUE(c.converged()) << c.residual();
     double jump = 0, fd = 0, scale = 0;
-    for (std::size_t i = 0; i + 1 < k.keys.size(); ++i) scale = std::max(scale, vnorm(c.body_angular_acceleration_in(i, k.times[i])));
+    for (std::size_t i = 0; i + 1 < k.keys.size(); ++i)
+      scale = std::max(scale, vnorm(c.body_angular_acceleration_in(i, k.times[i])));
     for (std::size_t i = 1; i + 1 < k.keys.size(); ++i) {
       const auto left = c.body_angular_acceleration_in(i - 1, k.times[i]);
       const auto right = c.body_angular_acceleration_in(i, k.times[i]);
@@ -316,9 +303,10 @@ TYPED_TEST(Curves, BsplineAngularAccelerationIsContinuousAndMatchesFiniteDiffere
     // Natural end conditions: zero angular acceleration at both ends (Newton's residual ~ eps / gap^2).
     const double end0 = vnorm(c.angular_acceleration(k.times.front())) / scale / eps<T>();
     const double end1 = vnorm(c.angular_acceleration(k.times.back())) / scale / eps<T>();
-    std::printf("[cumulative_bspline %s %s] acceleration jump at keys %.1f eps, vs finite differences %.2g, ends %.1f %.1f eps "
-                "(relative to max |alpha|), %d Newton iterations\n",
-                ft::type_name<T>(), uniform ? "uniform" : "non-uniform", jump, fd, end0, end1, c.iterations());
+    std::printf(
+        "[cumulative_bspline %s %s] acceleration jump at keys %.1f eps, vs finite differences %.2g, ends %.1f %.1f eps "
+        "(relative to max |alpha|), %d Newton iterations\n",
+        ft::type_name<T>(), uniform ? "uniform" : "non-uniform", jump, fd, end0, end1, c.iterations());
     // C2: the one-sided accelerations at a knot come from different spans' basis derivatives and
     // products; exactly equal in real arithmetic, ~10-100 eps apart in floating point.
     EXPECT_LE(jump, 1000.0);
@@ -354,12 +342,13 @@ TYPED_TEST(Curves, BsplineFitOnHarderKeySetsConvergesOrSaysSo) {
     ++converged;
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t seg = std::min(i, n - 2);
-      formula = std::max(formula, ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate_in(seg, k.times[i])), ref::from(k.keys[i]))));
+      formula =
+          std::max(formula, ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate_in(seg, k.times[i])), ref::from(k.keys[i]))));
       EXPECT_TRUE(same_up_to_sign(c.evaluate(k.times[i]), k.keys[i]));  // keys returned at the key times
     }
   }
-  std::printf("[cumulative_bspline %s] harder key sets: %d of %d fits converged; formula at keys <= %.2f eps\n", ft::type_name<T>(), converged,
-              total, formula);
+  std::printf("[cumulative_bspline %s] harder key sets: %d of %d fits converged; formula at keys <= %.2f eps\n",
+              ft::type_name<T>(), converged, total, formula);
   // Measured 297 of 300 over a larger sweep (docs/interpolation.md); 57 of 60 allows for this subset.
   EXPECT_GE(converged, 57);
   EXPECT_LE(formula, 8.0);  // as in KeysAreInterpolatedAndCurvesStayUnit
@@ -408,7 +397,8 @@ TYPED_TEST(Curves, UniformBsplineMatchesKimKimShinClosedForm) {
       const auto d = [&](std::size_t j) { return orient::to_rotation_vector(orient::conjugate(ctrl[j - 1]) * ctrl[j]); };
       const orient::quat<T> want = ctrl[seg] * orient::from_rotation_vector(b1 * d(seg + 1)) *
                                    orient::from_rotation_vector(b2 * d(seg + 2)) * orient::from_rotation_vector(b3 * d(seg + 3));
-      worst = std::max(worst, ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate(static_cast<T>(seg) + u)), ref::from(want))));
+      worst =
+          std::max(worst, ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate(static_cast<T>(seg) + u)), ref::from(want))));
     }
   // Two evaluations of the same product with differently rounded basis values: a few eps each.
   EXPECT_LE(worst, 16.0);
@@ -453,7 +443,8 @@ TYPED_TEST(Curves, RestingAndRepeatedKeysGiveFiniteCurves) {
         const T t = T(4) * static_cast<T>(s) / T(40);
         const orient::quat<T> q = c.evaluate(t);
         const orient::vec3<T> w = c.angular_velocity(t);
-        ASSERT_TRUE(std::isfinite(q.w) && std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)) << name << " t=" << to_d(t);
+        ASSERT_TRUE(std::isfinite(q.w) && std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z))
+            << name << " t=" << to_d(t);
         // Keys at rest: the curve stays at the key and the speed is rounding-level. (The Bézier's control
         // points are bisect()/slerp() of equal keys, normalised, so they may differ from the key by ~1 eps:
         // speeds up to ~3 x 3 eps per unit time; squad and the B-spline have exactly zero logarithms.)
@@ -511,8 +502,10 @@ TYPED_TEST(Curves, ArcLengthReparametrisationHasUnitSpeed) {
       const T turned = orient::angle_between(a.evaluate(s), a.evaluate(s + ds));
       step_err = std::max(step_err, to_d(std::abs(turned / ds - T(1))));
     }
-    std::printf("[%s %s] arc length %.6g rad: vs chord sum %.2g relative; s'(t) - sigma %.2g; s(t(s)) - s %.1f eps; "
-                "angle/ds - 1 %.2g\n", name, ft::type_name<T>(), to_d(total), length_err, deriv_err, inverse_err, step_err);
+    std::printf(
+        "[%s %s] arc length %.6g rad: vs chord sum %.2g relative; s'(t) - sigma %.2g; s(t(s)) - s %.1f eps; "
+        "angle/ds - 1 %.2g\n",
+        name, ft::type_name<T>(), to_d(total), length_err, deriv_err, inverse_err, step_err);
     // Chord sum: 2e-7 from the chords, plus float's rounding of the 5000 sampled points: 1e-4 float.
     const double length_tolerance = std::is_same_v<T, float> ? 1e-4 : 1e-6;
     EXPECT_LE(length_err, length_tolerance) << name;
@@ -550,7 +543,8 @@ TYPED_TEST(Curves, SquadIntermediateOfConstantAngularVelocityKeysIsTheKeyItself)
       const G ga(a.w, a.x, a.y, a.z), gb(b.w, b.x, b.y, b.z), gc(c.w, c.x, c.y, c.z);
       const G gs = glm::intermediate(ga, gb, gc);
       const T glm_norm = glm::length(gs);
-      if (i == 0) std::printf("[glm::intermediate %s] constant angular velocity keys: |result| = %g\n", ft::type_name<T>(), to_d(glm_norm));
+      if (i == 0)
+        std::printf("[glm::intermediate %s] constant angular velocity keys: |result| = %g\n", ft::type_name<T>(), to_d(glm_norm));
       // Rounding of the keys leaves a log sum of ~eps, whose GLM exp is ~eps-sized: far from unit.
       EXPECT_LT(glm_norm, T(0.5));
     }
@@ -575,8 +569,10 @@ TYPED_TEST(Curves, SquadIsSignInvariantWhereGlmSquadIsNot) {
         using G = glm::qua<T, glm::defaultp>;
         const auto g = [](const orient::quat<T>& x) { return G(x.w, x.x, x.y, x.z); };
         const auto back = [](const G& x) { return orient::quat<T>{x.w, x.x, x.y, x.z}; };
-        glm_worst_aligned = std::max(glm_worst_aligned, to_d(orient::angle_between(back(glm::squad(g(q[1]), g(q[2]), g(s1), g(s2), h)), want)));
-        glm_worst_mixed = std::max(glm_worst_mixed, to_d(orient::angle_between(back(glm::squad(g(q[1]), g(q2m), g(s1), g(s2), h)), want)));
+        glm_worst_aligned =
+            std::max(glm_worst_aligned, to_d(orient::angle_between(back(glm::squad(g(q[1]), g(q[2]), g(s1), g(s2), h)), want)));
+        glm_worst_mixed =
+            std::max(glm_worst_mixed, to_d(orient::angle_between(back(glm::squad(g(q[1]), g(q2m), g(s1), g(s2), h)), want)));
       }
     }
   }

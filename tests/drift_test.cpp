@@ -22,23 +22,22 @@ using orient::vec3;
 /// reduced count is needed).
 constexpr int kSteps = 1000000;
 
-template <class T>
-struct drift_result {
+template <class T> struct drift_result {
   long double max_defect_eps = 0;    // max over all steps of | |q| - 1 | / eps
   long double final_defect_eps = 0;  // at the end
   long double signed_final_eps = 0;  // (|q| - 1) / eps at the end
 };
 
-template <class T>
-long double signed_defect_eps(const quat<T>& q) {
-  const long double n2 = static_cast<long double>(q.w) * static_cast<long double>(q.w) + static_cast<long double>(q.x) * static_cast<long double>(q.x) +
-                         static_cast<long double>(q.y) * static_cast<long double>(q.y) + static_cast<long double>(q.z) * static_cast<long double>(q.z);
+template <class T> long double signed_defect_eps(const quat<T>& q) {
+  const long double n2 = static_cast<long double>(q.w) * static_cast<long double>(q.w) +
+                         static_cast<long double>(q.x) * static_cast<long double>(q.x) +
+                         static_cast<long double>(q.y) * static_cast<long double>(q.y) +
+                         static_cast<long double>(q.z) * static_cast<long double>(q.z);
   return (std::sqrt(n2) - 1.0L) / static_cast<long double>(std::numeric_limits<T>::epsilon());
 }
 
 /// Runs kSteps products q * dq[i % dq.size()], renormalising every `every` steps (0 = never).
-template <class T>
-drift_result<T> run(const std::vector<quat<T>>& dq, int every) {
+template <class T> drift_result<T> run(const std::vector<quat<T>>& dq, int every) {
   drift_result<T> r;
   quat<T> q = quat<T>::identity();
   const std::size_t m = dq.size();
@@ -53,14 +52,12 @@ drift_result<T> run(const std::vector<quat<T>>& dq, int every) {
   return r;
 }
 
-template <class T>
-std::vector<quat<T>> fixed_dq() {
+template <class T> std::vector<quat<T>> fixed_dq() {
   return {orient::from_axis_angle(orient::normalize(vec3<T>{T(1), T(2), T(3)}), T(1e-3))};
 }
 
 /// 4096 random small rotations (angles up to 0.02 rad, random axes), cycled.
-template <class T>
-std::vector<quat<T>> random_dq() {
+template <class T> std::vector<quat<T>> random_dq() {
   ref::rng r(2024);
   std::vector<quat<T>> v;
   for (int i = 0; i < 4096; ++i) {
@@ -70,8 +67,7 @@ std::vector<quat<T>> random_dq() {
   return v;
 }
 
-template <class T>
-class Drift : public ::testing::Test {};
+template <class T> class Drift : public ::testing::Test {};
 using DriftScalars = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(Drift, DriftScalars, ft::ScalarNames);
 

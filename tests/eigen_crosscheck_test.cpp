@@ -38,20 +38,17 @@ template <class T> Eigen::Matrix<T, 3, 3> to_eigen(const mat3<T>& m) {
   return e;
 }
 
-template <class T>
-vec3<T> at_angle_from(ref::rng& r, const vec3<T>& a, const ref::real& angle) {
+template <class T> vec3<T> at_angle_from(ref::rng& r, const vec3<T>& a, const ref::real& angle) {
   const ref::vec3 ea = ref::normalize(ref::from(a));
   const ref::vec3 axis = ref::normalize(ref::cross(ea, r.unit_vec3()));
   return ref::to<T>(ref::rotate(ref::from_axis_angle(axis, angle), ea));
 }
 
-template <class T>
-double residual(const quat<T>& q, const vec3<T>& a, const vec3<T>& b) {
+template <class T> double residual(const quat<T>& q, const vec3<T>& a, const vec3<T>& b) {
   return static_cast<double>(ref::norm(ref::rotate(ref::from(q), ref::from(a)) - ref::from(b)));
 }
 
-template <class T>
-class EigenCrossCheck : public ::testing::Test {};
+template <class T> class EigenCrossCheck : public ::testing::Test {};
 TYPED_TEST_SUITE(EigenCrossCheck, ft::PeerScalars, ft::ScalarNames);
 
 TYPED_TEST(EigenCrossCheck, QuaternionConventions) {

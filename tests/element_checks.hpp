@@ -12,45 +12,31 @@
 namespace ft {
 
 /// The scalar components of a value, in storage order.
-template <class T>
-std::array<T, 4> components(const orient::quat<T>& q) {
-  return {q.w, q.x, q.y, q.z};
-}
-template <class T>
-std::array<T, 3> components(const orient::vec3<T>& v) {
-  return {v.x, v.y, v.z};
-}
-template <class T>
-std::array<T, 3> components(const orient::euler<T>& e) {
-  return {e.a0, e.a1, e.a2};
-}
-template <class T>
-std::array<T, 9> components(const orient::mat3<T>& m) {
+template <class T> std::array<T, 4> components(const orient::quat<T>& q) { return {q.w, q.x, q.y, q.z}; }
+template <class T> std::array<T, 3> components(const orient::vec3<T>& v) { return {v.x, v.y, v.z}; }
+template <class T> std::array<T, 3> components(const orient::euler<T>& e) { return {e.a0, e.a1, e.a2}; }
+template <class T> std::array<T, 9> components(const orient::mat3<T>& m) {
   std::array<T, 9> c{};
   for (std::size_t i = 0; i < c.size(); ++i) c[i] = m.data()[i];
   return c;
 }
-template <class T>
-std::array<T, 16> components(const orient::mat4<T>& m) {
+template <class T> std::array<T, 16> components(const orient::mat4<T>& m) {
   std::array<T, 16> c{};
   for (std::size_t i = 0; i < c.size(); ++i) c[i] = m.data()[i];
   return c;
 }
 
-template <class V>
-bool all_nan(const V& value) {
+template <class V> bool all_nan(const V& value) {
   for (const auto c : components(value))
     if (!std::isnan(c)) return false;
   return true;
 }
-template <class V>
-bool any_nan(const V& value) {
+template <class V> bool any_nan(const V& value) {
   for (const auto c : components(value))
     if (std::isnan(c)) return true;
   return false;
 }
-template <class V>
-bool all_finite(const V& value) {
+template <class V> bool all_finite(const V& value) {
   for (const auto c : components(value))
     if (!std::isfinite(c)) return false;
   return true;

@@ -28,8 +28,7 @@ using orient::euler;
 using orient::euler_order;
 using orient::quat;
 
-template <class C>
-class EulerAccuracy : public ::testing::Test {};
+template <class C> class EulerAccuracy : public ::testing::Test {};
 
 using AllCases = ref::euler_cases<float, double, long double>;
 TYPED_TEST_SUITE(EulerAccuracy, AllCases, ref::euler_case_names);
@@ -37,10 +36,7 @@ TYPED_TEST_SUITE(EulerAccuracy, AllCases, ref::euler_case_names);
 // The contract bound, in eps of T.
 constexpr double contract_eps = 4.0;
 
-template <class T>
-T uniform(ref::rng& r, double lo, double hi) {
-  return static_cast<T>(r.uniform(lo, hi));
-}
+template <class T> T uniform(ref::rng& r, double lo, double hi) { return static_cast<T>(r.uniform(lo, hi)); }
 
 void report(const char* what, const euler_order& order, const char* type, double worst_eps) {
   std::printf("  %-6s %-4s %-44s worst %.2f eps\n", type, order.name(), what, worst_eps);
@@ -48,14 +44,13 @@ void report(const char* what, const euler_order& order, const char* type, double
 
 /// Checks the canonical ranges of a to_euler result. Tait-Bryan a1 in [-pi/2, pi/2], proper [0, pi],
 /// outer angles [-pi, pi] (the T-rounded pi: atan2 never returns more).
-template <class T>
-::testing::AssertionResult canonical(const euler<T>& e, const euler_order& order) {
+template <class T>::testing::AssertionResult canonical(const euler<T>& e, const euler_order& order) {
   const T pi = orient::pi_v<T>;
   const bool outer = std::abs(e.a0) <= pi && std::abs(e.a2) <= pi;
   const bool middle = order.is_tait_bryan() ? std::abs(e.a1) <= pi / 2 : (e.a1 >= T(0) && e.a1 <= pi);
   if (outer && middle) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "angles (" << e.a0 << ", " << e.a1 << ", " << e.a2 << ") outside the canonical ranges of "
-                                       << order.name();
+  return ::testing::AssertionFailure() << "angles (" << e.a0 << ", " << e.a1 << ", " << e.a2
+                                       << ") outside the canonical ranges of " << order.name();
 }
 
 // ---- from_euler ------------------------------------------------------------------------------------
@@ -143,8 +138,7 @@ TYPED_TEST(EulerAccuracy, ToEulerNonUnitQuaternionUsesItsDirection) {
 
 /// Input: the exact rotation of (a0, lock + offset, a2) with random outer angles, rounded to T.
 /// The error is measured against that rounded q (the function's actual input).
-template <class C>
-void near_lock(double delta, int lock_sign, double* worst_out) {
+template <class C> void near_lock(double delta, int lock_sign, double* worst_out) {
   using T = typename C::scalar;
   constexpr euler_order order = C::order;
   ref::rng r(5000 + C::index + static_cast<std::uint64_t>(std::abs(std::log10(delta + 1e-300))) * 100 +
@@ -185,8 +179,10 @@ TYPED_TEST(EulerAccuracy, ToEulerNearAndAtGimbalLockWithinContract) {
       if (::testing::Test::HasFatalFailure()) return;
     }
     char what[64];
-    if (delta == 0) std::snprintf(what, sizeof what, "to_euler, middle angle exactly at lock");
-    else std::snprintf(what, sizeof what, "to_euler, middle angle %g from lock", delta);
+    if (delta == 0)
+      std::snprintf(what, sizeof what, "to_euler, middle angle exactly at lock");
+    else
+      std::snprintf(what, sizeof what, "to_euler, middle angle %g from lock", delta);
     report(what, order, ft::type_name<T>(), worst);
   }
 }
@@ -281,8 +277,7 @@ TYPED_TEST(EulerAccuracy, GimbalLockReportAndCoupledAngle) {
 /// Bernardes & Viollet's algorithm as scipy implements it (atan2/hypot for the middle angle, the
 /// outer angles as theta+ -+ theta- with wrapping, Tait-Bryan middle angle minus a rounded pi/2),
 /// with an exact-zero lock test, for the comparison with orient's product-of-complex form.
-template <class T>
-euler<T> bernardes_viollet_plain(const quat<T>& q, const euler_order& order) {
+template <class T> euler<T> bernardes_viollet_plain(const quat<T>& q, const euler_order& order) {
   const bool in = order.is_intrinsic();
   const std::size_t i = order.axis(in ? 2 : 0), j = order.axis(1);
   std::size_t k = order.axis(in ? 0 : 2);
@@ -294,15 +289,34 @@ euler<T> bernardes_viollet_plain(const quat<T>& q, const euler_order& order) {
                           (static_cast<int>(k) - static_cast<int>(i)) / 2;
   const T e = static_cast<T>(levi_civita);
   T a, b, c, d;
-  if (proper) { a = q.w; b = v[i]; c = v[j]; d = e * v[k]; }
-  else { a = q.w - v[j]; b = v[i] + e * v[k]; c = v[j] + q.w; d = e * v[k] - v[i]; }
+  if (proper) {
+    a = q.w;
+    b = v[i];
+    c = v[j];
+    d = e * v[k];
+  } else {
+    a = q.w - v[j];
+    b = v[i] + e * v[k];
+    c = v[j] + q.w;
+    d = e * v[k] - v[i];
+  }
   T t2 = 2 * std::atan2(std::hypot(c, d), std::hypot(a, b));
   const T tp = std::atan2(b, a), tm = std::atan2(d, c);
   T t1, t3;
-  if (std::hypot(c, d) == 0) { t1 = 2 * tp; t3 = 0; }
-  else if (std::hypot(a, b) == 0) { t1 = -2 * tm; t3 = 0; }
-  else { t1 = tp - tm; t3 = tp + tm; }
-  if (!proper) { t3 *= e; t2 -= orient::pi_v<T> / 2; }
+  if (std::hypot(c, d) == 0) {
+    t1 = 2 * tp;
+    t3 = 0;
+  } else if (std::hypot(a, b) == 0) {
+    t1 = -2 * tm;
+    t3 = 0;
+  } else {
+    t1 = tp - tm;
+    t3 = tp + tm;
+  }
+  if (!proper) {
+    t3 *= e;
+    t2 -= orient::pi_v<T> / 2;
+  }
   t1 = orient::wrap_angle(t1);
   t3 = orient::wrap_angle(t3);
   return in ? euler<T>{t3, t2, t1} : euler<T>{t1, t2, t3};
@@ -322,7 +336,8 @@ TYPED_TEST(EulerAccuracy, MethodComparisonWithPlainBernardesViollet) {
         const ref::real middle = ref::lock_value(order, n % 2 ? 1 : -1) + ref::real(n % 2 ? -delta : delta);
         q = ref::to<T>(ref::euler_quat(ref::real(r.uniform(-3.1, 3.1)), middle, ref::real(r.uniform(-3.1, 3.1)), order));
       }
-      worst_plain = std::max(worst_plain, ref::in_eps<T>(ref::euler_rotation_error(bernardes_viollet_plain(q, order), order, ref::from(q))));
+      worst_plain = std::max(worst_plain,
+                             ref::in_eps<T>(ref::euler_rotation_error(bernardes_viollet_plain(q, order), order, ref::from(q))));
       const double eo = ref::in_eps<T>(ref::euler_rotation_error(orient::to_euler(q, order), order, ref::from(q)));
       worst_orient = std::max(worst_orient, eo);
       ASSERT_LE(eo, contract_eps);

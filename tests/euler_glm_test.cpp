@@ -35,19 +35,16 @@ using orient::euler;
 using orient::euler_order;
 namespace in = orient::intrinsic;
 
-template <class T>
-using gmat4 = glm::mat<4, 4, T, glm::defaultp>;
+template <class T> using gmat4 = glm::mat<4, 4, T, glm::defaultp>;
 
-template <class T>
-orient::mat3<T> from_glm(const gmat4<T>& m) {
+template <class T> orient::mat3<T> from_glm(const gmat4<T>& m) {
   orient::mat3<T> r{};
   for (int c = 0; c < 3; ++c)
     for (int i = 0; i < 3; ++i) r(static_cast<std::size_t>(i), static_cast<std::size_t>(c)) = m[c][i];  // GLM: m[col][row]
   return r;
 }
 
-template <class T>
-gmat4<T> to_glm(const orient::mat3<T>& m) {
+template <class T> gmat4<T> to_glm(const orient::mat3<T>& m) {
   gmat4<T> r(T(1));
   for (int c = 0; c < 3; ++c)
     for (int i = 0; i < 3; ++i) r[c][i] = m(static_cast<std::size_t>(i), static_cast<std::size_t>(c));
@@ -55,16 +52,14 @@ gmat4<T> to_glm(const orient::mat3<T>& m) {
 }
 
 /// One GLM convention: its builder, its extractor and the matching orient convention.
-template <class T>
-struct glm_convention {
+template <class T> struct glm_convention {
   const char* name;
   euler_order order;
   gmat4<T> (*build)(const T&, const T&, const T&);
   void (*extract)(const gmat4<T>&, T&, T&, T&);
 };
 
-template <class T>
-std::array<glm_convention<T>, 12> glm_conventions() {
+template <class T> std::array<glm_convention<T>, 12> glm_conventions() {
   return {{
       {"XYZ", in::xyz, &glm::eulerAngleXYZ<T>, &glm::extractEulerAngleXYZ<T>},
       {"XZY", in::xzy, &glm::eulerAngleXZY<T>, &glm::extractEulerAngleXZY<T>},
@@ -81,8 +76,7 @@ std::array<glm_convention<T>, 12> glm_conventions() {
   }};
 }
 
-template <class T>
-class EulerGlm : public ::testing::Test {};
+template <class T> class EulerGlm : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(EulerGlm, Scalars, ft::ScalarNames);
 
@@ -93,7 +87,8 @@ TYPED_TEST(EulerGlm, BuildersMatchTheIntrinsicConventions) {
     EXPECT_STREQ(c.order.name(), c.name);
     double worst = 0;
     for (int n = 0; n < 200; ++n) {
-      const euler<T> e{static_cast<T>(r.uniform(-3.2, 3.2)), static_cast<T>(r.uniform(-3.2, 3.2)), static_cast<T>(r.uniform(-3.2, 3.2))};
+      const euler<T> e{static_cast<T>(r.uniform(-3.2, 3.2)), static_cast<T>(r.uniform(-3.2, 3.2)),
+                       static_cast<T>(r.uniform(-3.2, 3.2))};
       const orient::mat3<T> g = from_glm(c.build(e.a0, e.a1, e.a2));
       const orient::mat3<T> o = orient::euler_to_mat3(e, c.order);
       const orient::mat3<T> oq = orient::to_mat3(orient::from_euler(e, c.order));
@@ -159,23 +154,26 @@ TYPED_TEST(EulerGlm, ExtractorsNearLockForTheMethodComparison) {
     for (const double delta : {0.0, 1e-15, 1e-12, 1e-9, 1e-6, 1e-3}) {
       for (int n = 0; n < 20; ++n) {
         const ref::real middle = ref::lock_value(c.order, n % 2 ? 1 : -1) + ref::real(n % 2 ? -delta : delta);
-        const orient::quat<T> q = ref::to<T>(ref::euler_quat(ref::real(r.uniform(-3.1, 3.1)), middle, ref::real(r.uniform(-3.1, 3.1)), c.order));
+        const orient::quat<T> q =
+            ref::to<T>(ref::euler_quat(ref::real(r.uniform(-3.1, 3.1)), middle, ref::real(r.uniform(-3.1, 3.1)), c.order));
         const orient::mat3<T> m = orient::to_mat3(q);
         T t1, t2, t3;
         c.extract(to_glm(m), t1, t2, t3);
         const ref::quat mq = ref::to_quat(ref::nearest_rotation(ref::from(m)));
         worst_glm = std::max(worst_glm, ref::in_eps<T>(ref::euler_rotation_error(euler<T>{t1, t2, t3}, c.order, mq)));
         // The same method as a quaternion -> Euler pipeline (q -> to_mat3 -> extract), against q.
-        worst_glm_q = std::max(worst_glm_q, ref::in_eps<T>(ref::euler_rotation_error(euler<T>{t1, t2, t3}, c.order, ref::from(q))));
+        worst_glm_q =
+            std::max(worst_glm_q, ref::in_eps<T>(ref::euler_rotation_error(euler<T>{t1, t2, t3}, c.order, ref::from(q))));
         const double eo = ref::in_eps<T>(ref::euler_rotation_error(orient::to_euler(q, c.order), c.order, ref::from(q)));
         worst_orient = std::max(worst_orient, eo);
         ASSERT_LE(eo, 4.0);
       }
     }
   }
-  std::printf("  %s near/at lock, 12 intrinsic: GLM extractEulerAngle* (undo-first-rotation) max %.2f eps vs its matrix,"
-              " %.2f eps vs q through to_mat3; orient to_euler(q) max %.2f eps\n",
-              std::is_same<T, float>::value ? "float " : "double", worst_glm, worst_glm_q, worst_orient);
+  std::printf(
+      "  %s near/at lock, 12 intrinsic: GLM extractEulerAngle* (undo-first-rotation) max %.2f eps vs its matrix,"
+      " %.2f eps vs q through to_mat3; orient to_euler(q) max %.2f eps\n",
+      std::is_same<T, float>::value ? "float " : "double", worst_glm, worst_glm_q, worst_orient);
 }
 
 TYPED_TEST(EulerGlm, GlmEulerAnglesFailsNearYawNinetyDegreesWhileOrientDoesNot) {
@@ -187,8 +185,9 @@ TYPED_TEST(EulerGlm, GlmEulerAnglesFailsNearYawNinetyDegreesWhileOrientDoesNot) 
   for (const double delta : {0.0, 1e-12, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3}) {
     for (int n = 0; n < 40; ++n) {
       const double sign = n % 2 ? 1.0 : -1.0;
-      const ref::quat exact = ref::euler_quat(ref::real(r.uniform(-3.1, 3.1)), ref::real(sign) * (ref::pi() / 2 - ref::real(delta)),
-                                              ref::real(r.uniform(-3.1, 3.1)), order);
+      const ref::quat exact =
+          ref::euler_quat(ref::real(r.uniform(-3.1, 3.1)), ref::real(sign) * (ref::pi() / 2 - ref::real(delta)),
+                          ref::real(r.uniform(-3.1, 3.1)), order);
       const orient::quat<T> q = ref::to<T>(exact);
       const glm::qua<T, glm::defaultp> gq(q.w, q.x, q.y, q.z);  // GLM's constructor order is (w, x, y, z)
       const glm::vec<3, T, glm::defaultp> ga = glm::eulerAngles(gq);
@@ -203,16 +202,18 @@ TYPED_TEST(EulerGlm, GlmEulerAnglesFailsNearYawNinetyDegreesWhileOrientDoesNot) 
   for (int n = 0; n < 400; ++n) {
     const orient::quat<T> q = r.unit_quat_of<T>();
     const glm::vec<3, T, glm::defaultp> ga = glm::eulerAngles(glm::qua<T, glm::defaultp>(q.w, q.x, q.y, q.z));
-    glm_worst_random = std::max(glm_worst_random, static_cast<double>(ref::euler_rotation_error(euler<T>{ga.x, ga.y, ga.z}, order, ref::from(q))));
+    glm_worst_random = std::max(glm_worst_random,
+                                static_cast<double>(ref::euler_rotation_error(euler<T>{ga.x, ga.y, ga.z}, order, ref::from(q))));
     const double eo = ref::in_eps<T>(ref::euler_rotation_error(orient::to_euler(q, order), order, ref::from(q)));
     orient_worst = std::max(orient_worst, eo);
     ASSERT_LE(eo, 4.0);
   }
   const double eps = static_cast<double>(orient::eps_v<T>);
-  std::printf("  %s glm::eulerAngles: worst rotation error near yaw +-90 deg %.3g rad (%.3g eps), random %.3g rad (%.3g eps);"
-              " orient to_euler(xyz) %.2f eps\n",
-              std::is_same<T, float>::value ? "float " : "double", glm_worst_lock, glm_worst_lock / eps, glm_worst_random,
-              glm_worst_random / eps, orient_worst);
+  std::printf(
+      "  %s glm::eulerAngles: worst rotation error near yaw +-90 deg %.3g rad (%.3g eps), random %.3g rad (%.3g eps);"
+      " orient to_euler(xyz) %.2f eps\n",
+      std::is_same<T, float>::value ? "float " : "double", glm_worst_lock, glm_worst_lock / eps, glm_worst_random,
+      glm_worst_random / eps, orient_worst);
   // GLM's failure, asserted so that a fixed GLM would be noticed: near lock its error is many
   // orders of magnitude above the contract (measured pi rad in float and double: at lock roll is
   // not zeroed and pitch comes from atan2 of rounding noise). On random input GLM is fine

@@ -105,31 +105,22 @@ TEST(EulerAngles, WrapAngle) {
 
 // ---- typed tests over (T, convention) ------------------------------------------------------------
 
-template <class C>
-class Euler : public ::testing::Test {};
+template <class C> class Euler : public ::testing::Test {};
 using AllCases = ref::euler_cases<float, double, long double>;
 TYPED_TEST_SUITE(Euler, AllCases, ref::euler_case_names);
 
-template <class T>
-T uniform(ref::rng& r, double lo, double hi) {
-  return static_cast<T>(r.uniform(lo, hi));
-}
+template <class T> T uniform(ref::rng& r, double lo, double hi) { return static_cast<T>(r.uniform(lo, hi)); }
 
 /// |a - b| in eps of T, computed in T (exact for nearby values): tolerances read as "n eps".
-template <class T>
-double diff_eps(T a, T b) {
-  return static_cast<double>(std::abs(a - b) / orient::eps_v<T>);
-}
+template <class T> double diff_eps(T a, T b) { return static_cast<double>(std::abs(a - b) / orient::eps_v<T>); }
 
 /// The rotation error in eps of T of a triple against the exact rotation of q.
-template <class T>
-double error_eps(const euler<T>& e, const euler_order& order, const quat<T>& q) {
+template <class T> double error_eps(const euler<T>& e, const euler_order& order, const quat<T>& q) {
   return ref::in_eps<T>(ref::euler_rotation_error(e, order, ref::from(q)));
 }
 
 /// The elementary 4x4 rotation of transform.hpp about axis n.
-template <class T>
-orient::mat4<T> elementary(std::size_t n, T angle) {
+template <class T> orient::mat4<T> elementary(std::size_t n, T angle) {
   return n == 0 ? orient::rotation_x(angle) : (n == 1 ? orient::rotation_y(angle) : orient::rotation_z(angle));
 }
 
@@ -199,7 +190,8 @@ TYPED_TEST(Euler, NominalLockFromRoundedAnglesAndMatricesIsRecognised) {
   constexpr euler_order order = TypeParam::order;
   ref::rng r(350 + TypeParam::index);
   for (int n = 0; n < 200; ++n) {
-    const T lock = order.is_tait_bryan() ? (n % 2 ? orient::pi_v<T> / 2 : -orient::pi_v<T> / 2) : (n % 2 ? orient::pi_v<T> : T(0));
+    const T lock =
+        order.is_tait_bryan() ? (n % 2 ? orient::pi_v<T> / 2 : -orient::pi_v<T> / 2) : (n % 2 ? orient::pi_v<T> : T(0));
     const euler<T> e{uniform<T>(r, -3, 3), lock, uniform<T>(r, -3, 3)};
     const auto dq = orient::to_euler_ex(orient::from_euler(e, order), order);
     ASSERT_TRUE(dq.gimbal_lock) << "lock distance " << dq.lock_distance / orient::eps_v<T> << " eps";
@@ -334,7 +326,8 @@ double check_path(const euler_order& order, Path path, int samples, double max_j
       }
     }
     if (!near_lock && k > 0) {
-      for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(static_cast<double>(e[i]), static_cast<double>(a[i]), track) << i << " t = " << t;
+      for (std::size_t i = 0; i < 3; ++i)
+        EXPECT_NEAR(static_cast<double>(e[i]), static_cast<double>(a[i]), track) << i << " t = " << t;
     }
     prev = e;
     prev_canonical = canonical;
@@ -405,8 +398,7 @@ TEST(EulerContinuity, CanonicalExtractionFlipsThroughLockWhileContinuousDoesNot)
   EXPECT_GT(max_canonical_jump, 3.0);  // the flip: yaw and roll jump by ~pi
 }
 
-template <class T>
-void near_lock_path(double closest, double max_jump) {
+template <class T> void near_lock_path(double closest, double max_jump) {
   // A path whose pitch comes within `closest` of +90 degrees (intrinsic zyx) without reaching it,
   // sampled 200 times, built and measured in the 113-bit reference. The exact triples' yaw and roll
   // carry noise ~eps / closest there; the extraction must not show it as jumps.
@@ -440,8 +432,7 @@ namespace {
 // from_euler uses the branch-free kernels::sincos_bounded on the half angles (so loops vectorise):
 // up to |a| = 2^51 the result is a rotation (unit to rounding), beyond it (and for infinite
 // angles) NaN, since there ulp(a/2) >= 1/4 rad and no digit of sin/cos is left.
-template <class T>
-void far_angles() {
+template <class T> void far_angles() {
   const T big = T(0x1p40);  // beyond sincos_domain, inside the reduction's range
   const orient::quat<T> q = orient::from_euler(orient::euler<T>{big, T(0.5), -big}, orient::intrinsic::zyx);
   EXPECT_NEAR(static_cast<double>(orient::norm(q)), 1.0, 4 * static_cast<double>(orient::eps_v<T>));

@@ -8,14 +8,10 @@ namespace {
 using orient::quat;
 using orient::vec3;
 
-template <class T>
-class ExpLog : public ::testing::Test {};
+template <class T> class ExpLog : public ::testing::Test {};
 TYPED_TEST_SUITE(ExpLog, ft::AllScalars, ft::ScalarNames);
 
-template <class T>
-T pi() {
-  return orient::pi_v<T>;
-}
+template <class T> T pi() { return orient::pi_v<T>; }
 
 TYPED_TEST(ExpLog, FromAxisAngleMatchesReference) {
   using T = TypeParam;

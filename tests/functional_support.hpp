@@ -16,9 +16,9 @@
 #include <string>
 #include <type_traits>
 
+#include "element_checks.hpp"
 #include "reference/mp.hpp"
 #include "reference/random.hpp"
-#include "element_checks.hpp"
 #include "scalar_names.hpp"
 
 namespace ft {
@@ -28,98 +28,70 @@ using AllScalars = ::testing::Types<float, double, long double>;
 /// The scalars GLM and Eigen cross-checks run on (their float/double paths are the ones users have).
 using PeerScalars = ::testing::Types<float, double>;
 
-template <class T>
-constexpr T eps = std::numeric_limits<T>::epsilon();
+template <class T> constexpr T eps = std::numeric_limits<T>::epsilon();
 
 /// n eps of T, written as a T so that comparisons stay in T.
-template <class T>
-constexpr T n_eps(double n) {
-  return static_cast<T>(n) * std::numeric_limits<T>::epsilon();
-}
+template <class T> constexpr T n_eps(double n) { return static_cast<T>(n) * std::numeric_limits<T>::epsilon(); }
 
-template <class T>
-T dist(const orient::vec3<T>& a, const orient::vec3<T>& b) {
-  return orient::norm(a - b);
-}
-template <class T>
-T dist(const orient::quat<T>& a, const orient::quat<T>& b) {
-  return orient::norm(a - b);
-}
+template <class T> T dist(const orient::vec3<T>& a, const orient::vec3<T>& b) { return orient::norm(a - b); }
+template <class T> T dist(const orient::quat<T>& a, const orient::quat<T>& b) { return orient::norm(a - b); }
 /// Distance between two quaternions as rotations: min(|a - b|, |a + b|).
-template <class T>
-T rot_dist(const orient::quat<T>& a, const orient::quat<T>& b) {
+template <class T> T rot_dist(const orient::quat<T>& a, const orient::quat<T>& b) {
   return std::min(orient::norm(a - b), orient::norm(a + b));
 }
-template <class T>
-T max_abs_diff(const orient::mat3<T>& a, const orient::mat3<T>& b) {
+template <class T> T max_abs_diff(const orient::mat3<T>& a, const orient::mat3<T>& b) {
   T worst = T(0);
   for (std::size_t i = 0; i < 9; ++i) worst = std::max(worst, std::abs(a.data()[i] - b.data()[i]));
   return worst;
 }
-template <class T>
-T max_abs_diff(const orient::mat4<T>& a, const orient::mat4<T>& b) {
+template <class T> T max_abs_diff(const orient::mat4<T>& a, const orient::mat4<T>& b) {
   T worst = T(0);
   for (std::size_t i = 0; i < 16; ++i) worst = std::max(worst, std::abs(a.data()[i] - b.data()[i]));
   return worst;
 }
-template <class T>
-T max_abs(const orient::mat4<T>& a) {
+template <class T> T max_abs(const orient::mat4<T>& a) {
   T worst = T(0);
   for (std::size_t i = 0; i < 16; ++i) worst = std::max(worst, std::abs(a.data()[i]));
   return worst;
 }
 /// max |M^T M - I|.
-template <class T>
-T orthonormality_defect(const orient::mat3<T>& m) {
+template <class T> T orthonormality_defect(const orient::mat3<T>& m) {
   return max_abs_diff(orient::transpose(m) * m, orient::mat3<T>::identity());
 }
 /// The rotation-angle error of `got` against the exact rotation `exact`, in units of T's eps.
-template <class T>
-double angle_error_eps(const orient::quat<T>& got, const ref::quat& exact) {
+template <class T> double angle_error_eps(const orient::quat<T>& got, const ref::quat& exact) {
   return ref::in_eps<T>(ref::rotation_angle(ref::from(got), exact));
 }
 /// | |q| - 1 | in units of T's eps, computed exactly.
-template <class T>
-double unit_error_eps(const orient::quat<T>& q) {
-  return ref::in_eps<T>(ref::unit_defect(ref::from(q)));
-}
+template <class T> double unit_error_eps(const orient::quat<T>& q) { return ref::in_eps<T>(ref::unit_defect(ref::from(q))); }
 
 /// A random T in [lo, hi).
-template <class T>
-T uniform(ref::rng& r, double lo, double hi) {
-  return static_cast<T>(r.uniform(lo, hi));
-}
+template <class T> T uniform(ref::rng& r, double lo, double hi) { return static_cast<T>(r.uniform(lo, hi)); }
 /// A random vector with components in [lo, hi).
-template <class T>
-orient::vec3<T> uniform_vec3(ref::rng& r, double lo, double hi) {
+template <class T> orient::vec3<T> uniform_vec3(ref::rng& r, double lo, double hi) {
   return {uniform<T>(r, lo, hi), uniform<T>(r, lo, hi), uniform<T>(r, lo, hi)};
 }
 /// A random quaternion (not unit) with components in [lo, hi).
-template <class T>
-orient::quat<T> uniform_quat(ref::rng& r, double lo, double hi) {
+template <class T> orient::quat<T> uniform_quat(ref::rng& r, double lo, double hi) {
   return {uniform<T>(r, lo, hi), uniform<T>(r, lo, hi), uniform<T>(r, lo, hi), uniform<T>(r, lo, hi)};
 }
 /// A random matrix with entries in [lo, hi).
-template <class T>
-orient::mat3<T> uniform_mat3(ref::rng& r, double lo, double hi) {
+template <class T> orient::mat3<T> uniform_mat3(ref::rng& r, double lo, double hi) {
   orient::mat3<T> m{};
   for (std::size_t i = 0; i < 9; ++i) m.data()[i] = uniform<T>(r, lo, hi);
   return m;
 }
-template <class T>
-orient::mat4<T> uniform_mat4(ref::rng& r, double lo, double hi) {
+template <class T> orient::mat4<T> uniform_mat4(ref::rng& r, double lo, double hi) {
   orient::mat4<T> m{};
   for (std::size_t i = 0; i < 16; ++i) m.data()[i] = uniform<T>(r, lo, hi);
   return m;
 }
 /// A random, well-conditioned matrix: 4 I plus entries in [-1, 1) (strictly diagonally dominant,
 /// so non-singular with a small condition number). The 4x4 version uses 5 I for the same reason.
-template <class T>
-orient::mat3<T> well_conditioned_mat3(ref::rng& r) {
+template <class T> orient::mat3<T> well_conditioned_mat3(ref::rng& r) {
   return uniform_mat3<T>(r, -1, 1) + T(4) * orient::mat3<T>::identity();
 }
-template <class T>
-orient::mat4<T> well_conditioned_mat4(ref::rng& r) {
+template <class T> orient::mat4<T> well_conditioned_mat4(ref::rng& r) {
   orient::mat4<T> m = uniform_mat4<T>(r, -1, 1);
   for (std::size_t i = 0; i < 4; ++i) m(i, i) += T(5);
   return m;
@@ -129,28 +101,21 @@ orient::mat4<T> well_conditioned_mat4(ref::rng& r) {
 
 namespace orient {
 // gtest prints values of failing assertions through these.
-template <class T>
-void PrintTo(const vec3<T>& v, std::ostream* os) {
-  *os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
-}
-template <class T>
-void PrintTo(const vec4<T>& v, std::ostream* os) {
+template <class T> void PrintTo(const vec3<T>& v, std::ostream* os) { *os << "(" << v.x << ", " << v.y << ", " << v.z << ")"; }
+template <class T> void PrintTo(const vec4<T>& v, std::ostream* os) {
   *os << "(" << v.x << ", " << v.y << ", " << v.z << ", " << v.w << ")";
 }
-template <class T>
-void PrintTo(const mat3<T>& m, std::ostream* os) {
+template <class T> void PrintTo(const mat3<T>& m, std::ostream* os) {
   *os << "[";
   for (std::size_t r = 0; r < 3; ++r) *os << (r ? "; " : "") << m(r, 0) << " " << m(r, 1) << " " << m(r, 2);
   *os << "]";
 }
-template <class T>
-void PrintTo(const mat4<T>& m, std::ostream* os) {
+template <class T> void PrintTo(const mat4<T>& m, std::ostream* os) {
   *os << "[";
   for (std::size_t r = 0; r < 4; ++r) *os << (r ? "; " : "") << m(r, 0) << " " << m(r, 1) << " " << m(r, 2) << " " << m(r, 3);
   *os << "]";
 }
-template <class T>
-void PrintTo(const quat<T>& q, std::ostream* os) {
+template <class T> void PrintTo(const quat<T>& q, std::ostream* os) {
   *os << "(w " << q.w << ", x " << q.x << ", y " << q.y << ", z " << q.z << ")";
 }
 }  // namespace orient

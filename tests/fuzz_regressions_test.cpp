@@ -8,12 +8,10 @@
 
 namespace {
 
-template <class T>
-class FuzzRegressions : public ::testing::Test {};
+template <class T> class FuzzRegressions : public ::testing::Test {};
 TYPED_TEST_SUITE(FuzzRegressions, ft::AllScalars, ft::ScalarNames);
 
-template <class T>
-using L = std::numeric_limits<T>;
+template <class T> using L = std::numeric_limits<T>;
 
 // fuzz_quaternion: the chord formula gave angle 0 between the zero quaternion and anything, so
 // same_rotation(0, p) held.
@@ -58,7 +56,7 @@ TYPED_TEST(FuzzRegressions, FromTwoVectorsAntipodalFallbackAxisIsPerpendicular) 
   using T = TypeParam;
   const orient::vec3<T> a{-(T(1) - ft::eps<T>), T(0), L<T>::denorm_min()}, b{T(1), T(0), T(0)};
   const orient::quat<T> q = orient::from_two_vectors(a, b);
-  EXPECT_EQ(q.w, T(0));  // the half-turn fallback
+  EXPECT_EQ(q.w, T(0));                       // the half-turn fallback
   EXPECT_LE(std::abs(q.x), ft::n_eps<T>(1));  // axis perpendicular to a (= -x) to rounding
   EXPECT_LE(ft::dist(orient::rotate(q, orient::normalize(a)), b), ft::n_eps<T>(3));
 }
@@ -135,7 +133,8 @@ TYPED_TEST(FuzzRegressions, SlerpEqualKeysNonFiniteParameterIsNaN) {
 // reduction (the test mn > tan(pi/8) mx rounded in the subnormal range): 3400 ulp.
 TEST(FuzzRegressionsKernels, Atan2SubnormalPairs) {
   const double dm = std::numeric_limits<double>::denorm_min();
-  for (const auto& yx : {std::pair<double, double>{4 * dm, 2 * dm}, {3 * dm, 7 * dm}, {-5 * dm, 2 * dm}, {dm, -dm}, {1e-310, 3e-310}}) {
+  for (const auto& yx :
+       {std::pair<double, double>{4 * dm, 2 * dm}, {3 * dm, 7 * dm}, {-5 * dm, 2 * dm}, {dm, -dm}, {1e-310, 3e-310}}) {
     const long double exact = std::atan2(static_cast<long double>(yx.first), static_cast<long double>(yx.second));
     const double got = orient::kernels::atan2(yx.first, yx.second);
     const long double ulp = std::ldexp(1.0L, std::ilogb(exact) - 52);

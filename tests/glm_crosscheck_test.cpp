@@ -66,8 +66,7 @@ template <class T> glm::mat<4, 4, T> to_glm(const mat4<T>& m) {
 }
 
 /// b: the unit vector at `angle` from the unit a in a random plane (exact, then rounded to T).
-template <class T>
-vec3<T> at_angle_from(ref::rng& r, const vec3<T>& a, const ref::real& angle) {
+template <class T> vec3<T> at_angle_from(ref::rng& r, const vec3<T>& a, const ref::real& angle) {
   const ref::vec3 ea = ref::normalize(ref::from(a));
   const ref::vec3 axis = ref::normalize(ref::cross(ea, r.unit_vec3()));
   return ref::to<T>(ref::rotate(ref::from_axis_angle(axis, angle), ea));
@@ -80,17 +79,14 @@ inline ref::quat exact_arc(const ref::vec3& a, const ref::vec3& b) {
 }
 
 /// |R(q) a - b| computed exactly: the direction residual of a two-vector rotation.
-template <class T>
-double residual(const quat<T>& q, const vec3<T>& a, const vec3<T>& b) {
+template <class T> double residual(const quat<T>& q, const vec3<T>& a, const vec3<T>& b) {
   return static_cast<double>(ref::norm(ref::rotate(ref::from(q), ref::from(a)) - ref::from(b)));
 }
 
-template <class T>
-class GlmCrossCheck : public ::testing::Test {};
+template <class T> class GlmCrossCheck : public ::testing::Test {};
 TYPED_TEST_SUITE(GlmCrossCheck, ft::PeerScalars, ft::ScalarNames);
 
-template <class T>
-class GlmDefect : public ::testing::Test {};
+template <class T> class GlmDefect : public ::testing::Test {};
 TYPED_TEST_SUITE(GlmDefect, ft::PeerScalars, ft::ScalarNames);
 
 // ---- conventions ---------------------------------------------------------------------------------
@@ -351,8 +347,8 @@ TYPED_TEST(GlmDefect, RotationOfExactlyOppositeVectorsWhenDotIsMinusOnePlusEps) 
   // Measured: 1.7% of random unit vectors hit this (PEERS.md); we need a few to test anything.
   EXPECT_GE(found, 20);
   ::testing::Test::RecordProperty("cases", found);
-  std::printf("[ glm ] rotation(a, -a), dot == -1 + eps: %d cases, GLM residual >= %.3g, orient <= %.2g eps\n", found,
-              worst_glm, worst_orient);
+  std::printf("[ glm ] rotation(a, -a), dot == -1 + eps: %d cases, GLM residual >= %.3g, orient <= %.2g eps\n", found, worst_glm,
+              worst_orient);
 }
 
 TYPED_TEST(GlmDefect, RotationSnapsNearlyParallelVectorsToIdentity) {
@@ -385,8 +381,10 @@ TYPED_TEST(GlmDefect, RotationSnapsNearlyParallelVectorsToIdentity) {
     EXPECT_LE(residual(o, a, b), 4 * static_cast<double>(ft::eps<T>));
   }
   EXPECT_GT(snapped, kInputs / 2);
-  std::printf("[ glm ] rotation(a, b) at %.2g rad: GLM snaps to identity in %d of %d cases, error = %.2g rad = %.3g eps;"
-              " orient <= %.2g eps\n", angle, snapped, kInputs, angle, angle / static_cast<double>(ft::eps<T>), worst_orient);
+  std::printf(
+      "[ glm ] rotation(a, b) at %.2g rad: GLM snaps to identity in %d of %d cases, error = %.2g rad = %.3g eps;"
+      " orient <= %.2g eps\n",
+      angle, snapped, kInputs, angle, angle / static_cast<double>(ft::eps<T>), worst_orient);
 }
 
 TYPED_TEST(GlmDefect, TwoVectorConstructorSnapsNearlyAntipodalToArbitraryHalfTurn) {
@@ -433,8 +431,8 @@ TYPED_TEST(GlmDefect, AxisOfSmallRotationIsArbitraryZ) {
     EXPECT_LE(oe, 4.0);
   }
   EXPECT_GT(wrong_by_a_lot, kInputs * 9 / 10);  // a random axis is rarely within 0.1 of z
-  std::printf("[ glm ] axis(q) for angles %.0e .. %.0e: GLM off by > 0.1 in %d of %d cases; orient axis error <= %.2g eps\n",
-              lo, hi, wrong_by_a_lot, kInputs, worst_orient);
+  std::printf("[ glm ] axis(q) for angles %.0e .. %.0e: GLM off by > 0.1 in %d of %d cases; orient axis error <= %.2g eps\n", lo,
+              hi, wrong_by_a_lot, kInputs, worst_orient);
 }
 
 TYPED_TEST(GlmDefect, AngleReturnsTwoPiMinusAngleForNegativeW) {
@@ -478,8 +476,10 @@ TYPED_TEST(GlmDefect, PowOneIsWrongForWBelowMinusCosHalf) {
     worst_orient = std::max(worst_orient, oe);
     EXPECT_LE(oe, 8.0);
   }
-  std::printf("[ glm ] pow(q, 1), w < -0.9: GLM rotation error >= %.3g theta (theta = 0.2 .. 0.9 rad); orient |pow(q,1) - q| <= %.2g eps\n",
-              worst_glm, worst_orient);
+  std::printf(
+      "[ glm ] pow(q, 1), w < -0.9: GLM rotation error >= %.3g theta (theta = 0.2 .. 0.9 rad); orient |pow(q,1) - q| <= %.2g "
+      "eps\n",
+      worst_glm, worst_orient);
 }
 
 TYPED_TEST(GlmDefect, ExpOfLogIsZeroForAnglesBelowEps) {

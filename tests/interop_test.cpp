@@ -13,8 +13,7 @@
 
 namespace {
 
-template <class T>
-class Interop : public ::testing::Test {};
+template <class T> class Interop : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(Interop, Scalars, ft::ScalarNames);
 

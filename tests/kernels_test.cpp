@@ -35,8 +35,7 @@ using ref::real;
 // ---- error measurement --------------------------------------------------------------------------
 
 /// ulp of type T at the exact value e (e given in a wider type W).
-template <class T, class W>
-W ulp_at(W e) {
+template <class T, class W> W ulp_at(W e) {
   using std::fabs;
   using std::frexp;
   using std::ldexp;
@@ -47,8 +46,7 @@ W ulp_at(W e) {
   return ldexp(W(1), std::max(ex - digits, lowest));
 }
 
-template <class T, class R>
-R ulp_at_mp(const R& e) {
+template <class T, class R> R ulp_at_mp(const R& e) {
   int ex = 0;
   (void)frexp(R(abs(e)), &ex);
   const int digits = std::numeric_limits<T>::digits;
@@ -57,13 +55,11 @@ R ulp_at_mp(const R& e) {
 }
 
 /// Error in ulp of T of `got` against the exact `e` (W: double for float, long double for double).
-template <class T, class W>
-double ulp_error(T got, W e) {
+template <class T, class W> double ulp_error(T got, W e) {
   if (std::isnan(e)) return std::isnan(got) ? 0.0 : std::numeric_limits<double>::infinity();
   return static_cast<double>(std::fabs(static_cast<W>(got) - e) / ulp_at<T>(e));
 }
-template <class T, class R>
-double ulp_error_mp(T got, const R& e) {
+template <class T, class R> double ulp_error_mp(T got, const R& e) {
   if (std::isnan(got)) return std::numeric_limits<double>::infinity();
   return static_cast<double>(R(abs(R(got) - e)) / ulp_at_mp<T>(e));
 }
@@ -93,8 +89,7 @@ void report(const char* what, const worst& w) {
   std::printf("  %-44s max %.4f ulp at (%.17g, %.17g), %ld points\n", what, w.err, w.x, w.y, w.count);
 }
 
-template <class T>
-T from_bits(std::uint64_t b) {
+template <class T> T from_bits(std::uint64_t b) {
   if constexpr (sizeof(T) == 4) {
     const auto u = static_cast<std::uint32_t>(b);
     float f;
@@ -108,8 +103,7 @@ T from_bits(std::uint64_t b) {
 }
 
 /// The T nearest to n * c (c in 113 bits) and `spread` neighbours on each side.
-template <class T>
-void near_multiples(const real& c, long n_max, int spread, std::vector<T>& out, long n_step = 1) {
+template <class T> void near_multiples(const real& c, long n_max, int spread, std::vector<T>& out, long n_step = 1) {
   for (long n = 1; n <= n_max; n += n_step) {
     T v = static_cast<T>(c * n);
     for (int i = 0; i < spread; ++i) v = std::nextafter(v, T(0));
@@ -201,8 +195,8 @@ TEST(KernelsSinCos, DoubleRandomVsLongDouble) {
     wc.add(ulp_error<double>(sc.cos, c), x);
     wn.add(ulp_error<double>(k::sinc(x), x == 0.0 ? 1.0L : s / xl), x);
   };
-  for (int i = 0; i < 1000000; ++i) check(unit(rng) * 3.5);                      // rotation angles
-  for (int i = 0; i < 1000000; ++i) check(unit(rng) * 16384.0);                  // the whole domain
+  for (int i = 0; i < 1000000; ++i) check(unit(rng) * 3.5);                                 // rotation angles
+  for (int i = 0; i < 1000000; ++i) check(unit(rng) * 16384.0);                             // the whole domain
   for (int i = 0; i < 1000000; ++i) check(std::copysign(std::exp2(expo(rng)), unit(rng)));  // all scales
   report("sin  double random vs long double", ws);
   report("cos  double random vs long double", wc);
@@ -222,8 +216,7 @@ TEST(KernelsSinCos, DoubleAdversarialVs240Bit) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int i = 0; i < 5000; ++i) xs.push_back(unit(rng) * 3.5);
-  for (double x : {16384.0, -16384.0, 1e-300, 5e-324, 1e-8, 0.78125, 0.7853981633974483, 1.5707963267948966})
-    xs.push_back(x);
+  for (double x : {16384.0, -16384.0, 1e-300, 5e-324, 1e-8, 0.78125, 0.7853981633974483, 1.5707963267948966}) xs.push_back(x);
   worst ws, wc, wn;
   for (double x : xs) {
     const wide r(x);
@@ -259,8 +252,7 @@ TEST(KernelsSinCos, LibmProxiesAgreeWith113Bit) {
   EXPECT_LE(worst_ld, 1.0);  // so < 2^-10 ulp of double
 }
 
-template <class T>
-void expect_same(T got, T want, const char* what, T x) {
+template <class T> void expect_same(T got, T want, const char* what, T x) {
   if (std::isnan(want)) {
     EXPECT_TRUE(std::isnan(got)) << what << "(" << x << ")";
   } else {
@@ -269,8 +261,7 @@ void expect_same(T got, T want, const char* what, T x) {
   }
 }
 
-template <class T>
-void sincos_special_values() {
+template <class T> void sincos_special_values() {
   const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
   for (T x : {T(0), -T(0), std::numeric_limits<T>::denorm_min(), -std::numeric_limits<T>::denorm_min(),
               std::numeric_limits<T>::min(), T(1e-30)}) {
@@ -294,7 +285,8 @@ void sincos_special_values() {
   EXPECT_TRUE(std::isnan(k::sinc(nan)));
   EXPECT_TRUE(std::isnan(k::sinc_bounded(nan)));
   // Huge arguments: the checked functions fall back to libm, so they agree with it exactly.
-  for (T x : {std::numeric_limits<T>::max(), T(1e10), T(-3e7), std::nextafter(k::sincos_domain<T>, inf), T(1) / std::numeric_limits<T>::epsilon()}) {
+  for (T x : {std::numeric_limits<T>::max(), T(1e10), T(-3e7), std::nextafter(k::sincos_domain<T>, inf),
+              T(1) / std::numeric_limits<T>::epsilon()}) {
     expect_same(k::sin(x), std::sin(x), "sin", x);
     expect_same(k::cos(x), std::cos(x), "cos", x);
     expect_same(k::sincos(x).sin, std::sin(x), "sincos.sin", x);
@@ -325,8 +317,7 @@ TEST(KernelsSinCos, LongDoubleForwardsToLibm) {
 // ---- atan2 / atan -------------------------------------------------------------------------------
 
 /// Angles (y, x) for atan2: random directions at random scales, plus the reduction's boundaries.
-template <class T>
-std::vector<std::pair<T, T>> atan2_inputs(std::size_t random_count, std::uint64_t seed) {
+template <class T> std::vector<std::pair<T, T>> atan2_inputs(std::size_t random_count, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> angle(-3.2, 3.2), unit(-1.0, 1.0), expo(-60.0, 60.0), pick(0.0, 1.0);
   std::vector<std::pair<T, T>> v;
@@ -357,8 +348,8 @@ std::vector<std::pair<T, T>> atan2_inputs(std::size_t random_count, std::uint64_
 TEST(KernelsAtan2, FloatRandomAndBoundariesVsDoubleLibm) {
   worst w;
   for (const auto& [y, x] : atan2_inputs<float>(1000000, 1))
-    w.add(ulp_error<float>(k::atan2(y, x), std::atan2(static_cast<double>(y), static_cast<double>(x))),
-          static_cast<double>(y), static_cast<double>(x));
+    w.add(ulp_error<float>(k::atan2(y, x), std::atan2(static_cast<double>(y), static_cast<double>(x))), static_cast<double>(y),
+          static_cast<double>(x));
   report("atan2 float vs double libm", w);
   EXPECT_LE(w.err, float_bound);
   worst m;
@@ -414,12 +405,22 @@ TEST(KernelsAtan2, DoubleAdversarialVs113Bit) {
   EXPECT_LE(w.err, atan2_double_bound);
 }
 
-template <class T>
-void atan2_special_values() {
+template <class T> void atan2_special_values() {
   const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
-  const T values[] = {T(0), -T(0), std::numeric_limits<T>::denorm_min(), -std::numeric_limits<T>::denorm_min(),
-                      std::numeric_limits<T>::min(), T(1), T(-1), T(0.5), T(-3), std::numeric_limits<T>::max(),
-                      -std::numeric_limits<T>::max(), inf, -inf, nan};
+  const T values[] = {T(0),
+                      -T(0),
+                      std::numeric_limits<T>::denorm_min(),
+                      -std::numeric_limits<T>::denorm_min(),
+                      std::numeric_limits<T>::min(),
+                      T(1),
+                      T(-1),
+                      T(0.5),
+                      T(-3),
+                      std::numeric_limits<T>::max(),
+                      -std::numeric_limits<T>::max(),
+                      inf,
+                      -inf,
+                      nan};
   // Every pair of special values, identical to std::atan2 (value and sign of zero; NaN for NaN),
   // except that the kernel's results for finite nonzero pairs are compared within the bound.
   for (T y : values)
@@ -470,8 +471,7 @@ TEST(KernelsAtan2, RangeAndOddness) {
 /// kernels::sqrt against std::sqrt (correctly rounded by IEEE 754): random significands over the
 /// whole exponent range (including subnormals and the rescaled ends), perfect squares, and the
 /// special values. The claim is exact agreement, so any difference fails.
-template <class T>
-void sqrt_matches_ieee() {
+template <class T> void sqrt_matches_ieee() {
   std::mt19937_64 rng(77);
   std::uniform_real_distribution<double> sig(1.0, 2.0);
   const int lo = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits - 1;
@@ -489,7 +489,8 @@ void sqrt_matches_ieee() {
   }
   EXPECT_EQ(mismatches, 0);
   const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
-  for (T x : {T(0), -T(0), inf, std::numeric_limits<T>::denorm_min(), std::numeric_limits<T>::min(), std::numeric_limits<T>::max()})
+  for (T x :
+       {T(0), -T(0), inf, std::numeric_limits<T>::denorm_min(), std::numeric_limits<T>::min(), std::numeric_limits<T>::max()})
     expect_same(k::sqrt(x), std::sqrt(x), "sqrt", x);
   for (T x : {T(-1), -std::numeric_limits<T>::denorm_min(), -inf, nan}) EXPECT_TRUE(std::isnan(k::sqrt(x))) << x;
 }

@@ -11,20 +11,13 @@ using orient::mat4;
 using orient::vec3;
 using orient::vec4;
 
-template <class T>
-class Matrix : public ::testing::Test {};
+template <class T> class Matrix : public ::testing::Test {};
 TYPED_TEST_SUITE(Matrix, ft::AllScalars, ft::ScalarNames);
 
 // A = [[1 2 3] [4 5 6] [7 8 10]] (rows), det = 1(50-48) - 2(40-42) + 3(32-35) = 2 + 4 - 9 = -3.
-template <class T>
-mat3<T> hand_a() {
-  return mat3<T>::from_rows(T(1), T(2), T(3), T(4), T(5), T(6), T(7), T(8), T(10));
-}
+template <class T> mat3<T> hand_a() { return mat3<T>::from_rows(T(1), T(2), T(3), T(4), T(5), T(6), T(7), T(8), T(10)); }
 // B = [[2 0 1] [1 3 0] [0 1 4]] (rows), det = 2(12-0) - 0 + 1(1-0) = 25.
-template <class T>
-mat3<T> hand_b() {
-  return mat3<T>::from_rows(T(2), T(0), T(1), T(1), T(3), T(0), T(0), T(1), T(4));
-}
+template <class T> mat3<T> hand_b() { return mat3<T>::from_rows(T(2), T(0), T(1), T(1), T(3), T(0), T(0), T(1), T(4)); }
 
 TYPED_TEST(Matrix, Mat3StorageIsColumnMajor) {
   using T = TypeParam;

@@ -13,13 +13,11 @@
 
 namespace {
 
-template <class T>
-class PublicApi : public ::testing::Test {};
+template <class T> class PublicApi : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double, long double>;
 TYPED_TEST_SUITE(PublicApi, Scalars, ft::ScalarNames);
 
-template <class A, class B>
-constexpr bool same = std::is_same_v<A, B>;
+template <class A, class B> constexpr bool same = std::is_same_v<A, B>;
 
 TYPED_TEST(PublicApi, TypesAndMembers) {
   using T = TypeParam;

@@ -9,8 +9,7 @@ namespace {
 using orient::quat;
 using orient::vec3;
 
-template <class T>
-class Quaternion : public ::testing::Test {};
+template <class T> class Quaternion : public ::testing::Test {};
 TYPED_TEST_SUITE(Quaternion, ft::AllScalars, ft::ScalarNames);
 
 template <class T> constexpr quat<T> one() { return {T(1), T(0), T(0), T(0)}; }
@@ -165,7 +164,7 @@ TYPED_TEST(Quaternion, NormalizeGivesUnitSameDirection) {
   for (int n = 0; n < 1000; ++n) {
     const quat<T> q = ft::uniform_quat<T>(r, -100, 100);
     const quat<T> u = normalize(q);
-    EXPECT_LE(ft::unit_error_eps(u), 2.0);  // documented: unit to 1.5 eps
+    EXPECT_LE(ft::unit_error_eps(u), 2.0);                 // documented: unit to 1.5 eps
     EXPECT_LE(ft::angle_error_eps(u, ref::from(q)), 4.0);  // same rotation as q / |q|
     EXPECT_GT(dot(u, q), T(0));
   }
@@ -379,8 +378,8 @@ TYPED_TEST(Quaternion, RotateByInverseUndoes) {
 TYPED_TEST(Quaternion, CheckedNormalizeRejectsNotFinite) {
   using T = TypeParam;
   const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
-  for (const quat<T>& q : {quat<T>{nan, T(0), T(0), T(0)}, quat<T>{T(1), inf, T(0), T(0)},
-                           quat<T>{T(1), T(0), -inf, T(0)}, quat<T>{T(1), T(0), T(0), nan}}) {
+  for (const quat<T>& q : {quat<T>{nan, T(0), T(0), T(0)}, quat<T>{T(1), inf, T(0), T(0)}, quat<T>{T(1), T(0), -inf, T(0)},
+                           quat<T>{T(1), T(0), T(0), nan}}) {
     const auto c = orient::checked_normalize(q);
     EXPECT_FALSE(c);
     EXPECT_EQ(c.error, orient::status::not_finite);

@@ -9,8 +9,7 @@ using orient::quat;
 using orient::status;
 using orient::vec3;
 
-template <class T>
-class RobustCore : public ::testing::Test {};
+template <class T> class RobustCore : public ::testing::Test {};
 TYPED_TEST_SUITE(RobustCore, ft::AllScalars, ft::ScalarNames);
 
 // ---- quaternion.hpp ------------------------------------------------------------------------------
@@ -59,8 +58,8 @@ TYPED_TEST(RobustCore, InfiniteComponentsGiveNaN) {
 // to return a zero quaternion on overflow and infinities on underflow).
 TYPED_TEST(RobustCore, NormalizeHugeAndTinyIsUnit) {
   using T = TypeParam;
-  for (const T s : {rb::huge<T>, rb::tiny<T>, rb::subnormal<T>, std::numeric_limits<T>::max() / T(2),
-                    std::numeric_limits<T>::min()}) {
+  for (const T s :
+       {rb::huge<T>, rb::tiny<T>, rb::subnormal<T>, std::numeric_limits<T>::max() / T(2), std::numeric_limits<T>::min()}) {
     const quat<T> q{s, -s, s / T(2), T(0)};
     const quat<T> n = orient::normalize(q);
     ASSERT_TRUE(ft::all_finite(n)) << s;
@@ -144,7 +143,8 @@ TYPED_TEST(RobustCore, RenormalizeBoundsAndLimits) {
   EXPECT_EQ(orient::renormalize(u), u);
   // Far from unit it does not converge (documented: use normalize()).
   // |q| = 1.5: one step gives 1.5 (3 - 2.25) / 2 = 0.5625, still 0.44 off unit.
-  EXPECT_GT(rb::unit_defect_eps(orient::renormalize(quat<T>{T(1.5), T(0), T(0), T(0)})), 0.4L / static_cast<long double>(ft::eps<T>));
+  EXPECT_GT(rb::unit_defect_eps(orient::renormalize(quat<T>{T(1.5), T(0), T(0), T(0)})),
+            0.4L / static_cast<long double>(ft::eps<T>));
 }
 
 // ---- vector.hpp ----------------------------------------------------------------------------------

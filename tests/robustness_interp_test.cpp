@@ -15,18 +15,11 @@ using orient::quat;
 using orient::status;
 using orient::vec3;
 
-template <class T>
-class RobustInterp : public ::testing::Test {};
+template <class T> class RobustInterp : public ::testing::Test {};
 TYPED_TEST_SUITE(RobustInterp, ft::AllScalars, ft::ScalarNames);
 
-template <class T>
-quat<T> qa() {
-  return orient::normalize(quat<T>{T(0.9), T(-0.3), T(0.2), T(0.4)});
-}
-template <class T>
-quat<T> qb() {
-  return orient::normalize(quat<T>{T(0.2), T(0.7), T(-0.5), T(0.1)});
-}
+template <class T> quat<T> qa() { return orient::normalize(quat<T>{T(0.9), T(-0.3), T(0.2), T(0.4)}); }
+template <class T> quat<T> qb() { return orient::normalize(quat<T>{T(0.2), T(0.7), T(-0.5), T(0.1)}); }
 
 // ---- slerp.hpp -----------------------------------------------------------------------------------
 
@@ -88,8 +81,7 @@ TYPED_TEST(RobustInterp, SlerpNonUnitAndZeroInput) {
 
 // ---- curves --------------------------------------------------------------------------------------
 
-template <class T>
-std::vector<quat<T>> some_keys() {
+template <class T> std::vector<quat<T>> some_keys() {
   return {qa<T>(), qb<T>(), orient::normalize(quat<T>{T(0.5), T(0.5), T(0.5), T(-0.5)}),
           orient::normalize(quat<T>{T(-0.1), T(0.3), T(0.9), T(0.2)})};
 }
@@ -98,12 +90,12 @@ TYPED_TEST(RobustInterp, CurvesRefuseBadTimes) {
   using T = TypeParam;
   const std::vector<quat<T>> keys = some_keys<T>();
   const std::vector<std::vector<T>> bad_times = {
-      {},                                    // empty
-      {T(0), T(1), T(2)},                    // count differs
-      {T(0), T(2), T(1), T(3)},              // unsorted
-      {T(0), T(1), T(1), T(2)},              // repeated
-      {T(0), rb::nan<T>, T(2), T(3)},        // NaN
-      {T(0), T(1), T(2), rb::inf<T>},        // infinite
+      {},                              // empty
+      {T(0), T(1), T(2)},              // count differs
+      {T(0), T(2), T(1), T(3)},        // unsorted
+      {T(0), T(1), T(1), T(2)},        // repeated
+      {T(0), rb::nan<T>, T(2), T(3)},  // NaN
+      {T(0), T(1), T(2), rb::inf<T>},  // infinite
   };
   for (const auto& times : bad_times) {
     const orient::bezier_spline<T> bz(times, keys);

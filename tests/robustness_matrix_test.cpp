@@ -10,12 +10,10 @@ using orient::quat;
 using orient::status;
 using orient::vec3;
 
-template <class T>
-class RobustMatrix : public ::testing::Test {};
+template <class T> class RobustMatrix : public ::testing::Test {};
 TYPED_TEST_SUITE(RobustMatrix, ft::AllScalars, ft::ScalarNames);
 
-template <class T>
-mat3<T> some_rotation() {
+template <class T> mat3<T> some_rotation() {
   return orient::to_mat3(orient::normalize(quat<T>{T(0.9), T(-0.3), T(0.2), T(0.4)}));
 }
 

@@ -23,10 +23,11 @@ using ft::any_nan;
 
 /// | |q| - 1 | in eps, computed in long double (enough for float and double; for long double the
 /// check is against a few eps, which long double's own rounding of |q|^2 resolves).
-template <class T>
-long double unit_defect_eps(const orient::quat<T>& q) {
-  const long double n2 = static_cast<long double>(q.w) * static_cast<long double>(q.w) + static_cast<long double>(q.x) * static_cast<long double>(q.x) +
-                         static_cast<long double>(q.y) * static_cast<long double>(q.y) + static_cast<long double>(q.z) * static_cast<long double>(q.z);
+template <class T> long double unit_defect_eps(const orient::quat<T>& q) {
+  const long double n2 = static_cast<long double>(q.w) * static_cast<long double>(q.w) +
+                         static_cast<long double>(q.x) * static_cast<long double>(q.x) +
+                         static_cast<long double>(q.y) * static_cast<long double>(q.y) +
+                         static_cast<long double>(q.z) * static_cast<long double>(q.z);
   return std::fabs(std::sqrt(n2) - 1.0L) / static_cast<long double>(std::numeric_limits<T>::epsilon());
 }
 

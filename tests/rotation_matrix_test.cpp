@@ -10,19 +10,22 @@ using orient::mat4;
 using orient::quat;
 using orient::vec3;
 
-template <class T>
-class RotationMatrix : public ::testing::Test {};
+template <class T> class RotationMatrix : public ::testing::Test {};
 TYPED_TEST_SUITE(RotationMatrix, ft::AllScalars, ft::ScalarNames);
 
 TYPED_TEST(RotationMatrix, ToMat3OfBasisQuaternionsByHand) {
   using T = TypeParam;
   EXPECT_EQ(orient::to_mat3(quat<T>::identity()), mat3<T>::identity());
   // q = i, j, k are half turns about x, y, z: diag(1, -1, -1) and so on, exact.
-  EXPECT_EQ(orient::to_mat3(quat<T>{T(0), T(1), T(0), T(0)}), mat3<T>::from_rows(T(1), T(0), T(0), T(0), T(-1), T(0), T(0), T(0), T(-1)));
-  EXPECT_EQ(orient::to_mat3(quat<T>{T(0), T(0), T(1), T(0)}), mat3<T>::from_rows(T(-1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(-1)));
-  EXPECT_EQ(orient::to_mat3(quat<T>{T(0), T(0), T(0), T(1)}), mat3<T>::from_rows(T(-1), T(0), T(0), T(0), T(-1), T(0), T(0), T(0), T(1)));
+  EXPECT_EQ(orient::to_mat3(quat<T>{T(0), T(1), T(0), T(0)}),
+            mat3<T>::from_rows(T(1), T(0), T(0), T(0), T(-1), T(0), T(0), T(0), T(-1)));
+  EXPECT_EQ(orient::to_mat3(quat<T>{T(0), T(0), T(1), T(0)}),
+            mat3<T>::from_rows(T(-1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(-1)));
+  EXPECT_EQ(orient::to_mat3(quat<T>{T(0), T(0), T(0), T(1)}),
+            mat3<T>::from_rows(T(-1), T(0), T(0), T(0), T(-1), T(0), T(0), T(0), T(1)));
   // (1 + k) is +90 degrees about z, unnormalised (|q|^2 = 2 is handled by s = 2 / |q|^2): exact.
-  EXPECT_EQ(orient::to_mat3(quat<T>{T(1), T(0), T(0), T(1)}), mat3<T>::from_rows(T(0), T(-1), T(0), T(1), T(0), T(0), T(0), T(0), T(1)));
+  EXPECT_EQ(orient::to_mat3(quat<T>{T(1), T(0), T(0), T(1)}),
+            mat3<T>::from_rows(T(0), T(-1), T(0), T(1), T(0), T(0), T(0), T(0), T(1)));
 }
 
 TYPED_TEST(RotationMatrix, ToMat3IsOrthonormalAndMatchesReference) {
@@ -90,9 +93,12 @@ TYPED_TEST(RotationMatrix, ToQuatRoundTripRandom) {
 TYPED_TEST(RotationMatrix, ToQuatOfIdentityAndHalfTurnsIsExact) {
   using T = TypeParam;
   EXPECT_EQ(orient::to_quat(mat3<T>::identity()), quat<T>::identity());
-  EXPECT_EQ(orient::to_quat(mat3<T>::from_rows(T(1), T(0), T(0), T(0), T(-1), T(0), T(0), T(0), T(-1))), (quat<T>{T(0), T(1), T(0), T(0)}));
-  EXPECT_EQ(orient::to_quat(mat3<T>::from_rows(T(-1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(-1))), (quat<T>{T(0), T(0), T(1), T(0)}));
-  EXPECT_EQ(orient::to_quat(mat3<T>::from_rows(T(-1), T(0), T(0), T(0), T(-1), T(0), T(0), T(0), T(1))), (quat<T>{T(0), T(0), T(0), T(1)}));
+  EXPECT_EQ(orient::to_quat(mat3<T>::from_rows(T(1), T(0), T(0), T(0), T(-1), T(0), T(0), T(0), T(-1))),
+            (quat<T>{T(0), T(1), T(0), T(0)}));
+  EXPECT_EQ(orient::to_quat(mat3<T>::from_rows(T(-1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(-1))),
+            (quat<T>{T(0), T(0), T(1), T(0)}));
+  EXPECT_EQ(orient::to_quat(mat3<T>::from_rows(T(-1), T(0), T(0), T(0), T(-1), T(0), T(0), T(0), T(1))),
+            (quat<T>{T(0), T(0), T(0), T(1)}));
 }
 
 TYPED_TEST(RotationMatrix, ToQuatAtExactlyAndNearlyHalfTurns) {

@@ -9,17 +9,18 @@
 namespace ft {
 
 /// "float", "double" or "long double", for the accuracy lines the tests print.
-template <class T>
-constexpr const char* type_name() {
+template <class T> constexpr const char* type_name() {
   static_assert(std::is_floating_point_v<T>, "typed suites run over the floating-point types");
-  if constexpr (std::is_same_v<T, float>) return "float";
-  else if constexpr (std::is_same_v<T, double>) return "double";
-  else return "long double";
+  if constexpr (std::is_same_v<T, float>)
+    return "float";
+  else if constexpr (std::is_same_v<T, double>)
+    return "double";
+  else
+    return "long double";
 }
 
 struct ScalarNames {
-  template <class T>
-  static std::string GetName(int) {
+  template <class T> static std::string GetName(int) {
     std::string name = type_name<T>();
     for (char& c : name)
       if (c == ' ') c = '_';

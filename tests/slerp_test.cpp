@@ -25,8 +25,7 @@
 
 namespace {
 
-template <class T>
-class Slerp : public ::testing::Test {};
+template <class T> class Slerp : public ::testing::Test {};
 using Types = ::testing::Types<float, double, long double>;
 TYPED_TEST_SUITE(Slerp, Types, ft::ScalarNames);
 
@@ -39,21 +38,19 @@ constexpr int kDiv = 5;
 #endif
 
 // Rotation angles (radians) between the two keys: 0, tiny, small, moderate, near and at 180 degrees.
-const std::vector<double> kAngles = {0.0, 1e-12, 1e-6, 1e-3, 0.5, 2.0, 3.141592653589793 - 1e-3,
-                                     3.141592653589793 - 1e-6, 3.141592653589793};
+const std::vector<double> kAngles = {
+    0.0, 1e-12, 1e-6, 1e-3, 0.5, 2.0, 3.141592653589793 - 1e-3, 3.141592653589793 - 1e-6, 3.141592653589793};
 
 // A pair of keys of T: a uniform, b = a * (rotation by `angle`), both rounded to T once; b negated
 // at random so that the shortest-arc flip is exercised. angle < 0 means "b uniform too".
-template <class T>
-void make_pair(ref::rng& r, double angle, orient::quat<T>& a, orient::quat<T>& b) {
+template <class T> void make_pair(ref::rng& r, double angle, orient::quat<T>& a, orient::quat<T>& b) {
   const ref::quat ae = r.unit_quat();
   const ref::quat be = angle < 0 ? r.unit_quat() : ae * ref::rotation_by(r, ref::real(angle));
   a = ref::to<T>(ae);
   b = ref::to<T>(r.uniform() < 0.5 ? be : -be);
 }
 
-template <class T>
-std::vector<T> ts_inside(ref::rng& r) {
+template <class T> std::vector<T> ts_inside(ref::rng& r) {
   std::vector<T> ts = {T(0), T(1), T(0.5), T(0.25), T(1) / T(3), T(0.999), T(1e-3)};
   for (int i = 0; i < 8; ++i) ts.push_back(static_cast<T>(r.uniform()));
   return ts;
@@ -67,14 +64,10 @@ struct worst {
   }
 };
 
-template <class T>
-double angle_eps(const orient::quat<T>& got, const ref::quat& want) {
+template <class T> double angle_eps(const orient::quat<T>& got, const ref::quat& want) {
   return ref::in_eps<T>(ref::rotation_angle(ref::from(got), want));
 }
-template <class T>
-double unit_eps(const orient::quat<T>& q) {
-  return ref::in_eps<T>(ref::unit_defect(ref::from(q)));
-}
+template <class T> double unit_eps(const orient::quat<T>& q) { return ref::in_eps<T>(ref::unit_defect(ref::from(q))); }
 
 // ---- slerp ---------------------------------------------------------------------------------------
 
@@ -95,7 +88,8 @@ TYPED_TEST(Slerp, MatchesReferenceAtAllAnglesForTInside01) {
         w.add(angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t))), unit_eps(q));
       }
     }
-    std::printf("[slerp %s] rotation angle %.3g: max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), angle, w.angle, w.unit);
+    std::printf("[slerp %s] rotation angle %.3g: max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), angle, w.angle,
+                w.unit);
     all.add(w.angle, w.unit);
   }
   {  // uniformly random pairs
@@ -336,8 +330,8 @@ TYPED_TEST(Slerp, FastSlerpIsWithinItsStatedBound) {
       }
     }
   }
-  std::printf("[slerp_fast %s, N=%d] max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), orient::slerp_fast_terms<T>, all.angle,
-              all.unit);
+  std::printf("[slerp_fast %s, N=%d] max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), orient::slerp_fast_terms<T>,
+              all.angle, all.unit);
   // Stated bound (slerp.hpp): 3 eps, unit to 2 eps. Truncation is < 0.1 eps; the rest is the
   // half-angle normalisation (1.5 eps) and the Horner rounding.
   EXPECT_LE(all.angle, 3.0);
@@ -368,8 +362,7 @@ TYPED_TEST(Slerp, FastSlerpTruncationErrorShrinksWithTerms) {
 
 // ---- GLM cross-check (GLM 0.9.9.8 glm::slerp is shortest-arc and accurate: it must agree) ---------
 
-template <class T>
-using glm_quat = glm::qua<T, glm::defaultp>;
+template <class T> using glm_quat = glm::qua<T, glm::defaultp>;
 
 TYPED_TEST(Slerp, AgreesWithGlmWhereGlmIsRight) {
   using T = TypeParam;

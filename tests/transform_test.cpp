@@ -12,12 +12,10 @@ using orient::quat;
 using orient::vec3;
 using orient::vec4;
 
-template <class T>
-class Transform : public ::testing::Test {};
+template <class T> class Transform : public ::testing::Test {};
 TYPED_TEST_SUITE(Transform, ft::AllScalars, ft::ScalarNames);
 
-template <class T>
-vec3<T> e(std::size_t i) {
+template <class T> vec3<T> e(std::size_t i) {
   vec3<T> v{T(0), T(0), T(0)};
   v[i] = T(1);
   return v;
@@ -100,7 +98,8 @@ TYPED_TEST(Transform, PointVersusVector) {
   ref::rng r(83);
   for (int n = 0; n < 500; ++n) {
     const vec3<T> t = ft::uniform_vec3<T>(r, -10, 10), p = ft::uniform_vec3<T>(r, -10, 10);
-    const mat4<T> m = orient::translation(t) * orient::to_mat4(r.unit_quat_of<T>()) * orient::scaling(ft::uniform_vec3<T>(r, 0.5, 2));
+    const mat4<T> m =
+        orient::translation(t) * orient::to_mat4(r.unit_quat_of<T>()) * orient::scaling(ft::uniform_vec3<T>(r, 0.5, 2));
     const vec3<T> tp = orient::transform_point(m, p), tv = orient::transform_vector(m, p);
     // A point picks up the translation, a direction does not.
     EXPECT_LE(ft::dist(tp - tv, t), ft::n_eps<T>(64));

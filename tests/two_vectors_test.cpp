@@ -11,8 +11,7 @@ namespace {
 using orient::quat;
 using orient::vec3;
 
-template <class T>
-class TwoVectors : public ::testing::Test {};
+template <class T> class TwoVectors : public ::testing::Test {};
 TYPED_TEST_SUITE(TwoVectors, ft::AllScalars, ft::ScalarNames);
 
 /// The exact shortest-arc rotation from a / |a| to b / |b| (Melax's normalize(|a||b| + a.b, a x b),
@@ -28,8 +27,7 @@ inline ref::real exact_angle(const ref::vec3& a, const ref::vec3& b) {
 }
 
 /// b: the unit vector at angle `angle` from the unit a, in a random plane, exact then rounded to T.
-template <class T>
-vec3<T> at_angle_from(ref::rng& r, const vec3<T>& a, double angle) {
+template <class T> vec3<T> at_angle_from(ref::rng& r, const vec3<T>& a, double angle) {
   const ref::vec3 ea = ref::normalize(ref::from(a));
   const ref::vec3 axis = ref::normalize(ref::cross(ea, r.unit_vec3()));
   return ref::to<T>(ref::rotate(ref::from_axis_angle(axis, ref::real(angle)), ea));

@@ -7,8 +7,7 @@ namespace {
 using orient::vec3;
 using orient::vec4;
 
-template <class T>
-class Vector : public ::testing::Test {};
+template <class T> class Vector : public ::testing::Test {};
 TYPED_TEST_SUITE(Vector, ft::AllScalars, ft::ScalarNames);
 
 TYPED_TEST(Vector, Vec3IsAggregateWithIndexing) {

@@ -13,9 +13,12 @@ namespace gimbal_demo {
 const char* mode_name(demo_mode m) noexcept { return m == demo_mode::gimbal ? "gimbal" : "interpolate"; }
 
 bool parse_mode(const std::string& s, demo_mode& m) {
-  if (s == "gimbal") m = demo_mode::gimbal;
-  else if (s == "interpolate") m = demo_mode::interpolate;
-  else return false;
+  if (s == "gimbal")
+    m = demo_mode::gimbal;
+  else if (s == "interpolate")
+    m = demo_mode::interpolate;
+  else
+    return false;
   return true;
 }
 
@@ -180,7 +183,8 @@ bool load_script(const std::string& path, std::vector<command>& out, std::string
     } else if (c.verb == "angles") {
       if (n != 1 || !parse_angles(c.args[0], a)) return fail("angles A0,A1,A2 (degrees)");
     } else if (c.verb == "angle") {
-      if (n != 2 || !parse_int(c.args[0], 0, 2, count) || !parse_number(c.args[1], num)) return fail("angle I DEGREES (I = 0, 1, 2)");
+      if (n != 2 || !parse_int(c.args[0], 0, 2, count) || !parse_number(c.args[1], num))
+        return fail("angle I DEGREES (I = 0, 1, 2)");
     } else if (c.verb == "mode") {
       if (n != 1 || !parse_mode(c.args[0], m)) return fail("mode gimbal|interpolate");
     } else if (c.verb == "time") {

@@ -13,14 +13,14 @@ const char* mode_name(demo_mode m) noexcept;
 bool parse_mode(const std::string& s, demo_mode& m);
 
 struct options {
-  convention conv;                  // default ZYX (yaw, pitch, roll about moving axes)
+  convention conv;  // default ZYX (yaw, pitch, roll about moving axes)
   angles_deg angles{30, 20, 10};
   demo_mode mode = demo_mode::gimbal;
   int width = 1280, height = 720;
-  int frames = -1;                  // -1: run until closed
-  std::string screenshot;           // written from the last frame
+  int frames = -1;         // -1: run until closed
+  std::string screenshot;  // written from the last frame
   std::string script;
-  bool timing = false;              // print frame times to stderr at exit
+  bool timing = false;  // print frame times to stderr at exit
 };
 
 /// One --script command. Commands (one per line, '#' starts a comment):

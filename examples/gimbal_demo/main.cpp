@@ -44,10 +44,10 @@ struct app {
 
   // interpolation
   std::vector<gd::angles_deg> keys{{-40, 10, -20}, {100, 55, 60}, {170, -35, 150}};
-  double anim_t = 0;    // in key units, 0 .. keys-1
+  double anim_t = 0;  // in key units, 0 .. keys-1
   int anim_dir = 1;
   bool playing = true;
-  double speed = 0.4;   // key intervals per second
+  double speed = 0.4;  // key intervals per second
   bool show_method[gd::method_count] = {true, true, true};
   bool interp_rings = false;  // interpolation mode: also show the gimbal driven by the Euler lerp
 
@@ -88,21 +88,50 @@ void set_lock(app& s, int which) { s.angles[1] = gd::lock_angle_deg(s.conv, whic
 bool apply_key(app& s, int key, int mods) {
   const double step = (mods & GLFW_MOD_SHIFT) ? 1.0 : 5.0;
   switch (key) {
-    case GLFW_KEY_Q: step_angle(s, 0, step); break;
-    case GLFW_KEY_A: step_angle(s, 0, -step); break;
-    case GLFW_KEY_W: step_angle(s, 1, step); break;
-    case GLFW_KEY_S: step_angle(s, 1, -step); break;
-    case GLFW_KEY_E: step_angle(s, 2, step); break;
-    case GLFW_KEY_D: step_angle(s, 2, -step); break;
-    case GLFW_KEY_O: cycle_order(s, (mods & GLFW_MOD_SHIFT) ? -1 : 1); break;
-    case GLFW_KEY_F: s.conv.intrinsic = !s.conv.intrinsic; break;
-    case GLFW_KEY_L: set_lock(s, (mods & GLFW_MOD_SHIFT) ? 1 : 0); break;
-    case GLFW_KEY_R: s.angles = {0, 0, 0}; break;
-    case GLFW_KEY_M: s.mode = s.mode == gd::demo_mode::gimbal ? gd::demo_mode::interpolate : gd::demo_mode::gimbal; break;
-    case GLFW_KEY_SPACE: s.playing = !s.playing; break;
-    case GLFW_KEY_C: s.cam = gd::camera{}; break;
-    case GLFW_KEY_ESCAPE: s.quit = true; break;
-    default: return false;
+    case GLFW_KEY_Q:
+      step_angle(s, 0, step);
+      break;
+    case GLFW_KEY_A:
+      step_angle(s, 0, -step);
+      break;
+    case GLFW_KEY_W:
+      step_angle(s, 1, step);
+      break;
+    case GLFW_KEY_S:
+      step_angle(s, 1, -step);
+      break;
+    case GLFW_KEY_E:
+      step_angle(s, 2, step);
+      break;
+    case GLFW_KEY_D:
+      step_angle(s, 2, -step);
+      break;
+    case GLFW_KEY_O:
+      cycle_order(s, (mods & GLFW_MOD_SHIFT) ? -1 : 1);
+      break;
+    case GLFW_KEY_F:
+      s.conv.intrinsic = !s.conv.intrinsic;
+      break;
+    case GLFW_KEY_L:
+      set_lock(s, (mods & GLFW_MOD_SHIFT) ? 1 : 0);
+      break;
+    case GLFW_KEY_R:
+      s.angles = {0, 0, 0};
+      break;
+    case GLFW_KEY_M:
+      s.mode = s.mode == gd::demo_mode::gimbal ? gd::demo_mode::interpolate : gd::demo_mode::gimbal;
+      break;
+    case GLFW_KEY_SPACE:
+      s.playing = !s.playing;
+      break;
+    case GLFW_KEY_C:
+      s.cam = gd::camera{};
+      break;
+    case GLFW_KEY_ESCAPE:
+      s.quit = true;
+      break;
+    default:
+      return false;
   }
   return true;
 }
@@ -114,10 +143,14 @@ bool key_from_name(const std::string& name, int& key, int& mods) {
     mods = GLFW_MOD_SHIFT;
     n = n.substr(6);
   }
-  if (n.size() == 1 && n[0] >= 'a' && n[0] <= 'z') key = GLFW_KEY_A + (n[0] - 'a');
-  else if (n == "escape") key = GLFW_KEY_ESCAPE;
-  else if (n == "space") key = GLFW_KEY_SPACE;
-  else return false;
+  if (n.size() == 1 && n[0] >= 'a' && n[0] <= 'z')
+    key = GLFW_KEY_A + (n[0] - 'a');
+  else if (n == "escape")
+    key = GLFW_KEY_ESCAPE;
+  else if (n == "space")
+    key = GLFW_KEY_SPACE;
+  else
+    return false;
   return true;
 }
 
@@ -173,7 +206,8 @@ void interpolation_panel(app& s, float width) {
   }
   float t = static_cast<float>(s.anim_t);
   ImGui::SetNextItemWidth(width * 0.55f);
-  if (ImGui::SliderFloat("time (keys)", &t, 0.0f, static_cast<float>(s.keys.size() - 1), "%.2f")) s.anim_t = static_cast<double>(t);
+  if (ImGui::SliderFloat("time (keys)", &t, 0.0f, static_cast<float>(s.keys.size() - 1), "%.2f"))
+    s.anim_t = static_cast<double>(t);
   ImGui::Checkbox("gimbal rings (Euler lerp)", &s.interp_rings);
   ImGui::Checkbox("play", &s.playing);
   ImGui::SameLine();
@@ -198,8 +232,9 @@ void interpolation_panel(app& s, float width) {
     if (ImGui::Button("remove last key")) s.keys.pop_back();
   }
   if (s.anim_t > static_cast<double>(s.keys.size() - 1)) s.anim_t = static_cast<double>(s.keys.size() - 1);
-  ImGui::TextWrapped("Nose paths: the Euler-angle lerp (orange) wanders off the great circles that slerp (cyan) "
-                     "follows at constant speed; orient's bezier_spline (magenta) passes smoothly through all keys.");
+  ImGui::TextWrapped(
+      "Nose paths: the Euler-angle lerp (orange) wanders off the great circles that slerp (cyan) "
+      "follows at constant speed; orient's bezier_spline (magenta) passes smoothly through all keys.");
 }
 
 void panel(app& s, float width, float height, double frame_ms) {
@@ -261,14 +296,14 @@ void panel(app& s, float width, float height, double frame_ms) {
   if (s.lock.locked) {
     const int outer = s.chain.axis[0], inner = s.chain.axis[2];
     ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.15f, 1.0f), "GIMBAL LOCK  (a1 = %g)", s.angles[1]);
-    ImGui::TextWrapped("The %s ring (%c) and the %s ring (%c) are coplanar (highlighted): the inner axis %c now "
-                       "lies on the outer axis %c, so a%d and a%d turn the object about the same line. "
-                       "Lost: rotation about the dashed yellow axis. to_euler folds the motion into a0 and "
-                       "returns a%d = 0.",
-                       ring_word(s.lock.coplanar_rings[0]), axis_letter(s.chain.axis[static_cast<std::size_t>(s.lock.coplanar_rings[0])]),
-                       ring_word(s.lock.coplanar_rings[1]), axis_letter(s.chain.axis[static_cast<std::size_t>(s.lock.coplanar_rings[1])]),
-                       axis_letter(inner), axis_letter(outer), s.chain.angle_index[0], s.chain.angle_index[2],
-                       s.lock.lost_angle);
+    ImGui::TextWrapped(
+        "The %s ring (%c) and the %s ring (%c) are coplanar (highlighted): the inner axis %c now "
+        "lies on the outer axis %c, so a%d and a%d turn the object about the same line. "
+        "Lost: rotation about the dashed yellow axis. to_euler folds the motion into a0 and "
+        "returns a%d = 0.",
+        ring_word(s.lock.coplanar_rings[0]), axis_letter(s.chain.axis[static_cast<std::size_t>(s.lock.coplanar_rings[0])]),
+        ring_word(s.lock.coplanar_rings[1]), axis_letter(s.chain.axis[static_cast<std::size_t>(s.lock.coplanar_rings[1])]),
+        axis_letter(inner), axis_letter(outer), s.chain.angle_index[0], s.chain.angle_index[2], s.lock.lost_angle);
   } else {
     ImGui::TextDisabled("no gimbal lock (lock at a1 = %g or %g)", gd::lock_angle_deg(s.conv, 0), gd::lock_angle_deg(s.conv, 1));
   }
@@ -277,7 +312,8 @@ void panel(app& s, float width, float height, double frame_ms) {
   ImGui::Separator();
   ImGui::Text("q = %+.4f %+.4fi %+.4fj %+.4fk", s.q.w, s.q.x, s.q.y, s.q.z);
   const gd::mat3 m = gd::to_mat3(s.q);
-  for (std::size_t r = 0; r < 3; ++r) ImGui::Text("%s [ %+.4f  %+.4f  %+.4f ]", r == 1 ? "R =" : "   ", m(r, 0), m(r, 1), m(r, 2));
+  for (std::size_t r = 0; r < 3; ++r)
+    ImGui::Text("%s [ %+.4f  %+.4f  %+.4f ]", r == 1 ? "R =" : "   ", m(r, 0), m(r, 1), m(r, 2));
   if (s.ex.available) {
     ImGui::Text("to_euler       a0       a1       a2");
     ImGui::Text("canonical %8.3f %8.3f %8.3f", s.ex.canonical[0], s.ex.canonical[1], s.ex.canonical[2]);
@@ -289,7 +325,8 @@ void panel(app& s, float width, float height, double frame_ms) {
     ImGui::Text("  distance from lock %.3g deg", s.ex.lock_distance_deg);
     ImGui::Text("  determined: a0 %c a2 = %.3f", s.ex.coupling > 0 ? '+' : '-', s.ex.coupled_deg);
     if (s.ex.gimbal_lock)
-      ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.15f, 1.0f), "  lost: a0 %c a2 (returned a%d = 0)", s.ex.coupling > 0 ? '-' : '+', s.ex.lost_angle);
+      ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.15f, 1.0f), "  lost: a0 %c a2 (returned a%d = 0)", s.ex.coupling > 0 ? '-' : '+',
+                         s.ex.lost_angle);
   } else {
     ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.4f, 1.0f), "to_euler: n/a");
   }
@@ -297,10 +334,11 @@ void panel(app& s, float width, float height, double frame_ms) {
 
   ImGui::Separator();
   if (ImGui::CollapsingHeader("keyboard shortcuts")) {
-    ImGui::TextWrapped("Q/A  W/S  E/D: a0, a1, a2 +/- 5 deg (with Shift: 1 deg)\n"
-                       "L / Shift+L: middle angle to its lock value\nR: zero angles   O / Shift+O: next / previous "
-                       "sequence   F: intrinsic <-> extrinsic\nM: gimbal <-> interpolate   Space: play/pause   "
-                       "C: reset camera   Esc: quit\nMouse: drag to orbit, wheel to zoom");
+    ImGui::TextWrapped(
+        "Q/A  W/S  E/D: a0, a1, a2 +/- 5 deg (with Shift: 1 deg)\n"
+        "L / Shift+L: middle angle to its lock value\nR: zero angles   O / Shift+O: next / previous "
+        "sequence   F: intrinsic <-> extrinsic\nM: gimbal <-> interpolate   Space: play/pause   "
+        "C: reset camera   Esc: quit\nMouse: drag to orbit, wheel to zoom");
   }
   ImGui::TextDisabled("frame %.1f ms", frame_ms);
   ImGui::End();
@@ -320,8 +358,12 @@ gd::scene_input build_scene(app& s, int fb_w, int fb_h, int scene_x) {
       in.ring_highlight[static_cast<std::size_t>(s.lock.coplanar_rings[0])] = true;
       in.ring_highlight[static_cast<std::size_t>(s.lock.coplanar_rings[1])] = true;
       // The lost direction: perpendicular to both remaining rotation axes (outer and middle).
-      const gd::vec3 outer = gd::rotate(s.chain.frame[0], gd::vec3{s.chain.axis[0] == 0 ? 1.0 : 0.0, s.chain.axis[0] == 1 ? 1.0 : 0.0, s.chain.axis[0] == 2 ? 1.0 : 0.0});
-      const gd::vec3 middle = gd::rotate(s.chain.frame[1], gd::vec3{s.chain.axis[1] == 0 ? 1.0 : 0.0, s.chain.axis[1] == 1 ? 1.0 : 0.0, s.chain.axis[1] == 2 ? 1.0 : 0.0});
+      const gd::vec3 outer = gd::rotate(
+          s.chain.frame[0],
+          gd::vec3{s.chain.axis[0] == 0 ? 1.0 : 0.0, s.chain.axis[0] == 1 ? 1.0 : 0.0, s.chain.axis[0] == 2 ? 1.0 : 0.0});
+      const gd::vec3 middle = gd::rotate(
+          s.chain.frame[1],
+          gd::vec3{s.chain.axis[1] == 0 ? 1.0 : 0.0, s.chain.axis[1] == 1 ? 1.0 : 0.0, s.chain.axis[1] == 2 ? 1.0 : 0.0});
       in.lost_axis = orient::cross(outer, middle);
       in.show_lost_axis = true;
     }
@@ -349,11 +391,11 @@ gd::scene_input build_scene(app& s, int fb_w, int fb_h, int scene_x) {
     gd::path_draw p;
     p.color = method_color[k];
     const int samples = 60 * static_cast<int>(s.keys.size() - 1);
-    for (int j = 0; j <= samples; ++j)
-      p.points.push_back(gd::rotate(interp.at(mk, last * j / samples), nose));
+    for (int j = 0; j <= samples; ++j) p.points.push_back(gd::rotate(interp.at(mk, last * j / samples), nose));
     in.paths.push_back(p);
     const gd::quat q = interp.at(mk, t);
-    gd::object_draw o{q, gd::rgb{0.3f + 0.6f * method_color[k][0], 0.3f + 0.6f * method_color[k][1], 0.3f + 0.6f * method_color[k][2]}, false};
+    gd::object_draw o{
+        q, gd::rgb{0.3f + 0.6f * method_color[k][0], 0.3f + 0.6f * method_color[k][1], 0.3f + 0.6f * method_color[k][2]}, false};
     o.scale = 0.6;
     o.needle = nose_radius;
     o.needle_color = method_color[k];
@@ -370,11 +412,14 @@ void labels(const gd::renderer& r, const app& s, const gd::scene_input& in, floa
     float x = 0, y = 0;
     if (r.project(p, x, y)) dl->AddText(ImVec2(x / scale_x + 9, y / scale_y - 8 + dy), col, text);
   };
-  auto col = [](const gd::rgb& c) { return IM_COL32(static_cast<int>(c[0] * 255), static_cast<int>(c[1] * 255), static_cast<int>(c[2] * 255), 255); };
+  auto col = [](const gd::rgb& c) {
+    return IM_COL32(static_cast<int>(c[0] * 255), static_cast<int>(c[1] * 255), static_cast<int>(c[2] * 255), 255);
+  };
   if (s.mode == gd::demo_mode::gimbal) {
     const char* body[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a)
-      put(gd::rotate(s.q, gd::vec3{a == 0 ? 1.33 : 0.0, a == 1 ? 1.33 : 0.0, a == 2 ? 1.33 : 0.0}), col(gd::axis_color(a)), body[a]);
+      put(gd::rotate(s.q, gd::vec3{a == 0 ? 1.33 : 0.0, a == 1 ? 1.33 : 0.0, a == 2 ? 1.33 : 0.0}), col(gd::axis_color(a)),
+          body[a]);
     for (std::size_t ring = 0; ring < 3; ++ring) {
       const int ax = s.chain.axis[ring];
       const gd::vec3 a = gd::rotate(s.chain.frame[ring], gd::vec3{ax == 0 ? 1.0 : 0.0, ax == 1 ? 1.0 : 0.0, ax == 2 ? 1.0 : 0.0});
@@ -391,7 +436,8 @@ void labels(const gd::renderer& r, const app& s, const gd::scene_input& in, floa
     // Name the moving nose points; stacked (by method) so that nearby points stay readable.
     for (const auto& d : in.dots)
       for (int k = 0; k < gd::method_count; ++k)
-        if (d.second == method_color[k]) put(d.first, col(d.second), gd::method_name(static_cast<gd::method>(k)), 15.0f * static_cast<float>(k - 1));
+        if (d.second == method_color[k])
+          put(d.first, col(d.second), gd::method_name(static_cast<gd::method>(k)), 15.0f * static_cast<float>(k - 1));
   }
 }
 
@@ -402,7 +448,8 @@ bool write_screenshot(const std::string& path, int w, int h, std::string& error)
   glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, pixels.data());
   const std::size_t row = static_cast<std::size_t>(w) * 3;
   for (std::size_t y = 0; y < static_cast<std::size_t>(h) / 2; ++y)
-    std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * row), pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+    std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * row),
+                     pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
                      pixels.begin() + static_cast<std::ptrdiff_t>((static_cast<std::size_t>(h) - 1 - y) * row));
   if (!stbi_write_png(path.c_str(), w, h, 3, pixels.data(), w * 3)) {
     error = "cannot write screenshot '" + path + "'";
@@ -418,8 +465,10 @@ int main(int argc, char** argv) {
   std::string error;
   for (int i = 1; i < argc; ++i)
     if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
-      std::printf("%s\nKeys: Q/A W/S E/D angles +-5 (Shift: 1), L lock, R zero, O order, F frame, M mode, Space play, "
-                  "C camera, Esc quit. See docs/demo.md.\n", gd::usage());
+      std::printf(
+          "%s\nKeys: Q/A W/S E/D angles +-5 (Shift: 1), L lock, R zero, O order, F frame, M mode, Space play, "
+          "C camera, Esc quit. See docs/demo.md.\n",
+          gd::usage());
       return 0;
     }
   if (!gd::parse_options(argc, argv, s.opt, error)) {
@@ -475,9 +524,9 @@ int main(int argc, char** argv) {
   }
 
   int rc = 0;
-  std::size_t pc = 0;        // next script command
-  int wait_frames = 0;       // script "frames N"
-  std::string shot_path;     // script "shot FILE" pending for this frame
+  std::size_t pc = 0;     // next script command
+  int wait_frames = 0;    // script "frames N"
+  std::string shot_path;  // script "shot FILE" pending for this frame
   long frame_index = 0;
   std::vector<double> frame_ms;
   double last_ms = 0;
@@ -492,17 +541,35 @@ int main(int argc, char** argv) {
     while (wait_frames == 0 && shot_path.empty() && pc < script.size() && !s.quit) {
       const gd::command& c = script[pc++];
       const auto& a = c.args;
-      if (c.verb == "order") gd::parse_convention(a[0], s.conv, error);
-      else if (c.verb == "angles") { gd::parse_angles(a[0], s.angles); round_angles(s.angles); }
-      else if (c.verb == "angle") { double v = 0; gd::parse_number(a[1], v); s.angles[static_cast<std::size_t>(a[0][0] - '0')] = v; round_angles(s.angles); }
-      else if (c.verb == "mode") gd::parse_mode(a[0], s.mode);
-      else if (c.verb == "time") { gd::parse_number(a[0], s.anim_t); s.playing = false; }
-      else if (c.verb == "play") s.playing = true;
-      else if (c.verb == "pause") s.playing = false;
-      else if (c.verb == "camera") { gd::parse_number(a[0], s.cam.yaw_deg); gd::parse_number(a[1], s.cam.pitch_deg); gd::parse_number(a[2], s.cam.distance); }
-      else if (c.verb == "frames") wait_frames = std::stoi(a[0]);
-      else if (c.verb == "shot") shot_path = a[0];
-      else if (c.verb == "quit") s.quit = true;
+      if (c.verb == "order")
+        gd::parse_convention(a[0], s.conv, error);
+      else if (c.verb == "angles") {
+        gd::parse_angles(a[0], s.angles);
+        round_angles(s.angles);
+      } else if (c.verb == "angle") {
+        double v = 0;
+        gd::parse_number(a[1], v);
+        s.angles[static_cast<std::size_t>(a[0][0] - '0')] = v;
+        round_angles(s.angles);
+      } else if (c.verb == "mode")
+        gd::parse_mode(a[0], s.mode);
+      else if (c.verb == "time") {
+        gd::parse_number(a[0], s.anim_t);
+        s.playing = false;
+      } else if (c.verb == "play")
+        s.playing = true;
+      else if (c.verb == "pause")
+        s.playing = false;
+      else if (c.verb == "camera") {
+        gd::parse_number(a[0], s.cam.yaw_deg);
+        gd::parse_number(a[1], s.cam.pitch_deg);
+        gd::parse_number(a[2], s.cam.distance);
+      } else if (c.verb == "frames")
+        wait_frames = std::stoi(a[0]);
+      else if (c.verb == "shot")
+        shot_path = a[0];
+      else if (c.verb == "quit")
+        s.quit = true;
       else if (c.verb == "key") {
         int key = 0, mods = 0;
         if (!key_from_name(a[0], key, mods) || !apply_key(s, key, mods)) {
@@ -521,8 +588,14 @@ int main(int argc, char** argv) {
     if (s.mode == gd::demo_mode::interpolate && s.playing && s.keys.size() > 1) {
       const double end = static_cast<double>(s.keys.size() - 1);
       s.anim_t += s.anim_dir * s.speed * dt;
-      if (s.anim_t >= end) { s.anim_t = end; s.anim_dir = -1; }
-      if (s.anim_t <= 0) { s.anim_t = 0; s.anim_dir = 1; }
+      if (s.anim_t >= end) {
+        s.anim_t = end;
+        s.anim_dir = -1;
+      }
+      if (s.anim_t <= 0) {
+        s.anim_t = 0;
+        s.anim_dir = 1;
+      }
     }
 
     int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
@@ -541,7 +614,8 @@ int main(int argc, char** argv) {
         s.cam.yaw_deg -= 0.35 * static_cast<double>(io.MouseDelta.x);
         s.cam.pitch_deg = std::min(89.0, std::max(-89.0, s.cam.pitch_deg + 0.35 * static_cast<double>(io.MouseDelta.y)));
       }
-      if (io.MouseWheel != 0.0f) s.cam.distance = std::min(30.0, std::max(3.0, s.cam.distance * std::pow(0.9, static_cast<double>(io.MouseWheel))));
+      if (io.MouseWheel != 0.0f)
+        s.cam.distance = std::min(30.0, std::max(3.0, s.cam.distance * std::pow(0.9, static_cast<double>(io.MouseWheel))));
     }
     panel(s, panel_w, static_cast<float>(win_h), last_ms);
 
@@ -573,8 +647,8 @@ int main(int argc, char** argv) {
 
   update_derived(s);  // the state of the final angles, whatever the last frame's panel saw
   std::printf("state order=%s angles=%s,%s,%s gimbal_lock=%d mode=%s\n", gd::name_of(s.conv).c_str(),
-              gd::format_angle(s.angles[0]).c_str(), gd::format_angle(s.angles[1]).c_str(),
-              gd::format_angle(s.angles[2]).c_str(), s.lock.locked ? 1 : 0, gd::mode_name(s.mode));
+              gd::format_angle(s.angles[0]).c_str(), gd::format_angle(s.angles[1]).c_str(), gd::format_angle(s.angles[2]).c_str(),
+              s.lock.locked ? 1 : 0, gd::mode_name(s.mode));
   std::fflush(stdout);
   if (s.opt.timing && !frame_ms.empty()) {
     // The first frames pay for shader compilation and font upload: report them apart.

@@ -8,9 +8,7 @@
 namespace gimbal_demo {
 
 namespace {
-vec3 unit_axis(int a) noexcept {
-  return {a == 0 ? real(1) : real(0), a == 1 ? real(1) : real(0), a == 2 ? real(1) : real(0)};
-}
+vec3 unit_axis(int a) noexcept { return {a == 0 ? real(1) : real(0), a == 1 ? real(1) : real(0), a == 2 ? real(1) : real(0)}; }
 }  // namespace
 
 real deg(real r) noexcept { return orient::rad_to_deg(r); }
@@ -28,8 +26,18 @@ orient::euler_order to_order(const convention& c) noexcept {
 }
 
 const std::array<std::array<int, 3>, 12>& sequences() noexcept {
-  static const std::array<std::array<int, 3>, 12> s{{{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0},
-                                                     {0, 1, 0}, {0, 2, 0}, {1, 0, 1}, {1, 2, 1}, {2, 0, 2}, {2, 1, 2}}};
+  static const std::array<std::array<int, 3>, 12> s{{{0, 1, 2},
+                                                     {0, 2, 1},
+                                                     {1, 0, 2},
+                                                     {1, 2, 0},
+                                                     {2, 0, 1},
+                                                     {2, 1, 0},
+                                                     {0, 1, 0},
+                                                     {0, 2, 0},
+                                                     {1, 0, 1},
+                                                     {1, 2, 1},
+                                                     {2, 0, 2},
+                                                     {2, 1, 2}}};
   return s;
 }
 
@@ -117,9 +125,12 @@ lock_state lock_of(const angles_deg& a, const convention& c) {
 // ---- interpolation ------------------------------------------------------------------------------
 const char* method_name(method m) noexcept {
   switch (m) {
-    case method::euler_lerp: return "Euler-angle lerp";
-    case method::slerp: return "slerp";
-    case method::spline: return "orient spline";
+    case method::euler_lerp:
+      return "Euler-angle lerp";
+    case method::slerp:
+      return "slerp";
+    case method::spline:
+      return "orient spline";
   }
   return "?";
 }
@@ -149,8 +160,10 @@ quat interpolator::at(method m, real t) const {
       for (std::size_t k = 0; k < 3; ++k) a[k] = (1 - u) * keys_.keys[i][k] + u * keys_.keys[i + 1][k];
       return from_angles(a, keys_.conv);
     }
-    case method::slerp: return orient::slerp(quats_[i], quats_[i + 1], u);
-    case method::spline: return spline_.evaluate(t);
+    case method::slerp:
+      return orient::slerp(quats_[i], quats_[i + 1], u);
+    case method::spline:
+      return spline_.evaluate(t);
   }
   return quat::identity();
 }

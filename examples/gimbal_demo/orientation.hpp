@@ -67,25 +67,25 @@ constexpr real lock_tolerance_rad = 1e-9;
 
 /// What to_euler says about a quaternion, as the panel shows it.
 struct extraction {
-  bool available = false;          // false when this build's orient has no to_euler
-  angles_deg canonical{};          // to_euler(q, order), degrees, canonical ranges
-  angles_deg continuous{};         // to_euler(q, order, previous), degrees
-  bool gimbal_lock = false;        // as reported by orient (to_euler_ex)
-  int lost_angle = -1;             // the angle to_euler sets to 0 at lock (scipy's rule), -1 if none
-  real lock_distance_deg = 0;      // |a1 - nearest lock value|
-  int coupling = 1;                // near lock only a0 + coupling * a2 is determined
-  real coupled_deg = 0;            // that combination
+  bool available = false;                  // false when this build's orient has no to_euler
+  angles_deg canonical{};                  // to_euler(q, order), degrees, canonical ranges
+  angles_deg continuous{};                 // to_euler(q, order, previous), degrees
+  bool gimbal_lock = false;                // as reported by orient (to_euler_ex)
+  int lost_angle = -1;                     // the angle to_euler sets to 0 at lock (scipy's rule), -1 if none
+  real lock_distance_deg = 0;              // |a1 - nearest lock value|
+  int coupling = 1;                        // near lock only a0 + coupling * a2 is determined
+  real coupled_deg = 0;                    // that combination
   bool lock_at_default_tolerance = false;  // to_euler_ex with orient's default tolerance (1 eps)
-  std::string note;                // a gap note when this build has no to_euler
+  std::string note;                        // a gap note when this build has no to_euler
 };
 extraction extract(const quat& q, const convention& c, const angles_deg& previous_deg);
 
 /// The gimbal-lock state the demo reports (panel, highlight and the `state` line).
 struct lock_state {
   bool locked = false;
-  int lost_angle = -1;      // the angle whose freedom is lost
+  int lost_angle = -1;                        // the angle whose freedom is lost
   std::array<int, 2> coplanar_rings{-1, -1};  // ring indices (0 outer .. 2 inner) that lie in one plane
-  std::string source;       // "to_euler" or "middle angle" (which criterion decided)
+  std::string source;                         // "to_euler" or "middle angle" (which criterion decided)
 };
 lock_state lock_of(const angles_deg& a, const convention& c);
 

@@ -96,9 +96,12 @@ mat4 move(const vec3& v) { return orient::translation(v); }
 
 rgb axis_color(int axis) noexcept {
   switch (axis) {
-    case 0: return {0.92f, 0.20f, 0.18f};
-    case 1: return {0.20f, 0.80f, 0.24f};
-    default: return {0.22f, 0.42f, 0.98f};
+    case 0:
+      return {0.92f, 0.20f, 0.18f};
+    case 1:
+      return {0.20f, 0.80f, 0.24f};
+    default:
+      return {0.22f, 0.42f, 0.98f};
   }
 }
 
@@ -131,7 +134,6 @@ void renderer::release(mesh& m) {
   if (m.vao) glDeleteVertexArrays(1, &m.vao);
   m = mesh{};
 }
-
 
 bool renderer::init(std::string& error) {
   const unsigned vs = compile(GL_VERTEX_SHADER, vertex_shader, error);
@@ -253,7 +255,8 @@ void renderer::draw_tube(const std::vector<vec3>& pts, real radius, const rgb& c
     vec3 t = b - a;
     const real len = orient::norm(t);
     t = len > 0 ? t / len : vec3{1, 0, 0};
-    vec3 n = i == 0 ? orient::cross(t, std::fabs(t.x) < 0.9 ? vec3{1, 0, 0} : vec3{0, 1, 0}) : n_prev - orient::dot(n_prev, t) * t;
+    vec3 n =
+        i == 0 ? orient::cross(t, std::fabs(t.x) < 0.9 ? vec3{1, 0, 0} : vec3{0, 1, 0}) : n_prev - orient::dot(n_prev, t) * t;
     const real nl = orient::norm(n);
     n = nl > 1e-12 ? n / nl : orient::normalize(orient::cross(t, vec3{0, 0, 1}));
     normal[i] = n;
@@ -349,12 +352,14 @@ void renderer::draw(const scene_input& in) {
 
   for (const object_draw& o : in.objects) {
     const mat4 r = to_mat4(o.orientation) * scale(o.scale, o.scale, o.scale);
-    if (o.needle > 0) draw_tube({rotate(o.orientation, vec3{0.9 * o.scale, 0, 0}), rotate(o.orientation, vec3{o.needle, 0, 0})}, 0.012, o.needle_color);
+    if (o.needle > 0)
+      draw_tube({rotate(o.orientation, vec3{0.9 * o.scale, 0, 0}), rotate(o.orientation, vec3{o.needle, 0, 0})}, 0.012,
+                o.needle_color);
     const rgb& b = o.body;
-    draw_mesh(sphere_, to_float(r * scale(0.95, 0.15, 0.15)), b, true);                              // fuselage (nose +x)
+    draw_mesh(sphere_, to_float(r * scale(0.95, 0.15, 0.15)), b, true);  // fuselage (nose +x)
     draw_mesh(sphere_, to_float(r * move(0.18, 0.08, 0) * scale(0.22, 0.08, 0.09)), rgb{0.35f, 0.55f, 0.75f}, true);  // canopy
-    draw_mesh(box_, to_float(r * move(0.05, 0, 0) * scale(0.2, 0.018, 0.95)), dim(b, 0.9f), true);   // wings along z
-    draw_mesh(box_, to_float(r * move(-0.78, 0, 0) * scale(0.11, 0.014, 0.34)), dim(b, 0.9f), true);  // tail plane
+    draw_mesh(box_, to_float(r * move(0.05, 0, 0) * scale(0.2, 0.018, 0.95)), dim(b, 0.9f), true);       // wings along z
+    draw_mesh(box_, to_float(r * move(-0.78, 0, 0) * scale(0.11, 0.014, 0.34)), dim(b, 0.9f), true);     // tail plane
     draw_mesh(box_, to_float(r * move(-0.78, 0.17, 0) * scale(0.12, 0.17, 0.014)), dim(b, 0.8f), true);  // fin (+y up)
     if (o.triad)
       for (int a = 0; a < 3; ++a) {
@@ -364,7 +369,8 @@ void renderer::draw(const scene_input& in) {
       }
   }
   for (const path_draw& p : in.paths) draw_tube(p.points, 0.018, p.color);
-  for (const vec3& m : in.markers) draw_mesh(sphere_, to_float(move(m) * scale(0.06, 0.06, 0.06)), rgb{0.95f, 0.95f, 0.95f}, true);
+  for (const vec3& m : in.markers)
+    draw_mesh(sphere_, to_float(move(m) * scale(0.06, 0.06, 0.06)), rgb{0.95f, 0.95f, 0.95f}, true);
   for (const auto& d : in.dots) draw_mesh(sphere_, to_float(move(d.first) * scale(0.05, 0.05, 0.05)), d.second, true);
 
   glBindVertexArray(0);
@@ -374,7 +380,8 @@ void renderer::draw(const scene_input& in) {
 }
 
 bool renderer::project(const vec3& p, float& x, float& y) const {
-  const orient::vec4<float> c = view_proj_ * orient::vec4<float>{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z), 1.0f};
+  const orient::vec4<float> c =
+      view_proj_ * orient::vec4<float>{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z), 1.0f};
   if (c.w <= 0.0f) return false;
   const float nx = c.x / c.w, ny = c.y / c.w;
   x = static_cast<float>(vp_x_) + (nx * 0.5f + 0.5f) * static_cast<float>(vp_w_);

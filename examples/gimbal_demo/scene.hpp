@@ -24,7 +24,7 @@ struct object_draw {
   rgb body;
   bool triad = false;  // draw the body axes (x, y, z) through the object
   real scale = 1.0;
-  real needle = 0;     // > 0: a thin line along the nose (+x) out to this distance
+  real needle = 0;  // > 0: a thin line along the nose (+x) out to this distance
   rgb needle_color{1, 1, 1};
 };
 
@@ -42,10 +42,10 @@ struct scene_input {
   gimbal_chain chain;
   std::array<bool, 3> ring_highlight{};  // rings drawn with a yellow outline (the coplanar pair)
   bool show_lost_axis = false;
-  vec3 lost_axis{1, 0, 0};               // world direction drawn as a dashed yellow axis at lock
+  vec3 lost_axis{1, 0, 0};  // world direction drawn as a dashed yellow axis at lock
   std::vector<object_draw> objects;
   std::vector<path_draw> paths;
-  std::vector<vec3> markers;             // small white spheres (interpolation keys)
+  std::vector<vec3> markers;               // small white spheres (interpolation keys)
   std::vector<std::pair<vec3, rgb>> dots;  // small coloured spheres (current nose positions)
 };
 

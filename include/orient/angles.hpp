@@ -25,15 +25,13 @@ inline constexpr long double deg_per_rad = 180.0L / 3.14159265358979323846264338
 
 /// degrees * pi / 180, rounded once to T (see detail::rad_per_deg). constexpr, exact-ish: <= 0.5 ulp
 /// plus a possible double rounding (<= 1 ulp in all).
-template <class T>
-constexpr T deg_to_rad(T degrees) noexcept {
+template <class T> constexpr T deg_to_rad(T degrees) noexcept {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   return static_cast<T>(static_cast<long double>(degrees) * detail::rad_per_deg);
 }
 
 /// radians * 180 / pi, rounded once to T. constexpr, <= 1 ulp.
-template <class T>
-constexpr T rad_to_deg(T radians) noexcept {
+template <class T> constexpr T rad_to_deg(T radians) noexcept {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   return static_cast<T>(static_cast<long double>(radians) * detail::deg_per_rad);
 }
@@ -42,8 +40,7 @@ constexpr T rad_to_deg(T radians) noexcept {
 /// high and a low part (Cody & Waite) and the high product fused (fma), so the reduction adds no
 /// more than about one ulp of the result for |x| up to many thousand turns. wrap_angle(x) == x
 /// exactly when |x| <= pi (the T-rounded pi).
-template <class T>
-inline T wrap_angle(T x) noexcept {
+template <class T> inline T wrap_angle(T x) noexcept {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   constexpr long double two_pi_ld = 6.283185307179586476925286766559005768L;
   // 2 pi = hi + lo to about twice T's precision. For 53- and 64-bit significands both parts are

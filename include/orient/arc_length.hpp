@@ -37,8 +37,7 @@
 
 namespace orient {
 
-template <class Curve>
-class arc_length_parametrization {
+template <class Curve> class arc_length_parametrization {
  public:
   using T = typename Curve::value_type;
 
@@ -52,7 +51,8 @@ class arc_length_parametrization {
     for (std::size_t i = 0; i + 1 < times.size(); ++i) {
       for (std::size_t j = 1; j <= pieces; ++j) {
         const T a = t_.back();
-        const T b = j == pieces ? times[i + 1] : times[i] + (times[i + 1] - times[i]) * static_cast<T>(j) / static_cast<T>(pieces);
+        const T b =
+            j == pieces ? times[i + 1] : times[i] + (times[i + 1] - times[i]) * static_cast<T>(j) / static_cast<T>(pieces);
         add_piece(i, a, b, integrate(i, a, b), 0);
       }
     }
@@ -87,7 +87,10 @@ class arc_length_parametrization {
     for (int it_count = 0; it_count < 60; ++it_count) {
       const T f = s_[p] + integrate(seg, t_[p], t) - s;
       if (std::abs(f) <= tol) break;
-      if (f > T(0)) hi = t; else lo = t;
+      if (f > T(0))
+        hi = t;
+      else
+        lo = t;
       const T sigma = norm(curve_->body_angular_velocity_in(seg, t));
       T next = sigma > T(0) ? t - f / sigma : lo - T(1);
       if (!(next > lo && next < hi)) next = (lo + hi) / T(2);  // bisection fallback

@@ -94,21 +94,21 @@
 
 /// The loop annotation: no loop-carried dependences through memory (see "Aliasing" above).
 #if defined(__clang__)
-#  define ORIENT_BATCH_LOOP _Pragma("clang loop vectorize(assume_safety)")
+#define ORIENT_BATCH_LOOP _Pragma("clang loop vectorize(assume_safety)")
 #elif defined(__GNUC__)
-#  define ORIENT_BATCH_LOOP _Pragma("GCC ivdep")
+#define ORIENT_BATCH_LOOP _Pragma("GCC ivdep")
 #else
-#  define ORIENT_BATCH_LOOP
+#define ORIENT_BATCH_LOOP
 #endif
 
 #if defined(__GNUC__) || defined(__clang__)
-#  define ORIENT_BATCH_INLINE inline __attribute__((always_inline))
+#define ORIENT_BATCH_INLINE inline __attribute__((always_inline))
 /// On the element lambdas: clang 14 otherwise keeps the larger ones (slerp, to_quat) out of line,
 /// and a loop with a call does not vectorise.
-#  define ORIENT_BATCH_LAMBDA __attribute__((always_inline))
+#define ORIENT_BATCH_LAMBDA __attribute__((always_inline))
 #else
-#  define ORIENT_BATCH_INLINE inline
-#  define ORIENT_BATCH_LAMBDA
+#define ORIENT_BATCH_INLINE inline
+#define ORIENT_BATCH_LAMBDA
 #endif
 
 namespace orient {
@@ -117,8 +117,7 @@ namespace batch {
 // ---- views ---------------------------------------------------------------------------------------
 
 /// A contiguous array of E (E = T, quat<T>, vec3<T>, mat3<T>, euler<T>, or const of those).
-template <class E>
-struct span {
+template <class E> struct span {
   E* data;
   std::size_t size;
   constexpr E& operator[](std::size_t i) const noexcept { return data[i]; }
@@ -126,8 +125,7 @@ struct span {
 };
 
 /// Quaternions as four arrays w[i] + x[i] i + y[i] j + z[i] k.
-template <class T>
-struct quat_view {
+template <class T> struct quat_view {
   T* w;
   T* x;
   T* y;
@@ -137,8 +135,7 @@ struct quat_view {
 };
 
 /// Vectors as three arrays.
-template <class T>
-struct vec3_view {
+template <class T> struct vec3_view {
   T* x;
   T* y;
   T* z;
@@ -147,8 +144,7 @@ struct vec3_view {
 };
 
 /// Euler triples as three arrays (angle i about axis i of the convention's sequence).
-template <class T>
-struct euler_view {
+template <class T> struct euler_view {
   T* a0;
   T* a1;
   T* a2;
@@ -158,8 +154,7 @@ struct euler_view {
 
 /// 3x3 matrices as nine arrays, m[col * 3 + row][i] = element (row, col) of matrix i (mat3's
 /// column-major order).
-template <class T>
-struct mat3_view {
+template <class T> struct mat3_view {
   T* m[9];
   std::size_t size;
   constexpr operator mat3_view<const T>() const noexcept {
@@ -176,9 +171,12 @@ enum class view_error {
 
 constexpr const char* to_string(view_error e) noexcept {
   switch (e) {
-    case view_error::ok: return "ok";
-    case view_error::size_mismatch: return "views of different sizes";
-    case view_error::overlap: return "output overlaps an input or another output";
+    case view_error::ok:
+      return "ok";
+    case view_error::size_mismatch:
+      return "views of different sizes";
+    case view_error::overlap:
+      return "output overlaps an input or another output";
   }
   return "unknown view error";
 }
@@ -187,50 +185,56 @@ namespace detail {
 
 // ---- access to the views: load / store one element ------------------------------------------------
 
-template <class V>
-struct access;
+template <class V> struct access;
 
-template <class T>
-struct access<quat_view<T>> {
+template <class T> struct access<quat_view<T>> {
   using S = std::remove_const_t<T>;
   using value = quat<S>;
   static constexpr std::size_t arrays = 4;
-  ORIENT_BATCH_INLINE static value load(const quat_view<T>& v, std::size_t i) noexcept { return {v.w[i], v.x[i], v.y[i], v.z[i]}; }
-  ORIENT_BATCH_INLINE static void store(const quat_view<T>& v, std::size_t i, const value& q) noexcept {
-    v.w[i] = q.w; v.x[i] = q.x; v.y[i] = q.y; v.z[i] = q.z;
+  ORIENT_BATCH_INLINE static value load(const quat_view<T>& v, std::size_t i) noexcept {
+    return {v.w[i], v.x[i], v.y[i], v.z[i]};
   }
-  static const void* array(const quat_view<T>& v, std::size_t k) noexcept { return k == 0 ? v.w : k == 1 ? v.x : k == 2 ? v.y : v.z; }
+  ORIENT_BATCH_INLINE static void store(const quat_view<T>& v, std::size_t i, const value& q) noexcept {
+    v.w[i] = q.w;
+    v.x[i] = q.x;
+    v.y[i] = q.y;
+    v.z[i] = q.z;
+  }
+  static const void* array(const quat_view<T>& v, std::size_t k) noexcept {
+    return k == 0 ? v.w : k == 1 ? v.x : k == 2 ? v.y : v.z;
+  }
   static constexpr std::size_t element_bytes = sizeof(S);
 };
 
-template <class T>
-struct access<vec3_view<T>> {
+template <class T> struct access<vec3_view<T>> {
   using S = std::remove_const_t<T>;
   using value = vec3<S>;
   static constexpr std::size_t arrays = 3;
   ORIENT_BATCH_INLINE static value load(const vec3_view<T>& v, std::size_t i) noexcept { return {v.x[i], v.y[i], v.z[i]}; }
   ORIENT_BATCH_INLINE static void store(const vec3_view<T>& v, std::size_t i, const value& a) noexcept {
-    v.x[i] = a.x; v.y[i] = a.y; v.z[i] = a.z;
+    v.x[i] = a.x;
+    v.y[i] = a.y;
+    v.z[i] = a.z;
   }
   static const void* array(const vec3_view<T>& v, std::size_t k) noexcept { return k == 0 ? v.x : k == 1 ? v.y : v.z; }
   static constexpr std::size_t element_bytes = sizeof(S);
 };
 
-template <class T>
-struct access<euler_view<T>> {
+template <class T> struct access<euler_view<T>> {
   using S = std::remove_const_t<T>;
   using value = euler<S>;
   static constexpr std::size_t arrays = 3;
   ORIENT_BATCH_INLINE static value load(const euler_view<T>& v, std::size_t i) noexcept { return {v.a0[i], v.a1[i], v.a2[i]}; }
   ORIENT_BATCH_INLINE static void store(const euler_view<T>& v, std::size_t i, const value& e) noexcept {
-    v.a0[i] = e.a0; v.a1[i] = e.a1; v.a2[i] = e.a2;
+    v.a0[i] = e.a0;
+    v.a1[i] = e.a1;
+    v.a2[i] = e.a2;
   }
   static const void* array(const euler_view<T>& v, std::size_t k) noexcept { return k == 0 ? v.a0 : k == 1 ? v.a1 : v.a2; }
   static constexpr std::size_t element_bytes = sizeof(S);
 };
 
-template <class T>
-struct access<mat3_view<T>> {
+template <class T> struct access<mat3_view<T>> {
   using S = std::remove_const_t<T>;
   using value = mat3<S>;
   static constexpr std::size_t arrays = 9;
@@ -246,35 +250,43 @@ struct access<mat3_view<T>> {
 
 /// Arrays of structs: components are copied one by one (GCC vectorises that with interleaving
 /// permutes; a whole-struct copy is a memcpy it treats less well).
-template <class S>
-ORIENT_BATCH_INLINE quat<S> copy_of(const quat<S>& q) noexcept { return {q.w, q.x, q.y, q.z}; }
-template <class S>
-ORIENT_BATCH_INLINE vec3<S> copy_of(const vec3<S>& v) noexcept { return {v.x, v.y, v.z}; }
-template <class S>
-ORIENT_BATCH_INLINE euler<S> copy_of(const euler<S>& e) noexcept { return {e.a0, e.a1, e.a2}; }
-template <class S>
-ORIENT_BATCH_INLINE mat3<S> copy_of(const mat3<S>& m) noexcept {
+template <class S> ORIENT_BATCH_INLINE quat<S> copy_of(const quat<S>& q) noexcept { return {q.w, q.x, q.y, q.z}; }
+template <class S> ORIENT_BATCH_INLINE vec3<S> copy_of(const vec3<S>& v) noexcept { return {v.x, v.y, v.z}; }
+template <class S> ORIENT_BATCH_INLINE euler<S> copy_of(const euler<S>& e) noexcept { return {e.a0, e.a1, e.a2}; }
+template <class S> ORIENT_BATCH_INLINE mat3<S> copy_of(const mat3<S>& m) noexcept {
   return {{m.data_[0], m.data_[1], m.data_[2], m.data_[3], m.data_[4], m.data_[5], m.data_[6], m.data_[7], m.data_[8]}};
 }
-template <class S>
-ORIENT_BATCH_INLINE void assign(quat<S>& d, const quat<S>& q) noexcept { d.w = q.w; d.x = q.x; d.y = q.y; d.z = q.z; }
-template <class S>
-ORIENT_BATCH_INLINE void assign(vec3<S>& d, const vec3<S>& v) noexcept { d.x = v.x; d.y = v.y; d.z = v.z; }
-template <class S>
-ORIENT_BATCH_INLINE void assign(euler<S>& d, const euler<S>& e) noexcept { d.a0 = e.a0; d.a1 = e.a1; d.a2 = e.a2; }
-template <class S>
-ORIENT_BATCH_INLINE void assign(mat3<S>& d, const mat3<S>& m) noexcept {
-  d.data_[0] = m.data_[0]; d.data_[1] = m.data_[1]; d.data_[2] = m.data_[2];
-  d.data_[3] = m.data_[3]; d.data_[4] = m.data_[4]; d.data_[5] = m.data_[5];
-  d.data_[6] = m.data_[6]; d.data_[7] = m.data_[7]; d.data_[8] = m.data_[8];
+template <class S> ORIENT_BATCH_INLINE void assign(quat<S>& d, const quat<S>& q) noexcept {
+  d.w = q.w;
+  d.x = q.x;
+  d.y = q.y;
+  d.z = q.z;
 }
-template <class S>
-ORIENT_BATCH_INLINE S copy_of(const S& s) noexcept { return s; }
-template <class S>
-ORIENT_BATCH_INLINE void assign(S& d, const S& s) noexcept { d = s; }
+template <class S> ORIENT_BATCH_INLINE void assign(vec3<S>& d, const vec3<S>& v) noexcept {
+  d.x = v.x;
+  d.y = v.y;
+  d.z = v.z;
+}
+template <class S> ORIENT_BATCH_INLINE void assign(euler<S>& d, const euler<S>& e) noexcept {
+  d.a0 = e.a0;
+  d.a1 = e.a1;
+  d.a2 = e.a2;
+}
+template <class S> ORIENT_BATCH_INLINE void assign(mat3<S>& d, const mat3<S>& m) noexcept {
+  d.data_[0] = m.data_[0];
+  d.data_[1] = m.data_[1];
+  d.data_[2] = m.data_[2];
+  d.data_[3] = m.data_[3];
+  d.data_[4] = m.data_[4];
+  d.data_[5] = m.data_[5];
+  d.data_[6] = m.data_[6];
+  d.data_[7] = m.data_[7];
+  d.data_[8] = m.data_[8];
+}
+template <class S> ORIENT_BATCH_INLINE S copy_of(const S& s) noexcept { return s; }
+template <class S> ORIENT_BATCH_INLINE void assign(S& d, const S& s) noexcept { d = s; }
 
-template <class E>
-struct access<span<E>> {
+template <class E> struct access<span<E>> {
   using value = std::remove_const_t<E>;
   static constexpr std::size_t arrays = 1;
   ORIENT_BATCH_INLINE static value load(const span<E>& v, std::size_t i) noexcept { return copy_of(v.data[i]); }
@@ -286,18 +298,14 @@ struct access<span<E>> {
   static constexpr std::size_t element_bytes = sizeof(E);
 };
 
-template <class V>
-using value_t = typename access<V>::value;
+template <class V> using value_t = typename access<V>::value;
 
-template <class V, class Expected>
-inline constexpr bool holds_v = std::is_same<value_t<V>, Expected>::value;
+template <class V, class Expected> inline constexpr bool holds_v = std::is_same<value_t<V>, Expected>::value;
 
-template <class V>
-constexpr std::size_t size_of(const V& v) noexcept { return v.size; }
+template <class V> constexpr std::size_t size_of(const V& v) noexcept { return v.size; }
 
 /// The number of elements a call processes: the smallest size (asserted equal in debug builds).
-template <class Out, class... In>
-constexpr std::size_t common_size(const Out& out, const In&... in) noexcept {
+template <class Out, class... In> constexpr std::size_t common_size(const Out& out, const In&... in) noexcept {
   std::size_t n = size_of(out);
   bool sizes_agree = true;
   ((sizes_agree = sizes_agree && size_of(in) == n, n = size_of(in) < n ? size_of(in) : n), ...);
@@ -307,8 +315,7 @@ constexpr std::size_t common_size(const Out& out, const In&... in) noexcept {
 }
 
 /// The loop itself: out[i] = f(in[i]...), every element read before it is written.
-template <class F, class Out, class... In>
-inline void map(F f, const Out& out, const In&... in) noexcept {
+template <class F, class Out, class... In> inline void map(F f, const Out& out, const In&... in) noexcept {
   const std::size_t n = common_size(out, in...);
   ORIENT_BATCH_LOOP
   for (std::size_t i = 0; i < n; ++i) access<Out>::store(out, i, f(access<In>::load(in, i)...));
@@ -330,8 +337,7 @@ struct byte_range {
   std::uintptr_t begin, end;
 };
 
-template <class V>
-void ranges_of(const V& v, std::size_t n, byte_range* r, std::size_t& count) noexcept {
+template <class V> void ranges_of(const V& v, std::size_t n, byte_range* r, std::size_t& count) noexcept {
   for (std::size_t k = 0; k < access<V>::arrays; ++k) {
     const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(access<V>::array(v, k));
     r[count++] = {b, b + n * access<V>::element_bytes};
@@ -347,14 +353,12 @@ template <class T> struct bits_of;
 template <> struct bits_of<float> { using type = std::uint32_t; };
 template <> struct bits_of<double> { using type = std::uint64_t; };
 
-template <class T>
-ORIENT_BATCH_INLINE typename bits_of<T>::type to_bits(T v) noexcept {
+template <class T> ORIENT_BATCH_INLINE typename bits_of<T>::type to_bits(T v) noexcept {
   typename bits_of<T>::type b;
   std::memcpy(&b, &v, sizeof b);
   return b;
 }
-template <class T>
-ORIENT_BATCH_INLINE T from_bits(typename bits_of<T>::type b) noexcept {
+template <class T> ORIENT_BATCH_INLINE T from_bits(typename bits_of<T>::type b) noexcept {
   T v;
   std::memcpy(&v, &b, sizeof v);
   return v;
@@ -363,8 +367,7 @@ ORIENT_BATCH_INLINE T from_bits(typename bits_of<T>::type b) noexcept {
 /// Branch-free select c ? a : b by bit masks (kernels.hpp's pick, for float and double). Plain
 /// ternaries here let GCC thread the conditions into the caller's (atan2 of a square root
 /// became control flow that blocked vectorisation); masks stay data flow.
-template <class T>
-ORIENT_BATCH_INLINE T sel(bool c, T a, T b) noexcept {
+template <class T> ORIENT_BATCH_INLINE T sel(bool c, T a, T b) noexcept {
   using U = typename bits_of<T>::type;
   const U m = static_cast<U>(U(0) - static_cast<U>(c));
   return from_bits<T>(static_cast<U>((to_bits(a) & m) | (to_bits(b) & static_cast<U>(~m))));
@@ -393,8 +396,7 @@ template <> struct rsqrt_constants<double> {
 
 /// 1/sqrt(xs) of the scaled argument xs (x itself, or x 2^(2s) for tiny x), finite for x = 0;
 /// no special cases (see rsqrt/sqrt).
-template <class T>
-ORIENT_BATCH_INLINE T rsqrt_scaled(T x, T& xs, bool& tiny) noexcept {
+template <class T> ORIENT_BATCH_INLINE T rsqrt_scaled(T x, T& xs, bool& tiny) noexcept {
   using C = rsqrt_constants<T>;
   tiny = x < C::tiny;
   xs = sel(tiny, x * C::up, x);
@@ -405,8 +407,7 @@ ORIENT_BATCH_INLINE T rsqrt_scaled(T x, T& xs, bool& tiny) noexcept {
 }
 
 /// std::copysign(m, s) for m >= 0 (or NaN) by bit masks: clang 14 does not vectorise the call.
-template <class T>
-ORIENT_BATCH_INLINE T copy_sign(T m, T s) noexcept {
+template <class T> ORIENT_BATCH_INLINE T copy_sign(T m, T s) noexcept {
   using U = typename bits_of<T>::type;
   constexpr U sign_bit = U(1) << (sizeof(U) * 8 - 1);
   return from_bits<T>(static_cast<U>((to_bits(m) & ~sign_bit) | (to_bits(s) & sign_bit)));
@@ -415,8 +416,7 @@ ORIENT_BATCH_INLINE T copy_sign(T m, T s) noexcept {
 /// 1/sqrt(x): +inf for +-0, 0 for +inf, NaN for x < 0 and NaN (IEEE's 1/sqrt). Branch-free.
 /// Error (rsqrt_constants): the Newton steps converge below T's rounding, so the result carries the
 /// rounding of the last step only: <= 1.5 ulp (tests/batch_test.cpp checks it against 1/std::sqrt).
-template <class T>
-ORIENT_BATCH_INLINE T rsqrt(T x) noexcept {
+template <class T> ORIENT_BATCH_INLINE T rsqrt(T x) noexcept {
   constexpr T inf = std::numeric_limits<T>::infinity();
   T xs;
   bool tiny;
@@ -429,8 +429,7 @@ ORIENT_BATCH_INLINE T rsqrt(T x) noexcept {
 /// sqrt(x) = x / sqrt(x), with one Newton correction s + (x - s^2) y/2 of s = x y, done on the
 /// scaled argument (so that subnormal x keep full precision): <= 1 ulp. sqrt(+-0) = +-0,
 /// sqrt(+inf) = +inf, NaN for x < 0 and NaN. Branch-free.
-template <class T>
-ORIENT_BATCH_INLINE T sqrt(T x) noexcept {
+template <class T> ORIENT_BATCH_INLINE T sqrt(T x) noexcept {
   constexpr T inf = std::numeric_limits<T>::infinity();
   T xs;
   bool tiny;
@@ -443,15 +442,13 @@ ORIENT_BATCH_INLINE T sqrt(T x) noexcept {
 }
 
 /// The working type of the Euler extraction (as the scalar to_euler: float is computed in double).
-template <class T>
-using work_t = orient::detail::euler_work_t<T>;
+template <class T> using work_t = orient::detail::euler_work_t<T>;
 
 // ---- element functions (the scalar formulas, branch-free) -----------------------------------------
 
 /// nlerp / slerp's b' = sign(a . b) b, canonical(b) when a . b == 0 (detail::same_hemisphere),
 /// as one sign factor.
-template <class T>
-ORIENT_BATCH_INLINE quat<T> same_hemisphere_v(const quat<T>& a, const quat<T>& b) noexcept {
+template <class T> ORIENT_BATCH_INLINE quat<T> same_hemisphere_v(const quat<T>& a, const quat<T>& b) noexcept {
   const T d = dot(a, b);
   // Flat selects (a nested ternary chain is control flow GCC does not always if-convert).
   T lead = b.z;
@@ -463,15 +460,11 @@ ORIENT_BATCH_INLINE quat<T> same_hemisphere_v(const quat<T>& a, const quat<T>& b
   return s * b;
 }
 
-template <class T>
-ORIENT_BATCH_INLINE quat<T> normalize_v(const quat<T>& q) noexcept {
-  return q * rsqrt(dot(q, q));
-}
+template <class T> ORIENT_BATCH_INLINE quat<T> normalize_v(const quat<T>& q) noexcept { return q * rsqrt(dot(q, q)); }
 
 /// to_quat(mat3) with the four magnitudes computed together and the largest-component choice as
 /// selects (rotation_matrix.hpp has the derivation).
-template <class T>
-ORIENT_BATCH_INLINE quat<T> to_quat_v(const mat3<T>& m) noexcept {
+template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_v(const mat3<T>& m) noexcept {
   const T r00 = m(0, 0), r11 = m(1, 1), r22 = m(2, 2);
   const T wx = m(2, 1) - m(1, 2), wy = m(0, 2) - m(2, 0), wz = m(1, 0) - m(0, 1);
   const T xy = m(1, 0) + m(0, 1), xz = m(0, 2) + m(2, 0), yz = m(2, 1) + m(1, 2);
@@ -494,16 +487,14 @@ ORIENT_BATCH_INLINE quat<T> to_quat_v(const mat3<T>& m) noexcept {
   return flip * q;
 }
 
-template <class T>
-ORIENT_BATCH_INLINE quat<T> nlerp_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
+template <class T> ORIENT_BATCH_INLINE quat<T> nlerp_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
   const quat<T> bb = same_hemisphere_v(a, b);
   return normalize_v((T(1) - t) * a + t * bb);
 }
 
 /// orient::slerp's formula with kernels::sinc_bounded for sinc((1-t) A) and sinc(t A) (the scalar
 /// takes the checked sinc; they agree for |t A| <= sincos_domain) and sinc(A) from the norms.
-template <class T>
-ORIENT_BATCH_INLINE quat<T> slerp_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
+template <class T> ORIENT_BATCH_INLINE quat<T> slerp_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
   const quat<T> bb = same_hemisphere_v(a, b);
   const quat<T> d = a - bb, s = a + bb;
   const T nd = sqrt(dot(d, d)), ns = sqrt(dot(s, s));
@@ -523,8 +514,7 @@ ORIENT_BATCH_INLINE quat<T> slerp_v(const quat<T>& a, const quat<T>& b, T t) noe
 }
 
 /// from_euler for the convention euler_orders[I] (axes known at compile time).
-template <std::size_t I, class T>
-ORIENT_BATCH_INLINE quat<T> from_euler_v(const euler<T>& e) noexcept {
+template <std::size_t I, class T> ORIENT_BATCH_INLINE quat<T> from_euler_v(const euler<T>& e) noexcept {
   constexpr euler_order order = euler_orders[I];
   constexpr bool in = order.is_intrinsic();
   constexpr std::size_t first = order.axis(in ? 2 : 0), mid = order.axis(1), last = order.axis(in ? 0 : 2);
@@ -539,18 +529,18 @@ ORIENT_BATCH_INLINE quat<T> from_euler_v(const euler<T>& e) noexcept {
 /// atan2 in the Euler working precision: for float input (W = double) the float-accuracy kernel
 /// evaluated in double (its 2^-35 relative error is far below float's rounding), for double the
 /// double kernel.
-template <class T>
-ORIENT_BATCH_INLINE work_t<T> euler_atan2(work_t<T> y, work_t<T> x) noexcept {
-  if constexpr (std::is_same<T, float>::value) return kernels::detail::atan2_d<true>(y, x);
-  else return kernels::atan2(y, x);
+template <class T> ORIENT_BATCH_INLINE work_t<T> euler_atan2(work_t<T> y, work_t<T> x) noexcept {
+  if constexpr (std::is_same<T, float>::value)
+    return kernels::detail::atan2_d<true>(y, x);
+  else
+    return kernels::atan2(y, x);
 }
 
 /// to_euler (detail::decompose_in with the default lock tolerance, full = false) for the
 /// convention euler_orders[I], every choice a select. The scalar's lock branch takes one atan2 of
 /// (2AB, (A-B)(A+B)) or (2CD, (C-D)(C+D)); here its arguments are selected into the atan2 that
 /// computes the outer angle otherwise, so an element costs three atan2 whether locked or not.
-template <std::size_t I, class T>
-ORIENT_BATCH_INLINE euler<T> to_euler_v(const quat<T>& qt) noexcept {
+template <std::size_t I, class T> ORIENT_BATCH_INLINE euler<T> to_euler_v(const quat<T>& qt) noexcept {
   using W = work_t<T>;
   constexpr euler_order order = euler_orders[I];
   constexpr bool in = order.is_intrinsic();
@@ -563,9 +553,15 @@ ORIENT_BATCH_INLINE euler<T> to_euler_v(const quat<T>& qt) noexcept {
   const W v[3] = {static_cast<W>(qt.x), static_cast<W>(qt.y), static_cast<W>(qt.z)};
   W A, B, C, D;
   if constexpr (!tait_bryan) {
-    A = qw; B = v[i]; C = v[j]; D = eps * v[l];
+    A = qw;
+    B = v[i];
+    C = v[j];
+    D = eps * v[l];
   } else {
-    A = qw - v[j]; B = v[i] + eps * v[l]; C = v[j] + qw; D = eps * v[l] - v[i];
+    A = qw - v[j];
+    B = v[i] + eps * v[l];
+    C = v[j] + qw;
+    D = eps * v[l] - v[i];
   }
   const W rab = sqrt(A * A + B * B), rcd = sqrt(C * C + D * D);
   const bool valid = rab + rcd > W(0);
@@ -599,20 +595,20 @@ ORIENT_BATCH_INLINE euler<T> to_euler_v(const quat<T>& qt) noexcept {
 
 /// Calls f(std::integral_constant<std::size_t, order.index()>) once: the convention becomes a
 /// template argument, so the loop inside f has no per-element dispatch. false for an invalid order.
-template <class F, std::size_t... I>
-inline bool with_order(const euler_order& order, F&& f, std::index_sequence<I...>) noexcept {
+template <class F, std::size_t... I> inline bool with_order(const euler_order& order, F&& f, std::index_sequence<I...>) noexcept {
   const std::size_t idx = order.index();
   return ((idx == I ? (f(std::integral_constant<std::size_t, I>{}), true) : false) || ...);
 }
 
-template <class Out>
-inline void fill_nan(const Out& out) noexcept {
+template <class Out> inline void fill_nan(const Out& out) noexcept {
   using V = value_t<Out>;
   using S = typename V::value_type;
   constexpr S nan = std::numeric_limits<S>::quiet_NaN();
   V value{};
-  if constexpr (std::is_same<V, quat<S>>::value) value = {nan, nan, nan, nan};
-  else value = {nan, nan, nan};
+  if constexpr (std::is_same<V, quat<S>>::value)
+    value = {nan, nan, nan, nan};
+  else
+    value = {nan, nan, nan};
   for (std::size_t i = 0; i < out.size; ++i) access<Out>::store(out, i, value);
 }
 
@@ -624,8 +620,7 @@ inline void fill_nan(const Out& out) noexcept {
 /// when an output array overlaps an input array without being exactly it (same start, same size),
 /// or overlaps another output array. Pass the output view(s) first, as in the call.
 /// Example: if (batch::validate(out, a, b) == batch::view_error::ok) batch::multiply(a, b, out);
-template <class Out, class... In>
-inline view_error validate(const Out& out, const In&... in) noexcept {
+template <class Out, class... In> inline view_error validate(const Out& out, const In&... in) noexcept {
   const std::size_t n = out.size;
   if (!((in.size == n) && ...)) return view_error::size_mismatch;
   detail::byte_range outs[9], ins[9 * (sizeof...(In) + 1)];
@@ -645,8 +640,7 @@ inline view_error validate(const Out& out, const In&... in) noexcept {
 // ---- operations -----------------------------------------------------------------------------------
 
 /// out[i] = a[i] * b[i], the Hamilton product (quaternion.hpp): 16 multiplications, 12 additions.
-template <class A, class B, class Out>
-inline void multiply(const A& a, const B& b, const Out& out) noexcept {
+template <class A, class B, class Out> inline void multiply(const A& a, const B& b, const Out& out) noexcept {
   using Q = detail::value_t<Out>;
   static_assert(detail::holds_v<A, Q> && detail::holds_v<B, Q>, "multiply: quaternion views of one scalar type");
   detail::map([](const Q& p, const Q& q) ORIENT_BATCH_LAMBDA { return p * q; }, out, a, b);
@@ -654,11 +648,11 @@ inline void multiply(const A& a, const B& b, const Out& out) noexcept {
 
 /// out[i] = rotate(q, v[i]) for one quaternion q (non-zero, not necessarily unit): q's rotation
 /// matrix R = to_mat3(q) is formed once and applied as R v (9 multiplications, 6 additions).
-template <class S, class V, class Out>
-inline void rotate(const quat<S>& q, const V& v, const Out& out) noexcept {
+template <class S, class V, class Out> inline void rotate(const quat<S>& q, const V& v, const Out& out) noexcept {
   static_assert(detail::holds_v<V, vec3<S>> && detail::holds_v<Out, vec3<S>>, "rotate: vector views of q's scalar type");
   const mat3<S> m = to_mat3(q);
-  const S m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2), m20 = m(2, 0), m21 = m(2, 1), m22 = m(2, 2);
+  const S m00 = m(0, 0), m01 = m(0, 1), m02 = m(0, 2), m10 = m(1, 0), m11 = m(1, 1), m12 = m(1, 2), m20 = m(2, 0), m21 = m(2, 1),
+          m22 = m(2, 2);
   detail::map(
       [=](const vec3<S>& a) ORIENT_BATCH_LAMBDA {
         return vec3<S>{m00 * a.x + m01 * a.y + m02 * a.z, m10 * a.x + m11 * a.y + m12 * a.z, m20 * a.x + m21 * a.y + m22 * a.z};
@@ -669,8 +663,7 @@ inline void rotate(const quat<S>& q, const V& v, const Out& out) noexcept {
 /// out[i] = rotate(q[i], v[i]), orient::rotate's formula (t = s (u x v), v' = v + w t + u x t,
 /// s = 2/|q|^2): one division and 36 multiply/add per element.
 /// (Overload resolution picks the one-quaternion rotate above for a quat<S>: it is more specialised.)
-template <class Q, class V, class Out>
-inline void rotate(const Q& q, const V& v, const Out& out) noexcept {
+template <class Q, class V, class Out> inline void rotate(const Q& q, const V& v, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<V, vec3<S>> && detail::holds_v<Out, vec3<S>>,
                 "rotate: a quaternion view and vector views of one scalar type");
@@ -679,8 +672,7 @@ inline void rotate(const Q& q, const V& v, const Out& out) noexcept {
 
 /// out[i] = to_mat3(q[i]) (rotation_matrix.hpp: homogeneous diagonal, 1/|q|^2 applied once), to a
 /// mat3_view (nine arrays) or a span<mat3<T>>.
-template <class Q, class Out>
-inline void to_mat3(const Q& q, const Out& out) noexcept {
+template <class Q, class Out> inline void to_mat3(const Q& q, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, mat3<S>>, "to_mat3: quaternion view in, matrix view out");
   detail::map([](const quat<S>& p) ORIENT_BATCH_LAMBDA { return orient::to_mat3(p); }, out, q);
@@ -690,8 +682,7 @@ inline void to_mat3(const Q& q, const Out& out) noexcept {
 /// magnitudes, signs from the largest component, w >= 0), with the choice of the largest
 /// component made by selects and orient's branch-free sqrt. Same domain as the scalar (use the
 /// scalar checked_to_quat for untrusted matrices).
-template <class M, class Out>
-inline void to_quat(const M& m, const Out& out) noexcept {
+template <class M, class Out> inline void to_quat(const M& m, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<M, mat3<S>> && detail::holds_v<Out, quat<S>>, "to_quat: matrix view in, quaternion view out");
   detail::map([](const mat3<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_quat_v(a); }, out, m);
@@ -699,44 +690,45 @@ inline void to_quat(const M& m, const Out& out) noexcept {
 
 /// out[i] = q[i] / |q[i]| by a Newton reciprocal square root (detail::rsqrt, <= 1.5 ulp); a zero
 /// quaternion gives NaN (0 * inf), as the scalar normalize.
-template <class Q, class Out>
-inline void normalize(const Q& q, const Out& out) noexcept {
+template <class Q, class Out> inline void normalize(const Q& q, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, quat<S>>, "normalize: quaternion views");
   detail::map([](const quat<S>& p) ORIENT_BATCH_LAMBDA { return detail::normalize_v(p); }, out, q);
 }
 
 /// out[i] = nlerp(a[i], b[i], t[i]) (shortest arc, slerp.hpp), t a span<const T>.
-template <class A, class B, class Tv, class Out>
-inline void nlerp(const A& a, const B& b, const Tv& t, const Out& out) noexcept {
+template <class A, class B, class Tv, class Out> inline void nlerp(const A& a, const B& b, const Tv& t, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
-  static_assert(detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
-                "nlerp: quaternion views and a span of parameters of one scalar type");
+  static_assert(
+      detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
+      "nlerp: quaternion views and a span of parameters of one scalar type");
   detail::map([](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::nlerp_v(p, q, u); }, out, a, b, t);
 }
 
 /// out[i] = slerp(a[i], b[i], t[i]) (shortest arc; A = 2 atan2(|a - b'|, |a + b'|), sinc
 /// coefficients; slerp.hpp). kernels::atan2 and sinc_bounded, so |t| <= 2^18 (float) / 2^12
 /// (double) keeps t A inside the kernels' domain.
-template <class A, class B, class Tv, class Out>
-inline void slerp(const A& a, const B& b, const Tv& t, const Out& out) noexcept {
+template <class A, class B, class Tv, class Out> inline void slerp(const A& a, const B& b, const Tv& t, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
-  static_assert(detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
-                "slerp: quaternion views and a span of parameters of one scalar type");
+  static_assert(
+      detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
+      "slerp: quaternion views and a span of parameters of one scalar type");
   detail::map([](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::slerp_v(p, q, u); }, out, a, b, t);
 }
 
 /// out[i] = from_euler(e[i], order) (euler.hpp: product of the three elementary half-angle
 /// quaternions), sin/cos by kernels::sincos_bounded: |angles| <= 2^21 (float) / 2^15 (double).
 /// The convention is dispatched once (24 loop instantiations); an invalid order fills out with NaN.
-template <class E, class Out>
-inline void from_euler(const E& e, const euler_order& order, const Out& out) noexcept {
+template <class E, class Out> inline void from_euler(const E& e, const euler_order& order, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<E, euler<S>> && detail::holds_v<Out, quat<S>>, "from_euler: Euler view in, quaternion view out");
-  const bool done = detail::with_order(order, [&](auto index) {
-    constexpr std::size_t I = decltype(index)::value;
-    detail::map_outlined([](const euler<S>& a) ORIENT_BATCH_LAMBDA { return detail::from_euler_v<I>(a); }, out, e);
-  }, std::make_index_sequence<24>{});
+  const bool done = detail::with_order(
+      order,
+      [&](auto index) {
+        constexpr std::size_t I = decltype(index)::value;
+        detail::map_outlined([](const euler<S>& a) ORIENT_BATCH_LAMBDA { return detail::from_euler_v<I>(a); }, out, e);
+      },
+      std::make_index_sequence<24>{});
   if (!done) detail::fill_nan(out);
 }
 
@@ -744,14 +736,16 @@ inline void from_euler(const E& e, const euler_order& order, const Out& out) noe
 /// angles, canonical ranges, gimbal lock at the default tolerance with a2 = 0), float computed in
 /// double as the scalar does, atan2 by orient's kernel. Convention dispatched once; an invalid
 /// order fills out with NaN.
-template <class Q, class Out>
-inline void to_euler(const Q& q, const euler_order& order, const Out& out) noexcept {
+template <class Q, class Out> inline void to_euler(const Q& q, const euler_order& order, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, euler<S>>, "to_euler: quaternion view in, Euler view out");
-  const bool done = detail::with_order(order, [&](auto index) {
-    constexpr std::size_t I = decltype(index)::value;
-    detail::map_outlined([](const quat<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_euler_v<I>(a); }, out, q);
-  }, std::make_index_sequence<24>{});
+  const bool done = detail::with_order(
+      order,
+      [&](auto index) {
+        constexpr std::size_t I = decltype(index)::value;
+        detail::map_outlined([](const quat<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_euler_v<I>(a); }, out, q);
+      },
+      std::make_index_sequence<24>{});
   if (!done) detail::fill_nan(out);
 }
 

@@ -35,15 +35,13 @@ namespace orient {
 
 /// Shoemake's Double(p, q) = 2 (p . q) q - p: the reflection of p through q on the great circle through
 /// both, i.e. slerp_as_given(p, q, 2). Unit for unit p, q (|.|^2 = 1 exactly in real arithmetic).
-template <class T>
-constexpr quat<T> reflect_through(const quat<T>& p, const quat<T>& q) noexcept {
+template <class T> constexpr quat<T> reflect_through(const quat<T>& p, const quat<T>& q) noexcept {
   return (T(2) * dot(p, q)) * q - p;
 }
 
 /// Shoemake's Bisect(p, q): the point halfway along the shortest arc, normalize(p + q') with q' the
 /// shortest-arc sign of q (= slerp(p, q, 1/2)). Never 0/0 for unit inputs: |p + q'| >= sqrt 2.
-template <class T>
-inline quat<T> bisect(const quat<T>& p, const quat<T>& q) noexcept {
+template <class T> inline quat<T> bisect(const quat<T>& p, const quat<T>& q) noexcept {
   return normalize(p + detail::same_hemisphere(p, q));
 }
 
@@ -62,8 +60,7 @@ inline quat<T> bezier_point(const quat<T>& p0, const quat<T>& p1, const quat<T>&
 }
 
 /// A cubic Bézier segment on the quaternion sphere (control polygon p0, p1, p2, p3), parameter u in [0, 1].
-template <class T>
-struct bezier_segment {
+template <class T> struct bezier_segment {
   quat<T> p0, p1, p2, p3;
 
   /// bezier_point(p0, p1, p2, p3, u).
@@ -98,14 +95,11 @@ struct bezier_segment {
 /// pitfall). For keys at times with gaps d_prev, d_next before and after q, the scales are
 /// (2/3) d_next / (d_prev + d_next) and (2/3) d_prev / (d_prev + d_next), which keeps the angular
 /// velocity continuous at q and reproduces a constant-speed geodesic exactly.
-template <class T>
-struct shoemake_controls {
-  quat<T> in, out;
-};
+template <class T> struct shoemake_controls { quat<T> in, out; };
 
 template <class T>
 inline shoemake_controls<T> shoemake_control_points(const quat<T>& prev, const quat<T>& q, const quat<T>& next,
-                                                     T scale_in = T(1) / T(3), T scale_out = T(1) / T(3)) noexcept {
+                                                    T scale_in = T(1) / T(3), T scale_out = T(1) / T(3)) noexcept {
   const quat<T> qq = q;
   const quat<T> abar = bisect(reflect_through(detail::same_hemisphere(qq, prev), qq), detail::same_hemisphere(qq, next));
   return {slerp(qq, abar, -scale_in), slerp(qq, abar, scale_out)};
@@ -124,8 +118,7 @@ inline shoemake_controls<T> shoemake_control_points(const quat<T>& prev, const q
 /// value at the end). Invalid input (fewer than two keys, sizes differ, times not finite and strictly
 /// increasing) gives valid() == false and NaN results.
 /// Measured (tests/curves_test.cpp): keys exact; unit to 2 eps; great circles reproduced at constant speed.
-template <class T>
-class bezier_spline {
+template <class T> class bezier_spline {
  public:
   using value_type = T;
   bezier_spline() = default;

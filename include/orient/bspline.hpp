@@ -53,8 +53,7 @@
 
 namespace orient {
 
-template <class T>
-class cumulative_bspline {
+template <class T> class cumulative_bspline {
  public:
   using value_type = T;
   /// Value, body angular velocity and body angular acceleration at one time.
@@ -241,8 +240,10 @@ class cumulative_bspline {
     const std::size_t i = detail::find_segment(breaks_, tc);
     state s = state_in(i, tc);
     if (!keys_.empty() && converged_) {
-      if (tc == breaks_[i]) s.q = keys_[i];
-      else if (tc == breaks_[i + 1]) s.q = keys_[i + 1];
+      if (tc == breaks_[i])
+        s.q = keys_[i];
+      else if (tc == breaks_[i + 1])
+        s.q = keys_[i + 1];
     }
     return s;
   }
@@ -335,7 +336,8 @@ class cumulative_bspline {
     for (std::size_t p = 1; p <= 3; ++p)
       for (std::size_t i = k - p; i <= k; ++i) {
         const std::size_t x = i + 3 - k;
-        nb[p][x] = ratio(t - u(i), u(i + p) - u(i)) * nb[p - 1][x] + ratio(u(i + p + 1) - t, u(i + p + 1) - u(i + 1)) * nb[p - 1][x + 1];
+        nb[p][x] =
+            ratio(t - u(i), u(i + p) - u(i)) * nb[p - 1][x] + ratio(u(i + p + 1) - t, u(i + p + 1) - u(i + 1)) * nb[p - 1][x + 1];
       }
     T d2q[5] = {};  // first derivative of the quadratic basis
     for (std::size_t i = k - 3; i <= k; ++i) {
@@ -379,9 +381,7 @@ class cumulative_bspline {
     return s;
   }
 
-  static state nan_state() noexcept {
-    return {detail::nan_quat<T>(), detail::nan_vec3<T>(), detail::nan_vec3<T>()};
-  }
+  static state nan_state() noexcept { return {detail::nan_quat<T>(), detail::nan_vec3<T>(), detail::nan_vec3<T>()}; }
 
   std::vector<T> knots_, breaks_;
   std::vector<std::size_t> span_;

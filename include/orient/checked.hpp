@@ -31,24 +31,33 @@ enum class status {
 /// A short English description of s, for error messages.
 constexpr const char* to_string(status s) noexcept {
   switch (s) {
-    case status::ok: return "ok";
-    case status::not_finite: return "not finite (NaN or infinity)";
-    case status::zero_norm: return "zero length";
-    case status::not_unit: return "not unit length";
-    case status::not_orthonormal: return "not orthonormal";
-    case status::reflection: return "reflection (negative determinant)";
-    case status::singular: return "singular matrix";
-    case status::not_affine: return "not affine (last row is not 0 0 0 1)";
-    case status::unknown_name: return "unknown name";
-    case status::bad_times: return "bad key times (fewer than two, or not finite and strictly increasing)";
+    case status::ok:
+      return "ok";
+    case status::not_finite:
+      return "not finite (NaN or infinity)";
+    case status::zero_norm:
+      return "zero length";
+    case status::not_unit:
+      return "not unit length";
+    case status::not_orthonormal:
+      return "not orthonormal";
+    case status::reflection:
+      return "reflection (negative determinant)";
+    case status::singular:
+      return "singular matrix";
+    case status::not_affine:
+      return "not affine (last row is not 0 0 0 1)";
+    case status::unknown_name:
+      return "unknown name";
+    case status::bad_times:
+      return "bad key times (fewer than two, or not finite and strictly increasing)";
   }
   return "unknown status";
 }
 
 /// A value with the status of the check that produced it. `value` is meaningful only when
 /// `error == status::ok` (it is NaN-filled otherwise, so that it cannot pass for a valid result).
-template <class V>
-struct checked {
+template <class V> struct checked {
   V value;
   status error;
 

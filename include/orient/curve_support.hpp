@@ -28,16 +28,14 @@ namespace orient {
 namespace detail {
 
 /// The key times 0, 1, ..., n-1 of a spline whose keys are given without times (uniform spacing).
-template <class T>
-inline std::vector<T> uniform_key_times(std::size_t n) {
+template <class T> inline std::vector<T> uniform_key_times(std::size_t n) {
   std::vector<T> t(n);
   for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<T>(i);
   return t;
 }
 
 /// True when times has at least two entries, all finite and strictly increasing, and keys has as many.
-template <class T>
-inline bool valid_key_times(const std::vector<T>& times, std::size_t key_count) noexcept {
+template <class T> inline bool valid_key_times(const std::vector<T>& times, std::size_t key_count) noexcept {
   if (times.size() < 2 || times.size() != key_count) return false;
   for (std::size_t i = 0; i < times.size(); ++i) {
     if (!std::isfinite(times[i])) return false;
@@ -48,8 +46,7 @@ inline bool valid_key_times(const std::vector<T>& times, std::size_t key_count) 
 
 /// The segment i with times[i] <= t < times[i+1] (i = n-2 for t >= times[n-1], 0 for t < times[0]),
 /// by binary search. times must be increasing with n >= 2 entries.
-template <class T>
-inline std::size_t find_segment(const std::vector<T>& times, T t) noexcept {
+template <class T> inline std::size_t find_segment(const std::vector<T>& times, T t) noexcept {
   const std::size_t n = times.size();
   const auto it = std::upper_bound(times.begin(), times.end(), t);
   std::size_t i = it == times.begin() ? 0 : static_cast<std::size_t>(it - times.begin()) - 1;
@@ -57,24 +54,21 @@ inline std::size_t find_segment(const std::vector<T>& times, T t) noexcept {
 }
 
 /// t clamped to [times.front(), times.back()] (NaN stays NaN).
-template <class T>
-inline T clamp_time(const std::vector<T>& times, T t) noexcept {
+template <class T> inline T clamp_time(const std::vector<T>& times, T t) noexcept {
   return t < times.front() ? times.front() : (t > times.back() ? times.back() : t);
 }
 
 /// keys with each key after the first replaced by -key when its dot with the (aligned) previous key
 /// is negative, so that consecutive keys are on one hemisphere and every curve built from them takes
 /// the short way between them. Negating any input key changes at most the global sign of the result.
-template <class T>
-inline std::vector<quat<T>> align_hemispheres(const std::vector<quat<T>>& keys) {
+template <class T> inline std::vector<quat<T>> align_hemispheres(const std::vector<quat<T>>& keys) {
   std::vector<quat<T>> out(keys);
   for (std::size_t i = 1; i < out.size(); ++i) out[i] = same_hemisphere(out[i - 1], out[i]);
   return out;
 }
 
 /// (theta - sin theta) / theta^3, by its series below 0.25 (the direct form loses ~6 eps/theta^2).
-template <class T>
-inline T jac_k2(T th) noexcept {
+template <class T> inline T jac_k2(T th) noexcept {
   if (th < T(0.25)) {
     const T x = th * th;
     return T(1) / T(6) - x * (T(1) / T(120) - x * (T(1) / T(5040) - x * (T(1) / T(362880) - x / T(39916800))));
@@ -84,8 +78,7 @@ inline T jac_k2(T th) noexcept {
 
 /// (1 - (theta/2) cot(theta/2)) / theta^2, by its series below 0.25. Pole at theta = 2 pi (callers pass
 /// canonical logarithms, theta <= pi).
-template <class T>
-inline T jac_kinv(T th) noexcept {
+template <class T> inline T jac_kinv(T th) noexcept {
   if (th < T(0.25)) {
     const T x = th * th;
     return T(1) / T(12) + x * (T(1) / T(720) + x * (T(1) / T(30240) + x * (T(1) / T(1209600) + x / T(47900160))));
@@ -97,8 +90,7 @@ inline T jac_kinv(T th) noexcept {
 /// J_r(theta) v = v - k1 theta x v + k2 theta x (theta x v), k1 = (1 - cos theta)/theta^2 =
 /// (sinc(theta/2))^2 / 2, k2 = (theta - sin theta)/theta^3: the body angular velocity of Exp(theta(u))
 /// is J_r(theta) dtheta/du.
-template <class T>
-inline vec3<T> right_jacobian_apply(const vec3<T>& theta, const vec3<T>& v) noexcept {
+template <class T> inline vec3<T> right_jacobian_apply(const vec3<T>& theta, const vec3<T>& v) noexcept {
   const T th = norm(theta);
   const T s = sinc(th / T(2));
   const T k1 = s * s / T(2);
@@ -108,24 +100,19 @@ inline vec3<T> right_jacobian_apply(const vec3<T>& theta, const vec3<T>& v) noex
 }
 
 /// J_r(theta)^-1 v = v + (1/2) theta x v + k theta x (theta x v), k = (1 - (theta/2) cot(theta/2))/theta^2.
-template <class T>
-inline vec3<T> right_jacobian_inverse_apply(const vec3<T>& theta, const vec3<T>& v) noexcept {
+template <class T> inline vec3<T> right_jacobian_inverse_apply(const vec3<T>& theta, const vec3<T>& v) noexcept {
   const T th = norm(theta);
   const vec3<T> c = cross(theta, v);
   return v + T(0.5) * c + jac_kinv(th) * cross(theta, c);
 }
 
 /// A point of a curve and its body angular velocity (rad per unit parameter).
-template <class T>
-struct rotation_rate {
+template <class T> struct rotation_rate {
   quat<T> q;
   vec3<T> omega;  // body frame: 2 vec(q* dq/du)
 };
 
-template <class T>
-inline rotation_rate<T> at_rest(const quat<T>& q) noexcept {
-  return {q, {T(0), T(0), T(0)}};
-}
+template <class T> inline rotation_rate<T> at_rest(const quat<T>& q) noexcept { return {q, {T(0), T(0), T(0)}}; }
 
 /// r(u) = slerp(p(u), q(u), w(u)) (shortest arc) and its body angular velocity, given those of p and q
 /// and w' = dw/du. With g = p* q, theta = Log(g) (canonical), r = p Exp(w theta):

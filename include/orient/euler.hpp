@@ -56,8 +56,7 @@ namespace orient {
 
 /// Three Euler angles in radians, in the order of the convention's axis sequence: e[i] (or ai) is
 /// the angle about axis i of the sequence. An aggregate like vec3: euler<double>{yaw, pitch, roll}.
-template <class T>
-struct euler {
+template <class T> struct euler {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   using value_type = T;
   T a0, a1, a2;
@@ -68,13 +67,19 @@ struct euler {
 
 /// Exact component-wise comparison. Different triples can describe the same rotation: compare
 /// from_euler() results with same_rotation() when that is what you mean.
-template <class T> constexpr bool operator==(const euler<T>& a, const euler<T>& b) noexcept { return a.a0 == b.a0 && a.a1 == b.a1 && a.a2 == b.a2; }
+template <class T> constexpr bool operator==(const euler<T>& a, const euler<T>& b) noexcept {
+  return a.a0 == b.a0 && a.a1 == b.a1 && a.a2 == b.a2;
+}
 template <class T> constexpr bool operator!=(const euler<T>& a, const euler<T>& b) noexcept { return !(a == b); }
 
 /// All three angles converted from degrees to radians (angles.hpp).
-template <class T> constexpr euler<T> deg_to_rad(const euler<T>& e) noexcept { return {deg_to_rad(e.a0), deg_to_rad(e.a1), deg_to_rad(e.a2)}; }
+template <class T> constexpr euler<T> deg_to_rad(const euler<T>& e) noexcept {
+  return {deg_to_rad(e.a0), deg_to_rad(e.a1), deg_to_rad(e.a2)};
+}
 /// All three angles converted from radians to degrees.
-template <class T> constexpr euler<T> rad_to_deg(const euler<T>& e) noexcept { return {rad_to_deg(e.a0), rad_to_deg(e.a1), rad_to_deg(e.a2)}; }
+template <class T> constexpr euler<T> rad_to_deg(const euler<T>& e) noexcept {
+  return {rad_to_deg(e.a0), rad_to_deg(e.a1), rad_to_deg(e.a2)};
+}
 
 // ---- conventions ---------------------------------------------------------------------------------
 
@@ -89,7 +94,8 @@ enum class euler_frame : std::uint8_t { extrinsic = 0, intrinsic = 1 };
 class euler_order {
  public:
   constexpr euler_order(std::size_t axis0, std::size_t axis1, std::size_t axis2, euler_frame frame) noexcept
-      : axes_{static_cast<std::uint8_t>(axis0), static_cast<std::uint8_t>(axis1), static_cast<std::uint8_t>(axis2)}, frame_(frame) {}
+      : axes_{static_cast<std::uint8_t>(axis0), static_cast<std::uint8_t>(axis1), static_cast<std::uint8_t>(axis2)},
+        frame_(frame) {}
 
   /// Axis i (0 = x, 1 = y, 2 = z) of the sequence, i in 0..2.
   constexpr std::size_t axis(std::size_t i) const noexcept { return axes_[i]; }
@@ -134,9 +140,9 @@ class euler_order {
 };
 
 namespace detail {
-inline constexpr const char* euler_order_names[25] = {
-    "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz",
-    "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "invalid"};
+inline constexpr const char* euler_order_names[25] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx",    "xzx", "yxy",
+                                                      "yzy", "zxz", "zyz", "XYZ", "XZY", "YXZ", "YZX",    "ZXY", "ZYX",
+                                                      "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "invalid"};
 }  // namespace detail
 
 constexpr const char* euler_order::name() const noexcept { return detail::euler_order_names[index()]; }
@@ -196,9 +202,13 @@ constexpr checked<euler_order> parse_euler_order(std::string_view name) noexcept
   int upper = 0;
   for (std::size_t i = 0; i < 3; ++i) {
     const char c = name[i];
-    if (c >= 'x' && c <= 'z') axes[i] = static_cast<std::size_t>(c - 'x');
-    else if (c >= 'X' && c <= 'Z') { axes[i] = static_cast<std::size_t>(c - 'X'); ++upper; }
-    else return bad;
+    if (c >= 'x' && c <= 'z')
+      axes[i] = static_cast<std::size_t>(c - 'x');
+    else if (c >= 'X' && c <= 'Z') {
+      axes[i] = static_cast<std::size_t>(c - 'X');
+      ++upper;
+    } else
+      return bad;
   }
   if (upper != 0 && upper != 3) return bad;
   const euler_order order{axes[0], axes[1], axes[2], upper == 3 ? euler_frame::intrinsic : euler_frame::extrinsic};
@@ -211,12 +221,14 @@ constexpr checked<euler_order> parse_euler_order(std::string_view name) noexcept
 namespace detail {
 
 /// (c + s e_axis) * p: a quaternion times an elementary one on the left, 2 products per component.
-template <class T>
-constexpr quat<T> axis_times(std::size_t axis, T c, T s, const quat<T>& p) noexcept {
+template <class T> constexpr quat<T> axis_times(std::size_t axis, T c, T s, const quat<T>& p) noexcept {
   switch (axis) {
-    case 0: return {c * p.w - s * p.x, c * p.x + s * p.w, c * p.y - s * p.z, c * p.z + s * p.y};
-    case 1: return {c * p.w - s * p.y, c * p.x + s * p.z, c * p.y + s * p.w, c * p.z - s * p.x};
-    default: return {c * p.w - s * p.z, c * p.x - s * p.y, c * p.y + s * p.x, c * p.z + s * p.w};
+    case 0:
+      return {c * p.w - s * p.x, c * p.x + s * p.w, c * p.y - s * p.z, c * p.z + s * p.y};
+    case 1:
+      return {c * p.w - s * p.y, c * p.x + s * p.z, c * p.y + s * p.w, c * p.z - s * p.x};
+    default:
+      return {c * p.w - s * p.z, c * p.x - s * p.y, c * p.y + s * p.x, c * p.z + s * p.w};
   }
 }
 
@@ -225,8 +237,7 @@ constexpr quat<T> axis_times(std::size_t axis, T c, T s, const quat<T>& p) noexc
 /// ulp of h (kernels.hpp); beyond, ulp(h) >= 1/4 rad and the kernel's result would be arbitrary, so
 /// the angles are refused. long double forwards to std:: (exact everywhere). Both selects are
 /// bit-mask blends (no branch).
-template <class T>
-ORIENT_KERNELS_INLINE kernels::sincos_result<T> half_angle_sincos(T h) noexcept {
+template <class T> ORIENT_KERNELS_INLINE kernels::sincos_result<T> half_angle_sincos(T h) noexcept {
   if constexpr (std::is_same<T, long double>::value) {
     return kernels::sincos(h);
   } else {
@@ -246,8 +257,7 @@ ORIENT_KERNELS_INLINE kernels::sincos_result<T> half_angle_sincos(T h) noexcept 
 }
 
 /// The elementary quaternion cos(h) + sin(h) e_axis.
-template <class T>
-inline quat<T> axis_quat(std::size_t axis, T c, T s) noexcept {
+template <class T> inline quat<T> axis_quat(std::size_t axis, T c, T s) noexcept {
   quat<T> q{c, T(0), T(0), T(0)};
   (axis == 0 ? q.x : (axis == 1 ? q.y : q.z)) = s;
   return q;
@@ -268,15 +278,14 @@ inline quat<T> axis_quat(std::size_t axis, T c, T s) noexcept {
 /// conventions, |a| < 4.2), unit to 1.3 eps (tests/euler_accuracy_test.cpp), unchanged by the kernels.
 /// Speed (bench/orient_bench.cpp, g++ 12 -O3 -march=native, ratio to the faster of GLM and Eigen in
 /// the same run, CPU time): float 10.3 -> 2.3 ns (ratio 0.63 -> 0.15), double 32.7 -> 4.2 ns (0.97 -> 0.13).
-template <class T>
-ORIENT_KERNELS_INLINE quat<T> from_euler(const euler<T>& e, const euler_order& order) noexcept {
+template <class T> ORIENT_KERNELS_INLINE quat<T> from_euler(const euler<T>& e, const euler_order& order) noexcept {
   if (!order.valid()) return detail::nan_quat<T>();
   // Extrinsic form: the factor applied first is on the right.
   const bool in = order.is_intrinsic();
   const std::size_t first = order.axis(in ? 2 : 0), last = order.axis(in ? 0 : 2);
   const T h0 = (in ? e.a2 : e.a0) / T(2), h1 = e.a1 / T(2), h2 = (in ? e.a0 : e.a2) / T(2);
   const kernels::sincos_result<T> c0 = detail::half_angle_sincos(h0), c1 = detail::half_angle_sincos(h1),
-                                   c2 = detail::half_angle_sincos(h2);
+                                  c2 = detail::half_angle_sincos(h2);
   quat<T> q = detail::axis_quat(first, c0.cos, c0.sin);
   q = detail::axis_times(order.axis(1), c1.cos, c1.sin, q);
   return detail::axis_times(last, c2.cos, c2.sin, q);
@@ -287,8 +296,7 @@ ORIENT_KERNELS_INLINE quat<T> from_euler(const euler<T>& e, const euler_order& o
 /// R_k(a2)), built from sin/cos of the full angles; the zeros of the elementary matrices stay exact.
 /// Equal to to_mat3(from_euler(e, order)) up to rounding. NaN for an invalid order.
 /// Measured <= 1.2 eps per element (tests/euler_accuracy_test.cpp).
-template <class T>
-inline mat3<T> euler_to_mat3(const euler<T>& e, const euler_order& order) noexcept {
+template <class T> inline mat3<T> euler_to_mat3(const euler<T>& e, const euler_order& order) noexcept {
   if (!order.valid()) {
     const T nan = std::numeric_limits<T>::quiet_NaN();
     return mat3<T>{{nan, nan, nan, nan, nan, nan, nan, nan, nan}};
@@ -300,16 +308,14 @@ inline mat3<T> euler_to_mat3(const euler<T>& e, const euler_order& order) noexce
 }
 
 /// euler_to_mat3() as a homogeneous 4x4 matrix (no translation).
-template <class T>
-inline mat4<T> euler_to_mat4(const euler<T>& e, const euler_order& order) noexcept {
+template <class T> inline mat4<T> euler_to_mat4(const euler<T>& e, const euler_order& order) noexcept {
   return to_mat4(euler_to_mat3(e, order));
 }
 
 // ---- rotation -> Euler ---------------------------------------------------------------------------
 
 /// Everything to_euler_ex() learns about a rotation besides its canonical angles.
-template <class T>
-struct euler_decomposition {
+template <class T> struct euler_decomposition {
   /// The canonical triple (as to_euler returns it).
   euler<T> angles;
   /// True when lock_distance <= the lock tolerance: then a1 is exactly the lock value (+-pi/2,
@@ -338,47 +344,51 @@ namespace detail {
 /// the tolerance catches what arithmetic puts within a few eps of lock: from_euler of the rounded
 /// pi/2 lands up to 1.8 eps away (double; 0.7 float), to_quat of a rounded locked matrix up to
 /// 1.3 eps (measured over all 24 conventions). 2 eps recognises all of those, 1 eps only 91 %.
-template <class T>
-inline constexpr T default_lock_tolerance = T(2) * eps_v<T>;
+template <class T> inline constexpr T default_lock_tolerance = T(2) * eps_v<T>;
 
 /// atan2 and sqrt of the Euler extraction, in working precision W. F (float accuracy, W = double):
 /// the float kernels' atan2 polynomial evaluated in double (relative error 2^-35, kernels.hpp), far
 /// below float's eps and cheaper than the double-accuracy kernel. kernels:: (not libm) because they
 /// are branch-free and vectorise; the sqrt is kernels::detail::loop_sqrt (no errno call with AVX).
-template <class W, bool F>
-ORIENT_KERNELS_INLINE W euler_atan2(W y, W x) noexcept {
-  if constexpr (F) return kernels::detail::atan2_d<true>(y, x);
-  else return kernels::atan2(y, x);
+template <class W, bool F> ORIENT_KERNELS_INLINE W euler_atan2(W y, W x) noexcept {
+  if constexpr (F)
+    return kernels::detail::atan2_d<true>(y, x);
+  else
+    return kernels::atan2(y, x);
 }
-template <class W, bool F>
-ORIENT_KERNELS_INLINE W euler_sqrt(W x) noexcept {
+template <class W, bool F> ORIENT_KERNELS_INLINE W euler_sqrt(W x) noexcept {
   return kernels::detail::loop_sqrt(x);  // correctly rounded either way (kernels.hpp)
 }
 
 /// The Bernardes-Viollet coordinates of q for an extrinsic sequence (i, j, k): q in the frame where
 /// the sequence is the proper-Euler (i, j, i). Scale-invariant (only ratios are used later).
-template <class T>
-struct hopf_coordinates {
-  T A, B, C, D;   // (cos(b/2) cos p, cos(b/2) sin p, sin(b/2) cos m, sin(b/2) sin m) times a scale
-  T rab, rcd;     // |(A, B)| and |(C, D)|
-  T sign;         // +1 for proper Euler; the Levi-Civita sign of (i, j, k) for Tait-Bryan
+template <class T> struct hopf_coordinates {
+  T A, B, C, D;  // (cos(b/2) cos p, cos(b/2) sin p, sin(b/2) cos m, sin(b/2) sin m) times a scale
+  T rab, rcd;    // |(A, B)| and |(C, D)|
+  T sign;        // +1 for proper Euler; the Levi-Civita sign of (i, j, k) for Tait-Bryan
   bool tait_bryan;
 };
 
 template <class T, bool F = false>
 ORIENT_KERNELS_INLINE hopf_coordinates<T> to_hopf(const quat<T>& q, std::size_t i, std::size_t j, std::size_t k) noexcept {
   const T v[3] = {q.x, q.y, q.z};
-  const std::size_t l = 3 - i - j;                     // the axis not in {i, j}
-  const T eps = (j == (i + 1) % 3) ? T(1) : T(-1);     // e_i e_j = eps e_l
+  const std::size_t l = 3 - i - j;                  // the axis not in {i, j}
+  const T eps = (j == (i + 1) % 3) ? T(1) : T(-1);  // e_i e_j = eps e_l
   hopf_coordinates<T> h{};
   h.tait_bryan = (k != i);
   if (!h.tait_bryan) {
-    h.A = q.w; h.B = v[i]; h.C = v[j]; h.D = eps * v[l];
+    h.A = q.w;
+    h.B = v[i];
+    h.C = v[j];
+    h.D = eps * v[l];
     h.sign = T(1);
   } else {
     // Multiplying by the fixed rotation that turns axis k into axis i (a quarter turn about j)
     // maps the Tait-Bryan sequence to the proper one; the map is sqrt(2) times orthogonal.
-    h.A = q.w - v[j]; h.B = v[i] + eps * v[l]; h.C = v[j] + q.w; h.D = eps * v[l] - v[i];
+    h.A = q.w - v[j];
+    h.B = v[i] + eps * v[l];
+    h.C = v[j] + q.w;
+    h.D = eps * v[l] - v[i];
     h.sign = eps;
   }
   h.rab = euler_sqrt<T, F>(h.A * h.A + h.B * h.B);
@@ -390,7 +400,7 @@ ORIENT_KERNELS_INLINE hopf_coordinates<T> to_hopf(const quat<T>& q, std::size_t 
 /// lock_distance and coupled_angle; `second`, when given, receives the other solution.
 template <class T, bool F = false>
 inline euler_decomposition<T> decompose_in(const quat<T>& q, const euler_order& order, T lock_tolerance, T snap_tolerance,
-                                            bool full, euler<T>* second) noexcept {
+                                           bool full, euler<T>* second) noexcept {
   constexpr T nan = std::numeric_limits<T>::quiet_NaN();
   euler_decomposition<T> r{{nan, nan, nan}, false, nan, 1, nan};
   if (!order.valid()) return r;
@@ -484,7 +494,8 @@ ORIENT_KERNELS_INLINE euler<T> canonical_euler_in(const quat<T>& q, const euler_
   const T small = pick(near_zero, h.rcd, h.rab), large = pick(near_zero, h.rab, h.rcd);
   const bool lock = small <= large * (lock_tolerance / T(2));
   const T lock_a1 = h.tait_bryan ? pick(near_zero, -pi_v<T> / T(2), pi_v<T> / T(2)) : pick(near_zero, T(0), pi_v<T>);
-  const T free_a1 = h.tait_bryan ? T(2) * euler_atan2<T, F>(h.rcd - h.rab, h.rcd + h.rab) : T(2) * euler_atan2<T, F>(h.rcd, h.rab);
+  const T free_a1 =
+      h.tait_bryan ? T(2) * euler_atan2<T, F>(h.rcd - h.rab, h.rcd + h.rab) : T(2) * euler_atan2<T, F>(h.rcd, h.rab);
   const T a1 = pick(lock, lock_a1, free_a1);
   const T y0 = B * C - A * D, x0 = A * C + B * D, y2 = B * C + A * D, x2 = A * C - B * D;
   // Lock arguments: 2p near b = 0; near b = pi, -2m for the extrinsic E0 and 2m for the intrinsic E2.
@@ -504,21 +515,22 @@ ORIENT_KERNELS_INLINE euler<T> canonical_euler_in(const quat<T>& q, const euler_
 
 /// Working precision of the Euler extraction: float is computed in double (the float kernels
 /// evaluate in double anyway, and the result is then limited only by the final rounding to float).
-template <class T>
-using euler_work_t = std::conditional_t<std::is_same<T, float>::value, double, T>;
+template <class T> using euler_work_t = std::conditional_t<std::is_same<T, float>::value, double, T>;
 
 template <class T>
 inline euler_decomposition<T> decompose(const quat<T>& q, const euler_order& order, T lock_tolerance, bool full,
-                                         euler<T>* second = nullptr) noexcept {
+                                        euler<T>* second = nullptr) noexcept {
   using W = euler_work_t<T>;
   if constexpr (std::is_same<W, T>::value) {
     return decompose_in<T, false>(q, order, lock_tolerance, default_lock_tolerance<T>, full, second);
   } else {
     const quat<W> qw{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
     euler<W> second_w{};
-    const euler_decomposition<W> d = decompose_in<W, true>(qw, order, static_cast<W>(lock_tolerance),
-                                                  static_cast<W>(default_lock_tolerance<T>), full, second ? &second_w : nullptr);
-    const auto narrow = [](const euler<W>& e) { return euler<T>{static_cast<T>(e.a0), static_cast<T>(e.a1), static_cast<T>(e.a2)}; };
+    const euler_decomposition<W> d = decompose_in<W, true>(
+        qw, order, static_cast<W>(lock_tolerance), static_cast<W>(default_lock_tolerance<T>), full, second ? &second_w : nullptr);
+    const auto narrow = [](const euler<W>& e) {
+      return euler<T>{static_cast<T>(e.a0), static_cast<T>(e.a1), static_cast<T>(e.a2)};
+    };
     if (second) *second = narrow(second_w);
     return {narrow(d.angles), d.gimbal_lock, static_cast<T>(d.lock_distance), d.coupling, static_cast<T>(d.coupled_angle)};
   }
@@ -555,8 +567,7 @@ inline euler_decomposition<T> to_euler_ex(const quat<T>& q, const euler_order& o
 /// bound. Speed (bench/orient_bench.cpp, intrinsic xyz / zyx, g++ 12 -O3 -march=native, ratio to the
 /// faster of GLM and Eigen in the same run, CPU time): float 62 -> 6.3 ns (ratio 0.64 -> 0.07), double
 /// 58 -> 8.0 ns (0.72 -> 0.10).
-template <class T>
-ORIENT_KERNELS_INLINE euler<T> to_euler(const quat<T>& q, const euler_order& order) noexcept {
+template <class T> ORIENT_KERNELS_INLINE euler<T> to_euler(const quat<T>& q, const euler_order& order) noexcept {
   using W = detail::euler_work_t<T>;
   if constexpr (std::is_same<W, T>::value) {
     return detail::canonical_euler_in<T, false>(q, order, detail::default_lock_tolerance<T>);
@@ -571,8 +582,7 @@ ORIENT_KERNELS_INLINE euler<T> to_euler(const quat<T>& q, const euler_order& ord
 /// Canonical Euler angles of a rotation matrix: to_euler(to_quat(m), order). m must be a rotation
 /// (orthonormal, det +1; use to_quat_nearest / checked_to_quat for anything else). Measured
 /// rotation error against m <= 3 eps (to_quat's <= 1.5 eps plus to_euler's).
-template <class T>
-inline euler<T> to_euler(const mat3<T>& m, const euler_order& order) noexcept {
+template <class T> inline euler<T> to_euler(const mat3<T>& m, const euler_order& order) noexcept {
   return to_euler(to_quat(m), order);
 }
 
@@ -588,8 +598,7 @@ inline euler_decomposition<T> to_euler_ex(const mat3<T>& m, const euler_order& o
 namespace detail {
 
 /// 2 pi as hi + lo (lo = the rounding error of hi, to long double precision).
-template <class T>
-struct two_pi_parts {
+template <class T> struct two_pi_parts {
   static constexpr long double exact = 6.283185307179586476925286766559005768L;
   static constexpr T hi = static_cast<T>(exact);
   static constexpr T lo = static_cast<T>(exact - static_cast<long double>(hi));
@@ -597,31 +606,28 @@ struct two_pi_parts {
 
 /// x + 2 pi n with n the integer that brings it nearest to p (|result - p| <= pi, up to rounding);
 /// exact when n = 0, else one rounding of the result (fma) plus n * 2e-19 relative.
-template <class T>
-inline T unwrap_near(T x, T p) noexcept {
+template <class T> inline T unwrap_near(T x, T p) noexcept {
   const T n = std::nearbyint((p - x) / two_pi_parts<T>::hi);
   if (n == T(0)) return x;
   return std::fma(n, two_pi_parts<T>::hi, x + n * two_pi_parts<T>::lo);
 }
 
 /// Knuth's TwoSum: a + b = s + err exactly (round to nearest, no overflow).
-template <class T>
-inline T two_sum(T a, T b, T& err) noexcept {
+template <class T> inline T two_sum(T a, T b, T& err) noexcept {
   const T s = a + b;
   const T bb = s - a;
   err = (a - (s - bb)) + (b - bb);
   return s;
 }
 
-template <class T>
-inline T distance_squared(const euler<T>& a, const euler<T>& b) noexcept {
+template <class T> inline T distance_squared(const euler<T>& a, const euler<T>& b) noexcept {
   return square(a.a0 - b.a0) + square(a.a1 - b.a1) + square(a.a2 - b.a2);
 }
 
 /// to_euler(q, order, previous) in working precision T (double for float input).
 template <class T>
-inline euler<T> nearest_euler(const quat<T>& q, const euler_order& order, const euler<T>& p, T lock_tolerance,
-                              T snap_tolerance, T budget) noexcept {
+inline euler<T> nearest_euler(const quat<T>& q, const euler_order& order, const euler<T>& p, T lock_tolerance, T snap_tolerance,
+                              T budget) noexcept {
   euler<T> second{};
   const euler_decomposition<T> d = decompose_in(q, order, lock_tolerance, snap_tolerance, true, &second);
   if (d.gimbal_lock) {
@@ -630,8 +636,8 @@ inline euler<T> nearest_euler(const quat<T>& q, const euler_order& order, const 
     // those of the wrap (<= 1 ulp of pi) and of the two returned angles.
     const T c = T(d.coupling);
     T e1, e2;
-    const T s = two_sum(p.a0, c * p.a2, e1);             // p0 + c p2 = s + e1
-    const T t = two_sum(d.coupled_angle, -s, e2);        // coupled - s = t + e2
+    const T s = two_sum(p.a0, c * p.a2, e1);       // p0 + c p2 = s + e1
+    const T t = two_sum(d.coupled_angle, -s, e2);  // coupled - s = t + e2
     const T gap = wrap_angle(t) + (e2 - e1);
     return {p.a0 + gap / T(2), unwrap_near(d.angles.a1, p.a1), p.a2 + c * (gap / T(2))};
   }

@@ -21,8 +21,7 @@
 namespace orient {
 
 /// An axis (unit vector) and an angle in radians.
-template <class T>
-struct axis_angle {
+template <class T> struct axis_angle {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   vec3<T> axis;
   T angle;
@@ -31,8 +30,7 @@ struct axis_angle {
 /// q = (cos(angle/2), sin(angle/2) axis). `axis` must be unit length (debug-asserted); any angle,
 /// including negative and beyond 2 pi. Error <= 1.5 eps plus the axis' own deviation from unit
 /// (measured with kernels::sincos: 1.03 eps float, 0.96 double; unit 0.67 / 0.68).
-template <class T>
-inline quat<T> from_axis_angle(const vec3<T>& axis, T angle) noexcept {
+template <class T> inline quat<T> from_axis_angle(const vec3<T>& axis, T angle) noexcept {
   ORIENT_ASSERT(!(std::abs(dot(axis, axis) - T(1)) > T(16) * eps_v<T>), "from_axis_angle: axis must be unit length");
   // Checked kernel: user angles may exceed sincos_domain, where it falls back to std::.
   const kernels::sincos_result<T> sc = kernels::sincos(angle / T(2));
@@ -43,20 +41,17 @@ namespace detail {
 /// The vector part of c divided by its largest |component| m, its norm, and c.w / m: for the rare
 /// q whose |v|^2 over- or underflows (then atan2(un, w) is the angle and u / un the axis, with no
 /// overflow: un is in [1, sqrt 3]). NaN and infinite components give NaN (inf / inf).
-template <class T>
-struct rescaled_vector_part {
+template <class T> struct rescaled_vector_part {
   vec3<T> u;
   T un, w;
 };
-template <class T>
-inline rescaled_vector_part<T> rescale_vector_part(const quat<T>& c) noexcept {
+template <class T> inline rescaled_vector_part<T> rescale_vector_part(const quat<T>& c) noexcept {
   const T m = std::fmax(std::abs(c.x), std::fmax(std::abs(c.y), std::abs(c.z)));
   const vec3<T> u = c.vec() / m;
   return {u, norm(u), c.w / m};
 }
 /// True when |v|^2 is in T's normal range (not zero, not subnormal, no overflow, not NaN).
-template <class T>
-constexpr bool normal_square(T v2) noexcept {
+template <class T> constexpr bool normal_square(T v2) noexcept {
   return v2 >= std::numeric_limits<T>::min() && v2 <= std::numeric_limits<T>::max();
 }
 }  // namespace detail
@@ -68,8 +63,7 @@ constexpr bool normal_square(T v2) noexcept {
 /// Stable for tiny angles and at pi. Components whose squares over- or underflow are rescaled (a
 /// rarely taken branch), so huge, tiny and subnormal q give the rotation of q / |q|.
 /// The angle uses kernels::atan2 (<= 0.5004 ulp float, 1.47 ulp double, all inputs).
-template <class T>
-inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
+template <class T> inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
   const quat<T> c = q.w < T(0) ? -q : q;
   const vec3<T> v = c.vec();
   const T v2 = dot(v, v);
@@ -94,8 +88,7 @@ inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
 /// sin(x)/x is accurate in IEEE arithmetic down to the smallest normals, so only r = 0 needs a branch.
 /// Measured <= 3 eps for angles 1e-10 .. pi (docs/accuracy.md; with kernels::sincos 2.27 eps float,
 /// 2.52 double, unit 1.06 / 1.23).
-template <class T>
-inline quat<T> from_rotation_vector(const vec3<T>& r) noexcept {
+template <class T> inline quat<T> from_rotation_vector(const vec3<T>& r) noexcept {
   const T angle = norm(r);
   // Checked kernel: |r| is a user value and may exceed sincos_domain (then std:: is used).
   const kernels::sincos_result<T> sc = kernels::sincos(angle / T(2));
@@ -111,8 +104,7 @@ inline quat<T> from_rotation_vector(const vec3<T>& r) noexcept {
 /// kernels::atan2: 1.23 eps float, 1.24 double). Speed (-O2, ns, medians of 5, noisy shared VM):
 /// float 24 -> 14, double 27 -> 22 with the kernel instead of libm; Eigen 17-19, GLM 5-6 (GLM's
 /// acos-based angle and axis are inaccurate near 0 and pi, PEERS.md).
-template <class T>
-inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
+template <class T> inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
   const quat<T> c = q.w < T(0) ? -q : q;
   const vec3<T> v = c.vec();
   const T v2 = dot(v, v);
@@ -132,8 +124,7 @@ inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
 
 /// The quaternion exponential exp(w + v) = e^w (cos|v|, (sin|v| / |v|) v), for any quaternion.
 /// For a pure quaternion (0, r/2) this is from_rotation_vector(r).
-template <class T>
-inline quat<T> exp(const quat<T>& q) noexcept {
+template <class T> inline quat<T> exp(const quat<T>& q) noexcept {
   const vec3<T> v = q.vec();
   const T vn = norm(v);
   const T k = vn == T(0) ? T(1) : std::sin(vn) / vn;
@@ -145,8 +136,7 @@ inline quat<T> exp(const quat<T>& q) noexcept {
 /// so that exp(log(q)) == q. Not canonicalised: for a unit q with w < 0 the vector part has length
 /// in (pi/2, pi], the "long way round"; use log(canonical(q)) or to_rotation_vector() for the
 /// rotation's own logarithm (half its rotation vector).
-template <class T>
-inline quat<T> log(const quat<T>& q) noexcept {
+template <class T> inline quat<T> log(const quat<T>& q) noexcept {
   const vec3<T> v = q.vec();
   const T vn = norm(v);
   const T qn = norm(q);
@@ -161,10 +151,7 @@ inline quat<T> log(const quat<T>& q) noexcept {
 
 /// Principal power q^t = exp(t log q). For a unit q with w >= 0 this is the rotation by t times
 /// q's angle about q's axis; apply it to canonical(q) to get that for any sign of q.
-template <class T>
-inline quat<T> pow(const quat<T>& q, T t) noexcept {
-  return exp(t * log(q));
-}
+template <class T> inline quat<T> pow(const quat<T>& q, T t) noexcept { return exp(t * log(q)); }
 
 /// from_axis_angle(axis, angle), refusing what it cannot turn into a unit quaternion: not_finite for
 /// a NaN or infinite axis component or angle, zero_norm for a zero axis, not_unit when

@@ -17,38 +17,30 @@
 
 namespace orient {
 
-template <class T, glm::qualifier Q>
-constexpr quat<T> from_glm(const glm::qua<T, Q>& q) noexcept { return {q.w, q.x, q.y, q.z}; }
-template <class T, glm::qualifier Q>
-constexpr vec3<T> from_glm(const glm::vec<3, T, Q>& v) noexcept { return {v.x, v.y, v.z}; }
-template <class T, glm::qualifier Q>
-constexpr mat3<T> from_glm(const glm::mat<3, 3, T, Q>& m) noexcept {
+template <class T, glm::qualifier Q> constexpr quat<T> from_glm(const glm::qua<T, Q>& q) noexcept { return {q.w, q.x, q.y, q.z}; }
+template <class T, glm::qualifier Q> constexpr vec3<T> from_glm(const glm::vec<3, T, Q>& v) noexcept { return {v.x, v.y, v.z}; }
+template <class T, glm::qualifier Q> constexpr mat3<T> from_glm(const glm::mat<3, 3, T, Q>& m) noexcept {
   mat3<T> r{};
   for (std::size_t c = 0; c < 3; ++c)
     for (std::size_t i = 0; i < 3; ++i) r(i, c) = m[static_cast<glm::length_t>(c)][static_cast<glm::length_t>(i)];
   return r;
 }
-template <class T, glm::qualifier Q>
-constexpr mat4<T> from_glm(const glm::mat<4, 4, T, Q>& m) noexcept {
+template <class T, glm::qualifier Q> constexpr mat4<T> from_glm(const glm::mat<4, 4, T, Q>& m) noexcept {
   mat4<T> r{};
   for (std::size_t c = 0; c < 4; ++c)
     for (std::size_t i = 0; i < 4; ++i) r(i, c) = m[static_cast<glm::length_t>(c)][static_cast<glm::length_t>(i)];
   return r;
 }
 
-template <class T>
-inline glm::qua<T> to_glm(const quat<T>& q) noexcept { return glm::qua<T>(q.w, q.x, q.y, q.z); }
-template <class T>
-inline glm::vec<3, T> to_glm(const vec3<T>& v) noexcept { return glm::vec<3, T>(v.x, v.y, v.z); }
-template <class T>
-inline glm::mat<3, 3, T> to_glm(const mat3<T>& m) noexcept {
+template <class T> inline glm::qua<T> to_glm(const quat<T>& q) noexcept { return glm::qua<T>(q.w, q.x, q.y, q.z); }
+template <class T> inline glm::vec<3, T> to_glm(const vec3<T>& v) noexcept { return glm::vec<3, T>(v.x, v.y, v.z); }
+template <class T> inline glm::mat<3, 3, T> to_glm(const mat3<T>& m) noexcept {
   glm::mat<3, 3, T> r(T(0));
   for (std::size_t c = 0; c < 3; ++c)
     for (std::size_t i = 0; i < 3; ++i) r[static_cast<glm::length_t>(c)][static_cast<glm::length_t>(i)] = m(i, c);
   return r;
 }
-template <class T>
-inline glm::mat<4, 4, T> to_glm(const mat4<T>& m) noexcept {
+template <class T> inline glm::mat<4, 4, T> to_glm(const mat4<T>& m) noexcept {
   glm::mat<4, 4, T> r(T(0));
   for (std::size_t c = 0; c < 4; ++c)
     for (std::size_t i = 0; i < 4; ++i) r[static_cast<glm::length_t>(c)][static_cast<glm::length_t>(i)] = m(i, c);

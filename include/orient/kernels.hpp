@@ -79,29 +79,25 @@
 /// Every kernel is forced inline (GCC at -O2 otherwise keeps atan2's body out of line, which loses
 /// the constant folding of atan(x) = atan2(x, 1) and costs a factor 2-3 in scalar loops).
 #if defined(__GNUC__) || defined(__clang__)
-#  define ORIENT_KERNELS_INLINE inline __attribute__((always_inline))
+#define ORIENT_KERNELS_INLINE inline __attribute__((always_inline))
 #else
-#  define ORIENT_KERNELS_INLINE inline
+#define ORIENT_KERNELS_INLINE inline
 #endif
 
 namespace orient {
 namespace kernels {
 
 /// Both results of sincos(x).
-template <class T>
-struct sincos_result {
+template <class T> struct sincos_result {
   T sin;
   T cos;
 };
 
 /// The largest |x| for which sin/cos/sincos/sinc (and their _bounded twins) meet the error bound
 /// without falling back to std::: 2^20 for float, 2^14 for double (long double: always std::).
-template <class T>
-inline constexpr T sincos_domain = std::numeric_limits<T>::infinity();
-template <>
-inline constexpr float sincos_domain<float> = 1048576.0f;  // 2^20
-template <>
-inline constexpr double sincos_domain<double> = 16384.0;  // 2^14
+template <class T> inline constexpr T sincos_domain = std::numeric_limits<T>::infinity();
+template <> inline constexpr float sincos_domain<float> = 1048576.0f;  // 2^20
+template <> inline constexpr double sincos_domain<double> = 16384.0;   // 2^14
 
 namespace detail {
 
@@ -141,13 +137,14 @@ ORIENT_KERNELS_INLINE float pick(bool c, float a, float b) noexcept {
 }
 ORIENT_KERNELS_INLINE long double pick(bool c, long double a, long double b) noexcept { return c ? a : b; }
 /// v with its sign flipped where bit 1 of q is set (q & 2 shifted to the sign bit).
-ORIENT_KERNELS_INLINE double flip_if_bit1(double v, std::uint64_t q) noexcept { return from_bits(low_bits(v) ^ ((q & 2u) << 62)); }
+ORIENT_KERNELS_INLINE double flip_if_bit1(double v, std::uint64_t q) noexcept {
+  return from_bits(low_bits(v) ^ ((q & 2u) << 62));
+}
 
 // ---- sin/cos -------------------------------------------------------------------------------------
 
 /// Quadrant assembly: x = n pi/2 + r, s = sin r, c = cos r.
-template <class T>
-ORIENT_KERNELS_INLINE sincos_result<T> quadrant(std::uint64_t n, double s, double c) noexcept {
+template <class T> ORIENT_KERNELS_INLINE sincos_result<T> quadrant(std::uint64_t n, double s, double c) noexcept {
   const bool odd = (n & 1u) != 0;
   const double sin_v = flip_if_bit1(pick(odd, c, s), n);
   const double cos_v = flip_if_bit1(pick(odd, s, c), n + 1u);
@@ -205,7 +202,7 @@ ORIENT_KERNELS_INLINE double reduce_d(double x, double& lo, std::uint64_t& n) no
   n = low_bits(t);
   const double a = x - k * 0x1.921fb5444p+0;  // exact
   const double b = k * 0x1.68c234c4c4p-39;    // exact
-  const double s = a - b;                      // TwoSum(a, -b)
+  const double s = a - b;                     // TwoSum(a, -b)
   const double bb = s - a;
   const double e = (a - (s - bb)) + (-b - bb);
   const double l = e - k * 0x1.3145c06e0e689p-78;
@@ -278,8 +275,7 @@ inline constexpr double tan_pi_8 = 0x1.a827999fcef32p-2;  // sqrt(2) - 1, rounde
 /// Branch-free by construction: min/max (minsd/maxsd), octant bits combined in integers, the
 /// mid-range choice as a 0/1 factor (m * v is exact), and one final select for infinities/NaN,
 /// whose results are exact multiples of pi/4 computed apart.
-template <bool Float>
-ORIENT_KERNELS_INLINE double atan2_d(double y, double x) noexcept {
+template <bool Float> ORIENT_KERNELS_INLINE double atan2_d(double y, double x) noexcept {
   constexpr double inf = std::numeric_limits<double>::infinity();
   double ax = std::fabs(x), ay = std::fabs(y);
   if constexpr (!Float) {
@@ -290,10 +286,10 @@ ORIENT_KERNELS_INLINE double atan2_d(double y, double x) noexcept {
     ax *= up;
     ay *= up;
   }
-  const bool swap = ay > ax;              // octant: angle of (ax, ay) above pi/4
-  const double mn = ay < ax ? ay : ax;  // minsd
-  const double mx = ay < ax ? ax : ay;  // maxsd
-  const bool mid = mn > tan_pi_8 * mx;    // t = mn/mx in (tan(pi/8), 1]: use (t - 1)/(t + 1)
+  const bool swap = ay > ax;                  // octant: angle of (ax, ay) above pi/4
+  const double mn = ay < ax ? ay : ax;        // minsd
+  const double mx = ay < ax ? ax : ay;        // maxsd
+  const bool mid = mn > tan_pi_8 * mx;        // t = mn/mx in (tan(pi/8), 1]: use (t - 1)/(t + 1)
   const bool neg = (low_bits(x) >> 63) != 0;  // signbit(x); std::signbit does not vectorise (GCC 12)
   // angle(ax, ay) = k pi/4 + sg atan(t): (base, sg) = (0, +), (2, -), (2, +), (4, -) below/above the
   // diagonal in the right/left half plane; k = base + (mid ? sg : 0) for the mid shift by pi/4.
@@ -356,9 +352,8 @@ ORIENT_KERNELS_INLINE double atan2_d(double y, double x) noexcept {
 ///   the 2e7 random tests, and so is the float one (a correctly rounded double sqrt rounded to float
 ///   is the correctly rounded float sqrt: 53 >= 2 * 24 + 2, Figueroa 1995).
 /// Special values as IEEE sqrt: +-0 -> +-0, +inf -> +inf, x < 0 or NaN -> NaN.
-template <int Steps, bool Correct>
-ORIENT_KERNELS_INLINE double sqrt_newton(double x) noexcept {
-  const bool tiny = x < 0x1p-960, huge = x > 0x1p960;
+template <int Steps, bool Correct> ORIENT_KERNELS_INLINE double sqrt_newton(double x) noexcept {
+  const bool tiny = x<0x1p-960, huge = x> 0x1p960;
   const double xs = x * pick(tiny, 0x1p1000, pick(huge, 0x1p-1000, 1.0));
   const double back = pick(tiny, 0x1p-500, pick(huge, 0x1p500, 1.0));
   const double hx = 0.5 * xs;
@@ -418,11 +413,19 @@ ORIENT_KERNELS_INLINE sincos_result<double> sincos(double x) noexcept {
 }
 ORIENT_KERNELS_INLINE sincos_result<long double> sincos(long double x) noexcept { return {std::sin(x), std::cos(x)}; }
 
-ORIENT_KERNELS_INLINE float sin(float x) noexcept { return std::fabs(x) <= sincos_domain<float> ? detail::sincos_f(x).sin : std::sin(x); }
-ORIENT_KERNELS_INLINE double sin(double x) noexcept { return std::fabs(x) <= sincos_domain<double> ? detail::sincos_d(x).sin : std::sin(x); }
+ORIENT_KERNELS_INLINE float sin(float x) noexcept {
+  return std::fabs(x) <= sincos_domain<float> ? detail::sincos_f(x).sin : std::sin(x);
+}
+ORIENT_KERNELS_INLINE double sin(double x) noexcept {
+  return std::fabs(x) <= sincos_domain<double> ? detail::sincos_d(x).sin : std::sin(x);
+}
 ORIENT_KERNELS_INLINE long double sin(long double x) noexcept { return std::sin(x); }
-ORIENT_KERNELS_INLINE float cos(float x) noexcept { return std::fabs(x) <= sincos_domain<float> ? detail::sincos_f(x).cos : std::cos(x); }
-ORIENT_KERNELS_INLINE double cos(double x) noexcept { return std::fabs(x) <= sincos_domain<double> ? detail::sincos_d(x).cos : std::cos(x); }
+ORIENT_KERNELS_INLINE float cos(float x) noexcept {
+  return std::fabs(x) <= sincos_domain<float> ? detail::sincos_f(x).cos : std::cos(x);
+}
+ORIENT_KERNELS_INLINE double cos(double x) noexcept {
+  return std::fabs(x) <= sincos_domain<double> ? detail::sincos_d(x).cos : std::cos(x);
+}
 ORIENT_KERNELS_INLINE long double cos(long double x) noexcept { return std::cos(x); }
 
 /// sinc(x) = sin(x)/x with sinc(0) = 1, |x| <= sincos_domain<T>, no fallback. For |x| < pi/4 it is
@@ -448,7 +451,9 @@ ORIENT_KERNELS_INLINE double sinc_bounded(double x) noexcept {
   const double v = detail::pick(ax < 0.78125, small, big);
   return detail::pick(ax == std::numeric_limits<double>::infinity(), 0.0, v);
 }
-ORIENT_KERNELS_INLINE long double sinc_bounded(long double x) noexcept { return x == 0 ? 1.0L : (std::isinf(x) ? 0.0L : std::sin(x) / x); }
+ORIENT_KERNELS_INLINE long double sinc_bounded(long double x) noexcept {
+  return x == 0 ? 1.0L : (std::isinf(x) ? 0.0L : std::sin(x) / x);
+}
 
 /// sinc(x) for any x: the kernel inside the domain, sin(x)/x (libm) beyond it.
 ORIENT_KERNELS_INLINE float sinc(float x) noexcept {
@@ -466,7 +471,9 @@ ORIENT_KERNELS_INLINE long double sinc(long double x) noexcept { return sinc_bou
 /// atan2(y, x) in (-pi, pi], every input (C's atan2 for signed zeros, infinities and NaN).
 /// Octant reduction and k pi/4 +- atan(t), |t| <= tan(pi/8) (header comment). Branch-free.
 /// Error: float 0.5004 ulp, double 1.47 ulp.
-ORIENT_KERNELS_INLINE float atan2(float y, float x) noexcept { return static_cast<float>(detail::atan2_d<true>(static_cast<double>(y), static_cast<double>(x))); }
+ORIENT_KERNELS_INLINE float atan2(float y, float x) noexcept {
+  return static_cast<float>(detail::atan2_d<true>(static_cast<double>(y), static_cast<double>(x)));
+}
 ORIENT_KERNELS_INLINE double atan2(double y, double x) noexcept { return detail::atan2_d<false>(y, x); }
 ORIENT_KERNELS_INLINE long double atan2(long double y, long double x) noexcept { return std::atan2(y, x); }
 
@@ -475,7 +482,9 @@ ORIENT_KERNELS_INLINE long double atan2(long double y, long double x) noexcept {
 /// exact-residual correction. Special values as std::sqrt (x < 0 -> NaN). Measured
 /// (tests/kernels_test.cpp, against std::sqrt): correctly rounded for every tested float and double.
 /// In scalar code std::sqrt is faster (one instruction); use this where a loop must vectorise.
-ORIENT_KERNELS_INLINE float sqrt(float x) noexcept { return static_cast<float>(detail::sqrt_newton<3, true>(static_cast<double>(x))); }
+ORIENT_KERNELS_INLINE float sqrt(float x) noexcept {
+  return static_cast<float>(detail::sqrt_newton<3, true>(static_cast<double>(x)));
+}
 ORIENT_KERNELS_INLINE double sqrt(double x) noexcept { return detail::sqrt_newton<4, true>(x); }
 ORIENT_KERNELS_INLINE long double sqrt(long double x) noexcept { return std::sqrt(x); }
 
@@ -484,8 +493,7 @@ namespace detail {
 /// AVX (-march=native and similar: there the loops vectorise, and std::sqrt's errno call would stop
 /// that), std::sqrt otherwise (scalar SSE2 code: one instruction, ~4x faster than the Newton chain).
 /// Both are correctly rounded (tests/kernels_test.cpp), so the choice never changes a result.
-template <class T>
-ORIENT_KERNELS_INLINE T loop_sqrt(T x) noexcept {
+template <class T> ORIENT_KERNELS_INLINE T loop_sqrt(T x) noexcept {
 #if defined(__AVX__)
   return kernels::sqrt(x);
 #else
@@ -495,7 +503,9 @@ ORIENT_KERNELS_INLINE T loop_sqrt(T x) noexcept {
 }  // namespace detail
 
 /// atan(x) = atan2(x, 1), in [-pi/2, pi/2]. Error as atan2.
-ORIENT_KERNELS_INLINE float atan(float x) noexcept { return static_cast<float>(detail::atan2_d<true>(static_cast<double>(x), detail::atan_one)); }
+ORIENT_KERNELS_INLINE float atan(float x) noexcept {
+  return static_cast<float>(detail::atan2_d<true>(static_cast<double>(x), detail::atan_one));
+}
 ORIENT_KERNELS_INLINE double atan(double x) noexcept { return detail::atan2_d<false>(x, detail::atan_one); }
 ORIENT_KERNELS_INLINE long double atan(long double x) noexcept { return std::atan(x); }
 

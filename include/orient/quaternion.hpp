@@ -18,8 +18,7 @@
 
 namespace orient {
 
-template <class T>
-struct quat {
+template <class T> struct quat {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   using value_type = T;
   T w, x, y, z;
@@ -31,23 +30,23 @@ struct quat {
 };
 
 /// Builds w + v from a scalar and a vector part.
-template <class T>
-constexpr quat<T> make_quat(T w, const vec3<T>& v) noexcept {
-  return {w, v.x, v.y, v.z};
-}
+template <class T> constexpr quat<T> make_quat(T w, const vec3<T>& v) noexcept { return {w, v.x, v.y, v.z}; }
 
 namespace detail {
 /// The all-NaN quaternion: what functions return for input they cannot give a meaningful result
 /// for (never a zero quaternion or an identity that could pass for a valid rotation).
-template <class T>
-constexpr quat<T> nan_quat() noexcept {
+template <class T> constexpr quat<T> nan_quat() noexcept {
   constexpr T nan = std::numeric_limits<T>::quiet_NaN();
   return {nan, nan, nan, nan};
 }
 }  // namespace detail
 
-template <class T> constexpr quat<T> operator+(const quat<T>& a, const quat<T>& b) noexcept { return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z}; }
-template <class T> constexpr quat<T> operator-(const quat<T>& a, const quat<T>& b) noexcept { return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class T> constexpr quat<T> operator+(const quat<T>& a, const quat<T>& b) noexcept {
+  return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T> constexpr quat<T> operator-(const quat<T>& a, const quat<T>& b) noexcept {
+  return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z};
+}
 template <class T> constexpr quat<T> operator-(const quat<T>& a) noexcept { return {-a.w, -a.x, -a.y, -a.z}; }
 template <class T> constexpr quat<T> operator*(T s, const quat<T>& a) noexcept { return {s * a.w, s * a.x, s * a.y, s * a.z}; }
 template <class T> constexpr quat<T> operator*(const quat<T>& a, T s) noexcept { return {a.w * s, a.x * s, a.y * s, a.z * s}; }
@@ -55,12 +54,9 @@ template <class T> constexpr quat<T> operator/(const quat<T>& a, T s) noexcept {
 
 /// Hamilton product (a.w + a.v)(b.w + b.v) = (a.w b.w - a.v.b.v) + (a.w b.v + b.w a.v + a.v x b.v):
 /// the rotation "b, then a". Not commutative.
-template <class T>
-constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+template <class T> constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
 template <class T> constexpr quat<T>& operator+=(quat<T>& a, const quat<T>& b) noexcept { return a = a + b; }
@@ -71,12 +67,16 @@ template <class T> constexpr quat<T>& operator/=(quat<T>& a, T s) noexcept { ret
 
 /// Exact component-wise equality. q == -q is false although both are the same rotation: use
 /// same_rotation() to compare rotations.
-template <class T> constexpr bool operator==(const quat<T>& a, const quat<T>& b) noexcept { return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z; }
+template <class T> constexpr bool operator==(const quat<T>& a, const quat<T>& b) noexcept {
+  return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z;
+}
 template <class T> constexpr bool operator!=(const quat<T>& a, const quat<T>& b) noexcept { return !(a == b); }
 
 /// Four-dimensional dot product a.w b.w + a.x b.x + a.y b.y + a.z b.z; for unit quaternions
 /// |dot| = cos of half the rotation angle between them.
-template <class T> constexpr T dot(const quat<T>& a, const quat<T>& b) noexcept { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class T> constexpr T dot(const quat<T>& a, const quat<T>& b) noexcept {
+  return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+}
 /// |q|^2.
 template <class T> constexpr T norm_squared(const quat<T>& q) noexcept { return dot(q, q); }
 /// |q| = sqrt(w^2 + x^2 + y^2 + z^2). Not overflow-protected: components must stay below sqrt(max of T)/2.
@@ -87,8 +87,7 @@ namespace detail {
 /// |component| m (exact for m a power of two, else one rounding per component), so that |q/m|^2 is in
 /// [1, 4]. A zero q gives 0/0 = NaN, an infinite component inf/inf = NaN, NaN stays NaN (fmax
 /// ignores NaN, but NaN / m is NaN and so is the norm).
-template <class T>
-inline quat<T> normalize_scaled(const quat<T>& q) noexcept {
+template <class T> inline quat<T> normalize_scaled(const quat<T>& q) noexcept {
   const T m = std::fmax(std::fmax(std::abs(q.w), std::abs(q.x)), std::fmax(std::abs(q.y), std::abs(q.z)));
   const quat<T> p = q / m;
   return p * (T(1) / std::sqrt(dot(p, p)));
@@ -101,8 +100,7 @@ inline quat<T> normalize_scaled(const quat<T>& q) noexcept {
 /// double, or all below ~sqrt(min of T) = 1.1e-19 float, 1.5e-154 double), q is scaled by its
 /// largest component first (detail::normalize_scaled, a rarely taken branch), so every finite non-zero q gives a
 /// unit result, never 0 (overflow) or infinity (underflow). tests/robustness_quaternion_test.cpp.
-template <class T>
-inline quat<T> normalize(const quat<T>& q) noexcept {
+template <class T> inline quat<T> normalize(const quat<T>& q) noexcept {
   const T n2 = dot(q, q);
   if (!(n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max())) return detail::normalize_scaled(q);
   return q * (T(1) / std::sqrt(n2));
@@ -115,8 +113,7 @@ inline quat<T> normalize(const quat<T>& q) noexcept {
 /// no division. For |d| >= 1 it does not converge (|q|^2 >= 3 gives a zero or negated q): use
 /// normalize() for quaternions that are not already nearly unit. Measured in tests/drift_test.cpp:
 /// applied after every one of 10^6 products |q| - 1 stays within 2 eps (docs/robustness.md).
-template <class T>
-constexpr quat<T> renormalize(const quat<T>& q) noexcept {
+template <class T> constexpr quat<T> renormalize(const quat<T>& q) noexcept {
   const T n2 = dot(q, q);
   const T d = n2 - T(1);
   if (d <= T(2) * eps_v<T> && d >= -T(2) * eps_v<T>) return q;
@@ -126,8 +123,7 @@ constexpr quat<T> renormalize(const quat<T>& q) noexcept {
 namespace detail {
 /// The debug-assertion test of a unit-quaternion precondition: true unless ||q|^2 - 1| exceeds
 /// assert_unit_tolerance (64 eps); NaN passes (NaN in, NaN out is documented, not a violation).
-template <class T>
-constexpr bool unit_or_nan(const quat<T>& q) noexcept {
+template <class T> constexpr bool unit_or_nan(const quat<T>& q) noexcept {
   const T d = dot(q, q) - T(1);
   return !(d > assert_unit_tolerance<T> || d < -assert_unit_tolerance<T>);
 }
@@ -141,8 +137,7 @@ template <class T> constexpr quat<T> inverse(const quat<T>& q) noexcept { return
 
 /// The representative of q's rotation with w >= 0 (and, when w == 0, with the first nonzero of
 /// x, y, z positive), so that q and -q map to one quaternion. Exact.
-template <class T>
-constexpr quat<T> canonical(const quat<T>& q) noexcept {
+template <class T> constexpr quat<T> canonical(const quat<T>& q) noexcept {
   const T lead = q.w != T(0) ? q.w : (q.x != T(0) ? q.x : (q.y != T(0) ? q.y : q.z));
   return lead < T(0) ? -q : q;
 }
@@ -152,8 +147,7 @@ constexpr quat<T> canonical(const quat<T>& q) noexcept {
 /// which is q v q^-1 exactly in real arithmetic for any non-zero q (the 2/|q|^2 factor corrects a
 /// q a few eps off unit length at no extra cost). Measured error <= 5 eps relative to |v| for q unit
 /// to 2 eps (docs/accuracy.md).
-template <class T>
-constexpr vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
+template <class T> constexpr vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
   const vec3<T> u{q.x, q.y, q.z};
   const T s = T(2) / norm_squared(q);
   const vec3<T> t = s * cross(u, v);
@@ -180,8 +174,7 @@ template <> struct angle_work<float> { using type = double; };
 /// For q, p unit to a few eps: <= 4 eps relative error for angles 1e-8 .. pi (docs/accuracy.md).
 /// A zero quaternion is no rotation: angle NaN, so same_rotation(0, p) is false (the chord formula
 /// alone would give 0 against any p; found by fuzz/fuzz_quaternion). NaN or infinity in: NaN.
-template <class T>
-inline T angle_between(const quat<T>& q, const quat<T>& p) noexcept {
+template <class T> inline T angle_between(const quat<T>& q, const quat<T>& p) noexcept {
   using W = typename detail::angle_work<T>::type;
   if (q == quat<T>{} || p == quat<T>{}) return std::numeric_limits<T>::quiet_NaN();
   const quat<W> a{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
@@ -196,17 +189,14 @@ inline T angle_between(const quat<T>& q, const quat<T>& p) noexcept {
 /// True when q and p describe the same rotation to within `tolerance` radians of rotation angle
 /// (q and -q are the same rotation). The default tolerance, 8 eps, covers two results each
 /// within the library's 4-eps contract.
-template <class T>
-inline bool same_rotation(const quat<T>& q, const quat<T>& p, T tolerance = T(8) * eps_v<T>) noexcept {
+template <class T> inline bool same_rotation(const quat<T>& q, const quat<T>& p, T tolerance = T(8) * eps_v<T>) noexcept {
   return angle_between(q, p) <= tolerance;
 }
-
 
 /// q / |q|, refusing what normalize() would turn into NaN: not_finite for a NaN or infinite
 /// component, zero_norm for the zero quaternion. A q whose |q|^2 overflows or underflows is first
 /// scaled by its largest component, so every other finite, non-zero q is normalised accurately.
-template <class T>
-inline checked<quat<T>> checked_normalize(const quat<T>& q) noexcept {
+template <class T> inline checked<quat<T>> checked_normalize(const quat<T>& q) noexcept {
   const quat<T> bad = detail::nan_quat<T>();
   if (!(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z))) return {bad, status::not_finite};
   const T n2 = norm_squared(q);
@@ -221,9 +211,9 @@ inline checked<quat<T>> checked_normalize(const quat<T>& q) noexcept {
 /// not_unit when ||q|^2 - 1| > tolerance. The default tolerance, 64 eps of |q|^2 (32 eps of |q|),
 /// accepts every output of orient (each unit to <= 4 eps) and products of a few dozen of them, and
 /// refuses data that was never normalised. On success value is q itself (bit for bit).
-template <class T>
-inline checked<quat<T>> checked_unit(const quat<T>& q, T tolerance = T(64) * eps_v<T>) noexcept {
-  if (!(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z))) return {detail::nan_quat<T>(), status::not_finite};
+template <class T> inline checked<quat<T>> checked_unit(const quat<T>& q, T tolerance = T(64) * eps_v<T>) noexcept {
+  if (!(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z)))
+    return {detail::nan_quat<T>(), status::not_finite};
   const T n2 = norm_squared(q);
   if (n2 == T(0)) return {detail::nan_quat<T>(), status::zero_norm};
   if (!(std::abs(n2 - T(1)) <= tolerance)) return {detail::nan_quat<T>(), status::not_unit};

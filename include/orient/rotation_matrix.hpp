@@ -29,23 +29,18 @@ namespace orient {
 /// applied once after the difference: fewer roundings are amplified by s ~ 2. Measured worst 1.65
 /// eps per element (the formula 1 - s (y^2 + z^2) with q pre-scaled by s measured 3.54 eps, GLM's
 /// 1 - 2 (y^2 + z^2) 2.2 eps for unit q and 8.6 eps for q 2 eps off unit), docs/accuracy.md.
-template <class T>
-constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
+template <class T> constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
   const T ww = q.w * q.w, xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const T h = T(1) / ((ww + xx) + (yy + zz));
   const T s = h + h;  // 2 / |q|^2, exact
   const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
   const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-  return mat3<T>::from_rows(((ww + xx) - (yy + zz)) * h, (xy - wz) * s, (xz + wy) * s,
-                            (xy + wz) * s, ((ww + yy) - (xx + zz)) * h, (yz - wx) * s,
-                            (xz - wy) * s, (yz + wx) * s, ((ww + zz) - (xx + yy)) * h);
+  return mat3<T>::from_rows(((ww + xx) - (yy + zz)) * h, (xy - wz) * s, (xz + wy) * s, (xy + wz) * s, ((ww + yy) - (xx + zz)) * h,
+                            (yz - wx) * s, (xz - wy) * s, (yz + wx) * s, ((ww + zz) - (xx + yy)) * h);
 }
 
 /// The homogeneous 4x4 rotation matrix of q: R(q) in the upper-left block, no translation.
-template <class T>
-constexpr mat4<T> to_mat4(const quat<T>& q) noexcept {
-  return to_mat4(to_mat3(q));
-}
+template <class T> constexpr mat4<T> to_mat4(const quat<T>& q) noexcept { return to_mat4(to_mat3(q)); }
 
 /// The unit quaternion of a rotation matrix (orthonormal, det +1), with w >= 0.
 ///
@@ -69,8 +64,7 @@ constexpr mat4<T> to_mat4(const quat<T>& q) noexcept {
 /// are those of a nearby rotation to first order in the defect, and q is unit only to that order:
 /// use to_quat_nearest() when M may be far from orthonormal, and checked_to_quat() for untrusted
 /// data (reflections, NaN).
-template <class T>
-inline quat<T> to_quat(const mat3<T>& m) noexcept {
+template <class T> inline quat<T> to_quat(const mat3<T>& m) noexcept {
   const T r00 = m(0, 0), r11 = m(1, 1), r22 = m(2, 2);
   const T wx = m(2, 1) - m(1, 2), wy = m(0, 2) - m(2, 0), wz = m(1, 0) - m(0, 1);  // 4wx, 4wy, 4wz
   const T xy = m(1, 0) + m(0, 1), xz = m(0, 2) + m(2, 0), yz = m(2, 1) + m(1, 2);  // 4xy, 4xz, 4yz
@@ -97,22 +91,17 @@ inline quat<T> to_quat(const mat3<T>& m) noexcept {
 
 /// The unit quaternion of the rotation part of a homogeneous matrix (its upper-left 3x3 block,
 /// which must be a rotation: no scale or shear; use decompose_trs() otherwise).
-template <class T>
-inline quat<T> to_quat(const mat4<T>& m) noexcept {
-  return to_quat(upper_left(m));
-}
+template <class T> inline quat<T> to_quat(const mat4<T>& m) noexcept { return to_quat(upper_left(m)); }
 
 namespace detail {
 
-template <class T>
-inline T frobenius_norm(const mat3<T>& m) noexcept {
+template <class T> inline T frobenius_norm(const mat3<T>& m) noexcept {
   T s = T(0);
   for (std::size_t i = 0; i < 9; ++i) s += m.data_[i] * m.data_[i];
   return std::sqrt(s);
 }
 
-template <class T>
-inline bool all_finite(const mat3<T>& m) noexcept {
+template <class T> inline bool all_finite(const mat3<T>& m) noexcept {
   for (std::size_t i = 0; i < 9; ++i)
     if (!std::isfinite(m.data_[i])) return false;
   return true;
@@ -122,8 +111,7 @@ inline bool all_finite(const mat3<T>& m) noexcept {
 /// scale-invariant questions (sign and relative size of det, the polar factor), whose products would
 /// otherwise over- or underflow for huge or tiny M (fuzz/fuzz_to_quat: a float matrix of scale 1e-13
 /// passed checked_to_quat_nearest with det subnormal and gave NaN). M itself when it is 0 or not finite.
-template <class T>
-inline mat3<T> scaled_by_power_of_two(const mat3<T>& m) noexcept {
+template <class T> inline mat3<T> scaled_by_power_of_two(const mat3<T>& m) noexcept {
   T big = T(0);
   for (std::size_t i = 0; i < 9; ++i) big = std::fmax(big, std::abs(m.data_[i]));
   if (!(big > T(0) && big <= std::numeric_limits<T>::max())) return m;
@@ -134,8 +122,7 @@ inline mat3<T> scaled_by_power_of_two(const mat3<T>& m) noexcept {
 }
 
 /// max |(M^T M - I)_ij|, how far M is from orthonormal.
-template <class T>
-inline T orthonormality_defect(const mat3<T>& m) noexcept {
+template <class T> inline T orthonormality_defect(const mat3<T>& m) noexcept {
   const mat3<T> g = transpose(m) * m - mat3<T>::identity();
   T worst = T(0);
   for (std::size_t i = 0; i < 9; ++i) worst = std::fmax(worst, std::abs(g.data_[i]));
@@ -150,8 +137,7 @@ inline T orthonormality_defect(const mat3<T>& m) noexcept {
 /// converges quadratically; a nearly orthonormal M needs 2-3 steps. For det M < 0 the result is
 /// the nearest orthogonal matrix, itself a reflection; for a singular M it is NaN. Use
 /// checked_to_quat_nearest() to have both reported.
-template <class T>
-inline mat3<T> nearest_rotation(const mat3<T>& m) noexcept {
+template <class T> inline mat3<T> nearest_rotation(const mat3<T>& m) noexcept {
   mat3<T> x = detail::scaled_by_power_of_two(m);  // the polar factor does not depend on the scale
   // Stop when a step changes X by less than a few eps (quadratic convergence: the step after that
   // would change it by ~eps^2); 30 steps bound the work for wildly non-orthonormal input.
@@ -169,16 +155,12 @@ inline mat3<T> nearest_rotation(const mat3<T>& m) noexcept {
 
 /// to_quat(nearest_rotation(M)): the quaternion of the rotation nearest to a matrix that is not
 /// (or not exactly) orthonormal, e.g. a drifted product or a noisy measurement. det M must be > 0.
-template <class T>
-inline quat<T> to_quat_nearest(const mat3<T>& m) noexcept {
-  return to_quat(nearest_rotation(m));
-}
+template <class T> inline quat<T> to_quat_nearest(const mat3<T>& m) noexcept { return to_quat(nearest_rotation(m)); }
 
 namespace detail {
 /// Why M cannot be turned into a rotation at all: not_finite, singular (|det| below eps times the
 /// cube of the matrix's Frobenius norm, i.e. relative to its scale) or reflection (det < 0).
-template <class T>
-inline status rotation_status(const mat3<T>& m0) noexcept {
+template <class T> inline status rotation_status(const mat3<T>& m0) noexcept {
   if (!all_finite(m0)) return status::not_finite;
   const mat3<T> m = scaled_by_power_of_two(m0);  // the test is scale-invariant; avoids over/underflow
   const T det = determinant(m);
@@ -192,8 +174,7 @@ inline status rotation_status(const mat3<T>& m0) noexcept {
 /// Validates M as a rotation before converting it: not_finite, singular (|det| below eps times
 /// the cube of the matrix's scale), reflection (det < 0), not_orthonormal (max |M^T M - I| above
 /// `tolerance`, by default 64 eps, which accepts any product of a few dozen exact rotations).
-template <class T>
-inline checked<quat<T>> checked_to_quat(const mat3<T>& m, T tolerance = T(64) * eps_v<T>) noexcept {
+template <class T> inline checked<quat<T>> checked_to_quat(const mat3<T>& m, T tolerance = T(64) * eps_v<T>) noexcept {
   status s = detail::rotation_status(m);
   if (s == status::ok && !(detail::orthonormality_defect(m) <= tolerance)) s = status::not_orthonormal;
   return {s == status::ok ? to_quat(m) : detail::nan_quat<T>(), s};
@@ -201,8 +182,7 @@ inline checked<quat<T>> checked_to_quat(const mat3<T>& m, T tolerance = T(64) * 
 
 /// Like checked_to_quat(), but accepts any non-singular M with det > 0 and returns the quaternion
 /// of the nearest rotation: not_finite, singular and reflection are still reported.
-template <class T>
-inline checked<quat<T>> checked_to_quat_nearest(const mat3<T>& m) noexcept {
+template <class T> inline checked<quat<T>> checked_to_quat_nearest(const mat3<T>& m) noexcept {
   const status s = detail::rotation_status(m);
   return {s == status::ok ? to_quat_nearest(m) : detail::nan_quat<T>(), s};
 }

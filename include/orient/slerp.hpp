@@ -37,15 +37,11 @@ namespace detail {
 
 /// sin(x) / x, with the limit 1 at x = 0, via std::sin (kept for curve_support.hpp; slerp itself
 /// uses kernels::sinc). IEEE sin is accurate for tiny arguments, so only 0 / 0 is avoided.
-template <class T>
-inline T sinc(T x) noexcept {
-  return x == T(0) ? T(1) : std::sin(x) / x;
-}
+template <class T> inline T sinc(T x) noexcept { return x == T(0) ? T(1) : std::sin(x) / x; }
 
 /// +1 or -1: the sign that makes q canonical (canonical(q) == canonical_sign(q) * q, see quaternion.hpp).
 /// Nested value selects, no side effects, so compilers turn them into blends inside loops.
-template <class T>
-constexpr T canonical_sign(const quat<T>& q) noexcept {
+template <class T> constexpr T canonical_sign(const quat<T>& q) noexcept {
   const T lead = q.w != T(0) ? q.w : (q.x != T(0) ? q.x : (q.y != T(0) ? q.y : q.z));
   return lead < T(0) ? T(-1) : T(1);
 }
@@ -53,8 +49,7 @@ constexpr T canonical_sign(const quat<T>& q) noexcept {
 /// b' = the representative of b's rotation on a's side of the 3-sphere (a . b' >= 0), chosen so that
 /// b and -b always give the same b' (for a . b == 0: canonical(b)). Formed as s * b with s = +-1
 /// (exact, the same bits as -b or b) so that the choice is a select, not a branch.
-template <class T>
-constexpr quat<T> same_hemisphere(const quat<T>& a, const quat<T>& b) noexcept {
+template <class T> constexpr quat<T> same_hemisphere(const quat<T>& a, const quat<T>& b) noexcept {
   const T d = dot(a, b);
   const T s = d < T(0) ? T(-1) : (d > T(0) ? T(1) : canonical_sign(b));
   return s * b;
@@ -71,8 +66,7 @@ inline constexpr T slerp_argument_limit = std::is_same<T, long double>::value ? 
 
 /// sinc(x) for a slerp coefficient: kernels::sinc_bounded (branch-free, vectorises) for
 /// |x| < slerp_argument_limit, NaN beyond (and for +-inf or NaN x: infinite t has no point on the arc).
-template <class T>
-ORIENT_KERNELS_INLINE T slerp_sinc(T x) noexcept {
+template <class T> ORIENT_KERNELS_INLINE T slerp_sinc(T x) noexcept {
   const T s = kernels::sinc_bounded(x);
   if constexpr (std::is_same<T, long double>::value) {
     return s;  // std::sin underneath: exact for every finite x; sinc(+-inf) = 0 makes t * 0 NaN anyway
@@ -106,8 +100,7 @@ ORIENT_KERNELS_INLINE T slerp_sinc(T x) noexcept {
 /// vectoriser does not widen). Speed (bench/orient_bench.cpp, ns per call, g++ 12 -O3 -march=native,
 /// shared 2-core EPYC VM, CPU time, before and after in one run): float 62 -> 8.6 (ratio to the faster
 /// peer 3.17 -> 0.45), double 75 -> 10.2 (2.29 -> 0.31); GLM / Eigen 19 / 20 float, 33 / 37 double.
-template <class T>
-ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
+template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
   ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
   // orient's kernels (kernels.hpp; long double forwards to std::). The angle is 2 atan2 of two
   // non-negative numbers, so 0 <= angle <= pi: inside sincos_domain, where the branch-free
@@ -148,8 +141,7 @@ ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b,
 /// <= 2.5 eps for t in [0, 1] at every angle including 0, 1e-12, 1e-6, random and pi - 1e-6 (measured
 /// max 2.03 float, 1.94 double, 1.89 long double); unit to 2 eps (measured 1.86). For t in [-1, 3]:
 /// <= 7.5 eps (measured 3.4 float, 5.5 double, 4.7 long double).
-template <class T>
-ORIENT_KERNELS_INLINE quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
+template <class T> ORIENT_KERNELS_INLINE quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
   return slerp_as_given(a, detail::same_hemisphere(a, b), t);
 }
 
@@ -159,8 +151,7 @@ ORIENT_KERNELS_INLINE quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) noe
 /// Domain: unit a, b; t in [0, 1] (outside, it moves along the great circle but the speed degrades).
 /// Measured: <= 2.5 eps from the exactly rounded formula (it is that formula, rounded once per step), unit
 /// to 1.5 eps. For a . b' == 0 and t = 1/2 the sum is not small (|sum| >= 1/sqrt 2), so never 0 / 0.
-template <class T>
-inline quat<T> nlerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
+template <class T> inline quat<T> nlerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
   ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "nlerp: a and b must be unit quaternions");
   const quat<T> bb = detail::same_hemisphere(a, b);
   return normalize((T(1) - t) * a + t * bb);
@@ -175,19 +166,35 @@ namespace detail {
 /// range used after the half-angle split, A <= pi/4 (y <= 1 - cos(pi/4)), computed in 40-digit
 /// arithmetic by tests/slerp_fast_fit.py; Eberly's published factors are fitted for A <= pi/2 instead.
 /// Maximum coefficient error of the fit: N=6 8.3e-9, N=8 1.2e-10, N=16 9.9e-18, N=20 3.4e-21.
-inline constexpr long double slerp_fast_mu[25] = {
-    0.0L,
-    1.10214790584016465878L, 1.12393497888081589484L, 1.13518861762826657478L, 1.14211561053763257979L,
-    1.14680896586597888135L, 1.15020165265061111249L, 1.15281605544182809709L, 1.15480145807984930550L,
-    1.15647026950348802349L, 1.15776715766508024751L, 1.15890233748136639395L, 1.15987989043130040916L,
-    1.16066571286605464263L, 1.16137274111752830071L, 1.16201279633275207506L, 1.16259519635274796272L,
-    1.16306536882051872575L, 1.16348868942179093414L, 1.16388021088982478915L, 1.16424369740562253163L,
-    1.16458206915621419761L, 1.16489793160749841170L, 1.16519347898076277527L, 1.16542995585967399550L};
+inline constexpr long double slerp_fast_mu[25] = {0.0L,
+                                                  1.10214790584016465878L,
+                                                  1.12393497888081589484L,
+                                                  1.13518861762826657478L,
+                                                  1.14211561053763257979L,
+                                                  1.14680896586597888135L,
+                                                  1.15020165265061111249L,
+                                                  1.15281605544182809709L,
+                                                  1.15480145807984930550L,
+                                                  1.15647026950348802349L,
+                                                  1.15776715766508024751L,
+                                                  1.15890233748136639395L,
+                                                  1.15987989043130040916L,
+                                                  1.16066571286605464263L,
+                                                  1.16137274111752830071L,
+                                                  1.16201279633275207506L,
+                                                  1.16259519635274796272L,
+                                                  1.16306536882051872575L,
+                                                  1.16348868942179093414L,
+                                                  1.16388021088982478915L,
+                                                  1.16424369740562253163L,
+                                                  1.16458206915621419761L,
+                                                  1.16489793160749841170L,
+                                                  1.16519347898076277527L,
+                                                  1.16542995585967399550L};
 
 /// The series' constants for N terms in T: u_i = 1/(i(2i+1)), v_i = i/(2i+1), the last pair scaled by
 /// 1 + mu_N, so that b_i = v_i - u_i t^2 = (i^2 - t^2)/(i(2i+1)) costs one multiply-add (no division).
-template <int N, class T>
-struct slerp_fast_table {
+template <int N, class T> struct slerp_fast_table {
   T u[N + 1], v[N + 1];
   constexpr slerp_fast_table() : u{}, v{} {
     for (int i = 1; i <= N; ++i) {
@@ -198,15 +205,13 @@ struct slerp_fast_table {
   }
 };
 
-template <int N, class T>
-inline constexpr slerp_fast_table<N, T> slerp_fast_constants{};
+template <int N, class T> inline constexpr slerp_fast_table<N, T> slerp_fast_constants{};
 
 /// sin(tA)/sin(A) by the N-term series in Horner form:
 ///   f = t (1 + b_1 y (1 + b_2 y (... (1 + (1+mu_N) b_N y)))),  b_i = v_i - u_i t^2,
 /// which is exactly 0 at t = 0 and exactly 1 at t = 1 (b_1 = 1/3 - t^2/3 vanishes there: u_1 and v_1
 /// are the same rounded constant 1/3).
-template <int N, class T>
-inline T chebyshev_ratio(T t, T y) noexcept {
+template <int N, class T> inline T chebyshev_ratio(T t, T y) noexcept {
   static_assert(N >= 1 && N <= 24, "slerp_fast supports N = 1 .. 24 terms");
   const auto& c = slerp_fast_constants<N, T>;
   const T t2 = t * t;
@@ -234,8 +239,7 @@ inline constexpr int slerp_fast_terms = sizeof(T) <= sizeof(float) ? 6 : (sizeof
 /// Exact at t = 0 (returns a) and t = 1 (returns b'), continuous at t = 1/2 (returns h from both sides).
 /// Domain: unit a, b; t in [0, 1] (outside, the polynomial extrapolates with growing error: use slerp).
 /// Error: coefficient truncation error as listed at detail::slerp_fast_mu, plus rounding.
-template <int N, class T>
-inline quat<T> slerp_fast_n(const quat<T>& a, const quat<T>& b, T t) noexcept {
+template <int N, class T> inline quat<T> slerp_fast_n(const quat<T>& a, const quat<T>& b, T t) noexcept {
   ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp_fast: a and b must be unit quaternions");
   const quat<T> bb = detail::same_hemisphere(a, b);
   const quat<T> h = normalize(a + bb);
@@ -252,8 +256,7 @@ inline quat<T> slerp_fast_n(const quat<T>& a, const quat<T>& b, T t) noexcept {
 /// truncation error is below 0.1 eps of T, so its total error is rounding-level, but it is not slerp.
 /// Measured (tests/slerp_test.cpp, docs/interpolation.md): <= 3 eps rotation-angle error vs the exact
 /// slerp, unit to 2 eps, t in [0, 1], all angles; exact at t = 0 and t = 1.
-template <class T>
-inline quat<T> slerp_fast(const quat<T>& a, const quat<T>& b, T t) noexcept {
+template <class T> inline quat<T> slerp_fast(const quat<T>& a, const quat<T>& b, T t) noexcept {
   return slerp_fast_n<slerp_fast_terms<T>>(a, b, t);
 }
 

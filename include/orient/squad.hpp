@@ -47,8 +47,7 @@ inline quat<T> squad(const quat<T>& q1, const quat<T>& q2, const quat<T>& s1, co
 /// with canonical logarithms (so prev and next are taken on q's hemisphere whatever their signs). Makes a
 /// squad spline through uniformly timed keys C1 at q. For keys at constant angular velocity (next =
 /// q (q* prev)^-1) the two logarithms cancel and s = q exactly: no zero quaternion, unlike GLM.
-template <class T>
-inline quat<T> squad_intermediate(const quat<T>& prev, const quat<T>& q, const quat<T>& next) noexcept {
+template <class T> inline quat<T> squad_intermediate(const quat<T>& prev, const quat<T>& q, const quat<T>& next) noexcept {
   const quat<T> qc = conjugate(q);
   const vec3<T> r = to_rotation_vector(qc * prev) + to_rotation_vector(qc * next);
   return q * from_rotation_vector(T(-0.25) * r);
@@ -66,8 +65,7 @@ inline quat<T> squad_intermediate(const quat<T>& prev, const quat<T>& q, const q
 /// point, for equal gaps). End conditions: s_0^+ = q_0 and s_n^- = q_n (end velocity = the end chord's).
 /// Keys are made hemisphere-consistent first. Evaluation outside [t_0, t_n] is clamped. Invalid input
 /// gives valid() == false and NaN results. Owns std::vectors (allocated at construction only).
-template <class T>
-class squad_spline {
+template <class T> class squad_spline {
  public:
   using value_type = T;
   squad_spline() = default;
@@ -82,8 +80,8 @@ class squad_spline {
     s_in_.resize(n + 1);
     s_out_[0] = keys_[0];
     s_in_[n] = keys_[n];
-    s_in_[0] = keys_[0];    // unused
-    s_out_[n] = keys_[n];   // unused
+    s_in_[0] = keys_[0];   // unused
+    s_out_[n] = keys_[n];  // unused
     for (std::size_t i = 1; i < n; ++i) {
       const T dm = times_[i] - times_[i - 1], dp = times_[i + 1] - times_[i];
       const quat<T> qc = conjugate(keys_[i]);

@@ -24,8 +24,7 @@
 
 namespace orient {
 
-template <class T>
-constexpr mat4<T> translation(const vec3<T>& t) noexcept {
+template <class T> constexpr mat4<T> translation(const vec3<T>& t) noexcept {
   mat4<T> m = mat4<T>::identity();
   m(0, 3) = t.x;
   m(1, 3) = t.y;
@@ -33,8 +32,7 @@ constexpr mat4<T> translation(const vec3<T>& t) noexcept {
   return m;
 }
 
-template <class T>
-constexpr mat4<T> scaling(const vec3<T>& s) noexcept {
+template <class T> constexpr mat4<T> scaling(const vec3<T>& s) noexcept {
   mat4<T> m = mat4<T>::identity();
   m(0, 0) = s.x;
   m(1, 1) = s.y;
@@ -44,8 +42,7 @@ constexpr mat4<T> scaling(const vec3<T>& s) noexcept {
 
 namespace detail {
 /// The 4x4 rotation by `angle` about coordinate axis `axis` (0 = x, 1 = y, 2 = z).
-template <class T>
-inline mat4<T> axis_rotation(std::size_t axis, T angle) noexcept {
+template <class T> inline mat4<T> axis_rotation(std::size_t axis, T angle) noexcept {
   return to_mat4(axis_mat3(axis, std::cos(angle), std::sin(angle)));
 }
 }  // namespace detail
@@ -56,32 +53,26 @@ template <class T> inline mat4<T> rotation_z(T angle) noexcept { return detail::
 
 /// M (p, 1): the point p moved by the affine transform M (translation applied). The last row of M
 /// is ignored, so no projective divide: use project_point() for perspective matrices.
-template <class T>
-constexpr vec3<T> transform_point(const mat4<T>& m, const vec3<T>& p) noexcept {
-  return {m(0, 0) * p.x + m(0, 1) * p.y + m(0, 2) * p.z + m(0, 3),
-          m(1, 0) * p.x + m(1, 1) * p.y + m(1, 2) * p.z + m(1, 3),
+template <class T> constexpr vec3<T> transform_point(const mat4<T>& m, const vec3<T>& p) noexcept {
+  return {m(0, 0) * p.x + m(0, 1) * p.y + m(0, 2) * p.z + m(0, 3), m(1, 0) * p.x + m(1, 1) * p.y + m(1, 2) * p.z + m(1, 3),
           m(2, 0) * p.x + m(2, 1) * p.y + m(2, 2) * p.z + m(2, 3)};
 }
 
 /// M (v, 0): the direction v transformed by M's upper-left block (translation not applied).
-template <class T>
-constexpr vec3<T> transform_vector(const mat4<T>& m, const vec3<T>& v) noexcept {
-  return {m(0, 0) * v.x + m(0, 1) * v.y + m(0, 2) * v.z,
-          m(1, 0) * v.x + m(1, 1) * v.y + m(1, 2) * v.z,
+template <class T> constexpr vec3<T> transform_vector(const mat4<T>& m, const vec3<T>& v) noexcept {
+  return {m(0, 0) * v.x + m(0, 1) * v.y + m(0, 2) * v.z, m(1, 0) * v.x + m(1, 1) * v.y + m(1, 2) * v.z,
           m(2, 0) * v.x + m(2, 1) * v.y + m(2, 2) * v.z};
 }
 
 /// M (p, 1) followed by the divide by its fourth component: for projection matrices.
-template <class T>
-constexpr vec3<T> project_point(const mat4<T>& m, const vec3<T>& p) noexcept {
+template <class T> constexpr vec3<T> project_point(const mat4<T>& m, const vec3<T>& p) noexcept {
   const vec4<T> h = m * vec4<T>{p.x, p.y, p.z, T(1)};
   return vec3<T>{h.x, h.y, h.z} / h.w;
 }
 
 /// The inverse of a rigid transform [R t; 0 1] (R a rotation): [R^T, -R^T t; 0 1]. Exact apart from
 /// the rounding of R^T t, and much cheaper than inverse(); wrong for matrices with scale or shear.
-template <class T>
-constexpr mat4<T> rigid_inverse(const mat4<T>& m) noexcept {
+template <class T> constexpr mat4<T> rigid_inverse(const mat4<T>& m) noexcept {
   mat4<T> r = mat4<T>::identity();
   for (std::size_t c = 0; c < 3; ++c)
     for (std::size_t i = 0; i < 3; ++i) r(i, c) = m(c, i);
@@ -91,8 +82,7 @@ constexpr mat4<T> rigid_inverse(const mat4<T>& m) noexcept {
 
 /// A translation, a rotation and a per-axis scale, composed as M = T(translation) R(rotation) S(scale):
 /// scale first, then rotate, then translate.
-template <class T>
-struct trs {
+template <class T> struct trs {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   vec3<T> translation;
   quat<T> rotation;
@@ -100,8 +90,7 @@ struct trs {
 };
 
 /// T(t) R(q) S(s) as one homogeneous matrix.
-template <class T>
-constexpr mat4<T> compose_trs(const trs<T>& x) noexcept {
+template <class T> constexpr mat4<T> compose_trs(const trs<T>& x) noexcept {
   const mat3<T> r = to_mat3(x.rotation);
   mat4<T> m = mat4<T>::identity();
   for (std::size_t c = 0; c < 3; ++c)
@@ -119,20 +108,18 @@ constexpr mat4<T> compose_trs(const trs<T>& x) noexcept {
 /// reflection (det < 0: no positive scale and rotation can produce it, and guessing which axis to
 /// negate would silently return a wrong rotation). Shear is not detected beyond the rotation's
 /// nearest-rotation fit.
-template <class T>
-inline checked<trs<T>> decompose_trs(const mat4<T>& m) noexcept {
+template <class T> inline checked<trs<T>> decompose_trs(const mat4<T>& m) noexcept {
   const trs<T> bad{detail::nan_vec3<T>(), detail::nan_quat<T>(), detail::nan_vec3<T>()};
   for (std::size_t i = 0; i < 16; ++i)
     if (!std::isfinite(m.data_[i])) return {bad, status::not_finite};
   const T affine_tolerance = T(16) * eps_v<T>;
-  if (!(std::abs(m(3, 0)) <= affine_tolerance && std::abs(m(3, 1)) <= affine_tolerance &&
-        std::abs(m(3, 2)) <= affine_tolerance && std::abs(m(3, 3) - T(1)) <= affine_tolerance))
+  if (!(std::abs(m(3, 0)) <= affine_tolerance && std::abs(m(3, 1)) <= affine_tolerance && std::abs(m(3, 2)) <= affine_tolerance &&
+        std::abs(m(3, 3) - T(1)) <= affine_tolerance))
     return {bad, status::not_affine};
   const mat3<T> a = upper_left(m);
   const T det = determinant(a);
   const vec3<T> s{norm(a.column(0)), norm(a.column(1)), norm(a.column(2))};
-  if (!(s.x > T(0) && s.y > T(0) && s.z > T(0)) || !(std::abs(det) > eps_v<T> * s.x * s.y * s.z))
-    return {bad, status::singular};
+  if (!(s.x > T(0) && s.y > T(0) && s.z > T(0)) || !(std::abs(det) > eps_v<T> * s.x * s.y * s.z)) return {bad, status::singular};
   if (det < T(0)) return {bad, status::reflection};
   const mat3<T> r = mat3<T>::from_columns(a.column(0) / s.x, a.column(1) / s.y, a.column(2) / s.z);
   return {{{m(0, 3), m(1, 3), m(2, 3)}, to_quat_nearest(r), s}, status::ok};

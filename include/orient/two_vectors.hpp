@@ -16,8 +16,7 @@ namespace orient {
 /// (Duff, Burgess, Christensen, Hery, Kensler, Liani, Villemin, "Building an Orthonormal Basis,
 /// Revisited", JCGT 6(1), 2017): with s = sign(n.z), g = -1 / (s + n.z),
 ///   b = (1 + s n.x^2 g, s n.x n.y g, -s n.x). No division by a small number, no branch on axes.
-template <class T>
-inline vec3<T> any_perpendicular(const vec3<T>& n) noexcept {
+template <class T> inline vec3<T> any_perpendicular(const vec3<T>& n) noexcept {
   const T s = std::copysign(T(1), n.z);
   const T g = T(-1) / (s + n.z);
   return {T(1) + s * n.x * n.x * g, s * n.x * n.y * g, -s * n.x};
@@ -35,8 +34,7 @@ inline vec3<T> any_perpendicular(const vec3<T>& n) noexcept {
 /// Inputs of other lengths are normalised first (with scaling, so huge and tiny finite lengths work).
 /// A zero or non-finite input gives NaN; validate untrusted input with checked_from_two_vectors().
 /// Measured direction residual <= 3 eps, unit to 2 eps (docs/accuracy.md).
-template <class T>
-inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcept {
+template <class T> inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcept {
   const T unit_tolerance = T(4) * eps_v<T>;
   const T a2 = dot(a, a), b2 = dot(b, b);
   // normalize(), not a / sqrt(a2): a2 may overflow (a / inf = 0 would then yield a wrong half turn;
@@ -72,8 +70,7 @@ inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcept {
 
 /// from_two_vectors(a, b), refusing what it would turn into NaN: not_finite for a NaN or infinite
 /// component, zero_norm for a zero vector. Any other lengths, however huge or tiny, are accepted.
-template <class T>
-inline checked<quat<T>> checked_from_two_vectors(const vec3<T>& a, const vec3<T>& b) noexcept {
+template <class T> inline checked<quat<T>> checked_from_two_vectors(const vec3<T>& a, const vec3<T>& b) noexcept {
   const auto finite = [](const vec3<T>& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
   if (!finite(a) || !finite(b)) return {detail::nan_quat<T>(), status::not_finite};
   const vec3<T> zero{T(0), T(0), T(0)};

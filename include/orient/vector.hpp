@@ -14,8 +14,7 @@
 
 namespace orient {
 
-template <class T>
-struct vec3 {
+template <class T> struct vec3 {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   using value_type = T;
   T x, y, z;
@@ -24,31 +23,29 @@ struct vec3 {
   constexpr const T& operator[](std::size_t i) const noexcept { return i == 0 ? x : (i == 1 ? y : z); }
 };
 
-template <class T>
-struct vec4 {
+template <class T> struct vec4 {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   using value_type = T;
   T x, y, z, w;
 
-  constexpr T& operator[](std::size_t i) noexcept {
-    return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
-  }
-  constexpr const T& operator[](std::size_t i) const noexcept {
-    return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
-  }
+  constexpr T& operator[](std::size_t i) noexcept { return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w)); }
+  constexpr const T& operator[](std::size_t i) const noexcept { return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w)); }
 };
 
 namespace detail {
 /// The all-NaN vector: what functions return for input they cannot give a meaningful result for.
-template <class T>
-constexpr vec3<T> nan_vec3() noexcept {
+template <class T> constexpr vec3<T> nan_vec3() noexcept {
   return {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::quiet_NaN()};
 }
 }  // namespace detail
 
 // ---- vec3 ----------------------------------------------------------------------------------------
-template <class T> constexpr vec3<T> operator+(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-template <class T> constexpr vec3<T> operator-(const vec3<T>& a, const vec3<T>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class T> constexpr vec3<T> operator+(const vec3<T>& a, const vec3<T>& b) noexcept {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T> constexpr vec3<T> operator-(const vec3<T>& a, const vec3<T>& b) noexcept {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
 template <class T> constexpr vec3<T> operator-(const vec3<T>& a) noexcept { return {-a.x, -a.y, -a.z}; }
 template <class T> constexpr vec3<T> operator*(T s, const vec3<T>& a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
 template <class T> constexpr vec3<T> operator*(const vec3<T>& a, T s) noexcept { return {a.x * s, a.y * s, a.z * s}; }
@@ -58,7 +55,9 @@ template <class T> constexpr vec3<T>& operator-=(vec3<T>& a, const vec3<T>& b) n
 template <class T> constexpr vec3<T>& operator*=(vec3<T>& a, T s) noexcept { return a = a * s; }
 template <class T> constexpr vec3<T>& operator/=(vec3<T>& a, T s) noexcept { return a = a / s; }
 /// Exact component-wise comparison (NaN compares unequal).
-template <class T> constexpr bool operator==(const vec3<T>& a, const vec3<T>& b) noexcept { return a.x == b.x && a.y == b.y && a.z == b.z; }
+template <class T> constexpr bool operator==(const vec3<T>& a, const vec3<T>& b) noexcept {
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
 template <class T> constexpr bool operator!=(const vec3<T>& a, const vec3<T>& b) noexcept { return !(a == b); }
 
 template <class T> constexpr T dot(const vec3<T>& a, const vec3<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
@@ -71,8 +70,7 @@ template <class T> inline T norm(const vec3<T>& a) noexcept { return std::sqrt(d
 namespace detail {
 /// a / |a| computed as (a / m) / |a / m| with m the largest |component|, for |a|^2 outside the
 /// normal range of T (over- or underflowing squares). Zero gives 0/0 = NaN, infinity inf/inf = NaN.
-template <class V>
-inline V normalize_scaled(const V& a) noexcept {
+template <class V> inline V normalize_scaled(const V& a) noexcept {
   using T = typename V::value_type;
   T m = T(0);
   for (std::size_t i = 0; i < sizeof(V) / sizeof(T); ++i) m = std::fmax(m, std::abs(a[i]));
@@ -92,16 +90,24 @@ template <class T> inline vec3<T> normalize(const vec3<T>& a) noexcept {
 }
 
 // ---- vec4 ----------------------------------------------------------------------------------------
-template <class T> constexpr vec4<T> operator+(const vec4<T>& a, const vec4<T>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w}; }
-template <class T> constexpr vec4<T> operator-(const vec4<T>& a, const vec4<T>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w}; }
+template <class T> constexpr vec4<T> operator+(const vec4<T>& a, const vec4<T>& b) noexcept {
+  return {a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w};
+}
+template <class T> constexpr vec4<T> operator-(const vec4<T>& a, const vec4<T>& b) noexcept {
+  return {a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w};
+}
 template <class T> constexpr vec4<T> operator-(const vec4<T>& a) noexcept { return {-a.x, -a.y, -a.z, -a.w}; }
 template <class T> constexpr vec4<T> operator*(T s, const vec4<T>& a) noexcept { return {s * a.x, s * a.y, s * a.z, s * a.w}; }
 template <class T> constexpr vec4<T> operator*(const vec4<T>& a, T s) noexcept { return {a.x * s, a.y * s, a.z * s, a.w * s}; }
 template <class T> constexpr vec4<T> operator/(const vec4<T>& a, T s) noexcept { return {a.x / s, a.y / s, a.z / s, a.w / s}; }
-template <class T> constexpr bool operator==(const vec4<T>& a, const vec4<T>& b) noexcept { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; }
+template <class T> constexpr bool operator==(const vec4<T>& a, const vec4<T>& b) noexcept {
+  return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w;
+}
 template <class T> constexpr bool operator!=(const vec4<T>& a, const vec4<T>& b) noexcept { return !(a == b); }
 
-template <class T> constexpr T dot(const vec4<T>& a, const vec4<T>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
+template <class T> constexpr T dot(const vec4<T>& a, const vec4<T>& b) noexcept {
+  return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
+}
 template <class T> inline T norm(const vec4<T>& a) noexcept { return std::sqrt(dot(a, a)); }
 /// a / |a|, with the same zero (NaN) and over- / underflow (scaled) behaviour as the vec3 normalize.
 template <class T> inline vec4<T> normalize(const vec4<T>& a) noexcept {

@@ -57,18 +57,14 @@ class error_stats {
 };
 
 /// A named list of cases; the name says what kind of input it is, for test messages and the table.
-template <class Case>
-struct case_set {
+template <class Case> struct case_set {
   std::string name;
   std::vector<Case> cases;
 };
 
 // ---- more exact reference functions (113-bit) ---------------------------------------------------
 
-template <class T>
-inline real eps_of() {
-  return real(std::numeric_limits<T>::epsilon());
-}
+template <class T> inline real eps_of() { return real(std::numeric_limits<T>::epsilon()); }
 
 inline vec3 mul(const mat3& a, const vec3& v) {
   return {a.m[0][0] * v.x + a.m[0][1] * v.y + a.m[0][2] * v.z, a.m[1][0] * v.x + a.m[1][1] * v.y + a.m[1][2] * v.z,
@@ -126,47 +122,40 @@ inline real max_abs_diff(const quat& a, const quat& b) {
 }
 
 /// An error in eps of T, +infinity for a non-finite result (so it fails every bound).
-template <class T>
-inline double eps_error(const real& error) {
+template <class T> inline double eps_error(const real& error) {
   if (!(boost::multiprecision::isfinite)(error)) return std::numeric_limits<double>::infinity();
   return in_eps<T>(error);
 }
 
-template <class T>
-inline bool finite(const orient::quat<T>& q) {
+template <class T> inline bool finite(const orient::quat<T>& q) {
   return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
 }
-template <class T>
-inline bool finite(const orient::vec3<T>& v) {
+template <class T> inline bool finite(const orient::vec3<T>& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
 // ---- error metrics --------------------------------------------------------------------------------
 
 /// | |q| - 1 | in eps of T.
-template <class T>
-inline double unit_error(const orient::quat<T>& q) {
+template <class T> inline double unit_error(const orient::quat<T>& q) {
   if (!finite(q)) return std::numeric_limits<double>::infinity();
   return eps_error<T>(unit_defect(from(q)));
 }
 
 /// Rotation angle between the rotation q represents and the exact rotation `expected`, in eps of T.
-template <class T>
-inline double rotation_error(const orient::quat<T>& q, const quat& expected) {
+template <class T> inline double rotation_error(const orient::quat<T>& q, const quat& expected) {
   if (!finite(q) || (q.w == T(0) && q.x == T(0) && q.y == T(0) && q.z == T(0))) return std::numeric_limits<double>::infinity();
   return eps_error<T>(rotation_angle(from(q), expected));
 }
 
 /// |r - e| / |e| in eps of T (e != 0).
-template <class T>
-inline double relative_error(const orient::vec3<T>& r, const vec3& e) {
+template <class T> inline double relative_error(const orient::vec3<T>& r, const vec3& e) {
   if (!finite(r)) return std::numeric_limits<double>::infinity();
   return eps_error<T>(norm(from(r) - e) / norm(e));
 }
 
 /// max_ij |M_ij - E_ij| in eps of T.
-template <class T>
-inline double element_error(const orient::mat3<T>& m, const mat3& e) {
+template <class T> inline double element_error(const orient::mat3<T>& m, const mat3& e) {
   for (std::size_t i = 0; i < 9; ++i)
     if (!std::isfinite(m.data_[i])) return std::numeric_limits<double>::infinity();
   return eps_error<T>(max_abs_diff(from(m), e));
@@ -175,8 +164,7 @@ inline double element_error(const orient::mat3<T>& m, const mat3& e) {
 // ---- cases: one struct per function, with its reference and its metric ---------------------------
 
 /// to_quat(mat3): reference = the quaternion of the nearest rotation to the GIVEN (rounded) matrix.
-template <class T>
-struct to_quat_case {
+template <class T> struct to_quat_case {
   orient::mat3<T> m;
   quat expected;
   static to_quat_case make(const orient::mat3<T>& m) { return {m, to_quat(nearest_rotation(from(m)))}; }
@@ -184,8 +172,7 @@ struct to_quat_case {
 };
 
 /// to_mat3(q): reference = the exact rotation matrix of q / |q|.
-template <class T>
-struct to_mat3_case {
+template <class T> struct to_mat3_case {
   orient::quat<T> q;
   mat3 expected;
   static to_mat3_case make(const orient::quat<T>& q) { return {q, to_mat3(from(q))}; }
@@ -193,8 +180,7 @@ struct to_mat3_case {
 };
 
 /// rotate(q, v): reference = the exact rotation of v by q / |q|; error relative to |v|.
-template <class T>
-struct rotate_case {
+template <class T> struct rotate_case {
   orient::quat<T> q;
   orient::vec3<T> v;
   vec3 expected;
@@ -210,8 +196,7 @@ struct rotate_case {
 
 /// from_two_vectors(a, b) for unit a, b: residual |R(q) a - b| with R(q) evaluated exactly from the
 /// returned q (as the rotation q / |q|); q's length is judged by unit_error.
-template <class T>
-struct two_vectors_case {
+template <class T> struct two_vectors_case {
   orient::vec3<T> a, b;
   static two_vectors_case make(const orient::vec3<T>& a, const orient::vec3<T>& b) { return {a, b}; }
   double residual(const orient::quat<T>& q) const {
@@ -222,8 +207,7 @@ struct two_vectors_case {
 
 /// to_rotation_vector(q): reference = the exact canonical rotation vector of q / |q|. At w == 0
 /// (exactly 180 degrees) both r and -r are correct, and the smaller error counts.
-template <class T>
-struct to_rotation_vector_case {
+template <class T> struct to_rotation_vector_case {
   orient::quat<T> q;
   vec3 expected;
   static to_rotation_vector_case make(const orient::quat<T>& q) { return {q, rotation_vector(from(q))}; }
@@ -235,8 +219,7 @@ struct to_rotation_vector_case {
 };
 
 /// from_rotation_vector(r): reference = the exact exponential of the given (rounded) r.
-template <class T>
-struct from_rotation_vector_case {
+template <class T> struct from_rotation_vector_case {
   orient::vec3<T> r;
   quat expected;
   static from_rotation_vector_case make(const orient::vec3<T>& r) { return {r, exp_rotation_vector(from(r))}; }
@@ -244,8 +227,7 @@ struct from_rotation_vector_case {
 };
 
 /// angle_between(q, p): reference = the exact rotation angle between q / |q| and p / |p|; relative.
-template <class T>
-struct angle_between_case {
+template <class T> struct angle_between_case {
   orient::quat<T> q, p;
   real expected;
   static angle_between_case make(const orient::quat<T>& q, const orient::quat<T>& p) {
@@ -258,8 +240,7 @@ struct angle_between_case {
 };
 
 /// from_axis_angle(axis, angle): reference = the exact rotation by `angle` about axis / |axis|.
-template <class T>
-struct from_axis_angle_case {
+template <class T> struct from_axis_angle_case {
   orient::vec3<T> axis;
   T angle;
   quat expected;
@@ -270,8 +251,7 @@ struct from_axis_angle_case {
 };
 
 /// normalize(q) for q of any length: direction error (rotation angle to q itself) and unit error.
-template <class T>
-struct normalize_case {
+template <class T> struct normalize_case {
   orient::quat<T> q;
   static normalize_case make(const orient::quat<T>& q) { return {q}; }
   double error(const orient::quat<T>& n) const { return rotation_error(n, from(q)); }
@@ -279,8 +259,7 @@ struct normalize_case {
 
 /// nearest_rotation(M) and to_quat_nearest(M) for non-orthonormal M: reference = the exact
 /// orthogonal polar factor of the given M and its quaternion.
-template <class T>
-struct nearest_case {
+template <class T> struct nearest_case {
   orient::mat3<T> m;
   mat3 expected;
   quat expected_q;
@@ -295,8 +274,7 @@ struct nearest_case {
 /// decompose_trs(M) for M = T R S rounded to T. Reference, following the definition of the
 /// decomposition on the GIVEN matrix: scale = exact column norms of its upper-left block, rotation
 /// = nearest rotation of the columns divided by them, translation = the last column, copied.
-template <class T>
-struct decompose_case {
+template <class T> struct decompose_case {
   orient::mat4<T> m;
   quat expected_q;
   vec3 expected_s;
@@ -316,7 +294,8 @@ struct decompose_case {
   double scale(const orient::vec3<T>& s) const {
     if (!finite(s)) return std::numeric_limits<double>::infinity();
     const vec3 d = from(s) - expected_s;
-    return eps_error<T>(std::max(std::max(real(abs(d.x) / expected_s.x), real(abs(d.y) / expected_s.y)), real(abs(d.z) / expected_s.z)));
+    return eps_error<T>(
+        std::max(std::max(real(abs(d.x) / expected_s.x), real(abs(d.y) / expected_s.y)), real(abs(d.z) / expected_s.z)));
   }
   bool translation_exact(const orient::vec3<T>& t) const { return t.x == m(0, 3) && t.y == m(1, 3) && t.z == m(2, 3); }
 };
@@ -327,8 +306,7 @@ struct decompose_case {
 /// number whose relative error means nothing); pow(q, t) against the exact principal power, as a
 /// rotation error relative to max(1, |t| angle) (an angle of |t| * 2 pi carries the few-eps
 /// relative error of the logarithm scaled up with it), plus the unit error for unit q.
-template <class T>
-struct exp_log_case {
+template <class T> struct exp_log_case {
   orient::quat<T> q;
   T t;
   quat expected_log;
@@ -374,8 +352,7 @@ inline real log_uniform(rng& r, double lo, double hi) { return real(std::exp(r.u
 
 /// A random unit quaternion of T with | |q| - 1 | <= max_defect eps: an exact unit quaternion scaled
 /// by 1 + k eps, k uniform in [-defect, defect], rounded to T; samples outside the bound are redrawn.
-template <class T>
-inline orient::quat<T> quat_with_defect(rng& r, const quat& exact, double defect, double max_defect) {
+template <class T> inline orient::quat<T> quat_with_defect(rng& r, const quat& exact, double defect, double max_defect) {
   for (;;) {
     const real k = real(r.uniform(-defect, defect));
     const orient::quat<T> q = to<T>((1 + k * eps_of<T>()) * exact);
@@ -407,8 +384,7 @@ inline vec3 random_perpendicular(rng& r, const vec3& a) { return normalize(cross
 }  // namespace detail
 
 /// Unit quaternions (unit to 2 eps) for to_mat3 and rotate.
-template <class T>
-inline std::vector<case_set<orient::quat<T>>> unit_quat_sets(std::size_t n, std::uint64_t seed = 11) {
+template <class T> inline std::vector<case_set<orient::quat<T>>> unit_quat_sets(std::size_t n, std::uint64_t seed = 11) {
   rng r(seed);
   std::vector<case_set<orient::quat<T>>> sets;
   const real e = eps_of<T>();
@@ -461,8 +437,7 @@ inline std::vector<case_set<orient::quat<T>>> unit_quat_sets(std::size_t n, std:
 }
 
 /// to_mat3 cases over unit_quat_sets.
-template <class T>
-inline std::vector<case_set<to_mat3_case<T>>> to_mat3_sets(std::size_t n) {
+template <class T> inline std::vector<case_set<to_mat3_case<T>>> to_mat3_sets(std::size_t n) {
   std::vector<case_set<to_mat3_case<T>>> out;
   for (auto& s : unit_quat_sets<T>(n, 11)) {
     case_set<to_mat3_case<T>> c{s.name, {}};
@@ -474,8 +449,7 @@ inline std::vector<case_set<to_mat3_case<T>>> to_mat3_sets(std::size_t n) {
 
 /// rotate cases over unit_quat_sets, with vectors of random direction and length 2^[-8, 8], and in
 /// the cube-rotation set the coordinate axes and the rotation axis itself.
-template <class T>
-inline std::vector<case_set<rotate_case<T>>> rotate_sets(std::size_t n) {
+template <class T> inline std::vector<case_set<rotate_case<T>>> rotate_sets(std::size_t n) {
   rng r(12);
   std::vector<case_set<rotate_case<T>>> out;
   for (auto& s : unit_quat_sets<T>(n, 11)) {
@@ -499,8 +473,7 @@ inline std::vector<case_set<rotate_case<T>>> rotate_sets(std::size_t n) {
 }
 
 /// to_quat(mat3): rotation matrices rounded to T, and exact ones.
-template <class T>
-inline std::vector<case_set<to_quat_case<T>>> to_quat_sets(std::size_t n) {
+template <class T> inline std::vector<case_set<to_quat_case<T>>> to_quat_sets(std::size_t n) {
   rng r(21);
   std::vector<case_set<to_quat_case<T>>> out;
   const real e = eps_of<T>();
@@ -528,8 +501,7 @@ inline std::vector<case_set<to_quat_case<T>>> to_quat_sets(std::size_t n) {
 }
 
 /// from_two_vectors(a, b), unit a and b rounded to T.
-template <class T>
-inline std::vector<case_set<two_vectors_case<T>>> two_vectors_sets(std::size_t n) {
+template <class T> inline std::vector<case_set<two_vectors_case<T>>> two_vectors_sets(std::size_t n) {
   rng r(31);
   std::vector<case_set<two_vectors_case<T>>> out;
   const real e = eps_of<T>();
@@ -554,14 +526,20 @@ inline std::vector<case_set<two_vectors_case<T>>> two_vectors_sets(std::size_t n
     }
     out.push_back(std::move(s));
   }
-  add_apart("adversarial: nearly parallel: 1e-14 .. 1e-4 rad and 2 eps apart", [&](std::size_t i) {
-    const real a[] = {real(1e-14), real(1e-12), real(1e-10), real(1e-8), real(1e-6), real(1e-4), 2 * e};
-    return a[i % 7];
-  }, false);
-  add_apart("adversarial: nearly antipodal: pi - (1e-14 .. 1e-4) and pi - 2 eps", [&](std::size_t i) {
-    const real a[] = {real(1e-14), real(1e-12), real(1e-10), real(1e-8), real(1e-6), real(1e-4), 2 * e};
-    return a[i % 7];
-  }, true);
+  add_apart(
+      "adversarial: nearly parallel: 1e-14 .. 1e-4 rad and 2 eps apart",
+      [&](std::size_t i) {
+        const real a[] = {real(1e-14), real(1e-12), real(1e-10), real(1e-8), real(1e-6), real(1e-4), 2 * e};
+        return a[i % 7];
+      },
+      false);
+  add_apart(
+      "adversarial: nearly antipodal: pi - (1e-14 .. 1e-4) and pi - 2 eps",
+      [&](std::size_t i) {
+        const real a[] = {real(1e-14), real(1e-12), real(1e-10), real(1e-8), real(1e-6), real(1e-4), 2 * e};
+        return a[i % 7];
+      },
+      true);
   {
     case_set<two_vectors_case<T>> s{"adversarial: exactly antipodal b = -a, and a = b", {}};
     for (std::size_t i = 0; i < n; ++i) {
@@ -585,8 +563,7 @@ inline std::vector<case_set<two_vectors_case<T>>> two_vectors_sets(std::size_t n
 }
 
 /// Quaternions with rotation angles 1e-10 .. pi, for to_rotation_vector.
-template <class T>
-inline std::vector<case_set<to_rotation_vector_case<T>>> to_rotation_vector_sets(std::size_t n) {
+template <class T> inline std::vector<case_set<to_rotation_vector_case<T>>> to_rotation_vector_sets(std::size_t n) {
   rng r(41);
   std::vector<case_set<to_rotation_vector_case<T>>> out;
   const real e = eps_of<T>();
@@ -617,8 +594,7 @@ inline std::vector<case_set<to_rotation_vector_case<T>>> to_rotation_vector_sets
 }
 
 /// Rotation vectors with angles 1e-10 .. pi, rounded to T, for from_rotation_vector.
-template <class T>
-inline std::vector<case_set<from_rotation_vector_case<T>>> from_rotation_vector_sets(std::size_t n) {
+template <class T> inline std::vector<case_set<from_rotation_vector_case<T>>> from_rotation_vector_sets(std::size_t n) {
   rng r(51);
   std::vector<case_set<from_rotation_vector_case<T>>> out;
   const real e = eps_of<T>();
@@ -647,8 +623,7 @@ inline std::vector<case_set<from_rotation_vector_case<T>>> from_rotation_vector_
 
 /// Pairs of unit quaternions whose rotations are 1e-8 .. pi apart, for angle_between. Pairs whose
 /// rounded inputs end up less than 1e-8 apart are dropped (the contract's range).
-template <class T>
-inline std::vector<case_set<angle_between_case<T>>> angle_between_sets(std::size_t n) {
+template <class T> inline std::vector<case_set<angle_between_case<T>>> angle_between_sets(std::size_t n) {
   rng r(61);
   std::vector<case_set<angle_between_case<T>>> out;
   auto add = [&](const std::string& name, auto&& base_of, auto&& angle_of) {
@@ -664,16 +639,21 @@ inline std::vector<case_set<angle_between_case<T>>> angle_between_sets(std::size
   };
   const quat identity{real(1), real(0), real(0), real(0)};
   const quat x_half_turn{real(0), real(1), real(0), real(0)};
-  add("random: base uniform, angles log-uniform in [1e-8, pi], +-p", [&](std::size_t) { return r.unit_quat(); },
+  add(
+      "random: base uniform, angles log-uniform in [1e-8, pi], +-p", [&](std::size_t) { return r.unit_quat(); },
       [&](std::size_t) { return detail::log_uniform(r, 1e-8, 3.14159); });
-  add("random: independent uniform pairs", [&](std::size_t) { return r.unit_quat(); }, [&](std::size_t) { return real(r.uniform(0.0, 3.14159)); });
-  add("adversarial: base identity or x half turn (exact), angles 1e-8, 1e-6, 1e-4, +-p",
+  add(
+      "random: independent uniform pairs", [&](std::size_t) { return r.unit_quat(); },
+      [&](std::size_t) { return real(r.uniform(0.0, 3.14159)); });
+  add(
+      "adversarial: base identity or x half turn (exact), angles 1e-8, 1e-6, 1e-4, +-p",
       [&](std::size_t i) { return (i / 2) % 2 ? x_half_turn : identity; },
       [&](std::size_t i) {
         const double a[] = {1e-8, 1e-6, 1e-4};
         return real(a[i % 3]);
       });
-  add("adversarial: random base, angles pi - 1e-8, pi - 1e-4, pi, +-p", [&](std::size_t) { return r.unit_quat(); },
+  add(
+      "adversarial: random base, angles pi - 1e-8, pi - 1e-4, pi, +-p", [&](std::size_t) { return r.unit_quat(); },
       [&](std::size_t i) {
         const double d[] = {1e-8, 1e-4, 0.0};
         return pi() - real(d[i % 3]);
@@ -682,8 +662,7 @@ inline std::vector<case_set<angle_between_case<T>>> angle_between_sets(std::size
 }
 
 /// Unit axes and angles in [-2 pi, 2 pi], tiny and near pi, for from_axis_angle.
-template <class T>
-inline std::vector<case_set<from_axis_angle_case<T>>> from_axis_angle_sets(std::size_t n) {
+template <class T> inline std::vector<case_set<from_axis_angle_case<T>>> from_axis_angle_sets(std::size_t n) {
   rng r(71);
   std::vector<case_set<from_axis_angle_case<T>>> out;
   auto add = [&](const std::string& name, auto&& angle_of) {
@@ -704,8 +683,7 @@ inline std::vector<case_set<from_axis_angle_case<T>>> from_axis_angle_sets(std::
 }
 
 /// Quaternions of random direction and length 2^[-20, 20], and exact-axis ones, for normalize.
-template <class T>
-inline std::vector<case_set<normalize_case<T>>> normalize_sets(std::size_t n) {
+template <class T> inline std::vector<case_set<normalize_case<T>>> normalize_sets(std::size_t n) {
   rng r(81);
   std::vector<case_set<normalize_case<T>>> out;
   {
@@ -718,7 +696,8 @@ inline std::vector<case_set<normalize_case<T>>> normalize_sets(std::size_t n) {
   }
   {
     case_set<normalize_case<T>> s{"random: unit to 2 eps (re-normalising)", {}};
-    for (std::size_t i = 0; i < n; ++i) s.cases.push_back(normalize_case<T>::make(detail::quat_with_defect<T>(r, r.unit_quat(), 2.0, 2.0)));
+    for (std::size_t i = 0; i < n; ++i)
+      s.cases.push_back(normalize_case<T>::make(detail::quat_with_defect<T>(r, r.unit_quat(), 2.0, 2.0)));
     out.push_back(std::move(s));
   }
   return out;
@@ -726,12 +705,13 @@ inline std::vector<case_set<normalize_case<T>>> normalize_sets(std::size_t n) {
 
 /// Noisy and scaled rotation matrices for nearest_rotation / to_quat_nearest: R + sigma N (N
 /// standard normal per element) rounded to T, and the uniform scalings 2.5 R and 1e-3 R.
-template <class T>
-inline std::vector<case_set<nearest_case<T>>> nearest_sets(std::size_t n) {
+template <class T> inline std::vector<case_set<nearest_case<T>>> nearest_sets(std::size_t n) {
   rng r(91);
   std::vector<case_set<nearest_case<T>>> out;
-  const std::pair<double, const char*> noise[] = {
-      {0.0, "random: rotation rounded to T (no noise)"}, {1e-6, "random: noise sigma = 1e-6"}, {1e-3, "random: noise sigma = 1e-3"}, {1e-1, "random: noise sigma = 0.1"}};
+  const std::pair<double, const char*> noise[] = {{0.0, "random: rotation rounded to T (no noise)"},
+                                                  {1e-6, "random: noise sigma = 1e-6"},
+                                                  {1e-3, "random: noise sigma = 1e-3"},
+                                                  {1e-1, "random: noise sigma = 0.1"}};
   for (const auto& [sigma, name] : noise) {
     case_set<nearest_case<T>> s{name, {}};
     for (std::size_t i = 0; i < n; ++i) {
@@ -759,8 +739,7 @@ inline std::vector<case_set<nearest_case<T>>> nearest_sets(std::size_t n) {
 }
 
 /// M = T R S with random translation in [-100, 100]^3, rotation, and positive scales, rounded to T.
-template <class T>
-inline std::vector<case_set<decompose_case<T>>> decompose_sets(std::size_t n) {
+template <class T> inline std::vector<case_set<decompose_case<T>>> decompose_sets(std::size_t n) {
   rng r(101);
   std::vector<case_set<decompose_case<T>>> out;
   auto add = [&](const std::string& name, auto&& rotation_of, auto&& scale_of) {
@@ -778,9 +757,13 @@ inline std::vector<case_set<decompose_case<T>>> decompose_sets(std::size_t n) {
     }
     out.push_back(std::move(s));
   };
-  add("random: rotation uniform, scales log-uniform in [1e-3, 1e3]", [&](std::size_t) { return r.unit_quat(); },
-      [&](std::size_t) { return vec3{detail::log_uniform(r, 1e-3, 1e3), detail::log_uniform(r, 1e-3, 1e3), detail::log_uniform(r, 1e-3, 1e3)}; });
-  add("adversarial: exactly pi rotations, unit and uniform scale", [&](std::size_t) { return rotation_by(r, pi()); },
+  add(
+      "random: rotation uniform, scales log-uniform in [1e-3, 1e3]", [&](std::size_t) { return r.unit_quat(); },
+      [&](std::size_t) {
+        return vec3{detail::log_uniform(r, 1e-3, 1e3), detail::log_uniform(r, 1e-3, 1e3), detail::log_uniform(r, 1e-3, 1e3)};
+      });
+  add(
+      "adversarial: exactly pi rotations, unit and uniform scale", [&](std::size_t) { return rotation_by(r, pi()); },
       [&](std::size_t i) {
         const real k = i % 2 ? real(1) : real(7.5);
         return vec3{k, k, k};
@@ -789,8 +772,7 @@ inline std::vector<case_set<decompose_case<T>>> decompose_sets(std::size_t n) {
 }
 
 /// Unit quaternions of various angles and lengths, paired with exponents t, for exp/log/pow.
-template <class T>
-inline std::vector<case_set<exp_log_case<T>>> exp_log_sets(std::size_t n) {
+template <class T> inline std::vector<case_set<exp_log_case<T>>> exp_log_sets(std::size_t n) {
   rng r(111);
   std::vector<case_set<exp_log_case<T>>> out;
   auto add = [&](const std::string& name, auto&& quat_of) {

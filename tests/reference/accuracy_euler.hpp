@@ -15,8 +15,7 @@ namespace ref {
 
 /// from_euler(e, order): rotation error against the exact rotation of the rounded angles. A
 /// matrix-valued peer result is judged as the rotation nearest to it (matrix_error).
-template <class T>
-struct from_euler_case {
+template <class T> struct from_euler_case {
   orient::euler<T> e;
   orient::euler_order order;
   quat expected;
@@ -33,8 +32,7 @@ struct from_euler_case {
 
 /// to_euler(q, order): the error of the rotation the returned angles describe (exactly, in
 /// `order`) against the rotation q / |q|. Angles are not compared: near lock they are not unique.
-template <class T>
-struct to_euler_case {
+template <class T> struct to_euler_case {
   orient::quat<T> q;
   orient::euler_order order;
   quat expected;
@@ -51,8 +49,7 @@ inline real random_middle(rng& r, const orient::euler_order& order) {
 }
 
 /// from_euler sets: per_order samples for each of the 24 conventions.
-template <class T>
-inline std::vector<case_set<from_euler_case<T>>> from_euler_sets(std::size_t per_order) {
+template <class T> inline std::vector<case_set<from_euler_case<T>>> from_euler_sets(std::size_t per_order) {
   rng r(131);
   std::vector<case_set<from_euler_case<T>>> out;
   case_set<from_euler_case<T>> random{"random: angles uniform in the canonical ranges, all 24 conventions", {}};
@@ -63,8 +60,10 @@ inline std::vector<case_set<from_euler_case<T>>> from_euler_sets(std::size_t per
       const T a0 = static_cast<T>(r.uniform(-3.14159, 3.14159)), a2 = static_cast<T>(r.uniform(-3.14159, 3.14159));
       random.cases.push_back(from_euler_case<T>::make({a0, static_cast<T>(random_middle(r, order)), a2}, order));
       lock.cases.push_back(from_euler_case<T>::make({a0, static_cast<T>(lock_value(order, i % 2 ? 1 : -1)), a2}, order));
-      wide.cases.push_back(from_euler_case<T>::make(
-          {static_cast<T>(r.uniform(-6.28, 6.28)), static_cast<T>(r.uniform(-6.28, 6.28)), static_cast<T>(r.uniform(-6.28, 6.28))}, order));
+      wide.cases.push_back(
+          from_euler_case<T>::make({static_cast<T>(r.uniform(-6.28, 6.28)), static_cast<T>(r.uniform(-6.28, 6.28)),
+                                    static_cast<T>(r.uniform(-6.28, 6.28))},
+                                   order));
     }
   out.push_back(std::move(random));
   out.push_back(std::move(lock));
@@ -75,8 +74,7 @@ inline std::vector<case_set<from_euler_case<T>>> from_euler_sets(std::size_t per
 /// to_euler sets: uniform rotations; rotations exactly at gimbal lock (the exact quaternion of
 /// (a0, lock, a2) rounded to T: the lock survives rounding, its conditions are equalities of
 /// component magnitudes); and the middle angle 1e-12 / 1e-6 from lock on both sides.
-template <class T>
-inline std::vector<case_set<to_euler_case<T>>> to_euler_sets(std::size_t per_order) {
+template <class T> inline std::vector<case_set<to_euler_case<T>>> to_euler_sets(std::size_t per_order) {
   rng r(141);
   std::vector<case_set<to_euler_case<T>>> out;
   case_set<to_euler_case<T>> random{"random: uniform rotations, +-q, all 24 conventions", {}};

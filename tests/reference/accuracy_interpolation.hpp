@@ -16,8 +16,7 @@ namespace ref {
 /// short and either is correct: the computed dot product of two unit quaternions is off by less than
 /// 2.5 eps (four products and three sums, each within 0.5 ulp of a number of magnitude <= 1), so its
 /// sign is only determined for |a . b| > 2.5 eps. Below 4 eps the smaller of the two errors counts.
-template <class T>
-struct slerp_case {
+template <class T> struct slerp_case {
   orient::quat<T> a, b;
   T t;
   quat expected[2];  // shortest arc; [1] is the other arc, used only when a . b == 0
@@ -42,8 +41,7 @@ struct slerp_case {
 };
 
 /// Pairs at chosen rotation angles apart, b or -b, t in [0, 1] (uniform, or the exact 0, 1/2, 1).
-template <class T>
-inline std::vector<case_set<slerp_case<T>>> slerp_sets(std::size_t n) {
+template <class T> inline std::vector<case_set<slerp_case<T>>> slerp_sets(std::size_t n) {
   rng r(121);
   std::vector<case_set<slerp_case<T>>> out;
   auto add = [&](const std::string& name, auto&& angle_of, bool special_t) {
@@ -60,16 +58,25 @@ inline std::vector<case_set<slerp_case<T>>> slerp_sets(std::size_t n) {
     }
     out.push_back(std::move(s));
   };
-  add("random: independent uniform pairs, +-b, t uniform in [0, 1]", [&](std::size_t) { return real(r.uniform(0.0, 3.14159)); }, false);
-  add("adversarial: b == a and +-a, angles 1e-12, 1e-8, 1e-4, t uniform", [&](std::size_t i) {
-    const double a[] = {-1.0, 1e-12, 1e-8, 1e-4};
-    return real(a[i % 4]);
-  }, false);
-  add("adversarial: angles pi - 1e-6, pi - 1e-3, pi (rounded), +-b, t uniform", [&](std::size_t i) {
-    const double d[] = {1e-6, 1e-3, 0.0};
-    return pi() - real(d[i % 3]);
-  }, false);
-  add("adversarial: random pairs, t = 0, 1/2, 1 exactly", [&](std::size_t) { return real(r.uniform(0.0, 3.14159)); }, true);
+  add(
+      "random: independent uniform pairs, +-b, t uniform in [0, 1]", [&](std::size_t) { return real(r.uniform(0.0, 3.14159)); },
+      false);
+  add(
+      "adversarial: b == a and +-a, angles 1e-12, 1e-8, 1e-4, t uniform",
+      [&](std::size_t i) {
+        const double a[] = {-1.0, 1e-12, 1e-8, 1e-4};
+        return real(a[i % 4]);
+      },
+      false);
+  add(
+      "adversarial: angles pi - 1e-6, pi - 1e-3, pi (rounded), +-b, t uniform",
+      [&](std::size_t i) {
+        const double d[] = {1e-6, 1e-3, 0.0};
+        return pi() - real(d[i % 3]);
+      },
+      false);
+  add(
+      "adversarial: random pairs, t = 0, 1/2, 1 exactly", [&](std::size_t) { return real(r.uniform(0.0, 3.14159)); }, true);
   return out;
 }
 

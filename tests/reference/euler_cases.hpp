@@ -17,8 +17,7 @@
 namespace ref {
 
 /// A test parameter: scalar T and the convention orient::euler_orders[I].
-template <class T, std::size_t I>
-struct euler_case {
+template <class T, std::size_t I> struct euler_case {
   using scalar = T;
   static constexpr std::size_t index = I;
   static constexpr orient::euler_order order = orient::euler_orders[I];
@@ -26,18 +25,15 @@ struct euler_case {
 
 /// Readable names in the test list: "double_XZY", "float_zxz".
 struct euler_case_names {
-  template <class C>
-  static std::string GetName(int) {
+  template <class C> static std::string GetName(int) {
     using T = typename C::scalar;
     return ft::ScalarNames::GetName<T>(0) + "_" + C::order.name();
   }
 };
 
 namespace detail {
-template <class Indices, class... Scalars>
-struct euler_case_list;
-template <std::size_t... I, class... Scalars>
-struct euler_case_list<std::index_sequence<I...>, Scalars...> {
+template <class Indices, class... Scalars> struct euler_case_list;
+template <std::size_t... I, class... Scalars> struct euler_case_list<std::index_sequence<I...>, Scalars...> {
   static constexpr std::size_t per_scalar = orient::euler_orders.size();
   using scalars = std::tuple<Scalars...>;
   using type = ::testing::Types<euler_case<std::tuple_element_t<I / per_scalar, scalars>, I % per_scalar>...>;
@@ -47,8 +43,7 @@ struct euler_case_list<std::index_sequence<I...>, Scalars...> {
 /// The typed-test list of the 24 conventions for each scalar, in the order Scalars... then
 /// orient::euler_orders: euler_cases<float, double> = Types<case<float, 0..23>, case<double, 0..23>>.
 template <class... Scalars>
-using euler_cases =
-    typename detail::euler_case_list<std::make_index_sequence<orient::euler_orders.size() * sizeof...(Scalars)>, Scalars...>::type;
+using euler_cases = typename detail::euler_case_list<std::make_index_sequence<orient::euler_orders.size() * sizeof...(Scalars)>,
+                                                     Scalars...>::type;
 
 }  // namespace ref
-

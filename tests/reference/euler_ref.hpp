@@ -40,8 +40,7 @@ inline quat euler_quat(const real& a0, const real& a1, const real& a2, const ori
   const quat q0 = axis_quat(order.axis(0), a0), q1 = axis_quat(order.axis(1), a1), q2 = axis_quat(order.axis(2), a2);
   return order.is_intrinsic() ? q0 * (q1 * q2) : q2 * (q1 * q0);
 }
-template <class T>
-quat euler_quat(const orient::euler<T>& e, const orient::euler_order& order) {
+template <class T> quat euler_quat(const orient::euler<T>& e, const orient::euler_order& order) {
   return euler_quat(real(e.a0), real(e.a1), real(e.a2), order);
 }
 
@@ -60,14 +59,12 @@ inline real lock_value(const orient::euler_order& order, int sign) {
 
 /// The rotation error (radians) of a returned triple: the angle between the exact rotation the
 /// angles describe in `order` (evaluated in 113 bits) and the exact rotation `exact` (any scale).
-template <class T>
-real euler_rotation_error(const orient::euler<T>& e, const orient::euler_order& order, const quat& exact) {
+template <class T> real euler_rotation_error(const orient::euler<T>& e, const orient::euler_order& order, const quat& exact) {
   return rotation_angle(euler_quat(e, order), exact);
 }
 
 /// max |a(i,j) - b(i,j)| of an orient matrix against an exact one.
-template <class T>
-real max_element_error(const orient::mat3<T>& a, const mat3& b) {
+template <class T> real max_element_error(const orient::mat3<T>& a, const mat3& b) {
   real worst = 0;
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) {

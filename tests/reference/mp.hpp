@@ -28,7 +28,7 @@ struct quat {
   real w, x, y, z;
 };
 // clang-tidy 14 reports the implicit copy of the array member as a reserved identifier (__i0).
-struct mat3 {  // NOLINT(bugprone-reserved-identifier)
+struct mat3 {    // NOLINT(bugprone-reserved-identifier)
   real m[3][3];  // m[row][col]
 };
 
@@ -42,7 +42,9 @@ template <class T> mat3 from(const orient::mat3<T>& a) {
   return r;
 }
 /// Rounds to T (once per component): for building T-valued inputs that are as exact as T allows.
-template <class T> orient::quat<T> to(const quat& q) { return {static_cast<T>(q.w), static_cast<T>(q.x), static_cast<T>(q.y), static_cast<T>(q.z)}; }
+template <class T> orient::quat<T> to(const quat& q) {
+  return {static_cast<T>(q.w), static_cast<T>(q.x), static_cast<T>(q.y), static_cast<T>(q.z)};
+}
 template <class T> orient::vec3<T> to(const vec3& v) { return {static_cast<T>(v.x), static_cast<T>(v.y), static_cast<T>(v.z)}; }
 template <class T> orient::mat3<T> to(const mat3& a) {
   orient::mat3<T> r{};
@@ -92,9 +94,15 @@ inline mat3 to_mat3(const quat& q) {
   const quat u = normalize(q);
   const real w = u.w, x = u.x, y = u.y, z = u.z;
   mat3 r;
-  r.m[0][0] = 1 - 2 * (y * y + z * z); r.m[0][1] = 2 * (x * y - w * z);     r.m[0][2] = 2 * (x * z + w * y);
-  r.m[1][0] = 2 * (x * y + w * z);     r.m[1][1] = 1 - 2 * (x * x + z * z); r.m[1][2] = 2 * (y * z - w * x);
-  r.m[2][0] = 2 * (x * z - w * y);     r.m[2][1] = 2 * (y * z + w * x);     r.m[2][2] = 1 - 2 * (x * x + y * y);
+  r.m[0][0] = 1 - 2 * (y * y + z * z);
+  r.m[0][1] = 2 * (x * y - w * z);
+  r.m[0][2] = 2 * (x * z + w * y);
+  r.m[1][0] = 2 * (x * y + w * z);
+  r.m[1][1] = 1 - 2 * (x * x + z * z);
+  r.m[1][2] = 2 * (y * z - w * x);
+  r.m[2][0] = 2 * (x * z - w * y);
+  r.m[2][1] = 2 * (y * z + w * x);
+  r.m[2][2] = 1 - 2 * (x * x + y * y);
   return r;
 }
 
@@ -111,7 +119,8 @@ inline mat3 transpose(const mat3& a) {
   return r;
 }
 inline real determinant(const mat3& a) {
-  return a.m[0][0] * (a.m[1][1] * a.m[2][2] - a.m[1][2] * a.m[2][1]) - a.m[0][1] * (a.m[1][0] * a.m[2][2] - a.m[1][2] * a.m[2][0]) +
+  return a.m[0][0] * (a.m[1][1] * a.m[2][2] - a.m[1][2] * a.m[2][1]) -
+         a.m[0][1] * (a.m[1][0] * a.m[2][2] - a.m[1][2] * a.m[2][0]) +
          a.m[0][2] * (a.m[1][0] * a.m[2][1] - a.m[1][1] * a.m[2][0]);
 }
 inline mat3 inverse(const mat3& a) {
@@ -175,8 +184,7 @@ inline real rotation_angle(const quat& q, const quat& p) {
 inline real unit_defect(const quat& q) { return abs(norm(q) - 1); }
 
 /// An error expressed in units of T's machine epsilon, as a double for reporting.
-template <class T>
-inline double in_eps(const real& error) {
+template <class T> inline double in_eps(const real& error) {
   return static_cast<double>(error / real(std::numeric_limits<T>::epsilon()));
 }
 

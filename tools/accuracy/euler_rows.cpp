@@ -30,8 +30,7 @@ using accuracy::eigen_impl;
 using accuracy::glm_impl;
 using accuracy::orient_impl;
 
-template <class T>
-using gmat4 = glm::mat<4, 4, T, glm::defaultp>;
+template <class T> using gmat4 = glm::mat<4, 4, T, glm::defaultp>;
 
 /// The intrinsic axes and angles that describe the same rotation as (e, order).
 struct intrinsic_form {
@@ -46,49 +45,79 @@ inline intrinsic_form as_intrinsic(const orient::euler_order& order) {
 /// 3 * 3 * 3 code of an axis triple, for dispatching to GLM's 12 named functions.
 constexpr int code(std::size_t i, std::size_t j, std::size_t k) { return static_cast<int>(i * 9 + j * 3 + k); }
 
-template <class T>
-gmat4<T> glm_euler_matrix(const intrinsic_form& f, T t1, T t2, T t3) {
+template <class T> gmat4<T> glm_euler_matrix(const intrinsic_form& f, T t1, T t2, T t3) {
   switch (code(f.axes[0], f.axes[1], f.axes[2])) {
-    case code(0, 1, 2): return glm::eulerAngleXYZ(t1, t2, t3);
-    case code(0, 2, 1): return glm::eulerAngleXZY(t1, t2, t3);
-    case code(1, 0, 2): return glm::eulerAngleYXZ(t1, t2, t3);
-    case code(1, 2, 0): return glm::eulerAngleYZX(t1, t2, t3);
-    case code(2, 0, 1): return glm::eulerAngleZXY(t1, t2, t3);
-    case code(2, 1, 0): return glm::eulerAngleZYX(t1, t2, t3);
-    case code(0, 1, 0): return glm::eulerAngleXYX(t1, t2, t3);
-    case code(0, 2, 0): return glm::eulerAngleXZX(t1, t2, t3);
-    case code(1, 0, 1): return glm::eulerAngleYXY(t1, t2, t3);
-    case code(1, 2, 1): return glm::eulerAngleYZY(t1, t2, t3);
-    case code(2, 0, 2): return glm::eulerAngleZXZ(t1, t2, t3);
-    default: return glm::eulerAngleZYZ(t1, t2, t3);
+    case code(0, 1, 2):
+      return glm::eulerAngleXYZ(t1, t2, t3);
+    case code(0, 2, 1):
+      return glm::eulerAngleXZY(t1, t2, t3);
+    case code(1, 0, 2):
+      return glm::eulerAngleYXZ(t1, t2, t3);
+    case code(1, 2, 0):
+      return glm::eulerAngleYZX(t1, t2, t3);
+    case code(2, 0, 1):
+      return glm::eulerAngleZXY(t1, t2, t3);
+    case code(2, 1, 0):
+      return glm::eulerAngleZYX(t1, t2, t3);
+    case code(0, 1, 0):
+      return glm::eulerAngleXYX(t1, t2, t3);
+    case code(0, 2, 0):
+      return glm::eulerAngleXZX(t1, t2, t3);
+    case code(1, 0, 1):
+      return glm::eulerAngleYXY(t1, t2, t3);
+    case code(1, 2, 1):
+      return glm::eulerAngleYZY(t1, t2, t3);
+    case code(2, 0, 2):
+      return glm::eulerAngleZXZ(t1, t2, t3);
+    default:
+      return glm::eulerAngleZYZ(t1, t2, t3);
   }
 }
 
-template <class T>
-void glm_extract(const intrinsic_form& f, const gmat4<T>& m, T& t1, T& t2, T& t3) {
+template <class T> void glm_extract(const intrinsic_form& f, const gmat4<T>& m, T& t1, T& t2, T& t3) {
   switch (code(f.axes[0], f.axes[1], f.axes[2])) {
-    case code(0, 1, 2): glm::extractEulerAngleXYZ(m, t1, t2, t3); break;
-    case code(0, 2, 1): glm::extractEulerAngleXZY(m, t1, t2, t3); break;
-    case code(1, 0, 2): glm::extractEulerAngleYXZ(m, t1, t2, t3); break;
-    case code(1, 2, 0): glm::extractEulerAngleYZX(m, t1, t2, t3); break;
-    case code(2, 0, 1): glm::extractEulerAngleZXY(m, t1, t2, t3); break;
-    case code(2, 1, 0): glm::extractEulerAngleZYX(m, t1, t2, t3); break;
-    case code(0, 1, 0): glm::extractEulerAngleXYX(m, t1, t2, t3); break;
-    case code(0, 2, 0): glm::extractEulerAngleXZX(m, t1, t2, t3); break;
-    case code(1, 0, 1): glm::extractEulerAngleYXY(m, t1, t2, t3); break;
-    case code(1, 2, 1): glm::extractEulerAngleYZY(m, t1, t2, t3); break;
-    case code(2, 0, 2): glm::extractEulerAngleZXZ(m, t1, t2, t3); break;
-    default: glm::extractEulerAngleZYZ(m, t1, t2, t3); break;
+    case code(0, 1, 2):
+      glm::extractEulerAngleXYZ(m, t1, t2, t3);
+      break;
+    case code(0, 2, 1):
+      glm::extractEulerAngleXZY(m, t1, t2, t3);
+      break;
+    case code(1, 0, 2):
+      glm::extractEulerAngleYXZ(m, t1, t2, t3);
+      break;
+    case code(1, 2, 0):
+      glm::extractEulerAngleYZX(m, t1, t2, t3);
+      break;
+    case code(2, 0, 1):
+      glm::extractEulerAngleZXY(m, t1, t2, t3);
+      break;
+    case code(2, 1, 0):
+      glm::extractEulerAngleZYX(m, t1, t2, t3);
+      break;
+    case code(0, 1, 0):
+      glm::extractEulerAngleXYX(m, t1, t2, t3);
+      break;
+    case code(0, 2, 0):
+      glm::extractEulerAngleXZX(m, t1, t2, t3);
+      break;
+    case code(1, 0, 1):
+      glm::extractEulerAngleYXY(m, t1, t2, t3);
+      break;
+    case code(1, 2, 1):
+      glm::extractEulerAngleYZY(m, t1, t2, t3);
+      break;
+    case code(2, 0, 2):
+      glm::extractEulerAngleZXZ(m, t1, t2, t3);
+      break;
+    default:
+      glm::extractEulerAngleZYZ(m, t1, t2, t3);
+      break;
   }
 }
 
-template <class T>
-orient::mat3<T> upper3(const gmat4<T>& m) {
-  return orient::upper_left(orient::from_glm(m));
-}
+template <class T> orient::mat3<T> upper3(const gmat4<T>& m) { return orient::upper_left(orient::from_glm(m)); }
 
-template <class T>
-void euler_family(accuracy::report& r, std::size_t per_order) {
+template <class T> void euler_family(accuracy::report& r, std::size_t per_order) {
   auto& from = r.at("from_euler(e, order)", "<= 4 eps rotation error, all 24 conventions",
                     "GLM `eulerAngleXYZ` ... `eulerAngleZYZ` (gtx/euler_angles; it returns a matrix, judged as the rotation "
                     "nearest to it, which hides its non-orthogonal part); extrinsic conventions through the reversed intrinsic "
@@ -104,10 +133,11 @@ void euler_family(accuracy::report& r, std::size_t per_order) {
     }
     rot.record<T>(from, set.name, "rotation");
   }
-  auto& to = r.at("to_euler(q, order)",
-                  "<= 4 eps error of the rotation the returned angles describe, all 24 conventions, incl. exact gimbal lock",
-                  "GLM `extractEulerAngleXYZ` ... `ZYZ` on `mat4_cast(q)`; Eigen `toRotationMatrix().eulerAngles(i, j, k)` "
-                  "(non-canonical ranges, judged by rotation only); extrinsic conventions through the reversed intrinsic sequence");
+  auto& to =
+      r.at("to_euler(q, order)",
+           "<= 4 eps error of the rotation the returned angles describe, all 24 conventions, incl. exact gimbal lock",
+           "GLM `extractEulerAngleXYZ` ... `ZYZ` on `mat4_cast(q)`; Eigen `toRotationMatrix().eulerAngles(i, j, k)` "
+           "(non-canonical ranges, judged by rotation only); extrinsic conventions through the reversed intrinsic sequence");
   for (const auto& set : ref::to_euler_sets<T>(per_order)) {
     accuracy::trio rot;
     rot.present[glm_impl] = rot.present[eigen_impl] = true;

@@ -25,13 +25,10 @@ using accuracy::eigen_impl;
 using accuracy::glm_impl;
 using accuracy::orient_impl;
 
-template <class T>
-using gquat = glm::qua<T, glm::defaultp>;
-template <class T>
-using gvec3 = glm::vec<3, T, glm::defaultp>;
+template <class T> using gquat = glm::qua<T, glm::defaultp>;
+template <class T> using gvec3 = glm::vec<3, T, glm::defaultp>;
 
-template <class T>
-void to_quat_rows(accuracy::report& r, std::size_t n) {
+template <class T> void to_quat_rows(accuracy::report& r, std::size_t n) {
   auto& sec = r.at("to_quat(mat3)", "rotation error <= 1.5 eps against the nearest rotation of the given matrix; unit to 1 eps",
                    "GLM `quat_cast(mat3)`; Eigen `Quaternion(Matrix3)`");
   for (const auto& set : ref::to_quat_sets<T>(n)) {
@@ -50,8 +47,7 @@ void to_quat_rows(accuracy::report& r, std::size_t n) {
   }
 }
 
-template <class T>
-void to_mat3_rows(accuracy::report& r, std::size_t n) {
+template <class T> void to_mat3_rows(accuracy::report& r, std::size_t n) {
   auto& sec = r.at("to_mat3(q)", "<= 3.5 eps per element against the exact matrix of q/|q|, q unit to 2 eps",
                    "GLM `mat3_cast(q)`; Eigen `Quaternion::toRotationMatrix()`");
   for (const auto& set : ref::to_mat3_sets<T>(n)) {
@@ -66,8 +62,7 @@ void to_mat3_rows(accuracy::report& r, std::size_t n) {
   }
 }
 
-template <class T>
-void rotate_rows(accuracy::report& r, std::size_t n) {
+template <class T> void rotate_rows(accuracy::report& r, std::size_t n) {
   auto& sec = r.at("rotate(q, v)", "<= 5 eps relative to |v| against the exact rotation by q/|q|, q unit to 2 eps",
                    "GLM `q * v`; Eigen `q * v` (`_transformVector`)");
   for (const auto& set : ref::rotate_sets<T>(n)) {
@@ -83,8 +78,7 @@ void rotate_rows(accuracy::report& r, std::size_t n) {
   }
 }
 
-template <class T>
-void two_vectors_rows(accuracy::report& r, std::size_t n) {
+template <class T> void two_vectors_rows(accuracy::report& r, std::size_t n) {
   auto& sec = r.at("from_two_vectors(a, b)", "residual abs(R(q) a - b) <= 3 eps for unit a, b; unit to 2 eps",
                    "GLM `rotation(a, b)` (gtx/quaternion); Eigen `Quaternion::FromTwoVectors(a, b)`");
   for (const auto& set : ref::two_vectors_sets<T>(n)) {
@@ -104,10 +98,10 @@ void two_vectors_rows(accuracy::report& r, std::size_t n) {
   }
 }
 
-template <class T>
-void to_rotation_vector_rows(accuracy::report& r, std::size_t n) {
-  auto& sec = r.at("to_rotation_vector(q)", "<= 2 eps relative, angles 1e-10 .. pi (reference: canonical rotation vector of q/|q|)",
-                   "GLM `axis(q) * angle(q)`; Eigen `AngleAxis(q)`, `angle() * axis()`");
+template <class T> void to_rotation_vector_rows(accuracy::report& r, std::size_t n) {
+  auto& sec =
+      r.at("to_rotation_vector(q)", "<= 2 eps relative, angles 1e-10 .. pi (reference: canonical rotation vector of q/|q|)",
+           "GLM `axis(q) * angle(q)`; Eigen `AngleAxis(q)`, `angle() * axis()`");
   for (const auto& set : ref::to_rotation_vector_sets<T>(n)) {
     accuracy::trio rel;
     rel.present[glm_impl] = rel.present[eigen_impl] = true;
@@ -123,8 +117,7 @@ void to_rotation_vector_rows(accuracy::report& r, std::size_t n) {
   }
 }
 
-template <class T>
-void from_rotation_vector_rows(accuracy::report& r, std::size_t n) {
+template <class T> void from_rotation_vector_rows(accuracy::report& r, std::size_t n) {
   auto& sec = r.at("from_rotation_vector(r)", "<= 3 eps rotation error, angles 1e-10 .. pi",
                    "GLM `angleAxis(abs(r), r / abs(r))`; Eigen `Quaternion(AngleAxis(abs(r), r / abs(r)))`");
   for (const auto& set : ref::from_rotation_vector_sets<T>(n)) {
@@ -133,9 +126,9 @@ void from_rotation_vector_rows(accuracy::report& r, std::size_t n) {
     for (const auto& c : set.cases) {
       const T angle = orient::norm(c.r);
       const orient::vec3<T> axis = c.r / angle;
-      const orient::quat<T> q[3] = {
-          orient::from_rotation_vector(c.r), orient::from_glm(glm::angleAxis(angle, orient::to_glm(axis))),
-          orient::from_eigen(Eigen::Quaternion<T>(Eigen::AngleAxis<T>(angle, orient::to_eigen(axis))))};
+      const orient::quat<T> q[3] = {orient::from_rotation_vector(c.r),
+                                    orient::from_glm(glm::angleAxis(angle, orient::to_glm(axis))),
+                                    orient::from_eigen(Eigen::Quaternion<T>(Eigen::AngleAxis<T>(angle, orient::to_eigen(axis))))};
       for (int i = 0; i < 3; ++i) {
         rot.s[i].add(c.error(q[i]));
         unit.s[i].add(ref::unit_error(q[i]));
@@ -146,8 +139,7 @@ void from_rotation_vector_rows(accuracy::report& r, std::size_t n) {
   }
 }
 
-template <class T>
-void angle_between_rows(accuracy::report& r, std::size_t n) {
+template <class T> void angle_between_rows(accuracy::report& r, std::size_t n) {
   auto& sec = r.at("angle_between(q, p)", "<= 4 eps relative, angles 1e-8 .. pi",
                    "GLM `angle(conjugate(q) * p)`; Eigen `q.angularDistance(p)`");
   for (const auto& set : ref::angle_between_sets<T>(n)) {
@@ -162,8 +154,7 @@ void angle_between_rows(accuracy::report& r, std::size_t n) {
   }
 }
 
-template <class T>
-void from_axis_angle_rows(accuracy::report& r, std::size_t n) {
+template <class T> void from_axis_angle_rows(accuracy::report& r, std::size_t n) {
   auto& sec = r.at("from_axis_angle(axis, angle)", "tested: rotation <= 2 eps, unit <= 2 eps (no DESIGN row)",
                    "GLM `angleAxis(angle, axis)`; Eigen `Quaternion(AngleAxis(angle, axis))`");
   for (const auto& set : ref::from_axis_angle_sets<T>(n)) {
@@ -183,8 +174,7 @@ void from_axis_angle_rows(accuracy::report& r, std::size_t n) {
   }
 }
 
-template <class T>
-void normalize_rows(accuracy::report& r, std::size_t n) {
+template <class T> void normalize_rows(accuracy::report& r, std::size_t n) {
   auto& sec = r.at("normalize(q)", "tested: unit <= 1.5 eps, direction <= 2 eps (no DESIGN row)",
                    "GLM `normalize(q)`; Eigen `q.normalized()`");
   for (const auto& set : ref::normalize_sets<T>(n)) {
@@ -203,8 +193,7 @@ void normalize_rows(accuracy::report& r, std::size_t n) {
   }
 }
 
-template <class T>
-void exp_log_rows(accuracy::report& r, std::size_t n) {
+template <class T> void exp_log_rows(accuracy::report& r, std::size_t n) {
   auto& sec = r.at("log(q), exp(log(q)), pow(q, t)",
                    "tested: log <= 2 eps (vector part relative, scalar absolute), exp(log q) <= 7.5 eps per component, "
                    "pow <= 3.5 eps relative to max(1, abs(t) angle), t in [-2, 2] (no DESIGN row)",
@@ -227,8 +216,7 @@ void exp_log_rows(accuracy::report& r, std::size_t n) {
   }
 }
 
-template <class T>
-void nearest_rows(accuracy::report& r, std::size_t n) {
+template <class T> void nearest_rows(accuracy::report& r, std::size_t n) {
   auto& sec = r.at("nearest_rotation(M), to_quat_nearest(M)",
                    "tested: matrix <= 4 eps per element, quaternion <= 4 eps rotation, unit 1 eps, against the exact polar "
                    "factor of the given M (no DESIGN row)",
@@ -247,10 +235,8 @@ void nearest_rows(accuracy::report& r, std::size_t n) {
   }
 }
 
-template <class T>
-void decompose_rows(accuracy::report& r, std::size_t n) {
-  auto& sec = r.at("decompose_trs(M)",
-                   "tested: rotation <= 4 eps, scale <= 1.5 eps relative, translation exact (no DESIGN row)",
+template <class T> void decompose_rows(accuracy::report& r, std::size_t n) {
+  auto& sec = r.at("decompose_trs(M)", "tested: rotation <= 4 eps, scale <= 1.5 eps relative, translation exact (no DESIGN row)",
                    "GLM `decompose(M, scale, orientation, translation, skew, perspective)` (gtx/matrix_decompose; a refused "
                    "decomposition counts as inf); Eigen has "
                    "no TRS split");

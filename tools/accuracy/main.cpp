@@ -36,8 +36,10 @@ namespace {
 std::string format_error(double e) {
   if (!std::isfinite(e)) return "inf";
   char buf[32];
-  if (e < 100) std::snprintf(buf, sizeof buf, "%.2f", e);
-  else std::snprintf(buf, sizeof buf, "%.2g", e);
+  if (e < 100)
+    std::snprintf(buf, sizeof buf, "%.2f", e);
+  else
+    std::snprintf(buf, sizeof buf, "%.2g", e);
   return buf;
 }
 
@@ -50,8 +52,10 @@ std::string format_cell(const accuracy::cell& c) {
 std::string escape(const std::string& s) {
   std::string out;
   for (char ch : s) {
-    if (ch == '|') out += "\\|";
-    else out += ch;
+    if (ch == '|')
+      out += "\\|";
+    else
+      out += ch;
   }
   return out;
 }
@@ -124,7 +128,7 @@ void write_markdown(std::ostream& out, const accuracy::report& r, const std::str
         << "|---|---|---|---|---|---|---|---|---|\n";
     for (const accuracy::row& row : s.rows) {
       const std::size_t n = row.cells[0][accuracy::orient_impl].present ? row.cells[0][accuracy::orient_impl].n
-                                                                         : row.cells[1][accuracy::orient_impl].n;
+                                                                        : row.cells[1][accuracy::orient_impl].n;
       out << "| " << escape(row.inputs) << " | " << escape(row.metric) << " | " << n;
       for (int t = 0; t < 2; ++t)
         for (int i = 0; i < 3; ++i) out << " | " << format_cell(row.cells[t][i]);
@@ -140,16 +144,20 @@ int main(int argc, char** argv) {
   std::size_t samples = 2000;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--output" && i + 1 < argc) output = argv[++i];
-    else if (arg == "--samples" && i + 1 < argc) samples = static_cast<std::size_t>(std::strtoul(argv[++i], nullptr, 10));
-    else if (arg == "--command" && i + 1 < argc) command = argv[++i];
+    if (arg == "--output" && i + 1 < argc)
+      output = argv[++i];
+    else if (arg == "--samples" && i + 1 < argc)
+      samples = static_cast<std::size_t>(std::strtoul(argv[++i], nullptr, 10));
+    else if (arg == "--command" && i + 1 < argc)
+      command = argv[++i];
     else {
       std::cerr << "usage: accuracy_table [--output FILE] [--samples N] [--command TEXT]\n";
       return 2;
     }
   }
   std::vector<accuracy::family> fams = accuracy::families();
-  std::stable_sort(fams.begin(), fams.end(), [](const accuracy::family& a, const accuracy::family& b) { return a.order < b.order; });
+  std::stable_sort(fams.begin(), fams.end(),
+                   [](const accuracy::family& a, const accuracy::family& b) { return a.order < b.order; });
 
   const auto start = std::chrono::steady_clock::now();
   accuracy::report r;

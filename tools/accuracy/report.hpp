@@ -22,8 +22,7 @@ namespace accuracy {
 
 /// Columns: the scalar type (float, double) times the implementation (orient, GLM, Eigen).
 enum impl { orient_impl = 0, glm_impl = 1, eigen_impl = 2 };
-template <class T>
-constexpr int type_index() {
+template <class T> constexpr int type_index() {
   static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>, "the table has float and double columns");
   return std::is_same_v<T, float> ? 0 : 1;
 }
@@ -56,8 +55,7 @@ struct section {
   }
 
   /// Stores the statistics of one implementation and type.
-  template <class T>
-  void record(const std::string& inputs, const std::string& metric, impl which, const ref::error_stats& s) {
+  template <class T> void record(const std::string& inputs, const std::string& metric, impl which, const ref::error_stats& s) {
     cell& c = at(inputs, metric).cells[type_index<T>()][which];
     c.present = true;
     c.worst = s.worst();
@@ -86,8 +84,7 @@ struct trio {
   ref::error_stats s[3];
   bool present[3] = {true, false, false};
 
-  template <class T>
-  void record(section& sec, const std::string& inputs, const std::string& metric) const {
+  template <class T> void record(section& sec, const std::string& inputs, const std::string& metric) const {
     for (int i = 0; i < 3; ++i)
       if (present[i]) sec.record<T>(inputs, metric, static_cast<impl>(i), s[i]);
   }
@@ -114,4 +111,4 @@ struct family_registrar {
 }  // namespace accuracy
 
 #define ORIENT_ACCURACY_FAMILY(fn, order, name) \
-  static const ::accuracy::family_registrar orient_accuracy_family_##fn{&fn, order, name}
+  static const ::accuracy::family_registrar orient_accuracy_family_##fn { &fn, order, name }

@@ -20,8 +20,7 @@ using accuracy::eigen_impl;
 using accuracy::glm_impl;
 using accuracy::orient_impl;
 
-template <class T>
-void slerp_family(accuracy::report& r, std::size_t n) {
+template <class T> void slerp_family(accuracy::report& r, std::size_t n) {
   auto& sl = r.at("slerp(a, b, t)", "<= 2.5 eps rotation error, unit to 2 eps, t in [0, 1], all angles; slerp(a, a, t) = a",
                   "GLM `slerp(a, b, t)`; Eigen `a.slerp(t, b)`");
   auto& nl = r.at("nlerp(a, b, t)", "<= 2.5 eps from normalize((1-t) a + t b'), b' the shortest-arc sign of b",
@@ -32,9 +31,9 @@ void slerp_family(accuracy::report& r, std::size_t n) {
     accuracy::trio rot, unit, nrot, nunit, frot, funit;
     rot.present[glm_impl] = rot.present[eigen_impl] = unit.present[glm_impl] = unit.present[eigen_impl] = true;
     for (const auto& c : set.cases) {
-      const orient::quat<T> q[3] = {
-          orient::slerp(c.a, c.b, c.t), orient::from_glm(glm::slerp(orient::to_glm(c.a), orient::to_glm(c.b), c.t)),
-          orient::from_eigen(orient::to_eigen(c.a).slerp(c.t, orient::to_eigen(c.b)))};
+      const orient::quat<T> q[3] = {orient::slerp(c.a, c.b, c.t),
+                                    orient::from_glm(glm::slerp(orient::to_glm(c.a), orient::to_glm(c.b), c.t)),
+                                    orient::from_eigen(orient::to_eigen(c.a).slerp(c.t, orient::to_eigen(c.b)))};
       for (int i = 0; i < 3; ++i) {
         rot.s[i].add(c.slerp_error(q[i]));
         unit.s[i].add(ref::unit_error(q[i]));

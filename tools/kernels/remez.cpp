@@ -57,8 +57,7 @@ static real horner(const std::vector<real>& c, const real& u) {
 static std::vector<real> remez(const fn& f, const fn& w, real lo, real hi, int m) {
   const int n = m + 2;
   std::vector<real> ref(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i)
-    ref[static_cast<std::size_t>(i)] = (lo + hi) / 2 - (hi - lo) / 2 * cos(pi() * i / (n - 1));
+  for (int i = 0; i < n; ++i) ref[static_cast<std::size_t>(i)] = (lo + hi) / 2 - (hi - lo) / 2 * cos(pi() * i / (n - 1));
   std::vector<real> c;
   const int grid = 6000;
   for (int iter = 0; iter < 60; ++iter) {
@@ -93,12 +92,23 @@ static std::vector<real> remez(const fn& f, const fn& w, real lo, real hi, int m
       g = h;
     }
     while (static_cast<int>(nr.size()) > n) {  // drop the smaller end
-      if (ne.front() < ne.back()) { nr.erase(nr.begin()); ne.erase(ne.begin()); }
-      else { nr.pop_back(); ne.pop_back(); }
+      if (ne.front() < ne.back()) {
+        nr.erase(nr.begin());
+        ne.erase(ne.begin());
+      } else {
+        nr.pop_back();
+        ne.pop_back();
+      }
     }
-    if (static_cast<int>(nr.size()) < n) { std::printf("  (remez: only %zu alternations)\n", nr.size()); break; }
+    if (static_cast<int>(nr.size()) < n) {
+      std::printf("  (remez: only %zu alternations)\n", nr.size());
+      break;
+    }
     real emax = 0, emin = ne[0];
-    for (const real& e : ne) { emax = std::max(emax, e); emin = std::min(emin, e); }
+    for (const real& e : ne) {
+      emax = std::max(emax, e);
+      emin = std::min(emin, e);
+    }
     ref = nr;
     if (emax / emin - 1 < real(1e-9)) break;
   }
@@ -140,8 +150,7 @@ static void split(int b1, int b2, const char* what) {
               static_cast<double>(c1), static_cast<double>(c2), c3, static_cast<double>(abs(h - c1 - c2 - real(c3))));
 }
 
-template <class F>
-static void closest(int kmax, const char* what) {
+template <class F> static void closest(int kmax, const char* what) {
   // For n in [2^(k-1), 2^k): the smallest |x - n pi/2| over x of type F (the nearest F to n pi/2).
   const real h = pi() / 2;
   real best = 1;
@@ -165,17 +174,44 @@ int main() {
   const real u_lo = real(1e-12), u_hi = r_max * r_max;
 
   // sin r = r + r^3 S(u): f = (sin r - r)/r^3, weight r^3/sin r (relative error of sin).
-  const fn sin_f = [](const real& u) { const real r = sqrt(u); return (sin(r) - r) / (r * u); };
-  const fn sin_w = [](const real& u) { const real r = sqrt(u); return r * u / sin(r); };
-  auto sin_rel = [](const real& p, const real& u) { const real r = sqrt(u); return (r + r * u * p - sin(r)) / sin(r); };
+  const fn sin_f = [](const real& u) {
+    const real r = sqrt(u);
+    return (sin(r) - r) / (r * u);
+  };
+  const fn sin_w = [](const real& u) {
+    const real r = sqrt(u);
+    return r * u / sin(r);
+  };
+  auto sin_rel = [](const real& p, const real& u) {
+    const real r = sqrt(u);
+    return (r + r * u * p - sin(r)) / sin(r);
+  };
   // cos r = 1 - u/2 + u^2 C(u): f = (cos r - 1 + u/2)/u^2, weight u^2/cos r.
-  const fn cos_f = [](const real& u) { const real r = sqrt(u); return (cos(r) - 1 + u / 2) / (u * u); };
-  const fn cos_w = [](const real& u) { const real r = sqrt(u); return u * u / cos(r); };
-  auto cos_rel = [](const real& p, const real& u) { const real r = sqrt(u); return (1 - u / 2 + u * u * p - cos(r)) / cos(r); };
+  const fn cos_f = [](const real& u) {
+    const real r = sqrt(u);
+    return (cos(r) - 1 + u / 2) / (u * u);
+  };
+  const fn cos_w = [](const real& u) {
+    const real r = sqrt(u);
+    return u * u / cos(r);
+  };
+  auto cos_rel = [](const real& p, const real& u) {
+    const real r = sqrt(u);
+    return (1 - u / 2 + u * u * p - cos(r)) / cos(r);
+  };
   // float kernels (evaluated in double): cos r = 1 + u C(u), f = (cos r - 1)/u, weight u/cos r.
-  const fn cosf_f = [](const real& u) { const real r = sqrt(u); return (cos(r) - 1) / u; };
-  const fn cosf_w = [](const real& u) { const real r = sqrt(u); return u / cos(r); };
-  auto cosf_rel = [](const real& p, const real& u) { const real r = sqrt(u); return (1 + u * p - cos(r)) / cos(r); };
+  const fn cosf_f = [](const real& u) {
+    const real r = sqrt(u);
+    return (cos(r) - 1) / u;
+  };
+  const fn cosf_w = [](const real& u) {
+    const real r = sqrt(u);
+    return u / cos(r);
+  };
+  auto cosf_rel = [](const real& p, const real& u) {
+    const real r = sqrt(u);
+    return (1 + u * p - cos(r)) / cos(r);
+  };
 
   emit("sin, double: S(u)", remez(sin_f, sin_w, u_lo, u_hi, 5), u_lo, u_hi, sin_rel);
   emit("cos, double: C(u)", remez(cos_f, cos_w, u_lo, u_hi, 5), u_lo, u_hi, cos_rel);
@@ -185,9 +221,18 @@ int main() {
   // atan t = t + t^3 A(u), u = t^2, t in [0, tan(pi/8)] (with margin).
   const real t_max = (sqrt(real(2)) - 1) * (1 + margin);
   const real a_hi = t_max * t_max;
-  const fn atan_f = [](const real& u) { const real t = sqrt(u); return (atan(t) - t) / (t * u); };
-  const fn atan_w = [](const real& u) { const real t = sqrt(u); return t * u / atan(t); };
-  auto atan_rel = [](const real& p, const real& u) { const real t = sqrt(u); return (t + t * u * p - atan(t)) / atan(t); };
+  const fn atan_f = [](const real& u) {
+    const real t = sqrt(u);
+    return (atan(t) - t) / (t * u);
+  };
+  const fn atan_w = [](const real& u) {
+    const real t = sqrt(u);
+    return t * u / atan(t);
+  };
+  auto atan_rel = [](const real& p, const real& u) {
+    const real t = sqrt(u);
+    return (t + t * u * p - atan(t)) / atan(t);
+  };
   const int atan_double_degree = 10, atan_float_degree = 5;
   emit("atan, double: A(u)", remez(atan_f, atan_w, u_lo, a_hi, atan_double_degree), u_lo, a_hi, atan_rel);
   emit("atan, float (in double): A(u)", remez(atan_f, atan_w, u_lo, a_hi, atan_float_degree), u_lo, a_hi, atan_rel);

@@ -51,7 +51,8 @@ int main() {
             const gimbal_chain g = make_chain(a, c);
             const vec3 n0 = rotate(g.frame[0], orient::cross(e(g.axis[0]), e(g.axis[1])));
             const vec3 n1 = rotate(g.frame[1], orient::cross(e(g.axis[1]), e(g.axis[2])));
-            check(orient::norm(orient::cross(n0, n1)) < 1e-12, name + " " + str(a) + ": outer and middle rings not coplanar at lock");
+            check(orient::norm(orient::cross(n0, n1)) < 1e-12,
+                  name + " " + str(a) + ": outer and middle rings not coplanar at lock");
             const extraction x = extract(from_angles(a, c), c, a);
             check(x.available && x.gimbal_lock && x.canonical[2] == 0.0, name + " " + str(a) + ": to_euler at lock");
             check(orient::same_rotation(from_angles(x.continuous, c), from_angles(a, c), 1e-12),

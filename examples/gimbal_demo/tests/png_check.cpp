@@ -24,7 +24,9 @@ struct image {
     if (!px) std::fprintf(stderr, "png_check: cannot read %s: %s\n", path, stbi_failure_reason());
     return px != nullptr;
   }
-  const unsigned char* at(int x, int y) const { return px + (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 3; }
+  const unsigned char* at(int x, int y) const {
+    return px + (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 3;
+  }
 };
 
 struct counts {
@@ -76,8 +78,10 @@ int main(int argc, char** argv) {
                 argv[2], im.w, im.h, c.total, c.red, c.green, c.blue, c.yellow, c.background, c.distinct);
     const long need = c.total / 400;  // each colour on at least 0.25% of the scene
     bool ok = c.distinct >= 64 && c.background < c.total * 98 / 100;
-    if (cmd == "colours") ok = ok && c.red >= need && c.green >= need && c.blue >= need;
-    else ok = ok && c.yellow >= need;
+    if (cmd == "colours")
+      ok = ok && c.red >= need && c.green >= need && c.blue >= need;
+    else
+      ok = ok && c.yellow >= need;
     std::printf("png_check: %s\n", ok ? "PASS" : "FAIL");
     return ok ? 0 : 1;
   }
@@ -98,8 +102,8 @@ int main(int argc, char** argv) {
     const long total = static_cast<long>(a.w) * a.h;
     const double percent = argc >= 5 ? std::atof(argv[4]) : 2.0;
     const bool ok = 100.0 * static_cast<double>(differ) >= percent * static_cast<double>(total);
-    std::printf("png_check: %ld of %ld pixels differ (%.1f%%): %s\n", differ, total, 100.0 * static_cast<double>(differ) / static_cast<double>(total),
-                ok ? "PASS" : "FAIL");
+    std::printf("png_check: %ld of %ld pixels differ (%.1f%%): %s\n", differ, total,
+                100.0 * static_cast<double>(differ) / static_cast<double>(total), ok ? "PASS" : "FAIL");
     return ok ? 0 : 1;
   }
   return usage();

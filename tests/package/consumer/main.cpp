@@ -5,8 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-template <class T>
-static int check() {
+template <class T> static int check() {
   using namespace orient;
   const quat<T> q = from_axis_angle(vec3<T>{T(0), T(0), T(1)}, pi_v<T> / T(2));
   const vec3<T> y = rotate(q, vec3<T>{T(1), T(0), T(0)});
