@@ -157,7 +157,7 @@ TYPED_TEST(Slerp, FarExtrapolationIsAsAccurateAsTheRoundedProductAllows) {
       }
     }
   }
-  std::printf("[slerp %s] |t| up to 1e9: worst error / bound %.3f\n", type_name<T>(), worst_ratio);
+  std::printf("[slerp %s] |t| up to 1e9: worst error / bound %.3f\n", ft::type_name<T>(), worst_ratio);
 }
 
 TYPED_TEST(Slerp, NoPointOnTheArcForInfiniteOrMeaninglessT) {
