@@ -517,7 +517,8 @@ TYPED_TEST(Curves, ArcLengthReparametrisationHasUnitSpeed) {
     // relative; near-stops of these random curves have geodesic curvature kappa up to ~50 rad^-1 (measured
     // 1.6e-3 at ds = 1e-3 total), so <= 2e-5: 1e-4. In float the two evaluated points carry ~2 eps of
     // rounding each, i.e. 4 eps / ds ~ 1.3e-3 relative: 3e-3.
-    EXPECT_LE(step_err, (std::is_same_v<T, float> ? 3e-3 : 1e-4)) << name;
+    const double step_tolerance = std::is_same_v<T, float> ? 3e-3 : 1e-4;
+    EXPECT_LE(step_err, step_tolerance) << name;
     EXPECT_EQ(a.parameter_at(T(0)), k.times.front());
     EXPECT_EQ(a.parameter_at(total * T(2)), k.times.back());
   });

@@ -5,6 +5,7 @@
 
 #include <orient/orient.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -27,19 +28,16 @@ template <class T> std::array<T, 16> components(const orient::mat4<T>& m) {
 }
 
 template <class V> bool all_nan(const V& value) {
-  for (const auto c : components(value))
-    if (!std::isnan(c)) return false;
-  return true;
+  const auto c = components(value);
+  return std::all_of(c.begin(), c.end(), [](auto x) { return std::isnan(x); });
 }
 template <class V> bool any_nan(const V& value) {
-  for (const auto c : components(value))
-    if (std::isnan(c)) return true;
-  return false;
+  const auto c = components(value);
+  return std::any_of(c.begin(), c.end(), [](auto x) { return std::isnan(x); });
 }
 template <class V> bool all_finite(const V& value) {
-  for (const auto c : components(value))
-    if (!std::isfinite(c)) return false;
-  return true;
+  const auto c = components(value);
+  return std::all_of(c.begin(), c.end(), [](auto x) { return std::isfinite(x); });
 }
 
 }  // namespace ft

@@ -113,7 +113,7 @@ constexpr bool euler_order_promises() {
          parsed.value == o && !bad && bad.error == status::unknown_name && euler_orders[0] == extrinsic::xyz &&
          !euler_order(0, 0, 1, euler_frame::extrinsic).valid() && euler_order(3, 0, 1, euler_frame::extrinsic).index() == 24 &&
          std::string_view(to_string(status::zero_norm)) == "zero length" &&
-         std::string_view(to_string(status::bad_times)).size() > 0;
+         !std::string_view(to_string(status::bad_times)).empty();
 }
 
 static_assert(vector_promises<float>() && vector_promises<double>() && vector_promises<long double>(), "vector.hpp constexpr");

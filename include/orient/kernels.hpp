@@ -376,7 +376,7 @@ template <int Steps, bool Correct> ORIENT_KERNELS_INLINE double sqrt_newton(doub
   const double r = s * back;
   // +-0 (keeps the sign), +inf (Newton gives NaN there), x < 0 -> NaN, NaN -> itself.
   const double special = pick(x < 0.0, std::numeric_limits<double>::quiet_NaN(), x);
-  return pick(!(x > 0.0) | !(x < std::numeric_limits<double>::infinity()), special, r);
+  return pick((!(x > 0.0)) | (!(x < std::numeric_limits<double>::infinity())), special, r);
 }
 
 /// 1.0, as a variable the optimiser cannot see through: atan(x) = atan2(x, one). With a literal 1,
