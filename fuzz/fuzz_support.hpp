@@ -171,6 +171,14 @@ template <class T> orient::mat3<LD> widen(const orient::mat3<T>& m) {
   for (std::size_t i = 0; i < 9; ++i) r.data()[i] = static_cast<LD>(m.data()[i]);
   return r;
 }
+/// max |M^T M - I| of m, computed in long double (absolute, not in eps).
+template <class T> LD orthonormality_defect(const orient::mat3<T>& m) {
+  const orient::mat3<LD> w = widen(m);
+  const orient::mat3<LD> g = transpose(w) * w - orient::mat3<LD>::identity();
+  LD worst = 0;
+  for (std::size_t i = 0; i < 9; ++i) worst = std::fmax(worst, std::fabs(g.data()[i]));
+  return worst;
+}
 
 /// | |q| - 1 | in units of T's eps, |q| computed in long double (exact squares of T values).
 template <class T> LD unit_error(const orient::quat<T>& q) {

@@ -9,13 +9,7 @@ using namespace orient;
 using fz::d;
 using fz::LD;
 
-template <class T> LD defect_ld(const mat3<T>& m) {
-  const mat3<LD> w = fz::widen(m);
-  const mat3<LD> g = transpose(w) * w - mat3<LD>::identity();
-  LD worst = 0;
-  for (std::size_t i = 0; i < 9; ++i) worst = std::fmax(worst, std::fabs(g.data()[i]));
-  return worst;
-}
+template <class T> LD defect_ld(const mat3<T>& m) { return fz::orthonormality_defect(m); }
 
 template <class T> void check_checked(const mat3<T>& m) {
   const auto c = checked_to_quat(m);

@@ -8,13 +8,7 @@ using namespace orient;
 using fz::d;
 using fz::LD;
 
-template <class T> LD defect(const mat3<T>& m) {
-  const mat3<LD> w = fz::widen(m);
-  const mat3<LD> g = transpose(w) * w - mat3<LD>::identity();
-  LD worst = 0;
-  for (std::size_t i = 0; i < 9; ++i) worst = std::fmax(worst, std::fabs(g.data()[i]));
-  return worst / static_cast<LD>(fz::eps<T>);
-}
+template <class T> LD defect(const mat3<T>& m) { return fz::orthonormality_defect(m) / static_cast<LD>(fz::eps<T>); }
 
 template <class T> void run(fz::input& in, std::uint8_t selector) {
   const quat<T> raw = in.quat<T>();
