@@ -41,17 +41,20 @@ template <class T> void run(fz::input& in, std::uint8_t selector) {
     FUZZ_CHECK(std::isnan(a.a0) && std::isnan(a.a1) && std::isnan(a.a2), "to_euler with an invalid order");
     return;
   }
-  // from_euler: any finite angles -> unit (doc 1.3 eps measured; 3 eps: three sparse products of
-  // sin/cos rounded to 1 ulp). Non-finite angle -> NaN.
+  // from_euler: finite angles below 2^51 -> unit (doc 1.3 eps measured; 3 eps: three sparse
+  // products of sin/cos rounded to 1 ulp). From 2^51 on (a half angle's ulp >= 1/4 rad, so its sine
+  // means nothing) and for non-finite angles the documented result is NaN (euler.hpp,
+  // detail::half_angle_sincos).
   const quat<T> fe = from_euler(e, order);
-  if (std::isfinite(e.a0) && std::isfinite(e.a1) && std::isfinite(e.a2)) {
+  const LD amax =
+      std::fmax(std::fabs(static_cast<LD>(e.a0)), std::fmax(std::fabs(static_cast<LD>(e.a1)), std::fabs(static_cast<LD>(e.a2))));
+  const bool finite_angles = std::isfinite(e.a0) && std::isfinite(e.a1) && std::isfinite(e.a2);
+  if (finite_angles && amax < 0x1p51L) {
     FUZZ_CHECK(fz::finite(fe) && fz::unit_error(fe) <= 3.0L, "%s %s: from_euler unit %Lg eps", fz::type_name<T>(), order.name(),
                fz::unit_error(fe));
     // euler_to_mat3 equals to_mat3(from_euler) up to rounding: both a few eps per element when
     // the angles are moderate (sin/cos of large angles are exact either way, but the halving in
     // from_euler vs the full angle in euler_to_mat3 differ by eps |a| of phase).
-    const LD amax = std::fmax(std::fabs(static_cast<LD>(e.a0)),
-                              std::fmax(std::fabs(static_cast<LD>(e.a1)), std::fabs(static_cast<LD>(e.a2))));
     const mat3<T> m = euler_to_mat3(e, order), mq = to_mat3(fe);
     LD worst = 0;
     for (std::size_t i = 0; i < 9; ++i)
@@ -59,7 +62,8 @@ template <class T> void run(fz::input& in, std::uint8_t selector) {
     FUZZ_CHECK(worst <= (8.0L + 4.0L * amax) * static_cast<LD>(E), "%s %s: euler_to_mat3 vs to_mat3(from_euler) %Lg eps",
                fz::type_name<T>(), order.name(), worst / static_cast<LD>(E));
   } else {
-    FUZZ_CHECK(fz::any_nan(fe), "%s: from_euler of a non-finite angle is finite", fz::type_name<T>());
+    FUZZ_CHECK(fz::all_nan(fe), "%s: from_euler of a non-finite angle or one >= 2^51 is not NaN (%g %g %g)", fz::type_name<T>(),
+               d(e.a0), d(e.a1), d(e.a2));
   }
 
   // to_euler of a unit q: canonical ranges, and the angles describe q: to_euler <= 3.4 eps,

@@ -1,6 +1,11 @@
 // Regression tests for the bugs the libFuzzer targets (fuzz/) found, one test per finding, each
 // reproducing the fuzzer's input (or the same input pattern scaled to the type). The inputs are also
 // in the seed corpus as fuzz/corpus/<target>/repro-*.
+// libstdc++'s bounds-checked operator[] (as in the fuzz build), so that an out-of-range table read
+// (ArcLengthOfNaNCurve) fails here as it did under the fuzzer, not only by chance.
+#ifndef _GLIBCXX_ASSERTIONS
+#define _GLIBCXX_ASSERTIONS 1
+#endif
 #include "functional_support.hpp"
 
 #include <cmath>
@@ -70,6 +75,85 @@ TEST(FuzzRegressionsAngles, WrapAngleManyTurns) {
     const double w = orient::wrap_angle(x);
     // One ulp of the result (ulp of values in [1, 4) is at most 2 eps) plus the reference's rounding.
     EXPECT_LE(std::fabs(static_cast<long double>(w) - ref), 4.0L * static_cast<long double>(ft::eps<double>)) << x;
+  }
+}
+
+// fuzz_euler (wrap_angle): the rounded quotient x / 2pi crossed a half-integer that the exact one
+// does not, k came out one too large, and the clamp to [-pi, pi] returned -pi for pi - 0.028 (float
+// x = -886183.625, 1.4e5 turns). Checked at the fuzzer's input and, for every type, at odd multiples
+// of pi and their neighbours (where the quotient is nearest a half-integer) up to 2^20 rad.
+template <class T> long double wrap_reference(T x) {
+  return std::atan2(std::sin(static_cast<long double>(x)), std::cos(static_cast<long double>(x)));
+}
+template <class T> long double wrap_error(T x) {
+  const long double two_pi = 6.283185307179586476925286766559005768L;
+  const long double diff = std::fabs(static_cast<long double>(orient::wrap_angle(x)) - wrap_reference(x));
+  return std::fmin(diff, std::fabs(diff - two_pi));  // +-pi are the same point
+}
+TEST(FuzzRegressionsAngles, WrapAngleQuotientNearHalfInteger) {
+  EXPECT_LE(wrap_error(-886183.625f), 4.0L * static_cast<long double>(ft::eps<float>));
+}
+TYPED_TEST(FuzzRegressions, WrapAngleNearOddMultiplesOfPi) {
+  using T = TypeParam;
+  const long double pi = 3.141592653589793238462643383279502884L;
+  long double worst = 0;
+  for (long double k = 1; k < 1.6e5L; k = std::ceil(k * 1.01L) + 1) {
+    T x = static_cast<T>((2 * k + 1) * pi);
+    for (int i = 0; i < 4; ++i) x = std::nextafter(x, T(0));
+    for (int i = 0; i < 9; ++i, x = std::nextafter(x, L<T>::infinity())) {
+      worst = std::fmax(worst, std::fmax(wrap_error(x), wrap_error(-x)));
+      ASSERT_LE(std::fabs(orient::wrap_angle(x)), orient::pi_v<T>) << x;
+    }
+  }
+  // 4 eps: one ulp of a result in [2, 4) plus the reference's rounding; the two-part 2pi adds
+  // k * 2^-(2 digits) * 2pi, below eps / 1e5 here. (The bug gave 0.028 rad: 2.3e5 float eps.)
+  EXPECT_LE(worst, 4.0L * static_cast<long double>(ft::eps<T>));
+}
+
+// fuzz_transform: decompose_trs of float columns of norm 2e-22 (squares subnormal): the singularity
+// bound eps sx sy sz underflowed to 0, the column norms were the square roots of subnormals (3%
+// off), and a NaN rotation was returned with status ok. Now the norms are scaled and the bound is
+// |det| > eps for the normalised columns. Tested at both ends of the range for every type.
+TYPED_TEST(FuzzRegressions, DecomposeTrsTinyAndHugeScales) {
+  using T = TypeParam;
+  const orient::quat<T> q = orient::normalize(orient::quat<T>{T(1), T(2), T(3), T(4)});
+  const T tiny = std::sqrt(L<T>::min()) / T(64), huge = std::sqrt(L<T>::max()) * T(64);
+  for (const orient::vec3<T>& s : {orient::vec3<T>{tiny, tiny, T(0.07)}, orient::vec3<T>{tiny, tiny, tiny},
+                                   orient::vec3<T>{huge, T(1), huge}, orient::vec3<T>{huge, tiny, T(3)}}) {
+    const auto d = orient::decompose_trs(orient::compose_trs(orient::trs<T>{{T(1), T(2), T(3)}, q, s}));
+    ASSERT_TRUE(d) << orient::to_string(d.error) << " s = " << s.x << " " << s.y << " " << s.z;
+    // 4 eps in rotation (accuracy_foundation_test's decompose bound); 2 eps relative in scale.
+    EXPECT_LE(ft::angle_error_eps(d.value.rotation, ref::from(q)), 4.0);
+    for (std::size_t c = 0; c < 3; ++c) EXPECT_LE(std::abs(d.value.scale[c] / s[c] - T(1)), ft::n_eps<T>(2)) << c;
+  }
+  // Tiny and nearly parallel columns stay singular (det of the normalised columns ~ 1e-3 eps).
+  const T e = ft::eps<T> / T(1024);
+  orient::mat4<T> m = orient::mat4<T>::identity();
+  m(0, 0) = tiny;
+  m(0, 1) = tiny;
+  m(1, 1) = tiny * e;
+  m(2, 2) = tiny;
+  EXPECT_EQ(orient::decompose_trs(m).error, orient::status::singular);
+}
+
+// fuzz_curves: arc_length_parametrization of a valid curve (times 0, 1) with a NaN key: the table
+// was NaN, the binary search in parameter_at returned the end, and it read one past the last piece.
+TYPED_TEST(FuzzRegressions, ArcLengthOfNaNCurve) {
+  using T = TypeParam;
+  const std::vector<T> times{T(0), T(1)};
+  const std::vector<orient::quat<T>> keys{orient::quat<T>::identity(), orient::quat<T>{L<T>::quiet_NaN(), T(0), T(0), T(0)}};
+  const orient::bezier_spline<T> curve(times, keys);
+  ASSERT_TRUE(curve.valid());
+  const orient::arc_length_parametrization<orient::bezier_spline<T>> a(curve);
+  EXPECT_TRUE(std::isnan(a.total_length()));
+  for (const T s : {T(0.25), T(1), T(1e6)}) EXPECT_TRUE(std::isnan(a.parameter_at(s))) << s;
+  // Times whose gap overflows (valid: finite, increasing): no overflow in the subdivision, and
+  // parameter_at stays NaN or inside the range.
+  const orient::bezier_spline<T> wide({-L<T>::max(), L<T>::max()}, {keys[0], orient::quat<T>{T(0), T(1), T(0), T(0)}});
+  const orient::arc_length_parametrization<orient::bezier_spline<T>> b(wide);
+  for (const T s : {T(0.25), T(1), T(3)}) {
+    const T t = b.parameter_at(s);
+    EXPECT_TRUE(std::isnan(t) || (t >= -L<T>::max() && t <= L<T>::max())) << s << " " << t;
   }
 }
 

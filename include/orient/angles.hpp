@@ -54,7 +54,13 @@ template <class T> inline T wrap_angle(T x) noexcept {
   if (std::abs(x) <= pi_v<T>) return x;
   const T k = std::nearbyint(x / two_pi_hi);
   T r = std::fma(-k, two_pi_hi, x) - k * two_pi_lo;
-  // Rounding can leave r a hair outside [-pi, pi] when x is an odd multiple of pi.
+  // The rounded quotient x / 2pi can cross a half-integer that the exact one does not (its error is
+  // half an ulp of |x| / 2pi, 1/128 at 1.4e5 turns in float), making k one off and r up to that many
+  // turns beyond +-pi (found by fuzz_euler: float wrap_angle(-886183.625) returned -pi for
+  // pi - 0.028). One more period fixes it; r - 2pi_hi is exact (Sterbenz: pi < r < 2 pi_hi).
+  if (r > pi_v<T>) r = (r - two_pi_hi) - two_pi_lo;
+  if (r < -pi_v<T>) r = (r + two_pi_hi) + two_pi_lo;
+  // Rounding can still leave r a hair outside [-pi, pi] when x is an odd multiple of pi.
   if (r > pi_v<T>) r = pi_v<T>;
   if (r < -pi_v<T>) r = -pi_v<T>;
   return r;

@@ -23,7 +23,9 @@
 // (segment boundaries), evaluate(t), body_angular_velocity_in(segment, t). The parametrisation keeps a
 // pointer to the curve, which must outlive it, and owns a std::vector table (allocated at construction).
 // Bad input (docs/robustness.md): t and s outside the range are clamped, NaN gives NaN; an invalid
-// curve (no times) gives an empty table: lengths 0, parameter_at 0, evaluate that of the curve (NaN).
+// curve (no times) gives an empty table: lengths 0, parameter_at 0, evaluate that of the curve (NaN);
+// a valid curve whose speed is NaN somewhere (time gaps beyond the largest T) has a NaN length, and
+// parameter_at gives NaN.
 #pragma once
 
 #include <algorithm>
@@ -51,8 +53,10 @@ template <class Curve> class arc_length_parametrization {
     for (std::size_t i = 0; i + 1 < times.size(); ++i) {
       for (std::size_t j = 1; j <= pieces; ++j) {
         const T a = t_.back();
-        const T b =
-            j == pieces ? times[i + 1] : times[i] + (times[i + 1] - times[i]) * static_cast<T>(j) / static_cast<T>(pieces);
+        // The convex combination cannot overflow (times[i + 1] - times[i] can: found by
+        // fuzz_curves, times +-3e38), and the clamp keeps t_ sorted for the binary searches.
+        const T f = static_cast<T>(j) / static_cast<T>(pieces);
+        const T b = j == pieces ? times[i + 1] : std::fmin(std::fmax(times[i] * (T(1) - f) + times[i + 1] * f, a), times[i + 1]);
         add_piece(i, a, b, integrate(i, a, b), 0);
       }
     }
@@ -74,6 +78,10 @@ template <class Curve> class arc_length_parametrization {
   T parameter_at(T s) const noexcept {
     if (s_.empty()) return T(0);
     if (std::isnan(s)) return s;  // NaN in, NaN out (it used to give the start of the curve)
+    // A NaN speed anywhere (a valid curve whose time gaps overflow) makes the cumulative table NaN
+    // from there on, and no time can be found: NaN. (Found by fuzz_curves: the binary search over a
+    // NaN table returned the end, one past the last piece.) Otherwise s_ is non-decreasing.
+    if (std::isnan(s_.back())) return s_.back();
     if (!(s > T(0))) return t_.front();
     if (s >= s_.back()) return t_.back();
     // Piece p with s_[p] <= s < s_[p+1].

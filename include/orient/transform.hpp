@@ -102,9 +102,14 @@ template <class T> constexpr mat4<T> compose_trs(const trs<T>& x) noexcept {
 }
 
 /// Splits an affine M = T R S into translation, rotation and positive per-axis scale.
-/// The scales are the column norms of M's upper-left block; the rotation is that of the columns
-/// divided by them (through nearest_rotation(), so a little shear or rounding is absorbed).
-/// Refused: not_finite; not_affine (last row not 0 0 0 1, within 16 eps); singular (a zero scale);
+/// The scales are the column norms of M's upper-left block A (computed scaled by the largest
+/// component, so columns whose squared norm over- or underflows T still give their norm); the
+/// rotation is that of the normalised columns (through to_quat_nearest(), so a little shear or
+/// rounding is absorbed).
+/// Refused: not_finite (an element, or a column norm beyond the largest finite T); not_affine (last
+/// row not 0 0 0 1, within 16 eps); singular (a zero scale, or |det R| <= eps for the normalised
+/// columns R = A diag(1/s), i.e. |det A| <= eps sx sy sz without the underflow of that product: found
+/// by fuzz_transform, float columns of norm 2e-22 whose det passed an underflowed bound);
 /// reflection (det < 0: no positive scale and rotation can produce it, and guessing which axis to
 /// negate would silently return a wrong rotation). Shear is not detected beyond the rotation's
 /// nearest-rotation fit.
@@ -117,11 +122,22 @@ template <class T> inline checked<trs<T>> decompose_trs(const mat4<T>& m) noexce
         std::abs(m(3, 3) - T(1)) <= affine_tolerance))
     return {bad, status::not_affine};
   const mat3<T> a = upper_left(m);
-  const T det = determinant(a);
-  const vec3<T> s{norm(a.column(0)), norm(a.column(1)), norm(a.column(2))};
-  if (!(s.x > T(0) && s.y > T(0) && s.z > T(0)) || !(std::abs(det) > eps_v<T> * s.x * s.y * s.z)) return {bad, status::singular};
+  vec3<T> s{}, u[3];
+  for (std::size_t c = 0; c < 3; ++c) {
+    // |col| = big |col / big| with big its largest |component|: no over- or underflow of the squares.
+    const vec3<T> col = a.column(c);
+    const T big = std::fmax(std::abs(col.x), std::fmax(std::abs(col.y), std::abs(col.z)));
+    if (!(big > T(0))) return {bad, status::singular};
+    const vec3<T> p = col / big;
+    const T n = std::sqrt(dot(p, p));
+    s[c] = big * n;
+    if (!std::isfinite(s[c])) return {bad, status::not_finite};
+    u[c] = p / n;
+  }
+  const mat3<T> r = mat3<T>::from_columns(u[0], u[1], u[2]);
+  const T det = determinant(r);
+  if (!(std::abs(det) > eps_v<T>)) return {bad, status::singular};
   if (det < T(0)) return {bad, status::reflection};
-  const mat3<T> r = mat3<T>::from_columns(a.column(0) / s.x, a.column(1) / s.y, a.column(2) / s.z);
   return {{{m(0, 3), m(1, 3), m(2, 3)}, to_quat_nearest(r), s}, status::ok};
 }
 
