@@ -70,8 +70,9 @@
 // an AVX-512 machine; GCC 12 at -O3 -mavx2 -mfma leaves slerp f64, to_quat and to_euler f64
 // scalar, with no -march (SSE2) also normalize / nlerp / from_euler f64, and at -O2 (very-cheap
 // cost model) most loops stay scalar -- and then the Newton sqrt and mask selects make them slower
-// than the scalar API's loop (docs/batch.md has the -O2 numbers). Correct everywhere; fast with
-// -O3 and AVX2 or better.
+// than the scalar API's loop (docs/batch.md has the -O2 numbers). So without AVX those ops call
+// the scalar API per element instead (ORIENT_BATCH_VECTOR_ELEMENTS below): never slower than the
+// plain loop. Correct everywhere; fast with -O3 and AVX2 or better.
 // Speed (bench/batch_bench.cpp, ns per element, -O3 -march=native): docs/batch.md.
 #pragma once
 
@@ -111,8 +112,30 @@
 #define ORIENT_BATCH_LAMBDA
 #endif
 
+/// ORIENT_BATCH_VECTOR_ELEMENTS selects the element bodies of to_quat, normalize, nlerp, slerp,
+/// from_euler and to_euler: 1 = the branch-free bodies below (orient's Newton sqrt, mask selects,
+/// the *_bounded kernels), written so that the loops vectorise; 0 = the scalar API's function per
+/// element (orient::to_quat, orient::slerp, ...), except float normalize / nlerp, which keep the
+/// vector body (it vectorises with SSE2 too). Default: 1 when the target has AVX (__AVX__), where
+/// those loops vectorise and are 2-10x faster than the scalar loop; 0 otherwise, where GCC keeps
+/// most of them scalar and the vector-style bodies are slower than the scalar API's (g++ 12,
+/// ns per element, scalar API / vector body at -O3 without -march: to_quat 7.8 / 33, slerp 62 / 86,
+/// to_euler 38 / 65 in float; docs/batch.md has the -O2 table). The other ops (multiply, rotate,
+/// to_mat3) use the scalar formulas either way. Define it to 0 or 1 before including orient to override; it must
+/// have the same value in every translation unit of a program (the functions are inline).
+#ifndef ORIENT_BATCH_VECTOR_ELEMENTS
+#if defined(__AVX__)
+#define ORIENT_BATCH_VECTOR_ELEMENTS 1
+#else
+#define ORIENT_BATCH_VECTOR_ELEMENTS 0
+#endif
+#endif
+
 namespace orient {
 namespace batch {
+
+/// true when the batch layer uses its own vectorisable element bodies (ORIENT_BATCH_VECTOR_ELEMENTS).
+inline constexpr bool vector_elements = ORIENT_BATCH_VECTOR_ELEMENTS != 0;
 
 // ---- views ---------------------------------------------------------------------------------------
 
@@ -593,6 +616,50 @@ template <std::size_t I, class T> ORIENT_BATCH_INLINE euler<T> to_euler_v(const 
   return {static_cast<T>(sel(valid, u0, nan)), static_cast<T>(sel(valid, a1, nan)), static_cast<T>(sel(valid, u2, nan))};
 }
 
+// ---- element dispatch: the bodies above, or the scalar API (ORIENT_BATCH_VECTOR_ELEMENTS) -------
+
+template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_e(const mat3<T>& m) noexcept {
+  if constexpr (vector_elements)
+    return to_quat_v(m);
+  else
+    return orient::to_quat(m);
+}
+/// normalize and nlerp in float keep the vector body on every target: with SSE2 alone GCC
+/// vectorises them (4 lanes), 1.6x (normalize) and 1.1x (nlerp) faster than the scalar loop at -O3
+/// and 1.1x / 1.04x at -O2; in double, and for the other ops, the vector body is slower there.
+template <class T> inline constexpr bool vector_normalize = vector_elements || std::is_same<T, float>::value;
+
+template <class T> ORIENT_BATCH_INLINE quat<T> normalize_e(const quat<T>& q) noexcept {
+  if constexpr (vector_normalize<T>)
+    return normalize_v(q);
+  else
+    return orient::normalize(q);
+}
+template <class T> ORIENT_BATCH_INLINE quat<T> nlerp_e(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  if constexpr (vector_normalize<T>)
+    return nlerp_v(a, b, t);
+  else
+    return orient::nlerp(a, b, t);
+}
+template <class T> ORIENT_BATCH_INLINE quat<T> slerp_e(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  if constexpr (vector_elements)
+    return slerp_v(a, b, t);
+  else
+    return orient::slerp(a, b, t);
+}
+template <std::size_t I, class T> ORIENT_BATCH_INLINE quat<T> from_euler_e(const euler<T>& e) noexcept {
+  if constexpr (vector_elements)
+    return from_euler_v<I>(e);
+  else
+    return orient::from_euler(e, euler_orders[I]);
+}
+template <std::size_t I, class T> ORIENT_BATCH_INLINE euler<T> to_euler_e(const quat<T>& q) noexcept {
+  if constexpr (vector_elements)
+    return to_euler_v<I>(q);
+  else
+    return orient::to_euler(q, euler_orders[I]);
+}
+
 /// Calls f(std::integral_constant<std::size_t, order.index()>) once: the convention becomes a
 /// template argument, so the loop inside f has no per-element dispatch. false for an invalid order.
 template <class F, std::size_t... I> inline bool with_order(const euler_order& order, F&& f, std::index_sequence<I...>) noexcept {
@@ -685,7 +752,7 @@ template <class Q, class Out> inline void to_mat3(const Q& q, const Out& out) no
 template <class M, class Out> inline void to_quat(const M& m, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<M, mat3<S>> && detail::holds_v<Out, quat<S>>, "to_quat: matrix view in, quaternion view out");
-  detail::map([](const mat3<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_quat_v(a); }, out, m);
+  detail::map([](const mat3<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_quat_e(a); }, out, m);
 }
 
 /// out[i] = q[i] / |q[i]| by a Newton reciprocal square root (detail::rsqrt, <= 1.5 ulp); a zero
@@ -693,7 +760,7 @@ template <class M, class Out> inline void to_quat(const M& m, const Out& out) no
 template <class Q, class Out> inline void normalize(const Q& q, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, quat<S>>, "normalize: quaternion views");
-  detail::map([](const quat<S>& p) ORIENT_BATCH_LAMBDA { return detail::normalize_v(p); }, out, q);
+  detail::map([](const quat<S>& p) ORIENT_BATCH_LAMBDA { return detail::normalize_e(p); }, out, q);
 }
 
 /// out[i] = nlerp(a[i], b[i], t[i]) (shortest arc, slerp.hpp), t a span<const T>.
@@ -702,7 +769,7 @@ template <class A, class B, class Tv, class Out> inline void nlerp(const A& a, c
   static_assert(
       detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
       "nlerp: quaternion views and a span of parameters of one scalar type");
-  detail::map([](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::nlerp_v(p, q, u); }, out, a, b, t);
+  detail::map([](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::nlerp_e(p, q, u); }, out, a, b, t);
 }
 
 /// out[i] = slerp(a[i], b[i], t[i]) (shortest arc; A = 2 atan2(|a - b'|, |a + b'|), sinc
@@ -713,7 +780,7 @@ template <class A, class B, class Tv, class Out> inline void slerp(const A& a, c
   static_assert(
       detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
       "slerp: quaternion views and a span of parameters of one scalar type");
-  detail::map([](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::slerp_v(p, q, u); }, out, a, b, t);
+  detail::map([](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::slerp_e(p, q, u); }, out, a, b, t);
 }
 
 /// out[i] = from_euler(e[i], order) (euler.hpp: product of the three elementary half-angle
@@ -726,7 +793,7 @@ template <class E, class Out> inline void from_euler(const E& e, const euler_ord
       order,
       [&](auto index) {
         constexpr std::size_t I = decltype(index)::value;
-        detail::map_outlined([](const euler<S>& a) ORIENT_BATCH_LAMBDA { return detail::from_euler_v<I>(a); }, out, e);
+        detail::map_outlined([](const euler<S>& a) ORIENT_BATCH_LAMBDA { return detail::from_euler_e<I>(a); }, out, e);
       },
       std::make_index_sequence<24>{});
   if (!done) detail::fill_nan(out);
@@ -743,7 +810,7 @@ template <class Q, class Out> inline void to_euler(const Q& q, const euler_order
       order,
       [&](auto index) {
         constexpr std::size_t I = decltype(index)::value;
-        detail::map_outlined([](const quat<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_euler_v<I>(a); }, out, q);
+        detail::map_outlined([](const quat<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_euler_e<I>(a); }, out, q);
       },
       std::make_index_sequence<24>{});
   if (!done) detail::fill_nan(out);
