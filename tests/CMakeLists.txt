@@ -16,7 +16,13 @@ foreach(source IN LISTS ORIENT_TEST_SOURCES)
   target_link_libraries(${name} PRIVATE orient_test_support)
   # GLM and Eigen are test-only dependencies, for cross-checks.
   target_link_libraries(${name} PRIVATE glm::glm Eigen3::Eigen)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # batch_scalar_elements_test runs batch_test's suite (batch_test_body.hpp) on the other element
+  # path: a prefix keeps its ctest names distinct from batch_test's.
+  set(prefix "")
+  if(name STREQUAL "batch_scalar_elements_test")
+    set(prefix "scalar_elements.")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${prefix}")
 endforeach()
 
 # Every public header compiles on its own, in C++17 and in C++20, with the project's warnings.
