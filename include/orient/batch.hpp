@@ -265,7 +265,17 @@ template <class T> struct access<mat3_view<T>> {
     return {{v.m[0][i], v.m[1][i], v.m[2][i], v.m[3][i], v.m[4][i], v.m[5][i], v.m[6][i], v.m[7][i], v.m[8][i]}};
   }
   ORIENT_BATCH_INLINE static void store(const mat3_view<T>& v, std::size_t i, const value& a) noexcept {
-    for (std::size_t k = 0; k < 9; ++k) v.m[k][i] = a.data_[k];
+    // Written out: GCC 12 at -O2 keeps a k-loop over the nine arrays as an inner loop that reloads
+    // each pointer per element (to_mat3 f32 9.3 ns/element vs 4.8 for the scalar loop).
+    v.m[0][i] = a.data_[0];
+    v.m[1][i] = a.data_[1];
+    v.m[2][i] = a.data_[2];
+    v.m[3][i] = a.data_[3];
+    v.m[4][i] = a.data_[4];
+    v.m[5][i] = a.data_[5];
+    v.m[6][i] = a.data_[6];
+    v.m[7][i] = a.data_[7];
+    v.m[8][i] = a.data_[8];
   }
   static const void* array(const mat3_view<T>& v, std::size_t k) noexcept { return v.m[k]; }
   static constexpr std::size_t element_bytes = sizeof(S);
