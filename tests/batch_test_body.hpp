@@ -211,6 +211,12 @@ TYPED_TEST(Batch, QuaternionOpsAgreeWithScalar) {
       const auto va = test_vecs<T>(n, 77 + n);
       std::vector<T> t(n);
       for (std::size_t i = 0; i < n; ++i) t[i] = i % 5 == 0 ? T(0) : (i % 5 == 1 ? T(1) : T(0.5) + T(0.45) * std::sin(T(i)));
+      // A NaN t between equal keys (slerp(a, a, NaN) is NaN, not a) and an infinite t.
+      if (n > 6) {
+        qb[n / 3] = qa[n / 3];
+        t[n / 3] = std::numeric_limits<T>::quiet_NaN();
+        t[n / 3 + 1] = std::numeric_limits<T>::infinity();
+      }
       soa_quats<T> a(qa, off), b(qb, off), out(n, off);
       soa_vecs<T> v(va, off), vout(va, off);
       const batch::span<const T> ts{t.data(), n};
