@@ -4,7 +4,7 @@
 // libstdc++'s bounds-checked operator[] (as in the fuzz build), so that an out-of-range table read
 // (ArcLengthOfNaNCurve) fails here as it did under the fuzzer, not only by chance.
 #ifndef _GLIBCXX_ASSERTIONS
-#define _GLIBCXX_ASSERTIONS 1
+#define _GLIBCXX_ASSERTIONS 1  // NOLINT(bugprone-reserved-identifier): libstdc++'s documented switch
 #endif
 #include "functional_support.hpp"
 
