@@ -118,7 +118,7 @@ inline shoemake_controls<T> shoemake_control_points(const quat<T>& prev, const q
 /// value at the end). Invalid input (fewer than two keys, sizes differ, times not finite and strictly
 /// increasing) gives valid() == false and NaN results.
 /// Measured (tests/curves_test.cpp): keys exact; unit to 2 eps; great circles reproduced at constant speed.
-template <class T> class bezier_spline {
+template <class T> class bezier_spline : public detail::key_spline_evaluation<bezier_spline<T>, T> {
  public:
   using value_type = T;
   bezier_spline() = default;
@@ -161,34 +161,17 @@ template <class T> class bezier_spline {
   /// The control polygon of segment i (i < segment_count()).
   bezier_segment<T> segment(std::size_t i) const noexcept { return {keys_[i], out_[i], in_[i], keys_[i + 1]}; }
 
-  /// The rotation at time t (clamped to [t_0, t_n]).
-  quat<T> evaluate(T t) const noexcept {
-    if (!valid_) return detail::nan_quat<T>();
-    const T tc = detail::clamp_time(times_, t);
-    return evaluate_in(detail::find_segment(times_, tc), tc);
-  }
-  /// Body angular velocity at t (rad per unit time; clamped like evaluate).
-  vec3<T> body_angular_velocity(T t) const noexcept {
-    if (!valid_) return detail::nan_vec3<T>();
-    const T tc = detail::clamp_time(times_, t);
-    return body_angular_velocity_in(detail::find_segment(times_, tc), tc);
-  }
-  /// World angular velocity at t: rotate(evaluate(t), body_angular_velocity(t)).
-  vec3<T> angular_velocity(T t) const noexcept {
-    if (!valid_) return detail::nan_vec3<T>();
-    const T tc = detail::clamp_time(times_, t);
-    const auto r = rate_in(detail::find_segment(times_, tc), tc);
-    return rotate(r.q, r.omega);
-  }
+  // evaluate(t), body_angular_velocity(t), angular_velocity(t) (t clamped to [t_0, t_n]) and
+  // body_angular_velocity_in(i, t): detail::key_spline_evaluation.
 
   /// Segment i's formula at time t (not clamped): one-sided values at the keys for continuity checks.
   quat<T> evaluate_in(std::size_t i, T t) const noexcept {
     const T u = (t - times_[i]) / (times_[i + 1] - times_[i]);
     return segment(i).evaluate(u);
   }
-  vec3<T> body_angular_velocity_in(std::size_t i, T t) const noexcept { return rate_in(i, t).omega; }
 
  private:
+  friend class detail::key_spline_evaluation<bezier_spline<T>, T>;
   detail::rotation_rate<T> rate_in(std::size_t i, T t) const noexcept {
     const T dt = times_[i + 1] - times_[i];
     auto r = segment(i).evaluate_with_rate((t - times_[i]) / dt);

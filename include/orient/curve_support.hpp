@@ -136,6 +136,42 @@ inline rotation_rate<T> slerp_with_rate(const rotation_rate<T>& p, const rotatio
 /// The renormalisation of the curves' de Casteljau / squad chains: orient::renormalize (quaternion.hpp).
 using ::orient::renormalize;
 
+/// The time-domain evaluation shared by the key splines (bezier_spline, squad_spline), as a CRTP
+/// base: Curve provides valid(), times() (the key times), evaluate_in(i, t) and rate_in(i, t)
+/// (segment i's value, and value with body rate, at an unclamped time t; rate_in may be private
+/// with this base a friend). All three functions give NaN for an invalid curve and clamp t to
+/// [t_0, t_n] (NaN stays NaN).
+template <class Curve, class T> class key_spline_evaluation {
+ public:
+  /// The rotation at time t.
+  quat<T> evaluate(T t) const noexcept {
+    const Curve& c = curve();
+    if (!c.valid()) return nan_quat<T>();
+    const T tc = clamp_time(c.times(), t);
+    return c.evaluate_in(find_segment(c.times(), tc), tc);
+  }
+  /// Body angular velocity 2 vec(q* dq/dt) at t, rad per unit time.
+  vec3<T> body_angular_velocity(T t) const noexcept {
+    const Curve& c = curve();
+    if (!c.valid()) return nan_vec3<T>();
+    const T tc = clamp_time(c.times(), t);
+    return c.rate_in(find_segment(c.times(), tc), tc).omega;
+  }
+  /// World angular velocity at t: rotate(evaluate(t), body_angular_velocity(t)).
+  vec3<T> angular_velocity(T t) const noexcept {
+    const Curve& c = curve();
+    if (!c.valid()) return nan_vec3<T>();
+    const T tc = clamp_time(c.times(), t);
+    const rotation_rate<T> r = c.rate_in(find_segment(c.times(), tc), tc);
+    return rotate(r.q, r.omega);
+  }
+  /// Segment i's body angular velocity at time t (not clamped): one-sided values at the keys.
+  vec3<T> body_angular_velocity_in(std::size_t i, T t) const noexcept { return curve().rate_in(i, t).omega; }
+
+ private:
+  const Curve& curve() const noexcept { return static_cast<const Curve&>(*this); }
+};
+
 }  // namespace detail
 /// Validates the input of a curve constructor (bezier_spline, squad_spline,
 /// cumulative_bspline::interpolate) before building it. The constructors check only the times

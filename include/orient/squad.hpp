@@ -65,7 +65,7 @@ template <class T> inline quat<T> squad_intermediate(const quat<T>& prev, const 
 /// point, for equal gaps). End conditions: s_0^+ = q_0 and s_n^- = q_n (end velocity = the end chord's).
 /// Keys are made hemisphere-consistent first. Evaluation outside [t_0, t_n] is clamped. Invalid input
 /// gives valid() == false and NaN results. Owns std::vectors (allocated at construction only).
-template <class T> class squad_spline {
+template <class T> class squad_spline : public detail::key_spline_evaluation<squad_spline<T>, T> {
  public:
   using value_type = T;
   squad_spline() = default;
@@ -102,31 +102,17 @@ template <class T> class squad_spline {
   quat<T> control_after(std::size_t i) const noexcept { return s_out_[i]; }
   quat<T> control_before(std::size_t i) const noexcept { return s_in_[i]; }
 
-  quat<T> evaluate(T t) const noexcept {
-    if (!valid_) return detail::nan_quat<T>();
-    const T tc = detail::clamp_time(times_, t);
-    return evaluate_in(detail::find_segment(times_, tc), tc);
-  }
-  vec3<T> body_angular_velocity(T t) const noexcept {
-    if (!valid_) return detail::nan_vec3<T>();
-    const T tc = detail::clamp_time(times_, t);
-    return body_angular_velocity_in(detail::find_segment(times_, tc), tc);
-  }
-  vec3<T> angular_velocity(T t) const noexcept {
-    if (!valid_) return detail::nan_vec3<T>();
-    const T tc = detail::clamp_time(times_, t);
-    const auto r = rate_in(detail::find_segment(times_, tc), tc);
-    return rotate(r.q, r.omega);
-  }
+  // evaluate(t), body_angular_velocity(t), angular_velocity(t) (t clamped to [t_0, t_n]) and
+  // body_angular_velocity_in(i, t): detail::key_spline_evaluation.
 
   /// Segment i's formula at time t (not clamped).
   quat<T> evaluate_in(std::size_t i, T t) const noexcept {
     const T h = (t - times_[i]) / (times_[i + 1] - times_[i]);
     return squad(keys_[i], keys_[i + 1], s_out_[i], s_in_[i + 1], h);
   }
-  vec3<T> body_angular_velocity_in(std::size_t i, T t) const noexcept { return rate_in(i, t).omega; }
 
  private:
+  friend class detail::key_spline_evaluation<squad_spline<T>, T>;
   // Value and body rate of the squad chain, differentiated with detail::slerp_with_rate.
   detail::rotation_rate<T> rate_in(std::size_t i, T t) const noexcept {
     using detail::at_rest;
