@@ -500,3 +500,64 @@ TEST(KernelsSqrt, DoubleIsCorrectlyRounded) { sqrt_matches_ieee<double>(); }
 TEST(KernelsSqrt, LongDoubleForwardsToLibm) {
   for (long double x : {0.0L, 2.0L, 1e300L}) EXPECT_EQ(k::sqrt(x), std::sqrt(x));
 }
+
+// ---- scalar helpers of slerp's short path (kernels::detail) -------------------------------------
+
+// atan_first_octant(y, x, first_octant_mid(y^2, x^2)) = atan(y / x) for 0 <= y <= x: random pairs
+// over all ratios, the reduction boundary y / x = tan(pi/8) (where first_octant_mid decides from the
+// rounded squares), the diagonal and y = 0. Reference: long double libm (a < 2^-10 ulp proxy).
+TEST(KernelsDetail, AtanFirstOctantMatchesAtan2) {
+  namespace kd = k::detail;
+  std::mt19937_64 rng(91);
+  std::uniform_real_distribution<double> ratio(0.0, 1.0), scale(0.5, 4.0);
+  std::vector<std::pair<double, double>> in;
+  for (int i = 0; i < 400000; ++i) {
+    const double x = scale(rng);
+    in.push_back({x * ratio(rng), x});
+  }
+  for (int i = -2000; i <= 2000; ++i) {
+    const double x = scale(rng);
+    in.push_back({x * kd::tan_pi_8 * (1.0 + i * 0x1p-52), x});
+  }
+  for (const double x : {0.5, 1.0, 2.0, 1.9999999999999998}) {
+    in.push_back({x, x});
+    in.push_back({0.0, x});
+    in.push_back({std::nextafter(x, 0.0), x});
+  }
+  double worst_d = 0, worst_f = 0;
+  for (const auto& [y, x] : in) {
+    const double m = kd::first_octant_mid(y * y, x * x);
+    const long double e = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
+    worst_d = std::max(worst_d, ulp_error<double>(kd::atan_first_octant<false>(y, x, m), e));
+    // Float variant: its polynomial is accurate to 2^-35.1 relative (in double); measured relative.
+    if (e != 0) {
+      const double rel = static_cast<double>(std::fabs((static_cast<long double>(kd::atan_first_octant<true>(y, x, m)) - e) / e));
+      worst_f = std::max(worst_f, rel);
+    } else {
+      EXPECT_EQ(kd::atan_first_octant<true>(y, x, m), 0.0);
+    }
+  }
+  std::printf("[atan_first_octant] double %.3f ulp, float variant relative error 2^%.1f\n", worst_d, std::log2(worst_f));
+  EXPECT_LE(worst_d, 1.5);         // atan2_d's documented bound (1.47 ulp): the same arithmetic
+  EXPECT_LE(worst_f, 0x1.0p-34);   // the float polynomial's 2^-35.1 plus a few double roundings
+}
+
+// sinc_taylor on [0, sinc_taylor_domain]: random and near both ends. Reference: sinl(x) / x.
+TEST(KernelsDetail, SincTaylorMatchesSinOverX) {
+  namespace kd = k::detail;
+  std::mt19937_64 rng(92);
+  std::uniform_real_distribution<double> uni(0.0, kd::sinc_taylor_domain);
+  std::vector<double> xs = {0.0, 0x1p-30, 1e-8, 0.5, 1.0, 1.5, 1.5707963267948966, kd::sinc_taylor_domain};
+  for (int i = 0; i < 1000000; ++i) xs.push_back(uni(rng));
+  for (int i = 0; i < 100000; ++i) xs.push_back(kd::sinc_taylor_domain - 1e-3 * uni(rng));
+  double worst_d = 0, worst_f = 0;
+  for (const double x : xs) {
+    const long double xl = static_cast<long double>(x);
+    const long double e = x == 0 ? 1.0L : std::sin(xl) / xl;
+    worst_d = std::max(worst_d, ulp_error<double>(kd::sinc_taylor<false>(x), e));
+    worst_f = std::max(worst_f, static_cast<double>(std::fabs((static_cast<long double>(kd::sinc_taylor<true>(x)) - e) / e)));
+  }
+  std::printf("[sinc_taylor] double %.3f ulp, float variant relative error 2^%.1f\n", worst_d, std::log2(worst_f));
+  EXPECT_LE(worst_d, 1.5);        // documented: 1.4 ulp (c1 u, the sum and 1 + sum rounded)
+  EXPECT_LE(worst_f, 0x1.0p-36);  // truncation 2^-37.3 relative at the top, plus double rounding
+}

@@ -64,6 +64,15 @@ struct worst {
   }
 };
 
+// slerp's two implementations, whichever the build selects (orient::slerp): the branch-free one that
+// AVX targets use (detail::slerp_branch_free, on b' = same_hemisphere(a, b)) and the scalar one with
+// its short path for t in [0, 1] (detail::slerp_shortest_scalar). Every accuracy and exactness test
+// checks all of them, so a build without AVX (the default test build) tests the AVX path too.
+template <class T> std::vector<orient::quat<T>> all_paths(const orient::quat<T>& a, const orient::quat<T>& b, T t) {
+  return {orient::slerp(a, b, t), orient::detail::slerp_branch_free(a, orient::detail::same_hemisphere(a, b), t),
+          orient::detail::slerp_shortest_scalar(a, b, t)};
+}
+
 template <class T> double angle_eps(const orient::quat<T>& got, const ref::quat& want) {
   return ref::in_eps<T>(ref::rotation_angle(ref::from(got), want));
 }
@@ -84,8 +93,8 @@ TYPED_TEST(Slerp, MatchesReferenceAtAllAnglesForTInside01) {
       // when |a . b| is within rounding of 0, i.e. exactly at 180 degrees, where both are right).
       const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
       for (const T t : ts_inside<T>(r)) {
-        const orient::quat<T> q = orient::slerp(a, b, t);
-        w.add(angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t))), unit_eps(q));
+        const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t));
+        for (const orient::quat<T>& q : all_paths(a, b, t)) w.add(angle_eps(q, want), unit_eps(q));
       }
     }
     std::printf("[slerp %s] rotation angle %.3g: max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), angle, w.angle,
@@ -98,8 +107,8 @@ TYPED_TEST(Slerp, MatchesReferenceAtAllAnglesForTInside01) {
       make_pair(r, -1, a, b);
       const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
       for (const T t : ts_inside<T>(r)) {
-        const orient::quat<T> q = orient::slerp(a, b, t);
-        all.add(angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t))), unit_eps(q));
+        const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t));
+        for (const orient::quat<T>& q : all_paths(a, b, t)) all.add(angle_eps(q, want), unit_eps(q));
       }
     }
   }
@@ -119,8 +128,8 @@ TYPED_TEST(Slerp, ExtrapolatesAlongTheSameGreatCircle) {
       make_pair(r, angle, a, b);
       const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
       for (const T t : {T(-1), T(-0.25), T(1.25), T(2), T(3)}) {
-        const orient::quat<T> q = orient::slerp(a, b, t);
-        w.add(angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t))), unit_eps(q));
+        const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t));
+        for (const orient::quat<T>& q : all_paths(a, b, t)) w.add(angle_eps(q, want), unit_eps(q));
       }
     }
   }
@@ -183,9 +192,10 @@ TYPED_TEST(Slerp, IdenticalAndOppositeInputsReturnAExactly) {
   for (int i = 0; i < 50; ++i) {
     const orient::quat<T> a = r.unit_quat_of<T>();
     for (const T t : {T(0), T(0.3), T(1), T(-2), T(5)}) {
-      EXPECT_EQ(orient::slerp(a, a, t), a);
-      EXPECT_EQ(orient::slerp(a, -a, t), a);  // -a is the same rotation: shortest arc of length 0
+      for (const orient::quat<T>& q : all_paths(a, a, t)) EXPECT_EQ(q, a);
+      for (const orient::quat<T>& q : all_paths(a, -a, t)) EXPECT_EQ(q, a);  // -a: the same rotation, arc of length 0
       EXPECT_EQ(orient::slerp_as_given(a, a, t), a);
+      EXPECT_EQ(orient::detail::slerp_scalar(a, a, t), a);
     }
   }
 }
@@ -198,8 +208,10 @@ TYPED_TEST(Slerp, EndpointsAreExact) {
       orient::quat<T> a, b;
       make_pair(r, angle, a, b);
       const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
-      EXPECT_EQ(orient::slerp(a, b, T(0)), a);
-      EXPECT_EQ(orient::slerp(a, b, T(1)), bb);
+      for (const orient::quat<T>& q : all_paths(a, b, T(0))) EXPECT_EQ(q, a);
+      for (const orient::quat<T>& q : all_paths(a, b, T(1))) EXPECT_EQ(q, bb);
+      EXPECT_EQ(orient::detail::slerp_scalar(a, b, T(0)), a);
+      EXPECT_EQ(orient::detail::slerp_scalar(a, b, T(1)), b);
       EXPECT_EQ(orient::slerp_fast(a, b, T(0)), a);
       EXPECT_EQ(orient::slerp_fast(a, b, T(1)), bb);
       EXPECT_EQ(orient::slerp_as_given(a, b, T(0)), a);
@@ -224,6 +236,11 @@ TYPED_TEST(Slerp, BAndMinusBGiveTheSameResultIncludingExactly180Degrees) {
   for (const auto& [a, b] : pairs)
     for (const T t : {T(0), T(0.2), T(0.5), T(0.9), T(1), T(1.5)}) {
       EXPECT_EQ(orient::slerp(a, b, t), orient::slerp(a, -b, t));
+      EXPECT_EQ(orient::detail::slerp_shortest_scalar(a, b, t), orient::detail::slerp_shortest_scalar(a, -b, t));
+      // Both implementations choose the same b' (same_hemisphere's), so they agree to rounding.
+      EXPECT_LE(orient::angle_between(orient::detail::slerp_shortest_scalar(a, b, t),
+                                      orient::detail::slerp_branch_free(a, orient::detail::same_hemisphere(a, b), t)),
+                T(16) * std::numeric_limits<T>::epsilon());
       EXPECT_EQ(orient::nlerp(a, b, t), orient::nlerp(a, -b, t));
       EXPECT_EQ(orient::slerp_fast(a, b, t), orient::slerp_fast(a, -b, t));
     }
@@ -238,8 +255,10 @@ TYPED_TEST(Slerp, AsGivenTakesTheLongArcWhenAskedTo) {
     make_pair(r, 2.0, a, b);
     if (orient::dot(a, b) > T(0)) b = -b;  // 4D angle pi/2 + 0.5 ... the long way round
     for (const T t : ts_inside<T>(r)) {
-      const orient::quat<T> q = orient::slerp_as_given(a, b, t);
-      w.add(angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(b), ref::real(t))), unit_eps(q));
+      const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(b), ref::real(t));
+      for (const orient::quat<T>& q : {orient::slerp_as_given(a, b, t), orient::detail::slerp_branch_free(a, b, t),
+                                       orient::detail::slerp_scalar(a, b, t)})
+        w.add(angle_eps(q, want), unit_eps(q));
     }
     // Halfway along the long arc is a different rotation than halfway along the short one.
     EXPECT_GT(orient::angle_between(orient::slerp_as_given(a, b, T(0.5)), orient::slerp(a, b, T(0.5))), T(3));

@@ -383,6 +383,80 @@ template <int Steps, bool Correct> ORIENT_KERNELS_INLINE double sqrt_newton(doub
 /// GCC threads the constant through the min/max comparison into a branch that blocks vectorisation.
 inline double atan_one = 1.0;
 
+// ---- scalar helpers for callers that know their octant / range (slerp's scalar path) ------------
+
+/// tan(pi/8)^2 = 3 - 2 sqrt 2, rounded.
+inline constexpr double tan_pi_8_sq = 0x1.5f619980c4337p-3;
+
+/// The reduction choice of atan_first_octant from the squares y2 = y^2, x2 = x^2 (so that it is ready
+/// before the square roots are): m = 1 if y2 >= tan(pi/8)^2 x2 (t = y/x in [tan(pi/8), 1]: use
+/// (t - 1)/(t + 1)), else 0. Near the tie either choice keeps the reduced argument inside the
+/// polynomials' range (tan(pi/8) (1 + 1/64)), so the rounding of the squares does not matter.
+/// Formed as arithmetic on the sign of y2 - tan(pi/8)^2 x2: a 0/1 made from a comparison lets GCC 12
+/// see m's two values and split the code into a branch, which mispredicts on random angles.
+ORIENT_KERNELS_INLINE double first_octant_mid(double y2, double x2) noexcept {
+  return 0.5 * (1.0 + std::copysign(1.0, y2 - tan_pi_8_sq * x2));
+}
+
+/// atan(y / x) for 0 <= y <= x, 0 < x < 2^1020 (the first octant), in [0, pi/4], with m =
+/// first_octant_mid(y^2, x^2): atan2_d with everything the octant fixes removed -- k = m, sg = +1, no
+/// sign, swap, zero, infinity or scaling logic. Same reduction, polynomials and (for double) TwoSum
+/// compensation as atan2_d, so the same error: float 0.5004 ulp, double 1.47 ulp
+/// (tests/kernels_test.cpp asserts it against the 113-bit reference). Outside that domain the
+/// result is unspecified (NaN in gives NaN). For scalar code: about half of atan2_d's instructions.
+template <bool Float> ORIENT_KERNELS_INLINE double atan_first_octant(double y, double x, double m) noexcept {
+  if constexpr (Float) {
+    const double t = (y - m * x) / (x + m * y);
+    const double u = t * t;
+    return m * pi4_hi + (t + (t * u * atan_a_f(u) + m * pi4_lo));
+  } else {
+    const double dn = y - x, dd = y + x;  // y - x = dn + en, y + x = dd + ed exactly (TwoSum)
+    const double vn = dn - y, vd = dd - y;
+    const double en = (y - (dn - vn)) + (-x - vn);
+    const double ed = (y - (dd - vd)) + (x - vd);
+    const double num = y - m * x, den = x + m * y;
+    const double t = num / den;
+    const double u = t * t;
+    const double dt = m * ((en - t * ed) / den * (1.0 - u));
+    const double p = t * u * atan_a_d(u) + dt;
+    const double kh = m * pi4_hi;
+    const double hi = kh + t;  // Fast2Sum: t in [-tan(pi/8), 0] when kh = pi/4, else kh = 0
+    const double lo = (kh - hi) + t;
+    return hi + (lo + (p + m * pi4_lo));
+  }
+}
+
+/// sinc(x) = sin(x)/x for |x| <= sinc_taylor_domain = 1.5708 (pi/2 and a few ulp) by its Taylor series
+/// in u = x^2, without range reduction or division: 1 + sum_{k=1..N} (-1)^k u^k / (2k+1)!, the
+/// coefficients correctly rounded to double (Python's Fraction -> float), N = 7 for float results,
+/// N = 10 for double, evaluated in double by Estrin's scheme (short dependency chains).
+/// Truncation: the series alternates with decreasing terms (u <= 2.47 < (2k+2)(2k+3)), so the error
+/// is below the first omitted term, u^(N+1)/(2N+3)!: for u <= (pi/2)^2 (1 + 2^-50), 3.9e-12 (float
+/// variant: 2^-37.3 relative, 1e-4 ulp of a float) and 8.0e-19 (double: 0.007 ulp of sinc >= 2/pi).
+/// Measured (tests/kernels_test.cpp, against long double sin(x)/x): double 1.39 ulp (the rounding of
+/// the leading terms, see below), float variant 2^-37.3 relative. For scalar code: one polynomial
+/// against sinc_bounded's reduction, quadrant selects and division.
+inline constexpr double sinc_taylor_domain = 1.5708;
+template <bool Float> ORIENT_KERNELS_INLINE double sinc_taylor(double x) noexcept {
+  const double u = x * x, u2 = u * u, u4 = u2 * u2;
+  if constexpr (Float) {
+    const double e0 = -0x1.5555555555555p-3 + u * 0x1.1111111111111p-7;
+    const double e1 = -0x1.a01a01a01a01ap-13 + u * 0x1.71de3a556c734p-19;
+    const double e2 = -0x1.ae64567f544e4p-26 + u * 0x1.6124613a86d09p-33;
+    return 1.0 + u * ((e0 + u2 * e1) + u4 * (e2 + u2 * -0x1.ae7f3e733b81fp-41));
+  } else {
+    // 1 + (c1 u + u^2 R(u)): the leading terms are summed last, so that only the rounding of c1 u,
+    // of the sum and of 1 + sum (together <= 1.05 ulp with c1's own representation error) reach
+    // the result; R's rounding is scaled by u^2 R / sinc <= 0.08.
+    const double e1 = 0x1.1111111111111p-7 + u * -0x1.a01a01a01a01ap-13;
+    const double e2 = 0x1.71de3a556c734p-19 + u * -0x1.ae64567f544e4p-26;
+    const double e3 = 0x1.6124613a86d09p-33 + u * -0x1.ae7f3e733b81fp-41;
+    const double e4 = 0x1.952c77030ad4ap-49 + u * -0x1.2f49b46814157p-57;
+    const double r = ((e1 + u2 * e2) + u4 * (e3 + u2 * e4)) + (u4 * u4) * 0x1.71b8ef6dcf572p-66;
+    return 1.0 + (u * -0x1.5555555555555p-3 + u2 * r);
+  }
+}
+
 }  // namespace detail
 
 // ---- public API ----------------------------------------------------------------------------------

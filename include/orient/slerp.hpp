@@ -79,29 +79,13 @@ template <class T> ORIENT_KERNELS_INLINE T slerp_sinc(T x) noexcept {
 
 }  // namespace detail
 
-/// Slerp along the 4D great-circle arc from a to b exactly as given, without the shortest-arc sign
-/// flip: for a . b < 0 this is the "long way round" (rotation through more than 180 degrees), which
-/// is what you want only when the caller has chosen the signs on purpose (e.g. extra spins, or keys
-/// already made hemisphere-consistent).
-///
-///   A  = 2 atan2(|a - b|, |a + b|)            (the 4D angle, well conditioned for every A)
-///   s0 = (1-t) sinc((1-t) A) / sinc(A),  s1 = t sinc(t A) / sinc(A)
-///   result = s0 a + s1 b                      (= sin((1-t)A)/sin A a + sin(tA)/sin A b)
-///
-/// Domain: unit a, b (to a few eps); any finite t (t outside [0, 1] extrapolates along the same great
-/// circle). Exact at t = 0 and t = 1 (s0, s1 are exactly 1 and 0) and for a == b (returns a). As
-/// b -> -a (A -> pi) the great circle is undetermined: the result is ill-conditioned (error ~ eps/(pi - A)).
-/// Measured error for A <= pi/2, t in [0, 1]: <= 2.5 eps (rotation angle), unit to 2 eps; on the long
-/// arc (A up to pi/2 + 0.5, tests/slerp_test.cpp): <= 4 eps, unit to 3 eps (measured with the kernels
-/// 2.8 / 3.2 / 2.9 eps, unit 1.9 / 2.6 / 2.4 for float / double / long double); see docs/interpolation.md.
-/// Beyond |t A| = 2^50 (and for infinite or NaN t) the result is NaN: see detail::slerp_argument_limit.
-/// Branch-free (selects only), so loops over slerp vectorise at -O3 -march=native with GCC (float and
-/// double) and clang (double; clang keeps quat<float> results as <2 x float> pairs that its loop
-/// vectoriser does not widen). Speed (bench/orient_bench.cpp, ns per call, g++ 12 -O3 -march=native,
-/// shared 2-core EPYC VM, CPU time, before and after in one run): float 62 -> 8.6 (ratio to the faster
-/// peer 3.17 -> 0.45), double 75 -> 10.2 (2.29 -> 0.31); GLM / Eigen 19 / 20 float, 33 / 37 double.
-template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
-  ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
+namespace detail {
+
+/// slerp_as_given's code for targets with AVX (-march=native and the like), where loops over it
+/// vectorise: the formula of slerp_as_given with kernels::atan2 and kernels::sinc_bounded, no branch.
+/// Called directly by tests/slerp_test.cpp, so that builds without AVX test it too (the only other
+/// difference, loop_sqrt, is correctly rounded either way).
+template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_branch_free(const quat<T>& a, const quat<T>& b, T t) noexcept {
   // orient's kernels (kernels.hpp; long double forwards to std::). The angle is 2 atan2 of two
   // non-negative numbers, so 0 <= angle <= pi: inside sincos_domain, where the branch-free
   // sinc_bounded is exact to its bound. (1-t) A and t A grow with |t| (extrapolation): detail::slerp_sinc
@@ -129,6 +113,155 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a
   return {pick(same, a.w, r.w), pick(same, a.x, r.x), pick(same, a.y, r.y), pick(same, a.z, r.z)};
 }
 
+
+/// The short path of the scalar slerp (slerp_scalar, slerp_shortest_scalar), for t in [0, 1] (float:
+/// (0, 1), see slerp_short_path_applies) and a 4D angle A < pi/2, given d2 = |a - s b|^2 < p2 = |a + s b|^2 (s = +-1, b' = s b), in double also for
+/// float (float a, b, t are exact in double, and float's kernels work in double anyway: so the float
+/// result is rounded once, at the end, and no conversion sits on the dependency chain):
+///   A = 2 atan(|a - b'| / |a + b'|)   kernels::detail::atan_first_octant (no octant logic)
+///   sinc(A), sinc(tA), sinc((1-t)A)   kernels::detail::sinc_taylor: every argument is in [0, A] and
+///                                     A <= pi/2, so its series needs no range reduction
+///   result = s0 a + (s s1) b          s0, s1 as in slerp_branch_free; (s s1) b == s1 b' exactly.
+/// d2 == 0 (a == b', or, for double a and b, so close that |a - b'|^2 underflows: then a is the
+/// correctly rounded answer too) returns a exactly. The kernels are as accurate as the ones they
+/// replace (float variants 2^-35 relative; double atan 1.39 ulp, sinc 1.39 ulp against atan2's 1.47
+/// and sinc_bounded's 1.56, tests/kernels_test.cpp), and the accuracy contract holds on either path
+/// (tests/slerp_test.cpp measures both).
+template <class T>
+ORIENT_KERNELS_INLINE quat<T> slerp_short_path(const quat<T>& a, const quat<T>& b, T t, T s, double d2, double p2) noexcept {
+  constexpr bool is_float = std::is_same<T, float>::value;
+  if (d2 == 0.0) return a;
+  // sqrt(d2) <= sqrt(p2) (sqrt is monotone and correctly rounded), p2 > 0: the first octant.
+  const double m = kernels::detail::first_octant_mid(d2, p2);  // from the squares: off the sqrt's chain
+  const double y = std::sqrt(d2), x = std::sqrt(p2);
+  const double angle = 2.0 * kernels::detail::atan_first_octant<is_float>(y, x, m);
+  const double td = static_cast<double>(t), u = 1.0 - td;  // u in [0, 1], exact for float t
+  // u A and t A are in [0, A], A <= pi/2 (+ an ulp) < sinc_taylor_domain.
+  using kernels::detail::sinc_taylor;
+  double s0, s1;
+  if constexpr (is_float) {
+    // 1 / sinc(A) = A / sin A with sin A = 2 sin(A/2) cos(A/2) = 2 x y / (x^2 + y^2): the division
+    // runs beside atan instead of after a third polynomial. It is consistent with A to atan's 2^-35
+    // and double rounding, invisible in a float result; t = 0 and t = 1, where s0 and s1 must be
+    // exactly 1 and 0, never come here (slerp_short_path_applies).
+    const double q = angle * ((d2 + p2) / (2.0 * (x * y)));
+    s0 = (u * q) * sinc_taylor<true>(u * angle);
+    s1 = (static_cast<double>(s) * td * q) * sinc_taylor<true>(td * angle);
+  } else {
+    const double sa = sinc_taylor<false>(angle);
+    // Divisions, not a shared reciprocal: x / x == 1 exactly, so the endpoints are exact.
+    s0 = u * (sinc_taylor<false>(u * angle) / sa);
+    s1 = static_cast<double>(s) * (td * (sinc_taylor<false>(td * angle) / sa));
+  }
+  const auto w = [&](T ai, T bi) { return static_cast<T>(s0 * static_cast<double>(ai) + s1 * static_cast<double>(bi)); };
+  return {w(a.w, b.w), w(a.x, b.x), w(a.y, b.y), w(a.z, b.z)};
+}
+
+/// Whether t is inside slerp_short_path's range: [0, 1] for double (exact endpoints by x / x = 1),
+/// (0, 1) for float (whose coefficients are not exact there; the endpoints take the general path).
+/// NaN is outside.
+template <class T> ORIENT_KERNELS_INLINE bool slerp_short_path_applies(T t) noexcept {
+  if constexpr (std::is_same<T, float>::value) {
+    return (t > T(0)) & (t < T(1));
+  } else {
+    return (t >= T(0)) & (t <= T(1));
+  }
+}
+
+/// |a - b|^2 and |a + b|^2 in double, per component (see slerp_branch_free for why).
+template <class T> ORIENT_KERNELS_INLINE void slerp_norms(const quat<T>& a, const quat<T>& b, double& d2, double& p2) noexcept {
+  const double aw = static_cast<double>(a.w), ax = static_cast<double>(a.x), ay = static_cast<double>(a.y),
+               az = static_cast<double>(a.z);
+  const double bw = static_cast<double>(b.w), bx = static_cast<double>(b.x), by = static_cast<double>(b.y),
+               bz = static_cast<double>(b.z);
+  const double dw = aw - bw, dx = ax - bx, dy = ay - by, dz = az - bz;
+  const double pw = aw + bw, px = ax + bx, py = ay + by, pz = az + bz;
+  d2 = (dw * dw + dx * dx) + (dy * dy + dz * dz);  // pairwise: shorter dependency chain
+  p2 = (pw * pw + px * px) + (py * py + pz * pz);
+}
+
+/// slerp_as_given's code for scalar targets (no AVX: SSE2 x86-64, where nothing vectorises it and the
+/// branch-free kernels' bit-mask selects, range reductions and divisions cost ~700 instructions a
+/// call at -O2, against ~250 on the short path). The common case, 0 <= t <= 1 and |a - b| < |a + b| (4D angle A < pi/2), takes
+/// slerp_short_path after one well-predicted branch; everything else (t outside [0, 1], long arcs,
+/// NaN, zero quaternions) takes slerp_branch_free. Long double always takes slerp_branch_free (its
+/// kernels are libm's).
+template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_scalar(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  if constexpr (std::is_same<T, long double>::value) {
+    return slerp_branch_free(a, b, t);
+  } else {
+    double d2, p2;
+    slerp_norms(a, b, d2, p2);
+    // NaN anywhere fails a comparison: the general path gives NaN. (& not &&: one branch, not three)
+    if (!((d2 < p2) & slerp_short_path_applies(t))) return slerp_branch_free(a, b, t);
+    return slerp_short_path(a, b, t, T(1), d2, p2);
+  }
+}
+
+/// slerp(a, b, t) = slerp_as_given(a, same_hemisphere(a, b), t) for scalar targets, without forming
+/// b' = s b before the norms: |a - b'|^2 and |a + b'|^2 are |a -+ b|^2 (bit for bit: a - (-b) and
+/// a + b round alike), so they are computed from a and b while a . b is. The order of the two agrees
+/// with the sign s of a . b except within rounding of a . b = 0 (both arcs equally long); there, for
+/// a . b == 0 exactly, and for every case slerp_short_path does not cover, the general path with
+/// same_hemisphere decides, so b' is always same_hemisphere's. s = copysign(1, a . b) and the
+/// arithmetic swap below have no branch: GCC compiles same_hemisphere's nested ternaries, and a min /
+/// max pair here, to a branch that mispredicts half of the time on random pairs.
+template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_shortest_scalar(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  if constexpr (std::is_same<T, long double>::value) {
+    return slerp_branch_free(a, same_hemisphere(a, b), t);
+  } else {
+    double dm, dp;
+    slerp_norms(a, b, dm, dp);
+    const T d = dot(a, b);  // in T, as same_hemisphere computes it
+    const T s = std::copysign(T(1), d);
+    const double sd = static_cast<double>(s);
+    if (!((d != T(0)) & (sd * (dp - dm) > 0.0) & slerp_short_path_applies(t)))
+      return slerp_branch_free(a, same_hemisphere(a, b), t);
+    // (d2, p2) = (dm, dp) for s = 1, (dp, dm) for s = -1, exactly (one product of each pair is by 0).
+    const double h = 0.5 * (1.0 + sd), g = 1.0 - h;
+    return slerp_short_path(a, b, t, s, h * dm + g * dp, h * dp + g * dm);
+  }
+}
+
+}  // namespace detail
+
+/// Slerp along the 4D great-circle arc from a to b exactly as given, without the shortest-arc sign
+/// flip: for a . b < 0 this is the "long way round" (rotation through more than 180 degrees), which
+/// is what you want only when the caller has chosen the signs on purpose (e.g. extra spins, or keys
+/// already made hemisphere-consistent).
+///
+///   A  = 2 atan2(|a - b|, |a + b|)            (the 4D angle, well conditioned for every A)
+///   s0 = (1-t) sinc((1-t) A) / sinc(A),  s1 = t sinc(t A) / sinc(A)
+///   result = s0 a + s1 b                      (= sin((1-t)A)/sin A a + sin(tA)/sin A b)
+///
+/// Domain: unit a, b (to a few eps); any finite t (t outside [0, 1] extrapolates along the same great
+/// circle). Exact at t = 0 and t = 1 (s0, s1 are exactly 1 and 0) and for a == b (returns a). As
+/// b -> -a (A -> pi) the great circle is undetermined: the result is ill-conditioned (error ~ eps/(pi - A)).
+/// Measured error for A <= pi/2, t in [0, 1]: <= 2.5 eps (rotation angle), unit to 2 eps; on the long
+/// arc (A up to pi/2 + 0.5, tests/slerp_test.cpp): <= 4 eps, unit to 3 eps (measured with the kernels
+/// 2.8 / 3.2 / 2.9 eps, unit 1.9 / 2.6 / 2.4 for float / double / long double); see docs/interpolation.md.
+/// Beyond |t A| = 2^50 (and for infinite or NaN t) the result is NaN: see detail::slerp_argument_limit.
+/// Two implementations of this one formula, chosen at compile time:
+///   - with AVX (-march=native and the like): detail::slerp_branch_free, selects only, so loops over
+///     slerp vectorise at -O3 with GCC (float and double) and clang (double; clang keeps quat<float>
+///     results as <2 x float> pairs that its loop vectoriser does not widen);
+///   - without (plain x86-64 SSE2, scalar code): detail::slerp_scalar, which takes a short path for
+///     t in [0, 1] and A < pi/2 (first-octant atan, sinc by its Taylor series, no range reduction)
+///     after one well-predicted branch, and slerp_branch_free otherwise.
+///   Both meet the bounds above; tests/slerp_test.cpp checks both in every build.
+/// Speed (bench/orient_bench.cpp, ns per call, g++ 12, shared 2-core EPYC VM, CPU time, ratio to the
+/// faster of GLM and Eigen; before and after in one run each): -O3 -march=native float 62 -> 8.6
+/// (3.17 -> 0.45), double 75 -> 10.2 (2.29 -> 0.31); -O2 (scalar path, slerp) float 66.7 -> 38.1
+/// (3.45 -> 1.96), double 93.5 -> 49.0 (2.70 -> 1.44); Eigen (the faster peer) 19.4 / 34.3 ns.
+template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
+#if defined(__AVX__)
+  return detail::slerp_branch_free(a, b, t);
+#else
+  return detail::slerp_scalar(a, b, t);
+#endif
+}
+
 /// Shortest-arc slerp: slerp_as_given(a, b', t) with b' = sign(a . b) b (see the file comment), so
 /// slerp(a, b, t) == slerp(a, -b, t) exactly. This is the rotation a (a* b')^t, turning at the
 /// constant rate angle_between(a, b) per unit t, the short way.
@@ -139,10 +272,16 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a
 /// Exact: slerp(a, b, 0) == a, slerp(a, b, 1) == b', slerp(a, a, t) == a.
 /// Measured (tests/slerp_test.cpp, 113-bit reference, with orient::kernels): rotation-angle error
 /// <= 2.5 eps for t in [0, 1] at every angle including 0, 1e-12, 1e-6, random and pi - 1e-6 (measured
-/// max 2.03 float, 1.94 double, 1.89 long double); unit to 2 eps (measured 1.86). For t in [-1, 3]:
-/// <= 7.5 eps (measured 3.4 float, 5.5 double, 4.7 long double).
+/// max, branch-free / scalar path: float 2.03 / 1.59, double 1.94 / 2.23 (at exactly 180 degrees),
+/// long double 1.89); unit to 2 eps (measured 1.86 / 1.88). For t in [-1, 3] (the branch-free code
+/// on both paths): <= 7.5 eps (measured 3.4 float, 5.5 double, 4.7 long double).
 template <class T> ORIENT_KERNELS_INLINE quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
+#if defined(__AVX__)
   return slerp_as_given(a, detail::same_hemisphere(a, b), t);
+#else
+  ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
+  return detail::slerp_shortest_scalar(a, b, t);
+#endif
 }
 
 /// Normalised linear interpolation along the shortest arc: normalize((1-t) a + t b'), b' = sign(a . b) b.
