@@ -114,6 +114,18 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_branch_free(const quat<T>
 }
 
 
+/// slerp_branch_free out of line, for the scalar code's rare cases: inlined, its ~700 instructions
+/// sat in the middle of every slerp loop and cost the short path registers (spills); a cold call
+/// keeps the loop small (with the float sign test of slerp_shortest_scalar, in one orient_bench -O2
+/// run: float 2.14 -> 1.92 of the faster peer, double 1.48 -> 1.36).
+template <class T>
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline, cold))
+#endif
+quat<T> slerp_general(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  return slerp_branch_free(a, b, t);
+}
+
 /// The short path of the scalar slerp (slerp_scalar, slerp_shortest_scalar), for t in [0, 1] (float:
 /// (0, 1), see slerp_short_path_applies) and a 4D angle A < pi/2, given d2 = |a - s b|^2 < p2 = |a + s b|^2 (s = +-1, b' = s b), in double also for
 /// float (float a, b, t are exact in double, and float's kernels work in double anyway: so the float
@@ -193,7 +205,8 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_scalar(const quat<T>& a, 
     double d2, p2;
     slerp_norms(a, b, d2, p2);
     // NaN anywhere fails a comparison: the general path gives NaN. (& not &&: one branch, not three)
-    if (!((d2 < p2) & slerp_short_path_applies(t))) return slerp_branch_free(a, b, t);
+    const bool in_range = slerp_short_path_applies(t);
+    if (!((d2 < p2) & in_range)) return slerp_general(a, b, t);
     return slerp_short_path(a, b, t, T(1), d2, p2);
   }
 }
@@ -212,11 +225,27 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_shortest_scalar(const qua
   } else {
     double dm, dp;
     slerp_norms(a, b, dm, dp);
-    const T d = dot(a, b);  // in T, as same_hemisphere computes it
-    const T s = std::copysign(T(1), d);
+    const bool in_range = slerp_short_path_applies(t);
+    T s;
+    bool fast;
+    if constexpr (std::is_same<T, float>::value) {
+      // No float dot: dp - dm = 4 a . b exactly in reals, and for float inputs dm, dp are exact
+      // in double but for two roundings each, so diff is 4 a . b to within 2^-50 (dm + dp). The
+      // float dot same_hemisphere rounds is within gamma_4 sum |a_i b_i| <= eps (dm + dp) / 2 of
+      // a . b (sum |a_i b_i| <= (|a|^2 + |b|^2) / 2 = (dm + dp) / 4). So where |diff| > 16 eps
+      // (dm + dp), a . b > 4 eps (dm + dp) in magnitude and the float dot has diff's sign: s is
+      // same_hemisphere's. Below the threshold (within ~1e-6 of 180 degrees) the general path
+      // decides.
+      const double diff = dp - dm;
+      s = static_cast<T>(std::copysign(1.0, diff));
+      fast = (std::fabs(diff) > 16.0 * static_cast<double>(std::numeric_limits<float>::epsilon()) * (dm + dp)) & in_range;
+    } else {
+      const T d = dot(a, b);  // in T, as same_hemisphere computes it
+      s = std::copysign(T(1), d);
+      fast = (d != T(0)) & (static_cast<double>(s) * (dp - dm) > 0.0) & in_range;
+    }
     const double sd = static_cast<double>(s);
-    if (!((d != T(0)) & (sd * (dp - dm) > 0.0) & slerp_short_path_applies(t)))
-      return slerp_branch_free(a, same_hemisphere(a, b), t);
+    if (!fast) return slerp_general(a, same_hemisphere(a, b), t);
     // (d2, p2) = (dm, dp) for s = 1, (dp, dm) for s = -1, exactly (one product of each pair is by 0).
     const double h = 0.5 * (1.0 + sd), g = 1.0 - h;
     return slerp_short_path(a, b, t, s, h * dm + g * dp, h * dp + g * dm);
@@ -251,8 +280,8 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_shortest_scalar(const qua
 ///   Both meet the bounds above; tests/slerp_test.cpp checks both in every build.
 /// Speed (bench/orient_bench.cpp, ns per call, g++ 12, shared 2-core EPYC VM, CPU time, ratio to the
 /// faster of GLM and Eigen; before and after in one run each): -O3 -march=native float 62 -> 8.6
-/// (3.17 -> 0.45), double 75 -> 10.2 (2.29 -> 0.31); -O2 (scalar path, slerp) float 66.7 -> 38.1
-/// (3.45 -> 1.96), double 93.5 -> 49.0 (2.70 -> 1.44); Eigen (the faster peer) 19.4 / 34.3 ns.
+/// (3.17 -> 0.45), double 75 -> 10.2 (2.29 -> 0.31); -O2 (scalar path, slerp) float 63.4 -> 35.7
+/// (3.49 -> 1.92), double 89.8 -> 44.9 (2.78 -> 1.36); Eigen (the faster peer) 18.6 / 33.0 ns.
 template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
   ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
 #if defined(__AVX__)
