@@ -26,11 +26,12 @@ template <class T> void run(fz::input& in, std::uint8_t /*selector*/) {
     const quat<T> bb = detail::same_hemisphere(a, b);
     const quat<LD> ref = slerp_ref(fz::widen(a), fz::widen(bb), static_cast<LD>(t));
     const LD at = std::fabs(static_cast<LD>(t));
-    // Doc: t in [0, 1]: <= 2.5 eps rotation, unit 2 eps; t in [-1, 3]: <= 7.5 eps. Tolerances 4 / 3
-    // and 10 eps; beyond, the 4D angle A's own error (<= 2 eps relative, A <= pi/2) is multiplied by
-    // |t| and doubled in rotation angle: (4 + 8 |t|) eps (found: t = -pi, 16.6 eps); the phases
-    // (1-t)A and tA are rounded independently, so the length drifts by ~eps |t| A: (4 + 4 |t|) eps.
-    const LD tol = (t >= T(0) && t <= T(1)) ? 4.0L : (t >= T(-1) && t <= T(3)) ? 10.0L : 4.0L + 8.0L * at;
+    // Doc: t in [0, 1]: <= 2.5 eps rotation, unit 2 eps: tolerances 4 / 3 eps. Outside, the 4D angle
+    // A's own error (<= 2 eps relative, A <= pi/2) is multiplied by |t| and doubled in rotation
+    // angle: (4 + 8 |t|) eps (found: t = -pi, 16.6 eps; and t = 3, 10.4 eps, which broke a flat
+    // 10 eps once allowed for t in [-1, 3], a sampled figure rather than a bound); the phases (1-t)A
+    // and tA are rounded independently, so the length drifts by ~eps |t| A: (4 + 4 |t|) eps.
+    const LD tol = (t >= T(0) && t <= T(1)) ? 4.0L : 4.0L + 8.0L * at;
     const LD utol = (t >= T(0) && t <= T(1)) ? 3.0L : 4.0L + 4.0L * at;
     if (at < 1e6L) {
       FUZZ_CHECK(fz::finite(s) && fz::angle_error(s, ref) <= tol && fz::unit_error(s) <= utol,

@@ -157,6 +157,25 @@ TYPED_TEST(FuzzRegressions, ArcLengthOfNaNCurve) {
   }
 }
 
+// fuzz_slerp: the scalar short path (builds without AVX) returned a whenever |a - b'|^2 was 0 in
+// double, also for a != b' whose difference underflows (components 1e-195 apart): slerp(a, b, 1)
+// was a, not b'. The fuzzer's input; every code path of slerp must give exact end points.
+TEST(FuzzRegressionsSlerp, EndPointsExactWhenDifferenceUnderflows) {
+  const orient::quat<double> a{0x1p-769, -0x1.ca18ee2308c3ap-647, 0.0, -1.0}, b{0x1.98ee2308c3ap-681, 0.0, 0.0, -1.0};
+  const orient::quat<double> bb = orient::detail::same_hemisphere(a, b);
+  for (const auto& f :
+       {+[](const orient::quat<double>&p, const orient::quat<double>&q, double t) { return orient::slerp(p, q, t); },
+        +[](const orient::quat<double>&p, const orient::quat<double>&q, double t) {
+          return orient::detail::slerp_shortest_scalar(p, q, t);
+        },
+        +[](const orient::quat<double>&p, const orient::quat<double>&q, double t) {
+          return orient::detail::slerp_branch_free(p, orient::detail::same_hemisphere(p, q), t);
+        }}) {
+    EXPECT_EQ(f(a, b, 0.0), a);
+    EXPECT_EQ(f(a, b, 1.0), bb);
+  }
+}
+
 // fuzz_exp_log: to_axis_angle(0) was the identity, to_rotation_vector / to_axis_angle of an
 // infinite w were the identity, and a subnormal w (the identity scaled by 1e-44) gave NaN.
 TYPED_TEST(FuzzRegressions, ExpLogZeroInfiniteAndTinyQuaternions) {

@@ -538,8 +538,8 @@ TEST(KernelsDetail, AtanFirstOctantMatchesAtan2) {
     }
   }
   std::printf("[atan_first_octant] double %.3f ulp, float variant relative error 2^%.1f\n", worst_d, std::log2(worst_f));
-  EXPECT_LE(worst_d, 1.5);         // atan2_d's documented bound (1.47 ulp): the same arithmetic
-  EXPECT_LE(worst_f, 0x1.0p-34);   // the float polynomial's 2^-35.1 plus a few double roundings
+  EXPECT_LE(worst_d, 1.5);        // atan2_d's documented bound (1.47 ulp): the same arithmetic
+  EXPECT_LE(worst_f, 0x1.0p-34);  // the float polynomial's 2^-35.1 plus a few double roundings
 }
 
 // sinc_taylor on [0, sinc_taylor_domain]: random and near both ends. Reference: sinl(x) / x.

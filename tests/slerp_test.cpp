@@ -256,8 +256,8 @@ TYPED_TEST(Slerp, AsGivenTakesTheLongArcWhenAskedTo) {
     if (orient::dot(a, b) > T(0)) b = -b;  // 4D angle pi/2 + 0.5 ... the long way round
     for (const T t : ts_inside<T>(r)) {
       const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(b), ref::real(t));
-      for (const orient::quat<T>& q : {orient::slerp_as_given(a, b, t), orient::detail::slerp_branch_free(a, b, t),
-                                       orient::detail::slerp_scalar(a, b, t)})
+      for (const orient::quat<T>& q :
+           {orient::slerp_as_given(a, b, t), orient::detail::slerp_branch_free(a, b, t), orient::detail::slerp_scalar(a, b, t)})
         w.add(angle_eps(q, want), unit_eps(q));
     }
     // Halfway along the long arc is a different rotation than halfway along the short one.

@@ -113,7 +113,6 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_branch_free(const quat<T>
   return {pick(same, a.w, r.w), pick(same, a.x, r.x), pick(same, a.y, r.y), pick(same, a.z, r.z)};
 }
 
-
 /// slerp_branch_free out of line, for the scalar code's rare cases: inlined, its ~700 instructions
 /// sat in the middle of every slerp loop and cost the short path registers (spills); a cold call
 /// keeps the loop small (with the float sign test of slerp_shortest_scalar, in one orient_bench -O2
@@ -122,7 +121,8 @@ template <class T>
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((noinline, cold))
 #endif
-quat<T> slerp_general(const quat<T>& a, const quat<T>& b, T t) noexcept {
+quat<T>
+slerp_general(const quat<T>& a, const quat<T>& b, T t) noexcept {
   return slerp_branch_free(a, b, t);
 }
 
@@ -134,15 +134,23 @@ quat<T> slerp_general(const quat<T>& a, const quat<T>& b, T t) noexcept {
 ///   sinc(A), sinc(tA), sinc((1-t)A)   kernels::detail::sinc_taylor: every argument is in [0, A] and
 ///                                     A <= pi/2, so its series needs no range reduction
 ///   result = s0 a + (s s1) b          s0, s1 as in slerp_branch_free; (s s1) b == s1 b' exactly.
-/// d2 == 0 (a == b', or, for double a and b, so close that |a - b'|^2 underflows: then a is the
-/// correctly rounded answer too) returns a exactly. The kernels are as accurate as the ones they
+/// d2 == 0 (a == b', or, for double a and b, so close that |a - b'|^2 underflows) returns a, and
+/// b' = s b at t = 1. The kernels are as accurate as the ones they
 /// replace (float variants 2^-35 relative; double atan 1.39 ulp, sinc 1.39 ulp against atan2's 1.47
 /// and sinc_bounded's 1.56, tests/kernels_test.cpp), and the accuracy contract holds on either path
 /// (tests/slerp_test.cpp measures both).
 template <class T>
 ORIENT_KERNELS_INLINE quat<T> slerp_short_path(const quat<T>& a, const quat<T>& b, T t, T s, double d2, double p2) noexcept {
   constexpr bool is_float = std::is_same<T, float>::value;
-  if (d2 == 0.0) return a;
+  const auto w = [](double c0, double c1, T ai, T bi) {
+    return static_cast<T>(c0 * static_cast<double>(ai) + c1 * static_cast<double>(bi));
+  };
+  if (d2 == 0.0) {
+    // a == b' (then a exactly, for every t), or (double) a and b' so close that |a - b'|^2
+    // underflows, |a - b'| < 1e-154: a is then the answer to far below an ulp of the rotation, but
+    // t = 1 must still give b' bit for bit (found by fuzz_slerp: a and b 1e-195 apart).
+    return t == T(1) ? s * b : a;
+  }
   // sqrt(d2) <= sqrt(p2) (sqrt is monotone and correctly rounded), p2 > 0: the first octant.
   const double m = kernels::detail::first_octant_mid(d2, p2);  // from the squares: off the sqrt's chain
   const double y = std::sqrt(d2), x = std::sqrt(p2);
@@ -165,8 +173,7 @@ ORIENT_KERNELS_INLINE quat<T> slerp_short_path(const quat<T>& a, const quat<T>& 
     s0 = u * (sinc_taylor<false>(u * angle) / sa);
     s1 = static_cast<double>(s) * (td * (sinc_taylor<false>(td * angle) / sa));
   }
-  const auto w = [&](T ai, T bi) { return static_cast<T>(s0 * static_cast<double>(ai) + s1 * static_cast<double>(bi)); };
-  return {w(a.w, b.w), w(a.x, b.x), w(a.y, b.y), w(a.z, b.z)};
+  return {w(s0, s1, a.w, b.w), w(s0, s1, a.x, b.x), w(s0, s1, a.y, b.y), w(s0, s1, a.z, b.z)};
 }
 
 /// Whether t is inside slerp_short_path's range: [0, 1] for double (exact endpoints by x / x = 1),
@@ -302,8 +309,11 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a
 /// Measured (tests/slerp_test.cpp, 113-bit reference, with orient::kernels): rotation-angle error
 /// <= 2.5 eps for t in [0, 1] at every angle including 0, 1e-12, 1e-6, random and pi - 1e-6 (measured
 /// max, branch-free / scalar path: float 2.03 / 1.59, double 1.94 / 2.23 (at exactly 180 degrees),
-/// long double 1.89); unit to 2 eps (measured 1.86 / 1.88). For t in [-1, 3] (the branch-free code
-/// on both paths): <= 7.5 eps (measured 3.4 float, 5.5 double, 4.7 long double).
+/// long double 1.89); unit to 2 eps (measured 1.86 / 1.88). For t outside [0, 1] (the branch-free
+/// code on both paths) the 4D angle's own error (~2 eps relative) is multiplied by |t| (and doubled
+/// in rotation angle): bound (4 + 8 |t|) eps, asserted by fuzz/fuzz_slerp; measured 3.4 float, 5.5
+/// double, 4.7 long double on tests/slerp_test.cpp's sample of t in [-1, 3], and 10.4 eps for one
+/// double pair fuzz_slerp found at t = 3 (4D angle 1.19), above the 7.5 eps once stated here.
 template <class T> ORIENT_KERNELS_INLINE quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
 #if defined(__AVX__)
   return slerp_as_given(a, detail::same_hemisphere(a, b), t);
