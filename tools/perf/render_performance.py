@@ -237,9 +237,12 @@ path is a libm call that stops GCC and clang vectorising), so they vectorise, wh
 call libm per element. At -O2 (no AVX) nothing vectorises: there slerp and to_euler take std::sqrt
 (one instruction; kernels::sqrt's Newton chain only pays off in vector loops; both are correctly
 rounded, so results do not change), float from_euler takes glibc's sinf / cosf (faster than the float
-kernel in scalar code), and slerp stays ~2.4-3.3x the peers: it evaluates atan2 and three sinc with
-full-accuracy kernels (measured <= 2.03 eps) where GLM and Eigen use libm acos / sin once each
-(GLM's acos-based angle loses about half the digits near 0).
+kernel in scalar code), and slerp takes a scalar short path for t in [0, 1] (detail::slerp_short_path:
+atan without octant logic, sinc by its Taylor series on [0, pi/2], no range reduction), which halved
+its time (-O2 ratio 3.5 -> 1.9 float, 2.8 -> 1.05 double) but still leaves it at or above the peers:
+its dependency chain (two square roots, the atan and sinc polynomials, divisions, ~140 cycles) is
+longer than GLM's and Eigen's single libm acos / sin (GLM's acos-based angle loses about half the
+digits near 0).
 
 Where orient is still slower than a peer, it does more arithmetic for a documented property:
 
