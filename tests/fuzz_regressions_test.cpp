@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace {
 
@@ -160,20 +161,16 @@ TYPED_TEST(FuzzRegressions, ArcLengthOfNaNCurve) {
 // fuzz_slerp: the scalar short path (builds without AVX) returned a whenever |a - b'|^2 was 0 in
 // double, also for a != b' whose difference underflows (components 1e-195 apart): slerp(a, b, 1)
 // was a, not b'. The fuzzer's input; every code path of slerp must give exact end points.
+/// slerp(a, b, t) on each of its code paths: the public one, the scalar path and the branch-free one.
+std::vector<orient::quat<double>> slerp_paths(const orient::quat<double>& a, const orient::quat<double>& b, double t) {
+  return {orient::slerp(a, b, t), orient::detail::slerp_shortest_scalar(a, b, t),
+          orient::detail::slerp_branch_free(a, orient::detail::same_hemisphere(a, b), t)};
+}
 TEST(FuzzRegressionsSlerp, EndPointsExactWhenDifferenceUnderflows) {
   const orient::quat<double> a{0x1p-769, -0x1.ca18ee2308c3ap-647, 0.0, -1.0}, b{0x1.98ee2308c3ap-681, 0.0, 0.0, -1.0};
   const orient::quat<double> bb = orient::detail::same_hemisphere(a, b);
-  for (const auto& f :
-       {+[](const orient::quat<double>&p, const orient::quat<double>&q, double t) { return orient::slerp(p, q, t); },
-        +[](const orient::quat<double>&p, const orient::quat<double>&q, double t) {
-          return orient::detail::slerp_shortest_scalar(p, q, t);
-        },
-        +[](const orient::quat<double>&p, const orient::quat<double>&q, double t) {
-          return orient::detail::slerp_branch_free(p, orient::detail::same_hemisphere(p, q), t);
-        }}) {
-    EXPECT_EQ(f(a, b, 0.0), a);
-    EXPECT_EQ(f(a, b, 1.0), bb);
-  }
+  for (const orient::quat<double>& q : slerp_paths(a, b, 0.0)) EXPECT_EQ(q, a);
+  for (const orient::quat<double>& q : slerp_paths(a, b, 1.0)) EXPECT_EQ(q, bb);
 }
 
 // fuzz_exp_log: to_axis_angle(0) was the identity, to_rotation_vector / to_axis_angle of an
