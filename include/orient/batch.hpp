@@ -347,21 +347,28 @@ template <class Out, class... In> constexpr std::size_t common_size(const Out& o
   return n;
 }
 
-/// The loop itself: out[i] = f(in[i]...), every element read before it is written.
-template <class F, class Out, class... In> inline void map(F f, const Out& out, const In&... in) noexcept {
+/// The loop itself: out[i] = f(in[i]...), every element read before it is written. Vector = false
+/// for element functions that call the scalar API (ORIENT_BATCH_VECTOR_ELEMENTS): a plain loop
+/// without the vectorisation pragma, which clang would otherwise report (-Wpass-failed) for a loop
+/// with calls and branches it cannot vectorise.
+template <bool Vector = true, class F, class Out, class... In> inline void map(F f, const Out& out, const In&... in) noexcept {
   const std::size_t n = common_size(out, in...);
-  ORIENT_BATCH_LOOP
-  for (std::size_t i = 0; i < n; ++i) access<Out>::store(out, i, f(access<In>::load(in, i)...));
+  if constexpr (Vector) {
+    ORIENT_BATCH_LOOP
+    for (std::size_t i = 0; i < n; ++i) access<Out>::store(out, i, f(access<In>::load(in, i)...));
+  } else {
+    for (std::size_t i = 0; i < n; ++i) access<Out>::store(out, i, f(access<In>::load(in, i)...));
+  }
 }
 
 /// map as a function of its own, for the Euler dispatch: with 24 loops inlined into one function
 /// GCC 12 left some of them scalar (float from_euler); one loop per function vectorises each.
-template <class F, class Out, class... In>
+template <bool Vector = true, class F, class Out, class... In>
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((noinline))
 #endif
 void map_outlined(F f, const Out& out, const In&... in) noexcept {
-  map(f, out, in...);
+  map<Vector>(f, out, in...);
 }
 
 // ---- overlap check (validate) ---------------------------------------------------------------------
@@ -771,7 +778,7 @@ template <class Q, class Out> inline void to_mat3(const Q& q, const Out& out) no
 template <class M, class Out> inline void to_quat(const M& m, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<M, mat3<S>> && detail::holds_v<Out, quat<S>>, "to_quat: matrix view in, quaternion view out");
-  detail::map([](const mat3<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_quat_e(a); }, out, m);
+  detail::map<vector_elements>([](const mat3<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_quat_e(a); }, out, m);
 }
 
 /// out[i] = q[i] / |q[i]| by a Newton reciprocal square root (detail::rsqrt, <= 1.5 ulp); a zero
@@ -779,7 +786,7 @@ template <class M, class Out> inline void to_quat(const M& m, const Out& out) no
 template <class Q, class Out> inline void normalize(const Q& q, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, quat<S>>, "normalize: quaternion views");
-  detail::map([](const quat<S>& p) ORIENT_BATCH_LAMBDA { return detail::normalize_e(p); }, out, q);
+  detail::map<detail::vector_normalize<S>>([](const quat<S>& p) ORIENT_BATCH_LAMBDA { return detail::normalize_e(p); }, out, q);
 }
 
 /// out[i] = nlerp(a[i], b[i], t[i]) (shortest arc, slerp.hpp), t a span<const T>.
@@ -788,7 +795,8 @@ template <class A, class B, class Tv, class Out> inline void nlerp(const A& a, c
   static_assert(
       detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
       "nlerp: quaternion views and a span of parameters of one scalar type");
-  detail::map([](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::nlerp_e(p, q, u); }, out, a, b, t);
+  detail::map<detail::vector_normalize<S>>(
+      [](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::nlerp_e(p, q, u); }, out, a, b, t);
 }
 
 /// out[i] = slerp(a[i], b[i], t[i]) (shortest arc; A = 2 atan2(|a - b'|, |a + b'|), sinc
@@ -799,7 +807,8 @@ template <class A, class B, class Tv, class Out> inline void slerp(const A& a, c
   static_assert(
       detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
       "slerp: quaternion views and a span of parameters of one scalar type");
-  detail::map([](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::slerp_e(p, q, u); }, out, a, b, t);
+  detail::map<vector_elements>(
+      [](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::slerp_e(p, q, u); }, out, a, b, t);
 }
 
 /// out[i] = from_euler(e[i], order) (euler.hpp: product of the three elementary half-angle
@@ -812,7 +821,8 @@ template <class E, class Out> inline void from_euler(const E& e, const euler_ord
       order,
       [&](auto index) {
         constexpr std::size_t I = decltype(index)::value;
-        detail::map_outlined([](const euler<S>& a) ORIENT_BATCH_LAMBDA { return detail::from_euler_e<I>(a); }, out, e);
+        detail::map_outlined<vector_elements>([](const euler<S>& a) ORIENT_BATCH_LAMBDA { return detail::from_euler_e<I>(a); },
+                                              out, e);
       },
       std::make_index_sequence<24>{});
   if (!done) detail::fill_nan(out);
@@ -829,7 +839,8 @@ template <class Q, class Out> inline void to_euler(const Q& q, const euler_order
       order,
       [&](auto index) {
         constexpr std::size_t I = decltype(index)::value;
-        detail::map_outlined([](const quat<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_euler_e<I>(a); }, out, q);
+        detail::map_outlined<vector_elements>([](const quat<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_euler_e<I>(a); }, out,
+                                              q);
       },
       std::make_index_sequence<24>{});
   if (!done) detail::fill_nan(out);
