@@ -561,3 +561,90 @@ TEST(KernelsDetail, SincTaylorMatchesSinOverX) {
   EXPECT_LE(worst_d, 1.5);        // documented: 1.4 ulp (c1 u, the sum and 1 + sum rounded)
   EXPECT_LE(worst_f, 0x1.0p-36);  // truncation 2^-37.3 relative at the top, plus double rounding
 }
+
+// ---- float kernels evaluated in float (batch::slerp) --------------------------------------------
+
+// sincos_in_float over its domain |x| <= 2^18 pi/2: every 61st float (both signs), every float in
+// [1/2, 4] that slerp's angles t A reach, and the floats nearest to n pi/2 (+-4 neighbours) for every
+// n of the domain. Reference: double libm (its error is < 2^-28 float eps). The error is relative
+// where no reduction happens (|x| <= pi/4, r = x exactly), absolute otherwise (the reduction's
+// absolute error grows with n; kernels.hpp), measured in float eps (2^-23).
+TEST(KernelsDetail, SinCosInFloatOverDomain) {
+  namespace kd = k::detail;
+  constexpr double eps = static_cast<double>(std::numeric_limits<float>::epsilon());
+  double relative = 0, absolute = 0, scaled = 0;
+  auto check = [&](float x) {
+    const auto sc = kd::sincos_in_float(x);
+    const double xd = static_cast<double>(x), s = std::sin(xd), c = std::cos(xd);
+    const double es = std::fabs(static_cast<double>(sc.sin) - s), ec = std::fabs(static_cast<double>(sc.cos) - c);
+    const double ax = std::fabs(xd);
+    if (ax <= 0.78539816339744831) {
+      if (s != 0) relative = std::max(relative, es / (std::fabs(s) * eps));
+      relative = std::max(relative, ec / (c * eps));
+      if (x == 0.0f) {
+        EXPECT_EQ(sc.sin, x);
+        EXPECT_EQ(std::signbit(sc.sin), std::signbit(x));
+        EXPECT_EQ(sc.cos, 1.0f);
+      }
+    }
+    if (ax <= 3.5)
+      absolute = std::max(absolute, std::max(es, ec) / eps);
+    else
+      scaled = std::max(scaled, std::max(es, ec) / (ax * eps));
+  };
+  const std::uint32_t top = 0x48c90fdau;  // the float below 2^18 pi/2
+  for (std::uint32_t b = 0; b <= top; b += 61) {
+    check(from_bits<float>(b));
+    check(-from_bits<float>(b));
+  }
+  for (std::uint32_t b = 0x3f000000u; b <= 0x40800000u; ++b) check(from_bits<float>(b));
+  std::vector<float> adversarial;
+  near_multiples<float>(mp_pi() / 2, 262144, 4, adversarial);
+  for (float x : adversarial) check(x);
+  std::printf("[sincos_in_float] |x| <= pi/4: %.3f eps relative; |x| <= 3.5: %.3f eps absolute; beyond: %.3f eps |x|\n", relative,
+              absolute, scaled);
+  EXPECT_LE(relative, 1.0);  // documented 0.85: the polynomials' float roundings
+  EXPECT_LE(absolute, 1.0);  // documented 0.8
+  EXPECT_LE(scaled, 0.25);   // documented 0.2 eps |x|: the reduction's n (6.1e-11 + 2^-31)
+  const float inf = std::numeric_limits<float>::infinity();
+  for (float x : {inf, -inf, std::numeric_limits<float>::quiet_NaN()}) {
+    EXPECT_TRUE(std::isnan(kd::sincos_in_float(x).sin)) << x;
+    EXPECT_TRUE(std::isnan(kd::sincos_in_float(x).cos)) << x;
+  }
+}
+
+// atan_first_octant_in_float(y, x, m) = atan(y / x) for 0 <= y <= x: random ratios at several
+// scales, both choices of m within 2^-20 of the boundary y / x = tan(pi/8) (the caller's select may
+// take either there), the diagonal and y = 0. Reference: double atan2.
+TEST(KernelsDetail, AtanFirstOctantInFloat) {
+  namespace kd = k::detail;
+  constexpr double eps = static_cast<double>(std::numeric_limits<float>::epsilon());
+  std::mt19937_64 rng(93);
+  std::uniform_real_distribution<double> ratio(0.0, 1.0), scale(0.25, 4.0);
+  const float tan_pi_8 = static_cast<float>(kd::tan_pi_8);
+  double worst = 0;
+  auto check = [&](float y, float x, float m) {
+    const double e = std::atan2(static_cast<double>(y), static_cast<double>(x));
+    const double got = static_cast<double>(kd::atan_first_octant_in_float(y, x, m));
+    if (e == 0)
+      EXPECT_EQ(got, 0.0) << y << " " << x;
+    else
+      worst = std::max(worst, std::fabs(got - e) / (e * eps));
+  };
+  for (int i = 0; i < 2000000; ++i) {
+    const float x = static_cast<float>(scale(rng)), y = std::min(x, static_cast<float>(static_cast<double>(x) * ratio(rng)));
+    check(y, x, y > tan_pi_8 * x ? 1.0f : 0.0f);
+  }
+  for (int i = -3000; i <= 3000; ++i) {
+    const float x = static_cast<float>(scale(rng)), y = x * tan_pi_8 * (1.0f + static_cast<float>(i) * 0x1p-31f);
+    check(y, x, 0.0f);
+    check(y, x, 1.0f);
+  }
+  for (float x : {0.25f, 1.0f, 3.0f}) {
+    check(x, x, 1.0f);
+    check(0.0f, x, 0.0f);
+  }
+  std::printf("[atan_first_octant_in_float] %.3f eps relative\n", worst);
+  EXPECT_LE(worst, 1.5);  // documented 1.2: the division, the polynomial's float roundings, pi/4
+  EXPECT_TRUE(std::isnan(kd::atan_first_octant_in_float(std::numeric_limits<float>::quiet_NaN(), 1.0f, 0.0f)));
+}

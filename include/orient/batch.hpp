@@ -532,8 +532,31 @@ template <class T> ORIENT_BATCH_INLINE quat<T> nlerp_v(const quat<T>& a, const q
   return normalize_v((T(1) - t) * a + t * bb);
 }
 
+/// The half angle atan2(nd, ns) of slerp_v, in [0, pi/4]. Float: b' is in a's hemisphere, so
+/// nd^2 = |a|^2 + |b|^2 - 2 a.b' <= ns^2 (0 <= nd <= ns, to a rounding), the first octant, where
+/// atan needs no octant logic: kernels::detail::atan_first_octant_in_float, evaluated in float
+/// (1.2 eps relative, tests/kernels_test.cpp), twice the lanes of the double evaluation: batch
+/// slerp f32 5.5 -> 2.9 ns per element with the float sincos below (g++ 12 -O3 -march=native).
+/// ns = 0 only for a = b = 0, which slerp_v returns as a. Double: kernels::atan2 (the compensated
+/// first-octant kernel measured 25% slower in this loop).
+template <class T> ORIENT_BATCH_INLINE T slerp_half_angle(T nd, T ns) noexcept {
+  if constexpr (std::is_same<T, float>::value)
+    return kernels::detail::atan_first_octant_in_float(nd, ns, sel(nd > float(kernels::detail::tan_pi_8) * ns, 1.0f, 0.0f));
+  else
+    return kernels::atan2(nd, ns);
+}
+
+/// sincos(t A) for slerp_v: float evaluated in float (twice the lanes of the double evaluation;
+/// |x| <= 2^18 pi/2, absolute error 0.77 eps for |x| <= 3.5, kernels_test), double as kernels::sincos_bounded.
+template <class T> ORIENT_BATCH_INLINE kernels::sincos_result<T> slerp_sincos(T x) noexcept {
+  if constexpr (std::is_same<T, float>::value)
+    return kernels::detail::sincos_in_float(x);
+  else
+    return kernels::sincos_bounded(x);
+}
+
 /// orient::slerp's result r = sin((1-t) A)/sin A a + sin(t A)/sin A b' with one sincos: with the
-/// half angle A/2 = atan2(nd, ns), nd = |a - b'|, ns = |a + b'| (kernels::atan2),
+/// half angle A/2 = atan2(nd, ns), nd = |a - b'|, ns = |a + b'| (slerp_half_angle),
 ///   sin A = 2 nd ns / (nd^2 + ns^2),  cos A = (ns - nd)(ns + nd) / (nd^2 + ns^2)
 /// exactly in real arithmetic (a few relative roundings: no cancellation, and b' is in a's
 /// hemisphere, so A <= pi/2), and sin((1-t) A) = sin A cos tA - cos A sin tA, the weights are
@@ -542,17 +565,18 @@ template <class T> ORIENT_BATCH_INLINE quat<T> nlerp_v(const quat<T>& a, const q
 /// cot A. (The scalar slerp takes sinc((1-t) A), sinc(t A) and sinc(A): two kernels and four more
 /// divisions.) nd = 0 (a == b' to rounding) gives the weights 1 - t, t. Measured over 2^20 random
 /// pairs (angles from 1e-9 to pi, t in [0, 1]) against long double: 2.0 eps (float and double) per
-/// component, 2.5 eps from the scalar slerp; 20% faster than the sinc form in double, 10% in float.
+/// component, 2.5 eps from the scalar slerp (the same figures with the float-in-float kernels);
+/// 20% faster than the sinc form in double, and in float 2x faster again with those kernels.
 template <class T> ORIENT_BATCH_INLINE quat<T> slerp_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
   const quat<T> bb = same_hemisphere_v(a, b);
   const quat<T> d = a - bb, s = a + bb;
   const T nd = sqrt(dot(d, d)), ns = sqrt(dot(s, s));
-  const T angle = T(2) * kernels::atan2(nd, ns);
+  const T angle = T(2) * slerp_half_angle(nd, ns);
   const T u = T(1) - t;
   const T rec = T(1) / ((T(2) * nd) * ns);  // inf for nd = 0: not used then
   const T inv_sin_a = (nd * nd + ns * ns) * rec, cot_a = ((ns - nd) * (ns + nd)) * rec;
   const bool zero = nd == T(0);
-  const auto sc = kernels::sincos_bounded(t * angle);
+  const auto sc = slerp_sincos(t * angle);
   const T s0 = sel(zero, u, sc.cos - cot_a * sc.sin);
   const T s1 = sel(zero, t, sc.sin * inv_sin_a);
   const quat<T> r = s0 * a + s1 * bb;
@@ -799,9 +823,9 @@ template <class A, class B, class Tv, class Out> inline void nlerp(const A& a, c
       [](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::nlerp_e(p, q, u); }, out, a, b, t);
 }
 
-/// out[i] = slerp(a[i], b[i], t[i]) (shortest arc; A = 2 atan2(|a - b'|, |a + b'|), sinc
-/// coefficients; slerp.hpp). kernels::atan2 and sinc_bounded, so |t| <= 2^18 (float) / 2^12
-/// (double) keeps t A inside the kernels' domain.
+/// out[i] = slerp(a[i], b[i], t[i]) (shortest arc, as orient::slerp in slerp.hpp; the formula with
+/// one sincos(t A) is at detail::slerp_v). A <= pi/2, so |t| <= 2^18 (float) / 2^12 (double) keeps
+/// t A inside the sincos kernels' domains (2^18 pi/2, 2^14).
 template <class A, class B, class Tv, class Out> inline void slerp(const A& a, const B& b, const Tv& t, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(

@@ -54,7 +54,9 @@
 // How (details at each function):
 //   float kernels evaluate in double: one double Cody-Waite step (pi/2 in 33 + 53 bits) and short
 //   minimax polynomials accurate to 2^-37; the only float rounding is the final one, so float
-//   results are essentially correctly rounded (<= 0.5 ulp + 2^-12 ulp).
+//   results are essentially correctly rounded (<= 0.5 ulp + 2^-12 ulp). (batch::slerp uses two
+//   float variants evaluated in float, detail::sincos_in_float and atan_first_octant_in_float:
+//   about 1 eps, absolute for sin/cos, but twice the vector lanes.)
 //   double sin/cos: n = round(x 2/pi), r = x - n pi/2 with pi/2 in three parts (39 + 39 + 53 bits;
 //   the first two products are exact for |n| < 2^14) carried as a double-double r_hi + r_lo, then
 //   sin r = r + r^3 S(r^2), cos r = 1 - r^2/2 + r^4 C(r^2), degree-5 minimax S and C.
@@ -455,6 +457,66 @@ template <bool Float> ORIENT_KERNELS_INLINE double sinc_taylor(double x) noexcep
     const double r = ((e1 + u2 * e2) + u4 * (e3 + u2 * e4)) + (u4 * u4) * 0x1.71b8ef6dcf572p-66;
     return 1.0 + (u * -0x1.5555555555555p-3 + u2 * r);
   }
+}
+
+// ---- float kernels evaluated in float (batch loops) ----------------------------------------------
+// The float kernels above evaluate in double, which halves the lanes of a vectorised loop. These
+// two evaluate in float and are for loops whose accuracy statement is an absolute error of a few
+// float eps (batch::slerp's weights); each states its own error. Scalar code has no use for them.
+
+/// pi/2 = pi2_c1_f + pi2_c2_f + 6.1e-11: c1 = 1.5625 has 6 significant bits, so n c1 is exact for
+/// |n| <= 2^18 and x - n c1 is exact (Sterbenz: x and n c1 differ by < 1%); c2 = pi/2 - c1 rounded.
+inline constexpr float pi2_c1_f = 1.5625f;
+inline constexpr float pi2_c2_f = 0x1.0fdaa2p-7f;
+
+/// v with its sign flipped where bit 1 of q is set (float).
+ORIENT_KERNELS_INLINE float flip_if_bit1(float v, std::uint32_t q) noexcept {
+  std::uint32_t b;
+  std::memcpy(&b, &v, sizeof b);
+  b ^= (q & 2u) << 30;
+  std::memcpy(&v, &b, sizeof v);
+  return v;
+}
+
+/// sin and cos of a float x, |x| <= 2^18 pi/2, in float arithmetic: n = round(x 2/pi) (by the
+/// magic 1.5 2^23, valid for |n| < 2^22), r = (x - n c1) - n c2, then the float kernels' S and C
+/// (sin_s_f, cos_poly_f) with their coefficients rounded to float, and the same quadrant logic.
+/// Error: the reduction adds |n| (6.1e-11 + 2^-31) to r's half-ulp rounding, so the error is
+/// absolute, not relative, near the zeros n pi/2 (n != 0) of the result. Measured (tests/
+/// kernels_test.cpp, against double libm, in float eps = 2^-23): 0.87 eps relative for
+/// |x| <= pi/4 (n = 0, r = x exactly), 0.77 eps absolute for |x| <= 3.5 (slerp's t A for t in
+/// [0, 2]), 0.2 eps |x| beyond: below the rounding of the argument x itself. Beyond |x| = 2^16
+/// the rounding of x 2/pi can leave |r| up to pi/4 (1 + 2^-5), slightly past the polynomials'
+/// fitted range (1 + 2^-6), which that last figure includes. Outside the domain unspecified;
+/// NaN and +-inf give NaN; sin(+-0) = +-0.
+ORIENT_KERNELS_INLINE sincos_result<float> sincos_in_float(float x) noexcept {
+  constexpr float magic = 0x1.8p23f;
+  const float t = x * 0x1.45f306p-1f + magic;
+  const float k = t - magic;
+  std::uint32_t n;
+  std::memcpy(&n, &t, sizeof n);
+  const float r = (x - k * pi2_c1_f) - k * pi2_c2_f;
+  const float u = r * r, u2 = u * u;
+  const float s_poly = (-0x1.555556p-3f + u * 0x1.111108p-7f) + u2 * (-0x1.a00ed2p-13f + u * 0x1.6ca94ep-19f);
+  const float s = r * (1.0f + u * s_poly);  // r * (...) keeps the sign of r = -0
+  const float c_poly = (-0.5f + u * 0x1.555556p-5f) + u2 * ((-0x1.6c16b2p-10f + u * 0x1.a00dfep-16f) + u2 * -0x1.23a810p-22f);
+  const float c = 1.0f + u * c_poly;
+  const bool odd = (n & 1u) != 0;
+  return {flip_if_bit1(pick(odd, c, s), n), flip_if_bit1(pick(odd, s, c), n + 1u)};
+}
+
+/// atan(y / x) for 0 <= y <= x, x > 0 (finite, x^2 finite), in float arithmetic, with m = 1 when
+/// y > tan(pi/8) x and 0 otherwise (the caller's select; either value is right within a few ulp of
+/// the boundary): t = (y - m x) / (x + m y), |t| <= tan(pi/8) (1 + 2^-20), and
+/// atan = m pi/4 + (t + t^3 A(t^2)) with atan_a_f's coefficients rounded to float, pi/4 in two
+/// floats. Measured 1.23 eps relative (tests/kernels_test.cpp, against double atan2, including
+/// both m near the boundary). NaN in gives NaN.
+ORIENT_KERNELS_INLINE float atan_first_octant_in_float(float y, float x, float m) noexcept {
+  const float t = (y - m * x) / (x + m * y);
+  const float u = t * t, u2 = u * u;
+  const float a = (-0x1.555554p-2f + u * 0x1.999906p-3f) +
+                  u2 * ((-0x1.247c9ap-3f + u * 0x1.c42a38p-4f) + u2 * (-0x1.59e35ap-4f + u * 0x1.7f1b92p-5f));
+  return m * 0x1.921fb6p-1f + (t + (t * u * a + m * -0x1.777a5cp-26f));
 }
 
 }  // namespace detail
