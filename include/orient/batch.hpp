@@ -532,18 +532,18 @@ template <class T> ORIENT_BATCH_INLINE quat<T> nlerp_v(const quat<T>& a, const q
   return normalize_v((T(1) - t) * a + t * bb);
 }
 
-/// The half angle atan2(nd, ns) of slerp_v, in [0, pi/4]. Float: b' is in a's hemisphere, so
-/// nd^2 = |a|^2 + |b|^2 - 2 a.b' <= ns^2 (0 <= nd <= ns, to a rounding), the first octant, where
-/// atan needs no octant logic: kernels::detail::atan_first_octant_in_float, evaluated in float
-/// (1.2 eps relative, tests/kernels_test.cpp), twice the lanes of the double evaluation: batch
-/// slerp f32 5.5 -> 2.9 ns per element with the float sincos below (g++ 12 -O3 -march=native).
-/// ns = 0 only for a = b = 0, which slerp_v returns as a. Double: kernels::atan2 (the compensated
-/// first-octant kernel measured 25% slower in this loop).
-template <class T> ORIENT_BATCH_INLINE T slerp_half_angle(T nd, T ns) noexcept {
+/// The half angle atan(y / x) of slerp_v (y = p = nd ns, x = ns^2), in [0, pi/4]. b' is in a's
+/// hemisphere, so nd^2 = |a|^2 + |b|^2 - 2 a.b' <= ns^2: 0 <= y <= x (to a rounding), the first
+/// octant. Float: atan without octant logic, evaluated in float
+/// (kernels::detail::atan_first_octant_in_float, 1.23 eps relative, tests/kernels_test.cpp), twice
+/// the lanes of the double evaluation. x = 0 only for a = b = 0, which slerp_v returns as a.
+/// Double: kernels::atan2 (the first-octant kernels, compensated or not, measured 25% slower in
+/// this loop with g++ 12, though they have fewer operations).
+template <class T> ORIENT_BATCH_INLINE T slerp_half_angle(T y, T x) noexcept {
   if constexpr (std::is_same<T, float>::value)
-    return kernels::detail::atan_first_octant_in_float(nd, ns, sel(nd > float(kernels::detail::tan_pi_8) * ns, 1.0f, 0.0f));
+    return kernels::detail::atan_first_octant_in_float(y, x, sel(y > float(kernels::detail::tan_pi_8) * x, 1.0f, 0.0f));
   else
-    return kernels::atan2(nd, ns);
+    return kernels::atan2(y, x);
 }
 
 /// sincos(t A) for slerp_v: float evaluated in float (twice the lanes of the double evaluation;
@@ -555,27 +555,32 @@ template <class T> ORIENT_BATCH_INLINE kernels::sincos_result<T> slerp_sincos(T 
     return kernels::sincos_bounded(x);
 }
 
-/// orient::slerp's result r = sin((1-t) A)/sin A a + sin(t A)/sin A b' with one sincos: with the
-/// half angle A/2 = atan2(nd, ns), nd = |a - b'|, ns = |a + b'| (slerp_half_angle),
-///   sin A = 2 nd ns / (nd^2 + ns^2),  cos A = (ns - nd)(ns + nd) / (nd^2 + ns^2)
-/// exactly in real arithmetic (a few relative roundings: no cancellation, and b' is in a's
-/// hemisphere, so A <= pi/2), and sin((1-t) A) = sin A cos tA - cos A sin tA, the weights are
+/// orient::slerp's result r = sin((1-t) A)/sin A a + sin(t A)/sin A b' with one sincos: with
+/// nd = |a - b'|, ns = |a + b'| and the half angle A/2 = atan(nd / ns) = atan(p / ns^2), p = nd ns
+/// = sqrt(nd^2 ns^2) (one square root; slerp_half_angle),
+///   sin A = 2 p / (nd^2 + ns^2),  cos A = (ns^2 - nd^2) / (nd^2 + ns^2)
+/// exactly in real arithmetic (ns^2 - nd^2 cancels only near A = pi/2, where cot A ~ 0 and its
+/// absolute error stays at a few eps; b' is in a's hemisphere, so A <= pi/2), and with
+/// sin((1-t) A) = sin A cos tA - cos A sin tA the weights are
 ///   s1 = sin(tA) / sin A,  s0 = cos(tA) - cot(A) sin(tA),
-/// from one kernels::sincos_bounded(tA) and one division 1 / (2 nd ns) shared by 1/sin A and
-/// cot A. (The scalar slerp takes sinc((1-t) A), sinc(t A) and sinc(A): two kernels and four more
-/// divisions.) nd = 0 (a == b' to rounding) gives the weights 1 - t, t. Measured over 2^20 random
-/// pairs (angles from 1e-9 to pi, t in [0, 1]) against long double: 2.0 eps (float and double) per
-/// component, 2.5 eps from the scalar slerp (the same figures with the float-in-float kernels);
-/// 20% faster than the sinc form in double, and in float 2x faster again with those kernels.
+/// from one sincos(tA) (slerp_sincos) and one division 1 / (2 p) shared by 1/sin A and cot A.
+/// (The scalar slerp takes sinc((1-t) A), sinc(t A) and sinc(A): two kernels and four more
+/// divisions.) p = 0 (nd = 0: a == b' to rounding) gives the weights 1 - t, t. Measured over
+/// 2^20 random pairs (angles from 1e-9 to pi, every 97th exactly 180 degrees, t in [0, 1], q and
+/// -q) against long double: 1.71 eps (float) and 1.74 eps (double) per component, 2.0 / 2.5 eps
+/// from the scalar slerp (two square roots measured 2.0 eps); speed, g++ 12 -O3 -march=native:
+/// float 5.5 -> 2.7 ns per element with the float-in-float kernels and one square root, double
+/// 7.0 -> 6.8 ns.
 template <class T> ORIENT_BATCH_INLINE quat<T> slerp_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
   const quat<T> bb = same_hemisphere_v(a, b);
   const quat<T> d = a - bb, s = a + bb;
-  const T nd = sqrt(dot(d, d)), ns = sqrt(dot(s, s));
-  const T angle = T(2) * slerp_half_angle(nd, ns);
+  const T nd2 = dot(d, d), ns2 = dot(s, s);
+  const T p = sqrt(nd2 * ns2);  // nd ns: one square root instead of two; atan(nd / ns) = atan(p / ns^2)
+  const T angle = T(2) * slerp_half_angle(p, ns2);
   const T u = T(1) - t;
-  const T rec = T(1) / ((T(2) * nd) * ns);  // inf for nd = 0: not used then
-  const T inv_sin_a = (nd * nd + ns * ns) * rec, cot_a = ((ns - nd) * (ns + nd)) * rec;
-  const bool zero = nd == T(0);
+  const T rec = T(1) / (T(2) * p);  // inf for p = 0 (nd = 0): not used then
+  const T inv_sin_a = (nd2 + ns2) * rec, cot_a = (ns2 - nd2) * rec;
+  const bool zero = p == T(0);
   const auto sc = slerp_sincos(t * angle);
   const T s0 = sel(zero, u, sc.cos - cot_a * sc.sin);
   const T s1 = sel(zero, t, sc.sin * inv_sin_a);
