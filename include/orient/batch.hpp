@@ -66,10 +66,13 @@
 // things were needed, all written down where they are: mask selects (sel) instead of ternaries
 // in the sqrt and the slerp / Euler bodies (GCC threaded the ternaries into control flow), the
 // element lambdas forced inline (clang kept the big ones as calls), and one outlined loop per
-// Euler convention (GCC left some of 24 inlined loops scalar). That is at -O3 -march=native on
-// an AVX-512 machine; GCC 12 at -O3 -mavx2 -mfma leaves slerp f64, to_quat and to_euler f64
-// scalar, with no -march (SSE2) also normalize / nlerp / from_euler f64, and at -O2 (very-cheap
-// cost model) most loops stay scalar -- and then the Newton sqrt and mask selects make them slower
+// Euler convention (GCC left some of 24 inlined loops scalar). The same check at -O3 -mavx2 -mfma
+// and at -O3 -mavx: every SoA loop vectorises with both compilers (with GCC that took bitwise &
+// instead of && and selects instead of ternaries in to_quat, and a select instead of a
+// bool-to-double conversion in kernels::atan2: for AVX2 targets GCC 12 kept those as branches,
+// and slerp f64 ran at 75 ns per element instead of 12.5). With no -march (SSE2) GCC 12 leaves
+// slerp, to_quat, to_euler and the double normalize / nlerp / from_euler scalar, and at -O2
+// (very-cheap cost model) most loops stay scalar -- and then the Newton sqrt and mask selects make them slower
 // than the scalar API's loop (docs/batch.md has the -O2 numbers). So without AVX those ops call
 // the scalar API per element instead (ORIENT_BATCH_VECTOR_ELEMENTS below): never slower than the
 // plain loop. Correct everywhere; fast with -O3 and AVX2 or better.
@@ -511,19 +514,21 @@ template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_v(const mat3<T>& m) noexc
   const T dw = r00 + r11 + r22, dx = r00 - r11 - r22, dy = r11 - r00 - r22, dz = r22 - r00 - r11;
   const auto magnitude = [](T d, T a, T b, T c) {
     const T big = T(1) + d, small = (a * a + b * b + c * c) / (T(3) - d);
-    return T(0.5) * sqrt(d > T(0) ? big : small);
+    return T(0.5) * sqrt(sel(d > T(0), big, small));
   };
   const T w = magnitude(dw, wx, wy, wz), x = magnitude(dx, wx, xy, xz);
   const T y = magnitude(dy, wy, xy, yz), z = magnitude(dz, wz, xz, yz);
-  const bool kw = dw >= dx && dw >= dy && dw >= dz;
-  const bool kx = !kw && dx >= dy && dx >= dz;
-  const bool ky = !kw && !kx && dy >= dz;
-  const T sw = kw ? T(1) : (kx ? wx : (ky ? wy : wz));
-  const T sx = kw ? wx : (kx ? T(1) : (ky ? xy : xz));
-  const T sy = kw ? wy : (kx ? xy : (ky ? T(1) : yz));
-  const T sz = kw ? wz : (kx ? xz : (ky ? yz : T(1)));
+  const bool kw = (dw >= dx) & (dw >= dy) & (dw >= dz);
+  const bool kx = (!kw) & (dx >= dy) & (dx >= dz);
+  const bool ky = (!kw) & (!kx) & (dy >= dz);
+  // Bitwise & and selects: GCC 12 keeps && chains and ternaries here as control flow for AVX2
+  // targets (the loop then stays scalar; AVX-512's mask registers if-convert them).
+  const T sw = sel(kw, T(1), sel(kx, wx, sel(ky, wy, wz)));
+  const T sx = sel(kw, wx, sel(kx, T(1), sel(ky, xy, xz)));
+  const T sy = sel(kw, wy, sel(kx, xy, sel(ky, T(1), yz)));
+  const T sz = sel(kw, wz, sel(kx, xz, sel(ky, yz, T(1))));
   const quat<T> q{copy_sign(w, sw), copy_sign(x, sx), copy_sign(y, sy), copy_sign(z, sz)};
-  const T flip = q.w < T(0) ? T(-1) : T(1);
+  const T flip = sel(q.w < T(0), T(-1), T(1));
   return flip * q;
 }
 

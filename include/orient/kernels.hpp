@@ -312,7 +312,9 @@ template <bool Float> ORIENT_KERNELS_INLINE double atan2_d(double y, double x) n
     const double p = t * u * atan_a_f(u);  // atan t - t
     angle = k * pi4_hi + (sg * t + (sg * p + k * pi4_lo));
   } else {
-    const double sc = 1.0 - 0.5 * static_cast<double>(mx > 0x1p1020);  // mn + mx must not overflow
+    // mn + mx must not overflow. A select, not 1 - 0.5 (mx > 2^1020): GCC 12 turns that bool-to-double
+    // conversion into a branch for AVX2 targets (not AVX-512), and the loop does not vectorise.
+    const double sc = pick(mx > 0x1p1020, 0.5, 1.0);
     const double a = mn * sc, b = mx * sc;
     // a - b = dn + en and a + b = dd + ed exactly (TwoSum).
     const double dn = a - b, dd = a + b;
