@@ -3,6 +3,11 @@
 // (exp(log q) = q, pow(q, 1/2)^2 = q, ...); no hand-typed transcendental constants.
 #include "functional_support.hpp"
 
+#include <cstdio>
+#include <random>
+#include <utility>
+#include <vector>
+
 namespace {
 
 using orient::quat;
@@ -348,6 +353,52 @@ TYPED_TEST(ExpLog, PowOfNegativeWGoesTheLongWay) {
   EXPECT_LE(std::abs(orient::angle_between(h, quat<T>::identity()) - (pi<T>() - T(0.1))), ft::n_eps<T>(16));
   // While the canonical representative gives the short way.
   EXPECT_TRUE(orient::same_rotation(orient::pow(canonical(q), T(0.5)), orient::from_axis_angle(z, T(0.1)), ft::n_eps<T>(16)));
+}
+
+// detail::atan2_first_quadrant(vn, w), to_axis_angle's and to_rotation_vector's angle, against long
+// double atan2 (a < 2^-10 ulp proxy for double): random pairs over the quadrant at several scales,
+// the diagonal and its neighbours (where the select switches to pi/2 - atan), w = 0 (exactly pi)
+// and w = +-tan(pi/8) vn (the kernel's reduction boundary). Error in ulp of the result.
+TYPED_TEST(ExpLog, Atan2FirstQuadrantMatchesAtan2) {
+  using T = TypeParam;
+  if constexpr (std::is_same<T, long double>::value) {
+    GTEST_SKIP() << "long double forwards to std::atan2";
+  } else {
+    std::mt19937_64 rng(53);
+    std::uniform_real_distribution<double> angle(0.0, 1.5707963267948966), scale(0.25, 4.0);
+    std::vector<std::pair<T, T>> in;
+    for (int i = 0; i < 200000; ++i) {
+      const double a = angle(rng), r = scale(rng);
+      in.push_back({static_cast<T>(r * std::sin(a)), static_cast<T>(r * std::cos(a))});
+    }
+    for (int i = 0; i < 2000; ++i) {
+      const T x = static_cast<T>(scale(rng));
+      T y = x;
+      for (int k = 0; k < i % 8; ++k) y = std::nextafter(y, T(0));
+      in.push_back({x, y});  // vn = x >= w = y: above or on the diagonal
+      in.push_back({y, x});
+      const T b = static_cast<T>(static_cast<double>(x) * 0.41421356237309503);
+      in.push_back({x, b});
+      in.push_back({b, x});
+    }
+    in.push_back({T(1), T(0)});
+    in.push_back({T(0.5), T(0)});
+    double worst = 0;
+    for (const auto& [vn, w] : in) {
+      if (vn < std::sqrt(std::numeric_limits<T>::min())) continue;  // outside the documented domain
+      const long double e = std::atan2(static_cast<long double>(vn), static_cast<long double>(w));
+      const long double ulp = std::ldexp(1.0L, std::ilogb(e) - std::numeric_limits<T>::digits + 1);
+      const T got = orient::detail::atan2_first_quadrant(vn, w);
+      worst = std::max(worst, static_cast<double>(std::fabs(static_cast<long double>(got) - e) / ulp));
+    }
+    std::printf("[atan2_first_quadrant] %s %.3f ulp\n", ft::type_name<T>(), worst);
+    // Documented: float correctly rounded to 2^-11 ulp (evaluated in double); double 1.47 ulp for
+    // the octant kernel plus one rounding of pi/2 - a, <= 1.5 ulp.
+    const double bound = std::is_same<T, float>::value ? 0.502 : 1.5;
+    EXPECT_LE(worst, bound);
+    EXPECT_EQ(orient::detail::atan2_first_quadrant(T(1), T(0)), static_cast<T>(std::atan2(1.0L, 0.0L)));
+    EXPECT_TRUE(std::isnan(orient::detail::atan2_first_quadrant(T(1), std::numeric_limits<T>::quiet_NaN())));
+  }
 }
 
 }  // namespace

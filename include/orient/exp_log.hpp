@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "checked.hpp"
 #include "config.hpp"
@@ -54,6 +55,36 @@ template <class T> inline rescaled_vector_part<T> rescale_vector_part(const quat
 template <class T> constexpr bool normal_square(T v2) noexcept {
   return v2 >= std::numeric_limits<T>::min() && v2 <= std::numeric_limits<T>::max();
 }
+
+/// q, or -q when q.w < 0 (w = -0 keeps q, so that at exactly pi the given vector part's sign is
+/// kept), as a sign factor chosen by a bit-mask select: the branch mispredicted on random
+/// rotations half the time (to_rotation_vector 30% faster without it, g++ 12).
+template <class T> inline quat<T> with_nonnegative_w(const quat<T>& q) noexcept {
+  return kernels::detail::pick(q.w < T(0), T(-1), T(1)) * q;
+}
+
+/// atan2(vn, w) for vn >= sqrt(min of T) and w >= 0 (the first quadrant; NaN w gives NaN): with
+/// mn = min(vn, w), mx = max(vn, w), a = atan(mn / mx) by kernels::detail::atan_first_octant
+/// (the reduction, polynomials and compensation of kernels::atan2 without its octant, sign and
+/// special-value logic), and the result is a, or pi/2 - a (pi/2 in two parts) above the diagonal,
+/// chosen by a select. Float is evaluated in double (the float polynomial, 2^-35 relative), so
+/// only the final rounding counts. Double: a carries 1.47 ulp of a <= pi/4, pi/2 - a one more
+/// rounding: <= 1.5 ulp of the result. Measured through to_rotation_vector and to_axis_angle
+/// (docs/accuracy.md). Its domain keeps the kernel's x + m y finite: m = 1 needs mx < mn /
+/// tan(pi/8), and mn <= vn <= sqrt(max of T) on the callers' fast path. Long double: std::atan2.
+/// Twice as fast as kernels::atan2 in to_rotation_vector (g++ 12, -O2 and -O3 -march=native).
+template <class T> inline T atan2_first_quadrant(T vn, T w) noexcept {
+  if constexpr (std::is_same<T, long double>::value) {
+    return kernels::atan2(vn, w);
+  } else {
+    namespace kd = kernels::detail;
+    const double y = static_cast<double>(vn), x = static_cast<double>(w);
+    const bool above = y > x;
+    const double mn = above ? x : y, mx = above ? y : x;  // NaN w: mx = NaN, a = NaN
+    const double a = kd::atan_first_octant<std::is_same<T, float>::value>(mn, mx, kd::first_octant_mid(mn * mn, mx * mx));
+    return static_cast<T>(kd::pick(above, (0x1.921fb54442d18p+0 - a) + 0x1.1a62633145c07p-54, a));
+  }
+}
 }  // namespace detail
 
 /// Axis and angle of the rotation q (any non-zero q), with angle in [0, pi]:
@@ -62,9 +93,9 @@ template <class T> constexpr bool normal_square(T v2) noexcept {
 /// infinite component give NaN.
 /// Stable for tiny angles and at pi. Components whose squares over- or underflow are rescaled (a
 /// rarely taken branch), so huge, tiny and subnormal q give the rotation of q / |q|.
-/// The angle uses kernels::atan2 (<= 0.5004 ulp float, 1.47 ulp double, all inputs).
+/// The angle uses detail::atan2_first_quadrant (measured 0.500 ulp float, 1.44 ulp double).
 template <class T> inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
-  const quat<T> c = q.w < T(0) ? -q : q;
+  const quat<T> c = detail::with_nonnegative_w(q);
   const vec3<T> v = c.vec();
   const T v2 = dot(v, v);
   if (!detail::normal_square(v2)) {  // rare: v = 0, NaN, or |v|^2 over- / underflows
@@ -80,7 +111,7 @@ template <class T> inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept
   }
   const T vn = std::sqrt(v2);
   // + (w - w): NaN for an infinite w, which atan2 alone would turn into the angle 0.
-  return {v / vn, T(2) * kernels::atan2(vn, c.w) + (c.w - c.w)};
+  return {v / vn, T(2) * detail::atan2_first_quadrant(vn, c.w) + (c.w - c.w)};
 }
 
 /// Exponential map: the unit quaternion of the rotation vector r (angle |r| about r / |r|),
@@ -100,12 +131,14 @@ template <class T> inline quat<T> from_rotation_vector(const vec3<T>& r) noexcep
 ///   q is canonicalised to w >= 0, angle = 2 atan2(|v|, w), r = (angle / |v|) v.
 /// Works for non-unit q (the angle is that of q / |q|), including components whose squares over- or
 /// underflow (rescaled, as in to_axis_angle); the zero quaternion gives NaN. At exactly pi both +r and -r are valid; the
-/// sign of the given vector part is kept. Measured <= 2 eps relative for angles 1e-10 .. pi (with
-/// kernels::atan2: 1.23 eps float, 1.24 double). Speed (-O2, ns, medians of 5, noisy shared VM):
-/// float 24 -> 14, double 27 -> 22 with the kernel instead of libm; Eigen 17-19, GLM 5-6 (GLM's
-/// acos-based angle and axis are inaccurate near 0 and pi, PEERS.md).
+/// sign of the given vector part is kept. Measured <= 2 eps relative for angles 1e-10 .. pi
+/// (1.23 eps float, 1.34 double; docs/accuracy.md). Speed: the sign of w by a select and
+/// detail::atan2_first_quadrant instead of kernels::atan2 made it 2x faster (g++ 12 -O3
+/// -march=native, ns per element: float 22.9 -> 11.8, double 39.7 -> 19.0, in a scratch A/B run
+/// on the noisy shared VM); docs/performance.md has the comparison with GLM (acos-based, whose angle
+/// and axis are inaccurate near 0 and pi, PEERS.md) and Eigen.
 template <class T> inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
-  const quat<T> c = q.w < T(0) ? -q : q;
+  const quat<T> c = detail::with_nonnegative_w(q);
   const vec3<T> v = c.vec();
   const T v2 = dot(v, v);
   if (!detail::normal_square(v2)) {  // rare: v = 0, NaN, or |v|^2 over- / underflows
@@ -119,7 +152,7 @@ template <class T> inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept 
   }
   const T vn = std::sqrt(v2);
   // + (w - w): NaN for an infinite w, which atan2 would turn into the zero vector.
-  return (T(2) * kernels::atan2(vn, c.w) / vn + (c.w - c.w)) * v;
+  return (T(2) * detail::atan2_first_quadrant(vn, c.w) / vn + (c.w - c.w)) * v;
 }
 
 /// The quaternion exponential exp(w + v) = e^w (cos|v|, (sin|v| / |v|) v), for any quaternion.
