@@ -54,9 +54,16 @@ template <class T> constexpr quat<T> operator/(const quat<T>& a, T s) noexcept {
 
 /// Hamilton product (a.w + a.v)(b.w + b.v) = (a.w b.w - a.v.b.v) + (a.w b.v + b.w a.v + a.v x b.v):
 /// the rotation "b, then a". Not commutative.
+/// Each component is four products summed left to right, in one pattern for x, y, z alike, the
+/// order of that formula: a.w b_i + a_i b.w + (a.v x b.v)_i. Any order of four products has the
+/// same worst-case rounding, but the order decides the code GCC 12 makes of it: the earlier
+/// row-by-row order (signs and operand order mixed per component) gave poor float code. ns/op,
+/// A/B in one binary, old -> new: orient_bench's harness f32 0.86 -> 0.53 at -O3 -march=native,
+/// 2.35 -> 1.43 at -O2; page-aligned arrays (8 placements of the output, median) f32 0.33 -> 0.30,
+/// f64 0.72 -> 0.66 at -O3 -march=native, f32 2.42 -> 1.41 at -O2; f64 at -O2 unchanged (2.4).
 template <class T> constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
   return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+          a.w * b.y + a.y * b.w + a.z * b.x - a.x * b.z, a.w * b.z + a.z * b.w + a.x * b.y - a.y * b.x};
 }
 
 template <class T> constexpr quat<T>& operator+=(quat<T>& a, const quat<T>& b) noexcept { return a = a + b; }
@@ -143,15 +150,20 @@ template <class T> constexpr quat<T> canonical(const quat<T>& q) noexcept {
 }
 
 /// Rotates v by the unit quaternion q without building a matrix:
-///   t = s (u x v),  v' = v + w t + u x t,   with u = (x, y, z) and s = 2 / |q|^2,
+///   c = u x v,  v' = v + s (w c + u x c),   with u = (x, y, z) and s = 2 / |q|^2,
 /// which is q v q^-1 exactly in real arithmetic for any non-zero q (the 2/|q|^2 factor corrects a
-/// q a few eps off unit length at no extra cost). Measured error <= 5 eps relative to |v| for q unit
-/// to 2 eps (docs/accuracy.md).
+/// q a few eps off unit length). s is applied last, so |q|^2 and the division run in parallel with
+/// the two cross products instead of in front of them (the form t = s c, v + w t + u x t put the
+/// division at the head of the dependency chain; ns/op in orient_bench's harness, A/B in one binary,
+/// old -> new: f32 0.48 -> 0.44, f64 1.02 -> 0.96 at -O3 -march=native, 4.09 -> 3.83 and
+/// 4.09 -> 3.59 at -O2). Measured error <= 5 eps relative to |v| for q unit to 2 eps
+/// (docs/accuracy.md; 8000 inputs per set: worst 3.8 eps float, 3.7 double, 4.1 long double, the
+/// earlier form 3.8 / 3.8 / 3.6).
 template <class T> constexpr vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
   const vec3<T> u{q.x, q.y, q.z};
   const T s = T(2) / norm_squared(q);
-  const vec3<T> t = s * cross(u, v);
-  return v + q.w * t + cross(u, t);
+  const vec3<T> c = cross(u, v);
+  return v + s * (q.w * c + cross(u, c));
 }
 
 namespace detail {

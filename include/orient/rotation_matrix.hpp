@@ -29,14 +29,24 @@ namespace orient {
 /// applied once after the difference: fewer roundings are amplified by s ~ 2. Measured worst 1.65
 /// eps per element (the formula 1 - s (y^2 + z^2) with q pre-scaled by s measured 3.54 eps, GLM's
 /// 1 - 2 (y^2 + z^2) 2.2 eps for unit q and 8.6 eps for q 2 eps off unit), docs/accuracy.md.
+/// The factor 2 of s is taken into the products instead (2x y = (x + x) y, exact): (2xy - 2wz) h is
+/// the same real number as (xy - wz) 2h, so every element rounds to the same result, but all nine
+/// now wait only for h = 1 / |q|^2 itself, not for s = h + h after it (one addition less on the
+/// critical path, which is what limits this latency-bound function; orient_bench's harness, ns/op,
+/// A/B in one binary, old -> new: f32 3.90 -> 2.97, f64 4.13 -> 3.21 at -O3 -march=native,
+/// 3.72 -> 3.33 and 3.58 -> 3.42 at -O2).
+/// Bit-identical to the (xy - wz) s form (checked on 2e6 random unit and non-unit q, -O2 and -O3
+/// -march=native) except where a product is subnormal: 2 round(xy) and round(2xy) may then differ
+/// by one subnormal ulp. A near-unit shortcut 1 / |q|^2 ~ 2 - |q|^2 behind a predictable branch
+/// was measured too and is not used: no faster, slower at -O2 (docs/performance.md).
 template <class T> constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
   const T ww = q.w * q.w, xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const T h = T(1) / ((ww + xx) + (yy + zz));
-  const T s = h + h;  // 2 / |q|^2, exact
-  const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
-  const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-  return mat3<T>::from_rows(((ww + xx) - (yy + zz)) * h, (xy - wz) * s, (xz + wy) * s, (xy + wz) * s, ((ww + yy) - (xx + zz)) * h,
-                            (yz - wx) * s, (xz - wy) * s, (yz + wx) * s, ((ww + zz) - (xx + yy)) * h);
+  const T x2 = q.x + q.x, y2 = q.y + q.y, z2 = q.z + q.z;  // exact
+  const T xy = x2 * q.y, xz = x2 * q.z, yz = y2 * q.z;     // 2xy, 2xz, 2yz
+  const T wx = q.w * x2, wy = q.w * y2, wz = q.w * z2;     // 2wx, 2wy, 2wz
+  return mat3<T>::from_rows(((ww + xx) - (yy + zz)) * h, (xy - wz) * h, (xz + wy) * h, (xy + wz) * h, ((ww + yy) - (xx + zz)) * h,
+                            (yz - wx) * h, (xz - wy) * h, (yz + wx) * h, ((ww + zz) - (xx + yy)) * h);
 }
 
 /// The homogeneous 4x4 rotation matrix of q: R(q) in the upper-left block, no translation.

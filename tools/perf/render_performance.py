@@ -246,12 +246,30 @@ digits near 0).
 
 Where orient is still slower than a peer, it does more arithmetic for a documented property:
 
-- rotate, quat_to_mat3: orient scales by the exact 2/|q|^2 (one division, 11 flops of latency-bound
-  work) so that rotate(3q, v) and to_mat3(5q) are still exact rotations; GLM and Eigen assume |q| = 1
-  and use 2. The division is what the ratio measures (no cheaper exact reciprocal exists; a
-  near-unit shortcut would still have to compute the division for the select).
-- quat_mul: the same 16 multiplies and 12 adds as GLM; the difference is within this machine's noise
-  (w-first storage needs a different shuffle than GLM's x, y, z, w when the loop vectorises).
+- rotate, quat_to_mat3: orient scales by the exact 2/|q|^2 so that rotate(3q, v) and to_mat3(5q) are
+  still exact rotations; GLM and Eigen assume |q| = 1 and use 2. That costs |q|^2 (4 multiply-adds),
+  a division and one multiply per output element (quat_to_mat3 also evaluates the diagonal in the
+  homogeneous form, 6 more additions, for 1.5 instead of 2.2 eps). These functions are latency-bound
+  (independent elements, but a long chain each), so the scale now comes last on the chain: rotate
+  computes v + s (w c + u x c) with c = u x v (|q|^2 and the division overlap the cross products),
+  and to_mat3 folds the 2 of s into the products (2xy = (x + x) y, exact, same results bit for bit) so
+  that no addition follows the division. A/B in one binary (ns/op, old -> new, 3 runs x 5 medians):
+  -O3 -march=native rotate 0.48 -> 0.44 f32, 1.02 -> 0.96 f64, quat_to_mat3 3.90 -> 2.97 f32,
+  4.13 -> 3.21 f64; -O2 rotate 4.09 -> 3.83 / 4.09 -> 3.59, quat_to_mat3 3.72 -> 3.33 / 3.58 -> 3.42.
+  A near-unit shortcut 1/n ~ 2 - n behind a predictable branch was measured and dropped: no faster
+  in scalar code (the division overlaps other work; the branch adds compare and jump), slower at -O2
+  (to_mat3 f64 3.58 -> 3.93), and the branch stops the caller's loop from vectorising (rotate f32
+  0.47 -> 0.52 at -O3 -march=native).
+- quat_mul: the same 16 multiplies and 12 adds as GLM. Its vector components are now summed in one
+  pattern for x, y, z (a.w b_i + a_i b.w + cross term; same worst case as any order of four
+  products, measured <= 1.1 eps per component either way); the old row-by-row order mixed signs and
+  operand order per component and GCC 12 made poor float code of it: f32 0.86 -> 0.53 ns at -O3
+  -march=native, 2.35 -> 1.43 at -O2 (A/B in one binary), on par with or ahead of GLM; Eigen's
+  hand-written SSE product is still faster at -O2. For double GCC emits loops of the same length for
+  orient and GLM (4-wide permutes within one element; on page-aligned arrays orient 0.66, GLM 0.70
+  ns at -O3 -march=native), so the f64 ratio in the table is this harness's placement of the arrays
+  (for the same two loops it moved between 0.7 and 1.7 from one build to the next), not the formula
+  or the w-first layout.
 - mat3_to_quat: orient computes all four Sarabandi-Thomas magnitudes (each a square root of 1 + d, or
   for d <= 0 of (a^2 + b^2 + c^2) / (3 - d), i.e. with a division) and takes the signs from the largest
   component: measured 1.22 eps worst, unit 0.59 eps, including exactly 180 degrees. GLM and Eigen
