@@ -111,7 +111,7 @@ TYPED_TEST(Curves, KeysAreInterpolatedAndCurvesStayUnit) {
         w.second = std::max(w.second, unit);
         if constexpr (std::is_same_v<std::decay_t<decltype(c)>, orient::cumulative_bspline<T>>) {
           // The fitted formula itself at the key times (evaluate() returns the keys there): Newton's
-          // residual at rounding level plus two exponentials and two products. Measured <= 3.7 eps on
+          // residual at rounding level plus two exponentials and two products. Measured <= 3.8 eps on
           // these sets and <= 7.5 eps (float) over 2658 random keys with gap ratios up to 10: 8 eps.
           ASSERT_TRUE(c.converged()) << c.residual();
           double formula = 0;
@@ -351,7 +351,13 @@ TYPED_TEST(Curves, BsplineFitOnHarderKeySetsConvergesOrSaysSo) {
               ft::type_name<T>(), converged, total, formula);
   // Measured 297 of 300 over a larger sweep (docs/interpolation.md); 57 of 60 allows for this subset.
   EXPECT_GE(converged, 57);
-  EXPECT_LE(formula, 8.0);  // as in KeysAreInterpolatedAndCurvesStayUnit
+  // Not the 8 eps of KeysAreInterpolatedAndCurvesStayUnit: with gap ratios up to 10 the fit's Newton
+  // system is ill-conditioned, and where it stops at rounding level moves with the last bit of every
+  // product and rotation in the residual. Over 900 of these sets (seeds 0-899), four equally accurate
+  // roundings of quat_mul and rotate gave worst cases (float / double / long double) 6.4 / 7.2 / 6.5,
+  // 7.9 / 8.9 / 6.0, 7.2 / 10.6 / 10.2 and 6.7 / 6.8 / 10.2 eps: 12 eps covers that spread. Still far
+  // below the 64 eps of converged(), and evaluate() returns the keys exactly.
+  EXPECT_LE(formula, 12.0);
 }
 
 TYPED_TEST(Curves, C1CurvesHaveAccelerationJumpsTheC2CurveDoesNot) {
