@@ -243,7 +243,9 @@ atan without octant logic, sinc by its Taylor series on [0, pi/2], no range redu
 its time (-O2 ratio 3.5 -> 1.9 float, 2.8 -> 1.05 double) but still leaves it at or above the peers:
 its dependency chain (two square roots, the atan and sinc polynomials, divisions, ~140 cycles) is
 longer than GLM's and Eigen's single libm acos / sin (GLM's acos-based angle loses about half the
-digits near 0).
+digits near 0). from_euler and to_euler at -O2 are at about parity with the faster peer (0.4-1.1
+across runs), not 2x faster: in scalar code orient's kernels are no faster than glibc's (the sincos
+and atan2 rows above), and that is where their time goes.
 
 Where orient is still slower than a peer, it does more arithmetic for a documented property:
 
@@ -275,15 +277,23 @@ Where orient is still slower than a peer, it does more arithmetic for a document
   or the w-first layout.
 - mat3_to_quat: orient computes all four Sarabandi-Thomas magnitudes (each a square root of 1 + d, or
   for d <= 0 of (a^2 + b^2 + c^2) / (3 - d), i.e. with a division) and takes the signs from the largest
-  component: measured 1.22 eps worst, unit 0.59 eps, including exactly 180 degrees. GLM and Eigen
-  (Shepperd) compute one square root and one division for the largest component only. Four square
-  roots (and up to four divisions) against one is the gap; the largest-of-four choice is still a
-  branch (not yet converted to selects).
-- from_two_vectors, to_rotation_vector: still scalar. Both call std::sqrt (whose errno path is a libm
-  call that blocks vectorisation) and branch: from_two_vectors normalises non-unit inputs and keeps an
-  exact antipodal fallback, then renormalises; to_rotation_vector uses a full-accuracy atan2 where GLM
-  uses acos (which loses half the digits near 0). A branch-free version with kernels::sqrt (as for
-  slerp) vectorises with GCC but was not finished and tested in time; it is the next step.
+  component: measured 1.22 eps worst, unit 0.59 eps, including exactly 180 degrees, which is
+  DESIGN.md's contract (<= 1.5 eps, unit to 1 eps). GLM and Eigen (Shepperd) compute one square root
+  and one division for the largest component only, and miss that contract (1.8-2.3 eps). Four square
+  roots (and up to four divisions) against one is the gap. A branch-free scalar version measured
+  1.5-2x slower; the batch layer's to_quat is branch-free and vectorises (docs/batch.md).
+- from_two_vectors: q = normalize(|h|^2, 2 a x h) with h = a + b, one square root and one
+  reciprocal (was two of each; 30% faster, worst residual 1.49 / 1.67 eps instead of 2.08 /
+  1.96). What remains is the unit-length check of both inputs, the projection of h that removes their
+  length mismatch near antipodal (a branch on the angle, measured cheaper than a select because the
+  division is then skipped half the time), and the exact antipodal fallback; GLM's rotation() has
+  none of these and turns the rotation by up to pi near antipodal inputs (DESIGN.md's accuracy table).
+- to_rotation_vector: w's sign is now a select (the branch mispredicted on random rotations) and the
+  angle is atan2 in the first quadrant (atan_first_octant, and pi/2 - a above the diagonal): 2x faster
+  than with kernels::atan2 in a scratch A/B run (-O3 -march=native f32 22.9 -> 11.8 ns, f64 39.7 ->
+  19.0). GLM's angle is 2 acos(w) with the axis v / sqrt(1 - w^2): one libm call, but it loses half
+  the digits near 0 and near pi; orient's is within 2 eps relative everywhere (1.23 / 1.61 eps;
+  1.46 in double with kernels::atan2).
 - clang: the same loops vectorise for double, but clang keeps quat<float> / vec3<float> values as
   pairs of <2 x float> (the x86-64 calling convention's split) after inlining, which its loop
   vectoriser does not widen; float loops stay scalar there.
