@@ -242,4 +242,19 @@ TEST(FuzzRegressionsKernels, Atan2SubnormalPairs) {
   }
 }
 
+// fuzz_rotate (session 4, CI): with s = 2 / |q|^2 applied last, v + s (w c + u x c), the second
+// cross product of a tiny non-unit q and a subnormal v underflowed to 0, and rotate returned v for
+// a half turn (-v exactly). rotate's t = s (u x v) keeps it representable. Exact answer: -v; the
+// tolerance is fuzz_rotate's for subnormal intermediates, 16 denorm_min (1 + |q| + 2 / |q|).
+TEST(FuzzRegressionsRotate, TinyNonUnitQuaternionSubnormalVector) {
+  const double dm = std::numeric_limits<double>::denorm_min();
+  const orient::quat<double> q{0.0, 1.30967e-10, -0.0, 0.0};
+  const orient::vec3<double> v{0.0, 6.93978e-310, 0.0};
+  const orient::vec3<double> r = orient::rotate(q, v);
+  const double tol = 16 * dm * (1 + 1.30967e-10 + 2 / 1.30967e-10);
+  EXPECT_LE(std::fabs(r.x), tol);
+  EXPECT_LE(std::fabs(r.y + v.y), tol) << r.y;
+  EXPECT_LE(std::fabs(r.z), tol);
+}
+
 }  // namespace

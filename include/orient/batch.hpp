@@ -787,7 +787,7 @@ template <class S, class V, class Out> inline void rotate(const quat<S>& q, cons
       out, v);
 }
 
-/// out[i] = rotate(q[i], v[i]), orient::rotate's formula (c = u x v, v' = v + s (w c + u x c),
+/// out[i] = rotate(q[i], v[i]), orient::rotate's formula (t = s (u x v), v' = v + w t + u x t,
 /// s = 2/|q|^2): one division and 36 multiply/add per element.
 /// (Overload resolution picks the one-quaternion rotate above for a quat<S>: it is more specialised.)
 template <class Q, class V, class Out> inline void rotate(const Q& q, const V& v, const Out& out) noexcept {

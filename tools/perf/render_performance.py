@@ -254,13 +254,14 @@ Where orient is still slower than a peer, it does more arithmetic for a document
   a division and one multiply per output element (quat_to_mat3 also evaluates the diagonal in the
   homogeneous form, for 1.5 instead of 2.2 eps): rotate 37 operations and a division against GLM's
   30, quat_to_mat3 38 and a division against Eigen's 27. Each element is a long dependency chain, so
-  the scale now comes last on it: rotate computes v + s (w c + u x c) with c = u x v (|q|^2 and the
-  division overlap the cross products), and to_mat3 folds the 2 of s into the products
-  (2xy = (x + x) y, exact, same results bit for bit) so that no addition follows the division. What
-  remains is the operation count (at -O2, scalar SSE, the loops are throughput-bound: rotate and
-  quat_to_mat3 stay ~1.3-1.45x the faster peer there). A/B in one binary (ns/op, old -> new, 3 runs x
-  5 medians): -O3 -march=native rotate 0.48 -> 0.44 f32, 1.02 -> 0.96 f64, quat_to_mat3 3.90 -> 2.97 f32,
-  4.13 -> 3.21 f64; -O2 rotate 4.09 -> 3.83 / 4.09 -> 3.59, quat_to_mat3 3.72 -> 3.33 / 3.58 -> 3.42.
+  to_mat3 folds the 2 of s into the products (2xy = (x + x) y, exact, same results bit for bit) so
+  that no addition follows the division (A/B in one binary, ns/op, old -> new, 3 runs x 5 medians:
+  -O3 -march=native 3.90 -> 2.97 f32, 4.13 -> 3.21 f64; -O2 3.72 -> 3.33 / 3.58 -> 3.42). rotate
+  applying s last, v + s (w c + u x c) with c = u x v, was 5-10% faster (0.48 -> 0.44 f32, 1.02 ->
+  0.96 f64) but is not used: for a tiny non-unit q and a subnormal v its second cross product
+  underflows to 0 (fuzz/fuzz_rotate: a half turn returned v, not -v), so rotate keeps
+  t = s (u x v) first. What remains is the operation count (at -O2, scalar SSE, the loops are
+  throughput-bound: rotate and quat_to_mat3 stay ~1.3-1.45x the faster peer there).
   A near-unit shortcut 1/n ~ 2 - n behind a predictable branch was measured and dropped: no faster
   in scalar code (the division overlaps other work; the branch adds compare and jump), slower at -O2
   (to_mat3 f64 3.58 -> 3.93), and the branch stops the caller's loop from vectorising (rotate f32
