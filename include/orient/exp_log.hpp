@@ -82,7 +82,7 @@ template <class T> inline T atan2_first_quadrant(T vn, T w) noexcept {
     const bool above = y > x;
     const double mn = above ? x : y, mx = above ? y : x;  // NaN w: mx = NaN, a = NaN
     const double a = kd::atan_first_octant<std::is_same<T, float>::value>(mn, mx, kd::first_octant_mid(mn * mn, mx * mx));
-    return static_cast<T>(kd::pick(above, (0x1.921fb54442d18p+0 - a) + 0x1.1a62633145c07p-54, a));
+    return static_cast<T>(kd::pick(above, (2.0 * kd::pi4_hi - a) + 2.0 * kd::pi4_lo, a));  // pi/2 in two parts, exact doubling
   }
 }
 }  // namespace detail

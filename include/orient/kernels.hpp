@@ -470,6 +470,9 @@ template <bool Float> ORIENT_KERNELS_INLINE double sinc_taylor(double x) noexcep
 /// |n| <= 2^18 and x - n c1 is exact (Sterbenz: x and n c1 differ by < 1%); c2 = pi/2 - c1 rounded.
 inline constexpr float pi2_c1_f = 1.5625f;
 inline constexpr float pi2_c2_f = 0x1.0fdaa2p-7f;
+/// pi/4 = pi4_hi_f + pi4_lo_f: pi/4 rounded to float (above pi/4) and the negative remainder.
+inline constexpr float pi4_hi_f = 0x1.921fb6p-1f;
+inline constexpr float pi4_lo_f = -0x1.777a5cp-26f;
 
 /// v with its sign flipped where bit 1 of q is set (float).
 ORIENT_KERNELS_INLINE float flip_if_bit1(float v, std::uint32_t q) noexcept {
@@ -518,7 +521,7 @@ ORIENT_KERNELS_INLINE float atan_first_octant_in_float(float y, float x, float m
   const float u = t * t, u2 = u * u;
   const float a = (-0x1.555554p-2f + u * 0x1.999906p-3f) +
                   u2 * ((-0x1.247c9ap-3f + u * 0x1.c42a38p-4f) + u2 * (-0x1.59e35ap-4f + u * 0x1.7f1b92p-5f));
-  return m * 0x1.921fb6p-1f + (t + (t * u * a + m * -0x1.777a5cp-26f));
+  return m * pi4_hi_f + (t + (t * u * a + m * pi4_lo_f));
 }
 
 }  // namespace detail
