@@ -16,5 +16,9 @@ foreach(source IN LISTS ORIENT_FUZZ_SOURCES)
   # that an out-of-range std::vector index is caught even where ASan cannot see it (capacity).
   target_compile_definitions(${name} PRIVATE ORIENT_ENABLE_ASSERTS=0 _GLIBCXX_ASSERTIONS)
   target_compile_options(${name} PRIVATE ${ORIENT_FUZZ_FLAGS})
+  # The sanitizers' checks keep clang from vectorising batch.hpp's loops, and clang reports each
+  # loop it was asked to vectorise (vectorize(assume_safety)) and could not: a remark on speed, not
+  # correctness, and the fuzzers are not timed.
+  target_compile_options(${name} PRIVATE -Wno-pass-failed)
   target_link_options(${name} PRIVATE ${ORIENT_FUZZ_FLAGS})
 endforeach()

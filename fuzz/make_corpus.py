@@ -10,7 +10,10 @@ import math
 import os
 import struct
 
-TARGETS = ["quaternion", "rotate", "two_vectors", "exp_log", "to_quat", "transform", "euler", "slerp", "curves", "kernels"]
+TARGETS = ["quaternion", "rotate", "two_vectors", "exp_log", "to_quat", "transform", "euler", "slerp", "curves", "kernels",
+           "batch"]
+# fuzz_batch reads an Euler-order byte after the selector and 15 scalars per element (up to 19).
+BATCH_VALUES = 19 * 15
 S = math.sqrt(0.5)
 INF, NAN = float("inf"), float("nan")
 # Each pattern is a list of scalars, repeated to 24 values (enough for every target's reads).
@@ -41,8 +44,8 @@ def scalar(v, double):
     return struct.pack(fmt, float(v))
 
 
-def encode(selector, values, double):
-    out = bytearray([selector])
+def encode(selector, values, double, prefix=b""):
+    out = bytearray([selector]) + prefix
     for v in values:
         out.append(0)  # mode 0: raw bits
         out += scalar(v, double)
@@ -57,16 +60,18 @@ def main():
         for f in os.listdir(d):
             if f.startswith("seed-"):
                 os.remove(os.path.join(d, f))
-        for name, pat in PATTERNS.items():
-            values = (pat * 24)[:24]
+        for k, (name, pat) in enumerate(PATTERNS.items()):
+            count = BATCH_VALUES if target == "batch" else 24
+            values = (pat * count)[:count]
+            prefix = bytes([(5 * k) % 24]) if target == "batch" else b""  # a different convention per pattern
             for double in (False, True):
                 # Two selectors per type: bits 1.. of the selector pick target modes (matrix kind,
-                # curve options, string length...); 0 and a value with most options on.
+                # curve options, string length, batch length...); 0 and a value with most options on.
                 for extra in (0, 0x3B):
                     sel = (extra << 1 | (1 if double else 0)) & 0xFF
                     path = os.path.join(d, "seed-%s-%s-%02x" % (name, "d" if double else "f", sel))
                     with open(path, "wb") as f:
-                        f.write(encode(sel, values, double))
+                        f.write(encode(sel, values, double, prefix))
 
 
 if __name__ == "__main__":
