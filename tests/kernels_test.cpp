@@ -613,38 +613,59 @@ TEST(KernelsDetail, SinCosInFloatOverDomain) {
   }
 }
 
-// atan_first_octant_in_float(y, x, m) = atan(y / x) for 0 <= y <= x: random ratios at several
-// scales, both choices of m within 2^-20 of the boundary y / x = tan(pi/8) (the caller's select may
-// take either there), the diagonal and y = 0. Reference: double atan2.
-TEST(KernelsDetail, AtanFirstOctantInFloat) {
+// atan_unit_d / atan_unit_f(t, u = t^2) = atan t over t in [0, 1 + 2^-21]: uniform t, t = 2^-k
+// scaled (tiny arguments, where atan t = t to rounding), t just below and above 1 (slerp's 90
+// degree pairs, and their rounding past 1), and a u a few ulp away from t^2 (the caller's u is a
+// separate quotient). Reference: long double atan (a < 2^-10 ulp proxy for double, exact enough
+// for float).
+TEST(KernelsDetail, AtanOnUnitInterval) {
   namespace kd = k::detail;
-  constexpr double eps = static_cast<double>(std::numeric_limits<float>::epsilon());
   std::mt19937_64 rng(93);
-  std::uniform_real_distribution<double> ratio(0.0, 1.0), scale(0.25, 4.0);
-  const float tan_pi_8 = static_cast<float>(kd::tan_pi_8);
-  double worst = 0;
-  auto check = [&](float y, float x, float m) {
-    const double e = std::atan2(static_cast<double>(y), static_cast<double>(x));
-    const double got = static_cast<double>(kd::atan_first_octant_in_float(y, x, m));
-    if (e == 0)
-      EXPECT_EQ(got, 0.0) << y << " " << x;
-    else
-      worst = std::max(worst, std::fabs(got - e) / (e * eps));
-  };
-  for (int i = 0; i < 2000000; ++i) {
-    const float x = static_cast<float>(scale(rng)), y = std::min(x, static_cast<float>(static_cast<double>(x) * ratio(rng)));
-    check(y, x, y > tan_pi_8 * x ? 1.0f : 0.0f);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  std::vector<double> ts = {0.0, 1.0, 0x1p-1074, 0x1p-30, 0.5, std::sqrt(0.5), 1.0 + 0x1p-21};
+  for (int i = 0; i < 2000000; ++i) ts.push_back(uni(rng));
+  for (int i = 0; i < 200000; ++i) ts.push_back(std::ldexp(uni(rng), -(i % 64)));
+  for (int i = 1; i <= 20000; ++i) {
+    ts.push_back(1.0 - i * 0x1p-53);
+    ts.push_back(1.0 + (i % 512) * 0x1p-52 * 0.25);
   }
-  for (int i = -3000; i <= 3000; ++i) {
-    const float x = static_cast<float>(scale(rng)), y = x * tan_pi_8 * (1.0f + static_cast<float>(i) * 0x1p-31f);
-    check(y, x, 0.0f);
-    check(y, x, 1.0f);
+  double worst_d = 0, worst_f = 0, worst_shifted_u = 0;
+  for (const double t : ts) {
+    const long double e = std::atan(static_cast<long double>(t));
+    worst_d = std::max(worst_d, ulp_error<double>(kd::atan_unit_d(t, t * t), e));
+    const float tf = static_cast<float>(t);
+    const double ef = std::atan(static_cast<double>(tf));
+    worst_f = std::max(worst_f, ulp_error<float>(kd::atan_unit_f(tf, tf * tf), ef));
+    // u off by 4 ulp: the result moves by at most (1 - pi/4) of that relative error of u (t u A(u)
+    // is at most 21.5 % of atan t), about 1 ulp more.
+    const double u4 = t * t * (1.0 + 4 * 0x1p-53);
+    worst_shifted_u = std::max(worst_shifted_u, ulp_error<double>(kd::atan_unit_d(t, u4), e));
   }
-  for (float x : {0.25f, 1.0f, 3.0f}) {
-    check(x, x, 1.0f);
-    check(0.0f, x, 0.0f);
+  std::printf("[atan_unit] double %.3f ulp, float %.3f ulp, double with u off by 4 ulp %.3f ulp\n", worst_d, worst_f,
+              worst_shifted_u);
+  EXPECT_LE(worst_d, 1.3);  // documented 1.2 ulp (1.1 with FMA contraction)
+  EXPECT_LE(worst_f, 1.4);  // documented 1.3 (1.2 with FMA)
+  EXPECT_LE(worst_shifted_u, 2.3);
+  EXPECT_EQ(kd::atan_unit_d(0.0, 0.0), 0.0);
+  EXPECT_EQ(kd::atan_unit_f(0.0f, 0.0f), 0.0f);
+  EXPECT_TRUE(std::isnan(kd::atan_unit_d(std::numeric_limits<double>::quiet_NaN(), 0.25)));
+  EXPECT_TRUE(std::isnan(kd::atan_unit_f(0.5f, std::numeric_limits<float>::quiet_NaN())));
+}
+
+// sincos_d_lanes32 is sincos_d with a 32-bit quadrant index: the same bits over the double domain.
+TEST(KernelsDetail, SinCosLanes32IsSinCosBitForBit) {
+  namespace kd = k::detail;
+  std::mt19937_64 rng(94);
+  std::uniform_real_distribution<double> dom(-k::sincos_domain<double>, k::sincos_domain<double>), small(-8.0, 8.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  std::vector<double> xs = {0.0, -0.0, 1e-300, nan, inf, -inf};
+  for (int i = 0; i < 500000; ++i) {
+    xs.push_back(dom(rng));
+    xs.push_back(small(rng));
   }
-  std::printf("[atan_first_octant_in_float] %.3f eps relative\n", worst);
-  EXPECT_LE(worst, 1.5);  // documented 1.2: the division, the polynomial's float roundings, pi/4
-  EXPECT_TRUE(std::isnan(kd::atan_first_octant_in_float(std::numeric_limits<float>::quiet_NaN(), 1.0f, 0.0f)));
+  const auto same = [](double p, double q) { return std::memcmp(&p, &q, sizeof p) == 0 || (std::isnan(p) && std::isnan(q)); };
+  for (const double x : xs) {
+    const auto a = kd::sincos_d(x), b = kd::sincos_d_lanes32(x);
+    ASSERT_TRUE(same(a.sin, b.sin) && same(a.cos, b.cos)) << x;
+  }
 }

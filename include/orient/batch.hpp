@@ -537,51 +537,54 @@ template <class T> ORIENT_BATCH_INLINE quat<T> nlerp_v(const quat<T>& a, const q
   return normalize_v((T(1) - t) * a + t * bb);
 }
 
-/// The half angle atan(y / x) of slerp_v (y = p = nd ns, x = ns^2), in [0, pi/4]. b' is in a's
-/// hemisphere, so nd^2 = |a|^2 + |b|^2 - 2 a.b' <= ns^2: 0 <= y <= x (to a rounding), the first
-/// octant. Float: atan without octant logic, evaluated in float
-/// (kernels::detail::atan_first_octant_in_float, 1.23 eps relative, tests/kernels_test.cpp), twice
-/// the lanes of the double evaluation. x = 0 only for a = b = 0, which slerp_v returns as a.
-/// Double: kernels::atan2 (the first-octant kernels, compensated or not, measured 25% slower in
-/// this loop with g++ 12, though they have fewer operations).
-template <class T> ORIENT_BATCH_INLINE T slerp_half_angle(T y, T x) noexcept {
+/// atan t for t = tan(A/2) in [0, 1] (b' is in a's hemisphere, so A <= pi/2) and u = t^2:
+/// kernels::detail::atan_unit_d / _f (float evaluated in float, twice the lanes of a double
+/// evaluation).
+template <class T> ORIENT_BATCH_INLINE T slerp_half_angle(T t, T u) noexcept {
   if constexpr (std::is_same<T, float>::value)
-    return kernels::detail::atan_first_octant_in_float(y, x, sel(y > float(kernels::detail::tan_pi_8) * x, 1.0f, 0.0f));
+    return kernels::detail::atan_unit_f(t, u);
   else
-    return kernels::atan2(y, x);
+    return kernels::detail::atan_unit_d(t, u);
 }
 
 /// sincos(t A) for slerp_v: float evaluated in float (twice the lanes of the double evaluation;
-/// |x| <= 2^18 pi/2, absolute error 0.77 eps for |x| <= 3.5, kernels_test), double as kernels::sincos_bounded.
+/// |x| <= 2^18 pi/2, absolute error 0.77 eps for |x| <= 3.5, kernels_test); double as
+/// kernels::sincos_bounded, with the 32-bit quadrant index (kernels::detail::sincos_d_lanes32, same
+/// results: it lets GCC interleave two vectors of the latency-bound loop).
 template <class T> ORIENT_BATCH_INLINE kernels::sincos_result<T> slerp_sincos(T x) noexcept {
   if constexpr (std::is_same<T, float>::value)
     return kernels::detail::sincos_in_float(x);
   else
-    return kernels::sincos_bounded(x);
+    return kernels::detail::sincos_d_lanes32(x);
 }
 
 /// orient::slerp's result r = sin((1-t) A)/sin A a + sin(t A)/sin A b' with one sincos: with
-/// nd = |a - b'|, ns = |a + b'| and the half angle A/2 = atan(nd / ns) = atan(p / ns^2), p = nd ns
-/// = sqrt(nd^2 ns^2) (one square root; slerp_half_angle),
+/// nd = |a - b'|, ns = |a + b'| and p = nd ns = sqrt(nd^2 ns^2) (one square root),
+///   tan(A/2) = nd / ns = p / ns^2,  tan^2(A/2) = nd^2 / ns^2,  A/2 = atan(tan(A/2))  (slerp_half_angle),
 ///   sin A = 2 p / (nd^2 + ns^2),  cos A = (ns^2 - nd^2) / (nd^2 + ns^2)
 /// exactly in real arithmetic (ns^2 - nd^2 cancels only near A = pi/2, where cot A ~ 0 and its
-/// absolute error stays at a few eps; b' is in a's hemisphere, so A <= pi/2), and with
-/// sin((1-t) A) = sin A cos tA - cos A sin tA the weights are
+/// absolute error stays at a few eps; b' is in a's hemisphere, so A <= pi/2 and tan(A/2) <= 1), and
+/// with sin((1-t) A) = sin A cos tA - cos A sin tA the weights are
 ///   s1 = sin(tA) / sin A,  s0 = cos(tA) - cot(A) sin(tA),
 /// from one sincos(tA) (slerp_sincos) and one division 1 / (2 p) shared by 1/sin A and cot A.
 /// (The scalar slerp takes sinc((1-t) A), sinc(t A) and sinc(A): two kernels and four more
-/// divisions.) p = 0 (nd = 0: a == b' to rounding) gives the weights 1 - t, t. Measured over
-/// 2^20 random pairs (angles from 1e-9 to pi, every 97th exactly 180 degrees, t in [0, 1], q and
-/// -q) against long double: 1.71 eps (float) and 1.74 eps (double) per component, 2.0 / 2.5 eps
-/// from the scalar slerp (two square roots measured 2.0 eps); speed, g++ 12 -O3 -march=native:
-/// float 5.5 -> 2.7 ns per element with the float-in-float kernels and one square root, double
-/// 7.0 -> 6.8 ns.
+/// divisions.) p = 0 (nd = 0: a == b' to rounding) gives the weights 1 - t, t.
+/// The loop is latency-bound (GCC's vector body holds one or two elements' dependency chains), so
+/// the formula is chosen for a short chain: the three divisions depend on p or on nothing but the
+/// norms and run side by side, and the atan is one polynomial in tan^2 without an octant reduction
+/// or a division of its own (kernels::atan2 before). tan(A/2) = nd^2 / p would save the division by
+/// ns^2 through 1 / p, and a reciprocal square root the square root, but both measured less
+/// accurate (2.3-2.4 eps) and no faster. Measured over 2^20 random pairs (angles from 1e-9 to pi,
+/// every 97th exactly 180 degrees, t in [0, 1], q and -q) against long double: 1.71 eps (float)
+/// and 1.72 eps (double) per component, 2.5 eps from the scalar slerp. Speed, g++ 12 -O3
+/// -march=native (AVX-512), ns per element, scratch A/B: double 6.6 -> 4.5 (this formula and the
+/// 32-bit quadrant index), float 2.6 -> 2.1.
 template <class T> ORIENT_BATCH_INLINE quat<T> slerp_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
   const quat<T> bb = same_hemisphere_v(a, b);
   const quat<T> d = a - bb, s = a + bb;
   const T nd2 = dot(d, d), ns2 = dot(s, s);
-  const T p = sqrt(nd2 * ns2);  // nd ns: one square root instead of two; atan(nd / ns) = atan(p / ns^2)
-  const T angle = T(2) * slerp_half_angle(p, ns2);
+  const T p = sqrt(nd2 * ns2);  // nd ns
+  const T angle = T(2) * slerp_half_angle(p / ns2, nd2 / ns2);
   const T u = T(1) - t;
   const T rec = T(1) / (T(2) * p);  // inf for p = 0 (nd = 0): not used then
   const T inv_sin_a = (nd2 + ns2) * rec, cot_a = (ns2 - nd2) * rec;

@@ -54,9 +54,9 @@
 // How (details at each function):
 //   float kernels evaluate in double: one double Cody-Waite step (pi/2 in 33 + 53 bits) and short
 //   minimax polynomials accurate to 2^-37; the only float rounding is the final one, so float
-//   results are essentially correctly rounded (<= 0.5 ulp + 2^-12 ulp). (batch::slerp uses two
-//   float variants evaluated in float, detail::sincos_in_float and atan_first_octant_in_float:
-//   about 1 eps, absolute for sin/cos, but twice the vector lanes.)
+//   results are essentially correctly rounded (<= 0.5 ulp + 2^-12 ulp). (batch::slerp uses
+//   detail::sincos_in_float, evaluated in float: about 1 eps, absolute, but twice the vector
+//   lanes; and detail::atan_unit_d / _f, atan on [0, 1] without octant reduction: 1.2 / 1.3 ulp.)
 //   double sin/cos: n = round(x 2/pi), r = x - n pi/2 with pi/2 in three parts (39 + 39 + 53 bits;
 //   the first two products are exact for |n| < 2^14) carried as a double-double r_hi + r_lo, then
 //   sin r = r + r^3 S(r^2), cos r = 1 - r^2/2 + r^4 C(r^2), degree-5 minimax S and C.
@@ -142,11 +142,15 @@ ORIENT_KERNELS_INLINE long double pick(bool c, long double a, long double b) noe
 ORIENT_KERNELS_INLINE double flip_if_bit1(double v, std::uint64_t q) noexcept {
   return from_bits(low_bits(v) ^ ((q & 2u) << 62));
 }
+/// The same with a 32-bit index (sincos_d_lanes32).
+ORIENT_KERNELS_INLINE double flip_if_bit1(double v, std::uint32_t q) noexcept {
+  return from_bits(low_bits(v) ^ (static_cast<std::uint64_t>(q & 2u) << 62));
+}
 
 // ---- sin/cos -------------------------------------------------------------------------------------
 
-/// Quadrant assembly: x = n pi/2 + r, s = sin r, c = cos r.
-template <class T> ORIENT_KERNELS_INLINE sincos_result<T> quadrant(std::uint64_t n, double s, double c) noexcept {
+/// Quadrant assembly: x = n pi/2 + r, s = sin r, c = cos r (N: the index type, 64 or 32 bits).
+template <class T, class N = std::uint64_t> ORIENT_KERNELS_INLINE sincos_result<T> quadrant(N n, double s, double c) noexcept {
   const bool odd = (n & 1u) != 0;
   const double sin_v = flip_if_bit1(pick(odd, c, s), n);
   const double cos_v = flip_if_bit1(pick(odd, s, c), n + 1u);
@@ -228,9 +232,9 @@ ORIENT_KERNELS_INLINE double cos_c_d(double u) noexcept {
 
 /// sin(r_hi + r_lo) ~ r_hi + (r_hi u S(u) + r_lo (1 - u/2)), cos(r_hi + r_lo) ~ 1 - u/2 + u^2 C(u) - r_hi r_lo
 /// with the rounding error of 1 - u/2 recovered exactly (1 - w is exact for w in [0.69, 1]).
-ORIENT_KERNELS_INLINE sincos_result<double> sincos_d(double x) noexcept {
+/// (sincos_d without its quadrant assembly: sin and cos of the reduced argument, and n.)
+ORIENT_KERNELS_INLINE sincos_result<double> sincos_reduced_d(double x, std::uint64_t& n) noexcept {
   double lo;
-  std::uint64_t n;
   const double r = reduce_d(x, lo, n);
   const double u = r * r;
   double s = r + (r * u * sin_s_d(u) + lo * (1.0 - 0.5 * u));
@@ -239,7 +243,22 @@ ORIENT_KERNELS_INLINE sincos_result<double> sincos_d(double x) noexcept {
   const double h = 0.5 * u;
   const double w = 1.0 - h;
   const double c = w + (((1.0 - w) - h) + (u * u * cos_c_d(u) - r * lo));
-  return quadrant<double>(n, s, c);
+  return {s, c};
+}
+ORIENT_KERNELS_INLINE sincos_result<double> sincos_d(double x) noexcept {
+  std::uint64_t n;
+  const sincos_result<double> r = sincos_reduced_d(x, n);
+  return quadrant<double>(n, r.sin, r.cos);
+}
+/// sincos_d, bit for bit, with the quadrant index n carried in 32 bits (its low bits are all the
+/// assembly reads). For batch::slerp: a 32-bit lane type in the loop makes GCC 12 vectorise it 16
+/// doubles per iteration with 512-bit registers (8 with 256-bit ones), i.e. two registers per value
+/// and two independent dependency chains interleaved, and that loop is latency-bound: 1.35x faster
+/// than with the 64-bit index (g++ 12 -O3 -march=native, AVX-512; docs/batch.md).
+ORIENT_KERNELS_INLINE sincos_result<double> sincos_d_lanes32(double x) noexcept {
+  std::uint64_t n;
+  const sincos_result<double> r = sincos_reduced_d(x, n);
+  return quadrant<double>(static_cast<std::uint32_t>(n), r.sin, r.cos);
 }
 
 // ---- atan2 ---------------------------------------------------------------------------------------
@@ -470,9 +489,6 @@ template <bool Float> ORIENT_KERNELS_INLINE double sinc_taylor(double x) noexcep
 /// |n| <= 2^18 and x - n c1 is exact (Sterbenz: x and n c1 differ by < 1%); c2 = pi/2 - c1 rounded.
 inline constexpr float pi2_c1_f = 1.5625f;
 inline constexpr float pi2_c2_f = 0x1.0fdaa2p-7f;
-/// pi/4 = pi4_hi_f + pi4_lo_f: pi/4 rounded to float (above pi/4) and the negative remainder.
-inline constexpr float pi4_hi_f = 0x1.921fb6p-1f;
-inline constexpr float pi4_lo_f = -0x1.777a5cp-26f;
 
 /// v with its sign flipped where bit 1 of q is set (float).
 ORIENT_KERNELS_INLINE float flip_if_bit1(float v, std::uint32_t q) noexcept {
@@ -510,18 +526,42 @@ ORIENT_KERNELS_INLINE sincos_result<float> sincos_in_float(float x) noexcept {
   return {flip_if_bit1(pick(odd, c, s), n), flip_if_bit1(pick(odd, s, c), n + 1u)};
 }
 
-/// atan(y / x) for 0 <= y <= x, x > 0 (finite, x^2 finite), in float arithmetic, with m = 1 when
-/// y > tan(pi/8) x and 0 otherwise (the caller's select; either value is right within a few ulp of
-/// the boundary): t = (y - m x) / (x + m y), |t| <= tan(pi/8) (1 + 2^-20), and
-/// atan = m pi/4 + (t + t^3 A(t^2)) with atan_a_f's coefficients rounded to float, pi/4 in two
-/// floats. Measured 1.23 eps relative (tests/kernels_test.cpp, against double atan2, including
-/// both m near the boundary). NaN in gives NaN.
-ORIENT_KERNELS_INLINE float atan_first_octant_in_float(float y, float x, float m) noexcept {
-  const float t = (y - m * x) / (x + m * y);
-  const float u = t * t, u2 = u * u;
-  const float a = (-0x1.555554p-2f + u * 0x1.999906p-3f) +
-                  u2 * ((-0x1.247c9ap-3f + u * 0x1.c42a38p-4f) + u2 * (-0x1.59e35ap-4f + u * 0x1.7f1b92p-5f));
-  return m * pi4_hi_f + (t + (t * u * a + m * pi4_lo_f));
+/// atan t for t in [0, 1] (to 1 + 2^-21) without octant reduction, from t and u = t^2 as the caller
+/// has them (batch::slerp forms u as a quotient of its own that runs beside t's; neither waits for
+/// the other): atan t = t + t u A(u), A a Remez fit over all of u in [0, 1 + 2^-20] written as a
+/// polynomial in v = u - 1/2 (tools/kernels/remez.cpp: in u the coefficients alternate in sign and
+/// the evaluation measured 1.5 ulp): degree 20 for double, 2^-57.9 relative with the rounded
+/// coefficients; degree 9 for float, evaluated in float, 2^-31.2 before rounding the coefficients
+/// to float. Estrin's scheme. One polynomial instead of an octant reduction with a division: a
+/// shorter dependency chain than atan2's. Measured against long double (tests/kernels_test.cpp,
+/// u = t^2 rounded): double 1.21 ulp (1.09 with FMA contraction), float 1.32 ulp (1.17); t u A(u) is
+/// at most 21.5 % of atan t, so a u off by a few ulp costs about a fifth of that (+1 ulp for 4 ulp,
+/// asserted). NaN in gives NaN.
+ORIENT_KERNELS_INLINE double atan_unit_d(double t, double u) noexcept {
+  const double v = u - 0.5;  // exact for u in [1/4, 1]; below, its rounding is multiplied by u
+  const double v2 = v * v, v4 = v2 * v2, v8 = v4 * v4, v16 = v8 * v8;
+  const double e0 = -0x1.09615e90afcd2p-2 + v * 0x1.c5e5c41d92f2dp-4;
+  const double e1 = -0x1.c10b0d776d024p-5 + v * 0x1.dd5caa4ced335p-6;
+  const double e2 = -0x1.08fa5f922aa5p-6 + v * 0x1.2ee0b5ffd8b7fp-7;
+  const double e3 = -0x1.618d99ecdcc7p-8 + v * 0x1.a352816b48469p-9;
+  const double e4 = -0x1.f7903494cac24p-10 + v * 0x1.316a3a0b56718p-10;
+  const double e5 = -0x1.758d07eb6cabfp-11 + v * 0x1.cc132f9cd51d3p-12;
+  const double e6 = -0x1.1ced0c6630024p-12 + v * 0x1.6279c8f18ea3cp-13;
+  const double e7 = -0x1.bcc884c953f33p-14 + v * 0x1.1ada6b0b1df51p-14;
+  const double e8 = -0x1.59650f65603c4p-15 + v * 0x1.7f53db65faecfp-16;
+  const double e9 = -0x1.2051819ee5b69p-16 + v * 0x1.22be7c201aa94p-16;
+  const double f0 = e0 + v2 * e1, f1 = e2 + v2 * e3, f2 = e4 + v2 * e5, f3 = e6 + v2 * e7, f4 = e8 + v2 * e9;
+  const double a = ((f0 + v4 * f1) + v8 * (f2 + v4 * f3)) + v16 * (f4 + v4 * -0x1.2261e6b177975p-17);
+  return t + t * u * a;
+}
+ORIENT_KERNELS_INLINE float atan_unit_f(float t, float u) noexcept {
+  const float v = u - 0.5f;
+  const float v2 = v * v, v4 = v2 * v2, v8 = v4 * v4;
+  const float e0 = -0x1.09615ep-2f + v * 0x1.c5e5cp-4f, e1 = -0x1.c10ae6p-5f + v * 0x1.dd60ep-6f;
+  const float e2 = -0x1.090abp-6f + v * 0x1.2e4ff2p-7f, e3 = -0x1.5d64b8p-8f + v * 0x1.af81e8p-9f;
+  const float e4 = -0x1.2e3d66p-9f + v * 0x1.23f8fap-10f;
+  const float a = ((e0 + v2 * e1) + v4 * (e2 + v2 * e3)) + v8 * e4;
+  return t + t * u * a;
 }
 
 }  // namespace detail

@@ -237,6 +237,20 @@ int main() {
   emit("atan, double: A(u)", remez(atan_f, atan_w, u_lo, a_hi, atan_double_degree), u_lo, a_hi, atan_rel);
   emit("atan, float (in double): A(u)", remez(atan_f, atan_w, u_lo, a_hi, atan_float_degree), u_lo, a_hi, atan_rel);
 
+  // The same A(u) without octant reduction, t in [0, 1] (u up to 1 + 2^-20: the caller's u = t^2 may
+  // round above 1): batch::slerp's half angle atan(tan(A/2)), kernels::detail::atan_unit_d / _f.
+  const real w_hi = 1 + ldexp(real(1), -20);
+  // Fitted in v = u - 1/2 (|v| <= 1/2): in u itself the coefficients alternate in sign with
+  // sum |c_k| ~ 5 |A(1)|, and their rounding and the evaluation's cancellation measured 1.5 ulp
+  // (2^-54.0 from the rounded coefficients alone); in v, 1.1 ulp (2^-57.9).
+  const fn atan_fv = [&](const real& v) { return atan_f(v + real(0.5)); };
+  const fn atan_wv = [&](const real& v) { return atan_w(v + real(0.5)); };
+  auto atan_relv = [&](const real& p, const real& v) { return atan_rel(p, v + real(0.5)); };
+  emit("atan on [0, 1], double: A(1/2 + v)", remez(atan_fv, atan_wv, u_lo - real(0.5), w_hi - real(0.5), 20), u_lo - real(0.5),
+       w_hi - real(0.5), atan_relv);
+  emit("atan on [0, 1], float: A(1/2 + v)", remez(atan_fv, atan_wv, u_lo - real(0.5), w_hi - real(0.5), 9), u_lo - real(0.5),
+       w_hi - real(0.5), atan_relv);
+
   std::printf("pi/4 hi (50 bits) / lo: %a %a\n\n", static_cast<double>(ldexp(round(ldexp(pi() / 4, 50)), -50)),
               static_cast<double>(pi() / 4 - ldexp(round(ldexp(pi() / 4, 50)), -50)));
   split(33, 53, "float in double, |n| < 2^20");

@@ -121,10 +121,10 @@ plot '{dat}' using 2:xtic(1) title 'orient', '' using 3 title 'GLM', '' using 4 
 #                   (3 steps float / 4 double, 4 flops each) + correction 6 + scalings 3
 #   normalize       |q|^2 7, rsqrt 15 / 19, 4 products
 #   nlerp           dot 7, sign 4, lerp 13, normalize 26 / 30
-#   slerp           hemisphere 11, a -+ b' 8, two norms 14 + 2 sqrt (18 / 22 each), half angle
-#                   (f32: first-octant atan in float 24; f64: atan2 ~60), 1/sin A and cot A 12,
-#                   t A 2, sincos (f32: in float 30; f64 ~57), weights 3, sum 12, equality 5
-#                   (all in float for f32 since the float-in-float kernels)
+#   slerp           hemisphere 11, a -+ b' 8, two norms 14, their product 1 + one sqrt (18 / 22),
+#                   3 divisions + 2p 4, half angle atan_unit (f32 degree 9: 25; f64 degree 20: 48)
+#                   and 2 A/2 1, 1/sin A and cot A 4, t A 1, sincos (f32: in float 30; f64 ~57),
+#                   weights 4, sum 12, equality 5 (all in float for f32)
 #   euler_to_quat   3 sincos (29 in double for float, ~57 for double) + 2 sparse products 24 + 3
 #   quat_to_euler   in double for both: Hopf coordinates 10, two sqrt 50, lock test 2,
 #                   atan2 arguments 25, three atan2 (28 each for float, ~60 for double)
@@ -136,7 +136,7 @@ BATCH_FLOPS = {
     "batch_mat3_to_quat": ((138, 0), 154),
     "batch_normalize": ((26, 0), 30),
     "batch_nlerp": ((50, 0), 54),
-    "batch_slerp": ((157, 0), 228),
+    "batch_slerp": ((139, 0), 193),
     "batch_euler_to_quat_xyz": ((27, 87), 198),
     "batch_quat_to_euler_xyz": ((0, 172), 268),
 }
