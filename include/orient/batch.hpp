@@ -96,9 +96,14 @@
 #include "slerp.hpp"
 #include "vector.hpp"
 
-/// The loop annotation: no loop-carried dependences through memory (see "Aliasing" above).
+/// The loop annotation: no loop-carried dependences through memory (see "Aliasing" above). For
+/// clang also two vector iterations interleaved: the long element bodies (slerp, the Euler
+/// conversions, to_quat) are latency-bound, and clang otherwise runs one vector's dependency chain
+/// at a time (clang 14 -O3 -march=native, batch_*/orient, interleaved vs not: slerp f64 1.46x, the
+/// Euler and matrix conversions and nlerp 1.1-1.33x, the short arithmetic loops within +-8 %).
+/// GCC has no such pragma; there a 32-bit lane type does it for slerp (kernels::detail::sincos_d_lanes32).
 #if defined(__clang__)
-#define ORIENT_BATCH_LOOP _Pragma("clang loop vectorize(assume_safety)")
+#define ORIENT_BATCH_LOOP _Pragma("clang loop vectorize(assume_safety) interleave_count(2)")
 #elif defined(__GNUC__)
 #define ORIENT_BATCH_LOOP _Pragma("GCC ivdep")
 #else

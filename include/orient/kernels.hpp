@@ -253,7 +253,7 @@ ORIENT_KERNELS_INLINE sincos_result<double> sincos_d(double x) noexcept {
 /// sincos_d, bit for bit, with the quadrant index n carried in 32 bits (its low bits are all the
 /// assembly reads). For batch::slerp: a 32-bit lane type in the loop makes GCC 12 vectorise it 16
 /// doubles per iteration with 512-bit registers (8 with 256-bit ones), i.e. two registers per value
-/// and two independent dependency chains interleaved, and that loop is latency-bound: 1.35x faster
+/// and two independent dependency chains interleaved, and that loop is latency-bound: 1.45x faster
 /// than with the 64-bit index (g++ 12 -O3 -march=native, AVX-512; docs/batch.md).
 ORIENT_KERNELS_INLINE sincos_result<double> sincos_d_lanes32(double x) noexcept {
   std::uint64_t n;

@@ -295,9 +295,17 @@ Where orient is still slower than a peer, it does more arithmetic for a document
   19.0). GLM's angle is 2 acos(w) with the axis v / sqrt(1 - w^2): one libm call, but it loses half
   the digits near 0 and near pi; orient's is within 2 eps relative everywhere (1.23 / 1.61 eps;
   1.46 in double with kernels::atan2).
+- normalize, nlerp: the same arithmetic as GLM's (one reciprocal square root, four products) plus
+  a range test that sends a |q|^2 outside the normal range to a rescaling path (huge or tiny q still
+  give a unit result, where GLM's gives 0 or inf), and in nlerp the exact sign choice at a . b = 0
+  (canonical(b), so that b and -b give the same result): 1.02-1.23 of GLM. A branch-free sign
+  (copysign of a . b) in nlerp measured slower (f32 3.6 -> 4.0 ns).
 - clang: the same loops vectorise for double, but clang keeps quat<float> / vec3<float> values as
   pairs of <2 x float> (the x86-64 calling convention's split) after inlining, which its loop
-  vectoriser does not widen; float loops stay scalar there.
+  vectoriser does not widen; float loops stay scalar there. The worst case is the scalar float
+  slerp, whose branch-free body runs scalar at 66 ns per element against clang's GLM loop at 21
+  (clang 14 -O3 -march=native spot check; double slerp 15 ns against 33, and the batch layer's
+  structure-of-arrays loops vectorise with clang in both types, docs/batch.md).
 """
 
 
