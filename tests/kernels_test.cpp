@@ -663,7 +663,12 @@ TEST(KernelsDetail, SinCosLanes32IsSinCosBitForBit) {
     xs.push_back(dom(rng));
     xs.push_back(small(rng));
   }
-  const auto same = [](double p, double q) { return std::memcmp(&p, &q, sizeof p) == 0 || (std::isnan(p) && std::isnan(q)); };
+  const auto bits = [](double v) {
+    std::uint64_t b = 0;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  };
+  const auto same = [&](double p, double q) { return bits(p) == bits(q) || (std::isnan(p) && std::isnan(q)); };
   for (const double x : xs) {
     const auto a = kd::sincos_d(x), b = kd::sincos_d_lanes32(x);
     ASSERT_TRUE(same(a.sin, b.sin) && same(a.cos, b.cos)) << x;
