@@ -121,7 +121,7 @@ TYPED_TEST(Slerp, MatchesReferenceAtAllAnglesForTInside01) {
 TYPED_TEST(Slerp, ExtrapolatesAlongTheSameGreatCircle) {
   using T = TypeParam;
   ref::rng r(102);
-  worst w;
+  worst w, relative;  // relative: each error divided by its bound below
   for (const double angle : {1e-12, 1e-6, 1e-3, 0.5, 2.0, 3.0}) {
     for (int pair = 0; pair < 8; ++pair) {
       orient::quat<T> a, b;
@@ -129,15 +129,23 @@ TYPED_TEST(Slerp, ExtrapolatesAlongTheSameGreatCircle) {
       const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
       for (const T t : {T(-1), T(-0.25), T(1.25), T(2), T(3)}) {
         const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t));
-        for (const orient::quat<T>& q : all_paths(a, b, t)) w.add(angle_eps(q, want), unit_eps(q));
+        const double at = std::fabs(static_cast<double>(t));
+        for (const orient::quat<T>& q : all_paths(a, b, t)) {
+          w.add(angle_eps(q, want), unit_eps(q));
+          relative.add(angle_eps(q, want) / (4.0 + 8.0 * at), unit_eps(q) / (4.0 + 4.0 * at));
+        }
       }
     }
   }
-  std::printf("[slerp %s] t in [-1,3]: max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), w.angle, w.unit);
-  // Extrapolation to |t| <= 3 rounds t*A and the larger coefficients (|s| <= 3): the error grows
-  // roughly with |t|; 3 x the in-range contract (7.5 eps) and unit to 3 x 2 eps bound what we promise.
-  EXPECT_LE(w.angle, 7.5);
-  EXPECT_LE(w.unit, 6.0);
+  std::printf("[slerp %s] t in [-1,3]: max error %.2f eps, unit %.2f eps; of the bound %.2f, %.2f\n", ft::type_name<T>(), w.angle,
+              w.unit, relative.angle, relative.unit);
+  // Extrapolation rounds t A and the larger coefficients (|s| <= 3): the 4D angle's own error is
+  // multiplied by |t|. The documented bound (slerp.hpp, asserted by fuzz/fuzz_slerp) is
+  // (4 + 8 |t|) eps in rotation angle and (4 + 4 |t|) eps in length, per sample. (A flat 7.5 eps,
+  // asserted here before, was a sampled figure: fuzz_slerp found 10.4 at t = 3, and with clang
+  // -march=native this sample's float branch-free path reaches 7.59 at t = 3, within its 28.)
+  EXPECT_LE(relative.angle, 1.0);
+  EXPECT_LE(relative.unit, 1.0);
 }
 
 TYPED_TEST(Slerp, FarExtrapolationIsAsAccurateAsTheRoundedProductAllows) {

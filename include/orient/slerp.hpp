@@ -259,6 +259,21 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_shortest_scalar(const qua
   }
 }
 
+/// Which of the two implementations slerp and slerp_as_given use (see slerp_as_given): the
+/// branch-free one with AVX, where loops over it vectorise, except float under clang, whose loop
+/// vectoriser does not widen quat<float> results (kept as <2 x float> pairs): there the branch-free
+/// body runs scalar (clang 14 -O3 -march=native: 3.3x the faster peer's time per call) and the
+/// scalar path is the faster one (1.5x).
+template <class T>
+inline constexpr bool slerp_uses_branch_free =
+#if defined(__AVX__) && defined(__clang__)
+    !std::is_same<T, float>::value;
+#elif defined(__AVX__)
+    true;
+#else
+    false;
+#endif
+
 }  // namespace detail
 
 /// Slerp along the 4D great-circle arc from a to b exactly as given, without the shortest-arc sign
@@ -279,11 +294,13 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_shortest_scalar(const qua
 /// Beyond |t A| = 2^50 (and for infinite or NaN t) the result is NaN: see detail::slerp_argument_limit.
 /// Two implementations of this one formula, chosen at compile time:
 ///   - with AVX (-march=native and the like): detail::slerp_branch_free, selects only, so loops over
-///     slerp vectorise at -O3 with GCC (float and double) and clang (double; clang keeps quat<float>
-///     results as <2 x float> pairs that its loop vectoriser does not widen);
-///   - without (plain x86-64 SSE2, scalar code): detail::slerp_scalar, which takes a short path for
+///     slerp vectorise at -O3 with GCC (float and double) and clang (double);
+///   - without (plain x86-64 SSE2, scalar code), and for float under clang (which keeps quat<float>
+///     results as <2 x float> pairs that its loop vectoriser does not widen, so the loop stays
+///     scalar; detail::slerp_uses_branch_free): detail::slerp_scalar, which takes a short path for
 ///     t in [0, 1] and A < pi/2 (first-octant atan, sinc by its Taylor series, no range reduction)
-///     after one well-predicted branch, and slerp_branch_free otherwise.
+///     after one well-predicted branch, and slerp_branch_free otherwise. (clang 14 -O3 -march=native,
+///     float, orient / faster peer: 3.3 with the branch-free body, 1.5 with the scalar path.)
 ///   Both meet the bounds above; tests/slerp_test.cpp checks both in every build.
 /// Speed (bench/orient_bench.cpp, ns per call, g++ 12, shared 2-core EPYC VM, CPU time, ratio to the
 /// faster of GLM and Eigen; before and after in one run each): -O3 -march=native float 62 -> 8.6
@@ -291,11 +308,10 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_shortest_scalar(const qua
 /// (3.49 -> 1.92), double 89.8 -> 44.9 (2.78 -> 1.36); Eigen (the faster peer) 18.6 / 33.0 ns.
 template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
   ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
-#if defined(__AVX__)
-  return detail::slerp_branch_free(a, b, t);
-#else
-  return detail::slerp_scalar(a, b, t);
-#endif
+  if constexpr (detail::slerp_uses_branch_free<T>)
+    return detail::slerp_branch_free(a, b, t);
+  else
+    return detail::slerp_scalar(a, b, t);
 }
 
 /// Shortest-arc slerp: slerp_as_given(a, b', t) with b' = sign(a . b) b (see the file comment), so
@@ -311,16 +327,17 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a
 /// max, branch-free / scalar path: float 2.03 / 1.59, double 1.94 / 2.23 (at exactly 180 degrees),
 /// long double 1.89); unit to 2 eps (measured 1.86 / 1.88). For t outside [0, 1] (the branch-free
 /// code on both paths) the 4D angle's own error (~2 eps relative) is multiplied by |t| (and doubled
-/// in rotation angle): bound (4 + 8 |t|) eps, asserted by fuzz/fuzz_slerp; measured 3.4 float, 5.5
-/// double, 4.7 long double on tests/slerp_test.cpp's sample of t in [-1, 3], and 10.4 eps for one
+/// in rotation angle): bound (4 + 8 |t|) eps, asserted by fuzz/fuzz_slerp and, per sample, by
+/// tests/slerp_test.cpp; measured 3.4 float, 5.5 double, 4.7 long double on that test's sample of t
+/// in [-1, 3] (7.6 float, 3.6 double with -march=native's FMA contraction), and 10.4 eps for one
 /// double pair fuzz_slerp found at t = 3 (4D angle 1.19), above the 7.5 eps once stated here.
 template <class T> ORIENT_KERNELS_INLINE quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
-#if defined(__AVX__)
-  return slerp_as_given(a, detail::same_hemisphere(a, b), t);
-#else
-  ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
-  return detail::slerp_shortest_scalar(a, b, t);
-#endif
+  if constexpr (detail::slerp_uses_branch_free<T>) {
+    return slerp_as_given(a, detail::same_hemisphere(a, b), t);
+  } else {
+    ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
+    return detail::slerp_shortest_scalar(a, b, t);
+  }
 }
 
 /// Normalised linear interpolation along the shortest arc: normalize((1-t) a + t b'), b' = sign(a . b) b.

@@ -69,7 +69,8 @@ template <class T> inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcep
     p = p - dot(p, a) * a;
     return make_quat(T(0), p);
   }
-  return normalize(make_quat(h2, T(2) * cross(a, h)));
+  // cross_fma_safe: a x h is then exactly 0 for b = a (h = 2a) with FMA contraction too.
+  return normalize(make_quat(h2, T(2) * detail::cross_fma_safe(a, h)));
 }
 
 /// from_two_vectors(a, b), refusing what it would turn into NaN: not_finite for a NaN or infinite

@@ -65,6 +65,27 @@ template <class T> constexpr T dot(const vec3<T>& a, const vec3<T>& b) noexcept 
 template <class T> constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) noexcept {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
+namespace detail {
+/// a x b with each component a b - c d by Kahan's difference of products when the target has FMA
+/// (w = c d, e = fma(-c, d, w) its exact rounding error, result fma(a, b, -w) + e; error <= 2 ulp,
+/// Jeannerod, Louvet, Muller, "Further analysis of Kahan's algorithm for the accurate computation
+/// of 2x2 determinants", Math. Comp. 82, 2013), and the plain formula without FMA. Why: with FMA,
+/// GCC contracts the plain a y b z - a z b y into fma(a y, b z, -(a z b y)), which is not zero for
+/// parallel a, b (the rounding error of the second product survives); Kahan's form is exactly
+/// zero for b = s a with s a power of two, as in the plain formula without FMA.
+template <class T> inline vec3<T> cross_fma_safe(const vec3<T>& a, const vec3<T>& b) noexcept {
+#if defined(__FMA__)
+  const auto diff = [](T p, T q, T r, T t) {
+    const T w = r * t;
+    const T e = std::fma(-r, t, w);
+    return std::fma(p, q, -w) + e;
+  };
+  return {diff(a.y, b.z, a.z, b.y), diff(a.z, b.x, a.x, b.z), diff(a.x, b.y, a.y, b.x)};
+#else
+  return cross(a, b);
+#endif
+}
+}  // namespace detail
 /// Euclidean length sqrt(x^2 + y^2 + z^2). Not overflow-protected: |v| must stay below sqrt(max of T).
 template <class T> inline T norm(const vec3<T>& a) noexcept { return std::sqrt(dot(a, a)); }
 namespace detail {

@@ -289,6 +289,9 @@ Where orient is still slower than a peer, it does more arithmetic for a document
   length mismatch near antipodal (a branch on the angle, measured cheaper than a select because the
   division is then skipped half the time), and the exact antipodal fallback; GLM's rotation() has
   none of these and turns the rotation by up to pi near antipodal inputs (DESIGN.md's accuracy table).
+  With FMA (-march=native) a x h is Kahan's difference of products (6 more operations), because
+  GCC's contraction of the plain formula left from_two_vectors(a, a) a rotation by ~1e-8 instead
+  of the identity (tests/two_vectors_test.cpp, found by running the suite with -march=native).
 - to_rotation_vector: w's sign is now a select (the branch mispredicted on random rotations) and the
   angle is atan2 in the first quadrant (atan_first_octant, and pi/2 - a above the diagonal): 2x faster
   than with kernels::atan2 in a scratch A/B run (-O3 -march=native f32 22.9 -> 11.8 ns, f64 39.7 ->
@@ -298,14 +301,16 @@ Where orient is still slower than a peer, it does more arithmetic for a document
 - normalize, nlerp: the same arithmetic as GLM's (one reciprocal square root, four products) plus
   a range test that sends a |q|^2 outside the normal range to a rescaling path (huge or tiny q still
   give a unit result, where GLM's gives 0 or inf), and in nlerp the exact sign choice at a . b = 0
-  (canonical(b), so that b and -b give the same result): 1.02-1.23 of GLM. A branch-free sign
-  (copysign of a . b) in nlerp measured slower (f32 3.6 -> 4.0 ns).
+  (canonical(b), so that b and -b give the same result): 1.02-1.44 of the faster peer across the
+  last two runs (normalize f32 1.08 and 1.44 with unchanged code: this machine's noise). A
+  branch-free sign (copysign of a . b) in nlerp measured slower (f32 3.6 -> 4.0 ns).
 - clang: the same loops vectorise for double, but clang keeps quat<float> / vec3<float> values as
   pairs of <2 x float> (the x86-64 calling convention's split) after inlining, which its loop
-  vectoriser does not widen; float loops stay scalar there. The worst case is the scalar float
-  slerp, whose branch-free body runs scalar at 66 ns per element against clang's GLM loop at 21
-  (clang 14 -O3 -march=native spot check; double slerp 15 ns against 33, and the batch layer's
-  structure-of-arrays loops vectorise with clang in both types, docs/batch.md).
+  vectoriser does not widen; float loops stay scalar there. The worst case was the scalar float
+  slerp, whose branch-free body then ran scalar at 3.3x the faster peer's time (66 ns per element
+  against clang's GLM loop at 21, clang 14 -O3 -march=native spot check); float slerp under clang
+  now takes the scalar path (detail::slerp_uses_branch_free), 1.5x. Double slerp is 0.44 there,
+  and the batch layer's structure-of-arrays loops vectorise with clang in both types (docs/batch.md).
 """
 
 
