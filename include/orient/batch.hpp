@@ -579,7 +579,7 @@ template <class T> ORIENT_BATCH_INLINE kernels::sincos_result<T> slerp_sincos(T 
 /// norms and run side by side, and the atan is one polynomial in tan^2 without an octant reduction
 /// or a division of its own (kernels::atan2 before). tan(A/2) = nd^2 / p would save the division by
 /// ns^2 through 1 / p, and a reciprocal square root the square root, but both measured less
-/// accurate (2.3-2.4 eps) and no faster. Measured over 2^20 random pairs (angles from 1e-9 to pi,
+/// accurate (2.1-2.5 eps in the variants measured) and no faster. Measured over 2^20 random pairs (angles from 1e-9 to pi,
 /// every 97th exactly 180 degrees, t in [0, 1], q and -q) against long double: 1.71 eps (float)
 /// and 1.72 eps (double) per component, 2.5 eps from the scalar slerp. Speed, g++ 12 -O3
 /// -march=native (AVX-512), ns per element, scratch A/B: double 6.6 -> 4.5 (this formula and the
