@@ -96,14 +96,25 @@ template <class T> void run(fz::input& in, std::uint8_t selector) {
   if (!((selector >> 5) & 1u)) return;
   const arc_length_parametrization<bezier_spline<T>> al(bz);
   const T total = al.total_length();
+  // Documented (arc_length.hpp): an invalid curve gives an invalid parametrisation and NaN from
+  // every query (not 0, which would look like a curve at rest).
+  FUZZ_CHECK(al.valid() == valid, "%s: arc length valid() = %d, curve valid %d", fz::type_name<T>(), static_cast<int>(al.valid()),
+             static_cast<int>(valid));
   if (!valid) {
-    FUZZ_CHECK(total == T(0), "%s: arc length of an invalid curve %g", fz::type_name<T>(), d(total));
+    FUZZ_CHECK(std::isnan(total), "%s: arc length of an invalid curve %g", fz::type_name<T>(), d(total));
+    for (const T s : probes)
+      FUZZ_CHECK(std::isnan(al.parameter_at(s)) && std::isnan(al.length_at(s)),
+                 "%s: invalid curve: parameter_at(%g) = %g, length_at = %g", fz::type_name<T>(), d(s), d(al.parameter_at(s)),
+                 d(al.length_at(s)));
     return;
   }
   for (const T s : probes) {
     const T t = al.parameter_at(s);  // must not read out of bounds (libstdc++ assertions on)
     if (std::isfinite(total) && !std::isnan(s))
       FUZZ_CHECK(t >= times.front() && t <= times.back(), "%s: parameter_at(%g) = %g outside", fz::type_name<T>(), d(s), d(t));
+    // Documented: a NaN (NaN key) or infinite (speed overflow) total length has no parameter: NaN.
+    if (!std::isfinite(total))
+      FUZZ_CHECK(std::isnan(t), "%s: total length %g, parameter_at(%g) = %g", fz::type_name<T>(), d(total), d(s), d(t));
   }
   if (tame) {
     const LD geo = angle_between(fz::widen(keys.front()), fz::widen(keys.back()));

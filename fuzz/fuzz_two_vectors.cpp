@@ -42,14 +42,26 @@ template <class T> void run(fz::input& in, std::uint8_t /*selector*/) {
              "%s: from_two_vectors(%g %g %g, %g %g %g) = (%g %g %g %g): unit error %Lg eps, residual %Lg eps", fz::type_name<T>(),
              d(a.x), d(a.y), d(a.z), d(b.x), d(b.y), d(b.z), d(q.w), d(q.x), d(q.y), d(q.z), ue, res);
 
-  // any_perpendicular of a unit vector: unit, and perpendicular, each to 3 eps (a handful of
-  // roundings on values bounded by 2).
+  // any_perpendicular of n = normalize(a) (unit to ~1.4 eps). Bounds derived in two_vectors.hpp,
+  // u = eps / 2, against long double (exact for float products, 2^-11 eps for double ones):
+  // - perpendicular: p . n = 0 is an identity of the formula, so only its three roundings remain:
+  //   |p . n| <= u (|x| |z| + 3 |x| y^2 / (1 + |z|)) + O(u^2) <= 0.578 eps (z = 0, x = 1 / sqrt 3).
+  //   Checked at 0.6 eps. (Duff's original form failed a 3-eps bound here at 3.03 eps:
+  //   repro-perp-cancellation, n = (1, -5.9e-4, 4.9e-6) in double.)
+  // - length: |p|^2 = |n|^2 + (|n|^2 - 1) y^2 k^2 (k = 1 / (1 + |z|)) exactly, which the check
+  //   takes from long double, plus rounding u (p.x |z| + 4 p.x y^2 k + 3 p.y^2) <= 2 eps.
   if (std::isfinite(dot(a, a)) && dot(a, a) >= L::min()) {
     const orient::vec3<T> n = normalize(a);
     const orient::vec3<T> p = any_perpendicular(n);
-    const LD pe = fz::unit_error(p), pd = std::fabs(dot(fz::widen(p), fz::widen(n))) / static_cast<LD>(fz::eps<T>);
-    FUZZ_CHECK(pe <= 3.0L && pd <= 3.0L, "%s: any_perpendicular(%g %g %g): unit error %Lg eps, dot %Lg eps", fz::type_name<T>(),
-               d(n.x), d(n.y), d(n.z), pe, pd);
+    const orient::vec3<LD> nl = fz::widen(n);
+    const LD n2 = dot(nl, nl), k = 1.0L / (1.0L + std::fabs(nl.z));
+    const LD predicted = std::sqrt(n2 + (n2 - 1.0L) * nl.y * nl.y * k * k);
+    const LD pe = std::fabs(std::sqrt(norm2_ld(p)) - predicted) / static_cast<LD>(fz::eps<T>);
+    const LD pd = std::fabs(dot(fz::widen(p), nl)) / static_cast<LD>(fz::eps<T>);
+    FUZZ_CHECK(pe <= 2.0L && pd <= 0.6L,
+               "%s: any_perpendicular(%a %a %a) = (%a %a %a): length error %Lg eps (|n| - 1 = %Lg eps), dot %Lg eps",
+               fz::type_name<T>(), d(n.x), d(n.y), d(n.z), d(p.x), d(p.y), d(p.z), pe,
+               (std::sqrt(n2) - 1.0L) / static_cast<LD>(fz::eps<T>), pd);
   }
 }
 

@@ -13,6 +13,7 @@
 #include <limits>
 #include <string>
 
+#include "fp_mode.hpp"
 #include "reference/accuracy.hpp"
 #include "scalar_names.hpp"
 
@@ -22,10 +23,13 @@ namespace {
 // double, and every adversarial value appears at least ~100 times (sets cycle through their values).
 constexpr std::size_t samples = 600;
 
-/// Prints and records one measurement, then checks it against `bound` (in eps).
+/// Prints and records one measurement, then checks it against `bound` (in eps), times
+/// orient_test::bound_scale (4 when compiled with -ffast-math: the fast-math contract of
+/// docs/robustness.md; 1 otherwise). Every assertion of this file's accuracy goes through here.
 template <class T>
 void check(const std::string& function, const std::string& metric, const std::string& set, const ref::error_stats& s,
-           double bound) {
+           double documented_bound) {
+  const double bound = documented_bound * orient_test::bound_scale;
   char line[512];
   std::snprintf(line, sizeof line, "[accuracy] %-22s %-11s %-9s worst %8.3f eps  median %7.3f eps  (bound %.2f, n=%zu)  %s",
                 function.c_str(), ft::type_name<T>(), metric.c_str(), s.worst(), s.median(), bound, s.count(), set.c_str());

@@ -13,6 +13,7 @@
 #ifndef ORIENT_BATCH_VECTOR_ELEMENTS
 #error "define ORIENT_BATCH_VECTOR_ELEMENTS before including batch_test_body.hpp"
 #endif
+#include "fp_mode.hpp"
 #include "functional_support.hpp"
 
 #include <orient/batch.hpp>
@@ -173,11 +174,15 @@ TYPED_TEST(Batch, SqrtAndRsqrtAgainstLibm) {
   using T = TypeParam;
   using U = typename batch::detail::bits_of<T>::type;
   std::mt19937_64 engine(7);
-  // Every exponent, subnormals included: random bit patterns of positive finite numbers.
+  // Every exponent, subnormals included: random bit patterns of positive finite numbers. Where
+  // subnormals are flushed (FTZ, fast-math) neither subnormal x nor x above 1 / (64 min) (where the
+  // Newton steps' y^2 is subnormal; documented at batch::detail::sqrt) are in the domain.
+  const bool subnormals = orient_test::subnormals_supported();
+  constexpr T lowest = std::numeric_limits<T>::min();
   for (int k = 0; k < 200000; ++k) {
     const U bits = static_cast<U>(engine()) & (~U(0) >> 1);
     const T x = batch::detail::from_bits<T>(bits);
-    if (!std::isfinite(x)) continue;
+    if (!orient::detail::is_finite(x) || (!subnormals && (x < lowest || x > T(1) / (T(64) * lowest)))) continue;
     const T s = std::sqrt(x), r = T(1) / std::sqrt(x);
     // sqrt: <= 1 ulp (Newton correction on a 2^-40-accurate x/sqrt(x)); rsqrt: the last Newton
     // step's rounding, <= 1.5 ulp, against 1/std::sqrt which itself is within 1 ulp: 2.5 ulp.
@@ -186,6 +191,13 @@ TYPED_TEST(Batch, SqrtAndRsqrtAgainstLibm) {
       ASSERT_LE(std::abs(batch::detail::rsqrt(x) - r), T(2.5) * ft::eps<T> * r) << x;
     }
   }
+  EXPECT_EQ(batch::detail::sqrt(T(4)), T(2));
+  EXPECT_EQ(batch::detail::sqrt(T(1)), T(1));
+}
+
+TYPED_TEST(Batch, SqrtAndRsqrtSpecialValues) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  using T = TypeParam;
   const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
   EXPECT_EQ(batch::detail::sqrt(T(0)), T(0));
   EXPECT_TRUE(std::signbit(batch::detail::sqrt(-T(0))));
@@ -196,15 +208,14 @@ TYPED_TEST(Batch, SqrtAndRsqrtAgainstLibm) {
   EXPECT_EQ(batch::detail::rsqrt(inf), T(0));
   EXPECT_TRUE(std::isnan(batch::detail::rsqrt(T(-1))));
   EXPECT_TRUE(std::isnan(batch::detail::rsqrt(nan)));
-  EXPECT_EQ(batch::detail::sqrt(T(4)), T(2));
-  EXPECT_EQ(batch::detail::sqrt(T(1)), T(1));
 }
 
 TYPED_TEST(Batch, QuaternionOpsAgreeWithScalar) {
   using T = TypeParam;
   for (std::size_t n : lengths) {
     for (std::size_t off : offsets) {
-      const auto qa = test_quats<T>(n, 1 + n, true);
+      // NaN elements and a NaN / infinite t only where the build keeps IEEE specials.
+      const auto qa = test_quats<T>(n, 1 + n, !orient_test::finite_math_only);
       auto qb = test_quats<T>(n, 1000 + n, false);
       // q and -q: every fourth b is -a (slerp/nlerp between a rotation and itself, other sign).
       for (std::size_t i = 0; i < n; i += 4) qb[i] = -qa[i];
@@ -212,7 +223,7 @@ TYPED_TEST(Batch, QuaternionOpsAgreeWithScalar) {
       std::vector<T> t(n);
       for (std::size_t i = 0; i < n; ++i) t[i] = i % 5 == 0 ? T(0) : (i % 5 == 1 ? T(1) : T(0.5) + T(0.45) * std::sin(T(i)));
       // A NaN t between equal keys (slerp(a, a, NaN) is NaN, not a) and an infinite t.
-      if (n > 6) {
+      if (n > 6 && !orient_test::finite_math_only) {
         qb[n / 3] = qa[n / 3];
         t[n / 3] = std::numeric_limits<T>::quiet_NaN();
         t[n / 3 + 1] = std::numeric_limits<T>::infinity();
@@ -304,6 +315,115 @@ TYPED_TEST(Batch, QuaternionOpsAgreeWithScalar) {
   }
 }
 
+/// Unit quaternions with, at every third position (so that every kind lands in every lane and in
+/// the remainder loop), one whose |q|^2 over- or underflows T: huge (4 sqrt(max) and max / 2
+/// components, or one huge component among normal ones), tiny (below sqrt(min)), and with
+/// `subnormal` also subnormal components.
+template <class T> std::vector<quat<T>> scaled_quats(std::size_t n, std::uint64_t seed, bool subnormal) {
+  const T big = T(4) * std::sqrt(std::numeric_limits<T>::max()), top = std::numeric_limits<T>::max() / T(2);
+  const T small_value = std::sqrt(std::numeric_limits<T>::min()) / T(4), d = std::numeric_limits<T>::denorm_min();
+  std::vector<quat<T>> special = {{big, -big, T(0.5) * big, T(0.25) * big},
+                                  {top, top, -top, top},
+                                  {T(0.5), big, T(-0.25), T(1)},
+                                  {small_value, T(-3) * small_value, T(0), small_value},
+                                  {T(0), T(0), small_value, T(0)}};
+  if (subnormal) {
+    special.push_back({d, T(0), T(0), T(0)});
+    special.push_back({T(3) * d, T(-5) * d, T(0), d});
+    special.push_back({T(1000) * d, d, T(-7) * d, T(2) * d});
+  }
+  std::vector<quat<T>> q = test_quats<T>(n, seed, false);
+  for (std::size_t i = 2; i < n; i += 3) q[i] = special[(i / 3) % special.size()];
+  return q;
+}
+
+template <class T> void expect_unit_where_finite(const std::vector<quat<T>>& q, const char* what) {
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (any_nan(q[i])) continue;
+    EXPECT_NEAR(static_cast<double>(orient::norm(q[i])), 1.0, 4 * static_cast<double>(ft::eps<T>)) << what << " element " << i;
+  }
+}
+
+/// batch::normalize and batch::nlerp against the scalar functions on batches that mix unit
+/// quaternions with rescaled ones (they gave 0 for huge and inf / NaN for tiny q, where the scalar
+/// normalize rescales and returns the unit result). The scaled elements are finished by
+/// orient::normalize itself (detail::normalize_map), so they agree exactly for normalize, and
+/// within the 2 eps of the unit ones for nlerp (FMA contraction of (1 - t) a + t b').
+template <class T> void check_scaled_normalize(bool subnormal) {
+  const auto qd = [](const quat<T>& x, const quat<T>& y) { return max_diff(x, y); };
+  for (std::size_t n : {std::size_t{1}, std::size_t{3}, std::size_t{8}, std::size_t{17}, std::size_t{37}, std::size_t{1000}}) {
+    for (std::size_t off : {std::size_t{0}, std::size_t{1}}) {
+      const auto q = scaled_quats<T>(n, 11 + n, subnormal);
+      std::vector<quat<T>> ref(n);
+      for (std::size_t i = 0; i < n; ++i) ref[i] = orient::normalize(q[i]);
+      expect_unit_where_finite(ref, "scalar normalize");
+      soa_quats<T> in(q, off), out(n, off);
+      batch::normalize(in.view(), out.view());
+      expect_agree(
+          ref, [&](std::size_t i) { return out[i]; }, qd, 2.0, "normalize (scaled)", n, off);
+      // In place, and arrays of structs.
+      batch::normalize(in.view(), in.view());
+      expect_agree(
+          ref, [&](std::size_t i) { return in[i]; }, qd, 2.0, "normalize in place (scaled)", n, off);
+      std::vector<quat<T>> aos(q);
+      batch::normalize(batch::span<const quat<T>>{aos.data(), n}, batch::span<quat<T>>{aos.data(), n});
+      expect_agree(
+          ref, [&](std::size_t i) { return aos[i]; }, qd, 2.0, "normalize AoS (scaled)", n, off);
+      std::vector<quat<T>> got(n);
+      for (std::size_t i = 0; i < n; ++i) got[i] = out[i];
+      expect_unit_where_finite(got, "batch normalize");
+
+      // nlerp of unit quaternions with |t| so large that |(1 - t) a + t b'|^2 overflows, next to
+      // ordinary t (the a, b pairs are random, never nearly equal, so that the sum does not cancel).
+      const auto qa = test_quats<T>(n, 500 + n, false), qb = test_quats<T>(n, 900 + n, false);
+      std::vector<quat<T>> a(n), b(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        a[i] = i % 3 == 1 ? qa[(i + 1) % n] : qa[i];  // test_quats' specials sit at i % 3 == 1: use random ones
+        b[i] = i % 3 == 1 ? qb[(i + 1) % n] : qb[i];
+        // Nearly equal rotations would make (1 - t) a + t b' cancel: then b = a turned by 90 degrees.
+        if (std::abs(orient::dot(a[i], b[i])) > T(0.9)) b[i] = a[i] * quat<T>{std::sqrt(T(0.5)), std::sqrt(T(0.5)), T(0), T(0)};
+      }
+      std::vector<T> t(n);
+      const T huge_t = T(2) * std::sqrt(std::numeric_limits<T>::max());
+      for (std::size_t i = 0; i < n; ++i) t[i] = i % 3 == 2 ? (i % 2 == 0 ? huge_t : -huge_t) : T(0.25) + T(0.5) * T(i % 2);
+      for (std::size_t i = 0; i < n; ++i) ref[i] = orient::nlerp(a[i], b[i], t[i]);
+      expect_unit_where_finite(ref, "scalar nlerp");
+      soa_quats<T> sa(a, off), sb(b, off);
+      batch::nlerp(sa.view(), sb.view(), batch::span<const T>{t.data(), n}, out.view());
+      expect_agree(
+          ref, [&](std::size_t i) { return out[i]; }, qd, 2.0, "nlerp (huge t)", n, off);
+    }
+  }
+}
+
+TYPED_TEST(Batch, NormalizeAndNlerpOfHugeAndTinyQuaternionsMixedWithUnitOnes) { check_scaled_normalize<TypeParam>(false); }
+
+TYPED_TEST(Batch, NormalizeOfSubnormalQuaternionsMixedWithUnitOnes) {
+  ORIENT_TEST_NEEDS_SUBNORMALS();
+  check_scaled_normalize<TypeParam>(true);
+}
+
+TYPED_TEST(Batch, NormalizeOfZeroAndInfiniteQuaternionsIsNaN) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  using T = TypeParam;
+  // As the scalar normalize: NaN (all four components), never a zero or infinite "unit" result,
+  // and only in that element, next to unit, huge and tiny ones.
+  const T inf = std::numeric_limits<T>::infinity();
+  std::vector<quat<T>> q = scaled_quats<T>(40, 5, false);
+  q[4] = {T(0), T(0), T(0), T(0)};
+  q[9] = {inf, T(1), T(0), T(0)};
+  q[10] = {T(0), -inf, inf, T(0)};
+  q[21] = {T(0), T(0), T(0), -T(0)};
+  std::vector<quat<T>> out(q.size());
+  batch::normalize(batch::span<const quat<T>>{q.data(), q.size()}, batch::span<quat<T>>{out.data(), out.size()});
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const quat<T> r = orient::normalize(q[i]);
+    EXPECT_EQ(ft::all_nan(r), ft::all_nan(out[i])) << i;
+    EXPECT_EQ(ft::any_nan(r), ft::any_nan(out[i])) << i;
+  }
+  EXPECT_TRUE(ft::all_nan(out[4]) && ft::all_nan(out[9]) && ft::all_nan(out[10]) && ft::all_nan(out[21]));
+}
+
 TYPED_TEST(Batch, EulerAgreesWithScalarInAllConventions) {
   using T = TypeParam;
   const T half_pi = orient::pi_v<T> / T(2);
@@ -320,7 +440,7 @@ TYPED_TEST(Batch, EulerAgreesWithScalarInAllConventions) {
           if (i % 4 == 2) e[i].a1 = -lock + T(1e-3);            // near the other lock value (or near 0 / pi)
           if (i % 8 == 3) e[i] = {T(1e-7), T(-1e-8), T(3e-7)};  // tiny angles
         }
-        if (n > 4) e[n / 2].a1 = std::numeric_limits<T>::quiet_NaN();
+        if (n > 4 && !orient_test::finite_math_only) e[n / 2].a1 = std::numeric_limits<T>::quiet_NaN();
         soa_eulers<T> es(e, off);
         soa_quats<T> qs(n, off);
         // from_euler: the scalar product with kernels::sincos_bounded instead of std::sin/cos
@@ -357,6 +477,7 @@ TYPED_TEST(Batch, EulerAgreesWithScalarInAllConventions) {
 }
 
 TYPED_TEST(Batch, InvalidOrderGivesNaN) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   using T = TypeParam;
   std::vector<euler<T>> e(5, euler<T>{T(0.1), T(0.2), T(0.3)});
   std::vector<quat<T>> q(5);

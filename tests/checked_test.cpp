@@ -1,6 +1,7 @@
 // Functional tests of the checked-result machinery (checked.hpp): every status has its own
 // description, checked<V> converts to bool exactly when the status is ok, and the checked entry
 // points of the foundation agree with their unchecked counterparts on valid input.
+#include "fp_mode.hpp"
 #include "functional_support.hpp"
 
 #include <set>
@@ -45,6 +46,19 @@ TEST(Checked, BoolConversionMeansOk) {
 template <class T> class CheckedEntryPoints : public ::testing::Test {};
 TYPED_TEST_SUITE(CheckedEntryPoints, ft::AllScalars, ft::ScalarNames);
 
+/// The checked entry point returns the unchecked function's value: bit for bit in IEEE builds;
+/// under -ffast-math two inlined copies of the same code may be contracted and reassociated
+/// differently, so there within `fast_eps` eps (a few roundings of values of order 1..8).
+template <class V> void expect_same_value(const V& checked_value, const V& unchecked_value, double fast_eps) {
+  if (!orient_test::fast_math) {
+    EXPECT_EQ(checked_value, unchecked_value);
+    return;
+  }
+  const auto a = ft::components(checked_value), b = ft::components(unchecked_value);
+  using T = typename decltype(a)::value_type;
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_LE(std::abs(a[i] - b[i]), ft::n_eps<T>(fast_eps)) << i;
+}
+
 TYPED_TEST(CheckedEntryPoints, AgreeWithUncheckedOnValidInput) {
   using T = TypeParam;
   ref::rng r(501);
@@ -55,11 +69,18 @@ TYPED_TEST(CheckedEntryPoints, AgreeWithUncheckedOnValidInput) {
     const auto cm = orient::checked_to_quat(m);
     const auto cn = orient::checked_to_quat_nearest(m);
     ASSERT_TRUE(cq && cm && cn);
-    EXPECT_EQ(cq.value, orient::normalize(q));
-    EXPECT_EQ(cm.value, orient::to_quat(m));
-    EXPECT_EQ(cn.value, orient::to_quat_nearest(m));
+    expect_same_value(cq.value, orient::normalize(q), 8);
+    expect_same_value(cm.value, orient::to_quat(m), 8);
+    expect_same_value(cn.value, orient::to_quat_nearest(m), 8);
     const orient::trs<T> x{ft::uniform_vec3<T>(r, -3, 3), q, ft::uniform_vec3<T>(r, 0.5, 2)};
-    EXPECT_TRUE(orient::decompose_trs(orient::compose_trs(x)));
+    const orient::mat4<T> m4 = orient::compose_trs(x);
+    EXPECT_TRUE(orient::decompose_trs(m4));
+    // checked_inverse takes its unscaled path here: the same value as inverse.
+    const auto ci = orient::checked_inverse(m);
+    const auto ci4 = orient::checked_inverse(m4);
+    ASSERT_TRUE(ci && ci4);
+    expect_same_value(ci.value, orient::inverse(m), 16);
+    expect_same_value(ci4.value, orient::inverse(m4), 64);
   }
 }
 
@@ -72,7 +93,14 @@ TYPED_TEST(CheckedEntryPoints, RefusedValuesAreNaNFilled) {
   EXPECT_TRUE(ft::all_nan(orient::checked_to_quat_nearest(T(-1) * orient::mat3<T>::identity()).value));
   const auto d = orient::decompose_trs(orient::mat4<T>{});
   EXPECT_FALSE(d);
-  EXPECT_TRUE(std::isnan(d.value.translation.x) && std::isnan(d.value.scale.z) && ft::all_nan(d.value.rotation));
+  EXPECT_TRUE(ft::all_nan(d.value.translation) && ft::all_nan(d.value.scale) && ft::all_nan(d.value.rotation));
+  EXPECT_TRUE(ft::all_nan(orient::checked_inverse(orient::mat3<T>{}).value));
+  EXPECT_TRUE(ft::all_nan(orient::checked_inverse(orient::mat4<T>{}).value));
+  // An order has no NaN: a refused parse gives an invalid order (valid() false), which the
+  // conversion functions turn into NaN (robustness_matrix_test RefusedParseValueGivesNaNConversions).
+  const auto p = orient::parse_euler_order("bad");
+  EXPECT_FALSE(p);
+  EXPECT_FALSE(p.value.valid());
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "fp_mode.hpp"
 #include "reference/mp.hpp"
 #include "reference/random.hpp"
 #include "reference/slerp_ref.hpp"
@@ -74,7 +75,19 @@ template <class T, class F> void for_each_curve(const key_set<T>& k, F&& f) {
   }
 }
 
-template <class T> bool same_up_to_sign(const orient::quat<T>& a, const orient::quat<T>& b) { return a == b || a == -b; }
+// Bit for bit in IEEE builds (every step of the curves is odd in the keys' signs); under -ffast-math
+// the compiler may contract the two computations differently: within 4 eps there (measured: bisect,
+// float, last bits).
+template <class T> bool same_up_to_sign(const orient::quat<T>& a, const orient::quat<T>& b) {
+  if (a == b || a == -b) return true;
+  const T d = std::min(orient::norm(a - b), orient::norm(a + b));
+  return orient_test::fast_math && d <= T(4) * std::numeric_limits<T>::epsilon();
+}
+// a == b in IEEE builds; within 4 eps under -ffast-math (clang -O3 -ffast-math: float slerp(a, b, 0)
+// is 1 ulp off a, slerp.hpp).
+template <class T> bool same_or_fast_math_close(const orient::quat<T>& a, const orient::quat<T>& b) {
+  return a == b || (orient_test::fast_math && orient::norm(a - b) <= T(4) * std::numeric_limits<T>::epsilon());
+}
 
 // Finite-difference body angular velocity 2 vec(q(t-h)* q(t+h)) / (2h) via the rotation vector:
 // central, error O(h^2).
@@ -264,7 +277,7 @@ TYPED_TEST(Curves, BezierSegmentEndpointsAreExactAndTwoKeysGiveSlerp) {
     const orient::quat<T> a = r.unit_quat_of<T>();
     const orient::quat<T> b = ref::to<T>(ref::from(a) * ref::rotation_by(r, ref::real(r.uniform(0.1, 2.5))));
     const orient::bezier_spline<T> c(std::vector<T>{T(0), T(2)}, {a, b});
-    EXPECT_EQ(c.evaluate(T(0)), a);
+    EXPECT_TRUE(same_or_fast_math_close(c.evaluate(T(0)), a));
     EXPECT_TRUE(same_up_to_sign(c.evaluate(T(2)), b));
     for (const T t : {T(0.3), T(1), T(1.7)}) {
       const ref::quat want = ref::slerp(ref::from(a), ref::from(b), ref::real(t / T(2)));
@@ -430,7 +443,7 @@ TYPED_TEST(Curves, OutsideTheKeyRangeEvaluationIsClampedAndBadInputIsReported) {
   bad.times[2] = bad.times[1];  // not strictly increasing
   for_each_curve(bad, [&](const auto& c, const char* name) {
     EXPECT_FALSE(c.valid()) << name;
-    EXPECT_TRUE(std::isnan(c.evaluate(T(0.5)).w)) << name;
+    EXPECT_TRUE(orient::detail::is_nan(c.evaluate(T(0.5)).w)) << name;  // bits: also under -ffast-math
   });
   key_set<T> one{{T(0)}, {k.keys[0]}};
   for_each_curve(one, [&](const auto& c, const char* name) { EXPECT_FALSE(c.valid()) << name; });
@@ -449,7 +462,8 @@ TYPED_TEST(Curves, RestingAndRepeatedKeysGiveFiniteCurves) {
         const T t = T(4) * static_cast<T>(s) / T(40);
         const orient::quat<T> q = c.evaluate(t);
         const orient::vec3<T> w = c.angular_velocity(t);
-        ASSERT_TRUE(std::isfinite(q.w) && std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z))
+        ASSERT_TRUE(orient::detail::is_finite(q.w) && orient::detail::is_finite(w.x) && orient::detail::is_finite(w.y) &&
+                    orient::detail::is_finite(w.z))
             << name << " t=" << to_d(t);
         // Keys at rest: the curve stays at the key and the speed is rounding-level. (The Bézier's control
         // points are bisect()/slerp() of equal keys, normalised, so they may differ from the key by ~1 eps:
@@ -586,8 +600,12 @@ TYPED_TEST(Curves, SquadIsSignInvariantWhereGlmSquadIsNot) {
   if (!std::is_same_v<T, long double>)
     std::printf("[squad %s] mixed-sign keys: orient %.2g rad; glm::squad aligned %.2g rad, mixed %.3g rad\n", ft::type_name<T>(),
                 orient_mixed, glm_worst_aligned, glm_worst_mixed);
-  // orient: every slerp is shortest-arc and exactly odd in its inputs: the same rotation bit for bit.
-  EXPECT_EQ(orient_mixed, 0.0);
+  // orient: every slerp is shortest-arc and exactly odd in its inputs: the same rotation bit for bit
+  // (under -ffast-math within 4 eps: the compiler may contract the two chains differently).
+  if (orient_test::fast_math)
+    EXPECT_LE(orient_mixed, 4 * eps<T>());
+  else
+    EXPECT_EQ(orient_mixed, 0.0);
   if constexpr (!std::is_same_v<T, long double>) {
     EXPECT_LE(glm_worst_aligned, 64 * eps<T>());  // GLM agrees when the caller aligned the keys
     EXPECT_GT(glm_worst_mixed, 1.0);              // and takes the long way round when not (PEERS.md)

@@ -1,6 +1,7 @@
 // Element-wise NaN / finiteness checks of orient's value types, shared by the gtest suites
 // (functional_support.hpp, robustness_support.hpp, batch_test.cpp) and the fuzzers (fuzz/): plain
-// C++, no test framework.
+// C++, no test framework. Classified by bit pattern (orient::detail::is_nan / is_finite), so the
+// checks stay right under -ffast-math, where std::isnan and std::isfinite fold to constants.
 #pragma once
 
 #include <orient/orient.hpp>
@@ -29,15 +30,15 @@ template <class T> std::array<T, 16> components(const orient::mat4<T>& m) {
 
 template <class V> bool all_nan(const V& value) {
   const auto c = components(value);
-  return std::all_of(c.begin(), c.end(), [](auto x) { return std::isnan(x); });
+  return std::all_of(c.begin(), c.end(), [](auto x) { return orient::detail::is_nan(x); });
 }
 template <class V> bool any_nan(const V& value) {
   const auto c = components(value);
-  return std::any_of(c.begin(), c.end(), [](auto x) { return std::isnan(x); });
+  return std::any_of(c.begin(), c.end(), [](auto x) { return orient::detail::is_nan(x); });
 }
 template <class V> bool all_finite(const V& value) {
   const auto c = components(value);
-  return std::all_of(c.begin(), c.end(), [](auto x) { return std::isfinite(x); });
+  return std::all_of(c.begin(), c.end(), [](auto x) { return orient::detail::is_finite(x); });
 }
 
 }  // namespace ft

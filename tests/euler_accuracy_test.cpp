@@ -16,7 +16,9 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
+#include "fp_mode.hpp"
 #include "reference/euler_cases.hpp"
 #include "reference/euler_ref.hpp"
 #include "reference/random.hpp"
@@ -33,8 +35,10 @@ template <class C> class EulerAccuracy : public ::testing::Test {};
 using AllCases = ref::euler_cases<float, double, long double>;
 TYPED_TEST_SUITE(EulerAccuracy, AllCases, ref::euler_case_names);
 
-// The contract bound, in eps of T.
-constexpr double contract_eps = 4.0;
+// The contract bound, in eps of T. Every bound of this file is multiplied by bound_scale: 4 when it
+// is compiled with -ffast-math (the fast-math contract, docs/robustness.md), else 1.
+constexpr double bound_scale = orient_test::bound_scale;
+constexpr double contract_eps = 4.0 * bound_scale;
 
 template <class T> T uniform(ref::rng& r, double lo, double hi) { return static_cast<T>(r.uniform(lo, hi)); }
 
@@ -70,7 +74,7 @@ TYPED_TEST(EulerAccuracy, FromEulerRandomWithinContract) {
     worst = std::max(worst, err);
     worst_unit = std::max(worst_unit, unit);
     ASSERT_LE(err, contract_eps) << "angles " << e.a0 << " " << e.a1 << " " << e.a2;
-    ASSERT_LE(unit, 2.0) << "from_euler is unit to 2 eps (three half-angle sincos, two products per component)";
+    ASSERT_LE(unit, 2.0 * bound_scale) << "from_euler is unit to 2 eps (three half-angle sincos, two products per component)";
   }
   report("from_euler random |a| < 4.2", order, ft::type_name<T>(), worst);
   report("from_euler unit defect", order, ft::type_name<T>(), worst_unit);
@@ -89,7 +93,7 @@ TYPED_TEST(EulerAccuracy, MatrixFromEulerPerElement) {
     worst = std::max(worst, err);
     // Each element is a sum of at most 4 products of 3 sines/cosines (each within ~1 ulp): 4 eps
     // bounds it with room; measured below 2.5.
-    ASSERT_LE(err, 4.0);
+    ASSERT_LE(err, 4.0 * bound_scale);
   }
   report("euler_to_mat3 per element", order, ft::type_name<T>(), worst);
 }
@@ -223,7 +227,7 @@ TYPED_TEST(EulerAccuracy, ToEulerFromMatrixIncludingLock) {
     const double err = ref::in_eps<T>(ref::euler_rotation_error(e, order, exact));
     worst = std::max(worst, err);
     // to_quat's <= 1.5 eps plus to_euler's <= 2.6 eps, against the nearest rotation.
-    ASSERT_LE(err, 4.5) << "n " << n;
+    ASSERT_LE(err, 4.5 * bound_scale) << "n " << n;
   }
   report("to_euler(mat3) random + at lock", order, ft::type_name<T>(), worst);
 }
@@ -239,11 +243,19 @@ TYPED_TEST(EulerAccuracy, GimbalLockReportAndCoupledAngle) {
         const ref::real a0 = ref::real(r.uniform(-3.1, 3.1)), a2 = ref::real(r.uniform(-3.1, 3.1));
         const quat<T> q = ref::to<T>(ref::euler_quat(a0, middle, a2, order));
         const auto d = orient::to_euler_ex(q, order);
-        // to_euler_ex and to_euler agree bit for bit.
-        ASSERT_EQ(d.angles, orient::to_euler(q, order));
+        // to_euler_ex and to_euler agree bit for bit (IEEE builds: the same arithmetic; under
+        // fast-math the compiler may reassociate the two inlined copies differently, so there they
+        // agree to the rounding of the angles, 4 eps).
+        if (!orient_test::fast_math) {
+          ASSERT_EQ(d.angles, orient::to_euler(q, order));
+        } else {
+          const euler<T> e = orient::to_euler(q, order);
+          for (const auto& [p1, p2] : {std::pair<T, T>{d.angles.a0, e.a0}, {d.angles.a1, e.a1}, {d.angles.a2, e.a2}})
+            ASSERT_LE(std::abs(p1 - p2), T(4) * orient::eps_v<T> * std::max(T(1), std::abs(p2)));
+        }
         // The lock distance is the middle angle's distance from the lock value (the rounding of q
         // to T moves it by ~1 eps; 4 eps absolute covers it).
-        const double tol = 4.0 * static_cast<double>(orient::eps_v<T>);
+        const double tol = 4.0 * bound_scale * static_cast<double>(orient::eps_v<T>);
         ASSERT_NEAR(static_cast<double>(d.lock_distance), delta, tol);
         // Reported at lock (exact lock survives the rounding to T) and not from 4 eps on; in
         // between it depends on the rounding (the default tolerance is 1 eps).

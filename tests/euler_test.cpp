@@ -78,6 +78,54 @@ TEST(EulerOrder, InvalidOrderGivesNaNNotGarbage) {
   EXPECT_TRUE(std::isnan(e.a0) && std::isnan(e.a1) && std::isnan(e.a2));
 }
 
+TEST(EulerOrder, WideAxisArgumentsSaturateInsteadOfWrapping) {
+  // euler_order(256, 1, 2) was stored as (0, 1, 2): valid() and named "xyz".
+  static_assert(!euler_order(256, 1, 2, orient::euler_frame::extrinsic).valid(), "256 is no axis");
+  static_assert(euler_order(256, 1, 2, orient::euler_frame::extrinsic).axis(0) == 3, "saturated to 3");
+  static_assert(euler_order(1, 258, 0, orient::euler_frame::intrinsic).axis(1) == 3, "saturated to 3");
+  for (const std::size_t a : {std::size_t{3}, std::size_t{256}, std::size_t{257}, std::size_t{258}, std::size_t{1} << 40,
+                              std::numeric_limits<std::size_t>::max()}) {
+    const euler_order o0{a, 1, 2, orient::euler_frame::extrinsic}, o1{0, a, 2, orient::euler_frame::intrinsic},
+        o2{0, 1, a, orient::euler_frame::extrinsic};
+    for (const euler_order& o : {o0, o1, o2}) {
+      EXPECT_FALSE(o.valid()) << a;
+      EXPECT_STREQ(o.name(), "invalid") << a;
+      EXPECT_EQ(o.index(), 24u) << a;
+    }
+    // The valid axes of the sequence are kept as given.
+    EXPECT_EQ(o0.axis(1), 1u);
+    EXPECT_EQ(o0.axis(2), 2u);
+  }
+}
+
+template <class T> void euler_index_is_asserted_and_in_bounds() {
+  euler<T> e{T(0.25), T(0.5), T(0.75)};
+  const euler<T>& ce = e;
+  const euler_order o = orient::intrinsic::zyx;
+#if ORIENT_ENABLE_ASSERTS
+  EXPECT_DEATH((void)o.axis(3), "euler_order::axis: index must be 0, 1 or 2");
+  EXPECT_DEATH((void)ce[3], "euler::operator\\[\\]: index must be 0, 1 or 2");
+  EXPECT_DEATH((void)e[7], "euler::operator\\[\\]: index must be 0, 1 or 2");
+#else
+  // Release: documented precondition; a larger index reads the last axis / angle, never past the
+  // three stored bytes (axis(3) read the frame byte, 1 here) or the three angles.
+  for (const std::size_t i : {std::size_t{3}, std::size_t{4}, std::size_t{255}, std::numeric_limits<std::size_t>::max()}) {
+    EXPECT_EQ(o.axis(i), o.axis(2)) << i;
+    EXPECT_EQ(&ce[i], &e.a2) << i;
+    EXPECT_EQ(&e[i], &e.a2) << i;
+  }
+#endif
+  EXPECT_EQ(o.axis(0), 2u);
+  EXPECT_EQ(o.axis(2), 0u);
+  EXPECT_EQ(&e[0], &e.a0);
+  EXPECT_EQ(&e[1], &e.a1);
+}
+TEST(EulerOrder, AxisAndAngleIndicesAreAssertedAndInBounds) {
+  euler_index_is_asserted_and_in_bounds<float>();
+  euler_index_is_asserted_and_in_bounds<double>();
+  euler_index_is_asserted_and_in_bounds<long double>();
+}
+
 TEST(EulerAngles, AggregateIndexingAndDegrees) {
   euler<float> e{0.25f, 0.5f, 0.75f};
   EXPECT_EQ(e[0], 0.25f);

@@ -1,6 +1,9 @@
 // Functional tests of axis-angle, rotation vectors and the quaternion exp / log / pow
 // (exp_log.hpp). Expected values come from the 113-bit reference or from identities
 // (exp(log q) = q, pow(q, 1/2)^2 = q, ...); no hand-typed transcendental constants.
+// Every accuracy bound is multiplied by orient_test::bound_scale (4 under -ffast-math, the
+// fast-math contract of docs/robustness.md), through tol() and the `* bound_scale` factors below.
+#include "fp_mode.hpp"
 #include "functional_support.hpp"
 
 #include <cstdio>
@@ -18,6 +21,10 @@ TYPED_TEST_SUITE(ExpLog, ft::AllScalars, ft::ScalarNames);
 
 template <class T> T pi() { return orient::pi_v<T>; }
 
+constexpr double bound_scale = orient_test::bound_scale;
+/// n eps of T, times the build's bound scale: every tolerance of this file.
+template <class T> T tol(double n) { return ft::n_eps<T>(n * bound_scale); }
+
 TYPED_TEST(ExpLog, FromAxisAngleMatchesReference) {
   using T = TypeParam;
   ref::rng r(51);
@@ -27,8 +34,8 @@ TYPED_TEST(ExpLog, FromAxisAngleMatchesReference) {
     const quat<T> q = orient::from_axis_angle(axis, angle);
     const ref::quat exact = ref::from_axis_angle(ref::from(axis), ref::real(angle));
     // Documented: <= 1.5 eps plus the axis' own deviation from unit (~1 eps here).
-    EXPECT_LE(ft::angle_error_eps(q, exact), 3.0) << angle;
-    EXPECT_LE(ft::unit_error_eps(q), 3.0);
+    EXPECT_LE(ft::angle_error_eps(q, exact), 3.0 * bound_scale) << angle;
+    EXPECT_LE(ft::unit_error_eps(q), 3.0 * bound_scale);
   }
 }
 
@@ -39,12 +46,12 @@ TYPED_TEST(ExpLog, FromAxisAngleFixesAxisAndRotatesPerpendicular) {
     const vec3<T> axis = r.unit_vec3_of<T>();
     const T angle = ft::uniform<T>(r, -4, 4);
     const quat<T> q = orient::from_axis_angle(axis, angle);
-    EXPECT_LE(ft::dist(orient::rotate(q, axis), axis), ft::n_eps<T>(8));
+    EXPECT_LE(ft::dist(orient::rotate(q, axis), axis), tol<T>(8));
     // A vector perpendicular to the axis turns by `angle`: cos = u . Ru, sin = (u x Ru) . axis.
     const vec3<T> u = normalize(orient::any_perpendicular(axis));
     const vec3<T> ru = orient::rotate(q, u);
-    EXPECT_LE(std::abs(dot(u, ru) - std::cos(angle)), ft::n_eps<T>(16));
-    EXPECT_LE(std::abs(dot(cross(u, ru), axis) - std::sin(angle)), ft::n_eps<T>(16));
+    EXPECT_LE(std::abs(dot(u, ru) - std::cos(angle)), tol<T>(16));
+    EXPECT_LE(std::abs(dot(cross(u, ru), axis) - std::sin(angle)), tol<T>(16));
   }
 }
 
@@ -55,8 +62,8 @@ TYPED_TEST(ExpLog, AxisAngleRoundTripOrdinaryAngles) {
     const vec3<T> axis = r.unit_vec3_of<T>();
     const T angle = ft::uniform<T>(r, 1e-3, 3.14);
     const orient::axis_angle<T> back = orient::to_axis_angle(orient::from_axis_angle(axis, angle));
-    EXPECT_LE(std::abs(back.angle - angle), ft::n_eps<T>(4) * std::max(T(1), angle));
-    EXPECT_LE(ft::dist(back.axis, axis), ft::n_eps<T>(4) / std::min(T(1), angle));
+    EXPECT_LE(std::abs(back.angle - angle), tol<T>(4) * std::max(T(1), angle));
+    EXPECT_LE(ft::dist(back.axis, axis), tol<T>(4) / std::min(T(1), angle));
   }
 }
 
@@ -84,8 +91,8 @@ TYPED_TEST(ExpLog, AxisAngleRoundTripTinyAngles) {
       const T a = static_cast<T>(angle);
       const orient::axis_angle<T> back = orient::to_axis_angle(orient::from_axis_angle(axis, a));
       // atan2 keeps full relative accuracy at tiny angles (acos would return 0 here).
-      EXPECT_LE(std::abs(back.angle - a), ft::n_eps<T>(4) * a) << angle;
-      EXPECT_LE(ft::dist(back.axis, axis), ft::n_eps<T>(4)) << angle;
+      EXPECT_LE(std::abs(back.angle - a), tol<T>(4) * a) << angle;
+      EXPECT_LE(ft::dist(back.axis, axis), tol<T>(4)) << angle;
     }
   }
 }
@@ -96,9 +103,9 @@ TYPED_TEST(ExpLog, AxisAngleAtPi) {
   for (int n = 0; n < 300; ++n) {
     const vec3<T> axis = r.unit_vec3_of<T>();
     const orient::axis_angle<T> back = orient::to_axis_angle(orient::from_axis_angle(axis, pi<T>()));
-    EXPECT_LE(std::abs(back.angle - pi<T>()), ft::n_eps<T>(8));
+    EXPECT_LE(std::abs(back.angle - pi<T>()), tol<T>(8));
     // At pi the axis is determined up to sign.
-    EXPECT_LE(std::min(ft::dist(back.axis, axis), ft::dist(back.axis, -axis)), ft::n_eps<T>(4));
+    EXPECT_LE(std::min(ft::dist(back.axis, axis), ft::dist(back.axis, -axis)), tol<T>(4));
   }
 }
 
@@ -110,22 +117,22 @@ TYPED_TEST(ExpLog, AxisAngleBeyondPiAndNegativeAreReducedToZeroPi) {
     const T angle = ft::uniform<T>(r, 0.1, 3.0);
     // A negative angle is the positive angle about the opposite axis.
     const orient::axis_angle<T> neg = orient::to_axis_angle(orient::from_axis_angle(axis, -angle));
-    EXPECT_LE(std::abs(neg.angle - angle), ft::n_eps<T>(8));
-    EXPECT_LE(ft::dist(neg.axis, -axis), ft::n_eps<T>(64));
+    EXPECT_LE(std::abs(neg.angle - angle), tol<T>(8));
+    EXPECT_LE(ft::dist(neg.axis, -axis), tol<T>(64));
     // 2 pi - angle about the axis is `angle` about the opposite axis.
     const T beyond = T(2) * pi<T>() - angle;
     const orient::axis_angle<T> big = orient::to_axis_angle(orient::from_axis_angle(axis, beyond));
     EXPECT_GE(big.angle, T(0));
     EXPECT_LE(big.angle, pi<T>());
-    EXPECT_LE(std::abs(big.angle - angle), ft::n_eps<T>(16));
-    EXPECT_LE(ft::dist(big.axis, -axis), ft::n_eps<T>(64));
+    EXPECT_LE(std::abs(big.angle - angle), tol<T>(16));
+    EXPECT_LE(ft::dist(big.axis, -axis), tol<T>(64));
   }
 }
 
 TYPED_TEST(ExpLog, FullTurnIsMinusOneAndIdentityRotation) {
   using T = TypeParam;
   const quat<T> q = orient::from_axis_angle(vec3<T>{T(0), T(0), T(1)}, T(2) * pi<T>());
-  EXPECT_LE(ft::dist(q, -quat<T>::identity()), ft::n_eps<T>(2));
+  EXPECT_LE(ft::dist(q, -quat<T>::identity()), tol<T>(2));
   EXPECT_TRUE(orient::same_rotation(q, quat<T>::identity()));
 }
 
@@ -135,8 +142,8 @@ TYPED_TEST(ExpLog, ToAxisAngleOfNonUnitQ) {
   for (int n = 0; n < 300; ++n) {
     const quat<T> u = r.unit_quat_of<T>();
     const orient::axis_angle<T> a = orient::to_axis_angle(u), b = orient::to_axis_angle(T(3.5) * u);
-    EXPECT_LE(std::abs(a.angle - b.angle), ft::n_eps<T>(8));
-    EXPECT_LE(ft::dist(a.axis, b.axis), ft::n_eps<T>(8) / std::min(T(1), a.angle));
+    EXPECT_LE(std::abs(a.angle - b.angle), tol<T>(8));
+    EXPECT_LE(ft::dist(a.axis, b.axis), tol<T>(8) / std::min(T(1), a.angle));
   }
 }
 
@@ -157,8 +164,8 @@ TYPED_TEST(ExpLog, FromRotationVectorMatchesReference) {
       const quat<T> q = orient::from_rotation_vector(rv);
       const ref::vec3 er = ref::from(rv);
       const ref::quat exact = ref::from_axis_angle(er, ref::norm(er));
-      EXPECT_LE(ft::angle_error_eps(q, exact), 3.0) << scale;  // documented: <= 3 eps
-      EXPECT_LE(ft::unit_error_eps(q), 2.0) << scale;
+      EXPECT_LE(ft::angle_error_eps(q, exact), 3.0 * bound_scale) << scale;  // documented: <= 3 eps
+      EXPECT_LE(ft::unit_error_eps(q), 2.0 * bound_scale) << scale;
     }
   }
 }
@@ -171,7 +178,7 @@ TYPED_TEST(ExpLog, RotationVectorRoundTrip) {
       const vec3<T> rv = static_cast<T>(scale) * r.unit_vec3_of<T>() * ft::uniform<T>(r, 0.5, 1.0);
       const vec3<T> back = orient::to_rotation_vector(orient::from_rotation_vector(rv));
       // Relative error: the two maps' contracts (3 eps and 2 eps) add.
-      EXPECT_LE(ft::dist(back, rv), ft::n_eps<T>(6) * norm(rv)) << scale;
+      EXPECT_LE(ft::dist(back, rv), tol<T>(6) * norm(rv)) << scale;
     }
   }
 }
@@ -182,14 +189,29 @@ TYPED_TEST(ExpLog, ToRotationVectorIsSignInsensitiveAndAtMostPi) {
   for (int n = 0; n < 1000; ++n) {
     const quat<T> q = r.unit_quat_of<T>();
     const vec3<T> a = orient::to_rotation_vector(q);
-    EXPECT_LE(norm(a), pi<T>() * (T(1) + ft::n_eps<T>(2)));
+    EXPECT_LE(norm(a), pi<T>() * (T(1) + tol<T>(2)));
     if (q.w != T(0)) {
       EXPECT_EQ(orient::to_rotation_vector(-q), a);
     }
     // It is the same rotation.
-    EXPECT_TRUE(orient::same_rotation(orient::from_rotation_vector(a), q, ft::n_eps<T>(16)));
+    EXPECT_TRUE(orient::same_rotation(orient::from_rotation_vector(a), q, tol<T>(16)));
     // Non-unit q has the rotation vector of q / |q|.
-    EXPECT_LE(ft::dist(orient::to_rotation_vector(T(0.125) * q), a), ft::n_eps<T>(8) * (T(1) + norm(a)));
+    EXPECT_LE(ft::dist(orient::to_rotation_vector(T(0.125) * q), a), tol<T>(8) * (T(1) + norm(a)));
+  }
+}
+
+// q whose |v|^2 overflows to infinity or underflows (finite components): the rescaled branch gives
+// the rotation of q / |q|, in every build (under -ffinite-math-only the branch tests bit patterns).
+TYPED_TEST(ExpLog, ToRotationVectorAndAxisAngleRescaleHugeAndTinyQ) {
+  using T = TypeParam;
+  const quat<T> unit{T(0.5), T(0.5), T(0.5), T(0.5)};  // 120 degrees about (1, 1, 1) / sqrt 3
+  const vec3<T> expected = orient::to_rotation_vector(unit);
+  const T big = (std::numeric_limits<T>::max)() / T(4), tiny = std::sqrt((std::numeric_limits<T>::min)()) / T(8);
+  for (const T s : {big, tiny}) {
+    const quat<T> q = s * unit;
+    EXPECT_LE(ft::dist(orient::to_rotation_vector(q), expected), tol<T>(8)) << s;
+    const orient::axis_angle<T> aa = orient::to_axis_angle(q);
+    EXPECT_LE(ft::dist(aa.angle * aa.axis, expected), tol<T>(8)) << s;
   }
 }
 
@@ -206,7 +228,7 @@ TYPED_TEST(ExpLog, ToRotationVectorMatchesReference) {
       const ref::vec3 exact = (2 * atan2(vn, eq.w) / vn) * v;
       const vec3<T> got = orient::to_rotation_vector(q);
       const ref::real err = ref::norm(ref::from(got) - exact) / ref::norm(exact);
-      EXPECT_LE(ref::in_eps<T>(err), 3.0) << angle;  // documented: <= 2 eps relative (+ rounding to T)
+      EXPECT_LE(ref::in_eps<T>(err), 3.0 * bound_scale) << angle;  // documented: <= 2 eps relative (+ rounding to T)
     }
   }
 }
@@ -217,7 +239,7 @@ TYPED_TEST(ExpLog, ExpOfPureQuaternionIsRotationVectorMap) {
   for (int n = 0; n < 500; ++n) {
     const vec3<T> rv = ft::uniform_vec3<T>(r, -2, 2);
     const quat<T> e = orient::exp(orient::make_quat(T(0), rv / T(2)));
-    EXPECT_LE(ft::dist(e, orient::from_rotation_vector(rv)), ft::n_eps<T>(4));
+    EXPECT_LE(ft::dist(e, orient::from_rotation_vector(rv)), tol<T>(4));
   }
 }
 
@@ -227,10 +249,10 @@ TYPED_TEST(ExpLog, ExpOfRealsAndZero) {
   const quat<T> e1 = orient::exp(quat<T>{T(1), T(0), T(0), T(0)});
   // The scalar part is not dropped (GLM's exp drops it). One ulp of slack: the compiler may fold
   // std::exp of a constant with a correctly rounded value that the run-time libm differs from.
-  EXPECT_LE(std::abs(e1.w - std::exp(T(1))), ft::n_eps<T>(4));
+  EXPECT_LE(std::abs(e1.w - std::exp(T(1))), tol<T>(4));
   EXPECT_EQ(e1.x, T(0));
   const quat<T> e2 = orient::exp(quat<T>{T(-2), T(0), T(0), T(0)});
-  EXPECT_LE(std::abs(e2.w - std::exp(T(-2))), ft::n_eps<T>(1));
+  EXPECT_LE(std::abs(e2.w - std::exp(T(-2))), tol<T>(1));
 }
 
 TYPED_TEST(ExpLog, ExpLogRoundTripForNonUnitQ) {
@@ -241,7 +263,7 @@ TYPED_TEST(ExpLog, ExpLogRoundTripForNonUnitQ) {
     const quat<T> q = scale * r.unit_quat_of<T>();  // any sign of w, norms e^-3 .. e^3
     const quat<T> back = orient::exp(orient::log(q));
     // exp(log q) == q: relative error a few eps (e^(ln|q|) and atan2 round once or twice each).
-    EXPECT_LE(ft::dist(back, q), ft::n_eps<T>(16) * norm(q)) << scale;
+    EXPECT_LE(ft::dist(back, q), tol<T>(16) * norm(q)) << scale;
   }
 }
 
@@ -252,7 +274,7 @@ TYPED_TEST(ExpLog, ExpLogRoundTripForTinyAngles) {
     for (int n = 0; n < 100; ++n) {
       const quat<T> q = T(2) * ref::to<T>(ref::rotation_by(r, ref::real(angle)));
       const quat<T> back = orient::exp(orient::log(q));
-      EXPECT_LE(ft::dist(back, q), ft::n_eps<T>(16)) << angle;
+      EXPECT_LE(ft::dist(back, q), tol<T>(16)) << angle;
       // In particular not the zero quaternion (GLM's exp(log(q)) for angles below eps).
       EXPECT_GT(norm(back), T(1));
     }
@@ -262,7 +284,7 @@ TYPED_TEST(ExpLog, ExpLogRoundTripForTinyAngles) {
 TYPED_TEST(ExpLog, LogOfPositiveRealIsReal) {
   using T = TypeParam;
   const quat<T> l = orient::log(quat<T>{T(3), T(0), T(0), T(0)});
-  EXPECT_LE(std::abs(l.w - std::log(T(3))), ft::n_eps<T>(2));  // (constant folding may differ by an ulp)
+  EXPECT_LE(std::abs(l.w - std::log(T(3))), tol<T>(2));  // (constant folding may differ by an ulp)
   EXPECT_EQ(l.vec(), (vec3<T>{T(0), T(0), T(0)}));
   EXPECT_EQ(orient::log(quat<T>::identity()), (quat<T>{T(0), T(0), T(0), T(0)}));
 }
@@ -271,13 +293,13 @@ TYPED_TEST(ExpLog, LogOfNegativeRealIsPiAboutX) {
   using T = TypeParam;
   // Documented: log(-a) = ln a + pi i (any unit imaginary would do; x is chosen).
   const quat<T> l = orient::log(quat<T>{T(-2), T(0), T(0), T(0)});
-  EXPECT_LE(std::abs(l.w - std::log(T(2))), ft::n_eps<T>(1));
+  EXPECT_LE(std::abs(l.w - std::log(T(2))), tol<T>(1));
   EXPECT_EQ(l.x, pi<T>());
   EXPECT_EQ(l.y, T(0));
   EXPECT_EQ(l.z, T(0));
   // And exp brings it back to -2 (the vector part is sin(pi) ~ eps, not exactly 0).
   const quat<T> back = orient::exp(l);
-  EXPECT_LE(ft::dist(back, quat<T>{T(-2), T(0), T(0), T(0)}), ft::n_eps<T>(8));
+  EXPECT_LE(ft::dist(back, quat<T>{T(-2), T(0), T(0), T(0)}), tol<T>(8));
 }
 
 TYPED_TEST(ExpLog, LogOfUnitHasZeroScalarAndHalfRotationVector) {
@@ -286,8 +308,8 @@ TYPED_TEST(ExpLog, LogOfUnitHasZeroScalarAndHalfRotationVector) {
   for (int n = 0; n < 500; ++n) {
     const quat<T> q = canonical(r.unit_quat_of<T>());
     const quat<T> l = orient::log(q);
-    EXPECT_LE(std::abs(l.w), ft::n_eps<T>(2));
-    EXPECT_LE(ft::dist(T(2) * l.vec(), orient::to_rotation_vector(q)), ft::n_eps<T>(8));
+    EXPECT_LE(std::abs(l.w), tol<T>(2));
+    EXPECT_LE(ft::dist(T(2) * l.vec(), orient::to_rotation_vector(q)), tol<T>(8));
   }
 }
 
@@ -297,7 +319,7 @@ TYPED_TEST(ExpLog, PowZeroIsOneAndPowOneIsQ) {
   for (int n = 0; n < 1000; ++n) {
     const quat<T> q = r.unit_quat_of<T>();  // both signs of w, including w < -0.878
     EXPECT_EQ(orient::pow(q, T(0)), quat<T>::identity());
-    EXPECT_LE(ft::dist(orient::pow(q, T(1)), q), ft::n_eps<T>(8));
+    EXPECT_LE(ft::dist(orient::pow(q, T(1)), q), tol<T>(8));
   }
 }
 
@@ -307,9 +329,9 @@ TYPED_TEST(ExpLog, PowHalfSquaredIsQ) {
   for (int n = 0; n < 1000; ++n) {
     const quat<T> q = r.unit_quat_of<T>();
     const quat<T> h = orient::pow(q, T(0.5));
-    EXPECT_LE(ft::dist(h * h, q), ft::n_eps<T>(16));
+    EXPECT_LE(ft::dist(h * h, q), tol<T>(16));
     // For a unit q the square root is unit.
-    EXPECT_LE(ft::unit_error_eps(h), 4.0);
+    EXPECT_LE(ft::unit_error_eps(h), 4.0 * bound_scale);
   }
 }
 
@@ -319,10 +341,9 @@ TYPED_TEST(ExpLog, PowAddsExponentsAndMinusOneIsInverse) {
   for (int n = 0; n < 500; ++n) {
     const quat<T> q = T(1.5) * r.unit_quat_of<T>();
     const T s = ft::uniform<T>(r, -2, 2), t = ft::uniform<T>(r, -2, 2);
-    EXPECT_LE(ft::dist(orient::pow(q, s) * orient::pow(q, t), orient::pow(q, s + t)),
-              ft::n_eps<T>(64) * norm(orient::pow(q, s + t)));
-    EXPECT_LE(ft::dist(orient::pow(q, T(-1)), inverse(q)), ft::n_eps<T>(16));
-    EXPECT_LE(ft::dist(orient::pow(q, T(2)), q * q), ft::n_eps<T>(32));
+    EXPECT_LE(ft::dist(orient::pow(q, s) * orient::pow(q, t), orient::pow(q, s + t)), tol<T>(64) * norm(orient::pow(q, s + t)));
+    EXPECT_LE(ft::dist(orient::pow(q, T(-1)), inverse(q)), tol<T>(16));
+    EXPECT_LE(ft::dist(orient::pow(q, T(2)), q * q), tol<T>(32));
   }
 }
 
@@ -338,7 +359,7 @@ TYPED_TEST(ExpLog, PowOfCanonicalScalesTheRotationAngle) {
     const quat<T> p = orient::pow(canonical(q), t);
     // Documented: for w >= 0, q^t is the rotation by t times q's angle about q's axis.
     const quat<T> expected = orient::from_axis_angle(aa.axis, t * aa.angle);
-    EXPECT_TRUE(orient::same_rotation(p, expected, ft::n_eps<T>(32))) << orient::angle_between(p, expected);
+    EXPECT_TRUE(orient::same_rotation(p, expected, tol<T>(32))) << orient::angle_between(p, expected);
   }
   EXPECT_GT(negative_w, 300);  // the w < 0 inputs were really exercised
 }
@@ -350,9 +371,9 @@ TYPED_TEST(ExpLog, PowOfNegativeWGoesTheLongWay) {
   const vec3<T> z{T(0), T(0), T(1)};
   const quat<T> q = -orient::from_axis_angle(z, T(0.2));
   const quat<T> h = orient::pow(q, T(0.5));
-  EXPECT_LE(std::abs(orient::angle_between(h, quat<T>::identity()) - (pi<T>() - T(0.1))), ft::n_eps<T>(16));
+  EXPECT_LE(std::abs(orient::angle_between(h, quat<T>::identity()) - (pi<T>() - T(0.1))), tol<T>(16));
   // While the canonical representative gives the short way.
-  EXPECT_TRUE(orient::same_rotation(orient::pow(canonical(q), T(0.5)), orient::from_axis_angle(z, T(0.1)), ft::n_eps<T>(16)));
+  EXPECT_TRUE(orient::same_rotation(orient::pow(canonical(q), T(0.5)), orient::from_axis_angle(z, T(0.1)), tol<T>(16)));
 }
 
 // detail::atan2_first_quadrant(vn, w), to_axis_angle's and to_rotation_vector's angle, against long
@@ -395,9 +416,16 @@ TYPED_TEST(ExpLog, Atan2FirstQuadrantMatchesAtan2) {
     // Documented: float correctly rounded to 2^-11 ulp (evaluated in double); double 1.47 ulp for
     // the octant kernel plus one rounding of pi/2 - a, <= 1.5 ulp.
     const double bound = std::is_same<T, float>::value ? 0.502 : 1.5;
-    EXPECT_LE(worst, bound);
-    EXPECT_EQ(orient::detail::atan2_first_quadrant(T(1), T(0)), static_cast<T>(std::atan2(1.0L, 0.0L)));
-    EXPECT_TRUE(std::isnan(orient::detail::atan2_first_quadrant(T(1), std::numeric_limits<T>::quiet_NaN())));
+    EXPECT_LE(worst, bound * bound_scale);
+    if (orient_test::fast_math) {  // pi/2 within 4 x its half-ulp rounding
+      EXPECT_LE(std::fabs(static_cast<long double>(orient::detail::atan2_first_quadrant(T(1), T(0))) - std::atan2(1.0L, 0.0L)),
+                2.0L * std::numeric_limits<T>::epsilon());
+    } else {
+      EXPECT_EQ(orient::detail::atan2_first_quadrant(T(1), T(0)), static_cast<T>(std::atan2(1.0L, 0.0L)));
+    }
+    if (!orient_test::finite_math_only) {  // NaN is unspecified under -ffinite-math-only
+      EXPECT_TRUE(orient::detail::is_nan(orient::detail::atan2_first_quadrant(T(1), std::numeric_limits<T>::quiet_NaN())));
+    }
   }
 }
 

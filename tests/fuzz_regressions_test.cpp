@@ -67,6 +67,23 @@ TYPED_TEST(FuzzRegressions, FromTwoVectorsAntipodalFallbackAxisIsPerpendicular) 
   EXPECT_LE(ft::dist(orient::rotate(q, orient::normalize(a)), b), ft::n_eps<T>(3));
 }
 
+// fuzz_two_vectors: Duff's any_perpendicular formula, 1 + s x^2 g with g = -1 / (s + z), cancels
+// for n near +-x; the CI's input (double, n = normalize(a) = (1, -5.9e-4, 4.9e-6)) was 3.4 eps off
+// perpendicular. Now p . n = 0 is an identity of the formula: |p . n| <= 0.58 eps (two_vectors.hpp).
+TYPED_TEST(FuzzRegressions, AnyPerpendicularNearXIsPerpendicular) {
+  using T = TypeParam;
+  const orient::vec3<T> a{static_cast<T>(1.0000003356878198), static_cast<T>(-0.00058890187509811546),
+                          static_cast<T>(4.8821740097961691e-06)};
+  for (const orient::vec3<T>& n : {orient::normalize(a), orient::normalize(orient::vec3<T>{-a.x, a.y, -a.z})}) {
+    const orient::vec3<T> p = orient::any_perpendicular(n);
+    const ref::vec3 en = ref::from(n), ep = ref::from(p);
+    EXPECT_LE(ref::in_eps<T>(abs(ref::dot(ep, en))), 0.58) << n.x << " " << n.y << " " << n.z;
+    // Unit: 2 eps of rounding, plus up to twice n's own deviation from unit length.
+    const double n_defect = ref::in_eps<T>(abs(ref::norm(en) - 1));
+    EXPECT_LE(ref::in_eps<T>(abs(ref::norm(ep) - 1)), 2.0 + 2.0 * n_defect) << n.x << " " << n.y << " " << n.z;
+  }
+}
+
 // fuzz_euler (wrap_angle): the low part of the two-part 2 pi came from the 64-bit long double
 // constant, 11 correct bits for double: 9 ulp of error at x = -131071.78 (2e4 turns). Reference:
 // atan2l(sinl x, cosl x), whose argument reduction uses a many-digit pi.

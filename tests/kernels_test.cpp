@@ -10,7 +10,10 @@
 //     double libm for float kernels (its < 1 ulp double error is < 2^-28 ulp float) and long
 //     double libm for double kernels (< 2^-10 ulp double). A test checks these proxies against
 //     the 113-bit reference on the same kind of inputs, so the bulk figure is honest to 1e-3 ulp.
-// Each test prints its measured maxima; the bounds asserted are the documented ones in the header.
+// Each test prints its measured maxima; the bounds asserted are the documented ones in the header,
+// times orient_test::bound_scale (4 when this file is compiled with -ffast-math: the header's
+// fast-math contract). NaN results are recognised by bit pattern (orient::detail::is_nan), so a NaN
+// counts as an infinite error in every build.
 #include <gtest/gtest.h>
 
 #include <orient/kernels.hpp>
@@ -25,11 +28,14 @@
 #include <string>
 #include <vector>
 
+#include "fp_mode.hpp"
 #include "reference/mp.hpp"
 
 namespace {
 
 namespace k = orient::kernels;
+using orient::detail::is_nan;
+using orient_test::bound_scale;
 using ref::real;
 
 // ---- error measurement --------------------------------------------------------------------------
@@ -56,11 +62,11 @@ template <class T, class R> R ulp_at_mp(const R& e) {
 
 /// Error in ulp of T of `got` against the exact `e` (W: double for float, long double for double).
 template <class T, class W> double ulp_error(T got, W e) {
-  if (std::isnan(e)) return std::isnan(got) ? 0.0 : std::numeric_limits<double>::infinity();
+  if (is_nan(e)) return is_nan(got) ? 0.0 : std::numeric_limits<double>::infinity();
   return static_cast<double>(std::fabs(static_cast<W>(got) - e) / ulp_at<T>(e));
 }
 template <class T, class R> double ulp_error_mp(T got, const R& e) {
-  if (std::isnan(got)) return std::numeric_limits<double>::infinity();
+  if (is_nan(got)) return std::numeric_limits<double>::infinity();
   return static_cast<double>(R(abs(R(got) - e)) / ulp_at_mp<T>(e));
 }
 
@@ -78,7 +84,7 @@ struct worst {
   void add(double e, double at_x, double at_y = 0) {
     ++count;
     if (!(e <= err)) {
-      err = std::isnan(e) ? std::numeric_limits<double>::infinity() : e;
+      err = is_nan(e) ? std::numeric_limits<double>::infinity() : e;
       x = at_x;
       y = at_y;
     }
@@ -117,11 +123,19 @@ template <class T> void near_multiples(const real& c, long n_max, int spread, st
 
 real mp_pi() { return ref::pi(); }
 
-// Documented bounds (kernels.hpp header comment), asserted here.
-constexpr double float_bound = 0.52;  // every float kernel: correctly rounded double result, rounded once
-constexpr double sincos_double_bound = 0.9;
-constexpr double sinc_double_bound = 1.6;
-constexpr double atan2_double_bound = 1.5;
+/// long double libm as the double kernels' bulk reference, called through pointers to the libm
+/// symbols: with -ffast-math GCC expands std::sin / std::cos on long double to the x87 fsin / fcos
+/// instructions (1e5 ulp wrong near multiples of pi at |x| ~ 1e4), which would corrupt the reference.
+long double (*volatile libm_sin)(long double) = ::sinl;
+long double (*volatile libm_cos)(long double) = ::cosl;
+long double (*volatile libm_atan)(long double) = ::atanl;
+long double (*volatile libm_atan2)(long double, long double) = ::atan2l;
+
+// Documented bounds (kernels.hpp header comment), asserted here (times 4 under fast-math).
+constexpr double float_bound = 0.52 * bound_scale;  // every float kernel: correctly rounded double result, rounded once
+constexpr double sincos_double_bound = 0.9 * bound_scale;
+constexpr double sinc_double_bound = 1.6 * bound_scale;
+constexpr double atan2_double_bound = 1.5 * bound_scale;
 
 // ---- sin / cos ----------------------------------------------------------------------------------
 
@@ -190,7 +204,7 @@ TEST(KernelsSinCos, DoubleRandomVsLongDouble) {
   auto check = [&](double x) {
     const auto sc = k::sincos(x);
     const long double xl = static_cast<long double>(x);
-    const long double s = std::sin(xl), c = std::cos(xl);
+    const long double s = libm_sin(xl), c = libm_cos(xl);
     ws.add(ulp_error<double>(sc.sin, s), x);
     wc.add(ulp_error<double>(sc.cos, c), x);
     wn.add(ulp_error<double>(k::sinc(x), x == 0.0 ? 1.0L : s / xl), x);
@@ -243,47 +257,43 @@ TEST(KernelsSinCos, LibmProxiesAgreeWith113Bit) {
     const double x = unit(rng) * 16384.0;
     const real r(x);
     worst_d = std::max(worst_d, ulp_error_mp<double>(std::sin(x), sin(r)));
-    worst_ld = std::max(worst_ld, ulp_error_mp<long double>(std::sin(static_cast<long double>(x)), sin(r)));
+    worst_ld = std::max(worst_ld, ulp_error_mp<long double>(libm_sin(static_cast<long double>(x)), sin(r)));
     worst_d = std::max(worst_d, ulp_error_mp<double>(std::atan2(x, 1.5), atan2(r, real(1.5))));
-    worst_ld = std::max(worst_ld, ulp_error_mp<long double>(std::atan2(static_cast<long double>(x), 1.5L), atan2(r, real(1.5))));
+    worst_ld = std::max(worst_ld, ulp_error_mp<long double>(libm_atan2(static_cast<long double>(x), 1.5L), atan2(r, real(1.5))));
   }
   std::printf("  libm double %.3f ulp, libm long double %.3f ulp (of their own types)\n", worst_d, worst_ld);
   EXPECT_LE(worst_d, 1.0);   // so < 2^-28 ulp of float
   EXPECT_LE(worst_ld, 1.0);  // so < 2^-10 ulp of double
 }
 
+/// got == want, with the same sign of zero (not asserted under fast-math, whose -fno-signed-zeros
+/// lets the compiler ignore it), and NaN for NaN.
 template <class T> void expect_same(T got, T want, const char* what, T x) {
-  if (std::isnan(want)) {
-    EXPECT_TRUE(std::isnan(got)) << what << "(" << x << ")";
+  if (is_nan(want)) {
+    EXPECT_TRUE(is_nan(got)) << what << "(" << x << ")";
   } else {
     EXPECT_EQ(got, want) << what << "(" << x << ")";
-    EXPECT_EQ(std::signbit(got), std::signbit(want)) << what << "(" << x << ") sign";
+    if (!orient_test::fast_math) {
+      EXPECT_EQ(std::signbit(got), std::signbit(want)) << what << "(" << x << ") sign";
+    }
   }
 }
 
-template <class T> void sincos_special_values() {
-  const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
-  for (T x : {T(0), -T(0), std::numeric_limits<T>::denorm_min(), -std::numeric_limits<T>::denorm_min(),
-              std::numeric_limits<T>::min(), T(1e-30)}) {
+/// Zeros, tiny and huge finite arguments and the end of the domain (every build).
+template <class T> void sincos_finite_special_values() {
+  std::vector<T> tiny = {T(0), -T(0), std::numeric_limits<T>::min(), T(1e-30)};
+  if (orient_test::subnormals_supported()) {
+    tiny.push_back(std::numeric_limits<T>::denorm_min());
+    tiny.push_back(-std::numeric_limits<T>::denorm_min());
+  }
+  for (T x : tiny) {
     expect_same(k::sin(x), x, "sin", x);
     expect_same(k::sin_bounded(x), x, "sin_bounded", x);
     expect_same(k::cos(x), T(1), "cos", x);
     expect_same(k::sinc(x), T(1), "sinc", x);
     expect_same(k::sinc_bounded(x), T(1), "sinc_bounded", x);
   }
-  for (T x : {inf, -inf, nan, -nan}) {
-    expect_same(k::sin(x), nan, "sin", x);
-    expect_same(k::cos(x), nan, "cos", x);
-    expect_same(k::sin_bounded(x), nan, "sin_bounded", x);
-    expect_same(k::cos_bounded(x), nan, "cos_bounded", x);
-    const auto sc = k::sincos(x);
-    EXPECT_TRUE(std::isnan(sc.sin) && std::isnan(sc.cos));
-  }
-  expect_same(k::sinc(inf), T(0), "sinc", inf);
-  expect_same(k::sinc(-inf), T(0), "sinc", -inf);
-  expect_same(k::sinc_bounded(inf), T(0), "sinc_bounded", inf);
-  EXPECT_TRUE(std::isnan(k::sinc(nan)));
-  EXPECT_TRUE(std::isnan(k::sinc_bounded(nan)));
+  const T inf = std::numeric_limits<T>::infinity();
   // Huge arguments: the checked functions fall back to libm, so they agree with it exactly.
   for (T x : {std::numeric_limits<T>::max(), T(1e10), T(-3e7), std::nextafter(k::sincos_domain<T>, inf),
               T(1) / std::numeric_limits<T>::epsilon()}) {
@@ -295,12 +305,38 @@ template <class T> void sincos_special_values() {
   }
   // Exact end of the domain: still the kernel, still accurate.
   const T d = k::sincos_domain<T>;
-  EXPECT_LE(ulp_error_mp(k::sin(d), sin(real(d))), 1.0);
-  EXPECT_LE(ulp_error_mp(k::cos(-d), cos(real(-d))), 1.0);
+  EXPECT_LE(ulp_error_mp(k::sin(d), sin(real(d))), 1.0 * bound_scale);
+  EXPECT_LE(ulp_error_mp(k::cos(-d), cos(real(-d))), 1.0 * bound_scale);
 }
 
-TEST(KernelsSinCos, SpecialValuesFloat) { sincos_special_values<float>(); }
-TEST(KernelsSinCos, SpecialValuesDouble) { sincos_special_values<double>(); }
+/// NaN and infinite arguments (IEEE builds only: unspecified under -ffinite-math-only).
+template <class T> void sincos_nonfinite_values() {
+  const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+  for (T x : {inf, -inf, nan, -nan}) {
+    expect_same(k::sin(x), nan, "sin", x);
+    expect_same(k::cos(x), nan, "cos", x);
+    expect_same(k::sin_bounded(x), nan, "sin_bounded", x);
+    expect_same(k::cos_bounded(x), nan, "cos_bounded", x);
+    const auto sc = k::sincos(x);
+    EXPECT_TRUE(is_nan(sc.sin) && is_nan(sc.cos));
+  }
+  expect_same(k::sinc(inf), T(0), "sinc", inf);
+  expect_same(k::sinc(-inf), T(0), "sinc", -inf);
+  expect_same(k::sinc_bounded(inf), T(0), "sinc_bounded", inf);
+  EXPECT_TRUE(is_nan(k::sinc(nan)));
+  EXPECT_TRUE(is_nan(k::sinc_bounded(nan)));
+}
+
+TEST(KernelsSinCos, SpecialValuesFloat) { sincos_finite_special_values<float>(); }
+TEST(KernelsSinCos, SpecialValuesDouble) { sincos_finite_special_values<double>(); }
+TEST(KernelsSinCos, NonFiniteFloat) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  sincos_nonfinite_values<float>();
+}
+TEST(KernelsSinCos, NonFiniteDouble) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  sincos_nonfinite_values<double>();
+}
 
 TEST(KernelsSinCos, LongDoubleForwardsToLibm) {
   for (long double x : {0.0L, -0.5L, 1.25L, 1e6L}) {
@@ -375,22 +411,22 @@ TEST(KernelsAtan2, FloatAtanStridedOverAllFloats) {
 TEST(KernelsAtan2, DoubleRandomVsLongDouble) {
   worst w, wa;
   for (const auto& [y, x] : atan2_inputs<double>(1000000, 3))
-    w.add(ulp_error<double>(k::atan2(y, x), std::atan2(static_cast<long double>(y), static_cast<long double>(x))), y, x);
+    w.add(ulp_error<double>(k::atan2(y, x), libm_atan2(static_cast<long double>(y), static_cast<long double>(x))), y, x);
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), expo(-1074.0, 1023.0);
   for (int i = 0; i < 1000000; ++i) {
     const double x = unit(rng) * std::exp2(expo(rng));
-    wa.add(ulp_error<double>(k::atan(x), std::atan(static_cast<long double>(x))), x);
+    wa.add(ulp_error<double>(k::atan(x), libm_atan(static_cast<long double>(x))), x);
     const double t = unit(rng) * 3.0;
-    wa.add(ulp_error<double>(k::atan(t), std::atan(static_cast<long double>(t))), t);
+    wa.add(ulp_error<double>(k::atan(t), libm_atan(static_cast<long double>(t))), t);
   }
   // Huge and tiny magnitudes together (overflow of min + max, subnormal ratios).
   const double big = std::numeric_limits<double>::max();
   for (int i = 0; i < 200000; ++i) {
     const double y = big * unit(rng), x = big * unit(rng);
-    w.add(ulp_error<double>(k::atan2(y, x), std::atan2(static_cast<long double>(y), static_cast<long double>(x))), y, x);
+    w.add(ulp_error<double>(k::atan2(y, x), libm_atan2(static_cast<long double>(y), static_cast<long double>(x))), y, x);
     const double ys = 1e-310 * unit(rng), xs = 1e-310 * unit(rng);
-    w.add(ulp_error<double>(k::atan2(ys, xs), std::atan2(static_cast<long double>(ys), static_cast<long double>(xs))), ys, xs);
+    w.add(ulp_error<double>(k::atan2(ys, xs), libm_atan2(static_cast<long double>(ys), static_cast<long double>(xs))), ys, xs);
   }
   report("atan2 double vs long double", w);
   report("atan  double vs long double", wa);
@@ -426,9 +462,9 @@ template <class T> void atan2_special_values() {
   for (T y : values)
     for (T x : values) {
       const T want = std::atan2(y, x), got = k::atan2(y, x);
-      if (std::isnan(want)) {
-        EXPECT_TRUE(std::isnan(got)) << "atan2(" << y << ", " << x << ")";
-      } else if (want == 0 || std::isinf(x) || std::isinf(y) || x == 0 || y == 0) {
+      if (is_nan(want)) {
+        EXPECT_TRUE(is_nan(got)) << "atan2(" << y << ", " << x << ")";
+      } else if (want == 0 || orient::detail::is_inf(x) || orient::detail::is_inf(y) || x == 0 || y == 0) {
         // Exact cases: zeros, axes, infinities (the quadrant multiples of pi/4 are all rounded pi/4 k).
         EXPECT_EQ(got, want) << "atan2(" << y << ", " << x << ")";
         EXPECT_EQ(std::signbit(got), std::signbit(want)) << "atan2(" << y << ", " << x << ") sign";
@@ -438,8 +474,8 @@ template <class T> void atan2_special_values() {
     }
   for (T x : {T(0), -T(0), std::numeric_limits<T>::denorm_min(), inf, -inf, nan, T(1), T(-1)}) {
     const T want = std::atan(x), got = k::atan(x);
-    if (std::isnan(want)) {
-      EXPECT_TRUE(std::isnan(got));
+    if (is_nan(want)) {
+      EXPECT_TRUE(is_nan(got));
     } else {
       EXPECT_EQ(got, want) << "atan(" << x << ")";
       EXPECT_EQ(std::signbit(got), std::signbit(want));
@@ -447,8 +483,16 @@ template <class T> void atan2_special_values() {
   }
 }
 
-TEST(KernelsAtan2, SpecialValuesFloat) { atan2_special_values<float>(); }
-TEST(KernelsAtan2, SpecialValuesDouble) { atan2_special_values<double>(); }
+// IEEE builds only: infinities, NaN, subnormals and the signs of zero (which -ffast-math's
+// -fno-signed-zeros does not keep, and which select atan2's half plane) are unspecified there.
+TEST(KernelsAtan2, SpecialValuesFloat) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  atan2_special_values<float>();
+}
+TEST(KernelsAtan2, SpecialValuesDouble) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  atan2_special_values<double>();
+}
 
 TEST(KernelsAtan2, RangeAndOddness) {
   // atan2 stays in [-pi, pi] (rounded pi), and atan2(-y, x) = -atan2(y, x) exactly.
@@ -469,34 +513,69 @@ TEST(KernelsAtan2, RangeAndOddness) {
 // ---- sqrt ---------------------------------------------------------------------------------------
 
 /// kernels::sqrt against std::sqrt (correctly rounded by IEEE 754): random significands over the
-/// whole exponent range (including subnormals and the rescaled ends), perfect squares, and the
-/// special values. The claim is exact agreement, so any difference fails.
+/// whole exponent range (including subnormals, where they survive, and the rescaled ends), perfect
+/// squares and their neighbours. The IEEE claim is exact agreement, so any difference fails; under
+/// fast-math (the exact-residual correction may fold away without FMA) the error against the exact
+/// root must stay within 4x the half ulp of correct rounding, i.e. |got - std::sqrt| <= 1.5 ulp.
 template <class T> void sqrt_matches_ieee() {
   std::mt19937_64 rng(77);
   std::uniform_real_distribution<double> sig(1.0, 2.0);
-  const int lo = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits - 1;
+  const int lo = orient_test::subnormals_supported() ? std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits - 1
+                                                     : std::numeric_limits<T>::min_exponent;
   const int hi = std::numeric_limits<T>::max_exponent - 1;
   std::uniform_int_distribution<int> expo(lo, hi);
   long mismatches = 0;
+  double worst_ulp = 0;
+  T worst_at = 0;
+  const auto check = [&](T x) {
+    const T got = k::sqrt(x), want = std::sqrt(x);
+    if (got != want) ++mismatches;
+    const double e = static_cast<double>(std::fabs(got - want) / ulp_at<T>(want));
+    if (!(e <= worst_ulp)) {
+      worst_ulp = e;
+      worst_at = x;
+    }
+  };
   for (int i = 0; i < 400000; ++i) {
-    const T x = static_cast<T>(std::ldexp(sig(rng), expo(rng)));
-    if (k::sqrt(x) != std::sqrt(x)) ++mismatches;
+    check(static_cast<T>(std::ldexp(sig(rng), expo(rng))));
     const T s = static_cast<T>(sig(rng));  // perfect squares (exact results) and their neighbours
     const T sq = s * s;
-    if (k::sqrt(sq) != std::sqrt(sq)) ++mismatches;
-    const T up = std::nextafter(sq, T(4));
-    if (k::sqrt(up) != std::sqrt(up)) ++mismatches;
+    check(sq);
+    check(std::nextafter(sq, T(4)));
   }
-  EXPECT_EQ(mismatches, 0);
+  std::printf("  sqrt: %ld differences from std::sqrt, worst %.3f ulp at %.17g\n", mismatches, worst_ulp,
+              static_cast<double>(worst_at));
+  if (orient_test::fast_math) {
+    EXPECT_LE(worst_ulp, 2.0 - 0.5) << "at " << worst_at;  // exact error <= 4 x 0.5 ulp
+  } else {
+    EXPECT_EQ(mismatches, 0) << "worst at " << worst_at;
+  }
+  for (T x : {T(0), std::numeric_limits<T>::min(), std::numeric_limits<T>::max(), T(4), T(0.25)}) {
+    if (orient_test::fast_math) {
+      EXPECT_LE(std::fabs(k::sqrt(x) - std::sqrt(x)), T(1.5) * ulp_at<T>(std::sqrt(x))) << x;
+    } else {
+      expect_same(k::sqrt(x), std::sqrt(x), "sqrt", x);
+    }
+  }
+}
+
+/// Signed zero, infinity, subnormals and NaN (IEEE builds only).
+template <class T> void sqrt_special_values() {
   const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
-  for (T x :
-       {T(0), -T(0), inf, std::numeric_limits<T>::denorm_min(), std::numeric_limits<T>::min(), std::numeric_limits<T>::max()})
-    expect_same(k::sqrt(x), std::sqrt(x), "sqrt", x);
-  for (T x : {T(-1), -std::numeric_limits<T>::denorm_min(), -inf, nan}) EXPECT_TRUE(std::isnan(k::sqrt(x))) << x;
+  for (T x : {T(0), -T(0), inf, std::numeric_limits<T>::denorm_min()}) expect_same(k::sqrt(x), std::sqrt(x), "sqrt", x);
+  for (T x : {T(-1), -std::numeric_limits<T>::denorm_min(), -inf, nan}) EXPECT_TRUE(is_nan(k::sqrt(x))) << x;
 }
 
 TEST(KernelsSqrt, FloatIsCorrectlyRounded) { sqrt_matches_ieee<float>(); }
 TEST(KernelsSqrt, DoubleIsCorrectlyRounded) { sqrt_matches_ieee<double>(); }
+TEST(KernelsSqrt, SpecialValuesFloat) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  sqrt_special_values<float>();
+}
+TEST(KernelsSqrt, SpecialValuesDouble) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  sqrt_special_values<double>();
+}
 TEST(KernelsSqrt, LongDoubleForwardsToLibm) {
   for (long double x : {0.0L, 2.0L, 1e300L}) EXPECT_EQ(k::sqrt(x), std::sqrt(x));
 }
@@ -527,7 +606,7 @@ TEST(KernelsDetail, AtanFirstOctantMatchesAtan2) {
   double worst_d = 0, worst_f = 0;
   for (const auto& [y, x] : in) {
     const double m = kd::first_octant_mid(y * y, x * x);
-    const long double e = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
+    const long double e = libm_atan2(static_cast<long double>(y), static_cast<long double>(x));
     worst_d = std::max(worst_d, ulp_error<double>(kd::atan_first_octant<false>(y, x, m), e));
     // Float variant: its polynomial is accurate to 2^-35.1 relative (in double); measured relative.
     if (e != 0) {
@@ -538,8 +617,8 @@ TEST(KernelsDetail, AtanFirstOctantMatchesAtan2) {
     }
   }
   std::printf("[atan_first_octant] double %.3f ulp, float variant relative error 2^%.1f\n", worst_d, std::log2(worst_f));
-  EXPECT_LE(worst_d, 1.5);        // atan2_d's documented bound (1.47 ulp): the same arithmetic
-  EXPECT_LE(worst_f, 0x1.0p-34);  // the float polynomial's 2^-35.1 plus a few double roundings
+  EXPECT_LE(worst_d, 1.5 * bound_scale);        // atan2_d's documented bound (1.47 ulp): the same arithmetic
+  EXPECT_LE(worst_f, 0x1.0p-34 * bound_scale);  // the float polynomial's 2^-35.1 plus a few double roundings
 }
 
 // sinc_taylor on [0, sinc_taylor_domain]: random and near both ends. Reference: sinl(x) / x.
@@ -553,13 +632,13 @@ TEST(KernelsDetail, SincTaylorMatchesSinOverX) {
   double worst_d = 0, worst_f = 0;
   for (const double x : xs) {
     const long double xl = static_cast<long double>(x);
-    const long double e = x == 0 ? 1.0L : std::sin(xl) / xl;
+    const long double e = x == 0 ? 1.0L : libm_sin(xl) / xl;
     worst_d = std::max(worst_d, ulp_error<double>(kd::sinc_taylor<false>(x), e));
     worst_f = std::max(worst_f, static_cast<double>(std::fabs((static_cast<long double>(kd::sinc_taylor<true>(x)) - e) / e)));
   }
   std::printf("[sinc_taylor] double %.3f ulp, float variant relative error 2^%.1f\n", worst_d, std::log2(worst_f));
-  EXPECT_LE(worst_d, 1.5);        // documented: 1.4 ulp (c1 u, the sum and 1 + sum rounded)
-  EXPECT_LE(worst_f, 0x1.0p-36);  // truncation 2^-37.3 relative at the top, plus double rounding
+  EXPECT_LE(worst_d, 1.5 * bound_scale);        // documented: 1.4 ulp (c1 u, the sum and 1 + sum rounded)
+  EXPECT_LE(worst_f, 0x1.0p-36 * bound_scale);  // truncation 2^-37.3 relative at the top, plus double rounding
 }
 
 // ---- float kernels evaluated in float (batch::slerp) --------------------------------------------
@@ -583,7 +662,9 @@ TEST(KernelsDetail, SinCosInFloatOverDomain) {
       relative = std::max(relative, ec / (c * eps));
       if (x == 0.0f) {
         EXPECT_EQ(sc.sin, x);
-        EXPECT_EQ(std::signbit(sc.sin), std::signbit(x));
+        if (!orient_test::fast_math) {  // -fno-signed-zeros: the sign of a zero is not kept
+          EXPECT_EQ(std::signbit(sc.sin), std::signbit(x));
+        }
         EXPECT_EQ(sc.cos, 1.0f);
       }
     }
@@ -603,13 +684,18 @@ TEST(KernelsDetail, SinCosInFloatOverDomain) {
   for (float x : adversarial) check(x);
   std::printf("[sincos_in_float] |x| <= pi/4: %.3f eps relative; |x| <= 3.5: %.3f eps absolute; beyond: %.3f eps |x|\n", relative,
               absolute, scaled);
-  EXPECT_LE(relative, 1.0);  // documented 0.85: the polynomials' float roundings
-  EXPECT_LE(absolute, 1.0);  // documented 0.8
-  EXPECT_LE(scaled, 0.25);   // documented 0.2 eps |x|: the reduction's n (6.1e-11 + 2^-31)
+  EXPECT_LE(relative, 1.0 * bound_scale);  // documented 0.85: the polynomials' float roundings
+  EXPECT_LE(absolute, 1.0 * bound_scale);  // documented 0.8
+  EXPECT_LE(scaled, 0.25 * bound_scale);   // documented 0.2 eps |x|: the reduction's n (6.1e-11 + 2^-31)
+}
+
+TEST(KernelsDetail, SinCosInFloatNonFinite) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  namespace kd = k::detail;
   const float inf = std::numeric_limits<float>::infinity();
   for (float x : {inf, -inf, std::numeric_limits<float>::quiet_NaN()}) {
-    EXPECT_TRUE(std::isnan(kd::sincos_in_float(x).sin)) << x;
-    EXPECT_TRUE(std::isnan(kd::sincos_in_float(x).cos)) << x;
+    EXPECT_TRUE(is_nan(kd::sincos_in_float(x).sin)) << x;
+    EXPECT_TRUE(is_nan(kd::sincos_in_float(x).cos)) << x;
   }
 }
 
@@ -631,7 +717,7 @@ TEST(KernelsDetail, AtanOnUnitInterval) {
   }
   double worst_d = 0, worst_f = 0, worst_shifted_u = 0;
   for (const double t : ts) {
-    const long double e = std::atan(static_cast<long double>(t));
+    const long double e = libm_atan(static_cast<long double>(t));
     worst_d = std::max(worst_d, ulp_error<double>(kd::atan_unit_d(t, t * t), e));
     const float tf = static_cast<float>(t);
     const double ef = std::atan(static_cast<double>(tf));
@@ -643,13 +729,18 @@ TEST(KernelsDetail, AtanOnUnitInterval) {
   }
   std::printf("[atan_unit] double %.3f ulp, float %.3f ulp, double with u off by 4 ulp %.3f ulp\n", worst_d, worst_f,
               worst_shifted_u);
-  EXPECT_LE(worst_d, 1.3);  // documented 1.2 ulp (1.1 with FMA contraction)
-  EXPECT_LE(worst_f, 1.4);  // documented 1.3 (1.2 with FMA)
-  EXPECT_LE(worst_shifted_u, 2.3);
+  EXPECT_LE(worst_d, 1.3 * bound_scale);  // documented 1.2 ulp (1.1 with FMA contraction)
+  EXPECT_LE(worst_f, 1.4 * bound_scale);  // documented 1.3 (1.2 with FMA)
+  EXPECT_LE(worst_shifted_u, 2.3 * bound_scale);
   EXPECT_EQ(kd::atan_unit_d(0.0, 0.0), 0.0);
   EXPECT_EQ(kd::atan_unit_f(0.0f, 0.0f), 0.0f);
-  EXPECT_TRUE(std::isnan(kd::atan_unit_d(std::numeric_limits<double>::quiet_NaN(), 0.25)));
-  EXPECT_TRUE(std::isnan(kd::atan_unit_f(0.5f, std::numeric_limits<float>::quiet_NaN())));
+}
+
+TEST(KernelsDetail, AtanOnUnitIntervalNaN) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  namespace kd = k::detail;
+  EXPECT_TRUE(is_nan(kd::atan_unit_d(std::numeric_limits<double>::quiet_NaN(), 0.25)));
+  EXPECT_TRUE(is_nan(kd::atan_unit_f(0.5f, std::numeric_limits<float>::quiet_NaN())));
 }
 
 // sincos_d_lanes32 is sincos_d with a 32-bit quadrant index: the same bits over the double domain.
@@ -658,7 +749,8 @@ TEST(KernelsDetail, SinCosLanes32IsSinCosBitForBit) {
   std::mt19937_64 rng(94);
   std::uniform_real_distribution<double> dom(-k::sincos_domain<double>, k::sincos_domain<double>), small(-8.0, 8.0);
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-  std::vector<double> xs = {0.0, -0.0, 1e-300, nan, inf, -inf};
+  std::vector<double> xs = {0.0, -0.0, 1e-300};
+  if (!orient_test::finite_math_only) xs.insert(xs.end(), {nan, inf, -inf});
   for (int i = 0; i < 500000; ++i) {
     xs.push_back(dom(rng));
     xs.push_back(small(rng));
@@ -668,7 +760,7 @@ TEST(KernelsDetail, SinCosLanes32IsSinCosBitForBit) {
     std::memcpy(&b, &v, sizeof b);
     return b;
   };
-  const auto same = [&](double p, double q) { return bits(p) == bits(q) || (std::isnan(p) && std::isnan(q)); };
+  const auto same = [&](double p, double q) { return bits(p) == bits(q) || (is_nan(p) && is_nan(q)); };
   for (const double x : xs) {
     const auto a = kd::sincos_d(x), b = kd::sincos_d_lanes32(x);
     ASSERT_TRUE(same(a.sin, b.sin) && same(a.cos, b.cos)) << x;

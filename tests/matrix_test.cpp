@@ -314,4 +314,49 @@ TYPED_TEST(Matrix, ConstexprUsable) {
   SUCCEED();
 }
 
+/// true when p points into m's storage.
+template <class M, class T> bool inside(const M& m, const T* p) { return p >= m.data() && p < m.data() + sizeof(M) / sizeof(T); }
+
+TYPED_TEST(Matrix, OutOfRangeIndicesAreAssertedAndNeverOutOfBounds) {
+  using T = TypeParam;
+  // Documented precondition (row, col < 3 resp. 4), debug-asserted; in release builds the index is
+  // clamped, so m(3, 3) of a mat3 (which read data_[12], past the nine elements) stays inside.
+  mat3<T> m = mat3<T>::from_rows(T(1), T(2), T(3), T(4), T(5), T(6), T(7), T(8), T(9));
+  mat4<T> n = mat4<T>::identity();
+  const mat3<T>& cm = m;
+  const mat4<T>& cn = n;
+  // In range nothing changes: the storage order is the documented one (column-major).
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t c = 0; c < 3; ++c) EXPECT_EQ(&m(r, c), m.data() + c * 3 + r);
+  for (std::size_t r = 0; r < 4; ++r)
+    for (std::size_t c = 0; c < 4; ++c) EXPECT_EQ(&cn(r, c), n.data() + c * 4 + r);
+#if ORIENT_ENABLE_ASSERTS
+  EXPECT_DEATH((void)m(3, 3), "mat3: row and column must be 0, 1 or 2");
+  EXPECT_DEATH((void)cm(0, 3), "mat3: row and column must be 0, 1 or 2");
+  EXPECT_DEATH((void)cm.column(3), "mat3::column");
+  EXPECT_DEATH((void)cm.row(3), "mat3::row");
+  EXPECT_DEATH((void)n(4, 0), "mat4: row and column must be 0..3");
+  EXPECT_DEATH((void)cn(0, 4), "mat4: row and column must be 0..3");
+  EXPECT_DEATH((void)cn.column(4), "mat4::column");
+  EXPECT_DEATH((void)cn.row(4), "mat4::row");
+#else
+  const std::size_t bad[] = {3, 4, 16, 100, std::numeric_limits<std::size_t>::max()};
+  for (const std::size_t i : bad) {
+    for (const std::size_t j : {std::size_t{0}, std::size_t{2}, i}) {
+      EXPECT_TRUE(inside(m, &m(i, j)) && inside(m, &m(j, i)) && inside(m, &cm(i, j))) << i << "," << j;
+      if (i >= 4) {
+        EXPECT_TRUE(inside(n, &n(i, j)) && inside(n, &n(j, i)) && inside(n, &cn(i, j))) << i << "," << j;
+      }
+    }
+    EXPECT_EQ(cm.column(i), cm.column(2)) << i;
+    EXPECT_EQ(cm.row(i), cm.row(2)) << i;
+    if (i >= 4) {
+      EXPECT_EQ(cn.column(i), cn.column(3)) << i;
+      EXPECT_EQ(cn.row(i), cn.row(3)) << i;
+    }
+  }
+  EXPECT_EQ(m(3, 3), T(9));  // the last element
+#endif
+}
+
 }  // namespace

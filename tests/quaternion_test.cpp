@@ -2,6 +2,8 @@
 // inverse, normalize, canonical, same_rotation, angle_between, rotate and checked_normalize.
 // Products of the basis units (i j = k, ...) are Hamilton's rules; other expected values are
 // computed independently (113-bit reference, or q v q* through products).
+#include <cstdio>
+
 #include "functional_support.hpp"
 
 namespace {
@@ -278,6 +280,55 @@ TYPED_TEST(Quaternion, AngleBetweenIsInZeroPi) {
     EXPECT_GE(a, T(0));
     EXPECT_LE(a, orient::pi_v<T>);
   }
+}
+
+// angle_between measures the rotations q / |q| and p / |p| (Eigen's angularDistance does the same).
+// Regression: angle_between(2 q, identity) for a 90-degree q was 1.387 instead of pi/2 (float and
+// double), and same_rotation inherited it.
+TYPED_TEST(Quaternion, AngleBetweenIsScaleInvariant) {
+  using T = TypeParam;
+  const T h = std::sqrt(T(0.5));
+  const quat<T> quarter{h, T(0), T(0), h};  // 90 degrees about z
+  for (const T s : {T(2), T(0.5), T(3), T(1) / T(3), T(1e3)}) {
+    const T got = orient::angle_between(s * quarter, one<T>());
+    EXPECT_LE(std::abs(got - orient::pi_v<T> / T(2)), ft::n_eps<T>(4)) << "scale " << s << ": " << got;
+    EXPECT_LE(std::abs(orient::angle_between(one<T>(), s * quarter) - orient::pi_v<T> / T(2)), ft::n_eps<T>(4)) << s;
+    EXPECT_TRUE(orient::same_rotation(s * quarter, quarter)) << s;
+    EXPECT_FALSE(orient::same_rotation(s * quarter, one<T>())) << s;
+  }
+  ref::rng r(142);
+  double worst_abs = 0, worst_rel_float = 0;
+  for (const double angle : {1e-8, 1e-6, 1e-3, 0.5, 1.0, 2.0, 3.0, 3.14159}) {
+    for (int n = 0; n < 60; ++n) {
+      const quat<T> q = r.unit_quat_of<T>();
+      const quat<T> p = q * orient::from_axis_angle(r.unit_vec3_of<T>(), static_cast<T>(angle));
+      const T unscaled = orient::angle_between(q, p);
+      // Powers of two: exactly the unscaled result (the lengths are equalised by exact scaling).
+      for (const T s : {T(2), T(0.5), T(1024), T(1) / T(4096)}) {
+        EXPECT_EQ(orient::angle_between(s * q, p), unscaled) << "scale " << s << " angle " << angle;
+        EXPECT_EQ(orient::angle_between(q, s * p), unscaled) << "scale " << s << " angle " << angle;
+      }
+      // Any other scale: the exact angle between the rotations of the rounded s q and p.
+      for (const T s : {T(3), T(1) / T(3), T(1.3), T(1e3), T(1e-3), T(7e8)}) {
+        const quat<T> qs = s * q;
+        const ref::real exact = ref::rotation_angle(ref::from(qs), ref::from(p));
+        const T got = orient::angle_between(qs, p);
+        const double err = std::fabs(static_cast<double>(ref::real(got) - exact));
+        // Lengths that differ: the projection's rounding is a few eps absolute (quaternion.hpp),
+        // measured <= 4.5 eps for double and long double; float works in double and keeps its
+        // relative accuracy (4 eps relative, above a double-rounding floor of 1e-15 rad).
+        EXPECT_LE(err, 8 * static_cast<double>(ft::eps<T>) * std::max(1.0, angle)) << "scale " << s << " angle " << angle;
+        worst_abs = std::max(worst_abs, err / static_cast<double>(ft::eps<T>));
+        if constexpr (std::is_same_v<T, float>) {
+          EXPECT_LE(err, 4 * static_cast<double>(ft::eps<T>) * static_cast<double>(exact) + 1e-15) << s << " " << angle;
+          if (exact > ref::real(1e-12))
+            worst_rel_float = std::max(worst_rel_float, err / static_cast<double>(exact) / 1.1920929e-7);
+        }
+      }
+    }
+  }
+  std::printf("[angle_between %s] scaled inputs: max abs error %.2f eps (float relative %.2f eps)\n", ft::type_name<T>(),
+              worst_abs, worst_rel_float);
 }
 
 TYPED_TEST(Quaternion, RotateIsActiveRightHanded) {

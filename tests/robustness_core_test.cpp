@@ -1,6 +1,10 @@
 // Bad-input contract, part 1 (docs/robustness.md): quaternion.hpp, vector.hpp, exp_log.hpp,
 // two_vectors.hpp and their checked entry points. Each test backs one row (or a small group) of the
 // tables; the row names the test.
+// Fast-math builds (tests/fp_mode.hpp): tests whose expectations are NaN / infinite outputs or
+// subnormal inputs start with ORIENT_TEST_NEEDS_IEEE_SPECIALS() / ORIENT_TEST_NEEDS_SUBNORMALS();
+// the checked_* refusals and the huge / tiny (normal) inputs are tested in every build.
+#include "fp_mode.hpp"
 #include "robustness_support.hpp"
 
 namespace {
@@ -15,6 +19,7 @@ TYPED_TEST_SUITE(RobustCore, ft::AllScalars, ft::ScalarNames);
 // ---- quaternion.hpp ------------------------------------------------------------------------------
 
 TYPED_TEST(RobustCore, NaNPropagatesThroughQuaternionAlgebra) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   using T = TypeParam;
   const quat<T> n{rb::nan<T>, T(0), T(0), T(0)};
   const quat<T> u = quat<T>::identity();
@@ -29,6 +34,7 @@ TYPED_TEST(RobustCore, NaNPropagatesThroughQuaternionAlgebra) {
 }
 
 TYPED_TEST(RobustCore, ZeroQuaternionGivesNaNNotIdentity) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   using T = TypeParam;
   const quat<T> z{T(0), T(0), T(0), T(0)};
   EXPECT_TRUE(ft::all_nan(orient::normalize(z)));
@@ -45,6 +51,7 @@ TYPED_TEST(RobustCore, ZeroQuaternionGivesNaNNotIdentity) {
 }
 
 TYPED_TEST(RobustCore, InfiniteComponentsGiveNaN) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   using T = TypeParam;
   const quat<T> q{rb::inf<T>, T(1), T(0), T(0)};
   EXPECT_TRUE(rb::any_nan(orient::normalize(q)));  // inf / inf
@@ -57,6 +64,7 @@ TYPED_TEST(RobustCore, InfiniteComponentsGiveNaN) {
 // (float 2.7e-20): normalize() then scales by the largest component (fixed in this change: it used
 // to return a zero quaternion on overflow and infinities on underflow).
 TYPED_TEST(RobustCore, NormalizeHugeAndTinyIsUnit) {
+  ORIENT_TEST_NEEDS_SUBNORMALS();
   using T = TypeParam;
   for (const T s :
        {rb::huge<T>, rb::tiny<T>, rb::subnormal<T>, std::numeric_limits<T>::max() / T(2), std::numeric_limits<T>::min()}) {
@@ -83,6 +91,7 @@ TYPED_TEST(RobustCore, NormalizeHugeAndTinyIsUnit) {
 }
 
 TYPED_TEST(RobustCore, NormAndNormSquaredAreNotScaled) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   using T = TypeParam;
   // Documented: norm() / norm_squared() overflow to inf for huge components and underflow to 0 for
   // tiny ones (the library's own normalize / checked_normalize scale; these do not).
@@ -101,6 +110,97 @@ TYPED_TEST(RobustCore, NonUnitQuaternionRotateAndMatrixAreScaleInvariant) {
   for (const T s : {T(1e-10), T(3), T(1e10)}) {
     EXPECT_LE(ft::dist(orient::rotate(s * u, v), ref), T(16) * ft::eps<T>) << s;
     EXPECT_LE(ft::max_abs_diff(orient::to_mat3(s * u), orient::to_mat3(u)), T(8) * ft::eps<T>) << s;
+  }
+}
+
+// Components whose |q|^2 over- or underflows (fixed in this change: float rotate((1e20, 0, 1e20, 0), x)
+// returned x unrotated, inverse((1e20, 0, 0, 0)) the zero quaternion, to_mat3 of a q whose |q|^2
+// exceeds max the zero matrix): a rarely taken branch first scales q by a power of two. Normal
+// (not subnormal) inputs, so this holds in every floating-point mode, fast-math included.
+TYPED_TEST(RobustCore, RotateInverseToMat3OfHugeAndTinyQuaternions) {
+  using T = TypeParam;
+  using L = std::numeric_limits<T>;
+  const quat<T> u = orient::normalize(quat<T>{T(1), T(2), T(3), T(4)});
+  const vec3<T> v{T(0.5), T(-1), T(2)};
+  const vec3<T> rv = orient::rotate(u, v);
+  const orient::mat3<T> m = orient::to_mat3(u);
+  // Powers of two, so that s u is exact: |s u|^2 overflows (the first two) or is below min (the last).
+  const T overflowing = std::ldexp(T(1), L::max_exponent / 2 + 1), near_max = std::ldexp(T(1), L::max_exponent - 2);
+  const T underflowing = std::ldexp(T(1), L::min_exponent / 2 - 2);
+  for (const T s : {overflowing, near_max, underflowing, rb::huge<T>, rb::tiny<T>}) {
+    const quat<T> q = s * u;
+    ASSERT_TRUE(ft::all_finite(q)) << s;
+    EXPECT_LE(ft::dist(orient::rotate(q, v), rv), T(16) * ft::eps<T>) << s;
+    EXPECT_LE(ft::max_abs_diff(orient::to_mat3(q), m), T(8) * ft::eps<T>) << s;
+    EXPECT_LE(orient::angle_between(q, u), T(8) * ft::eps<T>) << s;
+    if (s != near_max) {  // near_max: the exact inverse, ~2^-max_exponent, is subnormal
+      const quat<T> i = orient::inverse(q);
+      ASSERT_TRUE(ft::all_finite(i)) << s;
+      EXPECT_LE(ft::dist(s * i, orient::conjugate(u)), T(8) * ft::eps<T>) << s;
+    }
+  }
+  // The cases as reported (float; the same values in double and long double do not overflow and
+  // pin the expected values): a quarter turn about y takes x to -z.
+  const T e20 = T(1e20);
+  const vec3<T> r = orient::rotate(quat<T>{e20, T(0), e20, T(0)}, vec3<T>{T(1), T(0), T(0)});
+  EXPECT_LE(ft::dist(r, vec3<T>{T(0), T(0), T(-1)}), T(4) * ft::eps<T>) << r.x << " " << r.y << " " << r.z;
+  const quat<T> i = orient::inverse(quat<T>{e20, T(0), T(0), T(0)});
+  EXPECT_NEAR(static_cast<double>(i.w * e20), 1.0, 2 * static_cast<double>(ft::eps<T>));
+  EXPECT_EQ(i.x, T(0));
+  // Squares below max, their sum above: h = 1 / inf = 0 gave the zero matrix. (1, 1, 1, 1) / 2 is
+  // 120 degrees about (1, 1, 1): x -> y -> z -> x, exactly.
+  const T c = std::ldexp(T(0.75), L::max_exponent / 2);  // c^2 = 0.5625 2^max_exponent < max
+  const orient::mat3<T> cyc = orient::to_mat3(quat<T>{c, c, c, c});
+  EXPECT_EQ(cyc, orient::mat3<T>::from_rows(T(0), T(0), T(1), T(1), T(0), T(0), T(0), T(1), T(0)));
+}
+
+// Subnormal components (every square underflows to 0: rotate and to_mat3 gave NaN, inverse NaN):
+// scaled by a power of two like the tiny ones. The exact inverse overflows: +-inf where the
+// component is non-zero, as IEEE division would give.
+TYPED_TEST(RobustCore, RotateInverseToMat3OfSubnormalQuaternions) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  ORIENT_TEST_NEEDS_SUBNORMALS();
+  using T = TypeParam;
+  const T d = rb::subnormal<T>;
+  const quat<T> q{T(3) * d, d, T(0), T(2) * d};  // exactly (3, 1, 0, 2) denorm_min
+  const quat<T> u = orient::normalize(quat<T>{T(3), T(1), T(0), T(2)});
+  const vec3<T> v{T(0.5), T(-1), T(2)};
+  EXPECT_LE(ft::dist(orient::rotate(q, v), orient::rotate(u, v)), T(16) * ft::eps<T>);
+  EXPECT_LE(ft::max_abs_diff(orient::to_mat3(q), orient::to_mat3(u)), T(8) * ft::eps<T>);
+  EXPECT_LE(orient::angle_between(q, u), T(8) * ft::eps<T>);
+  const quat<T> i = orient::inverse(q);
+  EXPECT_TRUE(std::isinf(i.w) && i.w > T(0) && std::isinf(i.x) && i.x < T(0) && i.y == T(0) && std::isinf(i.z) && i.z < T(0))
+      << i.w << " " << i.x << " " << i.y << " " << i.z;
+  // Subnormal components just below the normal range, whose inverse is in range: exactly the
+  // inverse of p scaled back by the power of two (the scaled branch is exact up to p's own rounding).
+  const quat<T> p{T(1), T(0.5), T(0), T(0.75)};
+  const int k = std::numeric_limits<T>::min_exponent - 2;
+  const quat<T> s{std::ldexp(p.w, k), std::ldexp(p.x, k), std::ldexp(p.y, k), std::ldexp(p.z, k)};
+  ASSERT_LT(s.w, std::numeric_limits<T>::min());
+  const quat<T> ip = orient::inverse(p), is = orient::inverse(s);
+  EXPECT_EQ(is, (quat<T>{std::ldexp(ip.w, -k), std::ldexp(ip.x, -k), std::ldexp(ip.y, -k), std::ldexp(ip.z, -k)}));
+  EXPECT_LE(ft::dist(orient::rotate(s, v), orient::rotate(p, v)), T(16) * ft::eps<T>);
+}
+
+// The checked_* refusals classify by bit pattern (detail::is_finite), so they hold in every
+// floating-point mode, also under -ffast-math where std::isfinite is folded to true.
+TYPED_TEST(RobustCore, CheckedRefusalsHoldInEveryFpMode) {
+  using T = TypeParam;
+  const T nan = rb::nan<T>, inf = rb::inf<T>;
+  for (const quat<T>& q : {quat<T>{nan, T(0), T(0), T(0)}, quat<T>{T(1), inf, T(0), T(0)}, quat<T>{T(1), T(0), -inf, T(0)},
+                           quat<T>{T(1), T(0), T(0), nan}}) {
+    EXPECT_EQ(orient::checked_normalize(q).error, status::not_finite);
+    EXPECT_EQ(orient::checked_unit(q).error, status::not_finite);
+  }
+  const quat<T> z{T(0), T(0), T(0), T(0)};
+  EXPECT_EQ(orient::checked_normalize(z).error, status::zero_norm);
+  EXPECT_EQ(orient::checked_unit(z).error, status::zero_norm);
+  EXPECT_EQ(orient::checked_unit(quat<T>{T(2), T(0), T(0), T(0)}).error, status::not_unit);
+  // Finite components whose |q|^2 overflows or underflows are accepted and normalised.
+  for (const T s : {rb::huge<T>, std::numeric_limits<T>::max() / T(2), rb::tiny<T>}) {
+    const auto c = orient::checked_normalize(quat<T>{s, -s, s, T(0)});
+    ASSERT_TRUE(c) << s;
+    EXPECT_LE(rb::unit_defect_eps(c.value), 2.0L) << s;
   }
 }
 
@@ -150,6 +250,8 @@ TYPED_TEST(RobustCore, RenormalizeBoundsAndLimits) {
 // ---- vector.hpp ----------------------------------------------------------------------------------
 
 TYPED_TEST(RobustCore, VectorNormalizeZeroNaNHugeTiny) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  ORIENT_TEST_NEEDS_SUBNORMALS();
   using T = TypeParam;
   EXPECT_TRUE(rb::all_nan(orient::normalize(vec3<T>{T(0), T(0), T(0)})));
   EXPECT_TRUE(rb::any_nan(orient::normalize(vec3<T>{rb::nan<T>, T(1), T(0)})));
@@ -166,6 +268,7 @@ TYPED_TEST(RobustCore, VectorNormalizeZeroNaNHugeTiny) {
 // ---- exp_log.hpp ---------------------------------------------------------------------------------
 
 TYPED_TEST(RobustCore, AxisAngleBadInput) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   using T = TypeParam;
   // Zero quaternion: NaN axis and angle (fixed in this change: it returned the identity's axis
   // (1, 0, 0) and angle 0, a valid-looking answer for no rotation at all).
@@ -192,6 +295,7 @@ TYPED_TEST(RobustCore, AxisAngleBadInput) {
 // gave the identity from to_axis_angle, and to_rotation_vector returned (2 / w) v, e.g. 2 instead of
 // pi/2 for s (1, 1, 0, 0)).
 TYPED_TEST(RobustCore, AxisAngleAndLogOfHugeAndTinyQuaternions) {
+  ORIENT_TEST_NEEDS_SUBNORMALS();
   using T = TypeParam;
   const vec3<T> n = orient::normalize(vec3<T>{T(1), T(-2), T(2)});
   const quat<T> u = orient::from_axis_angle(n, T(0.6));
@@ -234,6 +338,7 @@ TYPED_TEST(RobustCore, CheckedFromAxisAngle) {
 }
 
 TYPED_TEST(RobustCore, RotationVectorAndLogBadInput) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   using T = TypeParam;
   const quat<T> z{T(0), T(0), T(0), T(0)};
   EXPECT_TRUE(rb::any_nan(orient::to_rotation_vector(z)));
@@ -256,6 +361,8 @@ TYPED_TEST(RobustCore, RotationVectorAndLogBadInput) {
 // ---- two_vectors.hpp -----------------------------------------------------------------------------
 
 TYPED_TEST(RobustCore, FromTwoVectorsBadInput) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  ORIENT_TEST_NEEDS_SUBNORMALS();
   using T = TypeParam;
   const vec3<T> x{T(1), T(0), T(0)}, y{T(0), T(1), T(0)}, zero{T(0), T(0), T(0)};
   EXPECT_TRUE(ft::all_nan(orient::from_two_vectors(zero, y)));
@@ -295,6 +402,7 @@ TYPED_TEST(RobustCore, CheckedFromTwoVectors) {
 }
 
 TYPED_TEST(RobustCore, AnyPerpendicularBadInput) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   using T = TypeParam;
   // Unit input required; NaN gives NaN; for -z (n.z = -0 handled by copysign) it stays finite.
   EXPECT_TRUE(rb::any_nan(orient::any_perpendicular(vec3<T>{rb::nan<T>, T(0), T(0)})));

@@ -18,6 +18,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "element_checks.hpp"
+#include "fp_mode.hpp"
 #include "reference/mp.hpp"
 #include "reference/random.hpp"
 #include "reference/slerp_ref.hpp"
@@ -165,8 +167,11 @@ TYPED_TEST(Slerp, FarExtrapolationIsAsAccurateAsTheRoundedProductAllows) {
       make_pair(r, angle, a, b);
       const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
       for (const T t : {T(-1e3), T(1e4), T(-1e5), T(3e6), T(1e9)}) {
-        const orient::quat<T> q = orient::slerp(a, b, t);
         const double A = angle / 2;
+        // Beyond detail::slerp_argument_limit (float 2^21: 3e6 and 1e9 here) slerp gives NaN
+        // (ArgumentLimitGivesNaNBeyondIt); the bound is checked below it.
+        if (std::fabs(double(t) - 0.5) * A * 1.01 >= static_cast<double>(orient::detail::slerp_argument_limit<T>)) continue;
+        const orient::quat<T> q = orient::slerp(a, b, t);
         const double bound = 8 * (std::fabs(double(t)) + std::fabs(1 - double(t))) * A / std::sin(A) + 7.5;
         const double err = angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t)));
         EXPECT_LE(err, bound) << "angle " << angle << " t " << t;
@@ -178,6 +183,7 @@ TYPED_TEST(Slerp, FarExtrapolationIsAsAccurateAsTheRoundedProductAllows) {
 }
 
 TYPED_TEST(Slerp, NoPointOnTheArcForInfiniteOrMeaninglessT) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   using T = TypeParam;
   ref::rng r(107);
   orient::quat<T> a, b;
@@ -187,10 +193,80 @@ TYPED_TEST(Slerp, NoPointOnTheArcForInfiniteOrMeaninglessT) {
     const orient::quat<T> q = orient::slerp(a, b, t);
     EXPECT_TRUE(std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z)) << t;
   }
+  // |t A| = 2^70 * 0.25 > every type's limit (long double 2^61 on x87): the rounding of t A alone is
+  // > 1/8 rad, so slerp refuses (NaN).
+  const orient::quat<T> q = orient::slerp(a, b, std::ldexp(T(1), 70));
+  EXPECT_TRUE(std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z));
+}
+
+// detail::slerp_argument_limit is 2^(p - 3) for a p-bit significand (2^31 for double where the
+// kernels' reduction is reassociated): there the rounding of x = t A in T alone is 1/8 rad. Below
+// it slerp keeps its documented (4 + 8 |t|) eps angle and (4 + 4 |t|) eps unit bounds, per sample,
+// and the errors grow to what that rounding implies: printed at 0.9 of the limit.
+template <class T> int expected_limit_exponent() {
+  constexpr int p = std::numeric_limits<T>::digits;
   if constexpr (!std::is_same_v<T, long double>) {
-    // |t A| = 2^60 * 0.25 > 2^50: the rounding of t A alone is > 1/8 rad, so slerp refuses (NaN).
-    const orient::quat<T> q = orient::slerp(a, b, T(0x1p60));
-    EXPECT_TRUE(std::isnan(q.w) && std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z));
+    if (ORIENT_ASSOCIATIVE_MATH && p - 3 > 31) return 31;
+  }
+  return p - 3;
+}
+
+TYPED_TEST(Slerp, ArgumentLimitKeepsTheBoundsBelowIt) {
+  using T = TypeParam;
+  const T limit = orient::detail::slerp_argument_limit<T>;
+  EXPECT_EQ(limit, std::ldexp(T(1), expected_limit_exponent<T>()));
+  ref::rng r(111);
+  double at_limit_angle = 0, at_limit_unit = 0;
+  for (const double angle : {1.0, 2.0, 3.0, -1.0}) {  // rotation angle (4D angle A = angle / 2); -1: random pairs
+    for (int pair = 0; pair < (angle < 0 ? 12 : 4); ++pair) {
+      orient::quat<T> a, b;
+      make_pair(r, angle, a, b);
+      const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
+      const double A = static_cast<double>(ref::rotation_angle(ref::from(a), ref::from(b))) / 2, lim = static_cast<double>(limit);
+      for (const double frac : {0x1p-12, 0x1p-6, 0x1p-3, 0.9, -0.9}) {
+        const T t = static_cast<T>(frac * lim / A);
+        const double at = std::fabs(static_cast<double>(t));
+        const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t));
+        for (const orient::quat<T>& q : all_paths(a, b, t)) {
+          ASSERT_TRUE(ft::all_finite(q)) << "t " << t << " angle " << angle;
+          const double err = angle_eps(q, want), unit = unit_eps(q);
+          EXPECT_LE(err, (4 + 8 * at) * orient_test::bound_scale) << "t " << t << " angle " << angle;
+          EXPECT_LE(unit, (4 + 4 * at) * orient_test::bound_scale) << "t " << t << " angle " << angle;
+          if (std::fabs(frac) == 0.9) {
+            at_limit_angle = std::max(at_limit_angle, err * static_cast<double>(std::numeric_limits<T>::epsilon()));
+            at_limit_unit = std::max(at_limit_unit, unit * static_cast<double>(std::numeric_limits<T>::epsilon()));
+          }
+        }
+      }
+    }
+  }
+  std::printf("[slerp %s] argument limit 2^%d: at 0.9 of it, rotation error %.3g rad, unit defect %.3g\n", ft::type_name<T>(),
+              expected_limit_exponent<T>(), at_limit_angle, at_limit_unit);
+}
+
+// Beyond the limit: NaN, never an arbitrary rotation. Regression: float t = 2.7e9 on a 1-radian arc
+// (t A below the old limit 2^50 for every type) gave |q| = 0.92 or 0.02.
+TYPED_TEST(Slerp, ArgumentLimitGivesNaNBeyondIt) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
+  using T = TypeParam;
+  const double lim = static_cast<double>(orient::detail::slerp_argument_limit<T>);
+  ref::rng r(112);
+  for (const double angle : {1.0, 2.0, 3.0}) {
+    for (int pair = 0; pair < 4; ++pair) {
+      orient::quat<T> a, b;
+      make_pair(r, angle, a, b);
+      const double A = angle / 2;
+      for (const double frac : {1.1, -1.1, 4.0, 1e3}) {
+        const T t = static_cast<T>(frac * lim / A);
+        for (const orient::quat<T>& q : all_paths(a, b, t)) EXPECT_TRUE(ft::all_nan(q)) << "t " << t << " angle " << angle;
+        EXPECT_TRUE(ft::all_nan(orient::slerp_as_given(a, b, t))) << t;
+      }
+    }
+  }
+  if constexpr (std::is_same_v<T, float>) {
+    // The case as reported: a 1-radian arc (4D angle 1/2), t = 2.7e9.
+    const orient::quat<T> a = orient::quat<T>::identity(), b = orient::from_axis_angle(orient::vec3<T>{T(0), T(0), T(1)}, T(1));
+    EXPECT_TRUE(ft::all_nan(orient::slerp(a, b, T(2.7e9))));
   }
 }
 
@@ -277,6 +353,101 @@ TYPED_TEST(Slerp, AsGivenTakesTheLongArcWhenAskedTo) {
   // unit 2.6 eps, so the long arc is promised to 4 eps and 3 eps (docs/interpolation.md).
   EXPECT_LE(w.angle, 4.0);
   EXPECT_LE(w.unit, 3.0);
+}
+
+// slerp_as_given(a, -a, t): every great circle through a passes through -a, so the formula has no
+// arc (0 / 0); documented path (detail::slerp_long_arc): a cos(t pi) + (a i) sin(t pi) = a (-1)^t,
+// a full turn about a's own x axis, with a i = (-a.x, a.w, a.z, -a.y). Regression: it returned the
+// zero quaternion (t = 1/2) or a non-unit one (|q| up to 1.59), different with -march=native.
+TYPED_TEST(Slerp, AsGivenFromAToMinusAIsAFullTurnAboutX) {
+  using T = TypeParam;
+  ref::rng r(113);
+  worst w;
+  for (int i = 0; i < 40; ++i) {
+    const orient::quat<T> a = r.unit_quat_of<T>(), b = -a;
+    const orient::quat<T> ai{-a.x, a.w, a.z, -a.y};
+    const ref::quat ae = ref::normalize(ref::from(a)), aie = ref::normalize(ref::from(ai));
+    for (const T t : {T(0.5), T(0.25), T(0.75), T(0.1), T(0.9), T(1e-3), T(0.999), T(1) / T(3)}) {
+      const ref::real phase = ref::real(t) * ref::pi();
+      const ref::quat want = cos(phase) * ae + sin(phase) * aie;
+      for (const orient::quat<T>& q : {orient::slerp_as_given(a, b, t), orient::detail::slerp_scalar(a, b, t)}) {
+        ASSERT_TRUE(ft::all_finite(q)) << t;
+        w.add(angle_eps(q, want), unit_eps(q));
+      }
+      // The same rotation as orient's own a pow(-1, t) (log(-1) = pi i).
+      const orient::quat<T> via_pow = a * orient::pow(orient::quat<T>{T(-1), T(0), T(0), T(0)}, t);
+      EXPECT_LE(ref::in_eps<T>(ref::rotation_angle(ref::from(via_pow), ref::from(orient::slerp_as_given(a, b, t)))), 8.0) << t;
+    }
+    EXPECT_EQ(orient::slerp_as_given(a, b, T(0)), a);
+    EXPECT_EQ(orient::slerp_as_given(a, b, T(1)), b);
+    EXPECT_EQ(orient::slerp_as_given(a, b, T(0.5)), ai);  // the midpoint, exactly
+    EXPECT_EQ(orient::detail::slerp_scalar(a, b, T(0.5)), ai);
+    // Extrapolation stays on that circle: t = 2 is a again, t = -1/2 is -a i.
+    EXPECT_LE(ref::in_eps<T>(ref::rotation_angle(ref::from(orient::slerp_as_given(a, b, T(2))), ref::from(a))), 16.0);
+    EXPECT_LE(unit_eps(orient::slerp_as_given(a, b, T(-0.5))), 4.0);
+  }
+  std::printf("[slerp_as_given %s] a to -a: max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), w.angle, w.unit);
+  EXPECT_LE(w.angle, 4.0);
+  EXPECT_LE(w.unit, 2.0);
+}
+
+// Near b = -a (4D angle pi - e) the great circle is ill-conditioned (error ~ eps / e), but the result
+// is unit: the long-arc path splits the arc at its midpoint (a + b) / |a + b|. Regression: the
+// formula's coefficients ~1/e cancelled, leaving |q| far from 1.
+TYPED_TEST(Slerp, AsGivenNearlyAntipodalStaysUnit) {
+  using T = TypeParam;
+  ref::rng r(114);
+  worst w;
+  double worst_ratio = 0;
+  std::vector<double> gaps = {0.5, 0.1, 1e-3, 1e-5};  // e = pi - A
+  if constexpr (!std::is_same_v<T, float>) gaps.insert(gaps.end(), {1e-8, 1e-11});
+  for (const double e : gaps) {
+    for (int i = 0; i < 20; ++i) {
+      const ref::quat ae = r.unit_quat();
+      // b at 4D angle pi - e from a: -(a times a rotation by 2 e).
+      const orient::quat<T> a = ref::to<T>(ae), b = ref::to<T>(-(ae * ref::rotation_by(r, ref::real(2 * e))));
+      for (const T t : ts_inside<T>(r)) {
+        const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(b), ref::real(t));
+        for (const orient::quat<T>& q : {orient::slerp_as_given(a, b, t), orient::detail::slerp_scalar(a, b, t)}) {
+          ASSERT_TRUE(ft::all_finite(q)) << e << " " << t;
+          const double err = angle_eps(q, want), unit = unit_eps(q);
+          w.add(err, unit);
+          // Conditioning: the inputs' own rounding moves the arc's plane by ~eps / e.
+          worst_ratio = std::max(worst_ratio, err / (4 + 2 / e));
+          EXPECT_LE(err, 4 + 2 / e) << "gap " << e << " t " << t;
+          EXPECT_LE(unit, 2.0) << "gap " << e << " t " << t;
+        }
+      }
+    }
+  }
+  std::printf("[slerp_as_given %s] 4D angle pi - (0.5 .. 1e-11): unit %.2f eps, error / (4 + 2/e) %.2f\n", ft::type_name<T>(),
+              w.unit, worst_ratio);
+}
+
+// 4D angles near pi/2 (rotations near 180 degrees, a . b' near 0), where the three sinc values, the
+// division by sinc(A) and A's own error add up in |q|: before the unit step in detail::slerp_combine
+// double measured up to 2.39 eps and long double 2.7 eps against the 2-eps contract.
+TYPED_TEST(Slerp, UnitToTwoEpsNearNinetyDegrees4D) {
+  using T = TypeParam;
+  ref::rng r(115);
+  worst all;
+  for (const double delta : {1e-1, 3e-2, 1e-2, 1e-3, 1e-4, 1e-6}) {
+    worst wd;
+    for (int pair = 0; pair < 120 / kDiv; ++pair) {
+      orient::quat<T> a, b;
+      make_pair(r, 3.141592653589793 - 2 * delta, a, b);  // rotation angle pi - 2 delta: 4D angle pi/2 - delta
+      const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
+      for (const T t : ts_inside<T>(r)) {
+        const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t));
+        for (const orient::quat<T>& q : all_paths(a, b, t)) wd.add(angle_eps(q, want), unit_eps(q));
+      }
+    }
+    std::printf("[slerp %s] 4D angle pi/2 - %.0e: max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), delta, wd.angle,
+                wd.unit);
+    all.add(wd.angle, wd.unit);
+  }
+  EXPECT_LE(all.unit, 2.0);   // the contract
+  EXPECT_LE(all.angle, 2.5);  // the contract
 }
 
 TYPED_TEST(Slerp, AgreesWithThePowerForm) {

@@ -195,22 +195,53 @@ TYPED_TEST(TwoVectors, ComposesAlongAGreatCircle) {
   }
 }
 
+/// any_perpendicular's accuracy (two_vectors.hpp, 113-bit reference): |p . n| <= 0.58 eps for any
+/// n near unit length (p . n = 0 is an identity of the formula, only three roundings remain), and
+/// |p| within 2 eps of its exact-arithmetic length sqrt(|n|^2 + (|n|^2 - 1) y^2 / (1 + |z|)^2).
+template <class T> void expect_perpendicular_within_bounds(const vec3<T>& n) {
+  const vec3<T> p = orient::any_perpendicular(n);
+  const ref::vec3 en = ref::from(n), ep = ref::from(p);
+  const ref::real n2 = ref::dot(en, en), k = ref::real(1) / (ref::real(1) + abs(en.z));
+  const ref::real length = sqrt(n2 + (n2 - 1) * en.y * en.y * k * k);
+  EXPECT_LE(ref::in_eps<T>(abs(ref::dot(ep, en))), 0.58) << n.x << " " << n.y << " " << n.z;
+  EXPECT_LE(ref::in_eps<T>(abs(ref::norm(ep) - length)), 2.0) << n.x << " " << n.y << " " << n.z;
+  // For unit n that is a unit p; n here is unit to ~1.5 eps, which p's length can double.
+  EXPECT_LE(ref::in_eps<T>(abs(ref::norm(ep) - 1)), 2.0 + 2.0 * ref::in_eps<T>(abs(sqrt(n2) - 1)))
+      << n.x << " " << n.y << " " << n.z;
+}
+
 TYPED_TEST(TwoVectors, AnyPerpendicularIsUnitAndPerpendicular) {
   using T = TypeParam;
   ref::rng r(80);
   std::vector<vec3<T>> inputs;
-  inputs.reserve(2000 + 8);
+  inputs.reserve(8000 + 8);
   for (int n = 0; n < 2000; ++n) inputs.push_back(r.unit_vec3_of<T>());
+  // Near +-x and +-y (where Duff's 1 - x^2 / (1 + |z|) cancelled) and near the z = 0 seam, each
+  // normalised in T (unit to rounding only).
+  for (int n = 0; n < 2000; ++n) {
+    const vec3<T> u = r.unit_vec3_of<T>();
+    inputs.push_back(normalize(vec3<T>{u.x, u.y * T(1e-3), u.z * T(1e-5)}));
+    inputs.push_back(normalize(vec3<T>{u.x * T(1e-3), u.y, u.z * T(1e-4)}));
+    inputs.push_back(normalize(vec3<T>{u.x, u.y, u.z * T(1e-6)}));
+  }
   for (const T s : {T(1), T(-1)}) {
     inputs.push_back(vec3<T>{T(0), T(0), s});
     inputs.push_back(vec3<T>{s, T(0), T(0)});
     inputs.push_back(vec3<T>{T(0), s, T(0)});
     inputs.push_back(normalize(vec3<T>{T(1e-3), T(2e-3), s}));
   }
-  for (const vec3<T>& n : inputs) {
-    const vec3<T> p = orient::any_perpendicular(n);
-    EXPECT_LE(std::abs(dot(p, n)), ft::n_eps<T>(4)) << n.x << " " << n.y << " " << n.z;
-    EXPECT_LE(std::abs(norm(p) - T(1)), ft::n_eps<T>(4)) << n.x << " " << n.y << " " << n.z;
+  for (const vec3<T>& n : inputs) expect_perpendicular_within_bounds(n);
+}
+
+/// Inputs off unit length by the 4-eps tolerance of from_two_vectors: still perpendicular to
+/// rounding (the identity holds for every n); the length follows |n| as documented.
+TYPED_TEST(TwoVectors, AnyPerpendicularOfNearlyUnitInputIsPerpendicular) {
+  using T = TypeParam;
+  ref::rng r(81);
+  for (int n = 0; n < 2000; ++n) {
+    const vec3<T> u = r.unit_vec3_of<T>();
+    const T scale = n % 2 == 0 ? T(1) + T(2) * ft::eps<T> : T(1) - T(2) * ft::eps<T>;
+    expect_perpendicular_within_bounds(vec3<T>{u.x * scale, u.y * scale, u.z * scale});
   }
 }
 

@@ -1,5 +1,6 @@
 // Functional tests of vec3 / vec4: construction, indexing, arithmetic, dot, cross, norm, normalize.
 // Small integer examples are computed by hand (exact in every floating-point type).
+#include "fp_mode.hpp"
 #include "functional_support.hpp"
 
 namespace {
@@ -140,11 +141,28 @@ TYPED_TEST(Vector, NormalizeGivesUnitLengthAndSameDirection) {
 }
 
 TYPED_TEST(Vector, NormalizeZeroIsNaNNotADefaultDirection) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   using T = TypeParam;
   const vec3<T> n = normalize(vec3<T>{T(0), T(0), T(0)});
-  EXPECT_TRUE(std::isnan(n.x) && std::isnan(n.y) && std::isnan(n.z));
+  EXPECT_TRUE(orient::detail::is_nan(n.x) && orient::detail::is_nan(n.y) && orient::detail::is_nan(n.z));
   const vec4<T> m = normalize(vec4<T>{T(0), T(0), T(0), T(0)});
-  EXPECT_TRUE(std::isnan(m.x) && std::isnan(m.w));
+  EXPECT_TRUE(orient::detail::is_nan(m.x) && orient::detail::is_nan(m.w));
+}
+
+// Finite vectors whose squared length overflows to infinity or underflows below the normal range:
+// normalize scales them first and returns the unit vector (every build: under -ffinite-math-only
+// the overflow is recognised by bit pattern, not by a comparison the compiler may fold).
+TYPED_TEST(Vector, NormalizeScalesWhenTheSquaredLengthOverOrUnderflows) {
+  using T = TypeParam;
+  const T big = (std::numeric_limits<T>::max)() / T(4), tiny = std::sqrt((std::numeric_limits<T>::min)()) / T(64);
+  for (const T s : {big, -big, tiny}) {
+    const vec3<T> n = normalize(vec3<T>{T(0), T(3) * (s / T(4)), T(-4) * (s / T(4))});
+    const T sign = s < T(0) ? T(-1) : T(1);
+    EXPECT_LE(ft::dist(n, vec3<T>{T(0), sign * T(3) / T(5), sign * T(-4) / T(5)}), ft::n_eps<T>(2 * orient_test::bound_scale))
+        << s;
+    const vec4<T> m = normalize(vec4<T>{s, s, s, s});
+    EXPECT_LE(std::abs(m.x - sign * T(0.5)) + std::abs(m.w - sign * T(0.5)), ft::n_eps<T>(2 * orient_test::bound_scale)) << s;
+  }
 }
 
 TYPED_TEST(Vector, Vec4NormalizeGivesUnitLength) {
@@ -157,6 +175,7 @@ TYPED_TEST(Vector, Vec4NormalizeGivesUnitLength) {
 }
 
 TYPED_TEST(Vector, EqualityIsExactAndNaNIsUnequal) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   using T = TypeParam;
   const T nan = std::numeric_limits<T>::quiet_NaN();
   const vec3<T> a{nan, T(0), T(0)};

@@ -13,6 +13,7 @@
 #include "config.hpp"
 
 namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
 
 namespace detail {
 /// pi / 180 and 180 / pi in long double (64-bit significand on x86, else at least double): the
@@ -41,7 +42,8 @@ template <class T> constexpr T rad_to_deg(T radians) noexcept {
 /// more than about one ulp of the result for |x| up to many thousand turns. wrap_angle(x) == x
 /// exactly when |x| <= pi (the T-rounded pi).
 template <class T> inline T wrap_angle(T x) noexcept {
-  ORIENT_REQUIRE_FLOATING_POINT(T);
+  ORIENT_EXACT_ARITHMETIC  // the Cody-Waite reduction below must round as written
+      ORIENT_REQUIRE_FLOATING_POINT(T);
   constexpr long double two_pi_ld = 6.283185307179586476925286766559005768L;
   // 2 pi = hi + lo to about twice T's precision. For 53- and 64-bit significands both parts are
   // literals: lo derived from the 64-bit long double 2 pi had only 11 correct bits, which cost
@@ -66,4 +68,5 @@ template <class T> inline T wrap_angle(T x) noexcept {
   return r;
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

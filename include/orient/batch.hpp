@@ -49,7 +49,9 @@
 // Accuracy (tests/batch_test.cpp compares every element with the scalar API, float and double,
 // random and adversarial batches): multiply, to_mat3, rotate (per quaternion) use the scalar
 // formulas -- they differ from the scalar API only by FMA contraction (<= 2 eps per component).
-// normalize / nlerp use a Newton reciprocal square root (<= 2 eps from the scalar result);
+// normalize / nlerp use a Newton reciprocal square root (<= 2 eps from the scalar result; huge,
+// tiny and subnormal quaternions, which the scalar normalize rescales, are finished by that scalar
+// normalize in a second pass, see detail::normalize_map);
 // to_quat (2 eps), from_euler (4 eps) and slerp (5 eps; one sincos, see slerp_v) use orient's sqrt and kernels instead of
 // libm; to_euler's angles describe rotations within 12 eps of the scalar's (near gimbal lock the
 // angles themselves are ill-conditioned, so the test compares rotations; at lock the middle angle
@@ -102,44 +104,29 @@
 /// at a time (clang 14 -O3 -march=native, batch_*/orient, interleaved vs not: slerp f64 1.46x, the
 /// Euler and matrix conversions and nlerp 1.1-1.33x, the short arithmetic loops within +-8 %).
 /// GCC has no such pragma; there a 32-bit lane type does it for slerp (kernels::detail::sincos_d_lanes32).
-#if defined(__clang__)
-#define ORIENT_BATCH_LOOP _Pragma("clang loop vectorize(assume_safety) interleave_count(2)")
-#elif defined(__GNUC__)
-#define ORIENT_BATCH_LOOP _Pragma("GCC ivdep")
-#else
-#define ORIENT_BATCH_LOOP
-#endif
+/// (platform.hpp's ORIENT_VECTOR_LOOP.)
+#define ORIENT_BATCH_LOOP ORIENT_VECTOR_LOOP
 
-#if defined(__GNUC__) || defined(__clang__)
-#define ORIENT_BATCH_INLINE inline __attribute__((always_inline))
+#define ORIENT_BATCH_INLINE ORIENT_FORCE_INLINE
 /// On the element lambdas: clang 14 otherwise keeps the larger ones (slerp, to_quat) out of line,
 /// and a loop with a call does not vectorise.
-#define ORIENT_BATCH_LAMBDA __attribute__((always_inline))
-#else
-#define ORIENT_BATCH_INLINE inline
-#define ORIENT_BATCH_LAMBDA
-#endif
+#define ORIENT_BATCH_LAMBDA ORIENT_FORCE_INLINE_LAMBDA
 
 /// ORIENT_BATCH_VECTOR_ELEMENTS selects the element bodies of to_quat, normalize, nlerp, slerp,
 /// from_euler and to_euler: 1 = the branch-free bodies below (orient's Newton sqrt, mask selects,
 /// the *_bounded kernels), written so that the loops vectorise; 0 = the scalar API's function per
 /// element (orient::to_quat, orient::slerp, ...), except float normalize / nlerp, which keep the
-/// vector body (it vectorises with SSE2 too). Default: 1 when the target has AVX (__AVX__), where
+/// vector body (it vectorises with SSE2 too). Default (platform.hpp): 1 when the target has AVX, where
 /// those loops vectorise and are 2-10x faster than the scalar loop; 0 otherwise, where GCC keeps
 /// most of them scalar and the vector-style bodies are slower than the scalar API's (g++ 12,
 /// ns per element, scalar API / vector body at -O3 without -march: to_quat 7.8 / 33, slerp 62 / 86,
 /// to_euler 38 / 65 in float; docs/batch.md has the -O2 table). The other ops (multiply, rotate,
-/// to_mat3) use the scalar formulas either way. Define it to 0 or 1 before including orient to override; it must
-/// have the same value in every translation unit of a program (the functions are inline).
-#ifndef ORIENT_BATCH_VECTOR_ELEMENTS
-#if defined(__AVX__)
-#define ORIENT_BATCH_VECTOR_ELEMENTS 1
-#else
-#define ORIENT_BATCH_VECTOR_ELEMENTS 0
-#endif
-#endif
+/// to_mat3) use the scalar formulas either way. Define it to 0 or 1 before including orient to
+/// override; it is part of the ISA namespace's name, so translation units built with different
+/// values do not share these inline functions.
 
 namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
 namespace batch {
 
 /// true when the batch layer uses its own vectorisable element bodies (ORIENT_BATCH_VECTOR_ELEMENTS).
@@ -372,10 +359,7 @@ template <bool Vector = true, class F, class Out, class... In> inline void map(F
 /// map as a function of its own, for the Euler dispatch: with 24 loops inlined into one function
 /// GCC 12 left some of them scalar (float from_euler); one loop per function vectorises each.
 template <bool Vector = true, class F, class Out, class... In>
-#if defined(__GNUC__) || defined(__clang__)
-__attribute__((noinline))
-#endif
-void map_outlined(F f, const Out& out, const In&... in) noexcept {
+ORIENT_NOINLINE void map_outlined(F f, const Out& out, const In&... in) noexcept {
   map<Vector>(f, out, in...);
 }
 
@@ -442,16 +426,23 @@ template <> struct rsqrt_constants<double> {
   static constexpr double tiny = 0x1p-900, up = 0x1p200, back = 0x1p100;
 };
 
+/// The guess and Newton steps of rsqrt_constants for a normal x (1/sqrt(x) to T's rounding), finite
+/// for x = 0; no scaling, no special cases.
+template <class T> ORIENT_BATCH_INLINE T rsqrt_newton(T x) noexcept {
+  using C = rsqrt_constants<T>;
+  T y = from_bits<T>(static_cast<typename bits_of<T>::type>(C::magic - (to_bits(x) >> 1)));
+  const T h = T(0.5) * x;
+  for (int k = 0; k < C::steps; ++k) y = y * (T(1.5) - h * y * y);
+  return y;
+}
+
 /// 1/sqrt(xs) of the scaled argument xs (x itself, or x 2^(2s) for tiny x), finite for x = 0;
 /// no special cases (see rsqrt/sqrt).
 template <class T> ORIENT_BATCH_INLINE T rsqrt_scaled(T x, T& xs, bool& tiny) noexcept {
   using C = rsqrt_constants<T>;
   tiny = x < C::tiny;
   xs = sel(tiny, x * C::up, x);
-  T y = from_bits<T>(static_cast<typename bits_of<T>::type>(C::magic - (to_bits(xs) >> 1)));
-  const T h = T(0.5) * xs;
-  for (int k = 0; k < C::steps; ++k) y = y * (T(1.5) - h * y * y);
-  return y;
+  return rsqrt_newton(xs);
 }
 
 /// std::copysign(m, s) for m >= 0 (or NaN) by bit masks: clang 14 does not vectorise the call.
@@ -476,7 +467,10 @@ template <class T> ORIENT_BATCH_INLINE T rsqrt(T x) noexcept {
 
 /// sqrt(x) = x / sqrt(x), with one Newton correction s + (x - s^2) y/2 of s = x y, done on the
 /// scaled argument (so that subnormal x keep full precision): <= 1 ulp. sqrt(+-0) = +-0,
-/// sqrt(+inf) = +inf, NaN for x < 0 and NaN. Branch-free.
+/// sqrt(+inf) = +inf, NaN for x < 0 and NaN. Branch-free. Where subnormals are flushed to zero
+/// (FTZ, as -ffast-math sets it), sqrt and rsqrt of x above about 1 / (64 min(T)) are inaccurate
+/// (the Newton steps' y^2, near 1 / x, is subnormal); the batch ops only pass them arguments of
+/// order |q|^2 <= 16.
 template <class T> ORIENT_BATCH_INLINE T sqrt(T x) noexcept {
   constexpr T inf = std::numeric_limits<T>::infinity();
   T xs;
@@ -508,7 +502,48 @@ template <class T> ORIENT_BATCH_INLINE quat<T> same_hemisphere_v(const quat<T>& 
   return s * b;
 }
 
-template <class T> ORIENT_BATCH_INLINE quat<T> normalize_v(const quat<T>& q) noexcept { return q * rsqrt(dot(q, q)); }
+/// The range [below, above] of |c|^2 over which normalize_map uses the Newton reciprocal square
+/// root directly: float 2^+-120, double 2^+-1000. Inside it y ~ 1 / |c| and the steps' y^2 and
+/// h y^2 are normal numbers, so the result is as accurate as for |c| = 1 (the steps are exact under
+/// scaling by an even power of two).
+template <class T> struct normalize_range;
+template <> struct normalize_range<float> { static constexpr float above = 0x1p120f, below = 0x1p-120f; };
+template <> struct normalize_range<double> { static constexpr double above = 0x1p1000, below = 0x1p-1000; };
+
+/// The loop of normalize and nlerp (vector element bodies): out[i] = c / |c| with c = f(in[i]...),
+/// by the Newton reciprocal square root of |c|^2 (rsqrt_newton, <= 1.5 ulp). Where |c|^2 leaves
+/// normalize_range -- |c|^2 over- or underflowed (huge, tiny, subnormal components), c = 0, or an
+/// infinite component -- the loop stores c itself and notes it in an OR-reduced flag; only then a
+/// second, scalar pass finishes every stored element that is not unit (|v|^2 outside (1/2, 2): those
+/// c, and NaN elements, which stay NaN) with orient::normalize, whose scaled branch gives the unit
+/// result (NaN for zero and infinite c). The second pass reads and writes out only, so in-place
+/// calls (out == an input, or any exact aliasing validate() accepts) are fine. For the common case
+/// the vector loop is all there is: two comparisons and one select per component besides the
+/// Newton steps, none of rsqrt's special cases (tiny-argument scaling, zero / inf / negative
+/// selects) on the dependency chain; the result equals c * rsqrt(|c|^2) bit for bit for |c|^2 in
+/// [2^-100, above] (docs/batch.md has the speed).
+template <class F, class Out, class... In> inline void normalize_map(F f, const Out& out, const In&... in) noexcept {
+  using S = typename value_t<Out>::value_type;
+  using U = typename bits_of<S>::type;
+  using R = normalize_range<S>;
+  const std::size_t n = common_size(out, in...);
+  U outside = 0;
+  ORIENT_BATCH_LOOP
+  for (std::size_t i = 0; i < n; ++i) {
+    const quat<S> c = f(access<In>::load(in, i)...);
+    const S n2 = dot(c, c);
+    const bool keep = (n2 > R::above) | (n2 < R::below);
+    const quat<S> r = c * rsqrt_newton(n2);
+    access<Out>::store(out, i, quat<S>{sel(keep, c.w, r.w), sel(keep, c.x, r.x), sel(keep, c.y, r.y), sel(keep, c.z, r.z)});
+    outside |= static_cast<U>(keep);
+  }
+  if (outside == 0) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    const quat<S> v = access<Out>::load(out, i);
+    const S v2 = dot(v, v);
+    if (!(v2 > S(0.5) && v2 < S(2))) access<Out>::store(out, i, orient::normalize(v));
+  }
+}
 
 /// to_quat(mat3) with the four magnitudes computed together and the largest-component choice as
 /// selects (rotation_matrix.hpp has the derivation).
@@ -518,8 +553,8 @@ template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_v(const mat3<T>& m) noexc
   const T xy = m(1, 0) + m(0, 1), xz = m(0, 2) + m(2, 0), yz = m(2, 1) + m(1, 2);
   const T dw = r00 + r11 + r22, dx = r00 - r11 - r22, dy = r11 - r00 - r22, dz = r22 - r00 - r11;
   const auto magnitude = [](T d, T a, T b, T c) {
-    const T big = T(1) + d, small = (a * a + b * b + c * c) / (T(3) - d);
-    return T(0.5) * sqrt(sel(d > T(0), big, small));
+    const T big = T(1) + d, small_value = (a * a + b * b + c * c) / (T(3) - d);
+    return T(0.5) * sqrt(sel(d > T(0), big, small_value));
   };
   const T w = magnitude(dw, wx, wy, wz), x = magnitude(dx, wx, xy, xz);
   const T y = magnitude(dy, wy, xy, yz), z = magnitude(dz, wz, xz, yz);
@@ -537,9 +572,10 @@ template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_v(const mat3<T>& m) noexc
   return flip * q;
 }
 
-template <class T> ORIENT_BATCH_INLINE quat<T> nlerp_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
+/// nlerp's quaternion before the normalisation: (1 - t) a + t b', b' = same_hemisphere_v(a, b).
+template <class T> ORIENT_BATCH_INLINE quat<T> nlerp_sum_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
   const quat<T> bb = same_hemisphere_v(a, b);
-  return normalize_v((T(1) - t) * a + t * bb);
+  return (T(1) - t) * a + t * bb;
 }
 
 /// atan t for t = tan(A/2) in [0, 1] (b' is in a's hemisphere, so A <= pi/2) and u = t^2:
@@ -657,9 +693,9 @@ template <std::size_t I, class T> ORIENT_BATCH_INLINE euler<T> to_euler_v(const 
   const W rab = sqrt(A * A + B * B), rcd = sqrt(C * C + D * D);
   const bool valid = rab + rcd > W(0);
   const bool near_zero = rcd <= rab;
-  const W small = sel(near_zero, rcd, rab), large = sel(near_zero, rab, rcd);
+  const W small_value = sel(near_zero, rcd, rab), large = sel(near_zero, rab, rcd);
   constexpr W half_tol = static_cast<W>(orient::detail::default_lock_tolerance<T>) / W(2);
-  const bool lock = small <= large * half_tol;
+  const bool lock = small_value <= large * half_tol;
   constexpr W half_pi = pi_v<W> / W(2);
   const W lock_a1 = tait_bryan ? sel(near_zero, -half_pi, half_pi) : sel(near_zero, W(0), pi_v<W>);
   const W free_a1 = tait_bryan ? W(2) * euler_atan2<T>(rcd - rab, rcd + rab) : W(2) * euler_atan2<T>(rcd, rab);
@@ -697,18 +733,6 @@ template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_e(const mat3<T>& m) noexc
 /// and 1.1x / 1.04x at -O2; in double, and for the other ops, the vector body is slower there.
 template <class T> inline constexpr bool vector_normalize = vector_elements || std::is_same<T, float>::value;
 
-template <class T> ORIENT_BATCH_INLINE quat<T> normalize_e(const quat<T>& q) noexcept {
-  if constexpr (vector_normalize<T>)
-    return normalize_v(q);
-  else
-    return orient::normalize(q);
-}
-template <class T> ORIENT_BATCH_INLINE quat<T> nlerp_e(const quat<T>& a, const quat<T>& b, T t) noexcept {
-  if constexpr (vector_normalize<T>)
-    return nlerp_v(a, b, t);
-  else
-    return orient::nlerp(a, b, t);
-}
 template <class T> ORIENT_BATCH_INLINE quat<T> slerp_e(const quat<T>& a, const quat<T>& b, T t) noexcept {
   if constexpr (vector_elements)
     return slerp_v(a, b, t);
@@ -823,22 +847,31 @@ template <class M, class Out> inline void to_quat(const M& m, const Out& out) no
   detail::map<vector_elements>([](const mat3<S>& a) ORIENT_BATCH_LAMBDA { return detail::to_quat_e(a); }, out, m);
 }
 
-/// out[i] = q[i] / |q[i]| by a Newton reciprocal square root (detail::rsqrt, <= 1.5 ulp); a zero
-/// quaternion gives NaN (0 * inf), as the scalar normalize.
+/// out[i] = q[i] / |q[i]| by a Newton reciprocal square root (detail::normalize_map, <= 1.5 ulp);
+/// like the scalar normalize, huge, tiny and subnormal quaternions give the unit result (a second,
+/// scalar pass over the batch finishes them, only when there are any), a zero quaternion or an
+/// infinite component NaN.
 template <class Q, class Out> inline void normalize(const Q& q, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, quat<S>>, "normalize: quaternion views");
-  detail::map<detail::vector_normalize<S>>([](const quat<S>& p) ORIENT_BATCH_LAMBDA { return detail::normalize_e(p); }, out, q);
+  if constexpr (detail::vector_normalize<S>)
+    detail::normalize_map([](const quat<S>& p) ORIENT_BATCH_LAMBDA { return p; }, out, q);
+  else
+    detail::map<false>([](const quat<S>& p) { return orient::normalize(p); }, out, q);
 }
 
-/// out[i] = nlerp(a[i], b[i], t[i]) (shortest arc, slerp.hpp), t a span<const T>.
+/// out[i] = nlerp(a[i], b[i], t[i]) (shortest arc, slerp.hpp), t a span<const T>; the normalisation
+/// as in normalize (so also for a huge t, where (1 - t) a + t b' overflows T when squared).
 template <class A, class B, class Tv, class Out> inline void nlerp(const A& a, const B& b, const Tv& t, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(
       detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
       "nlerp: quaternion views and a span of parameters of one scalar type");
-  detail::map<detail::vector_normalize<S>>(
-      [](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::nlerp_e(p, q, u); }, out, a, b, t);
+  if constexpr (detail::vector_normalize<S>)
+    detail::normalize_map(
+        [](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::nlerp_sum_v(p, q, u); }, out, a, b, t);
+  else
+    detail::map<false>([](const quat<S>& p, const quat<S>& q, S u) { return orient::nlerp(p, q, u); }, out, a, b, t);
 }
 
 /// out[i] = slerp(a[i], b[i], t[i]) (shortest arc, as orient::slerp in slerp.hpp; the formula with
@@ -889,4 +922,5 @@ template <class Q, class Out> inline void to_euler(const Q& q, const euler_order
 }
 
 }  // namespace batch
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

@@ -16,8 +16,10 @@
 // chain returns its end points bit-for-bit). Storage: bezier_spline owns std::vectors of its times,
 // keys and control points (the only heap allocation, at construction); evaluation allocates nothing and
 // throws nothing.
-// Bad input (docs/robustness.md): bad key times give valid() == false and NaN; keys are not
-// validated (a NaN key gives NaN near it): check untrusted keys with checked_keys (curve_support.hpp).
+// Bad input (docs/robustness.md): bad key times give valid() == false and NaN (non-finite times are
+// classified by bits, so refused under -ffinite-math-only too); any finite increasing times work,
+// also gaps that overflow (-max, max); keys are not validated (a NaN key gives NaN near it): check
+// untrusted keys with checked_keys (curve_support.hpp).
 #pragma once
 
 #include <cmath>
@@ -32,6 +34,7 @@
 #include "slerp.hpp"
 
 namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
 
 /// Shoemake's Double(p, q) = 2 (p . q) q - p: the reflection of p through q on the great circle through
 /// both, i.e. slerp_as_given(p, q, 2). Unit for unit p, q (|.|^2 = 1 exactly in real arithmetic).
@@ -111,7 +114,8 @@ inline shoemake_controls<T> shoemake_control_points(const quat<T>& prev, const q
 /// Construction: keys are made hemisphere-consistent (each flipped to its predecessor's side), so negating
 /// any key leaves the rotations unchanged. Interior key i gets shoemake_control_points with the time-
 /// weighted scales above; segment i on [t_i, t_{i+1}] is the Bézier (q_i, out_i, in_{i+1}, q_{i+1}) at
-/// u = (t - t_i)/(t_{i+1} - t_i).
+/// u = (t - t_i)/(t_{i+1} - t_i) (detail::segment_fraction: also for gaps beyond the largest T, such
+/// as times -1e308 and 1e308, where it is computed from the halved times).
 /// End conditions ("natural", zero second derivative in the Euclidean limit): out_0 = Bisect(q_0, in_1),
 /// in_n = Bisect(q_n, out_{n-1}). With two keys the segment is slerp(q_0, q_1, u) exactly in value.
 /// Evaluation at t outside [t_0, t_n] is clamped to the end keys (angular velocity: the end segment's
@@ -134,7 +138,9 @@ template <class T> class bezier_spline : public detail::key_spline_evaluation<be
     out_.resize(n);
     in_.resize(n);  // in_[i] is the control point before key i+1
     for (std::size_t i = 1; i < n; ++i) {
-      const T d_prev = times_[i] - times_[i - 1], d_next = times_[i + 1] - times_[i];
+      // The gaps, halved when their sum overflows (times near -max and max): only ratios are used.
+      const detail::gap_pair<T> g = detail::neighbour_gaps(times_[i - 1], times_[i], times_[i + 1]);
+      const T d_prev = g.before, d_next = g.after;
       const T sum = d_prev + d_next;
       const auto c = shoemake_control_points(keys_[i - 1], keys_[i], keys_[i + 1], (T(2) / T(3)) * (d_prev / sum),
                                              (T(2) / T(3)) * (d_next / sum));
@@ -166,16 +172,14 @@ template <class T> class bezier_spline : public detail::key_spline_evaluation<be
 
   /// Segment i's formula at time t (not clamped): one-sided values at the keys for continuity checks.
   quat<T> evaluate_in(std::size_t i, T t) const noexcept {
-    const T u = (t - times_[i]) / (times_[i + 1] - times_[i]);
-    return segment(i).evaluate(u);
+    return segment(i).evaluate(detail::segment_fraction(t, times_[i], times_[i + 1]));
   }
 
  private:
   friend class detail::key_spline_evaluation<bezier_spline<T>, T>;
   detail::rotation_rate<T> rate_in(std::size_t i, T t) const noexcept {
-    const T dt = times_[i + 1] - times_[i];
-    auto r = segment(i).evaluate_with_rate((t - times_[i]) / dt);
-    r.omega /= dt;
+    auto r = segment(i).evaluate_with_rate(detail::segment_fraction(t, times_[i], times_[i + 1]));
+    r.omega = detail::per_unit_time(r.omega, times_[i], times_[i + 1]);
     return r;
   }
 
@@ -184,4 +188,5 @@ template <class T> class bezier_spline : public detail::key_spline_evaluation<be
   bool valid_ = false;
 };
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

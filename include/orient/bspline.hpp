@@ -34,8 +34,13 @@
 //
 // Storage: owns std::vectors (knots, control points, d_j), allocated at construction; evaluation
 // allocates nothing and throws nothing. Invalid input gives valid() == false and NaN results.
-// Bad input (docs/robustness.md): bad times / knots or fewer than 4 control points give
-// valid() == false and NaN; keys are not validated: check them with checked_keys (curve_support.hpp).
+// Bad input (docs/robustness.md): bad times / knots (not finite, by bits, so also under
+// -ffinite-math-only) or fewer than 4 control points give valid() == false, error() == bad_times and
+// NaN; interpolate() also refuses NaN, infinite and zero keys (error() not_finite / zero_norm, see
+// there); non-unit keys are not refused: check untrusted keys with checked_keys (curve_support.hpp).
+// Time scales: any finite increasing times, from subnormal gaps to the range -max .. max (the
+// basis then works on halved knots); angular velocities and accelerations beyond the largest T
+// overflow (inf or NaN), as their true values do.
 #pragma once
 
 #include <cmath>
@@ -52,6 +57,7 @@
 #include "slerp.hpp"
 
 namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
 
 template <class T> class cumulative_bspline {
  public:
@@ -78,16 +84,131 @@ template <class T> class cumulative_bspline {
   }
 
   /// Interpolating C2 curve through keys at strictly increasing times (see the file comment).
+  /// Refused (valid() == false, NaN results, error() says why): bad times (bad_times, as the other
+  /// curves), and a key that is not a rotation at all, NaN or infinite (not_finite) or zero
+  /// (zero_norm): the fit is global, so such a key would make the whole curve NaN, or, before this
+  /// check, a curve that reported converged() with residual 0. Non-unit keys are a precondition, as
+  /// for the other curves (checked_keys reports them). Times at any scale: the fit runs on the times
+  /// divided by a power of two that brings the mean gap near 1 when it is outside 2^-16 .. 2^17
+  /// (exact scaling, so it is the same fit), and the curve keeps the given times.
   static cumulative_bspline interpolate(const std::vector<T>& times, const std::vector<quat<T>>& keys, int max_iterations = 30) {
     cumulative_bspline c;
-    if (!detail::valid_key_times(times, keys.size())) return c;
+    if (!detail::valid_key_times(times, keys.size())) return c;  // error() == bad_times
+    for (const quat<T>& k : keys) {
+      const status s = detail::key_status(k);
+      if (s != status::ok) {
+        c.error_ = s;
+        return c;
+      }
+    }
     const std::vector<quat<T>> q = detail::align_hemispheres(keys);
-    const std::size_t n = q.size() - 1;  // number of intervals
+    const int e = fit_time_exponent(times);
+    if (e != 0) {
+      std::vector<T> scaled(times.size());
+      for (std::size_t i = 0; i < times.size(); ++i) scaled[i] = std::ldexp(times[i], -e);
+      // Scaling down can merge times far below the span into one (gap ratios beyond 2^e): then the
+      // fit runs on the given times (and reports what it reaches).
+      if (detail::valid_key_times(scaled, q.size())) {
+        c = fit(scaled, q, max_iterations);
+        if (c.valid_ && !c.set_knots(clamped_knots(times))) c.valid_ = false;
+      } else {
+        c = fit(times, q, max_iterations);
+      }
+    } else {
+      c = fit(times, q, max_iterations);
+    }
+    if (!c.valid_) {
+      c.error_ = status::bad_times;
+      return c;
+    }
+    c.residual_ = c.key_residual(times, q);  // of the formula: keys_ is still empty here
+    c.keys_ = q;
+    // NaN residual (never for finite keys; kept as a guard): not converged, in every build.
+    c.converged_ = !detail::is_nan(c.residual_) && c.residual_ <= T(64) * eps_v<T>;
+    return c;
+  }
+  bool valid() const noexcept { return valid_; }
+  /// Why valid() is false: bad_times (times or knots refused, fewer than four control points, a
+  /// default-constructed curve), not_finite or zero_norm (interpolate() refused a key); ok for a
+  /// valid curve. Whether a valid interpolate() curve fits its keys is converged().
+  status error() const noexcept { return error_; }
+  /// For interpolate(): whether Newton's iteration reached rounding level (max key error <= 64 eps).
+  bool converged() const noexcept { return converged_; }
+  /// For interpolate(): the largest rotation angle between the fitted formula at a key time and the key;
+  /// NaN for a curve that was not fitted (refused input, uniform(), the knot constructor).
+  T residual() const noexcept { return residual_; }
+  int iterations() const noexcept { return iterations_; }
+
+  /// The distinct knots in the domain: the segment boundaries (the key times for interpolate()).
+  const std::vector<T>& times() const noexcept { return breaks_; }
+  const std::vector<T>& knots() const noexcept { return knots_; }
+  const std::vector<quat<T>>& control_points() const noexcept { return control_; }
+  std::size_t segment_count() const noexcept { return valid_ ? breaks_.size() - 1 : 0; }
+
+  /// Value, body angular velocity and acceleration at t (clamped to the domain).
+  /// For interpolate() curves, evaluation exactly at a key time returns the (hemisphere-aligned) key
+  /// itself; the fitted formula there (state_in) differs from it by the fit's residual, rounding level
+  /// for converged fits (measured <= 7.5 eps float, 5 eps double over 2658 random keys), and the angular
+  /// velocity and acceleration are the formula's.
+  state evaluate_state(T t) const noexcept {
+    if (!valid_) return nan_state();
+    const T tc = detail::clamp_time(breaks_, t);
+    const std::size_t i = detail::find_segment(breaks_, tc);
+    state s = state_in(i, tc);
+    if (!keys_.empty() && converged_) {
+      if (tc == breaks_[i])
+        s.q = keys_[i];
+      else if (tc == breaks_[i + 1])
+        s.q = keys_[i + 1];
+    }
+    return s;
+  }
+  quat<T> evaluate(T t) const noexcept { return evaluate_state(t).q; }
+  vec3<T> body_angular_velocity(T t) const noexcept { return evaluate_state(t).omega; }
+  vec3<T> body_angular_acceleration(T t) const noexcept { return evaluate_state(t).alpha; }
+  vec3<T> angular_velocity(T t) const noexcept {
+    const state s = evaluate_state(t);
+    return rotate(s.q, s.omega);
+  }
+  vec3<T> angular_acceleration(T t) const noexcept {
+    const state s = evaluate_state(t);
+    return rotate(s.q, s.alpha);
+  }
+
+  /// Segment i's polynomial pieces at time t (not clamped): one-sided values at the segment boundaries.
+  state state_in(std::size_t i, T t) const noexcept { return state_in_span(span_[i], t); }
+  quat<T> evaluate_in(std::size_t i, T t) const noexcept { return state_in(i, t).q; }
+  vec3<T> body_angular_velocity_in(std::size_t i, T t) const noexcept { return state_in(i, t).omega; }
+  vec3<T> body_angular_acceleration_in(std::size_t i, T t) const noexcept { return state_in(i, t).alpha; }
+
+ private:
+  // The knots of interpolate(): the times, the end ones repeated three more times (clamped).
+  static std::vector<T> clamped_knots(const std::vector<T>& times) {
     std::vector<T> knot_times;
     knot_times.reserve(times.size() + 6);
     for (int i = 0; i < 3; ++i) knot_times.push_back(times.front());
     for (const T t : times) knot_times.push_back(t);
     for (int i = 0; i < 3; ++i) knot_times.push_back(times.back());
+    return knot_times;
+  }
+
+  // The exponent e by which interpolate() scales the times (t 2^-e) before fitting: 0 when the mean
+  // gap is within 2^-16 .. 2^17, else its binary exponent. The Newton system mixes key rows
+  // (radians) and acceleration rows scaled by gap^2, with a merit that has gap^4: at mean gaps far
+  // from 1 these over- or underflow (float gaps of 1e10: no step was ever accepted).
+  static int fit_time_exponent(const std::vector<T>& times) noexcept {
+    const bool wide = detail::span_may_overflow(times.front(), times.back());
+    const T span = wide ? detail::halved_span(times.front(), times.back()) : times.back() - times.front();
+    const int e = (wide ? 1 : 0) + std::ilogb(span) - std::ilogb(static_cast<T>(times.size() - 1));
+    return e < -16 || e > 16 ? e : 0;
+  }
+
+  // The Newton fit of interpolate() on valid times and aligned keys q: control points and
+  // iterations (residual, keys and convergence are interpolate()'s).
+  static cumulative_bspline fit(const std::vector<T>& times, const std::vector<quat<T>>& q, int max_iterations) {
+    cumulative_bspline c;
+    const std::size_t n = q.size() - 1;  // number of intervals
+    const std::vector<T> knot_times = clamped_knots(times);
     // Initial control points: the keys' piecewise slerp at the Greville abscissae.
     std::vector<quat<T>> p(n + 3);
     for (std::size_t j = 0; j < p.size(); ++j) {
@@ -211,77 +332,37 @@ template <class T> class cumulative_bspline {
       }
       c.iterations_ = it;
     }
-    c.residual_ = c.key_residual(times, q);  // of the formula: keys_ is still empty here
-    c.keys_ = q;
-    c.converged_ = c.residual_ <= T(64) * eps_v<T>;
     return c;
   }
-  bool valid() const noexcept { return valid_; }
-  /// For interpolate(): whether Newton's iteration reached rounding level (max key error <= 64 eps).
-  bool converged() const noexcept { return converged_; }
-  /// For interpolate(): the largest rotation angle between the fitted formula at a key time and the key.
-  T residual() const noexcept { return residual_; }
-  int iterations() const noexcept { return iterations_; }
 
-  /// The distinct knots in the domain: the segment boundaries (the key times for interpolate()).
-  const std::vector<T>& times() const noexcept { return breaks_; }
-  const std::vector<T>& knots() const noexcept { return knots_; }
-  const std::vector<quat<T>>& control_points() const noexcept { return control_; }
-  std::size_t segment_count() const noexcept { return valid_ ? breaks_.size() - 1 : 0; }
-
-  /// Value, body angular velocity and acceleration at t (clamped to the domain).
-  /// For interpolate() curves, evaluation exactly at a key time returns the (hemisphere-aligned) key
-  /// itself; the fitted formula there (state_in) differs from it by the fit's residual, rounding level
-  /// for converged fits (measured <= 7.5 eps float, 5 eps double over 2658 random keys), and the angular
-  /// velocity and acceleration are the formula's.
-  state evaluate_state(T t) const noexcept {
-    if (!valid_) return nan_state();
-    const T tc = detail::clamp_time(breaks_, t);
-    const std::size_t i = detail::find_segment(breaks_, tc);
-    state s = state_in(i, tc);
-    if (!keys_.empty() && converged_) {
-      if (tc == breaks_[i])
-        s.q = keys_[i];
-      else if (tc == breaks_[i + 1])
-        s.q = keys_[i + 1];
-    }
-    return s;
-  }
-  quat<T> evaluate(T t) const noexcept { return evaluate_state(t).q; }
-  vec3<T> body_angular_velocity(T t) const noexcept { return evaluate_state(t).omega; }
-  vec3<T> body_angular_acceleration(T t) const noexcept { return evaluate_state(t).alpha; }
-  vec3<T> angular_velocity(T t) const noexcept {
-    const state s = evaluate_state(t);
-    return rotate(s.q, s.omega);
-  }
-  vec3<T> angular_acceleration(T t) const noexcept {
-    const state s = evaluate_state(t);
-    return rotate(s.q, s.alpha);
-  }
-
-  /// Segment i's polynomial pieces at time t (not clamped): one-sided values at the segment boundaries.
-  state state_in(std::size_t i, T t) const noexcept { return state_in_span(span_[i], t); }
-  quat<T> evaluate_in(std::size_t i, T t) const noexcept { return state_in(i, t).q; }
-  vec3<T> body_angular_velocity_in(std::size_t i, T t) const noexcept { return state_in(i, t).omega; }
-  vec3<T> body_angular_acceleration_in(std::size_t i, T t) const noexcept { return state_in(i, t).alpha; }
-
- private:
   struct basis {
     T n[4], d1[4], d2[4];  // B_{k-3+i}(t) and its first two derivatives, i = 0..3
   };
 
   void init(std::vector<T> knots, std::vector<quat<T>> control) {
     valid_ = false;
+    error_ = status::bad_times;
     if (control.size() < 4 || knots.size() != control.size() + 4) return;
-    for (std::size_t i = 0; i < knots.size(); ++i) {
-      if (!std::isfinite(knots[i])) return;
-      if (i > 0 && knots[i] < knots[i - 1]) return;
-    }
-    knots_ = std::move(knots);
     control_ = detail::align_hemispheres(control);
+    if (!set_knots(std::move(knots))) return;
+    update_logs();
+    valid_ = true;
+    error_ = status::ok;
+  }
+
+  // Sets the knots for the control_.size() control points (knots, breaks_, span_, halved_), or
+  // returns false (times() empty) when they are not finite (classified by bits: also under
+  // -ffinite-math-only) and non-decreasing with a non-empty domain.
+  bool set_knots(std::vector<T> knots) {
     breaks_.clear();
     span_.clear();
     const std::size_t last = control_.size();  // domain [knots[3], knots[last]]
+    if (last < 4 || knots.size() != last + 4) return false;
+    for (std::size_t i = 0; i < knots.size(); ++i) {
+      if (!detail::is_finite(knots[i])) return false;
+      if (i > 0 && knots[i] < knots[i - 1]) return false;
+    }
+    knots_ = std::move(knots);
     for (std::size_t k = 3; k < last; ++k) {
       if (knots_[k + 1] > knots_[k]) {
         if (breaks_.empty()) breaks_.push_back(knots_[k]);
@@ -289,16 +370,22 @@ template <class T> class cumulative_bspline {
         span_.push_back(k);
       }
     }
-    if (span_.empty()) return;
-    update_logs();
-    valid_ = true;
+    if (span_.empty()) {
+      breaks_.clear();
+      return false;
+    }
+    // Knot differences (and t - knot inside the domain) overflow only when the whole range does.
+    halved_ = detail::span_may_overflow(knots_.front(), knots_.back());
+    return true;
   }
 
   T key_residual(const std::vector<T>& times, const std::vector<quat<T>>& q) const noexcept {
     T res = T(0);
     for (std::size_t i = 0; i < q.size(); ++i) {
       const T tc = detail::clamp_time(breaks_, times[i]);
-      res = std::fmax(res, angle_between(state_in(detail::find_segment(breaks_, tc), tc).q, q[i]));
+      const T a = angle_between(state_in(detail::find_segment(breaks_, tc), tc).q, q[i]);
+      if (detail::is_nan(a)) return a;  // std::fmax would drop it and report the other keys' error
+      res = std::fmax(res, a);
     }
     return res;
   }
@@ -326,10 +413,25 @@ template <class T> class cumulative_bspline {
     for (std::size_t j = 1; j < control_.size(); ++j) d_[j] = arc_vector(conjugate(control_[j - 1]) * control_[j]);
   }
 
-  // Cox-de Boor recursion for the cubic basis on span k (knots_[k] <= t < knots_[k+1]) with first and
-  // second derivatives; terms over zero-length knot intervals are 0 (their basis functions vanish).
+  // The basis on span k at t. When the knot range overflows (knots near -max and max) the knot
+  // differences would too: the basis is then that of the halved knots at t / 2 (the same values:
+  // they depend on ratios of differences only) with the derivatives divided by 2 and 4.
   basis basis_at(std::size_t k, T t) const noexcept {
-    const auto u = [&](std::size_t i) { return knots_[i]; };
+    if (halved_) return basis_at_halved(k, t);  // out of line: keeps the common path as it was
+    return basis_from(k, t, [&](std::size_t i) { return knots_[i]; });
+  }
+  ORIENT_NOINLINE basis basis_at_halved(std::size_t k, T t) const noexcept {
+    basis b = basis_from(k, detail::halve(t), [&](std::size_t i) { return detail::halve(knots_[i]); });
+    for (std::size_t x = 0; x < 4; ++x) {
+      b.d1[x] *= T(0.5);
+      b.d2[x] *= T(0.25);
+    }
+    return b;
+  }
+
+  // Cox-de Boor recursion for the cubic basis on span k (u(k) <= t < u(k+1), u(i) the knots) with first
+  // and second derivatives; terms over zero-length knot intervals are 0 (their basis functions vanish).
+  template <class Knot> static basis basis_from(std::size_t k, T t, const Knot& u) noexcept {
     const auto ratio = [](T num, T den) { return den > T(0) ? num / den : T(0); };
     T nb[4][5] = {};
     nb[0][3] = T(1);
@@ -388,10 +490,13 @@ template <class T> class cumulative_bspline {
   std::vector<quat<T>> control_;
   std::vector<quat<T>> keys_;  // interpolate(): the aligned keys, returned at exactly the key times
   std::vector<vec3<T>> d_;
-  T residual_ = T(0);
+  T residual_ = std::numeric_limits<T>::quiet_NaN();  // NaN unless interpolate() fitted
   int iterations_ = 0;
+  status error_ = status::bad_times;
   bool converged_ = false;
+  bool halved_ = false;  // the knot range overflows: basis_at works on halved knots
   bool valid_ = false;
 };
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

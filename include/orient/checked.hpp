@@ -28,6 +28,8 @@ enum class status {
   bad_times,        ///< curve keys: fewer than two, count differs from the times, or times not finite and strictly increasing
 };
 
+inline namespace ORIENT_ISA_NAMESPACE {
+
 /// A short English description of s, for error messages.
 constexpr const char* to_string(status s) noexcept {
   switch (s) {
@@ -54,6 +56,8 @@ constexpr const char* to_string(status s) noexcept {
   }
   return "unknown status";
 }
+
+}  // namespace ORIENT_ISA_NAMESPACE
 
 /// A value with the status of the check that produced it. `value` is meaningful only when
 /// `error == status::ok` (it is NaN-filled otherwise, so that it cannot pass for a valid result).

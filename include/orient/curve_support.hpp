@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "config.hpp"
@@ -25,6 +26,7 @@
 #include "vector.hpp"
 
 namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
 namespace detail {
 
 /// The key times 0, 1, ..., n-1 of a spline whose keys are given without times (uniform spacing).
@@ -35,13 +37,75 @@ template <class T> inline std::vector<T> uniform_key_times(std::size_t n) {
 }
 
 /// True when times has at least two entries, all finite and strictly increasing, and keys has as many.
+/// Finiteness is classified by bits (detail::is_finite), so infinite and NaN times are refused under
+/// -ffinite-math-only too.
 template <class T> inline bool valid_key_times(const std::vector<T>& times, std::size_t key_count) noexcept {
   if (times.size() < 2 || times.size() != key_count) return false;
   for (std::size_t i = 0; i < times.size(); ++i) {
-    if (!std::isfinite(times[i])) return false;
+    if (!is_finite(times[i])) return false;
     if (i > 0 && !(times[i] > times[i - 1])) return false;
   }
   return true;
+}
+
+/// Whether key q names a rotation at all: not_finite when a component is NaN or infinite (by bits,
+/// so also under -ffinite-math-only), zero_norm when |q|^2 == 0 (zero, or underflowing), else ok.
+/// Non-unit keys are ok here (checked_keys' tolerance test is separate).
+template <class T> inline status key_status(const quat<T>& q) noexcept {
+  if (!(is_finite(q.w) && is_finite(q.x) && is_finite(q.y) && is_finite(q.z))) return status::not_finite;
+  if (norm_squared(q) == T(0)) return status::zero_norm;
+  return status::ok;
+}
+
+/// x / 2 by std::ldexp: exact outside the subnormal range, and opaque to reassociation, so that
+/// -ffast-math cannot fold halve(a) - halve(b) back into (a - b) / 2, which overflows (GCC does
+/// that for 0.5 * a - 0.5 * b). Used on the rare paths only.
+template <class T> inline T halve(T x) noexcept { return std::ldexp(x, -1); }
+
+/// (t1 - t0) / 2 as t1 / 2 - t0 / 2: never overflows for finite t0, t1 (|t1 / 2 - t0 / 2| <= max),
+/// and equals the halved difference bit for bit wherever t1 - t0 itself overflows (then |t0| and
+/// |t1| are far above the subnormal range, so the halvings are exact).
+template <class T> inline T halved_span(T t0, T t1) noexcept { return halve(t1) - halve(t0); }
+
+/// Whether t1 - t0 (finite t0 <= t1) may round to infinity, decided without computing it: t0 < 0 and
+/// t1 >= max + t0 (which cannot overflow for t0 < 0). Exact: when it is false, t1 - t0 <= max. Not an
+/// is_finite test of the difference, because under clang's -ffinite-math-only an operation that
+/// overflows is itself undefined (its result is poison, and a branch on it may go either way).
+template <class T> inline bool span_may_overflow(T t0, T t1) noexcept {
+  return t0 < T(0) && t1 >= (std::numeric_limits<T>::max)() + t0;
+}
+
+/// The segment-local parameter u = (t - t0) / (t1 - t0) of a segment with finite t0 < t1.
+/// When t1 - t0 overflows (t0 < 0 < t1, both near max) it is computed from halved_span: u is then
+/// exactly 0 at t0, 1 at t1 and the same as for the times scaled by 1/2 in between, instead of NaN
+/// at t1 (inf / inf) and 0 elsewhere (finite / inf). The common path is the plain formula.
+template <class T> ORIENT_NOINLINE T segment_fraction_wide(T t, T t0, T t1) noexcept {
+  return halved_span(t0, t) / halved_span(t0, t1);
+}
+template <class T> inline T segment_fraction(T t, T t0, T t1) noexcept {
+  if (!span_may_overflow(t0, t1)) return (t - t0) / (t1 - t0);
+  return segment_fraction_wide(t, t0, t1);  // out of line: keeps the common path as it was
+}
+
+/// A rate per unit u of the segment [t0, t1] converted to per unit time: v / (t1 - t0), by the
+/// halved times when t1 - t0 overflows (as segment_fraction).
+template <class T> ORIENT_NOINLINE vec3<T> per_unit_time_wide(const vec3<T>& v, T t0, T t1) noexcept {
+  return (T(0.5) * v) / halved_span(t0, t1);
+}
+template <class T> inline vec3<T> per_unit_time(const vec3<T>& v, T t0, T t1) noexcept {
+  if (!span_may_overflow(t0, t1)) return v / (t1 - t0);
+  return per_unit_time_wide(v, t0, t1);
+}
+
+/// The gaps t1 - t0 and t2 - t1 of three increasing finite times, both halved when their sum
+/// t2 - t0 overflows (ratios of the gaps, which is all the curves' constructions use, are unchanged).
+template <class T> struct gap_pair { T before, after; };
+template <class T> ORIENT_NOINLINE gap_pair<T> neighbour_gaps_wide(T t0, T t1, T t2) noexcept {
+  return {halved_span(t0, t1), halved_span(t1, t2)};
+}
+template <class T> inline gap_pair<T> neighbour_gaps(T t0, T t1, T t2) noexcept {
+  if (!span_may_overflow(t0, t2)) return {t1 - t0, t2 - t1};
+  return neighbour_gaps_wide(t0, t1, t2);
 }
 
 /// The segment i with times[i] <= t < times[i+1] (i = n-2 for t >= times[n-1], 0 for t < times[0]),
@@ -50,7 +114,7 @@ template <class T> inline std::size_t find_segment(const std::vector<T>& times, 
   const std::size_t n = times.size();
   const auto it = std::upper_bound(times.begin(), times.end(), t);
   std::size_t i = it == times.begin() ? 0 : static_cast<std::size_t>(it - times.begin()) - 1;
-  return std::min(i, n - 2);
+  return (std::min)(i, n - 2);
 }
 
 /// t clamped to [times.front(), times.back()] (NaN stays NaN).
@@ -180,15 +244,19 @@ template <class Curve, class T> class key_spline_evaluation {
 /// two keys, counts differ, times not finite and strictly increasing), then for the first offending
 /// key what checked_unit(key, tolerance) refuses (not_finite, zero_norm, not_unit). value is the index
 /// of the offending key (keys.size() when ok, or when the times are at fault).
+/// Non-finite times and keys are classified by bits, so they are refused in every build, also
+/// under -ffinite-math-only.
 template <class T>
 inline checked<std::size_t> checked_keys(const std::vector<T>& times, const std::vector<quat<T>>& keys,
                                          T tolerance = T(64) * eps_v<T>) noexcept {
   if (!detail::valid_key_times(times, keys.size())) return {keys.size(), status::bad_times};
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    const status s = checked_unit(keys[i], tolerance).error;
+    status s = detail::key_status(keys[i]);
+    if (s == status::ok) s = checked_unit(keys[i], tolerance).error;
     if (s != status::ok) return {i, s};
   }
   return {keys.size(), status::ok};
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

@@ -14,6 +14,7 @@
 #include "vector.hpp"
 
 namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
 
 template <class T, int Options> inline quat<T> from_eigen(const Eigen::Quaternion<T, Options>& q) noexcept {
   return {q.w(), q.x(), q.y(), q.z()};
@@ -53,4 +54,5 @@ template <class T> inline Eigen::Matrix<T, 4, 4> to_eigen(const mat4<T>& m) noex
   return r;
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

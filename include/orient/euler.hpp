@@ -30,8 +30,9 @@
 // returned angles describe stays accurate all the way to exact lock. No asin, no fixed threshold.
 // Measured rotation error (tests/euler_accuracy_test.cpp, 113-bit reference) in the doc comments.
 // Bad input (docs/robustness.md): an invalid order, a zero or NaN quaternion give NaN angles (and
-// NaN quaternions / matrices from angles that are NaN or infinite); parse_euler_order reports
-// unknown_name for anything but the 24 scipy spellings.
+// NaN quaternions / matrices from angles that are NaN or infinite, and in float and double from
+// |angle| >= 2^51, from_euler and euler_to_mat3 alike); parse_euler_order reports unknown_name for
+// anything but the 24 scipy spellings, with an invalid order as its value.
 #pragma once
 
 #include <array>
@@ -61,9 +62,19 @@ template <class T> struct euler {
   using value_type = T;
   T a0, a1, a2;
 
-  constexpr T& operator[](std::size_t i) noexcept { return i == 0 ? a0 : (i == 1 ? a1 : a2); }
-  constexpr const T& operator[](std::size_t i) const noexcept { return i == 0 ? a0 : (i == 1 ? a1 : a2); }
+  /// e[0] = a0, e[1] = a1, e[2] = a2. Precondition i in 0..2 (debug-asserted); a larger i gives a2,
+  /// never an access out of bounds.
+  constexpr T& operator[](std::size_t i) noexcept {
+    ORIENT_ASSERT(i < 3, "euler::operator[]: index must be 0, 1 or 2");
+    return i == 0 ? a0 : (i == 1 ? a1 : a2);
+  }
+  constexpr const T& operator[](std::size_t i) const noexcept {
+    ORIENT_ASSERT(i < 3, "euler::operator[]: index must be 0, 1 or 2");
+    return i == 0 ? a0 : (i == 1 ? a1 : a2);
+  }
 };
+
+inline namespace ORIENT_ISA_NAMESPACE {
 
 /// Exact component-wise comparison. Different triples can describe the same rotation: compare
 /// from_euler() results with same_rotation() when that is what you mean.
@@ -81,6 +92,8 @@ template <class T> constexpr euler<T> rad_to_deg(const euler<T>& e) noexcept {
   return {rad_to_deg(e.a0), rad_to_deg(e.a1), rad_to_deg(e.a2)};
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
+
 // ---- conventions ---------------------------------------------------------------------------------
 
 /// Whether the axes of an Euler convention stay fixed (extrinsic) or move with the body (intrinsic).
@@ -90,15 +103,19 @@ enum class euler_frame : std::uint8_t { extrinsic = 0, intrinsic = 1 };
 /// frame. A literal value type: constexpr, comparable, cheap to copy. Use the 24 constants
 /// intrinsic::xyz ... extrinsic::zyz or parse_euler_order("XYZ"); the constructor accepts any axes
 /// and valid() says whether they form one of the 24 conventions (the conversion functions require
-/// a valid order; an invalid one gives NaN angles).
+/// a valid order; an invalid one gives NaN angles). An axis argument >= 3 is stored as 3 (not
+/// narrowed modulo 256), so euler_order(256, 1, 2, f) is invalid, never a disguised "xyz".
 class euler_order {
  public:
   constexpr euler_order(std::size_t axis0, std::size_t axis1, std::size_t axis2, euler_frame frame) noexcept
-      : axes_{static_cast<std::uint8_t>(axis0), static_cast<std::uint8_t>(axis1), static_cast<std::uint8_t>(axis2)},
-        frame_(frame) {}
+      : axes_{stored_axis(axis0), stored_axis(axis1), stored_axis(axis2)}, frame_(frame) {}
 
-  /// Axis i (0 = x, 1 = y, 2 = z) of the sequence, i in 0..2.
-  constexpr std::size_t axis(std::size_t i) const noexcept { return axes_[i]; }
+  /// Axis i (0 = x, 1 = y, 2 = z; 3 in an invalid order) of the sequence. Precondition i in 0..2
+  /// (debug-asserted); a larger i reads axis 2, never out of bounds.
+  constexpr std::size_t axis(std::size_t i) const noexcept {
+    ORIENT_ASSERT(i < 3, "euler_order::axis: index must be 0, 1 or 2");
+    return axes_[i < 3 ? i : 2];
+  }
   constexpr euler_frame frame() const noexcept { return frame_; }
   constexpr bool is_intrinsic() const noexcept { return frame_ == euler_frame::intrinsic; }
   constexpr bool is_extrinsic() const noexcept { return frame_ == euler_frame::extrinsic; }
@@ -135,15 +152,20 @@ class euler_order {
   friend constexpr bool operator!=(const euler_order& a, const euler_order& b) noexcept { return !(a == b); }
 
  private:
+  /// 0, 1, 2 as given; anything larger saturates to 3 (an invalid axis) before the narrowing.
+  static constexpr std::uint8_t stored_axis(std::size_t a) noexcept { return static_cast<std::uint8_t>(a < 3 ? a : 3); }
+
   std::uint8_t axes_[3];
   euler_frame frame_;
 };
 
+inline namespace ORIENT_ISA_NAMESPACE {
 namespace detail {
 inline constexpr const char* euler_order_names[25] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx",    "xzx", "yxy",
                                                       "yzy", "zxz", "zyz", "XYZ", "XZY", "YXZ", "YZX",    "ZXY", "ZYX",
                                                       "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "invalid"};
 }  // namespace detail
+}  // namespace ORIENT_ISA_NAMESPACE
 
 constexpr const char* euler_order::name() const noexcept { return detail::euler_order_names[index()]; }
 
@@ -190,13 +212,17 @@ inline constexpr std::array<euler_order, 24> euler_orders{
     intrinsic::xyz, intrinsic::xzy, intrinsic::yxz, intrinsic::yzx, intrinsic::zxy, intrinsic::zyx,
     intrinsic::xyx, intrinsic::xzx, intrinsic::yxy, intrinsic::yzy, intrinsic::zxz, intrinsic::zyz};
 
+inline namespace ORIENT_ISA_NAMESPACE {
+
 /// Parses a convention as scipy spells it: three letters, all lower case for extrinsic ("xyz",
 /// "zxz") or all upper case for intrinsic ("XYZ", "ZXZ"), consecutive axes different.
 /// status::unknown_name for anything else: mixed case ("XyZ"), repeated consecutive axes ("xxy"),
-/// other letters ("abc"), wrong length ("ab", ""). The value of a failed parse is intrinsic::xyz
-/// (not NaN-filled: an order has no NaN), so always test the status. constexpr.
+/// other letters ("abc"), wrong length ("ab", ""). The value of a failed parse is an invalid order
+/// (axes 3 3 3: valid() is false, name() is "invalid"), the order's counterpart of a NaN-filled
+/// value: from_euler, euler_to_mat3 and to_euler given it return NaN, so an ignored status cannot
+/// pass for a convention. constexpr.
 constexpr checked<euler_order> parse_euler_order(std::string_view name) noexcept {
-  const checked<euler_order> bad{intrinsic::xyz, status::unknown_name};
+  const checked<euler_order> bad{euler_order{3, 3, 3, euler_frame::extrinsic}, status::unknown_name};
   if (name.size() != 3) return bad;
   std::size_t axes[3] = {3, 3, 3};
   int upper = 0;
@@ -232,16 +258,21 @@ template <class T> constexpr quat<T> axis_times(std::size_t axis, T c, T s, cons
   }
 }
 
-/// sin and cos of a half angle for from_euler: kernels::sincos_bounded, NaN for |h| >= 2^50. Between
-/// sincos_domain and 2^50 the reduction n = round(2h/pi) < 2^51 still works and loses at most half an
-/// ulp of h (kernels.hpp); beyond, ulp(h) >= 1/4 rad and the kernel's result would be arbitrary, so
-/// the angles are refused. long double forwards to std:: (exact everywhere). Both selects are
-/// bit-mask blends (no branch).
+/// The |angle| from which from_euler and euler_to_mat3 return NaN: 2^51 for float and double (see
+/// half_angle_sincos), none for long double (std::sin / std::cos, exact for every finite angle).
+template <class T>
+inline constexpr T euler_angle_limit = std::is_same<T, long double>::value ? std::numeric_limits<T>::infinity() : T(0x1p51);
+
+/// sin and cos of a half angle for from_euler: kernels::sincos_bounded, NaN for |h| >= 2^50
+/// (euler_angle_limit / 2). Between sincos_domain and 2^50 the reduction n = round(2h/pi) < 2^51
+/// still works and loses at most half an ulp of h (kernels.hpp); beyond, ulp(h) >= 1/4 rad and the
+/// kernel's result would be arbitrary, so the angles are refused. long double forwards to std::
+/// (exact everywhere). Both selects are bit-mask blends (no branch).
 template <class T> ORIENT_KERNELS_INLINE kernels::sincos_result<T> half_angle_sincos(T h) noexcept {
   if constexpr (std::is_same<T, long double>::value) {
     return kernels::sincos(h);
   } else {
-#if !defined(__AVX__)
+#if !ORIENT_HAS_AVX
     // Scalar float code (no AVX: the loop would not vectorise anyway): glibc's sinf / cosf are faster
     // than the float kernel, which evaluates in double with bit-mask selects (kernels.hpp, -O2 figures).
     // Both are within 0.5 ulp; the NaN rule below is the same on both paths.
@@ -250,7 +281,7 @@ template <class T> ORIENT_KERNELS_INLINE kernels::sincos_result<T> half_angle_si
 #else
     const kernels::sincos_result<T> sc = kernels::sincos_bounded(h);
 #endif
-    const bool ok = std::fabs(h) < T(0x1p50);
+    const bool ok = std::fabs(h) < euler_angle_limit<T> / T(2);
     constexpr T nan = std::numeric_limits<T>::quiet_NaN();
     return {kernels::detail::pick(ok, sc.sin, nan), kernels::detail::pick(ok, sc.cos, nan)};
   }
@@ -273,8 +304,9 @@ template <class T> inline quat<T> axis_quat(std::size_t axis, T c, T s) noexcept
 /// without AVX uses std::sin / std::cos, faster in scalar code, see detail::half_angle_sincos): accurate
 /// for |a| <= 2 sincos_domain (2^15 rad double, 2^21 float); up to |a| = 2^51 the kernels' reduction
 /// adds at most half an ulp of a/2 (relative eps/2 of the angle, like one more rounding of it), and
-/// beyond 2^51, or for infinite angles, the result is NaN (see detail::half_angle_sincos). NaN for an
-/// invalid order. Measured rotation error <= 2.2 eps (float, double, long double, all 24
+/// from |a| = 2^51 on, or for infinite angles, the result is NaN (see detail::half_angle_sincos;
+/// euler_to_mat3 follows the same rule; long double uses std:: and is exact for every finite
+/// angle). NaN for an invalid order. Measured rotation error <= 2.2 eps (float, double, long double, all 24
 /// conventions, |a| < 4.2), unit to 1.3 eps (tests/euler_accuracy_test.cpp), unchanged by the kernels.
 /// Speed (bench/orient_bench.cpp, g++ 12 -O3 -march=native, ratio to the faster of GLM and Eigen in
 /// the same run, CPU time): float 10.3 -> 2.3 ns (ratio 0.63 -> 0.15), double 32.7 -> 4.2 ns (0.97 -> 0.13).
@@ -293,11 +325,15 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> from_euler(const euler<T>& e, c
 
 /// The rotation matrix of Euler angles e in convention `order`, as the product of the three
 /// elementary matrices (extrinsic (i, j, k): R_k(a2) R_j(a1) R_i(a0); intrinsic: R_i(a0) R_j(a1)
-/// R_k(a2)), built from sin/cos of the full angles; the zeros of the elementary matrices stay exact.
-/// Equal to to_mat3(from_euler(e, order)) up to rounding. NaN for an invalid order.
+/// R_k(a2)), built from sin/cos of the full angles (std::sin / std::cos); the zeros of the
+/// elementary matrices stay exact. Equal to to_mat3(from_euler(e, order)) up to rounding, with the
+/// same domain: NaN for an invalid order and, in float and double, for any |angle| >= 2^51 or
+/// infinite (detail::euler_angle_limit: from_euler refuses those, so both functions say NaN rather
+/// than one of them a rotation; long double: both exact for every finite angle).
 /// Measured <= 1.2 eps per element (tests/euler_accuracy_test.cpp).
 template <class T> inline mat3<T> euler_to_mat3(const euler<T>& e, const euler_order& order) noexcept {
-  if (!order.valid()) {
+  constexpr T limit = detail::euler_angle_limit<T>;
+  if (!order.valid() || !(std::fabs(e.a0) < limit && std::fabs(e.a1) < limit && std::fabs(e.a2) < limit)) {
     const T nan = std::numeric_limits<T>::quiet_NaN();
     return mat3<T>{{nan, nan, nan, nan, nan, nan, nan, nan, nan}};
   }
@@ -412,12 +448,12 @@ inline euler_decomposition<T> decompose_in(const quat<T>& q, const euler_order& 
   if (!(h.rab + h.rcd > T(0))) return r;  // zero quaternion (or NaN): NaN angles
   // Which lock is nearer: b = 0 (|CD| small) or b = pi (|AB| small), b the proper-form middle angle.
   const bool near_zero = h.rcd <= h.rab;
-  const T small = near_zero ? h.rcd : h.rab, large = near_zero ? h.rab : h.rcd;
+  const T small_value = near_zero ? h.rcd : h.rab, large = near_zero ? h.rab : h.rcd;
   // lock distance = 2 atan2(small, large) <= tol  <=>  small <= large tan(tol / 2); the tangent is
   // only evaluated for a non-default tolerance.
   const T half_tol = lock_tolerance / T(2);
   const T tan_half_tol = lock_tolerance == snap_tolerance ? half_tol : std::tan(std::fmin(half_tol, pi_v<T> / T(4)));
-  const bool lock = small <= large * tan_half_tol;
+  const bool lock = small_value <= large * tan_half_tol;
 
   // Middle angle (user's a1; the same in both frames).
   T a1;
@@ -460,7 +496,7 @@ inline euler_decomposition<T> decompose_in(const quat<T>& q, const euler_order& 
   // Near b = 0: E0 + sign E2 = 2p; near b = pi: E0 - sign E2 = -2m (derivation in docs/euler.md).
   r.coupling = near_zero ? (h.sign > T(0) ? 1 : -1) : (h.sign > T(0) ? -1 : 1);
   if (full) {
-    r.lock_distance = T(2) * euler_atan2<T, F>(small, large);
+    r.lock_distance = T(2) * euler_atan2<T, F>(small_value, large);
     if (lock) {
       r.coupled_angle = r.angles.a0;
     } else {
@@ -491,8 +527,8 @@ ORIENT_KERNELS_INLINE euler<T> canonical_euler_in(const quat<T>& q, const euler_
   const T A = h.A, B = h.B, C = h.C, D = h.D;
   const bool valid = h.rab + h.rcd > T(0);
   const bool near_zero = h.rcd <= h.rab;
-  const T small = pick(near_zero, h.rcd, h.rab), large = pick(near_zero, h.rab, h.rcd);
-  const bool lock = small <= large * (lock_tolerance / T(2));
+  const T small_value = pick(near_zero, h.rcd, h.rab), large = pick(near_zero, h.rab, h.rcd);
+  const bool lock = small_value <= large * (lock_tolerance / T(2));
   const T lock_a1 = h.tait_bryan ? pick(near_zero, -pi_v<T> / T(2), pi_v<T> / T(2)) : pick(near_zero, T(0), pi_v<T>);
   const T free_a1 =
       h.tait_bryan ? T(2) * euler_atan2<T, F>(h.rcd - h.rab, h.rcd + h.rab) : T(2) * euler_atan2<T, F>(h.rcd, h.rab);
@@ -701,4 +737,5 @@ inline euler<T> to_euler(const mat3<T>& m, const euler_order& order, const euler
   return to_euler(to_quat(m), order, previous, lock_tolerance);
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

@@ -7,6 +7,11 @@
 // Bad input (docs/robustness.md): NaN in gives NaN out; the zero quaternion gives NaN from
 // to_axis_angle / to_rotation_vector / log; from_axis_angle needs a unit axis (debug-asserted;
 // checked_from_axis_angle validates it).
+// Fast-math builds (-ffast-math, -Ofast): finite input gives the IEEE build's result within 4x its
+// bound (the kernels keep their accuracy, kernels.hpp); the rescaling branches of to_axis_angle /
+// to_rotation_vector test |v|^2 and w by bit pattern, so huge and tiny finite q are still rescaled;
+// checked_from_axis_angle refuses NaN and infinity by bit pattern; the results for NaN or infinite
+// input to the unchecked functions are unspecified.
 #pragma once
 
 #include <cmath>
@@ -27,6 +32,8 @@ template <class T> struct axis_angle {
   vec3<T> axis;
   T angle;
 };
+
+inline namespace ORIENT_ISA_NAMESPACE {
 
 /// q = (cos(angle/2), sin(angle/2) axis). `axis` must be unit length (debug-asserted); any angle,
 /// including negative and beyond 2 pi. Error <= 1.5 eps plus the axis' own deviation from unit
@@ -51,10 +58,12 @@ template <class T> inline rescaled_vector_part<T> rescale_vector_part(const quat
   const vec3<T> u = c.vec() / m;
   return {u, norm(u), c.w / m};
 }
-/// True when |v|^2 is in T's normal range (not zero, not subnormal, no overflow, not NaN).
-template <class T> constexpr bool normal_square(T v2) noexcept {
-  return v2 >= std::numeric_limits<T>::min() && v2 <= std::numeric_limits<T>::max();
-}
+/// True when |v|^2 is in T's normal range (not zero, not subnormal, no overflow, not NaN); the
+/// overflow by bit pattern under -ffinite-math-only (vector.hpp, normal_square_length).
+template <class T> inline bool normal_square(T v2) noexcept { return normal_square_length(v2); }
+/// True when w is a positive finite number (the scale of an identity rotation): by bit pattern, so
+/// that -ffinite-math-only cannot fold the upper end away.
+template <class T> inline bool positive_finite(T w) noexcept { return w > T(0) && is_finite(w); }
 
 /// q, or -q when q.w < 0 (w = -0 keeps q, so that at exactly pi the given vector part's sign is
 /// kept), as a sign factor chosen by a bit-mask select: the branch mispredicted on random
@@ -102,8 +111,7 @@ template <class T> inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept
     if (v.x == T(0) && v.y == T(0) && v.z == T(0)) {
       // The zero quaternion, and a NaN or infinite w, are no rotation: NaN, not an identity that
       // would hide the failure (fuzz/fuzz_exp_log).
-      if (!(c.w > T(0) && c.w <= std::numeric_limits<T>::max()))
-        return {detail::nan_vec3<T>(), std::numeric_limits<T>::quiet_NaN()};
+      if (!detail::positive_finite(c.w)) return {detail::nan_vec3<T>(), std::numeric_limits<T>::quiet_NaN()};
       return {{T(1), T(0), T(0)}, T(0)};
     }
     const detail::rescaled_vector_part<T> s = detail::rescale_vector_part(c);
@@ -146,7 +154,7 @@ template <class T> inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept 
     // factor gives the zero vector, and 2 / w would overflow for a subnormal w (NaN for the
     // identity scaled by 1e-44, fuzz/fuzz_exp_log). w == 0, infinite or NaN (no rotation): NaN.
     if (v.x == T(0) && v.y == T(0) && v.z == T(0))
-      return (c.w > T(0) && c.w <= std::numeric_limits<T>::max() ? T(1) : std::numeric_limits<T>::quiet_NaN()) * v;
+      return (detail::positive_finite(c.w) ? T(1) : std::numeric_limits<T>::quiet_NaN()) * v;
     const detail::rescaled_vector_part<T> s = detail::rescale_vector_part(c);
     return (T(2) * kernels::atan2(s.un, s.w) / s.un + (c.w - c.w)) * s.u;
   }
@@ -192,7 +200,7 @@ template <class T> inline quat<T> pow(const quat<T>& q, T t) noexcept { return e
 /// would scale the vector part by |axis| and return a non-unit quaternion).
 template <class T>
 inline checked<quat<T>> checked_from_axis_angle(const vec3<T>& axis, T angle, T tolerance = T(64) * eps_v<T>) noexcept {
-  if (!(std::isfinite(axis.x) && std::isfinite(axis.y) && std::isfinite(axis.z) && std::isfinite(angle)))
+  if (!(detail::is_finite(axis.x) && detail::is_finite(axis.y) && detail::is_finite(axis.z) && detail::is_finite(angle)))
     return {detail::nan_quat<T>(), status::not_finite};
   const T n2 = dot(axis, axis);
   if (n2 == T(0)) return {detail::nan_quat<T>(), status::zero_norm};
@@ -200,4 +208,5 @@ inline checked<quat<T>> checked_from_axis_angle(const vec3<T>& axis, T angle, T 
   return {from_axis_angle(axis, angle), status::ok};
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

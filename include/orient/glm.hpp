@@ -16,6 +16,7 @@
 #include "vector.hpp"
 
 namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
 
 template <class T, glm::qualifier Q> constexpr quat<T> from_glm(const glm::qua<T, Q>& q) noexcept { return {q.w, q.x, q.y, q.z}; }
 template <class T, glm::qualifier Q> constexpr vec3<T> from_glm(const glm::vec<3, T, Q>& v) noexcept { return {v.x, v.y, v.z}; }
@@ -47,4 +48,5 @@ template <class T> inline glm::mat<4, 4, T> to_glm(const mat4<T>& m) noexcept {
   return r;
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

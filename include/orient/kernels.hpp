@@ -4,8 +4,8 @@
 // Why: libm's sin/atan2 dominate the cost of slerp and quaternion <-> Euler conversions (PEERS.md:
 // atan2 ~40 ns, sin 7-16 ns per call here). These kernels are range-reduced polynomials, written
 // with selects instead of branches so that loops over arrays vectorise (GCC and clang, -O3
-// -march=native), and they keep to about one ulp over a stated domain. No -ffast-math assumption:
-// they are exact as written under IEEE round-to-nearest (the default mode). No FMA is assumed; with
+// -march=native), and they keep to about one ulp over a stated domain. They are exact as written under
+// IEEE round-to-nearest (the default mode); fast-math builds: see "Fast-math builds" below. No FMA is assumed; with
 // GCC's default contraction under -march=native (FMA) the bounds hold as well (the test suite was run
 // both ways, and with clang).
 //
@@ -71,6 +71,36 @@
 // to reproduce them -- the command is at its top).
 // Bad input (docs/robustness.md): NaN and +-inf give NaN from sin/cos/sincos, sinc(+-inf) = 0,
 // atan2 / atan follow IEEE atan2 at infinities and zeros; huge arguments take the std:: fallback.
+//
+// Fast-math builds (-ffast-math, -Ofast; detail/platform.hpp's ORIENT_ASSOCIATIVE_MATH and
+// ORIENT_FINITE_MATH_ONLY). For finite arguments in the domains above every kernel stays within 4x
+// its bound, relative also near the zeros of sin and cos (the reductions keep their relative
+// accuracy); what NaN, infinite or subnormal arguments give is unspecified, signed zeros are not
+// kept, and no argument causes undefined behaviour. How:
+//   - rounding to the quadrant index: reassociation folds (v + 1.5 2^52) - 1.5 2^52 to v; there k is
+//     converted from the integer bits of v + 1.5 2^52 (detail::round_to_index; an int32 -> double
+//     conversion, defined for any bits, never a double -> integer one);
+//   - clang: the functions whose rounding is part of the algorithm begin with
+//     ORIENT_EXACT_ARITHMETIC (#pragma clang fp reassociate(off)), so they compute as written,
+//     also when inlined and vectorised; only contraction and reciprocals (x / y -> x (1 / y)) remain;
+//   - GCC, which has no such scope (ORIENT_UNSCOPED_REASSOCIATION): the Cody-Waite steps of the
+//     reductions pass through detail::kept (an integer OR with a zero the optimiser cannot see),
+//     so x - k c1 - k c2 is not merged into x - k (c1 + c2); the double reduction is a three-part
+//     Cody-Waite one with a Fast2Sum tail (relative error 2^-53 of r instead of 2^-116). The other
+//     compensations (atan2's TwoSum, the double-double k pi/4 + t, sqrt's Dekker product without
+//     FMA) fold to zero, which costs about one ulp.
+// Measured worst cases (tests/kernels_test.cpp and tests/fast_math_test.cpp, 113- and 240-bit
+// references, the suites assert 4x the bounds above), in ulp:
+//                              g++ 12 -O2 / -O3 -ffast-math      clang++ 14 -O3 -march=native -ffast-math
+//   float sin cos sinc atan2 atan     0.5001 (unchanged)                0.5001 (unchanged)
+//   double sin / cos / sincos         1.47 / 1.48                       0.81 / 0.83 (unchanged)
+//   double sinc                       2.23                              1.56
+//   double atan2 / atan               2.32 / 2.14                       2.14 / 1.42
+//   double sqrt                       1.0 from std::sqrt (no FMA)       correctly rounded
+//   detail::atan_first_octant<false>  2.38                              2.15
+//   detail::sinc_taylor<false>        1.51                              1.42
+//   detail::sincos_in_float           0.87 eps rel, 0.76 eps abs        0.70, 0.65
+//   detail::atan_unit_d / _f          1.03 / 1.10                       1.03 / 1.10
 #pragma once
 
 #include <cmath>
@@ -78,15 +108,14 @@
 #include <cstring>
 #include <limits>
 
+#include "config.hpp"
+
 /// Every kernel is forced inline (GCC at -O2 otherwise keeps atan2's body out of line, which loses
 /// the constant folding of atan(x) = atan2(x, 1) and costs a factor 2-3 in scalar loops).
-#if defined(__GNUC__) || defined(__clang__)
-#define ORIENT_KERNELS_INLINE inline __attribute__((always_inline))
-#else
-#define ORIENT_KERNELS_INLINE inline
-#endif
+#define ORIENT_KERNELS_INLINE ORIENT_FORCE_INLINE
 
 namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
 namespace kernels {
 
 /// Both results of sincos(x).
@@ -115,6 +144,39 @@ ORIENT_KERNELS_INLINE std::uint64_t low_bits(double v) noexcept {
 }
 ORIENT_KERNELS_INLINE double from_bits(std::uint64_t b) noexcept {
   double v;
+  std::memcpy(&v, &b, sizeof v);
+  return v;
+}
+
+/// k = round(x c) and its integer bits n (the low bits of t = x c + round_magic, two's complement),
+/// for |x c| < 2^31. t is one expression, so that a compiler contracting x c + magic into an FMA
+/// does it in every build. Where the compiler may reassociate (ORIENT_ASSOCIATIVE_MATH) it would
+/// fold t - magic to x c, a non-integer k; there k is converted from the low 32 bits of n instead
+/// (sign-extended: an int32 -> double conversion, defined for any bits and vectorisable), the same
+/// value wherever |x c| < 2^31. No double is ever converted to an integer.
+ORIENT_KERNELS_INLINE double round_to_index(double x, double c, std::uint64_t& n) noexcept {
+  ORIENT_EXACT_ARITHMETIC
+  const double t = x * c + round_magic;
+  n = low_bits(t);
+#if ORIENT_ASSOCIATIVE_MATH
+  // uint32 -> int32 is modulo 2^32 on every supported compiler (and by the C++20 standard).
+  return static_cast<double>(static_cast<std::int32_t>(static_cast<std::uint32_t>(n)));
+#else
+  return t - round_magic;
+#endif
+}
+
+/// v with its rounding kept where the compiler reassociates regardless of ORIENT_EXACT_ARITHMETIC
+/// (ORIENT_UNSCOPED_REASSOCIATION, GCC's -fassociative-math): v's bits OR z, where z is zero
+/// whenever the caller uses it (the sign bit of t = v + round_magic > 0 in the kernels' domains) but
+/// not provably zero to the optimiser, so the expressions on either side of it are not merged (a
+/// Cody-Waite step x - k c1 - k c2 would otherwise become x - k (c1 + c2), the rounded pi/2 that the
+/// split exists to avoid). An integer OR: unlike __builtin_assoc_barrier it survives vectorisation.
+ORIENT_KERNELS_INLINE double kept(double v, std::uint64_t z) noexcept { return from_bits(low_bits(v) | z); }
+ORIENT_KERNELS_INLINE float kept(float v, std::uint32_t z) noexcept {
+  std::uint32_t b;
+  std::memcpy(&b, &v, sizeof b);
+  b |= z;
   std::memcpy(&v, &b, sizeof v);
   return v;
 }
@@ -183,10 +245,13 @@ ORIENT_KERNELS_INLINE double sinc_poly_f(double u) noexcept { return 1.0 + u * s
 /// (2e-43) and the rounding of n c2 give |r error| < 2^-66 for |x| <= 2^20, against a smallest
 /// |r| of 2^-27.8 over all floats there (tools/kernels/remez.cpp prints both).
 ORIENT_KERNELS_INLINE double reduce_f(double x, std::uint64_t& n) noexcept {
-  const double t = x * two_over_pi + round_magic;
-  const double k = t - round_magic;
-  n = low_bits(t);
+  ORIENT_EXACT_ARITHMETIC
+  const double k = round_to_index(x, two_over_pi, n);
+#if ORIENT_UNSCOPED_REASSOCIATION
+  return kept(x - k * 0x1.921fb544p+0, n >> 63) - k * 0x1.0b4611a626331p-34;
+#else
   return (x - k * 0x1.921fb544p+0) - k * 0x1.0b4611a626331p-34;
+#endif
 }
 
 ORIENT_KERNELS_INLINE sincos_result<float> sincos_f(float xf) noexcept {
@@ -203,9 +268,19 @@ ORIENT_KERNELS_INLINE sincos_result<float> sincos_f(float xf) noexcept {
 /// its low part: |error of r_hi + r_lo| < 2^-116, against a smallest |r| of 2^-60.5 over all
 /// doubles of the domain, so the reduction costs < 2^-55 relative even in the worst case.
 ORIENT_KERNELS_INLINE double reduce_d(double x, double& lo, std::uint64_t& n) noexcept {
-  const double t = x * two_over_pi + round_magic;
-  const double k = t - round_magic;
-  n = low_bits(t);
+  ORIENT_EXACT_ARITHMETIC
+  const double k = round_to_index(x, two_over_pi, n);
+#if ORIENT_UNSCOPED_REASSOCIATION
+  // The TwoSum below would fold to zero: a three-part Cody-Waite reduction instead, each step kept
+  // (x - k c1 exact, a - k c2 rounded relative to r), and hi's rounding error as lo. |error of
+  // hi + lo| <= 2^-53 |r| + 2^-78 |k|: relative to r, so sin/cos stay accurate near their zeros.
+  const std::uint64_t z = n >> 63;
+  const double a0 = kept(x - k * 0x1.921fb5444p+0, z);
+  const double s0 = kept(a0 - k * 0x1.68c234c4c4p-39, z);
+  const double h0 = s0 - k * 0x1.3145c06e0e689p-78;
+  lo = kept(s0 - h0, z) - k * 0x1.3145c06e0e689p-78;
+  return h0;
+#else
   const double a = x - k * 0x1.921fb5444p+0;  // exact
   const double b = k * 0x1.68c234c4c4p-39;    // exact
   const double s = a - b;                     // TwoSum(a, -b)
@@ -215,6 +290,7 @@ ORIENT_KERNELS_INLINE double reduce_d(double x, double& lo, std::uint64_t& n) no
   const double hi = s + l;  // Fast2Sum, |s| >= |l|
   lo = (s - hi) + l;
   return hi;
+#endif
 }
 
 /// S(u) for double: sin r = r + r^3 S(r^2), relative error 2^-56.5 on |r| <= pi/4 (1 + 1/64).
@@ -234,6 +310,7 @@ ORIENT_KERNELS_INLINE double cos_c_d(double u) noexcept {
 /// with the rounding error of 1 - u/2 recovered exactly (1 - w is exact for w in [0.69, 1]).
 /// (sincos_d without its quadrant assembly: sin and cos of the reduced argument, and n.)
 ORIENT_KERNELS_INLINE sincos_result<double> sincos_reduced_d(double x, std::uint64_t& n) noexcept {
+  ORIENT_EXACT_ARITHMETIC
   double lo;
   const double r = reduce_d(x, lo, n);
   const double u = r * r;
@@ -297,6 +374,7 @@ inline constexpr double tan_pi_8 = 0x1.a827999fcef32p-2;  // sqrt(2) - 1, rounde
 /// mid-range choice as a 0/1 factor (m * v is exact), and one final select for infinities/NaN,
 /// whose results are exact multiples of pi/4 computed apart.
 template <bool Float> ORIENT_KERNELS_INLINE double atan2_d(double y, double x) noexcept {
+  ORIENT_EXACT_ARITHMETIC
   constexpr double inf = std::numeric_limits<double>::infinity();
   double ax = std::fabs(x), ay = std::fabs(y);
   if constexpr (!Float) {
@@ -376,6 +454,7 @@ template <bool Float> ORIENT_KERNELS_INLINE double atan2_d(double y, double x) n
 ///   is the correctly rounded float sqrt: 53 >= 2 * 24 + 2, Figueroa 1995).
 /// Special values as IEEE sqrt: +-0 -> +-0, +inf -> +inf, x < 0 or NaN -> NaN.
 template <int Steps, bool Correct> ORIENT_KERNELS_INLINE double sqrt_newton(double x) noexcept {
+  ORIENT_EXACT_ARITHMETIC
   const bool tiny = x<0x1p-960, huge = x> 0x1p960;
   const double xs = x * pick(tiny, 0x1p1000, pick(huge, 0x1p-1000, 1.0));
   const double back = pick(tiny, 0x1p-500, pick(huge, 0x1p500, 1.0));
@@ -384,7 +463,7 @@ template <int Steps, bool Correct> ORIENT_KERNELS_INLINE double sqrt_newton(doub
   for (int i = 0; i < Steps; ++i) y = y * (1.5 - hx * y * y);
   double s = xs * y;
   if constexpr (Correct) {
-#if defined(__FMA__)
+#if ORIENT_HAS_FMA
     const double e = std::fma(-s, s, xs);
 #else
     // s^2 = p + err exactly (Veltkamp split of s into 26-bit halves, Dekker's product).
@@ -428,6 +507,7 @@ ORIENT_KERNELS_INLINE double first_octant_mid(double y2, double x2) noexcept {
 /// (tests/kernels_test.cpp asserts it against the 113-bit reference). Outside that domain the
 /// result is unspecified (NaN in gives NaN). For scalar code: about half of atan2_d's instructions.
 template <bool Float> ORIENT_KERNELS_INLINE double atan_first_octant(double y, double x, double m) noexcept {
+  ORIENT_EXACT_ARITHMETIC
   if constexpr (Float) {
     const double t = (y - m * x) / (x + m * y);
     const double u = t * t;
@@ -461,6 +541,7 @@ template <bool Float> ORIENT_KERNELS_INLINE double atan_first_octant(double y, d
 /// against sinc_bounded's reduction, quadrant selects and division.
 inline constexpr double sinc_taylor_domain = 1.5708;
 template <bool Float> ORIENT_KERNELS_INLINE double sinc_taylor(double x) noexcept {
+  ORIENT_EXACT_ARITHMETIC
   const double u = x * x, u2 = u * u, u4 = u2 * u2;
   if constexpr (Float) {
     const double e0 = -0x1.5555555555555p-3 + u * 0x1.1111111111111p-7;
@@ -511,12 +592,23 @@ ORIENT_KERNELS_INLINE float flip_if_bit1(float v, std::uint32_t q) noexcept {
 /// fitted range (1 + 2^-6), which that last figure includes. Outside the domain unspecified;
 /// NaN and +-inf give NaN; sin(+-0) = +-0.
 ORIENT_KERNELS_INLINE sincos_result<float> sincos_in_float(float x) noexcept {
+  ORIENT_EXACT_ARITHMETIC
   constexpr float magic = 0x1.8p23f;
   const float t = x * 0x1.45f306p-1f + magic;
-  const float k = t - magic;
   std::uint32_t n;
   std::memcpy(&n, &t, sizeof n);
+#if ORIENT_ASSOCIATIVE_MATH
+  // (t - magic) would fold to x 2/pi: k from the integer bits instead (round_to_index). The low 23
+  // bits of t are 2^22 + n; an int32 -> float conversion, defined for any bits.
+  const float k = static_cast<float>(static_cast<std::int32_t>(n & 0x7fffffu) - 0x400000);
+#else
+  const float k = t - magic;
+#endif
+#if ORIENT_UNSCOPED_REASSOCIATION
+  const float r = kept(x - k * pi2_c1_f, n >> 31) - k * pi2_c2_f;  // t > 0: n >> 31 is 0
+#else
   const float r = (x - k * pi2_c1_f) - k * pi2_c2_f;
+#endif
   const float u = r * r, u2 = u * u;
   const float s_poly = (-0x1.555556p-3f + u * 0x1.111108p-7f) + u2 * (-0x1.a00ed2p-13f + u * 0x1.6ca94ep-19f);
   const float s = r * (1.0f + u * s_poly);  // r * (...) keeps the sign of r = -0
@@ -538,6 +630,7 @@ ORIENT_KERNELS_INLINE sincos_result<float> sincos_in_float(float x) noexcept {
 /// at most 21.5 % of atan t, so a u off by a few ulp costs about a fifth of that (+1 ulp for 4 ulp,
 /// asserted). NaN in gives NaN.
 ORIENT_KERNELS_INLINE double atan_unit_d(double t, double u) noexcept {
+  ORIENT_EXACT_ARITHMETIC
   const double v = u - 0.5;  // exact for u in [1/4, 1]; below, its rounding is multiplied by u
   const double v2 = v * v, v4 = v2 * v2, v8 = v4 * v4, v16 = v8 * v8;
   const double e0 = -0x1.09615e90afcd2p-2 + v * 0x1.c5e5c41d92f2dp-4;
@@ -555,6 +648,7 @@ ORIENT_KERNELS_INLINE double atan_unit_d(double t, double u) noexcept {
   return t + t * u * a;
 }
 ORIENT_KERNELS_INLINE float atan_unit_f(float t, float u) noexcept {
+  ORIENT_EXACT_ARITHMETIC
   const float v = u - 0.5f;
   const float v2 = v * v, v4 = v2 * v2, v8 = v4 * v4;
   const float e0 = -0x1.09615ep-2f + v * 0x1.c5e5cp-4f, e1 = -0x1.c10ae6p-5f + v * 0x1.dd60ep-6f;
@@ -615,25 +709,25 @@ ORIENT_KERNELS_INLINE long double cos(long double x) noexcept { return std::cos(
 ORIENT_KERNELS_INLINE float sinc_bounded(float xf) noexcept {
   const double x = static_cast<double>(xf);
   const double ax = std::fabs(x);
-  const double small = detail::sinc_poly_f(x * x);
+  const double small_value = detail::sinc_poly_f(x * x);
   std::uint64_t n;
   const double r = detail::reduce_f(x, n);
   const double u = r * r;
   const double s = detail::quadrant<double>(n, detail::sin_poly_f(r, u), detail::cos_poly_f(u)).sin;
   const double big = s / x;
-  const double v = detail::pick(ax < 0.78125, small, big);  // 0.78125 < pi/4
+  const double v = detail::pick(ax < 0.78125, small_value, big);  // 0.78125 < pi/4
   return static_cast<float>(detail::pick(ax == std::numeric_limits<double>::infinity(), 0.0, v));
 }
 ORIENT_KERNELS_INLINE double sinc_bounded(double x) noexcept {
   const double ax = std::fabs(x);
   const double u = x * x;
-  const double small = 1.0 + u * detail::sin_s_d(u);
+  const double small_value = 1.0 + u * detail::sin_s_d(u);
   const double big = detail::sincos_d(x).sin / x;
-  const double v = detail::pick(ax < 0.78125, small, big);
+  const double v = detail::pick(ax < 0.78125, small_value, big);
   return detail::pick(ax == std::numeric_limits<double>::infinity(), 0.0, v);
 }
 ORIENT_KERNELS_INLINE long double sinc_bounded(long double x) noexcept {
-  return x == 0 ? 1.0L : (std::isinf(x) ? 0.0L : std::sin(x) / x);
+  return x == 0 ? 1.0L : (::orient::detail::is_inf(x) ? 0.0L : std::sin(x) / x);
 }
 
 /// sinc(x) for any x: the kernel inside the domain, sin(x)/x (libm) beyond it.
@@ -675,7 +769,7 @@ namespace detail {
 /// that), std::sqrt otherwise (scalar SSE2 code: one instruction, ~4x faster than the Newton chain).
 /// Both are correctly rounded (tests/kernels_test.cpp), so the choice never changes a result.
 template <class T> ORIENT_KERNELS_INLINE T loop_sqrt(T x) noexcept {
-#if defined(__AVX__)
+#if ORIENT_HAS_AVX
   return kernels::sqrt(x);
 #else
   return std::sqrt(x);
@@ -691,4 +785,5 @@ ORIENT_KERNELS_INLINE double atan(double x) noexcept { return detail::atan2_d<fa
 ORIENT_KERNELS_INLINE long double atan(long double x) noexcept { return std::atan(x); }
 
 }  // namespace kernels
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

@@ -4,9 +4,12 @@
 // with transpose = GL_FALSE); elements are addressed m(row, col), 0-based. Matrices act on column
 // vectors: v' = M v, and (A * B) v = A (B v).
 // Bad input (docs/robustness.md): arithmetic propagates NaN and infinity; inverse() of a singular
-// matrix gives infinities or NaN (validate with checked_inverse()).
+// matrix gives infinities or NaN (validate with checked_inverse(), mat3 and mat4, which also
+// inverts matrices of any scale, from subnormal to huge elements); element indices out of range are
+// a debug-asserted precondition and never read or write out of bounds.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -23,8 +26,17 @@ template <class T> struct mat3 {
   /// Column-major: element (row, col) is data_[col * 3 + row]. Zero-initialised by mat3<T>{}.
   T data_[9];
 
-  constexpr T& operator()(std::size_t row, std::size_t col) noexcept { return data_[col * 3 + row]; }
-  constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept { return data_[col * 3 + row]; }
+  /// Element (row, col). Precondition row, col in 0..2 (debug-asserted); out of range, the index is
+  /// clamped to the last element (a wrong element, never an access out of bounds). The same for
+  /// column(c) and row(r). With constant or loop-bounded indices the clamp folds away.
+  constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
+    ORIENT_ASSERT(row < 3 && col < 3, "mat3: row and column must be 0, 1 or 2");
+    return data_[col * 3 + row < 9 ? col * 3 + row : 8];
+  }
+  constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
+    ORIENT_ASSERT(row < 3 && col < 3, "mat3: row and column must be 0, 1 or 2");
+    return data_[col * 3 + row < 9 ? col * 3 + row : 8];
+  }
   constexpr T* data() noexcept { return data_; }
   constexpr const T* data() const noexcept { return data_; }
 
@@ -37,8 +49,16 @@ template <class T> struct mat3 {
   static constexpr mat3 from_rows(T m00, T m01, T m02, T m10, T m11, T m12, T m20, T m21, T m22) noexcept {
     return {{m00, m10, m20, m01, m11, m21, m02, m12, m22}};
   }
-  constexpr vec3<T> column(std::size_t c) const noexcept { return {data_[c * 3], data_[c * 3 + 1], data_[c * 3 + 2]}; }
-  constexpr vec3<T> row(std::size_t r) const noexcept { return {data_[r], data_[3 + r], data_[6 + r]}; }
+  constexpr vec3<T> column(std::size_t c) const noexcept {
+    ORIENT_ASSERT(c < 3, "mat3::column: index must be 0, 1 or 2");
+    const std::size_t b = c < 3 ? c * 3 : 6;
+    return {data_[b], data_[b + 1], data_[b + 2]};
+  }
+  constexpr vec3<T> row(std::size_t r) const noexcept {
+    ORIENT_ASSERT(r < 3, "mat3::row: index must be 0, 1 or 2");
+    const std::size_t b = r < 3 ? r : 2;
+    return {data_[b], data_[3 + b], data_[6 + b]};
+  }
 };
 
 template <class T> struct mat4 {
@@ -47,8 +67,16 @@ template <class T> struct mat4 {
   /// Column-major: element (row, col) is data_[col * 4 + row]. Zero-initialised by mat4<T>{}.
   T data_[16];
 
-  constexpr T& operator()(std::size_t row, std::size_t col) noexcept { return data_[col * 4 + row]; }
-  constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept { return data_[col * 4 + row]; }
+  /// Element (row, col). Precondition row, col in 0..3 (debug-asserted); out of range, clamped to
+  /// the last element as for mat3 (never an access out of bounds). The same for column(c), row(r).
+  constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
+    ORIENT_ASSERT(row < 4 && col < 4, "mat4: row and column must be 0..3");
+    return data_[col * 4 + row < 16 ? col * 4 + row : 15];
+  }
+  constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
+    ORIENT_ASSERT(row < 4 && col < 4, "mat4: row and column must be 0..3");
+    return data_[col * 4 + row < 16 ? col * 4 + row : 15];
+  }
   constexpr T* data() noexcept { return data_; }
   constexpr const T* data() const noexcept { return data_; }
 
@@ -56,10 +84,18 @@ template <class T> struct mat4 {
     return {{T(1), T(0), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0), T(1)}};
   }
   constexpr vec4<T> column(std::size_t c) const noexcept {
-    return {data_[c * 4], data_[c * 4 + 1], data_[c * 4 + 2], data_[c * 4 + 3]};
+    ORIENT_ASSERT(c < 4, "mat4::column: index must be 0..3");
+    const std::size_t b = c < 4 ? c * 4 : 12;
+    return {data_[b], data_[b + 1], data_[b + 2], data_[b + 3]};
   }
-  constexpr vec4<T> row(std::size_t r) const noexcept { return {data_[r], data_[4 + r], data_[8 + r], data_[12 + r]}; }
+  constexpr vec4<T> row(std::size_t r) const noexcept {
+    ORIENT_ASSERT(r < 4, "mat4::row: index must be 0..3");
+    const std::size_t b = r < 4 ? r : 3;
+    return {data_[b], data_[4 + b], data_[8 + b], data_[12 + b]};
+  }
 };
+
+inline namespace ORIENT_ISA_NAMESPACE {
 
 // ---- generic element-wise helpers ---------------------------------------------------------------
 template <class T> constexpr bool operator==(const mat3<T>& a, const mat3<T>& b) noexcept {
@@ -119,20 +155,82 @@ template <class T> constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
                             r2.x * inv_det, r2.y * inv_det, r2.z * inv_det);
 }
 
-/// inverse(M), refusing a matrix it cannot invert meaningfully: not_finite for a NaN or infinite
-/// element, singular when |det M| <= eps |M|_F^3 (relative to the matrix's scale, the same test as
-/// checked_to_quat: the inverse would then carry relative errors ~ eps / (|det| / |M|_F^3) >= 1).
-template <class T> inline checked<mat3<T>> checked_inverse(const mat3<T>& m) noexcept {
-  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-  const mat3<T> bad{{nan, nan, nan, nan, nan, nan, nan, nan, nan}};
-  T f2 = T(0);
-  for (std::size_t i = 0; i < 9; ++i) {
-    if (!std::isfinite(m.data_[i])) return {bad, status::not_finite};
-    f2 += m.data_[i] * m.data_[i];
+namespace detail {
+
+/// 2^k for k >= 0 as a constant expression (binary powering; every intermediate is a power of two
+/// <= 2^k, so nothing overflows).
+template <class T> constexpr T exp2_constant(int k) noexcept {
+  T r = T(1), b = T(2);
+  for (;;) {
+    if (k & 1) r *= b;
+    k >>= 1;
+    if (k == 0) return r;
+    b *= b;
   }
+}
+
+/// checked_inverse of an n x n matrix computes without scaling when the largest |element| (mat3) or
+/// every column's largest |element| (mat4) lies in [2^-L, 2^L], L = (max_exponent - digits - 8) / n
+/// (float: 32 for mat3, 24 for mat4; double: 321, 240). There the singularity bound eps |M|^n, the
+/// determinant, 1 / det (between 2^-(L n + 8) and 2^(L n + digits)) and every element of the inverse
+/// are normal numbers, so the test and the inverse are exactly those of any power-of-two multiple of
+/// M. Outside, M is first scaled by powers of two (exact) into that range.
+template <class T, int n>
+inline constexpr int inverse_exponent_bound = (std::numeric_limits<T>::max_exponent - std::numeric_limits<T>::digits - 8) / n;
+
+/// |det M| > eps |M|_F^3: checked_inverse's regularity test for mat3.
+template <class T> inline bool regular_for_inverse(const mat3<T>& m) noexcept {
+  T f2 = T(0);
+  for (std::size_t i = 0; i < 9; ++i) f2 += m.data_[i] * m.data_[i];
   const T f = std::sqrt(f2);
-  if (!(std::abs(determinant(m)) > eps_v<T> * f * f * f)) return {bad, status::singular};
-  return {inverse(m), status::ok};
+  return std::abs(determinant(m)) > eps_v<T> * f * f * f;
+}
+
+template <class T> inline mat3<T> nan_mat3() noexcept {
+  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+  return {{nan, nan, nan, nan, nan, nan, nan, nan, nan}};
+}
+
+}  // namespace detail
+
+/// inverse(M), refusing a matrix it cannot invert meaningfully:
+///   not_finite  a NaN or infinite element, or an inverse with an element beyond the largest finite
+///               T (M tiny: float 1e-39 I);
+///   singular    |det M| <= eps |M|_F^3 (relative to the matrix's scale, the same test as
+///               checked_to_quat: the inverse would then carry relative errors ~ eps / (|det| /
+///               |M|_F^3) >= 1); the zero matrix.
+/// Any scale: when the largest |element| m is outside [2^-32, 2^32] (float; 2^+-321 double, see
+/// detail::inverse_exponent_bound), where |M|_F^3, det M or 1 / det would over- or underflow, M is
+/// scaled by the power of two 2^-e that puts m in [1/2, 1) (exact), tested and inverted, and the inverse is
+/// scaled back by 2^-e. So the test is the same for M and for every power-of-two multiple of it, and
+/// the result equals inverse(M) bit for bit whenever inverse(M) itself neither over- nor underflows
+/// (inside the range always). An inverse whose elements fall below the normal range (M near the
+/// largest finite T) is returned with them rounded to subnormals or zero (absolute error <= half
+/// the smallest subnormal).
+template <class T> inline checked<mat3<T>> checked_inverse(const mat3<T>& m) noexcept {
+  T big = T(0);
+  for (std::size_t i = 0; i < 9; ++i) {
+    if (!detail::is_finite(m.data_[i])) return {detail::nan_mat3<T>(), status::not_finite};
+    big = (std::max)(big, std::abs(m.data_[i]));
+  }
+  constexpr T hi = detail::exp2_constant<T>(detail::inverse_exponent_bound<T, 3>), lo = T(1) / hi;
+  if (big >= lo && big <= hi) {
+    if (!detail::regular_for_inverse(m)) return {detail::nan_mat3<T>(), status::singular};
+    return {inverse(m), status::ok};
+  }
+  // Rare path: huge or tiny elements (or the zero matrix).
+  if (!(big > T(0))) return {detail::nan_mat3<T>(), status::singular};
+  int e = 0;
+  (void)std::frexp(big, &e);  // big = f 2^e, f in [1/2, 1)
+  mat3<T> s{};
+  for (std::size_t i = 0; i < 9; ++i) s.data_[i] = std::ldexp(m.data_[i], -e);
+  if (!detail::regular_for_inverse(s)) return {detail::nan_mat3<T>(), status::singular};
+  mat3<T> r = inverse(s);  // inverse(2^-e M) = 2^e inverse(M)
+  for (std::size_t i = 0; i < 9; ++i) {
+    r.data_[i] = std::ldexp(r.data_[i], -e);
+    if (!detail::is_finite(r.data_[i])) return {detail::nan_mat3<T>(), status::not_finite};
+  }
+  return {r, status::ok};
 }
 
 // ---- mat4 ----------------------------------------------------------------------------------------
@@ -194,6 +292,76 @@ template <class T> constexpr mat4<T> inverse(const mat4<T>& m) noexcept {
 }
 
 namespace detail {
+
+/// |det M| > eps |c0| |c1| |c2| |c3| (c_j the columns): checked_inverse's regularity test for mat4.
+template <class T> inline bool regular_for_inverse(const mat4<T>& m) noexcept {
+  T bound = eps_v<T>;
+  for (std::size_t c = 0; c < 4; ++c) {
+    T n2 = T(0);
+    for (std::size_t i = 0; i < 4; ++i) n2 += m(i, c) * m(i, c);
+    bound *= std::sqrt(n2);
+  }
+  return std::abs(determinant(m)) > bound;
+}
+
+template <class T> inline mat4<T> nan_mat4() noexcept {
+  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+  mat4<T> r{};
+  for (std::size_t i = 0; i < 16; ++i) r.data_[i] = nan;
+  return r;
+}
+
+}  // namespace detail
+
+/// inverse(M) for a general 4x4 matrix, refusing what it cannot invert meaningfully:
+///   not_finite  a NaN or infinite element, or an inverse with an element beyond the largest finite T;
+///   singular    |det M| <= eps |c0| |c1| |c2| |c3| with c_j the columns of M (Hadamard's ratio
+///               |det| / prod |c_j| is in [0, 1], and is the determinant of M with unit columns), or
+///               a zero column.
+/// The test is relative to each column's scale, not to |M|_F^4 as mat3's: the translation column of
+/// a homogeneous transform has other units than the rotation block, and [I t; 0 1] with |t| = 1e4
+/// would have |det| / |M|_F^4 = 1e-16, far below float's eps, although its inverse [I -t; 0 1] is
+/// exact; with column norms it is 1 / sqrt(1 + |t|^2), refused only beyond |t| ~ 1 / eps. Since
+/// the inverse of M D (D diagonal) is D^-1 M^-1, the test and the inverse's rows are invariant
+/// under power-of-two scaling of each column: when a column's largest |element| is outside
+/// [2^-24, 2^24] (float; 2^+-240 double, detail::inverse_exponent_bound) that column j is scaled
+/// by the power of two 2^-e_j that puts it in [1/2, 1) (exact), the scaled matrix is tested and
+/// inverted, and row j of its inverse is scaled by 2^-e_j. The result equals inverse(M) bit for
+/// bit whenever inverse(M) itself neither over- nor underflows; elements below the normal range
+/// are rounded to subnormals or zero, as for mat3.
+template <class T> inline checked<mat4<T>> checked_inverse(const mat4<T>& m) noexcept {
+  T big[4] = {T(0), T(0), T(0), T(0)};
+  for (std::size_t c = 0; c < 4; ++c)
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (!detail::is_finite(m(i, c))) return {detail::nan_mat4<T>(), status::not_finite};
+      big[c] = (std::max)(big[c], std::abs(m(i, c)));
+    }
+  constexpr T hi = detail::exp2_constant<T>(detail::inverse_exponent_bound<T, 4>), lo = T(1) / hi;
+  bool in_range = true;
+  for (std::size_t c = 0; c < 4; ++c) in_range = in_range && big[c] >= lo && big[c] <= hi;
+  if (in_range) {
+    if (!detail::regular_for_inverse(m)) return {detail::nan_mat4<T>(), status::singular};
+    return {inverse(m), status::ok};
+  }
+  // Rare path: a column of huge or tiny elements (or a zero column).
+  int e[4] = {0, 0, 0, 0};
+  mat4<T> s{};
+  for (std::size_t c = 0; c < 4; ++c) {
+    if (!(big[c] > T(0))) return {detail::nan_mat4<T>(), status::singular};
+    (void)std::frexp(big[c], &e[c]);
+    for (std::size_t i = 0; i < 4; ++i) s(i, c) = std::ldexp(m(i, c), -e[c]);
+  }
+  if (!detail::regular_for_inverse(s)) return {detail::nan_mat4<T>(), status::singular};
+  mat4<T> r = inverse(s);  // inverse(M D) = D^-1 inverse(M), D = diag(2^-e_j)
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t c = 0; c < 4; ++c) {
+      r(i, c) = std::ldexp(r(i, c), -e[i]);
+      if (!detail::is_finite(r(i, c))) return {detail::nan_mat4<T>(), status::not_finite};
+    }
+  return {r, status::ok};
+}
+
+namespace detail {
 /// The 3x3 rotation by an angle with cosine c and sine s about coordinate axis n (0 = x, 1 = y,
 /// 2 = z): c and s sit in the plane of the next two axes in cyclic order, so the zeros stay exact.
 /// Shared by rotation_x/y/z (transform.hpp) and euler_to_mat3 (euler.hpp).
@@ -220,4 +388,5 @@ template <class T> constexpr mat4<T> to_mat4(const mat3<T>& m) noexcept {
   return r;
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

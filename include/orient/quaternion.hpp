@@ -5,8 +5,11 @@
 // q * p means "apply p, then q", the same order as the matrix product R(q) R(p).
 // q and -q are the same rotation: compare rotations with same_rotation() or angle_between(), not ==.
 // Bad input (docs/robustness.md): NaN in gives NaN out; a zero quaternion gives NaN wherever a
-// direction is needed (normalize, inverse, rotate); normalize() rescales components whose squares
-// over- or underflow; validate untrusted quaternions with checked_unit() / checked_normalize().
+// direction is needed (normalize, inverse, rotate, angle_between); components whose squares over-
+// or underflow: normalize and angle_between rescale them (a rarely taken branch), inverse, rotate
+// and to_mat3 (rotation_matrix.hpp) give NaN, never a silently wrong result; validate untrusted
+// quaternions with checked_unit() / checked_normalize(), whose refusals classify by bits and so
+// hold under -ffast-math too.
 #pragma once
 
 #include <cmath>
@@ -28,6 +31,8 @@ template <class T> struct quat {
   /// The vector (imaginary) part (x, y, z).
   constexpr vec3<T> vec() const noexcept { return {x, y, z}; }
 };
+
+inline namespace ORIENT_ISA_NAMESPACE {
 
 /// Builds w + v from a scalar and a vector part.
 template <class T> constexpr quat<T> make_quat(T w, const vec3<T>& v) noexcept { return {w, v.x, v.y, v.z}; }
@@ -99,17 +104,49 @@ template <class T> inline quat<T> normalize_scaled(const quat<T>& q) noexcept {
   const quat<T> p = q / m;
   return p * (T(1) / std::sqrt(dot(p, p)));
 }
+
+/// Whether n2 = |q|^2 is in [lower, max / 2], the range where a function's plain formula is
+/// accurate; outside it normalize and angle_between take a rarely taken rescaling branch, rotate,
+/// inverse and to_mat3 give NaN. Only comparisons with finite bounds, no infinity or NaN test:
+/// constexpr, false for NaN and for an overflowed n2 = inf (|q|^2 overflows for finite q), and not
+/// foldable under -ffinite-math-only, where the compiler may assume n2 <= max but not n2 <= max / 2.
+template <class T> constexpr bool norm2_within(T n2, T lower) noexcept {
+  return n2 >= lower && n2 <= (std::numeric_limits<T>::max)() / T(2);
+}
+
+/// Whether every component of q is finite (bit classification: the same in every floating-point mode).
+template <class T> inline bool all_finite(const quat<T>& q) noexcept {
+  return is_finite(q.w) && is_finite(q.x) && is_finite(q.y) && is_finite(q.z);
+}
+
+/// The exponent e = ilogb(max |q_i|), so that 2^-e q has its largest |component| in [1, 2) and
+/// |2^-e q|^2 in [1, 16); 0 for a zero quaternion or one with a NaN or infinite component (those are
+/// left as they are: their formulas give NaN). Bit classification (detail::is_finite), so the same in
+/// every floating-point mode.
+template <class T> inline int scale_exponent(const quat<T>& q) noexcept {
+  const T m = std::fmax(std::fmax(std::abs(q.w), std::abs(q.x)), std::fmax(std::abs(q.y), std::abs(q.z)));
+  if (!(m > T(0)) || !all_finite(q)) return 0;
+  return std::ilogb(m);
+}
+
+/// 2^k q, exact unless a component over- or underflows (ldexp rounds once then; a component that
+/// becomes subnormal after q was scaled to [1, 2) is below eps of the largest and does not matter).
+template <class T> inline quat<T> times_power_of_two(const quat<T>& q, int k) noexcept {
+  return {std::ldexp(q.w, k), std::ldexp(q.x, k), std::ldexp(q.y, k), std::ldexp(q.z, k)};
+}
 }  // namespace detail
 
 /// q / |q|. Result unit to 1.5 eps (one rounded reciprocal square root, four products).
 /// A zero quaternion gives NaN (0 * inf), never a silent identity; validate with checked_normalize().
 /// When |q|^2 over- or underflows (components beyond ~sqrt(max of T) / 2 = 9e18 float, 6.7e153
 /// double, or all below ~sqrt(min of T) = 1.1e-19 float, 1.5e-154 double), q is scaled by its
-/// largest component first (detail::normalize_scaled, a rarely taken branch), so every finite non-zero q gives a
-/// unit result, never 0 (overflow) or infinity (underflow). tests/robustness_quaternion_test.cpp.
+/// largest component first (detail::normalize_scaled, a rarely taken branch, also taken for
+/// |q|^2 in (max / 2, max]), so every finite non-zero q gives a unit result, never 0 (overflow) or
+/// infinity (underflow), in every floating-point mode (detail::norm2_within).
+/// tests/robustness_core_test.cpp.
 template <class T> inline quat<T> normalize(const quat<T>& q) noexcept {
   const T n2 = dot(q, q);
-  if (!(n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max())) return detail::normalize_scaled(q);
+  if (!detail::norm2_within(n2, (std::numeric_limits<T>::min)())) return detail::normalize_scaled(q);
   return q * (T(1) / std::sqrt(n2));
 }
 
@@ -129,7 +166,7 @@ template <class T> constexpr quat<T> renormalize(const quat<T>& q) noexcept {
 
 namespace detail {
 /// The debug-assertion test of a unit-quaternion precondition: true unless ||q|^2 - 1| exceeds
-/// assert_unit_tolerance (64 eps); NaN passes (NaN in, NaN out is documented, not a violation).
+/// assert_unit_tolerance (config.hpp, by default 2^-10); NaN passes (NaN in, NaN out is documented, not a violation).
 template <class T> constexpr bool unit_or_nan(const quat<T>& q) noexcept {
   const T d = dot(q, q) - T(1);
   return !(d > assert_unit_tolerance<T> || d < -assert_unit_tolerance<T>);
@@ -139,8 +176,34 @@ template <class T> constexpr bool unit_or_nan(const quat<T>& q) noexcept {
 /// q* = w - xi - yj - zk; the inverse rotation for a unit q. Exact.
 template <class T> constexpr quat<T> conjugate(const quat<T>& q) noexcept { return {q.w, -q.x, -q.y, -q.z}; }
 
+namespace detail {
+/// 1 where n2 = |q|^2 is in [lower, max / 2], else NaN. rotate, inverse and to_mat3 multiply
+/// intermediate values by it (x * 1 is x, bit for bit), so that a |q|^2 that over- or underflowed
+/// gives NaN, not a silently wrong result; where they multiply is chosen so that it runs beside
+/// their division by |q|^2, not after it. A select between two constants: GCC 12 if-converts it,
+/// and loops over those functions (batch::rotate and batch::to_mat3 among them) still vectorise;
+/// a branch to a rescaling path, or a select of a computed value, stays control flow and stopped
+/// that (batch::rotate took twice as long per element). constexpr.
+template <class T> constexpr T zero_unless_norm2_out_of_range(T n2, T lower) noexcept {
+  const bool in = (n2 >= lower) & (n2 <= (std::numeric_limits<T>::max)() / T(2));
+  return in ? T(0) : std::numeric_limits<T>::quiet_NaN();
+}
+template <class T> constexpr T one_unless_norm2_out_of_range(T n2, T lower) noexcept {
+  const bool in = (n2 >= lower) & (n2 <= (std::numeric_limits<T>::max)() / T(2));
+  return in ? T(1) : std::numeric_limits<T>::quiet_NaN();
+}
+}  // namespace detail
+
 /// q^-1 = q* / |q|^2, for any non-zero q (a zero q gives NaN). For unit q prefer conjugate(), which is exact.
-template <class T> constexpr quat<T> inverse(const quat<T>& q) noexcept { return conjugate(q) / norm_squared(q); }
+/// |q|^2 must be in the normal range, [min, max / 2] of T (components below ~9e18 float, 6.7e153
+/// double, and not all below ~1.1e-19 float, 1.5e-154 double): outside it the result is NaN
+/// (detail::one_unless_norm2_out_of_range; before, float (1e20, 0, 0, 0) gave the zero quaternion). normalize()
+/// rescales such a q (q^-1 = normalize(q)* / |q| up to the scale). Under -ffinite-math-only NaN
+/// results are unspecified (tests/fp_mode.hpp).
+template <class T> constexpr quat<T> inverse(const quat<T>& q) noexcept {
+  const T n2 = norm_squared(q);
+  return conjugate(q) / (n2 * detail::one_unless_norm2_out_of_range(n2, (std::numeric_limits<T>::min)()));
+}
 
 /// The representative of q's rotation with w >= 0 (and, when w == 0, with the first nonzero of
 /// x, y, z positive), so that q and -q map to one quaternion. Exact.
@@ -159,10 +222,18 @@ template <class T> constexpr quat<T> canonical(const quat<T>& q) noexcept {
 /// the second cross product underflows to 0 and s = 2 / |q|^2 cannot restore it: q = (0, 1.3e-10,
 /// 0, 0), v = (0, 6.9e-310, 0) gave v instead of -v (fuzz/fuzz_rotate). Here t = s (u x v) ~ |v| / |q|
 /// keeps the second product above the underflow threshold.
+/// |q|^2 must be in the normal range, [min, max / 2] of T: outside it (components beyond ~9e18
+/// float, where |q|^2 overflowed and s = 0 returned v unrotated; or all below ~1.1e-19 float, e.g.
+/// subnormal, where s overflows) the result is NaN (detail::one_unless_norm2_out_of_range, no branch:
+/// loops over rotate vectorise); normalize() rescales such a q first. A zero q, or NaN or infinity in q,
+/// gives NaN. Under -ffinite-math-only NaN results are unspecified (tests/fp_mode.hpp).
 template <class T> constexpr vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
   const vec3<T> u{q.x, q.y, q.z};
-  const T s = T(2) / norm_squared(q);
-  const vec3<T> t = s * cross(u, v);
+  const T n2 = norm_squared(q);
+  const T s = T(2) / n2;
+  const T e = detail::zero_unless_norm2_out_of_range(n2, (std::numeric_limits<T>::min)());
+  const vec3<T> c = cross(u, v);
+  const vec3<T> t = s * vec3<T>{c.x + e, c.y + e, c.z + e};
   return v + q.w * t + cross(u, t);
 }
 
@@ -173,29 +244,57 @@ template <class T> struct angle_work { using type = T; };
 template <> struct angle_work<float> { using type = double; };
 }  // namespace detail
 
-/// The rotation angle of q^-1 p, in [0, pi], by Kahan's chord formula
+/// The rotation angle of q^-1 p, in [0, pi], i.e. of the rotations q / |q| and p / |p| represent
+/// (any non-zero scale of either, as Eigen's angularDistance), by Kahan's chord formula
 ///   angle = 4 atan2(|q - s p|, |q + s p|),  s = sign(q . p),
 /// which is well conditioned at every angle, unlike 2 acos(|q . p|) (error ~sqrt(eps) near 0).
-/// Inputs that are unit only to a few eps make |q - s p| pick up the length mismatch
+/// Inputs of different lengths make |q - s p| pick up the length mismatch
 /// (|q|^2 - |p|^2) / |q + s p| along q + s p; below angles of ~sqrt(eps) that radial part swamps
 /// the chord (in float it is ~1e-7 next to a chord of 5e-9 at 1e-8 rad). It is removed by
-/// projecting the difference d onto the complement of the sum s, d - (d.s / s.s) s, which leaves
-/// the chord of the normalised inputs up to a relative O(eps^2). The projection's own rounding is
-/// eps |d| absolute, i.e. relative eps * (length mismatch / angle): negligible for double at 1e-8,
-/// but not for float, which is therefore computed in double (float inputs are exact in double).
-/// For q, p unit to a few eps: <= 4 eps relative error for angles 1e-8 .. pi (docs/accuracy.md).
+/// projecting the difference d onto the complement of the sum s, d - (d.s / s.s) s, whose length
+/// is 2 |q||p| sin(theta) / |s| for the 4D angle theta between q and p; tan(theta / 2) is that
+/// times k / |s|, k = 1 + (|q| - |p|)^2 / (2 (|q||p| + q.sp)) (exactly 1 in double when the
+/// lengths agree to a few eps, so unit inputs get the plain chord formula bit for bit). Without k,
+/// angle_between(2 q, identity) for a 90-degree q was 1.387 instead of pi/2. The projection's own
+/// rounding is eps |d| absolute, i.e. relative eps * (length mismatch / angle): negligible for double
+/// at 1e-8 and unit inputs, but not for float, which is therefore computed in double (float inputs
+/// are exact in double). Lengths that differ by more than a factor sqrt 2, over- or underflow
+/// (|q|^2 outside the normal range), are first brought within sqrt 2 of each other by exact powers
+/// of two (a rarely taken branch), so the mismatch, and with it the projection's rounding, stays
+/// below 0.42 |q| (q scaled by 2 or 1/2 gives exactly the result for q).
+/// Accuracy: for q, p unit to a few eps: <= 4 eps relative error for angles 1e-8 .. pi
+/// (docs/accuracy.md). For q, p of different lengths: float as for unit inputs (double arithmetic);
+/// double and long double add ~2 eps absolute (the projection's rounding, from which relative
+/// accuracy at tiny angles cannot be recovered without wider arithmetic): measured in
+/// tests/quaternion_test.cpp (AngleBetweenIsScaleInvariant).
 /// A zero quaternion is no rotation: angle NaN, so same_rotation(0, p) is false (the chord formula
 /// alone would give 0 against any p; found by fuzz/fuzz_quaternion). NaN or infinity in: NaN.
 template <class T> inline T angle_between(const quat<T>& q, const quat<T>& p) noexcept {
   using W = typename detail::angle_work<T>::type;
   if (q == quat<T>{} || p == quat<T>{}) return std::numeric_limits<T>::quiet_NaN();
-  const quat<W> a{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
-  const W sign = dot(q, p) < T(0) ? W(-1) : W(1);
-  const quat<W> b{sign * static_cast<W>(p.w), sign * static_cast<W>(p.x), sign * static_cast<W>(p.y), sign * static_cast<W>(p.z)};
+  quat<W> a{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
+  quat<W> b{static_cast<W>(p.w), static_cast<W>(p.x), static_cast<W>(p.y), static_cast<W>(p.z)};
+  W na = dot(a, a), nb = dot(b, b);
+  const W lower = (std::numeric_limits<W>::min)();
+  if (!(detail::norm2_within(na, lower) && detail::norm2_within(nb, lower) && na <= W(2) * nb && nb <= W(2) * na)) {
+    // Rare: lengths far apart, or |q|^2 over- or underflows. Each to [1, 16) by a power of two,
+    // then one of them by 2 at a time (at most twice) until na / nb is in [1/2, 2]. All exact.
+    if (!detail::all_finite(q) || !detail::all_finite(p)) return std::numeric_limits<T>::quiet_NaN();
+    a = detail::times_power_of_two(a, -detail::scale_exponent(a));
+    b = detail::times_power_of_two(b, -detail::scale_exponent(b));
+    na = dot(a, a), nb = dot(b, b);
+    while (na > W(2) * nb) b = W(2) * b, nb = W(4) * nb;
+    while (nb > W(2) * na) a = W(2) * a, na = W(4) * na;
+  }
+  const W ab0 = dot(a, b);
+  const W sign = ab0 < W(0) ? W(-1) : W(1);
+  b = sign * b;
   const quat<W> d = a - b, s = a + b;
   const W s2 = dot(s, s);
   const quat<W> chord = d - (dot(d, s) / s2) * s;
-  return static_cast<T>(W(4) * std::atan2(norm(chord), std::sqrt(s2)));
+  const W ra = std::sqrt(na), rb = std::sqrt(nb), dr = ra - rb;
+  const W k = W(1) + dr * dr / (W(2) * (ra * rb + sign * ab0));
+  return static_cast<T>(W(4) * std::atan2(norm(chord) * k, std::sqrt(s2)));
 }
 
 /// True when q and p describe the same rotation to within `tolerance` radians of rotation angle
@@ -210,9 +309,9 @@ template <class T> inline bool same_rotation(const quat<T>& q, const quat<T>& p,
 /// scaled by its largest component, so every other finite, non-zero q is normalised accurately.
 template <class T> inline checked<quat<T>> checked_normalize(const quat<T>& q) noexcept {
   const quat<T> bad = detail::nan_quat<T>();
-  if (!(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z))) return {bad, status::not_finite};
+  if (!detail::all_finite(q)) return {bad, status::not_finite};
   const T n2 = norm_squared(q);
-  if (std::isfinite(n2) && n2 >= std::numeric_limits<T>::min()) return {normalize(q), status::ok};
+  if (detail::is_finite(n2) && n2 >= (std::numeric_limits<T>::min)()) return {normalize(q), status::ok};
   const T m = std::fmax(std::fmax(std::abs(q.w), std::abs(q.x)), std::fmax(std::abs(q.y), std::abs(q.z)));
   if (m == T(0)) return {bad, status::zero_norm};
   return {normalize(q / m), status::ok};
@@ -224,12 +323,12 @@ template <class T> inline checked<quat<T>> checked_normalize(const quat<T>& q) n
 /// accepts every output of orient (each unit to <= 4 eps) and products of a few dozen of them, and
 /// refuses data that was never normalised. On success value is q itself (bit for bit).
 template <class T> inline checked<quat<T>> checked_unit(const quat<T>& q, T tolerance = T(64) * eps_v<T>) noexcept {
-  if (!(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z)))
-    return {detail::nan_quat<T>(), status::not_finite};
+  if (!detail::all_finite(q)) return {detail::nan_quat<T>(), status::not_finite};
   const T n2 = norm_squared(q);
   if (n2 == T(0)) return {detail::nan_quat<T>(), status::zero_norm};
   if (!(std::abs(n2 - T(1)) <= tolerance)) return {detail::nan_quat<T>(), status::not_unit};
   return {q, status::ok};
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

@@ -21,6 +21,7 @@
 #include "quaternion.hpp"
 
 namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
 
 /// The rotation matrix of q (formula in the header comment). The 1/|q|^2 factor makes it exact in
 /// real arithmetic for any non-zero q, so a q a few eps off unit length still gives an orthonormal
@@ -39,14 +40,25 @@ namespace orient {
 /// -march=native) except where a product is subnormal: 2 round(xy) and round(2xy) may then differ
 /// by one subnormal ulp. A near-unit shortcut 1 / |q|^2 ~ 2 - |q|^2 behind a predictable branch
 /// was measured too and is not used: no faster, slower at -O2 (docs/performance.md).
+/// |q|^2 must be in the normal range, [min, max / 2] of T (components below ~9e18 float, 6.7e153
+/// double, and not all below ~1.1e-19 float, 1.5e-154 double): outside it every entry is NaN
+/// (detail::one_unless_norm2_out_of_range, no branch: loops over to_mat3
+/// vectorise). Before, a |q|^2 that overflowed
+/// gave h = 0, the zero matrix, and a subnormal one a matrix of rounding noise. normalize()
+/// rescales such a q first. A zero q gives NaN entries, NaN in NaN out; under -ffinite-math-only
+/// NaN results are unspecified (tests/fp_mode.hpp).
 template <class T> constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
   const T ww = q.w * q.w, xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
-  const T h = T(1) / ((ww + xx) + (yy + zz));
-  const T x2 = q.x + q.x, y2 = q.y + q.y, z2 = q.z + q.z;  // exact
-  const T xy = x2 * q.y, xz = x2 * q.z, yz = y2 * q.z;     // 2xy, 2xz, 2yz
-  const T wx = q.w * x2, wy = q.w * y2, wz = q.w * z2;     // 2wx, 2wy, 2wz
-  return mat3<T>::from_rows(((ww + xx) - (yy + zz)) * h, (xy - wz) * h, (xz + wy) * h, (xy + wz) * h, ((ww + yy) - (xx + zz)) * h,
-                            (yz - wx) * h, (xz - wy) * h, (yz + wx) * h, ((ww + zz) - (xx + yy)) * h);
+  const T n2 = (ww + xx) + (yy + zz);
+  const T h = T(1) / n2;
+  // 1, or NaN for a |q|^2 out of range; applied to the numerators, which are ready before h.
+  const T e = detail::one_unless_norm2_out_of_range(n2, (std::numeric_limits<T>::min)());
+  const T x2 = (q.x + q.x) * e, y2 = (q.y + q.y) * e, z2 = (q.z + q.z) * e;  // exact
+  const T xy = x2 * q.y, xz = x2 * q.z, yz = y2 * q.z;                       // 2xy, 2xz, 2yz
+  const T wx = q.w * x2, wy = q.w * y2, wz = q.w * z2;                       // 2wx, 2wy, 2wz
+  return mat3<T>::from_rows(((ww + xx) - (yy + zz)) * e * h, (xy - wz) * h, (xz + wy) * h, (xy + wz) * h,
+                            ((ww + yy) - (xx + zz)) * e * h, (yz - wx) * h, (xz - wy) * h, (yz + wx) * h,
+                            ((ww + zz) - (xx + yy)) * e * h);
 }
 
 /// The homogeneous 4x4 rotation matrix of q: R(q) in the upper-left block, no translation.
@@ -113,7 +125,7 @@ template <class T> inline T frobenius_norm(const mat3<T>& m) noexcept {
 
 template <class T> inline bool all_finite(const mat3<T>& m) noexcept {
   for (std::size_t i = 0; i < 9; ++i)
-    if (!std::isfinite(m.data_[i])) return false;
+    if (!is_finite(m.data_[i])) return false;  // bit classification: the same in every fp mode
   return true;
 }
 
@@ -124,7 +136,7 @@ template <class T> inline bool all_finite(const mat3<T>& m) noexcept {
 template <class T> inline mat3<T> scaled_by_power_of_two(const mat3<T>& m) noexcept {
   T big = T(0);
   for (std::size_t i = 0; i < 9; ++i) big = std::fmax(big, std::abs(m.data_[i]));
-  if (!(big > T(0) && big <= std::numeric_limits<T>::max())) return m;
+  if (!(big > T(0)) || !is_finite(big)) return m;
   const T f = std::ldexp(T(1), -std::ilogb(big));
   mat3<T> r = m;
   for (std::size_t i = 0; i < 9; ++i) r.data_[i] *= f;
@@ -197,4 +209,5 @@ template <class T> inline checked<quat<T>> checked_to_quat_nearest(const mat3<T>
   return {s == status::ok ? to_quat_nearest(m) : detail::nan_quat<T>(), s};
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

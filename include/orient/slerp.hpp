@@ -8,7 +8,8 @@
 //   name                      arc                         cost                      error (docs/interpolation.md)
 //   slerp(a, b, t)            shortest (b and -b same)    atan2 + 3 sinc + 2 sqrt   <= 2.5 eps, unit to 2 eps
 //                             (orient::kernels, not libm: see slerp_as_given for speed)
-//   slerp_as_given(a, b, t)   the 4D arc from a to b      same                      same for a . b >= 0; long arc 4 eps
+//   slerp_as_given(a, b, t)   the 4D arc from a to b      same                      same for a . b >= 0; long arc 4 eps,
+//                                                                                   unit 3 eps; b = -a: see there
 //   nlerp(a, b, t)            shortest                    1 sqrt                    <= 2.5 eps from its formula
 //   slerp_fast(a, b, t)       shortest                    1 sqrt, ~2N fma, no trig  <= 3 eps (measured 1.6-1.8), unit 2 eps
 //
@@ -18,12 +19,14 @@
 // still give the same result. Near 180 degrees the choice of arc flips discontinuously; that is
 // inherent to "shortest", not an accident of rounding.
 //
-// Bad input (docs/robustness.md): a, b must be unit (debug-asserted, 64 eps of |q|^2; validate with
-// checked_unit); NaN in any argument gives NaN; t outside [0, 1] extrapolates (slerp, slerp_as_given:
-// accurately along the great circle; nlerp, slerp_fast: with growing error); infinite t gives NaN.
+// Bad input (docs/robustness.md): a, b must be unit (debug-asserted, ||q|^2 - 1| <= 2^-10 by default,
+// config.hpp; validate with checked_unit); NaN in any argument gives NaN; t outside [0, 1]
+// extrapolates (slerp, slerp_as_given: accurately along the great circle, NaN beyond
+// |t A| = detail::slerp_argument_limit; nlerp, slerp_fast: with growing error); infinite t gives NaN.
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <type_traits>
 
@@ -32,6 +35,7 @@
 #include "quaternion.hpp"
 
 namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
 
 namespace detail {
 
@@ -55,21 +59,39 @@ template <class T> constexpr quat<T> same_hemisphere(const quat<T>& a, const qua
   return s * b;
 }
 
-/// Largest |x| for which slerp's coefficients are computed: 2^50. Up to there the kernels' range
-/// reduction (n = round(2x/pi) < 2^51, kernels.hpp) is valid, and beyond the domain where it is
-/// exact (2^14 double, 2^20 float) its error is at most half an ulp of x -- no more than the rounding
-/// of the product x = t A itself, so the result is as accurate as a libm sin of the rounded
-/// product. Beyond 2^50 the rounding of t A alone exceeds 1/8 radian (ulp(2^50) = 1/4): the answer
-/// has no correct digit, and slerp returns NaN instead of an arbitrary rotation.
+/// 2^k for k >= 0, as a constant of T.
+template <class T> constexpr T power_of_two(int k) noexcept {
+  T r = T(1);
+  for (int i = 0; i < k; ++i) r *= T(2);
+  return r;
+}
+
+/// Largest |x| = |t A| (or |(1 - t) A|) for which slerp's coefficients are computed:
+/// 2^(p - 3) for a p-bit significand, i.e. float 2^21 = 2.1e6, double 2^50 = 1.1e15, long double
+/// 2^61 = 2.3e18 (x87; 2^110 for binary128, 2^50 where it is double). x = t A is rounded in T, and
+/// at 2^(p - 3) that rounding alone reaches 1/8 radian (ulp = 1/4): beyond it the answer has no
+/// correct digit (the two phases, rounded independently, no longer add up to A: float t = 2.7e9 on
+/// a 1-radian arc gave |q| = 0.92 or 0.02 when this limit was 2^50 for every type), and slerp
+/// returns NaN instead of an arbitrary rotation. Below it the error stays within the documented
+/// (4 + 8 |t|) eps, unit (4 + 4 |t|) eps (tests/slerp_test.cpp, ArgumentLimitIsWhereAccuracyEnds,
+/// measures at and beyond it per type). The kernels' range reduction is valid there (n = round(2x/pi)
+/// < 2^51, and its error beyond the exact domain, 2^14 double, 2^20 float, is at most half an ulp of
+/// x); where the compiler may reassociate (ORIENT_ASSOCIATIVE_MATH) the reduction takes n from 32
+/// bits, valid for |x| < 2^31 pi/2, so double's limit is 2^31 there. Long double uses std::sin,
+/// which has no such bound.
 template <class T>
-inline constexpr T slerp_argument_limit = std::is_same<T, long double>::value ? std::numeric_limits<T>::infinity() : T(0x1p50);
+inline constexpr T slerp_argument_limit = power_of_two<T>(!std::is_same<T, long double>::value && ORIENT_ASSOCIATIVE_MATH &&
+                                                                  std::numeric_limits<T>::digits - 3 > 31
+                                                              ? 31
+                                                              : std::numeric_limits<T>::digits - 3);
 
 /// sinc(x) for a slerp coefficient: kernels::sinc_bounded (branch-free, vectorises) for
 /// |x| < slerp_argument_limit, NaN beyond (and for +-inf or NaN x: infinite t has no point on the arc).
 template <class T> ORIENT_KERNELS_INLINE T slerp_sinc(T x) noexcept {
   const T s = kernels::sinc_bounded(x);
   if constexpr (std::is_same<T, long double>::value) {
-    return s;  // std::sin underneath: exact for every finite x; sinc(+-inf) = 0 makes t * 0 NaN anyway
+    // std::sin underneath (exact for every finite x), but beyond the limit t A itself is meaningless.
+    return (std::fabs(x) < (slerp_argument_limit<T>)) ? s : std::numeric_limits<T>::quiet_NaN();
   } else {
     // kernels' bit-mask select: GCC 12 keeps a plain ternary here as a branch, which blocks vectorisation.
     return static_cast<T>(kernels::detail::pick(std::fabs(x) < slerp_argument_limit<T>, static_cast<double>(s),
@@ -81,6 +103,56 @@ template <class T> ORIENT_KERNELS_INLINE T slerp_sinc(T x) noexcept {
 
 namespace detail {
 
+/// The type slerp's final combination s0 a + s1 b is formed in: double for float (the float
+/// products are exact there, so the float result is rounded once), else T itself.
+template <class T> using slerp_work_t = typename std::conditional<std::is_same<T, float>::value, double, T>::type;
+
+/// The combination r = c0 a + c1 b of slerp's formula in W = slerp_work_t<T> (the caller rounds to
+/// T), for double and long double followed by the unit step: for t strictly inside (0, 1), one
+/// Newton step towards unit length, r + r (1 - |r|^2) / 2, when 1 - |r|^2 is within 16 eps (r is
+/// then unit up to the coefficients' rounding; else r is left as it is). Why: the three sinc
+/// values, the division by sinc(A) (which scales the whole result) and A's own error (with it the
+/// coefficients no longer match a . b) each move |r| by up to ~1 eps, and for 4D angles near pi/2
+/// they add up: measured 2.39 eps in double and 2.7 eps in long double, over the 2-eps contract.
+/// After the step: measured 0.82 with the select, 1.50 with the rare branch (below; 10^5 samples
+/// near 4D angle pi/2; tests/slerp_test.cpp, UnitToTwoEpsNearNinetyDegrees4D asserts 2). The
+/// step is quadratic in the defect and moves the direction by at most the one rounding of each
+/// component. Not applied at t = 0 and t = 1 (the endpoints stay exact), for t outside [0, 1]
+/// (documented (4 + 4 |t|) eps) or to a result far from unit (non-unit inputs: the result scales
+/// with them, as documented). Rare = false: a select, no branch (slerp_branch_free: vectorises).
+/// Rare = true (the scalar short path): a branch taken only when |r| is off by more than 1 eps (3.7 %
+/// of random calls), which costs less there than the select's chain of dependent operations.
+/// float: no step; the combination in double (the float products are exact there) rounds the
+/// result once, which is enough (measured 1.9 eps in a 10^5-sample run, before 2.0).
+template <class T, bool Rare>
+ORIENT_KERNELS_INLINE quat<slerp_work_t<T>> slerp_combine(slerp_work_t<T> c0, slerp_work_t<T> c1, const quat<T>& a,
+                                                          const quat<T>& b, T t) noexcept {
+  using W = slerp_work_t<T>;
+  const W w = c0 * static_cast<W>(a.w) + c1 * static_cast<W>(b.w), x = c0 * static_cast<W>(a.x) + c1 * static_cast<W>(b.x);
+  const W y = c0 * static_cast<W>(a.y) + c1 * static_cast<W>(b.y), z = c0 * static_cast<W>(a.z) + c1 * static_cast<W>(b.z);
+  if constexpr (std::is_same<T, float>::value) {
+    (void)t;
+    return {w, x, y, z};
+  } else {
+    const W d = W(1) - ((w * w + x * x) + (y * y + z * z));
+    const W tol = W(16) * eps_v<T>;
+    const bool inside = (t > T(0)) & (t < T(1)) & (d <= tol) & (d >= -tol);
+    if constexpr (Rare) {
+      // One comparison first (measured faster than one branch on the combined condition).
+      if (std::fabs(d) > W(2) * eps_v<T>) {
+        if (inside) {
+          const W c = W(0.5) * d;
+          return {w + w * c, x + x * c, y + y * c, z + z * c};
+        }
+      }
+      return {w, x, y, z};
+    } else {
+      const W c = kernels::detail::pick(inside, W(0.5) * d, W(0));
+      return {w + w * c, x + x * c, y + y * c, z + z * c};
+    }
+  }
+}
+
 /// slerp_as_given's code for targets with AVX (-march=native and the like), where loops over it
 /// vectorise: the formula of slerp_as_given with kernels::atan2 and kernels::sinc_bounded, no branch.
 /// Called directly by tests/slerp_test.cpp, so that builds without AVX test it too (the only other
@@ -89,7 +161,8 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_branch_free(const quat<T>
   // orient's kernels (kernels.hpp; long double forwards to std::). The angle is 2 atan2 of two
   // non-negative numbers, so 0 <= angle <= pi: inside sincos_domain, where the branch-free
   // sinc_bounded is exact to its bound. (1-t) A and t A grow with |t| (extrapolation): detail::slerp_sinc
-  // takes the same kernel up to 2^50 (see there) and gives NaN beyond. No branch anywhere (the
+  // takes the same kernel up to slerp_argument_limit (see there) and gives NaN beyond. The
+  // combination and its unit step: slerp_combine. No branch anywhere (the
   // a == b case is a select too), so loops over slerp vectorise.
   // loop_sqrt: kernels::sqrt with AVX (no errno call that blocks vectorisation), else std::sqrt; the
   // two are correctly rounded alike, so the result does not depend on the choice.
@@ -104,25 +177,62 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_branch_free(const quat<T>
   // Divisions, not a shared reciprocal: x / x == 1 exactly, so the endpoints are exact.
   const T s0 = u * (detail::slerp_sinc(u * angle) / sa);
   const T s1 = t * (detail::slerp_sinc(t * angle) / sa);
-  const quat<T> r{s0 * a.w + s1 * b.w, s0 * a.x + s1 * b.x, s0 * a.y + s1 * b.y, s0 * a.z + s1 * b.z};
+  using W = slerp_work_t<T>;
+  const quat<W> r = slerp_combine<T, false>(static_cast<W>(s0), static_cast<W>(s1), a, b, t);
   // a == b: exactly a (the formula gives (1-t) a + t a, a rounding away), for finite t only, so
   // that slerp(a, a, NaN) is NaN, not a (t - t == 0; fuzz/fuzz_slerp).
   // (bitwise &, not a == b's short-circuit &&, which is control flow that stops GCC vectorising)
   const bool same = (a.w == b.w) & (a.x == b.x) & (a.y == b.y) & (a.z == b.z) & (t - t == T(0));
   using kernels::detail::pick;
-  return {pick(same, a.w, r.w), pick(same, a.x, r.x), pick(same, a.y, r.y), pick(same, a.z, r.z)};
+  return {pick(same, a.w, static_cast<T>(r.w)), pick(same, a.x, static_cast<T>(r.x)), pick(same, a.y, static_cast<T>(r.y)),
+          pick(same, a.z, static_cast<T>(r.z))};
 }
 
-/// slerp_branch_free out of line, for the scalar code's rare cases: inlined, its ~700 instructions
+/// slerp_branch_free out of line (or slerp_long_arc for a long arc), for the scalar code's rare
+/// cases: inlined, its ~700 instructions
 /// sat in the middle of every slerp loop and cost the short path registers (spills); a cold call
 /// keeps the loop small (with the float sign test of slerp_shortest_scalar, in one orient_bench -O2
 /// run: float 2.14 -> 1.92 of the faster peer, double 1.48 -> 1.36).
+/// Whether slerp_as_given(a, b, t) takes its long-arc path: the 4D angle A exceeds 2 pi / 3, i.e.
+/// |a - b|^2 > 3 |a + b|^2 (tan(A/2) > sqrt 3). False for NaN and for every a, b' slerp passes.
+template <class T> ORIENT_KERNELS_INLINE bool slerp_is_long_arc(const quat<T>& a, const quat<T>& b) noexcept {
+  const quat<T> d = a - b, p = a + b;
+  return dot(d, d) > T(3) * dot(p, p);
+}
+
+/// slerp_as_given for 4D angles A in (2 pi / 3, pi], where s0 and s1 (sin((1-t)A) / sin A and
+/// sin(tA) / sin A, both ~1 / (pi - A)) cancel: the formula gave |q| up to 1.59 near b = -a, and
+/// for b == -a exactly (sin A = 0) the zero quaternion at t = 1/2 or a non-unit one, depending on the
+/// compiler's flags. Here the arc is split at its midpoint h, at A/2 from both ends:
+///   t <= 1/2:  slerp_branch_free(a, h, 2t)      t > 1/2:  slerp_branch_free(h, b, 2t - 1)
+/// two arcs of A/2 in (pi/3, pi/2], each unit to slerp's 2 eps. h = (a + b) / |a + b| (a + b is
+/// exact where b is near -a, so h is the midpoint of the given inputs' arc; normalize() rescales it
+/// when |a + b|^2 underflows). For b == -a (a + b == 0) every great circle through a passes through
+/// -a, so none is "the" arc: the path is then a cos(t pi) + (a i) sin(t pi), h = a i =
+/// (-a.x, a.w, a.z, -a.y) (exactly perpendicular to a), i.e. a (-1)^t with orient's pow and
+/// log(-1) = pi i: a full turn about a's own x axis, deterministic in every build. Near b = -a the
+/// result stays unit; its position is as ill-conditioned as the problem (error ~ eps / (pi - A)).
+/// Endpoints exact (slerp_branch_free(a, h, 0) = a, slerp_branch_free(h, b, 1) = b), continuous at
+/// t = 1/2 (both halves give h exactly), NaN t gives NaN, t outside [0, 1] extrapolates on the same
+/// circle. Out of line and cold: only slerp_as_given's long arcs come here.
 template <class T>
-#if defined(__GNUC__) || defined(__clang__)
+#if ORIENT_COMPILER_GCC || ORIENT_COMPILER_CLANG
+__attribute__((noinline, cold))
+#endif
+quat<T>
+slerp_long_arc(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  const quat<T> s = a + b;
+  const quat<T> h = s == quat<T>{} ? quat<T>{-a.x, a.w, a.z, -a.y} : normalize(s);
+  return t <= T(0.5) ? slerp_branch_free(a, h, T(2) * t) : slerp_branch_free(h, b, T(2) * t - T(1));
+}
+
+template <class T>
+#if ORIENT_COMPILER_GCC || ORIENT_COMPILER_CLANG
 __attribute__((noinline, cold))
 #endif
 quat<T>
 slerp_general(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  if (slerp_is_long_arc(a, b)) return slerp_long_arc(a, b, t);
   return slerp_branch_free(a, b, t);
 }
 
@@ -173,7 +283,12 @@ ORIENT_KERNELS_INLINE quat<T> slerp_short_path(const quat<T>& a, const quat<T>& 
     s0 = u * (sinc_taylor<false>(u * angle) / sa);
     s1 = static_cast<double>(s) * (td * (sinc_taylor<false>(td * angle) / sa));
   }
-  return {w(s0, s1, a.w, b.w), w(s0, s1, a.x, b.x), w(s0, s1, a.y, b.y), w(s0, s1, a.z, b.z)};
+  if constexpr (is_float) {
+    // Rounded once from double: unit to 0.7 eps as it is (tests/slerp_test.cpp).
+    return {w(s0, s1, a.w, b.w), w(s0, s1, a.x, b.x), w(s0, s1, a.y, b.y), w(s0, s1, a.z, b.z)};
+  } else {
+    return slerp_combine<T, true>(s0, s1, a, b, t);  // with the unit step (its comment gives the why)
+  }
 }
 
 /// Whether t is inside slerp_short_path's range: [0, 1] for double (exact endpoints by x / x = 1),
@@ -207,6 +322,7 @@ template <class T> ORIENT_KERNELS_INLINE void slerp_norms(const quat<T>& a, cons
 /// kernels are libm's).
 template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_scalar(const quat<T>& a, const quat<T>& b, T t) noexcept {
   if constexpr (std::is_same<T, long double>::value) {
+    if (slerp_is_long_arc(a, b)) return slerp_long_arc(a, b, t);
     return slerp_branch_free(a, b, t);
   } else {
     double d2, p2;
@@ -266,9 +382,9 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_shortest_scalar(const qua
 /// scalar path is the faster one (1.5x).
 template <class T>
 inline constexpr bool slerp_uses_branch_free =
-#if defined(__AVX__) && defined(__clang__)
+#if ORIENT_HAS_AVX && ORIENT_COMPILER_CLANG
     !std::is_same<T, float>::value;
-#elif defined(__AVX__)
+#elif ORIENT_HAS_AVX
     true;
 #else
     false;
@@ -286,12 +402,21 @@ inline constexpr bool slerp_uses_branch_free =
 ///   result = s0 a + s1 b                      (= sin((1-t)A)/sin A a + sin(tA)/sin A b)
 ///
 /// Domain: unit a, b (to a few eps); any finite t (t outside [0, 1] extrapolates along the same great
-/// circle). Exact at t = 0 and t = 1 (s0, s1 are exactly 1 and 0) and for a == b (returns a). As
-/// b -> -a (A -> pi) the great circle is undetermined: the result is ill-conditioned (error ~ eps/(pi - A)).
+/// circle). Exact at t = 0 and t = 1 (s0, s1 are exactly 1 and 0) and for a == b (returns a).
+/// Long arcs, A > 2 pi / 3 (a . b < -1/2): one rarely taken branch to detail::slerp_long_arc, which
+/// splits the arc at its midpoint, because the coefficients (~1 / sin A) cancel as A -> pi. The
+/// result is unit there too (to 2 eps for t in [0, 1], measured 1.02); near b = -a the great circle itself is
+/// ill-conditioned, error ~ eps / (pi - A) (measured <= 0.53 (4 + 2 / (pi - A)) eps,
+/// AsGivenNearlyAntipodalStaysUnit). b == -a exactly: every great circle through a passes through
+/// -a; the result is a cos(t pi) + (a i) sin(t pi) = a (-1)^t (orient's pow, log(-1) = pi i), a full
+/// turn about a's own x axis, the same in every build (before: the zero quaternion at t = 1/2, or
+/// |q| up to 1.59). Because of that branch, loops over slerp_as_given do not vectorise; loops over
+/// slerp, which never takes it, do.
 /// Measured error for A <= pi/2, t in [0, 1]: <= 2.5 eps (rotation angle), unit to 2 eps; on the long
-/// arc (A up to pi/2 + 0.5, tests/slerp_test.cpp): <= 4 eps, unit to 3 eps (measured with the kernels
-/// 2.8 / 3.2 / 2.9 eps, unit 1.9 / 2.6 / 2.4 for float / double / long double); see docs/interpolation.md.
-/// Beyond |t A| = 2^50 (and for infinite or NaN t) the result is NaN: see detail::slerp_argument_limit.
+/// arc (A up to pi/2 + 0.5, tests/slerp_test.cpp): <= 4 eps (measured 2.6 / 3.1 / 3.0 eps for float
+/// / double / long double), unit to 3 eps (measured 0.94 / 1.16 / 0.74); see docs/interpolation.md.
+/// Beyond |t A| = detail::slerp_argument_limit (float 2^21, double 2^50, long double 2^61), and for
+/// infinite or NaN t, the result is NaN.
 /// Two implementations of this one formula, chosen at compile time:
 ///   - with AVX (-march=native and the like): detail::slerp_branch_free, selects only, so loops over
 ///     slerp vectorise at -O3 with GCC (float and double) and clang (double);
@@ -308,10 +433,12 @@ inline constexpr bool slerp_uses_branch_free =
 /// (3.49 -> 1.92), double 89.8 -> 44.9 (2.78 -> 1.36); Eigen (the faster peer) 18.6 / 33.0 ns.
 template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
   ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
-  if constexpr (detail::slerp_uses_branch_free<T>)
+  if constexpr (detail::slerp_uses_branch_free<T>) {
+    if (detail::slerp_is_long_arc(a, b)) return detail::slerp_long_arc(a, b, t);  // rare, out of line
     return detail::slerp_branch_free(a, b, t);
-  else
-    return detail::slerp_scalar(a, b, t);
+  } else {
+    return detail::slerp_scalar(a, b, t);  // long arcs: slerp_general
+  }
 }
 
 /// Shortest-arc slerp: slerp_as_given(a, b', t) with b' = sign(a . b) b (see the file comment), so
@@ -323,19 +450,24 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a
 /// Domain: unit a, b; any finite t (extrapolation outside [0, 1] stays on the same great circle).
 /// Exact: slerp(a, b, 0) == a, slerp(a, b, 1) == b', slerp(a, a, t) == a.
 /// Measured (tests/slerp_test.cpp, 113-bit reference, with orient::kernels): rotation-angle error
-/// <= 2.5 eps for t in [0, 1] at every angle including 0, 1e-12, 1e-6, random and pi - 1e-6 (measured
-/// max, branch-free / scalar path: float 2.03 / 1.59, double 1.94 / 2.23 (at exactly 180 degrees),
-/// long double 1.89); unit to 2 eps (measured 1.86 / 1.88). For t outside [0, 1] (the branch-free
+/// <= 2.5 eps for t in [0, 1] at every angle including 0, 1e-12, 1e-6, random, near pi and pi (measured
+/// max over both paths: float 1.86, double 2.20, long double 2.46, all near 180 degrees,
+/// UnitToTwoEpsNearNinetyDegrees4D; long double reached 2.66 in a 10^5-sample run there, over the
+/// contract: its coefficients use std::sin, open); unit to 2 eps (measured 1.9 float, 1.5 double,
+/// 0.8 long double with the unit step of detail::slerp_combine; before it 2.39 double, 2.7 long
+/// double near 4D angle pi/2). For t outside [0, 1] (the branch-free
 /// code on both paths) the 4D angle's own error (~2 eps relative) is multiplied by |t| (and doubled
 /// in rotation angle): bound (4 + 8 |t|) eps, asserted by fuzz/fuzz_slerp and, per sample, by
 /// tests/slerp_test.cpp; measured 3.4 float, 5.5 double, 4.7 long double on that test's sample of t
 /// in [-1, 3] (7.6 float, 3.6 double with -march=native's FMA contraction), and 10.4 eps for one
 /// double pair fuzz_slerp found at t = 3 (4D angle 1.19), above the 7.5 eps once stated here.
 template <class T> ORIENT_KERNELS_INLINE quat<T> slerp(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
   if constexpr (detail::slerp_uses_branch_free<T>) {
-    return slerp_as_given(a, detail::same_hemisphere(a, b), t);
+    // Directly, not through slerp_as_given: b' is never on a long arc, and without that branch
+    // loops over slerp vectorise.
+    return detail::slerp_branch_free(a, detail::same_hemisphere(a, b), t);
   } else {
-    ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
     return detail::slerp_shortest_scalar(a, b, t);
   }
 }
@@ -390,7 +522,7 @@ inline constexpr long double slerp_fast_mu[25] = {0.0L,
 /// The series' constants for N terms in T: u_i = 1/(i(2i+1)), v_i = i/(2i+1), the last pair scaled by
 /// 1 + mu_N, so that b_i = v_i - u_i t^2 = (i^2 - t^2)/(i(2i+1)) costs one multiply-add (no division).
 template <int N, class T> struct slerp_fast_table {
-  T u[N + 1], v[N + 1];
+  T u[static_cast<std::size_t>(N) + 1], v[static_cast<std::size_t>(N) + 1];
   constexpr slerp_fast_table() : u{}, v{} {
     for (int i = 1; i <= N; ++i) {
       const long double scale = i == N ? slerp_fast_mu[N] : 1.0L;
@@ -455,4 +587,5 @@ template <class T> inline quat<T> slerp_fast(const quat<T>& a, const quat<T>& b,
   return slerp_fast_n<slerp_fast_terms<T>>(a, b, t);
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

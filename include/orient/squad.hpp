@@ -16,8 +16,10 @@
 // - GLM's squad() takes the given signs: keys in opposite hemispheres give errors up to pi. Here every
 //   slerp is shortest-arc and squad_intermediate / squad_spline align the neighbours' hemispheres first,
 //   so negating any input leaves every rotation unchanged.
-// Bad input (docs/robustness.md): bad key times give valid() == false and NaN; keys are not
-// validated: check untrusted keys with checked_keys (curve_support.hpp). NaN t gives NaN.
+// Bad input (docs/robustness.md): bad key times give valid() == false and NaN (non-finite times are
+// classified by bits, so refused under -ffinite-math-only too); any finite increasing times work,
+// also gaps that overflow (-max, max); keys are not validated: check untrusted keys with
+// checked_keys (curve_support.hpp). NaN t gives NaN.
 #pragma once
 
 #include <cmath>
@@ -32,6 +34,7 @@
 #include "slerp.hpp"
 
 namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
 
 /// squad(q1, q2, s1, s2, h) = slerp(slerp(q1, q2, h), slerp(s1, s2, h), 2h(1-h)), every slerp
 /// shortest-arc (so the sign of each argument is irrelevant), then detail::renormalize (the three slerps
@@ -55,7 +58,8 @@ template <class T> inline quat<T> squad_intermediate(const quat<T>& prev, const 
 
 /// C1 squad spline through keys q_0..q_n at increasing times t_0..t_n.
 ///
-/// Segment i on [t_i, t_{i+1}] is squad(q_i, q_{i+1}, s_i^+, s_{i+1}^-, h), h = (t - t_i)/(t_{i+1} - t_i).
+/// Segment i on [t_i, t_{i+1}] is squad(q_i, q_{i+1}, s_i^+, s_{i+1}^-, h), h = (t - t_i)/(t_{i+1} - t_i)
+/// (detail::segment_fraction: also for gaps beyond the largest T, from the halved times).
 /// One intermediate per key (Shoemake) makes the curve C1 only in h: with unequal gaps the angular
 /// velocity jumps at the key by the ratio of the gaps. This spline uses two per key, chosen so that the
 /// time derivative is continuous: with r+- = Log(q_i* q_{i+-1}), gaps d- = t_i - t_{i-1}, d+ = t_{i+1} - t_i,
@@ -83,13 +87,27 @@ template <class T> class squad_spline : public detail::key_spline_evaluation<squ
     s_in_[0] = keys_[0];   // unused
     s_out_[n] = keys_[n];  // unused
     for (std::size_t i = 1; i < n; ++i) {
-      const T dm = times_[i] - times_[i - 1], dp = times_[i + 1] - times_[i];
+      // The gaps, halved when their sum overflows (times near -max and max): their ratios are
+      // unchanged, and dp v, dm v then take the gap-fraction form below.
+      const detail::gap_pair<T> g = detail::neighbour_gaps(times_[i - 1], times_[i], times_[i + 1]);
+      const T dm = g.before, dp = g.after;
       const quat<T> qc = conjugate(keys_[i]);
       const vec3<T> rp = to_rotation_vector(qc * keys_[i + 1]);
       const vec3<T> rm = to_rotation_vector(qc * keys_[i - 1]);
-      const vec3<T> v = ((dm / dp) * rp - (dp / dm) * rm) / (dm + dp);
-      s_out_[i] = keys_[i] * from_rotation_vector(T(0.5) * (dp * v - rp));
-      s_in_[i] = keys_[i] * from_rotation_vector(T(-0.5) * (dm * v + rm));
+      const vec3<T> w = (dm / dp) * rp - (dp / dm) * rm;
+      const T sum = dm + dp;
+      const vec3<T> v = w / sum;
+      // dp v and dm v (rotation vectors of the tangent over a gap: radians). v itself, a speed,
+      // overflows when the gaps are tiny (subnormal times) and is subnormal when they are near max:
+      // then dp v = (dp / (dm + dp)) w, which is neither.
+      vec3<T> dpv = dp * v, dmv = dm * v;
+      if (!(sum <= big_gap() && sum >= small_gap() && detail::is_finite(v.x) && detail::is_finite(v.y) &&
+            detail::is_finite(v.z))) {
+        dpv = (dp / sum) * w;
+        dmv = (dm / sum) * w;
+      }
+      s_out_[i] = keys_[i] * from_rotation_vector(T(0.5) * (dpv - rp));
+      s_in_[i] = keys_[i] * from_rotation_vector(T(-0.5) * (dmv + rm));
     }
     valid_ = true;
   }
@@ -107,7 +125,7 @@ template <class T> class squad_spline : public detail::key_spline_evaluation<squ
 
   /// Segment i's formula at time t (not clamped).
   quat<T> evaluate_in(std::size_t i, T t) const noexcept {
-    const T h = (t - times_[i]) / (times_[i + 1] - times_[i]);
+    const T h = detail::segment_fraction(t, times_[i], times_[i + 1]);
     return squad(keys_[i], keys_[i + 1], s_out_[i], s_in_[i + 1], h);
   }
 
@@ -117,18 +135,25 @@ template <class T> class squad_spline : public detail::key_spline_evaluation<squ
   detail::rotation_rate<T> rate_in(std::size_t i, T t) const noexcept {
     using detail::at_rest;
     using detail::slerp_with_rate;
-    const T dt = times_[i + 1] - times_[i];
-    const T h = (t - times_[i]) / dt;
+    const T h = detail::segment_fraction(t, times_[i], times_[i + 1]);
     const auto a = slerp_with_rate(at_rest(keys_[i]), at_rest(keys_[i + 1]), h, T(1));
     const auto b = slerp_with_rate(at_rest(s_out_[i]), at_rest(s_in_[i + 1]), h, T(1));
     auto r = slerp_with_rate(a, b, T(2) * h * (T(1) - h), T(2) - T(4) * h);
-    r.omega /= dt;
+    r.omega = detail::per_unit_time(r.omega, times_[i], times_[i + 1]);
     return r;
   }
+
+  // 2^(max_exponent - 4): above this sum of gaps v = w / sum is subnormal for |w| ~ 1, and dp v loses
+  // more than eps / 8 absolute (below it, at most that). 2^(8 - max_exponent): below it v can
+  // overflow (for |w| > 2^8); the gap-fraction form is then used without forming an infinity, which
+  // clang's -ffinite-math-only would make undefined.
+  static T big_gap() noexcept { return std::ldexp(T(1), std::numeric_limits<T>::max_exponent - 4); }
+  static T small_gap() noexcept { return std::ldexp(T(1), 8 - std::numeric_limits<T>::max_exponent); }
 
   std::vector<T> times_;
   std::vector<quat<T>> keys_, s_out_, s_in_;
   bool valid_ = false;
 };
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

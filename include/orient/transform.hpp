@@ -23,6 +23,7 @@
 #include "vector.hpp"
 
 namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
 
 template <class T> constexpr mat4<T> translation(const vec3<T>& t) noexcept {
   mat4<T> m = mat4<T>::identity();
@@ -80,6 +81,8 @@ template <class T> constexpr mat4<T> rigid_inverse(const mat4<T>& m) noexcept {
   return r;
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
+
 /// A translation, a rotation and a per-axis scale, composed as M = T(translation) R(rotation) S(scale):
 /// scale first, then rotate, then translate.
 template <class T> struct trs {
@@ -88,6 +91,8 @@ template <class T> struct trs {
   quat<T> rotation;
   vec3<T> scale;
 };
+
+inline namespace ORIENT_ISA_NAMESPACE {
 
 /// T(t) R(q) S(s) as one homogeneous matrix.
 template <class T> constexpr mat4<T> compose_trs(const trs<T>& x) noexcept {
@@ -116,7 +121,7 @@ template <class T> constexpr mat4<T> compose_trs(const trs<T>& x) noexcept {
 template <class T> inline checked<trs<T>> decompose_trs(const mat4<T>& m) noexcept {
   const trs<T> bad{detail::nan_vec3<T>(), detail::nan_quat<T>(), detail::nan_vec3<T>()};
   for (std::size_t i = 0; i < 16; ++i)
-    if (!std::isfinite(m.data_[i])) return {bad, status::not_finite};
+    if (!detail::is_finite(m.data_[i])) return {bad, status::not_finite};
   const T affine_tolerance = T(16) * eps_v<T>;
   if (!(std::abs(m(3, 0)) <= affine_tolerance && std::abs(m(3, 1)) <= affine_tolerance && std::abs(m(3, 2)) <= affine_tolerance &&
         std::abs(m(3, 3) - T(1)) <= affine_tolerance))
@@ -131,7 +136,7 @@ template <class T> inline checked<trs<T>> decompose_trs(const mat4<T>& m) noexce
     const vec3<T> p = col / big;
     const T n = std::sqrt(dot(p, p));
     s[c] = big * n;
-    if (!std::isfinite(s[c])) return {bad, status::not_finite};
+    if (!detail::is_finite(s[c])) return {bad, status::not_finite};
     u[c] = p / n;
   }
   const mat3<T> r = mat3<T>::from_columns(u[0], u[1], u[2]);
@@ -141,4 +146,5 @@ template <class T> inline checked<trs<T>> decompose_trs(const mat4<T>& m) noexce
   return {{{m(0, 3), m(1, 3), m(2, 3)}, to_quat_nearest(r), s}, status::ok};
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

@@ -11,15 +11,29 @@
 #include "vector.hpp"
 
 namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
 
-/// A unit vector perpendicular to the unit vector n, continuous except where n.z changes sign
-/// (Duff, Burgess, Christensen, Hery, Kensler, Liani, Villemin, "Building an Orthonormal Basis,
-/// Revisited", JCGT 6(1), 2017): with s = sign(n.z), g = -1 / (s + n.z),
-///   b = (1 + s n.x^2 g, s n.x n.y g, -s n.x). No division by a small number, no branch on axes.
+/// A unit vector perpendicular to the unit vector n, continuous except where n.z changes sign: the
+/// first vector of the orthonormal basis of Duff, Burgess, Christensen, Hery, Kensler, Liani,
+/// Villemin, "Building an Orthonormal Basis, Revisited" (JCGT 6(1), 2017),
+/// (1 - x^2 k, -x y k, -s x) with s = sign(z) (copysign: -0 counts as negative), k = 1 / (1 + |z|),
+/// written without its cancellation: on the unit sphere 1 - x^2 k = |z| + y^2 k, so
+///   p = (|z| + y t, -x t, -s x),  t = y k.
+/// Then p . n = x |z| + x y t - x y t - x |z| = 0 is an identity for every n, unit or not, and no
+/// sum cancels. (Duff's form lost up to 3.4 eps of perpendicularity in 1 - x^2 k near n = +-x,
+/// found by fuzz/fuzz_two_vectors, and more for n off unit: its p . n is -x k (|n|^2 - 1).)
+/// Rounding, u = eps / 2: p . n = x |z| e1 + x y t (e2 + e1 - e3) for the rounding e1 of the sum,
+/// e2 of y t (none with FMA) and e3 of x t (the roundings of t are common to both terms and
+/// cancel), so |p . n| <= u (|x| |z| + 3 |x| y^2 k) <= 0.58 eps (at z = 0, x = 1 / sqrt(3));
+/// measured 0.43 eps (0.27 with FMA). Length: |p|^2 = |n|^2 + (|n|^2 - 1) y^2 k^2 exactly, so p is
+/// unit to rounding for unit n (a priori u (p.x |z| + 4 p.x y^2 k + 3 p.y^2) <= 2 eps, measured
+/// 1.0 eps) and, for |n| = 1 + d, off by at most a further d (1 + y^2 k^2) <= 2 d.
+/// A NaN component of n gives NaN components.
 template <class T> inline vec3<T> any_perpendicular(const vec3<T>& n) noexcept {
   const T s = std::copysign(T(1), n.z);
-  const T g = T(-1) / (s + n.z);
-  return {T(1) + s * n.x * n.x * g, s * n.x * n.y * g, -s * n.x};
+  const T az = std::abs(n.z);
+  const T t = n.y / (T(1) + az);
+  return {az + n.y * t, -n.x * t, -s * n.x};
 }
 
 /// The shortest-arc unit quaternion taking direction a to direction b (rotate(q, a) is parallel to b).
@@ -61,13 +75,11 @@ template <class T> inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcep
     // NaN inputs also land here (a zero input becomes NaN when normalised). The fallback axis is
     // computed from a alone, so a NaN that came only from b must be propagated explicitly:
     // otherwise from_two_vectors(x, 0) would return a finite half turn.
-    if (std::isnan(h2)) return {h2, h2, h2, h2};
-    // a may be off unit by the 4-eps tolerance, and any_perpendicular's formula is perpendicular
-    // only for |a| = 1 exactly: its dot with a was up to 4 eps, a residual of 8 (fuzz/
-    // fuzz_two_vectors). One projection step removes that (rare branch, no cost elsewhere).
-    vec3<T> p = any_perpendicular(a);
-    p = p - dot(p, a) * a;
-    return make_quat(T(0), p);
+    if (detail::is_nan(h2)) return {h2, h2, h2, h2};
+    // a may be off unit by the 4-eps tolerance: any_perpendicular(a) is perpendicular to it all the
+    // same (to 0.58 eps |a|), but its length is off by up to twice a's, so it is normalised (rare
+    // branch, no cost elsewhere).
+    return make_quat(T(0), normalize(any_perpendicular(a)));
   }
   // cross_fma_safe: a x h is then exactly 0 for b = a (h = 2a) with FMA contraction too.
   return normalize(make_quat(h2, T(2) * detail::cross_fma_safe(a, h)));
@@ -76,11 +88,12 @@ template <class T> inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcep
 /// from_two_vectors(a, b), refusing what it would turn into NaN: not_finite for a NaN or infinite
 /// component, zero_norm for a zero vector. Any other lengths, however huge or tiny, are accepted.
 template <class T> inline checked<quat<T>> checked_from_two_vectors(const vec3<T>& a, const vec3<T>& b) noexcept {
-  const auto finite = [](const vec3<T>& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  const auto finite = [](const vec3<T>& v) { return detail::is_finite(v.x) && detail::is_finite(v.y) && detail::is_finite(v.z); };
   if (!finite(a) || !finite(b)) return {detail::nan_quat<T>(), status::not_finite};
   const vec3<T> zero{T(0), T(0), T(0)};
   if (a == zero || b == zero) return {detail::nan_quat<T>(), status::zero_norm};
   return {from_two_vectors(a, b), status::ok};
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

@@ -4,11 +4,14 @@
 // with v[i] indexing, component-wise arithmetic, dot, cross, norm and normalize.
 // Bad input (docs/robustness.md): NaN in gives NaN out; normalize() of a zero vector is NaN and of a
 // vector whose squared length over- or underflows is computed with scaling; norm() is not scaled.
+// Fast-math builds: the over- / underflow test reads the bits of |a|^2 (detail::normal_square_length),
+// so finite huge and tiny vectors are still scaled; a zero vector's result is unspecified there.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 
 #include "config.hpp"
 
@@ -31,6 +34,8 @@ template <class T> struct vec4 {
   constexpr T& operator[](std::size_t i) noexcept { return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w)); }
   constexpr const T& operator[](std::size_t i) const noexcept { return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w)); }
 };
+
+inline namespace ORIENT_ISA_NAMESPACE {
 
 namespace detail {
 /// The all-NaN vector: what functions return for input they cannot give a meaningful result for.
@@ -74,7 +79,7 @@ namespace detail {
 /// parallel a, b (the rounding error of the second product survives); Kahan's form is exactly
 /// zero for b = s a with s a power of two, as in the plain formula without FMA.
 template <class T> inline vec3<T> cross_fma_safe(const vec3<T>& a, const vec3<T>& b) noexcept {
-#if defined(__FMA__)
+#if ORIENT_HAS_FMA
   const auto diff = [](T p, T q, T r, T t) {
     const T w = r * t;
     const T e = std::fma(-r, t, w);
@@ -89,6 +94,26 @@ template <class T> inline vec3<T> cross_fma_safe(const vec3<T>& a, const vec3<T>
 /// Euclidean length sqrt(x^2 + y^2 + z^2). Not overflow-protected: |v| must stay below sqrt(max of T).
 template <class T> inline T norm(const vec3<T>& a) noexcept { return std::sqrt(dot(a, a)); }
 namespace detail {
+/// True when a squared length n2 is in T's normal range: not zero, not subnormal, not infinite, not
+/// NaN -- the condition for a / sqrt(n2) without scaling. Where the compiler may assume finite
+/// values (-ffinite-math-only) the test is on the bits of |n2| (in [bits(min), bits(inf)) exactly
+/// for the normal numbers): n2 <= max would fold to true, and a |a|^2 that overflowed to infinity
+/// for finite a would give 0 instead of the unit vector; and GCC's fast-math rewrites
+/// 4 s^2 >= min into s^2 >= min / 4, a subnormal constant that DAZ reads as zero. The IEEE build
+/// keeps the comparisons (the same answer).
+template <class T> inline bool normal_square_length(T n2) noexcept {
+#if ORIENT_FINITE_MATH_ONLY
+  if constexpr (std::is_same<T, long double>::value) {  // x87 or binary128: no DAZ there
+    return n2 >= (std::numeric_limits<T>::min)() && detail::is_finite(n2);
+  } else {
+    const auto b = detail::bits_of_value(n2) & (detail::bits_of_value(-T(0)) - 1u);  // |n2|
+    return b >= detail::bits_of_value((std::numeric_limits<T>::min)()) &&
+           b < detail::bits_of_value(std::numeric_limits<T>::infinity());
+  }
+#else
+  return n2 >= (std::numeric_limits<T>::min)() && n2 <= (std::numeric_limits<T>::max)();
+#endif
+}
 /// a / |a| computed as (a / m) / |a / m| with m the largest |component|, for |a|^2 outside the
 /// normal range of T (over- or underflowing squares). Zero gives 0/0 = NaN, infinity inf/inf = NaN.
 template <class V> inline V normalize_scaled(const V& a) noexcept {
@@ -106,7 +131,7 @@ template <class V> inline V normalize_scaled(const V& a) noexcept {
 /// or infinity). tests/robustness_vector_test.cpp.
 template <class T> inline vec3<T> normalize(const vec3<T>& a) noexcept {
   const T n2 = dot(a, a);
-  if (!(n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max())) return detail::normalize_scaled(a);
+  if (!detail::normal_square_length(n2)) return detail::normalize_scaled(a);
   return a * (T(1) / std::sqrt(n2));
 }
 
@@ -133,8 +158,9 @@ template <class T> inline T norm(const vec4<T>& a) noexcept { return std::sqrt(d
 /// a / |a|, with the same zero (NaN) and over- / underflow (scaled) behaviour as the vec3 normalize.
 template <class T> inline vec4<T> normalize(const vec4<T>& a) noexcept {
   const T n2 = dot(a, a);
-  if (!(n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max())) return detail::normalize_scaled(a);
+  if (!detail::normal_square_length(n2)) return detail::normalize_scaled(a);
   return a * (T(1) / std::sqrt(n2));
 }
 
+}  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

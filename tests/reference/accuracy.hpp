@@ -39,7 +39,7 @@ namespace ref {
 class error_stats {
  public:
   void add(double e) {
-    if (std::isnan(e)) e = std::numeric_limits<double>::infinity();
+    if (orient::detail::is_nan(e)) e = std::numeric_limits<double>::infinity();
     errors_.push_back(e);
   }
   std::size_t count() const { return errors_.size(); }
@@ -128,10 +128,11 @@ template <class T> inline double eps_error(const real& error) {
 }
 
 template <class T> inline bool finite(const orient::quat<T>& q) {
-  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+  return orient::detail::is_finite(q.w) && orient::detail::is_finite(q.x) && orient::detail::is_finite(q.y) &&
+         orient::detail::is_finite(q.z);
 }
 template <class T> inline bool finite(const orient::vec3<T>& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  return orient::detail::is_finite(v.x) && orient::detail::is_finite(v.y) && orient::detail::is_finite(v.z);
 }
 
 // ---- error metrics --------------------------------------------------------------------------------
@@ -157,7 +158,7 @@ template <class T> inline double relative_error(const orient::vec3<T>& r, const 
 /// max_ij |M_ij - E_ij| in eps of T.
 template <class T> inline double element_error(const orient::mat3<T>& m, const mat3& e) {
   for (std::size_t i = 0; i < 9; ++i)
-    if (!std::isfinite(m.data_[i])) return std::numeric_limits<double>::infinity();
+    if (!orient::detail::is_finite(m.data_[i])) return std::numeric_limits<double>::infinity();
   return eps_error<T>(max_abs_diff(from(m), e));
 }
 
@@ -234,7 +235,7 @@ template <class T> struct angle_between_case {
     return {q, p, rotation_angle(from(q), from(p))};
   }
   double error(T angle) const {
-    if (!std::isfinite(angle)) return std::numeric_limits<double>::infinity();
+    if (!orient::detail::is_finite(angle)) return std::numeric_limits<double>::infinity();
     return eps_error<T>(abs(real(angle) - expected) / expected);
   }
 };

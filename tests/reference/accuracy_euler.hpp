@@ -25,7 +25,7 @@ template <class T> struct from_euler_case {
   double error(const orient::quat<T>& q) const { return rotation_error(q, expected); }
   double matrix_error(const orient::mat3<T>& m) const {
     for (std::size_t i = 0; i < 9; ++i)
-      if (!std::isfinite(m.data_[i])) return std::numeric_limits<double>::infinity();
+      if (!orient::detail::is_finite(m.data_[i])) return std::numeric_limits<double>::infinity();
     return eps_error<T>(rotation_angle(to_quat(nearest_rotation(from(m))), expected));
   }
 };
@@ -38,7 +38,8 @@ template <class T> struct to_euler_case {
   quat expected;
   static to_euler_case make(const orient::quat<T>& q, const orient::euler_order& order) { return {q, order, from(q)}; }
   double error(const orient::euler<T>& e) const {
-    if (!std::isfinite(e.a0) || !std::isfinite(e.a1) || !std::isfinite(e.a2)) return std::numeric_limits<double>::infinity();
+    if (!orient::detail::is_finite(e.a0) || !orient::detail::is_finite(e.a1) || !orient::detail::is_finite(e.a2))
+      return std::numeric_limits<double>::infinity();
     return eps_error<T>(euler_rotation_error(e, order, expected));
   }
 };
