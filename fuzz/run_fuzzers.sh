@@ -18,12 +18,13 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 
-# CI mode: "executions seed" per target. The executions are chosen for 15-25 s per target on a
-# 2-core machine shared with builds (re-measure with the summary's seconds when a target changes);
-# the seeds are arbitrary constants. A target missing here fails the CI run until it is added.
+# CI mode: "executions seed" per target. The executions are chosen for about 20 s per target with
+# a core to itself (measured as CPU time on the 2-core reference machine: 19-23 s each, 4 min for
+# all; wall time is up to twice that while builds share the machine). Re-measure when a target gets
+# slower or faster. The seeds are arbitrary constants. A target missing here fails the CI run.
 declare -A ci_plan=(
   [fuzz_batch]="61000 101"
-  [fuzz_curves]="6000 102"
+  [fuzz_curves]="18000 102"
   [fuzz_euler]="1000000 103"
   [fuzz_exp_log]="2400000 104"
   [fuzz_kernels]="5800000 105"
@@ -66,7 +67,8 @@ mkdir -p "$artifacts"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-# libFuzzer's final stats from a log: executions, executions per second.
+# libFuzzer's final stats from a log: executions, executions per second, new units (inputs that
+# reached new coverage: in CI mode the same number on every run).
 final_stat() { sed -n "s/^stat::$1: *//p" "$2" | tail -1; }
 # True if the run failed: a non-zero exit or any report in its log.
 run_failed() {
@@ -78,9 +80,21 @@ report_failure() {
   tail -5 "$3"
 }
 common=(-timeout=10 -rss_limit_mb=2048)
+# CI mode runs the fuzzing step with address-space randomisation off: libFuzzer's tables of recent
+# comparisons, which feed its mutations, are indexed by code address, so with ASLR the same seed
+# takes a different path on every run (measured: fuzz_slerp, 1.8M executions, 1103 vs 1058 new
+# units; without ASLR identical corpora).
+norandom=()
+if ((ci)); then
+  if setarch "$(uname -m)" -R true 2>/dev/null; then
+    norandom=(setarch "$(uname -m)" -R)
+  else
+    echo "run_fuzzers: warning: cannot turn ASLR off (setarch -R); the fixed-seed runs may differ between runs"
+  fi
+fi
 
 failed=()
-printf '%-20s %8s %12s %10s %14s %6s %6s\n' target replayed seed "execs/s" "total execs" s result >"$work/summary"
+printf '%-20s %8s %12s %10s %14s %9s %6s %6s\n' target replayed seed "execs/s" "total execs" "new units" s result >"$work/summary"
 for t in "${targets[@]}"; do
   name="${t#fuzz_}"
   exe="$build/fuzz/$t"
@@ -108,7 +122,7 @@ for t in "${targets[@]}"; do
       printf '%s\n' "${corpus[@]}" | paste -sd, - >"$work/$name.seeds"
       seeds_arg=()
       ((${#corpus[@]})) && seeds_arg=(-seed_inputs=@"$work/$name.seeds")
-      "$exe" "${common[@]}" -seed="$seed" -runs="$runs" -reload=0 "${seeds_arg[@]}" -print_final_stats=1 \
+      "${norandom[@]}" "$exe" "${common[@]}" -seed="$seed" -runs="$runs" -reload=0 "${seeds_arg[@]}" -print_final_stats=1 \
         -artifact_prefix="$artifacts/$t-" "$work/$name" >>"$log" 2>&1 || rc=$?
     fi
   else
@@ -121,13 +135,15 @@ for t in "${targets[@]}"; do
   elapsed=$((SECONDS - start))
   execs="$(final_stat number_of_executed_units "$log")"
   rate="$(final_stat average_exec_per_sec "$log")"
+  added="$(final_stat new_units_added "$log")"
   result=ok
   if run_failed "$rc" "$log"; then
     failed+=("$t")
     result=FAIL
     report_failure "$t" "$rc" "$log"
   fi
-  printf '%-20s %8s %12s %10s %14s %6s %6s\n' "$t" "$replayed" "${seed:-?}" "${rate:-?}" "${execs:-?}" "$elapsed" "$result" >>"$work/summary"
+  printf '%-20s %8s %12s %10s %14s %9s %6s %6s\n' "$t" "$replayed" "${seed:-?}" "${rate:-?}" "${execs:-?}" "${added:-?}" "$elapsed" "$result" \
+    >>"$work/summary"
 done
 echo
 cat "$work/summary"

@@ -115,71 +115,84 @@ TYPED_TEST(RobustCore, NonUnitQuaternionRotateAndMatrixAreScaleInvariant) {
 
 // Components whose |q|^2 over- or underflows (fixed in this change: float rotate((1e20, 0, 1e20, 0), x)
 // returned x unrotated, inverse((1e20, 0, 0, 0)) the zero quaternion, to_mat3 of a q whose |q|^2
-// exceeds max the zero matrix): a rarely taken branch first scales q by a power of two. Normal
-// (not subnormal) inputs, so this holds in every floating-point mode, fast-math included.
+// exceeds max the zero matrix): rotate, inverse and to_mat3 give NaN for |q|^2 outside
+// [min, max / 2] (a branch-free select, so that their loops still vectorise); normalize() and
+// angle_between() rescale such a q. Just inside the range the plain formulas are exact.
 TYPED_TEST(RobustCore, RotateInverseToMat3OfHugeAndTinyQuaternions) {
+  ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   using T = TypeParam;
   using L = std::numeric_limits<T>;
   const quat<T> u = orient::normalize(quat<T>{T(1), T(2), T(3), T(4)});
   const vec3<T> v{T(0.5), T(-1), T(2)};
   const vec3<T> rv = orient::rotate(u, v);
   const orient::mat3<T> m = orient::to_mat3(u);
-  // Powers of two, so that s u is exact: |s u|^2 overflows (the first two) or is below min (the last).
+  // Powers of two, so that s u is exact: |s u|^2 overflows (the first two) or is below min (the last two).
   const T overflowing = std::ldexp(T(1), L::max_exponent / 2 + 1), near_max = std::ldexp(T(1), L::max_exponent - 2);
   const T underflowing = std::ldexp(T(1), L::min_exponent / 2 - 2);
-  for (const T s : {overflowing, near_max, underflowing, rb::huge<T>, rb::tiny<T>}) {
+  for (const T s : {overflowing, near_max, rb::huge<T>, underflowing, rb::tiny<T>}) {
     const quat<T> q = s * u;
     ASSERT_TRUE(ft::all_finite(q)) << s;
+    EXPECT_TRUE(rb::all_nan(orient::rotate(q, v))) << s;
+    EXPECT_TRUE(ft::all_nan(orient::inverse(q))) << s;
+    EXPECT_TRUE(rb::all_nan(orient::to_mat3(q))) << s;
+    // The rescaling functions still give the rotation, and after normalize() the others do too.
+    EXPECT_LE(orient::angle_between(q, u), T(8) * ft::eps<T>) << s;
+    const quat<T> n = orient::normalize(q);
+    EXPECT_LE(ft::dist(orient::rotate(n, v), rv), T(16) * ft::eps<T>) << s;
+    EXPECT_LE(ft::max_abs_diff(orient::to_mat3(n), m), T(8) * ft::eps<T>) << s;
+  }
+  // Inside the range, at both ends: the plain formulas, exact in real arithmetic for any scale.
+  const T top = std::ldexp(T(1), L::max_exponent / 2 - 3), bottom = std::ldexp(T(1), L::min_exponent / 2 + 1);
+  for (const T s : {top, bottom}) {
+    const quat<T> q = s * u;
     EXPECT_LE(ft::dist(orient::rotate(q, v), rv), T(16) * ft::eps<T>) << s;
     EXPECT_LE(ft::max_abs_diff(orient::to_mat3(q), m), T(8) * ft::eps<T>) << s;
-    EXPECT_LE(orient::angle_between(q, u), T(8) * ft::eps<T>) << s;
-    if (s != near_max) {  // near_max: the exact inverse, ~2^-max_exponent, is subnormal
-      const quat<T> i = orient::inverse(q);
-      ASSERT_TRUE(ft::all_finite(i)) << s;
-      EXPECT_LE(ft::dist(s * i, orient::conjugate(u)), T(8) * ft::eps<T>) << s;
-    }
+    EXPECT_LE(ft::dist(s * orient::inverse(q), orient::conjugate(u)), T(8) * ft::eps<T>) << s;
   }
-  // The cases as reported (float; the same values in double and long double do not overflow and
-  // pin the expected values): a quarter turn about y takes x to -z.
+  // The cases as reported: NaN in float, where |q|^2 = 2e40 overflows; in double and long double
+  // the same values are in range: a quarter turn about y takes x to -z, the inverse is 1e-20.
   const T e20 = T(1e20);
   const vec3<T> r = orient::rotate(quat<T>{e20, T(0), e20, T(0)}, vec3<T>{T(1), T(0), T(0)});
-  EXPECT_LE(ft::dist(r, vec3<T>{T(0), T(0), T(-1)}), T(4) * ft::eps<T>) << r.x << " " << r.y << " " << r.z;
   const quat<T> i = orient::inverse(quat<T>{e20, T(0), T(0), T(0)});
-  EXPECT_NEAR(static_cast<double>(i.w * e20), 1.0, 2 * static_cast<double>(ft::eps<T>));
-  EXPECT_EQ(i.x, T(0));
-  // Squares below max, their sum above: h = 1 / inf = 0 gave the zero matrix. (1, 1, 1, 1) / 2 is
-  // 120 degrees about (1, 1, 1): x -> y -> z -> x, exactly.
+  if constexpr (std::is_same_v<T, float>) {
+    EXPECT_TRUE(rb::all_nan(r));
+    EXPECT_TRUE(ft::all_nan(i));
+  } else {
+    EXPECT_LE(ft::dist(r, vec3<T>{T(0), T(0), T(-1)}), T(4) * ft::eps<T>);
+    EXPECT_NEAR(static_cast<double>(i.w * e20), 1.0, 2 * static_cast<double>(ft::eps<T>));
+  }
+  // Squares below max, their sum above: h = 1 / inf = 0 gave the zero matrix.
   const T c = std::ldexp(T(0.75), L::max_exponent / 2);  // c^2 = 0.5625 2^max_exponent < max
-  const orient::mat3<T> cyc = orient::to_mat3(quat<T>{c, c, c, c});
-  EXPECT_EQ(cyc, orient::mat3<T>::from_rows(T(0), T(0), T(1), T(1), T(0), T(0), T(0), T(1), T(0)));
+  EXPECT_TRUE(rb::all_nan(orient::to_mat3(quat<T>{c, c, c, c})));
+  // (1, 1, 1, 1) / 2 normalised first: 120 degrees about (1, 1, 1), x -> y -> z -> x exactly.
+  EXPECT_EQ(orient::to_mat3(orient::normalize(quat<T>{c, c, c, c})),
+            orient::mat3<T>::from_rows(T(0), T(0), T(1), T(1), T(0), T(0), T(0), T(1), T(0)));
 }
 
-// Subnormal components (every square underflows to 0: rotate and to_mat3 gave NaN, inverse NaN):
-// scaled by a power of two like the tiny ones. The exact inverse overflows: +-inf where the
-// component is non-zero, as IEEE division would give.
+// Subnormal components (every square underflows to 0: rotate, to_mat3 and inverse divided by 0
+// or by a subnormal |q|^2): NaN as well; normalize() and angle_between() rescale.
 TYPED_TEST(RobustCore, RotateInverseToMat3OfSubnormalQuaternions) {
   ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   ORIENT_TEST_NEEDS_SUBNORMALS();
   using T = TypeParam;
   const T d = rb::subnormal<T>;
-  const quat<T> q{T(3) * d, d, T(0), T(2) * d};  // exactly (3, 1, 0, 2) denorm_min
   const quat<T> u = orient::normalize(quat<T>{T(3), T(1), T(0), T(2)});
   const vec3<T> v{T(0.5), T(-1), T(2)};
-  EXPECT_LE(ft::dist(orient::rotate(q, v), orient::rotate(u, v)), T(16) * ft::eps<T>);
-  EXPECT_LE(ft::max_abs_diff(orient::to_mat3(q), orient::to_mat3(u)), T(8) * ft::eps<T>);
-  EXPECT_LE(orient::angle_between(q, u), T(8) * ft::eps<T>);
-  const quat<T> i = orient::inverse(q);
-  EXPECT_TRUE(std::isinf(i.w) && i.w > T(0) && std::isinf(i.x) && i.x < T(0) && i.y == T(0) && std::isinf(i.z) && i.z < T(0))
-      << i.w << " " << i.x << " " << i.y << " " << i.z;
-  // Subnormal components just below the normal range, whose inverse is in range: exactly the
-  // inverse of p scaled back by the power of two (the scaled branch is exact up to p's own rounding).
-  const quat<T> p{T(1), T(0.5), T(0), T(0.75)};
+  // Exactly (3, 1, 0, 2) denorm_min, and (1, 1/2, 0, 3/4) 2^(min_exponent - 2), just below min.
   const int k = std::numeric_limits<T>::min_exponent - 2;
-  const quat<T> s{std::ldexp(p.w, k), std::ldexp(p.x, k), std::ldexp(p.y, k), std::ldexp(p.z, k)};
-  ASSERT_LT(s.w, std::numeric_limits<T>::min());
-  const quat<T> ip = orient::inverse(p), is = orient::inverse(s);
-  EXPECT_EQ(is, (quat<T>{std::ldexp(ip.w, -k), std::ldexp(ip.x, -k), std::ldexp(ip.y, -k), std::ldexp(ip.z, -k)}));
-  EXPECT_LE(ft::dist(orient::rotate(s, v), orient::rotate(p, v)), T(16) * ft::eps<T>);
+  const quat<T> p{T(1), T(0.5), T(0), T(0.75)};
+  const std::pair<quat<T>, quat<T>> cases[] = {
+      {quat<T>{T(3) * d, d, T(0), T(2) * d}, u},
+      {quat<T>{std::ldexp(p.w, k), std::ldexp(p.x, k), T(0), std::ldexp(p.z, k)}, orient::normalize(p)}};
+  for (const auto& [q, direction] : cases) {
+    EXPECT_TRUE(rb::all_nan(orient::rotate(q, v)));
+    EXPECT_TRUE(rb::all_nan(orient::to_mat3(q)));
+    EXPECT_TRUE(ft::all_nan(orient::inverse(q)));
+    EXPECT_LE(ft::dist(orient::normalize(q), direction), T(4) * ft::eps<T>);
+  }
+  const quat<T> q{T(3) * d, d, T(0), T(2) * d};
+  EXPECT_LE(orient::angle_between(q, u), T(8) * ft::eps<T>);
+  EXPECT_LE(ft::dist(orient::rotate(orient::normalize(q), v), orient::rotate(u, v)), T(16) * ft::eps<T>);
 }
 
 // The checked_* refusals classify by bit pattern (detail::is_finite), so they hold in every

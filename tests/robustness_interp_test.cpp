@@ -55,6 +55,11 @@ TYPED_TEST(RobustInterp, SlerpOutsideUnitIntervalStaysUnit) {
   // t in [-1, 3] contract, slerp.hpp) plus |t| eps (>= pi/2 |t| eps / 2). Measured: at most
   // 0.26 |t| eps for |t| >= 100 (float, double, long double).
   for (const T t : {T(-1), T(2), T(3), T(-100), T(1e4), T(1e7)}) {
+    // Beyond |t A| = slerp_argument_limit (float: 2^21) slerp returns NaN by contract (slerp.hpp;
+    // slerp_test's ArgumentLimitIsWhereAccuracyEnds tests that side); A <= pi/2 here.
+    if (std::fabs(static_cast<long double>(t)) * 1.5707963267948966L >=
+        static_cast<long double>(orient::detail::slerp_argument_limit<T>))
+      continue;
     const long double bound = 8.0L + std::fabs(static_cast<long double>(t));
     EXPECT_LE(rb::unit_defect_eps(orient::slerp(a, b, t)), bound) << t;
     EXPECT_LE(rb::unit_defect_eps(orient::slerp_as_given(a, b, t)), bound) << t;

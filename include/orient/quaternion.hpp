@@ -177,32 +177,28 @@ template <class T> constexpr bool unit_or_nan(const quat<T>& q) noexcept {
 template <class T> constexpr quat<T> conjugate(const quat<T>& q) noexcept { return {q.w, -q.x, -q.y, -q.z}; }
 
 namespace detail {
-/// 1 where n2 = |q|^2 is in [lower, max / 2], else NaN. rotate, inverse and to_mat3 multiply
-/// intermediate values by it (x * 1 is x, bit for bit), so that a |q|^2 that over- or underflowed
-/// gives NaN, not a silently wrong result; where they multiply is chosen so that it runs beside
-/// their division by |q|^2, not after it. A select between two constants: GCC 12 if-converts it,
-/// and loops over those functions (batch::rotate and batch::to_mat3 among them) still vectorise;
-/// a branch to a rescaling path, or a select of a computed value, stays control flow and stopped
-/// that (batch::rotate took twice as long per element). constexpr.
-template <class T> constexpr T zero_unless_norm2_out_of_range(T n2, T lower) noexcept {
+/// 0 where n2 = |q|^2 is in [lower, max / 2], else NaN. rotate, inverse and to_mat3 add it to
+/// |q|^2 or to 1 / |q|^2, both positive (so unchanged, bit for bit), so that a |q|^2 that over- or
+/// underflowed gives NaN, not a silently wrong result. A select between the constants +0 and NaN:
+/// GCC 12 if-converts it, and loops over those functions (batch::rotate and batch::to_mat3 among
+/// them) still vectorise; a branch to a rescaling path, a select of a computed value, or -0 for +0
+/// stay control flow and stopped that (batch::rotate then took twice as long per element).
+/// constexpr.
+template <class T> constexpr T nan_if_norm2_out_of_range(T n2, T lower) noexcept {
   const bool in = (n2 >= lower) & (n2 <= (std::numeric_limits<T>::max)() / T(2));
   return in ? T(0) : std::numeric_limits<T>::quiet_NaN();
-}
-template <class T> constexpr T one_unless_norm2_out_of_range(T n2, T lower) noexcept {
-  const bool in = (n2 >= lower) & (n2 <= (std::numeric_limits<T>::max)() / T(2));
-  return in ? T(1) : std::numeric_limits<T>::quiet_NaN();
 }
 }  // namespace detail
 
 /// q^-1 = q* / |q|^2, for any non-zero q (a zero q gives NaN). For unit q prefer conjugate(), which is exact.
 /// |q|^2 must be in the normal range, [min, max / 2] of T (components below ~9e18 float, 6.7e153
 /// double, and not all below ~1.1e-19 float, 1.5e-154 double): outside it the result is NaN
-/// (detail::one_unless_norm2_out_of_range; before, float (1e20, 0, 0, 0) gave the zero quaternion). normalize()
+/// (detail::nan_if_norm2_out_of_range; before, float (1e20, 0, 0, 0) gave the zero quaternion). normalize()
 /// rescales such a q (q^-1 = normalize(q)* / |q| up to the scale). Under -ffinite-math-only NaN
 /// results are unspecified (tests/fp_mode.hpp).
 template <class T> constexpr quat<T> inverse(const quat<T>& q) noexcept {
   const T n2 = norm_squared(q);
-  return conjugate(q) / (n2 * detail::one_unless_norm2_out_of_range(n2, (std::numeric_limits<T>::min)()));
+  return conjugate(q) / (n2 + detail::nan_if_norm2_out_of_range(n2, (std::numeric_limits<T>::min)()));
 }
 
 /// The representative of q's rotation with w >= 0 (and, when w == 0, with the first nonzero of
@@ -224,16 +220,14 @@ template <class T> constexpr quat<T> canonical(const quat<T>& q) noexcept {
 /// keeps the second product above the underflow threshold.
 /// |q|^2 must be in the normal range, [min, max / 2] of T: outside it (components beyond ~9e18
 /// float, where |q|^2 overflowed and s = 0 returned v unrotated; or all below ~1.1e-19 float, e.g.
-/// subnormal, where s overflows) the result is NaN (detail::one_unless_norm2_out_of_range, no branch:
+/// subnormal, where s overflows) the result is NaN (detail::nan_if_norm2_out_of_range, no branch:
 /// loops over rotate vectorise); normalize() rescales such a q first. A zero q, or NaN or infinity in q,
 /// gives NaN. Under -ffinite-math-only NaN results are unspecified (tests/fp_mode.hpp).
 template <class T> constexpr vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept {
   const vec3<T> u{q.x, q.y, q.z};
   const T n2 = norm_squared(q);
-  const T s = T(2) / n2;
-  const T e = detail::zero_unless_norm2_out_of_range(n2, (std::numeric_limits<T>::min)());
-  const vec3<T> c = cross(u, v);
-  const vec3<T> t = s * vec3<T>{c.x + e, c.y + e, c.z + e};
+  const T s = T(2) / n2 + detail::nan_if_norm2_out_of_range(n2, (std::numeric_limits<T>::min)());
+  const vec3<T> t = s * cross(u, v);
   return v + q.w * t + cross(u, t);
 }
 

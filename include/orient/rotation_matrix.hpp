@@ -42,7 +42,7 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// was measured too and is not used: no faster, slower at -O2 (docs/performance.md).
 /// |q|^2 must be in the normal range, [min, max / 2] of T (components below ~9e18 float, 6.7e153
 /// double, and not all below ~1.1e-19 float, 1.5e-154 double): outside it every entry is NaN
-/// (detail::one_unless_norm2_out_of_range, no branch: loops over to_mat3
+/// (detail::nan_if_norm2_out_of_range, no branch: loops over to_mat3
 /// vectorise). Before, a |q|^2 that overflowed
 /// gave h = 0, the zero matrix, and a subnormal one a matrix of rounding noise. normalize()
 /// rescales such a q first. A zero q gives NaN entries, NaN in NaN out; under -ffinite-math-only
@@ -50,15 +50,12 @@ inline namespace ORIENT_ISA_NAMESPACE {
 template <class T> constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
   const T ww = q.w * q.w, xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const T n2 = (ww + xx) + (yy + zz);
-  const T h = T(1) / n2;
-  // 1, or NaN for a |q|^2 out of range; applied to the numerators, which are ready before h.
-  const T e = detail::one_unless_norm2_out_of_range(n2, (std::numeric_limits<T>::min)());
-  const T x2 = (q.x + q.x) * e, y2 = (q.y + q.y) * e, z2 = (q.z + q.z) * e;  // exact
-  const T xy = x2 * q.y, xz = x2 * q.z, yz = y2 * q.z;                       // 2xy, 2xz, 2yz
-  const T wx = q.w * x2, wy = q.w * y2, wz = q.w * z2;                       // 2wx, 2wy, 2wz
-  return mat3<T>::from_rows(((ww + xx) - (yy + zz)) * e * h, (xy - wz) * h, (xz + wy) * h, (xy + wz) * h,
-                            ((ww + yy) - (xx + zz)) * e * h, (yz - wx) * h, (xz - wy) * h, (yz + wx) * h,
-                            ((ww + zz) - (xx + yy)) * e * h);
+  const T h = T(1) / n2 + detail::nan_if_norm2_out_of_range(n2, (std::numeric_limits<T>::min)());
+  const T x2 = q.x + q.x, y2 = q.y + q.y, z2 = q.z + q.z;  // exact
+  const T xy = x2 * q.y, xz = x2 * q.z, yz = y2 * q.z;     // 2xy, 2xz, 2yz
+  const T wx = q.w * x2, wy = q.w * y2, wz = q.w * z2;     // 2wx, 2wy, 2wz
+  return mat3<T>::from_rows(((ww + xx) - (yy + zz)) * h, (xy - wz) * h, (xz + wy) * h, (xy + wz) * h, ((ww + yy) - (xx + zz)) * h,
+                            (yz - wx) * h, (xz - wy) * h, (yz + wx) * h, ((ww + zz) - (xx + yy)) * h);
 }
 
 /// The homogeneous 4x4 rotation matrix of q: R(q) in the upper-left block, no translation.
