@@ -94,7 +94,7 @@ template <class T> struct bezier_segment {
 ///   out  = slerp(q, abar, scale_out)               (control point after q)
 ///   in   = slerp(q, abar, -scale_in)               (control point before q)
 /// With keys equally spaced in time the Catmull-Rom-consistent scales are 1/3 and 1/3: Shoemake's paper
-/// uses a = abar itself, which makes the tangents 3 times too long for a cubic Bézier (ALGORITHMS.md
+/// uses a = abar itself, which makes the tangents 3 times too long for a cubic Bézier (a known
 /// pitfall). For keys at times with gaps d_prev, d_next before and after q, the scales are
 /// (2/3) d_next / (d_prev + d_next) and (2/3) d_prev / (d_prev + d_next), which keeps the angular
 /// velocity continuous at q and reproduces a constant-speed geodesic exactly.

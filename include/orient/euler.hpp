@@ -1,6 +1,6 @@
 // orient: Euler angles in all 24 conventions (12 axis sequences x intrinsic / extrinsic).
 //
-// Conventions (DESIGN.md, docs/euler.md). An euler<T>{a0, a1, a2} holds three angles in radians,
+// Conventions (docs/conventions.md, docs/euler.md). An euler<T>{a0, a1, a2} holds three angles in radians,
 // angle i belonging to axis i of the sequence. With R_x, R_y, R_z the active right-handed rotations
 // about the coordinate axes (transform.hpp):
 //   extrinsic (fixed axes)  "xyz":  R = R_z(a2) R_y(a1) R_x(a0)    (x applied first)

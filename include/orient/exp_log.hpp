@@ -3,7 +3,7 @@
 // A rotation by `angle` radians about the unit axis n is q = (cos(angle/2), sin(angle/2) n).
 // The rotation vector (exponential coordinates, "scaled axis") is r = angle * n.
 // Angles are recovered with atan2 of the vector norm and the scalar part, never acos or asin,
-// which lose sqrt(eps) of accuracy near 0 and near pi (ALGORITHMS.md section 6).
+// which lose sqrt(eps) of accuracy near 0 and near pi.
 // Bad input (docs/robustness.md): NaN in gives NaN out; the zero quaternion gives NaN from
 // to_axis_angle / to_rotation_vector / log; from_axis_angle needs a unit axis (debug-asserted;
 // checked_from_axis_angle validates it).
@@ -144,7 +144,7 @@ template <class T> inline quat<T> from_rotation_vector(const vec3<T>& r) noexcep
 /// detail::atan2_first_quadrant instead of kernels::atan2 made it 2x faster (g++ 12 -O3
 /// -march=native, ns per element: float 22.9 -> 11.8, double 39.7 -> 19.0, in a scratch A/B run
 /// on the noisy shared VM); docs/performance.md has the comparison with GLM (acos-based, whose angle
-/// and axis are inaccurate near 0 and pi, PEERS.md) and Eigen.
+/// and axis are inaccurate near 0 and pi) and Eigen.
 template <class T> inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
   const quat<T> c = detail::with_nonnegative_w(q);
   const vec3<T> v = c.vec();

@@ -1,7 +1,7 @@
 // orient: fast, accurate scalar kernels for the transcendental functions rotation math needs:
 // sin, cos, sincos, sinc, atan2, atan (namespace orient::kernels).
 //
-// Why: libm's sin/atan2 dominate the cost of slerp and quaternion <-> Euler conversions (PEERS.md:
+// Why: libm's sin/atan2 dominate the cost of slerp and quaternion <-> Euler conversions (measured here:
 // atan2 ~40 ns, sin 7-16 ns per call here). These kernels are range-reduced polynomials, written
 // with selects instead of branches so that loops over arrays vectorise (GCC and clang, -O3
 // -march=native), and they keep to about one ulp over a stated domain. They are exact as written under

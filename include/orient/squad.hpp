@@ -9,7 +9,7 @@
 // (Exp/Log are the full-angle rotation-vector maps, from_rotation_vector / to_rotation_vector; the
 // half-angle quaternion log form exp(-(log(q^-1 prev) + log(q^-1 next))/4) is the same point.)
 //
-// Two defects of common implementations are avoided (PEERS.md, GLM 0.9.9.8 measured):
+// Two defects of common implementations are avoided (GLM 0.9.9.8, measured):
 // - GLM's intermediate() returns a zero quaternion for keys at constant angular velocity, where the
 //   correct intermediate is q itself; here the logarithms are canonical (atan2-based) and the exponential
 //   of the zero vector is the identity, so the result is q.

@@ -44,7 +44,7 @@ template <class T> inline vec3<T> any_perpendicular(const vec3<T>& n) noexcept {
 /// reciprocal instead of two of each (with |h| and the division by it), 30% faster (g++ 12, -O3
 /// -march=native and -O2, both types). Nothing is renormalised when
 /// the inputs are unit to 4 eps: renormalising moves each component by ~eps independently, which
-/// near antipodal inputs turns into axis errors of eps / |a + b| (ALGORITHMS.md section 5).
+/// near antipodal inputs turns into axis errors of eps / |a + b|.
 /// Near antipodal h = a + b is exact (Sterbenz), so the axis a x h stays accurate down to
 /// |h| = eps; below that (exactly or within rounding of antipodal) the result is the half turn
 /// about any_perpendicular(a), whose residual |R a - b| = |h| is then below eps.
