@@ -1,11 +1,11 @@
-// Accuracy contract of the foundation functions (DESIGN.md, "Accuracy contract"), measured
+// Accuracy contract of the foundation functions (docs/design.md, "Accuracy contract"), measured
 // against the 113-bit reference on the seeded random and adversarial input sets of
 // tests/reference/accuracy.hpp, in units of eps of the tested type.
 //
 // Every bound below is asserted on the worst case of each input set, so one bad case fails the
 // test, and a NaN result counts as an infinite error. The measured worst and median errors are
 // printed ("[accuracy] ...") and recorded as test properties, so the log shows the margins.
-// DESIGN.md states the bounds for float and double; long double is held to the same bounds (they
+// docs/design.md states the bounds for float and double; long double is held to the same bounds (they
 // hold, see the log), except where a comment says otherwise.
 #include <gtest/gtest.h>
 

@@ -137,7 +137,7 @@ TYPED_TEST(Curves, KeysAreInterpolatedAndCurvesStayUnit) {
               std::max(worst["cumulative_bspline (formula at keys)"].first, formula);
           EXPECT_LE(formula, 8.0);
         }
-        // The contract (DESIGN.md): keys to 4 eps, unit to 2 eps.
+        // The contract (docs/design.md): keys to 4 eps, unit to 2 eps.
         EXPECT_LE(key_err, 4.0) << name;
         EXPECT_LE(unit, 2.0) << name;
       });
@@ -409,7 +409,7 @@ TYPED_TEST(Curves, UniformBsplineMatchesKimKimShinClosedForm) {
   double worst = 0;
   for (std::size_t seg = 0; seg < 3; ++seg)
     for (const T u : {T(0), T(0.25), T(0.5), T(0.9)}) {
-      // q(u) = p_i Exp(B1 d_{i+1}) Exp(B2 d_{i+2}) Exp(B3 d_{i+3}), ALGORITHMS.md section 4.
+      // q(u) = p_i Exp(B1 d_{i+1}) Exp(B2 d_{i+2}) Exp(B3 d_{i+3}), docs/algorithms.md.
       const T b1 = (T(5) + T(3) * u - T(3) * u * u + u * u * u) / T(6);
       const T b2 = (T(1) + T(3) * u + T(3) * u * u - T(2) * u * u * u) / T(6);
       const T b3 = u * u * u / T(6);
@@ -559,7 +559,7 @@ TYPED_TEST(Curves, SquadIntermediateOfConstantAngularVelocityKeysIsTheKeyItself)
     EXPECT_LE(ref::in_eps<T>(ref::unit_defect(ref::from(s))), 2.0);
     if constexpr (!std::is_same_v<T, long double>) {
       // GLM 0.9.9.8: intermediate() = exp(-(log(next q^-1) + log(prev q^-1))/4) q, and GLM's exp of the
-      // zero quaternion is 0 (not 1), so it returns the zero quaternion exactly (PEERS.md).
+      // zero quaternion is 0 (not 1), so it returns the zero quaternion exactly (docs/peers.md).
       using G = glm::qua<T, glm::defaultp>;
       const G ga(a.w, a.x, a.y, a.z), gb(b.w, b.x, b.y, b.z), gc(c.w, c.x, c.y, c.z);
       const G gs = glm::intermediate(ga, gb, gc);
@@ -608,7 +608,7 @@ TYPED_TEST(Curves, SquadIsSignInvariantWhereGlmSquadIsNot) {
     EXPECT_EQ(orient_mixed, 0.0);
   if constexpr (!std::is_same_v<T, long double>) {
     EXPECT_LE(glm_worst_aligned, 64 * eps<T>());  // GLM agrees when the caller aligned the keys
-    EXPECT_GT(glm_worst_mixed, 1.0);              // and takes the long way round when not (PEERS.md)
+    EXPECT_GT(glm_worst_mixed, 1.0);              // and takes the long way round when not (docs/peers.md)
   }
 }
 

@@ -158,7 +158,7 @@ TYPED_TEST(EigenCrossCheck, AngularDistanceVsAngleBetween) {
 
 TYPED_TEST(EigenCrossCheck, SetFromTwoVectorsNearAntipodalLosesDigitsWhereOrientDoesNot) {
   using T = TypeParam;
-  // Documented peer weakness (ALGORITHMS.md section 5): Eigen renormalises the inputs and, within
+  // Documented peer weakness (docs/algorithms.md): Eigen renormalises the inputs and, within
   // dummy_precision of antipodal, takes the axis from an SVD null vector and w = sqrt((1 + c) / 2):
   // the direction residual |R a - b| grows to ~sqrt(eps). orient's half-way vector keeps <= 3 eps.
   const double delta = std::is_same_v<T, float> ? 1e-4 : 1e-10;

@@ -1,7 +1,7 @@
 // Accuracy of orient's Euler conversions against the 113-bit reference (tests/reference/euler_ref.hpp),
 // for all 24 conventions x float / double / long double (one typed body each).
 //
-// Error measures (DESIGN.md accuracy contract):
+// Error measures (docs/design.md accuracy contract):
 //   from_euler: rotation angle between the result (taken exactly, any norm) and the exact rotation
 //               of the input angles; contract <= 4 eps, unit to 2 eps.
 //   to_euler:   rotation angle between the exact rotation of the *returned* angles and the exact

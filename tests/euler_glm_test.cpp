@@ -1,14 +1,14 @@
 // Cross-check against GLM 0.9.9.8 (gtx/euler_angles.hpp, gtc/quaternion.hpp), float and double.
 //
 // 1. GLM's 12 builders eulerAngleXYZ ... eulerAngleZYZ(t1, t2, t3) are the intrinsic conventions:
-//    M = R_X(t1) R_Y(t2) R_Z(t3), orient's intrinsic::xyz etc. (DESIGN.md). They must agree with
+//    M = R_X(t1) R_Y(t2) R_Z(t3), orient's intrinsic::xyz etc. (docs/design.md). They must agree with
 //    from_euler / euler_to_mat3 element by element.
 // 2. GLM's 12 extractEulerAngle* recover angles from a matrix (an Eigen-like "undo the first
 //    rotation" method): away from lock both GLM's and orient's angles reproduce the rotation; we
 //    compare rotations (GLM's ranges differ from the canonical ones for proper Euler sequences).
 // 3. glm::eulerAngles(q) = (pitch, yaw, roll), the extrinsic xyz triple (q = qz(roll) qy(yaw)
 //    qx(pitch), GLM's quat(vec3) constructor), is asin-based and does not handle the lock at
-//    yaw = +-90 degrees: PEERS.md measured rotation errors up to pi. This test measures GLM's error
+//    yaw = +-90 degrees: docs/peers.md measured rotation errors up to pi. This test measures GLM's error
 //    against the 113-bit reference, asserts that it is large, and that orient's is <= 4 eps on the
 //    same inputs.
 #define GLM_ENABLE_EXPERIMENTAL
@@ -132,7 +132,7 @@ TYPED_TEST(EulerGlm, ExtractorsAgreeWithToEulerAwayFromLock) {
       worst_glm = std::max(worst_glm, eg);
       worst_orient = std::max(worst_orient, eo);
       ASSERT_LE(eo, 4.0) << c.name;
-      // GLM's extractors are of the accurate kind away from lock (PEERS.md: 1-3 eps).
+      // GLM's extractors are of the accurate kind away from lock (docs/peers.md: 1-3 eps).
       ASSERT_LE(eg, 16.0) << c.name;
       // Same rotation, hence (away from lock, where the triple is unique up to the two solutions)
       // orient's triple also reproduces GLM's matrix.
@@ -144,7 +144,7 @@ TYPED_TEST(EulerGlm, ExtractorsAgreeWithToEulerAwayFromLock) {
 }
 
 TYPED_TEST(EulerGlm, ExtractorsNearLockForTheMethodComparison) {
-  // GLM's extractors are the "undo the first rotation" method (ALGORITHMS.md section 2, Eigen's
+  // GLM's extractors are the "undo the first rotation" method (docs/algorithms.md, Eigen's
   // too). Measured here near and at lock for the comparison in docs/euler.md; orient is asserted
   // to the contract, GLM only reported (its ranges and lock rule differ).
   using T = TypeParam;

@@ -180,7 +180,7 @@ TYPED_TEST(Euler, FromEulerIsTheProductOfElementaryRotationsInTheStatedOrder) {
     const euler<T> e{uniform<T>(r, -3.5, 3.5), uniform<T>(r, -3.5, 3.5), uniform<T>(r, -3.5, 3.5)};
     const orient::mat4<T> m0 = elementary(order.axis(0), e.a0), m1 = elementary(order.axis(1), e.a1),
                           m2 = elementary(order.axis(2), e.a2);
-    // DESIGN.md: extrinsic xyz is Rz(a2) Ry(a1) Rx(a0), intrinsic xyz is Rx(a0) Ry(a1) Rz(a2).
+    // docs/design.md: extrinsic xyz is Rz(a2) Ry(a1) Rx(a0), intrinsic xyz is Rx(a0) Ry(a1) Rz(a2).
     const orient::mat4<T> expected = order.is_intrinsic() ? m0 * m1 * m2 : m2 * m1 * m0;
     const orient::mat4<T> from_q = orient::to_mat4(orient::from_euler(e, order));
     const orient::mat4<T> direct = orient::euler_to_mat4(e, order);

@@ -149,7 +149,7 @@ TYPED_TEST(GlmCrossCheck, ToMat3VsMat3Cast) {
   for (int n = 0; n < kInputs; ++n) {
     const quat<T> q = r.unit_quat_of<T>();
     const mat3<T> a = orient::to_mat3(q), g = from_glm(glm::mat3_cast(to_glm(q)));
-    // orient <= 3.5 eps per element; GLM's 1 - 2(y^2 + z^2) formula up to ~10 eps (PEERS.md).
+    // orient <= 3.5 eps per element; GLM's 1 - 2(y^2 + z^2) formula up to ~10 eps (docs/peers.md).
     EXPECT_LE(ft::max_abs_diff(a, g), ft::n_eps<T>(14)) << n;
     // And the 4x4 versions agree in the same way (glm::mat4_cast = mat4(mat3_cast)).
     EXPECT_LE(ft::max_abs_diff(orient::to_mat4(q), from_glm(glm::mat4_cast(to_glm(q)))), ft::n_eps<T>(14)) << n;
@@ -344,7 +344,7 @@ TYPED_TEST(GlmDefect, RotationOfExactlyOppositeVectorsWhenDotIsMinusOnePlusEps) 
     EXPECT_LE(residual(o, a, -a), 4 * static_cast<double>(ft::eps<T>));
     EXPECT_LE(ft::unit_error_eps(o), 3.0);
   }
-  // Measured: 1.7% of random unit vectors hit this (PEERS.md); we need a few to test anything.
+  // Measured: 1.7% of random unit vectors hit this (docs/peers.md); we need a few to test anything.
   EXPECT_GE(found, 20);
   ::testing::Test::RecordProperty("cases", found);
   std::printf("[ glm ] rotation(a, -a), dot == -1 + eps: %d cases, GLM residual >= %.3g, orient <= %.2g eps\n", found, worst_glm,

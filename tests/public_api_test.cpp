@@ -1,4 +1,4 @@
-// The public names that DESIGN.md fixes ("Public names that must exist"), checked for existence
+// The public names that docs/design.md fixes ("Public names that must exist"), checked for existence
 // and return type at compile time, and once at run time so that the check is a ctest test too.
 // Code outside this repository relies on these: a rename or a changed return type breaks this
 // file first. Behaviour is tested elsewhere; here only the shape of the API.

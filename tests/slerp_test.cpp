@@ -115,7 +115,7 @@ TYPED_TEST(Slerp, MatchesReferenceAtAllAnglesForTInside01) {
     }
   }
   std::printf("[slerp %s] t in [0,1], all angles: max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), all.angle, all.unit);
-  // 2.5 eps is the accuracy contract (DESIGN.md); unit to 2 eps likewise.
+  // 2.5 eps is the accuracy contract (docs/design.md); unit to 2 eps likewise.
   EXPECT_LE(all.angle, 2.5);
   EXPECT_LE(all.unit, 2.0);
 }
@@ -491,13 +491,13 @@ TYPED_TEST(Slerp, NlerpMatchesItsFormula) {
     }
   }
   std::printf("[nlerp %s] max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), w.angle, w.unit);
-  EXPECT_LE(w.angle, 2.5);  // the contract (DESIGN.md)
+  EXPECT_LE(w.angle, 2.5);  // the contract (docs/design.md)
   EXPECT_LE(w.unit, 2.0);
 }
 
 TYPED_TEST(Slerp, NlerpDeviatesFromSlerpByTheKnownCubicTerm) {
   using T = TypeParam;
-  // The deviation is ~ (A^3/3) t(1-t)(1-2t) in rotation angle for the 4D angle A (ALGORITHMS.md): at
+  // The deviation is ~ (A^3/3) t(1-t)(1-2t) in rotation angle for the 4D angle A (docs/algorithms.md): at
   // A = 0.5, t = 0.2113 (the maximum of t(1-t)(1-2t), 0.0962) it is 0.004 rad, far above rounding. This
   // check makes sure nlerp is not secretly slerp, and slerp not secretly nlerp.
   const orient::quat<T> a = orient::quat<T>::identity();
@@ -581,7 +581,7 @@ TYPED_TEST(Slerp, AgreesWithGlmWhereGlmIsRight) {
       }
     }
     std::printf("[glm::slerp %s] max error %.2f eps (orient %.2f eps)\n", ft::type_name<T>(), worst_glm, worst_orient);
-    EXPECT_LE(worst_glm, 4.0);  // GLM's acos slerp is accurate away from tiny angles (PEERS.md: 1-3 eps)
+    EXPECT_LE(worst_glm, 4.0);  // GLM's acos slerp is accurate away from tiny angles (docs/peers.md: 1-3 eps)
     EXPECT_LE(worst_orient, 2.5);
   }
 }

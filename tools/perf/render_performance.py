@@ -226,12 +226,12 @@ def without_batch(results):
     return {k: v for k, v in results.items() if not k[0].startswith("batch_")}
 
 
-# Closing note of docs/performance.md: why the ratios that miss the speed contract (DESIGN.md: <= 1
+# Closing note of docs/performance.md: why the ratios that miss the speed contract (docs/design.md: <= 1
 # everywhere, <= 0.5 for slerp, from_euler, to_euler) miss it. Prose, kept by hand next to the code
 # it explains; the numbers in it are the ones the tables above show.
 GAPS_TEXT = """## Why the remaining gaps
 
-The contract (DESIGN.md) is orient <= the faster peer everywhere and <= 0.5 for slerp, from_euler and
+The contract (docs/design.md) is orient <= the faster peer everywhere and <= 0.5 for slerp, from_euler and
 to_euler. The transcendental ops now meet it by a wide margin at -O3 -march=native: their loops are
 branch-free (selects, orient::kernels instead of libm, kernels::sqrt instead of std::sqrt, whose errno
 path is a libm call that stops GCC and clang vectorising), so they vectorise, while GLM's and Eigen's
@@ -279,7 +279,7 @@ Where orient is still slower than a peer, it does more arithmetic for a document
 - mat3_to_quat: orient computes all four Sarabandi-Thomas magnitudes (each a square root of 1 + d, or
   for d <= 0 of (a^2 + b^2 + c^2) / (3 - d), i.e. with a division) and takes the signs from the largest
   component: measured 1.22 eps worst, unit 0.59 eps, including exactly 180 degrees, which is
-  DESIGN.md's contract (<= 1.5 eps, unit to 1 eps). GLM and Eigen (Shepperd) compute one square root
+  docs/design.md's contract (<= 1.5 eps, unit to 1 eps). GLM and Eigen (Shepperd) compute one square root
   and one division for the largest component only, and miss that contract (1.8-2.3 eps). Four square
   roots (and up to four divisions) against one is the gap. A branch-free scalar version measured
   1.5-2x slower; the batch layer's to_quat is branch-free and vectorises (docs/batch.md).
@@ -288,7 +288,7 @@ Where orient is still slower than a peer, it does more arithmetic for a document
   1.96). What remains is the unit-length check of both inputs, the projection of h that removes their
   length mismatch near antipodal (a branch on the angle, measured cheaper than a select because the
   division is then skipped half the time), and the exact antipodal fallback; GLM's rotation() has
-  none of these and turns the rotation by up to pi near antipodal inputs (DESIGN.md's accuracy table).
+  none of these and turns the rotation by up to pi near antipodal inputs (docs/design.md's accuracy table).
   With FMA (-march=native) a x h is Kahan's difference of products (6 more operations), because
   GCC's contraction of the plain formula left from_two_vectors(a, a) a rotation by ~1e-8 instead
   of the identity (tests/two_vectors_test.cpp, found by running the suite with -march=native).
