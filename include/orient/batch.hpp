@@ -530,6 +530,7 @@ template <class F, class Out, class... In> inline void normalize_map(F f, const 
   U outside = 0;
   ORIENT_BATCH_LOOP
   for (std::size_t i = 0; i < n; ++i) {
+    // cppcheck-suppress redundantAssignment ; false positive of cppcheck 2.10: f is the callable parameter, called, not assigned
     const quat<S> c = f(access<In>::load(in, i)...);
     const S n2 = dot(c, c);
     const bool keep = (n2 > R::above) | (n2 < R::below);
