@@ -11,7 +11,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "reference/euler_cases.hpp"
 #include "reference/euler_ref.hpp"
@@ -153,9 +155,9 @@ TEST(EulerAngles, WrapAngle) {
 
 // ---- typed tests over (T, convention) ------------------------------------------------------------
 
-template <class C> class Euler : public ::testing::Test {};
-using AllCases = ref::euler_cases<float, double, long double>;
-TYPED_TEST_SUITE(Euler, AllCases, ref::euler_case_names);
+template <class T> class Euler : public ::testing::Test {};
+using Scalars = ::testing::Types<float, double, long double>;
+TYPED_TEST_SUITE(Euler, Scalars, ft::ScalarNames);
 
 template <class T> T uniform(ref::rng& r, double lo, double hi) { return static_cast<T>(r.uniform(lo, hi)); }
 
@@ -173,177 +175,186 @@ template <class T> orient::mat4<T> elementary(std::size_t n, T angle) {
 }
 
 TYPED_TEST(Euler, FromEulerIsTheProductOfElementaryRotationsInTheStatedOrder) {
-  using T = typename TypeParam::scalar;
-  constexpr euler_order order = TypeParam::order;
-  ref::rng r(100 + TypeParam::index);
-  for (int n = 0; n < 100; ++n) {
-    const euler<T> e{uniform<T>(r, -3.5, 3.5), uniform<T>(r, -3.5, 3.5), uniform<T>(r, -3.5, 3.5)};
-    const orient::mat4<T> m0 = elementary(order.axis(0), e.a0), m1 = elementary(order.axis(1), e.a1),
-                          m2 = elementary(order.axis(2), e.a2);
-    // docs/design.md: extrinsic xyz is Rz(a2) Ry(a1) Rx(a0), intrinsic xyz is Rx(a0) Ry(a1) Rz(a2).
-    const orient::mat4<T> expected = order.is_intrinsic() ? m0 * m1 * m2 : m2 * m1 * m0;
-    const orient::mat4<T> from_q = orient::to_mat4(orient::from_euler(e, order));
-    const orient::mat4<T> direct = orient::euler_to_mat4(e, order);
-    for (std::size_t i = 0; i < 4; ++i)
-      for (std::size_t j = 0; j < 4; ++j) {
-        // Each side is within ~4 eps per element of the exact matrix (from_euler 2.2 eps rotation
-        // error + to_mat3 3.5 eps; the elementary product ~2 eps): 10 eps apart at most.
-        ASSERT_LE(diff_eps(from_q(i, j), expected(i, j)), 10.0) << i << "," << j;
-        ASSERT_LE(diff_eps(direct(i, j), expected(i, j)), 6.0) << i << "," << j;
-      }
-  }
+  using T = TypeParam;
+  ref::for_each_convention([&](const euler_order order, const std::size_t index) {
+    ref::rng r(100 + index);
+    for (int n = 0; n < 100; ++n) {
+      const euler<T> e{uniform<T>(r, -3.5, 3.5), uniform<T>(r, -3.5, 3.5), uniform<T>(r, -3.5, 3.5)};
+      const orient::mat4<T> m0 = elementary(order.axis(0), e.a0), m1 = elementary(order.axis(1), e.a1),
+                            m2 = elementary(order.axis(2), e.a2);
+      // docs/design.md: extrinsic xyz is Rz(a2) Ry(a1) Rx(a0), intrinsic xyz is Rx(a0) Ry(a1) Rz(a2).
+      const orient::mat4<T> expected = order.is_intrinsic() ? m0 * m1 * m2 : m2 * m1 * m0;
+      const orient::mat4<T> from_q = orient::to_mat4(orient::from_euler(e, order));
+      const orient::mat4<T> direct = orient::euler_to_mat4(e, order);
+      for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t j = 0; j < 4; ++j) {
+          // Each side is within ~4 eps per element of the exact matrix (from_euler 2.2 eps rotation
+          // error + to_mat3 3.5 eps; the elementary product ~2 eps): 10 eps apart at most.
+          ASSERT_LE(diff_eps(from_q(i, j), expected(i, j)), 10.0) << i << "," << j;
+          ASSERT_LE(diff_eps(direct(i, j), expected(i, j)), 6.0) << i << "," << j;
+        }
+    }
+  });
 }
 
 TYPED_TEST(Euler, RoundTripReturnsTheInputAnglesInsideTheCanonicalRanges) {
-  using T = typename TypeParam::scalar;
-  constexpr euler_order order = TypeParam::order;
-  ref::rng r(200 + TypeParam::index);
-  const double pi = 3.14159265358979;
-  for (int n = 0; n < 200; ++n) {
-    // Away from lock (|middle - lock| >= 0.1) the triple is unique and well conditioned:
-    // the angles come back to a few eps / sin(0.1).
-    const double lo = order.is_tait_bryan() ? -pi / 2 + 0.1 : 0.1, hi = order.is_tait_bryan() ? pi / 2 - 0.1 : pi - 0.1;
-    const euler<T> e{uniform<T>(r, -pi, pi), uniform<T>(r, lo, hi), uniform<T>(r, -pi, pi)};
-    const euler<T> back = orient::to_euler(orient::from_euler(e, order), order);
-    ASSERT_LE(diff_eps(back.a0, e.a0), 64.0);
-    ASSERT_LE(diff_eps(back.a1, e.a1), 64.0);
-    ASSERT_LE(diff_eps(back.a2, e.a2), 64.0);
-  }
+  using T = TypeParam;
+  ref::for_each_convention([&](const euler_order order, const std::size_t index) {
+    ref::rng r(200 + index);
+    const double pi = 3.14159265358979;
+    for (int n = 0; n < 200; ++n) {
+      // Away from lock (|middle - lock| >= 0.1) the triple is unique and well conditioned:
+      // the angles come back to a few eps / sin(0.1).
+      const double lo = order.is_tait_bryan() ? -pi / 2 + 0.1 : 0.1, hi = order.is_tait_bryan() ? pi / 2 - 0.1 : pi - 0.1;
+      const euler<T> e{uniform<T>(r, -pi, pi), uniform<T>(r, lo, hi), uniform<T>(r, -pi, pi)};
+      const euler<T> back = orient::to_euler(orient::from_euler(e, order), order);
+      ASSERT_LE(diff_eps(back.a0, e.a0), 64.0);
+      ASSERT_LE(diff_eps(back.a1, e.a1), 64.0);
+      ASSERT_LE(diff_eps(back.a2, e.a2), 64.0);
+    }
+  });
 }
 
 TYPED_TEST(Euler, AtExactLockTheThirdAngleIsZeroAndTheCombinationIsKept) {
-  using T = typename TypeParam::scalar;
-  constexpr euler_order order = TypeParam::order;
-  ref::rng r(300 + TypeParam::index);
-  for (const int lock : {-1, 1}) {
-    for (int n = 0; n < 30; ++n) {
-      const ref::real a0 = ref::real(r.uniform(-3.1, 3.1)), a2 = ref::real(r.uniform(-3.1, 3.1));
-      const quat<T> q = ref::to<T>(ref::euler_quat(a0, ref::lock_value(order, lock), a2, order));
-      const auto d = orient::to_euler_ex(q, order);
-      ASSERT_TRUE(d.gimbal_lock);
-      EXPECT_EQ(d.lock_distance, T(0));
-      EXPECT_EQ(d.angles.a2, T(0));
-      EXPECT_EQ(d.angles.a1, static_cast<T>(ref::lock_value(order, lock)));
-      EXPECT_EQ(d.angles.a0, d.coupled_angle);
-      // The rotation is right (contract: 4 eps).
-      EXPECT_LE(error_eps(d.angles, order, q), 4.0);
+  using T = TypeParam;
+  ref::for_each_convention([&](const euler_order order, const std::size_t index) {
+    ref::rng r(300 + index);
+    for (const int lock : {-1, 1}) {
+      for (int n = 0; n < 30; ++n) {
+        const ref::real a0 = ref::real(r.uniform(-3.1, 3.1)), a2 = ref::real(r.uniform(-3.1, 3.1));
+        const quat<T> q = ref::to<T>(ref::euler_quat(a0, ref::lock_value(order, lock), a2, order));
+        const auto d = orient::to_euler_ex(q, order);
+        ASSERT_TRUE(d.gimbal_lock);
+        EXPECT_EQ(d.lock_distance, T(0));
+        EXPECT_EQ(d.angles.a2, T(0));
+        EXPECT_EQ(d.angles.a1, static_cast<T>(ref::lock_value(order, lock)));
+        EXPECT_EQ(d.angles.a0, d.coupled_angle);
+        // The rotation is right (contract: 4 eps).
+        EXPECT_LE(error_eps(d.angles, order, q), 4.0);
+      }
     }
-  }
+  });
 }
 
 TYPED_TEST(Euler, NominalLockFromRoundedAnglesAndMatricesIsRecognised) {
-  // from_euler with the T-rounded lock value, or a rounded locked matrix, lands within a couple of
-  // eps of lock; the default tolerance (2 eps) is chosen to recognise every such input.
-  using T = typename TypeParam::scalar;
-  constexpr euler_order order = TypeParam::order;
-  ref::rng r(350 + TypeParam::index);
-  for (int n = 0; n < 200; ++n) {
-    const T lock =
-        order.is_tait_bryan() ? (n % 2 ? orient::pi_v<T> / 2 : -orient::pi_v<T> / 2) : (n % 2 ? orient::pi_v<T> : T(0));
-    const euler<T> e{uniform<T>(r, -3, 3), lock, uniform<T>(r, -3, 3)};
-    const auto dq = orient::to_euler_ex(orient::from_euler(e, order), order);
-    ASSERT_TRUE(dq.gimbal_lock) << "lock distance " << dq.lock_distance / orient::eps_v<T> << " eps";
-    EXPECT_EQ(dq.angles.a2, T(0));
-    EXPECT_EQ(dq.angles.a1, lock);
-    const auto dm = orient::to_euler_ex(orient::euler_to_mat3(e, order), order);
-    ASSERT_TRUE(dm.gimbal_lock) << "lock distance " << dm.lock_distance / orient::eps_v<T> << " eps";
-  }
+  using T = TypeParam;
+  ref::for_each_convention([&](const euler_order order, const std::size_t index) {
+    // from_euler with the T-rounded lock value, or a rounded locked matrix, lands within a couple of
+    // eps of lock; the default tolerance (2 eps) is chosen to recognise every such input.
+    ref::rng r(350 + index);
+    for (int n = 0; n < 200; ++n) {
+      const T lock =
+          order.is_tait_bryan() ? (n % 2 ? orient::pi_v<T> / 2 : -orient::pi_v<T> / 2) : (n % 2 ? orient::pi_v<T> : T(0));
+      const euler<T> e{uniform<T>(r, -3, 3), lock, uniform<T>(r, -3, 3)};
+      const auto dq = orient::to_euler_ex(orient::from_euler(e, order), order);
+      ASSERT_TRUE(dq.gimbal_lock) << "lock distance " << dq.lock_distance / orient::eps_v<T> << " eps";
+      EXPECT_EQ(dq.angles.a2, T(0));
+      EXPECT_EQ(dq.angles.a1, lock);
+      const auto dm = orient::to_euler_ex(orient::euler_to_mat3(e, order), order);
+      ASSERT_TRUE(dm.gimbal_lock) << "lock distance " << dm.lock_distance / orient::eps_v<T> << " eps";
+    }
+  });
 }
 
 TYPED_TEST(Euler, LargerLockToleranceSnapsNearLockAtTheStatedCost) {
-  using T = typename TypeParam::scalar;
-  constexpr euler_order order = TypeParam::order;
-  ref::rng r(400 + TypeParam::index);
-  const double tolerance = std::is_same<T, float>::value ? 1e-4 : 1e-9;
-  for (int n = 0; n < 30; ++n) {
-    const double delta = tolerance * r.uniform(0.05, 0.9);
-    const ref::real middle = ref::lock_value(order, 1) - ref::real(delta);
-    const quat<T> q = ref::to<T>(ref::euler_quat(ref::real(r.uniform(-3, 3)), middle, ref::real(r.uniform(-3, 3)), order));
-    const auto loose = orient::to_euler_ex(q, order, static_cast<T>(tolerance));
-    const auto strict = orient::to_euler_ex(q, order);
-    ASSERT_TRUE(loose.gimbal_lock);
-    ASSERT_FALSE(strict.gimbal_lock);
-    EXPECT_EQ(loose.angles.a2, T(0));
-    // Snapping costs exactly the lock distance in rotation (plus the few eps of the formulas).
-    const double err = static_cast<double>(ref::euler_rotation_error(loose.angles, order, ref::from(q)));
-    EXPECT_LE(err, delta * (1 + 1e-3) + 4 * static_cast<double>(orient::eps_v<T>));
-    EXPECT_LE(error_eps(strict.angles, order, q), 4.0);
-  }
+  using T = TypeParam;
+  ref::for_each_convention([&](const euler_order order, const std::size_t index) {
+    ref::rng r(400 + index);
+    const double tolerance = std::is_same<T, float>::value ? 1e-4 : 1e-9;
+    for (int n = 0; n < 30; ++n) {
+      const double delta = tolerance * r.uniform(0.05, 0.9);
+      const ref::real middle = ref::lock_value(order, 1) - ref::real(delta);
+      const quat<T> q = ref::to<T>(ref::euler_quat(ref::real(r.uniform(-3, 3)), middle, ref::real(r.uniform(-3, 3)), order));
+      const auto loose = orient::to_euler_ex(q, order, static_cast<T>(tolerance));
+      const auto strict = orient::to_euler_ex(q, order);
+      ASSERT_TRUE(loose.gimbal_lock);
+      ASSERT_FALSE(strict.gimbal_lock);
+      EXPECT_EQ(loose.angles.a2, T(0));
+      // Snapping costs exactly the lock distance in rotation (plus the few eps of the formulas).
+      const double err = static_cast<double>(ref::euler_rotation_error(loose.angles, order, ref::from(q)));
+      EXPECT_LE(err, delta * (1 + 1e-3) + 4 * static_cast<double>(orient::eps_v<T>));
+      EXPECT_LE(error_eps(strict.angles, order, q), 4.0);
+    }
+  });
 }
 
 TYPED_TEST(Euler, ZeroAndNaNQuaternionsGiveNaN) {
-  using T = typename TypeParam::scalar;
-  constexpr euler_order order = TypeParam::order;
-  const euler<T> z = orient::to_euler(quat<T>{0, 0, 0, 0}, order);
-  EXPECT_TRUE(std::isnan(z.a0) && std::isnan(z.a1) && std::isnan(z.a2));
-  const T nan = std::numeric_limits<T>::quiet_NaN();
-  const euler<T> n = orient::to_euler(quat<T>{nan, 0, 0, 0}, order);
-  EXPECT_TRUE(std::isnan(n.a0) || std::isnan(n.a1) || std::isnan(n.a2));
+  using T = TypeParam;
+  ref::for_each_convention([&](const euler_order order, std::size_t /*index*/) {
+    const euler<T> z = orient::to_euler(quat<T>{0, 0, 0, 0}, order);
+    EXPECT_TRUE(std::isnan(z.a0) && std::isnan(z.a1) && std::isnan(z.a2));
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    const euler<T> n = orient::to_euler(quat<T>{nan, 0, 0, 0}, order);
+    EXPECT_TRUE(std::isnan(n.a0) || std::isnan(n.a1) || std::isnan(n.a2));
+  });
 }
 
 TYPED_TEST(Euler, IdentityAndElementaryRotationsGiveExactAngles) {
-  using T = typename TypeParam::scalar;
-  constexpr euler_order order = TypeParam::order;
-  if (order.is_tait_bryan()) {
-    const euler<T> e = orient::to_euler(quat<T>::identity(), order);
-    EXPECT_EQ(e.a0, T(0));
-    EXPECT_EQ(e.a1, T(0));
-    EXPECT_EQ(e.a2, T(0));
-  } else {
-    // The identity is a proper-Euler lock (middle angle 0): a2 = 0 and a0 = 0.
-    const auto d = orient::to_euler_ex(quat<T>::identity(), order);
-    EXPECT_TRUE(d.gimbal_lock);
-    EXPECT_EQ(d.angles.a0, T(0));
-    EXPECT_EQ(d.angles.a1, T(0));
-    EXPECT_EQ(d.angles.a2, T(0));
-  }
+  using T = TypeParam;
+  ref::for_each_convention([&](const euler_order order, std::size_t /*index*/) {
+    if (order.is_tait_bryan()) {
+      const euler<T> e = orient::to_euler(quat<T>::identity(), order);
+      EXPECT_EQ(e.a0, T(0));
+      EXPECT_EQ(e.a1, T(0));
+      EXPECT_EQ(e.a2, T(0));
+    } else {
+      // The identity is a proper-Euler lock (middle angle 0): a2 = 0 and a0 = 0.
+      const auto d = orient::to_euler_ex(quat<T>::identity(), order);
+      EXPECT_TRUE(d.gimbal_lock);
+      EXPECT_EQ(d.angles.a0, T(0));
+      EXPECT_EQ(d.angles.a1, T(0));
+      EXPECT_EQ(d.angles.a2, T(0));
+    }
+  });
 }
 
 // ---- continuity-preserving extraction ------------------------------------------------------------
 
 TYPED_TEST(Euler, EveryTripleIsItsOwnNearestRepresentation) {
-  using T = typename TypeParam::scalar;
-  constexpr euler_order order = TypeParam::order;
-  ref::rng r(500 + TypeParam::index);
-  for (int n = 0; n < 200; ++n) {
-    // Non-canonical triples too: outer angles past +-pi, middle past the canonical range.
-    const euler<T> p{uniform<T>(r, -9, 9), uniform<T>(r, -4, 4), uniform<T>(r, -9, 9)};
-    // Skip the neighbourhood of lock, where outer angles are individually ill-conditioned.
-    const double s = std::sin(static_cast<double>(p.a1));
-    const double c = std::cos(static_cast<double>(p.a1));
-    if ((order.is_tait_bryan() ? std::abs(c) : std::abs(s)) < 0.05) continue;
-    const quat<T> q = orient::from_euler(p, order);
-    const euler<T> e = orient::to_euler(q, order, p);
-    // Condition number <= 1 / 0.05 = 20, angle magnitudes up to 9 (ulp 8 eps): 1024 eps covers it.
-    ASSERT_LE(diff_eps(e.a0, p.a0), 1024.0) << n;
-    ASSERT_LE(diff_eps(e.a1, p.a1), 1024.0) << n;
-    ASSERT_LE(diff_eps(e.a2, p.a2), 1024.0) << n;
-  }
+  using T = TypeParam;
+  ref::for_each_convention([&](const euler_order order, const std::size_t index) {
+    ref::rng r(500 + index);
+    for (int n = 0; n < 200; ++n) {
+      // Non-canonical triples too: outer angles past +-pi, middle past the canonical range.
+      const euler<T> p{uniform<T>(r, -9, 9), uniform<T>(r, -4, 4), uniform<T>(r, -9, 9)};
+      // Skip the neighbourhood of lock, where outer angles are individually ill-conditioned.
+      const double s = std::sin(static_cast<double>(p.a1));
+      const double c = std::cos(static_cast<double>(p.a1));
+      if ((order.is_tait_bryan() ? std::abs(c) : std::abs(s)) < 0.05) continue;
+      const quat<T> q = orient::from_euler(p, order);
+      const euler<T> e = orient::to_euler(q, order, p);
+      // Condition number <= 1 / 0.05 = 20, angle magnitudes up to 9 (ulp 8 eps): 1024 eps covers it.
+      ASSERT_LE(diff_eps(e.a0, p.a0), 1024.0) << n;
+      ASSERT_LE(diff_eps(e.a1, p.a1), 1024.0) << n;
+      ASSERT_LE(diff_eps(e.a2, p.a2), 1024.0) << n;
+    }
+  });
 }
 
 TYPED_TEST(Euler, AtLockTheNearestPointOfTheFamilyIsChosen) {
-  using T = typename TypeParam::scalar;
-  constexpr euler_order order = TypeParam::order;
-  ref::rng r(600 + TypeParam::index);
-  for (int n = 0; n < 40; ++n) {
-    const ref::real a0 = ref::real(r.uniform(-3, 3)), a2 = ref::real(r.uniform(-3, 3));
-    const quat<T> q = ref::to<T>(ref::euler_quat(a0, ref::lock_value(order, n % 2 ? 1 : -1), a2, order));
-    const auto d = orient::to_euler_ex(q, order);
-    ASSERT_TRUE(d.gimbal_lock);
-    const euler<T> previous{uniform<T>(r, -5, 5), d.angles.a1 + uniform<T>(r, -0.2, 0.2), uniform<T>(r, -5, 5)};
-    const euler<T> e = orient::to_euler(q, order, previous);
-    // It describes q ...
-    // Angles up to |5 + pi/2| < 8 carry half an ulp = 2 eps of rounding each, and at lock the two
-    // outer errors add: 2 + 2 + to_euler's ~1 eps for the combination: 6 eps.
-    EXPECT_LE(error_eps(e, order, q), 6.0);
-    // ... the middle angle is the lock value nearest to previous.a1 ...
-    EXPECT_EQ(e.a1, d.angles.a1);
-    // ... and the move from previous is along the lost combination's normal: (e - p) is
-    // proportional to (1, coupling), i.e. e0 - p0 == coupling * (e2 - p2), and at most pi/sqrt(2).
-    const T c = T(d.coupling);
-    EXPECT_LE(diff_eps(e.a0 - previous.a0, c * (e.a2 - previous.a2)), 16.0);
-    EXPECT_LE(std::abs(e.a0 - previous.a0), orient::pi_v<T> / 2 + 16 * orient::eps_v<T>);
-  }
+  using T = TypeParam;
+  ref::for_each_convention([&](const euler_order order, const std::size_t index) {
+    ref::rng r(600 + index);
+    for (int n = 0; n < 40; ++n) {
+      const ref::real a0 = ref::real(r.uniform(-3, 3)), a2 = ref::real(r.uniform(-3, 3));
+      const quat<T> q = ref::to<T>(ref::euler_quat(a0, ref::lock_value(order, n % 2 ? 1 : -1), a2, order));
+      const auto d = orient::to_euler_ex(q, order);
+      ASSERT_TRUE(d.gimbal_lock);
+      const euler<T> previous{uniform<T>(r, -5, 5), d.angles.a1 + uniform<T>(r, -0.2, 0.2), uniform<T>(r, -5, 5)};
+      const euler<T> e = orient::to_euler(q, order, previous);
+      // It describes q ...
+      // Angles up to |5 + pi/2| < 8 carry half an ulp = 2 eps of rounding each, and at lock the two
+      // outer errors add: 2 + 2 + to_euler's ~1 eps for the combination: 6 eps.
+      EXPECT_LE(error_eps(e, order, q), 6.0);
+      // ... the middle angle is the lock value nearest to previous.a1 ...
+      EXPECT_EQ(e.a1, d.angles.a1);
+      // ... and the move from previous is along the lost combination's normal: (e - p) is
+      // proportional to (1, coupling), i.e. e0 - p0 == coupling * (e2 - p2), and at most pi/sqrt(2).
+      const T c = T(d.coupling);
+      EXPECT_LE(diff_eps(e.a0 - previous.a0, c * (e.a2 - previous.a2)), 16.0);
+      EXPECT_LE(std::abs(e.a0 - previous.a0), orient::pi_v<T> / 2 + 16 * orient::eps_v<T>);
+    }
+  });
 }
 
 /// Samples a path given in exact (113-bit) Euler angles, extracts each sample with the previous
@@ -385,43 +396,45 @@ double check_path(const euler_order& order, Path path, int samples, double max_j
 }
 
 TYPED_TEST(Euler, ContinuityAcrossPlusMinusPiHasNoTwoPiJump) {
-  using T = typename TypeParam::scalar;
-  constexpr euler_order order = TypeParam::order;
-  const double mid = order.is_tait_bryan() ? 0.4 : 1.2;
-  // a0 from 2.6 to 4.2 and a2 from -2.8 to -4.0: both cross +-pi; the middle angle wanders.
-  auto path = [mid](double t, ref::real* a, bool* near_lock) {
-    a[0] = ref::real(2.6 + 1.6 * t);
-    a[1] = ref::real(mid + 0.3 * std::sin(6 * t));
-    a[2] = ref::real(-2.8 - 1.2 * t);
-    *near_lock = false;
-  };
-  // 400 steps: per-step change <= 1.6 / 400 * 1.1; 0.01 bounds it. Angles up to 4.2 carry
-  // ulp(4.2) / 2 = 2 eps of rounding each: 6 eps for the rotation.
-  const double jump = check_path<T>(order, path, 400, 0.01, 6.0, 1e-3);
-  // Plain to_euler wraps at +-pi: that is the jump this API exists to avoid.
-  EXPECT_GT(jump, 6.0);
+  using T = TypeParam;
+  ref::for_each_convention([&](const euler_order order, std::size_t /*index*/) {
+    const double mid = order.is_tait_bryan() ? 0.4 : 1.2;
+    // a0 from 2.6 to 4.2 and a2 from -2.8 to -4.0: both cross +-pi; the middle angle wanders.
+    auto path = [mid](double t, ref::real* a, bool* near_lock) {
+      a[0] = ref::real(2.6 + 1.6 * t);
+      a[1] = ref::real(mid + 0.3 * std::sin(6 * t));
+      a[2] = ref::real(-2.8 - 1.2 * t);
+      *near_lock = false;
+    };
+    // 400 steps: per-step change <= 1.6 / 400 * 1.1; 0.01 bounds it. Angles up to 4.2 carry
+    // ulp(4.2) / 2 = 2 eps of rounding each: 6 eps for the rotation.
+    const double jump = check_path<T>(order, path, 400, 0.01, 6.0, 1e-3);
+    // Plain to_euler wraps at +-pi: that is the jump this API exists to avoid.
+    EXPECT_GT(jump, 6.0);
+  });
 }
 
 TYPED_TEST(Euler, ContinuityThroughGimbalLockHasNoFlip) {
-  using T = typename TypeParam::scalar;
-  constexpr euler_order order = TypeParam::order;
-  const ref::real lock = ref::lock_value(order, 1);
-  // The middle angle crosses its lock value at t = 1/2 exactly (a sample), going beyond the
-  // canonical range; the outer angles keep turning. Beyond the lock, the path's own triple is the
-  // other solution (not canonical), and the extraction must follow it instead of flipping.
-  auto path = [lock](double t, ref::real* a, bool* near_lock) {
-    a[0] = ref::real(0.3 + 0.8 * t);
-    a[1] = lock + ref::real(0.6 * (t - 0.5));
-    a[2] = ref::real(-0.5 + 0.6 * t);
-    *near_lock = std::abs(t - 0.5) < 0.02;
-  };
-  double worst = 0;
-  // 200 steps of 0.005: the outer angles move <= 0.004 per step; at the lock sample the lost
-  // combination (rate 0.8 - c 0.6 <= 1.4) is spread over both angles: <= 0.005 * 1.4 / 2 + ...
-  // 0.02 bounds every step. Away from lock the triples follow the path to 1e-3.
-  const double jump = check_path<T>(order, path, 200, 0.02, 4.0, 1e-3, &worst);
-  (void)jump;
-  EXPECT_LE(worst, 4.0);
+  using T = TypeParam;
+  ref::for_each_convention([&](const euler_order order, std::size_t /*index*/) {
+    const ref::real lock = ref::lock_value(order, 1);
+    // The middle angle crosses its lock value at t = 1/2 exactly (a sample), going beyond the
+    // canonical range; the outer angles keep turning. Beyond the lock, the path's own triple is the
+    // other solution (not canonical), and the extraction must follow it instead of flipping.
+    auto path = [lock](double t, ref::real* a, bool* near_lock) {
+      a[0] = ref::real(0.3 + 0.8 * t);
+      a[1] = lock + ref::real(0.6 * (t - 0.5));
+      a[2] = ref::real(-0.5 + 0.6 * t);
+      *near_lock = std::abs(t - 0.5) < 0.02;
+    };
+    double worst = 0;
+    // 200 steps of 0.005: the outer angles move <= 0.004 per step; at the lock sample the lost
+    // combination (rate 0.8 - c 0.6 <= 1.4) is spread over both angles: <= 0.005 * 1.4 / 2 + ...
+    // 0.02 bounds every step. Away from lock the triples follow the path to 1e-3.
+    const double jump = check_path<T>(order, path, 200, 0.02, 4.0, 1e-3, &worst);
+    (void)jump;
+    EXPECT_LE(worst, 4.0);
+  });
 }
 
 TEST(EulerContinuity, CanonicalExtractionFlipsThroughLockWhileContinuousDoesNot) {
@@ -491,4 +504,63 @@ template <class T> void far_angles() {
 }
 TEST(EulerFarAngles, FloatIsARotationUpTo2To51AndNaNBeyond) { far_angles<float>(); }
 TEST(EulerFarAngles, DoubleIsARotationUpTo2To51AndNaNBeyond) { far_angles<double>(); }
+}  // namespace
+
+namespace {
+// The typed suites above run each convention as a run-time value (ref::for_each_convention). Users
+// also write the convention as a constant (from_euler(e, orient::intrinsic::zyx)), which the
+// compiler folds into the inlined code: this suite, typed over every (type, convention) pair as a
+// compile-time constant, checks that the folded code gives the run-time code's bits (float and
+// double, whose kernels the compiler may contract and vectorise differently once the axes are
+// constants; long double's std:: path has nothing to fold), for from_euler and to_euler, the two
+// force-inlined bodies. These 48 instantiations are 60% of this file's compile time (g++ -O3: 61 s
+// with them, 25 s without; 223 s when every suite here was instantiated per convention).
+template <class C> class EulerConstantConvention : public ::testing::Test {};
+using AllCases = ref::euler_cases<float, double>;
+TYPED_TEST_SUITE(EulerConstantConvention, AllCases, ref::euler_case_names);
+
+/// orient::euler_orders[i], read through a volatile so the optimiser cannot treat it as a constant.
+euler_order run_time_order(std::size_t i) {
+  volatile std::size_t opaque = i;
+  return orient::euler_orders[opaque];
+}
+
+/// 64 triples for convention `order` (not a template: built once per type, not per instantiation):
+/// random angles in [-3.5, 3.5], and every fourth middle angle at a lock value (rounded to double).
+std::vector<euler<double>> constant_convention_inputs(const euler_order order, std::size_t index) {
+  std::mt19937_64 engine(900 + index);
+  std::uniform_real_distribution<double> angle(-3.5, 3.5);
+  const double pi = 3.141592653589793;
+  std::vector<euler<double>> out;
+  for (int n = 0; n < 64; ++n) {
+    const double lock = order.is_tait_bryan() ? (n % 8 == 0 ? pi / 2 : -pi / 2) : (n % 8 == 0 ? 0.0 : pi);
+    const double a0 = angle(engine), a1 = angle(engine), a2 = angle(engine);
+    out.push_back({a0, n % 4 == 0 ? lock : a1, a2});
+  }
+  return out;
+}
+
+template <class T> bool same_bits(T a, T b) { return std::signbit(a) == std::signbit(b) && (a == b || (a != a && b != b)); }
+template <class T> bool same_bits(const euler<T>& a, const euler<T>& b) {
+  return same_bits(a.a0, b.a0) && same_bits(a.a1, b.a1) && same_bits(a.a2, b.a2);
+}
+template <class T> bool same_bits(const quat<T>& a, const quat<T>& b) {
+  return same_bits(a.w, b.w) && same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
+}
+
+TYPED_TEST(EulerConstantConvention, ConstantConventionEqualsRunTimeConvention) {
+  using T = typename TypeParam::scalar;
+  constexpr euler_order order = TypeParam::order;
+  const euler_order dynamic = run_time_order(TypeParam::index);
+  ASSERT_EQ(dynamic, order);
+  int mismatches = 0;
+  for (const euler<double>& in : constant_convention_inputs(order, TypeParam::index)) {
+    const euler<T> e{static_cast<T>(in.a0), static_cast<T>(in.a1), static_cast<T>(in.a2)};
+    const quat<T> q = orient::from_euler(e, order);
+    const bool same =
+        same_bits(q, orient::from_euler(e, dynamic)) && same_bits(orient::to_euler(q, order), orient::to_euler(q, dynamic));
+    if (!same && ++mismatches <= 3) ADD_FAILURE() << "angles (" << in.a0 << ", " << in.a1 << ", " << in.a2 << ")";
+  }
+  EXPECT_EQ(mismatches, 0);
+}
 }  // namespace

@@ -1,6 +1,11 @@
-// Typed-test plumbing for the Euler suites: one test body instantiated for every (scalar type,
-// convention) pair, so a failure names both (e.g. "EulerAccuracy/37" with TypeParam
-// euler_case<double, 13>, the 13th of orient::euler_orders = intrinsic::xzy).
+// Plumbing for the Euler suites. The suites are typed over the scalar type and run each body for
+// all 24 conventions at run time (for_each_convention), with the convention in every failure
+// message: one instantiation per scalar type instead of one per (type, convention) pair, which
+// made euler_test and euler_accuracy_test the two slowest translation units of every build
+// (instantiated 72 times, the convention a compile-time constant folded into each copy; under
+// ASan+UBSan euler_test alone took over 8 minutes and 6 GB to compile). The compile-time path is
+// not lost: euler_test's ConstantConventionEqualsRunTimeConvention is typed over euler_cases (every
+// (type, convention) pair as a compile-time constant) and checks it gives the run-time path's bits.
 #pragma once
 
 #include <orient/orient.hpp>
@@ -15,6 +20,16 @@
 #include "../scalar_names.hpp"
 
 namespace ref {
+
+/// body(order, index) for index = 0 .. 23 and order = orient::euler_orders[index]; a failure inside
+/// names the convention (SCOPED_TRACE). An ASSERT_* in body ends that convention's run only.
+template <class F> void for_each_convention(F&& body) {
+  for (std::size_t index = 0; index < orient::euler_orders.size(); ++index) {
+    const orient::euler_order order = orient::euler_orders[index];
+    SCOPED_TRACE(std::string("convention ") + order.name() + (order.is_intrinsic() ? " (intrinsic)" : " (extrinsic)"));
+    body(order, index);
+  }
+}
 
 /// A test parameter: scalar T and the convention orient::euler_orders[I].
 template <class T, std::size_t I> struct euler_case {
