@@ -15,8 +15,16 @@ foreach(obj IN LISTS OBJECTS)
   set(names)
   foreach(line IN LISTS lines)
     # "<address> <type> <name>": weak (W, V) and unique (u) definitions are the mergeable ones.
-    if(line MATCHES "^[0-9a-f]+ [WVu] (.*orient::.*)$")
-      list(APPEND names "${CMAKE_MATCH_1}")
+    # Data (V, u) directly in orient, outside the per-configuration namespace, is exempt: those are
+    # the constexpr constants of the value types (orient::intrinsic::zyx, ...), the same bytes in
+    # every configuration, which unoptimised builds emit as inline variables. Code (W) and anything
+    # in orient::isa_* must never be shared.
+    if(line MATCHES "^[0-9a-f]+ ([WVu]) (.*orient::.*)$")
+      set(type "${CMAKE_MATCH_1}")
+      set(name "${CMAKE_MATCH_2}")
+      if(type STREQUAL "W" OR name MATCHES "orient::isa_")
+        list(APPEND names "${name}")
+      endif()
     endif()
   endforeach()
   list(LENGTH names count)
