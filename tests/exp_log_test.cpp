@@ -55,6 +55,21 @@ TYPED_TEST(ExpLog, FromAxisAngleFixesAxisAndRotatesPerpendicular) {
   }
 }
 
+TYPED_TEST(ExpLog, FromAxisAngleAssertsANeverNormalisedAxisButAcceptsAQuantisedOne) {
+  using T = TypeParam;
+  // A 16-bit quantised axis (|a| ~ 1 + 3e-5) is within the tolerance, and the result is as unit as
+  // the axis: |q|^2 - 1 = sin^2(angle/2) (|a|^2 - 1).
+  const T s = T(1) + T(3e-5);
+  const vec3<T> quantised{T(0.6) * s, T(0), T(0.8) * s};
+  const quat<T> q = orient::from_axis_angle(quantised, T(2));
+  const double expected = std::pow(std::sin(1.0), 2) * (static_cast<double>(dot(quantised, quantised)) - 1.0);
+  EXPECT_NEAR(static_cast<double>(dot(q, q)) - 1.0, expected, 1e-6);
+#if ORIENT_ENABLE_ASSERTS
+  EXPECT_DEATH((void)orient::from_axis_angle(vec3<T>{T(1.01), T(0), T(0)}, T(1)), "from_axis_angle: axis must be unit length");
+  EXPECT_DEATH((void)orient::from_axis_angle(vec3<T>{T(0), T(0.5), T(0)}, T(1)), "from_axis_angle: axis must be unit length");
+#endif
+}
+
 TYPED_TEST(ExpLog, AxisAngleRoundTripOrdinaryAngles) {
   using T = TypeParam;
   ref::rng r(53);

@@ -33,6 +33,30 @@ TYPED_TEST(Vector, Vec4IsAggregateWithIndexing) {
   static_assert(sizeof(vec4<T>) == 4 * sizeof(T), "vec4 must be four packed scalars");
 }
 
+TYPED_TEST(Vector, IndexIsAssertedAndInBounds) {
+  using T = TypeParam;
+  vec3<T> a{T(1), T(2), T(3)};
+  vec4<T> b{T(1), T(2), T(3), T(4)};
+  const vec3<T>& ca = a;
+  const vec4<T>& cb = b;
+#if ORIENT_ENABLE_ASSERTS
+  EXPECT_DEATH((void)a[3], "vec3::operator\\[\\]: index must be 0, 1 or 2");
+  EXPECT_DEATH((void)ca[7], "vec3::operator\\[\\]: index must be 0, 1 or 2");
+  EXPECT_DEATH((void)b[4], "vec4::operator\\[\\]: index must be 0 to 3");
+  EXPECT_DEATH((void)cb[9], "vec4::operator\\[\\]: index must be 0 to 3");
+#else
+  // Release: documented precondition; a larger index gives the last component, never memory past it.
+  for (const std::size_t i : {std::size_t{3}, std::size_t{4}, std::numeric_limits<std::size_t>::max()}) {
+    EXPECT_EQ(&a[i], &a.z) << i;
+    EXPECT_EQ(&ca[i], &a.z) << i;
+  }
+  for (const std::size_t i : {std::size_t{4}, std::size_t{5}, std::numeric_limits<std::size_t>::max()}) {
+    EXPECT_EQ(&b[i], &b.w) << i;
+    EXPECT_EQ(&cb[i], &b.w) << i;
+  }
+#endif
+}
+
 TYPED_TEST(Vector, Vec3ArithmeticByHand) {
   using T = TypeParam;
   const vec3<T> a{T(1), T(-2), T(3)}, b{T(4), T(5), T(-6)};

@@ -35,11 +35,14 @@ template <class T> struct axis_angle {
 
 inline namespace ORIENT_ISA_NAMESPACE {
 
-/// q = (cos(angle/2), sin(angle/2) axis). `axis` must be unit length (debug-asserted); any angle,
-/// including negative and beyond 2 pi. Error <= 1.5 eps plus the axis' own deviation from unit
-/// (measured with kernels::sincos: 1.03 eps float, 0.96 double; unit 0.67 / 0.68).
+/// q = (cos(angle/2), sin(angle/2) axis). `axis` must be unit length: debug builds assert
+/// ||axis|^2 - 1| <= detail::assert_unit_tolerance (config.hpp: 2^-10 by default, the same test as
+/// the quaternion preconditions, so quantised axes pass and never-normalised ones do not; NaN
+/// passes). Any angle, including negative and beyond 2 pi. Error <= 1.5 eps plus the axis' own
+/// deviation from unit (measured with kernels::sincos: 1.03 eps float, 0.96 double; unit 0.67 / 0.68).
 template <class T> inline quat<T> from_axis_angle(const vec3<T>& axis, T angle) noexcept {
-  ORIENT_ASSERT(!(std::abs(dot(axis, axis) - T(1)) > T(16) * eps_v<T>), "from_axis_angle: axis must be unit length");
+  ORIENT_ASSERT(!(std::abs(dot(axis, axis) - T(1)) > detail::assert_unit_tolerance<T>),
+                "from_axis_angle: axis must be unit length");
   // Checked kernel: user angles may exceed sincos_domain, where it falls back to std::.
   const kernels::sincos_result<T> sc = kernels::sincos(angle / T(2));
   return make_quat(sc.cos, sc.sin * axis);

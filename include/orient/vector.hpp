@@ -22,8 +22,15 @@ template <class T> struct vec3 {
   using value_type = T;
   T x, y, z;
 
-  constexpr T& operator[](std::size_t i) noexcept { return i == 0 ? x : (i == 1 ? y : z); }
-  constexpr const T& operator[](std::size_t i) const noexcept { return i == 0 ? x : (i == 1 ? y : z); }
+  /// v[0], v[1], v[2]; i >= 3 is debug-asserted (release builds return z: never out of bounds).
+  constexpr T& operator[](std::size_t i) noexcept {
+    ORIENT_ASSERT(i < 3, "vec3::operator[]: index must be 0, 1 or 2");
+    return i == 0 ? x : (i == 1 ? y : z);
+  }
+  constexpr const T& operator[](std::size_t i) const noexcept {
+    ORIENT_ASSERT(i < 3, "vec3::operator[]: index must be 0, 1 or 2");
+    return i == 0 ? x : (i == 1 ? y : z);
+  }
 };
 
 template <class T> struct vec4 {
@@ -31,8 +38,15 @@ template <class T> struct vec4 {
   using value_type = T;
   T x, y, z, w;
 
-  constexpr T& operator[](std::size_t i) noexcept { return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w)); }
-  constexpr const T& operator[](std::size_t i) const noexcept { return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w)); }
+  /// v[0] .. v[3]; i >= 4 is debug-asserted (release builds return w: never out of bounds).
+  constexpr T& operator[](std::size_t i) noexcept {
+    ORIENT_ASSERT(i < 4, "vec4::operator[]: index must be 0 to 3");
+    return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
+  }
+  constexpr const T& operator[](std::size_t i) const noexcept {
+    ORIENT_ASSERT(i < 4, "vec4::operator[]: index must be 0 to 3");
+    return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
+  }
 };
 
 inline namespace ORIENT_ISA_NAMESPACE {
