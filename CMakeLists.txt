@@ -30,7 +30,7 @@ if(ORIENT_BUILD_TESTS OR ORIENT_BUILD_EXAMPLES OR ORIENT_BUILD_BENCHMARKS OR ORI
   add_library(orient_warnings INTERFACE)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(orient_warnings INTERFACE
-      -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)
+      -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion -Werror)
   endif()
 endif()
 
