@@ -8,10 +8,21 @@ find_package(benchmark REQUIRED)
 # through static registration (BENCHMARK macros), e.g. kernels_bench.cpp.
 file(GLOB ORIENT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 
-foreach(variant IN ITEMS plain native)
+# ORIENT_BENCH_FAST_MATH adds orient_bench_fastmath (-O2 -ffast-math, every library in it), to
+# compare with orient_bench (-O2) benchmark by benchmark: docs/performance.md, "Fast-math builds".
+# Off by default: CI's budget has no room for a third benchmark build.
+option(ORIENT_BENCH_FAST_MATH "Also build orient_bench_fastmath (-O2 -ffast-math)" OFF)
+set(variants plain native)
+if(ORIENT_BENCH_FAST_MATH)
+  list(APPEND variants fastmath)
+endif()
+foreach(variant IN LISTS variants)
   if(variant STREQUAL "plain")
     set(target orient_bench)
     set(flags -O2)
+  elseif(variant STREQUAL "fastmath")
+    set(target orient_bench_fastmath)
+    set(flags -O2 -ffast-math)
   else()
     set(target orient_bench_native)
     set(flags -O3 -march=native)
