@@ -9,7 +9,7 @@ find_package(benchmark REQUIRED)
 file(GLOB ORIENT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 
 # ORIENT_BENCH_FAST_MATH adds orient_bench_fastmath (-O2 -ffast-math, every library in it), to
-# compare with orient_bench (-O2) benchmark by benchmark: docs/performance.md, "Fast-math builds".
+# compare with orient_bench (-O2) benchmark by benchmark (the fast-math builds must not be slower).
 # Off by default: CI's budget has no room for a third benchmark build.
 option(ORIENT_BENCH_FAST_MATH "Also build orient_bench_fastmath (-O2 -ffast-math)" OFF)
 set(variants plain native)

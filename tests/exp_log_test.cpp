@@ -434,7 +434,7 @@ TYPED_TEST(ExpLog, Atan2FirstQuadrantMatchesAtan2) {
     EXPECT_LE(worst, bound * bound_scale);
     if (orient_test::fast_math) {  // pi/2 within 4 x its half-ulp rounding
       EXPECT_LE(std::fabs(static_cast<long double>(orient::detail::atan2_first_quadrant(T(1), T(0))) - std::atan2(1.0L, 0.0L)),
-                2.0L * std::numeric_limits<T>::epsilon());
+                2.0L * static_cast<long double>(std::numeric_limits<T>::epsilon()));
     } else {
       EXPECT_EQ(orient::detail::atan2_first_quadrant(T(1), T(0)), static_cast<T>(std::atan2(1.0L, 0.0L)));
     }
