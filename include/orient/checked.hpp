@@ -65,8 +65,8 @@ template <class V> struct checked {
   V value;
   status error;
 
-  constexpr explicit operator bool() const noexcept { return error == status::ok; }
-  constexpr bool ok() const noexcept { return error == status::ok; }
+  ORIENT_FORCE_INLINE constexpr explicit operator bool() const noexcept { return error == status::ok; }
+  ORIENT_FORCE_INLINE constexpr bool ok() const noexcept { return error == status::ok; }
 };
 
 }  // namespace orient

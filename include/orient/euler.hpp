@@ -64,11 +64,11 @@ template <class T> struct euler {
 
   /// e[0] = a0, e[1] = a1, e[2] = a2. Precondition i in 0..2 (debug-asserted); a larger i gives a2,
   /// never an access out of bounds.
-  constexpr T& operator[](std::size_t i) noexcept {
+  ORIENT_FORCE_INLINE constexpr T& operator[](std::size_t i) noexcept {
     ORIENT_ASSERT(i < 3, "euler::operator[]: index must be 0, 1 or 2");
     return i == 0 ? a0 : (i == 1 ? a1 : a2);
   }
-  constexpr const T& operator[](std::size_t i) const noexcept {
+  ORIENT_FORCE_INLINE constexpr const T& operator[](std::size_t i) const noexcept {
     ORIENT_ASSERT(i < 3, "euler::operator[]: index must be 0, 1 or 2");
     return i == 0 ? a0 : (i == 1 ? a1 : a2);
   }
@@ -107,35 +107,35 @@ enum class euler_frame : std::uint8_t { extrinsic = 0, intrinsic = 1 };
 /// narrowed modulo 256), so euler_order(256, 1, 2, f) is invalid, never a disguised "xyz".
 class euler_order {
  public:
-  constexpr euler_order(std::size_t axis0, std::size_t axis1, std::size_t axis2, euler_frame frame) noexcept
+  ORIENT_FORCE_INLINE constexpr euler_order(std::size_t axis0, std::size_t axis1, std::size_t axis2, euler_frame frame) noexcept
       : axes_{stored_axis(axis0), stored_axis(axis1), stored_axis(axis2)}, frame_(frame) {}
 
   /// Axis i (0 = x, 1 = y, 2 = z; 3 in an invalid order) of the sequence. Precondition i in 0..2
   /// (debug-asserted); a larger i reads axis 2, never out of bounds.
-  constexpr std::size_t axis(std::size_t i) const noexcept {
+  ORIENT_FORCE_INLINE constexpr std::size_t axis(std::size_t i) const noexcept {
     ORIENT_ASSERT(i < 3, "euler_order::axis: index must be 0, 1 or 2");
     return axes_[i < 3 ? i : 2];
   }
-  constexpr euler_frame frame() const noexcept { return frame_; }
-  constexpr bool is_intrinsic() const noexcept { return frame_ == euler_frame::intrinsic; }
-  constexpr bool is_extrinsic() const noexcept { return frame_ == euler_frame::extrinsic; }
+  ORIENT_FORCE_INLINE constexpr euler_frame frame() const noexcept { return frame_; }
+  ORIENT_FORCE_INLINE constexpr bool is_intrinsic() const noexcept { return frame_ == euler_frame::intrinsic; }
+  ORIENT_FORCE_INLINE constexpr bool is_extrinsic() const noexcept { return frame_ == euler_frame::extrinsic; }
   /// First and last axes equal (xyx, zxz, ...): middle angle in [0, pi], lock at 0 and pi.
-  constexpr bool is_proper_euler() const noexcept { return axes_[0] == axes_[2]; }
+  ORIENT_FORCE_INLINE constexpr bool is_proper_euler() const noexcept { return axes_[0] == axes_[2]; }
   /// Three different axes (xyz, zyx, ...): middle angle in [-pi/2, pi/2], lock at +-pi/2.
-  constexpr bool is_tait_bryan() const noexcept { return axes_[0] != axes_[2]; }
+  ORIENT_FORCE_INLINE constexpr bool is_tait_bryan() const noexcept { return axes_[0] != axes_[2]; }
   /// One of the 24 conventions: every axis in 0..2 and consecutive axes different.
-  constexpr bool valid() const noexcept {
+  ORIENT_FORCE_INLINE constexpr bool valid() const noexcept {
     return axes_[0] < 3 && axes_[1] < 3 && axes_[2] < 3 && axes_[0] != axes_[1] && axes_[1] != axes_[2] &&
            (frame_ == euler_frame::extrinsic || frame_ == euler_frame::intrinsic);
   }
   /// The same rotation family described in the other frame: intrinsic (i, j, k) with (a0, a1, a2)
   /// equals extrinsic (k, j, i) with (a2, a1, a0). Reverse the angles too when you use it.
-  constexpr euler_order reversed() const noexcept {
+  ORIENT_FORCE_INLINE constexpr euler_order reversed() const noexcept {
     return {axes_[2], axes_[1], axes_[0], is_intrinsic() ? euler_frame::extrinsic : euler_frame::intrinsic};
   }
   /// Position in euler_orders (0..11 extrinsic xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz,
   /// 12..23 the intrinsic ones in the same order); 24 for an invalid order.
-  constexpr std::size_t index() const noexcept {
+  ORIENT_FORCE_INLINE constexpr std::size_t index() const noexcept {
     if (!valid()) return 24;
     // Tait-Bryan sequences are numbered 0..5 by (first axis, second axis), proper ones 6..11.
     const std::size_t second = axes_[1] > axes_[0] ? axes_[1] - 1u : axes_[1];  // 0 or 1
@@ -144,16 +144,18 @@ class euler_order {
   }
   /// scipy's spelling: lower case for extrinsic ("xyz"), upper case for intrinsic ("XYZ");
   /// "invalid" for an invalid order. A static string.
-  constexpr const char* name() const noexcept;
+  ORIENT_FORCE_INLINE constexpr const char* name() const noexcept;
 
-  friend constexpr bool operator==(const euler_order& a, const euler_order& b) noexcept {
+  friend ORIENT_FORCE_INLINE constexpr bool operator==(const euler_order& a, const euler_order& b) noexcept {
     return a.axes_[0] == b.axes_[0] && a.axes_[1] == b.axes_[1] && a.axes_[2] == b.axes_[2] && a.frame_ == b.frame_;
   }
-  friend constexpr bool operator!=(const euler_order& a, const euler_order& b) noexcept { return !(a == b); }
+  friend ORIENT_FORCE_INLINE constexpr bool operator!=(const euler_order& a, const euler_order& b) noexcept { return !(a == b); }
 
  private:
   /// 0, 1, 2 as given; anything larger saturates to 3 (an invalid axis) before the narrowing.
-  static constexpr std::uint8_t stored_axis(std::size_t a) noexcept { return static_cast<std::uint8_t>(a < 3 ? a : 3); }
+  ORIENT_FORCE_INLINE static constexpr std::uint8_t stored_axis(std::size_t a) noexcept {
+    return static_cast<std::uint8_t>(a < 3 ? a : 3);
+  }
 
   std::uint8_t axes_[3];
   euler_frame frame_;
@@ -167,7 +169,7 @@ inline constexpr const char* euler_order_names[25] = {"xyz", "xzy", "yxz", "yzx"
 }  // namespace detail
 }  // namespace ORIENT_ISA_NAMESPACE
 
-constexpr const char* euler_order::name() const noexcept { return detail::euler_order_names[index()]; }
+ORIENT_FORCE_INLINE constexpr const char* euler_order::name() const noexcept { return detail::euler_order_names[index()]; }
 
 /// euler_order::name(): "xyz" (extrinsic), "XYZ" (intrinsic), "invalid".
 constexpr const char* to_string(const euler_order& order) noexcept { return order.name(); }

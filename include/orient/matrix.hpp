@@ -29,32 +29,34 @@ template <class T> struct mat3 {
   /// Element (row, col). Precondition row, col in 0..2 (debug-asserted); out of range, the index is
   /// clamped to the last element (a wrong element, never an access out of bounds). The same for
   /// column(c) and row(r). With constant or loop-bounded indices the clamp folds away.
-  constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
+  ORIENT_FORCE_INLINE constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
     ORIENT_ASSERT(row < 3 && col < 3, "mat3: row and column must be 0, 1 or 2");
     return data_[col * 3 + row < 9 ? col * 3 + row : 8];
   }
-  constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
+  ORIENT_FORCE_INLINE constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
     ORIENT_ASSERT(row < 3 && col < 3, "mat3: row and column must be 0, 1 or 2");
     return data_[col * 3 + row < 9 ? col * 3 + row : 8];
   }
-  constexpr T* data() noexcept { return data_; }
-  constexpr const T* data() const noexcept { return data_; }
+  ORIENT_FORCE_INLINE constexpr T* data() noexcept { return data_; }
+  ORIENT_FORCE_INLINE constexpr const T* data() const noexcept { return data_; }
 
-  static constexpr mat3 identity() noexcept { return {{T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(1)}}; }
+  ORIENT_FORCE_INLINE static constexpr mat3 identity() noexcept {
+    return {{T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(1)}};
+  }
   /// The matrix whose columns are c0, c1, c2.
-  static constexpr mat3 from_columns(const vec3<T>& c0, const vec3<T>& c1, const vec3<T>& c2) noexcept {
+  ORIENT_FORCE_INLINE static constexpr mat3 from_columns(const vec3<T>& c0, const vec3<T>& c1, const vec3<T>& c2) noexcept {
     return {{c0.x, c0.y, c0.z, c1.x, c1.y, c1.z, c2.x, c2.y, c2.z}};
   }
   /// The matrix written row by row, as it reads on paper.
-  static constexpr mat3 from_rows(T m00, T m01, T m02, T m10, T m11, T m12, T m20, T m21, T m22) noexcept {
+  ORIENT_FORCE_INLINE static constexpr mat3 from_rows(T m00, T m01, T m02, T m10, T m11, T m12, T m20, T m21, T m22) noexcept {
     return {{m00, m10, m20, m01, m11, m21, m02, m12, m22}};
   }
-  constexpr vec3<T> column(std::size_t c) const noexcept {
+  ORIENT_FORCE_INLINE constexpr vec3<T> column(std::size_t c) const noexcept {
     ORIENT_ASSERT(c < 3, "mat3::column: index must be 0, 1 or 2");
     const std::size_t b = c < 3 ? c * 3 : 6;
     return {data_[b], data_[b + 1], data_[b + 2]};
   }
-  constexpr vec3<T> row(std::size_t r) const noexcept {
+  ORIENT_FORCE_INLINE constexpr vec3<T> row(std::size_t r) const noexcept {
     ORIENT_ASSERT(r < 3, "mat3::row: index must be 0, 1 or 2");
     const std::size_t b = r < 3 ? r : 2;
     return {data_[b], data_[3 + b], data_[6 + b]};
@@ -69,26 +71,26 @@ template <class T> struct mat4 {
 
   /// Element (row, col). Precondition row, col in 0..3 (debug-asserted); out of range, clamped to
   /// the last element as for mat3 (never an access out of bounds). The same for column(c), row(r).
-  constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
+  ORIENT_FORCE_INLINE constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
     ORIENT_ASSERT(row < 4 && col < 4, "mat4: row and column must be 0..3");
     return data_[col * 4 + row < 16 ? col * 4 + row : 15];
   }
-  constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
+  ORIENT_FORCE_INLINE constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
     ORIENT_ASSERT(row < 4 && col < 4, "mat4: row and column must be 0..3");
     return data_[col * 4 + row < 16 ? col * 4 + row : 15];
   }
-  constexpr T* data() noexcept { return data_; }
-  constexpr const T* data() const noexcept { return data_; }
+  ORIENT_FORCE_INLINE constexpr T* data() noexcept { return data_; }
+  ORIENT_FORCE_INLINE constexpr const T* data() const noexcept { return data_; }
 
-  static constexpr mat4 identity() noexcept {
+  ORIENT_FORCE_INLINE static constexpr mat4 identity() noexcept {
     return {{T(1), T(0), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0), T(1)}};
   }
-  constexpr vec4<T> column(std::size_t c) const noexcept {
+  ORIENT_FORCE_INLINE constexpr vec4<T> column(std::size_t c) const noexcept {
     ORIENT_ASSERT(c < 4, "mat4::column: index must be 0..3");
     const std::size_t b = c < 4 ? c * 4 : 12;
     return {data_[b], data_[b + 1], data_[b + 2], data_[b + 3]};
   }
-  constexpr vec4<T> row(std::size_t r) const noexcept {
+  ORIENT_FORCE_INLINE constexpr vec4<T> row(std::size_t r) const noexcept {
     ORIENT_ASSERT(r < 4, "mat4::row: index must be 0..3");
     const std::size_t b = r < 4 ? r : 3;
     return {data_[b], data_[4 + b], data_[8 + b], data_[12 + b]};

@@ -27,9 +27,9 @@ template <class T> struct quat {
   T w, x, y, z;
 
   /// The identity rotation 1 + 0i + 0j + 0k.
-  static constexpr quat identity() noexcept { return {T(1), T(0), T(0), T(0)}; }
+  ORIENT_FORCE_INLINE static constexpr quat identity() noexcept { return {T(1), T(0), T(0), T(0)}; }
   /// The vector (imaginary) part (x, y, z).
-  constexpr vec3<T> vec() const noexcept { return {x, y, z}; }
+  ORIENT_FORCE_INLINE constexpr vec3<T> vec() const noexcept { return {x, y, z}; }
 };
 
 inline namespace ORIENT_ISA_NAMESPACE {

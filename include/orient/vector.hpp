@@ -23,11 +23,11 @@ template <class T> struct vec3 {
   T x, y, z;
 
   /// v[0], v[1], v[2]; i >= 3 is debug-asserted (release builds return z: never out of bounds).
-  constexpr T& operator[](std::size_t i) noexcept {
+  ORIENT_FORCE_INLINE constexpr T& operator[](std::size_t i) noexcept {
     ORIENT_ASSERT(i < 3, "vec3::operator[]: index must be 0, 1 or 2");
     return i == 0 ? x : (i == 1 ? y : z);
   }
-  constexpr const T& operator[](std::size_t i) const noexcept {
+  ORIENT_FORCE_INLINE constexpr const T& operator[](std::size_t i) const noexcept {
     ORIENT_ASSERT(i < 3, "vec3::operator[]: index must be 0, 1 or 2");
     return i == 0 ? x : (i == 1 ? y : z);
   }
@@ -39,11 +39,11 @@ template <class T> struct vec4 {
   T x, y, z, w;
 
   /// v[0] .. v[3]; i >= 4 is debug-asserted (release builds return w: never out of bounds).
-  constexpr T& operator[](std::size_t i) noexcept {
+  ORIENT_FORCE_INLINE constexpr T& operator[](std::size_t i) noexcept {
     ORIENT_ASSERT(i < 4, "vec4::operator[]: index must be 0 to 3");
     return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
   }
-  constexpr const T& operator[](std::size_t i) const noexcept {
+  ORIENT_FORCE_INLINE constexpr const T& operator[](std::size_t i) const noexcept {
     ORIENT_ASSERT(i < 4, "vec4::operator[]: index must be 0 to 3");
     return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
   }
