@@ -186,9 +186,12 @@ TYPED_TEST(Batch, SqrtAndRsqrtAgainstLibm) {
     const T s = std::sqrt(x), r = T(1) / std::sqrt(x);
     // sqrt: <= 1 ulp (Newton correction on a 2^-40-accurate x/sqrt(x)); rsqrt: the last Newton
     // step's rounding, <= 1.5 ulp, against 1/std::sqrt which itself is within 1 ulp: 2.5 ulp.
-    ASSERT_LE(std::abs(batch::detail::sqrt(x) - s), T(1) * ft::eps<T> * s) << x;
+    // Fast-math builds: x4, like every bound (tests/fp_mode.hpp; clang -O3 -march=native
+    // -ffast-math measured 1.23 ulp for sqrt at x = 2.04e-33f).
+    const T scale = static_cast<T>(orient_test::bound_scale);
+    ASSERT_LE(std::abs(batch::detail::sqrt(x) - s), scale * ft::eps<T> * s) << x;
     if (std::isfinite(r)) {
-      ASSERT_LE(std::abs(batch::detail::rsqrt(x) - r), T(2.5) * ft::eps<T> * r) << x;
+      ASSERT_LE(std::abs(batch::detail::rsqrt(x) - r), scale * T(2.5) * ft::eps<T> * r) << x;
     }
   }
   EXPECT_EQ(batch::detail::sqrt(T(4)), T(2));

@@ -75,6 +75,22 @@ template <class T> std::vector<orient::quat<T>> all_paths(const orient::quat<T>&
           orient::detail::slerp_shortest_scalar(a, b, t)};
 }
 
+/// got == want bit for bit in IEEE builds. Under fast-math (orient_test::fast_math) the compiler may
+/// reassociate the arithmetic differently at each call site, so equal results of different
+/// expressions (slerp at t = 0 and a, slerp of b and of -b) are equal to rounding only: each
+/// component within 4 eps (the fast-math bound scale times one rounding; measured up to 3 ulp).
+template <class T>::testing::AssertionResult same_quat(const orient::quat<T>& got, const orient::quat<T>& want) {
+  if constexpr (orient_test::fast_math) {
+    const T d =
+        std::max({std::abs(got.w - want.w), std::abs(got.x - want.x), std::abs(got.y - want.y), std::abs(got.z - want.z)});
+    if (d <= T(4) * std::numeric_limits<T>::epsilon()) return ::testing::AssertionSuccess();
+  } else if (got == want) {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure() << "(" << got.w << ", " << got.x << ", " << got.y << ", " << got.z << ") != (" << want.w
+                                       << ", " << want.x << ", " << want.y << ", " << want.z << ")";
+}
+
 template <class T> double angle_eps(const orient::quat<T>& got, const ref::quat& want) {
   return ref::in_eps<T>(ref::rotation_angle(ref::from(got), want));
 }
@@ -94,9 +110,16 @@ TYPED_TEST(Slerp, MatchesReferenceAtAllAnglesForTInside01) {
       // The reference follows orient's choice of arc (it only differs from the exact sign of a . b
       // when |a . b| is within rounding of 0, i.e. exactly at 180 degrees, where both are right).
       const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
+      // Under fast-math the rounding of a . b depends on how the compiler evaluates it at each call
+      // site, so where |a . b| is within rounding of 0 (exactly 180 degrees) two paths may choose
+      // different, equally short arcs (docs/robustness.md, "Build flags"): there each result is
+      // compared with the nearer of the two exact slerps.
+      const bool either_arc = orient_test::fast_math && std::abs(dot(a, b)) <= T(8) * std::numeric_limits<T>::epsilon();
       for (const T t : ts_inside<T>(r)) {
         const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t));
-        for (const orient::quat<T>& q : all_paths(a, b, t)) w.add(angle_eps(q, want), unit_eps(q));
+        const ref::quat other = ref::slerp_as_given(ref::from(a), ref::from(-bb), ref::real(t));
+        for (const orient::quat<T>& q : all_paths(a, b, t))
+          w.add(either_arc ? std::min(angle_eps(q, want), angle_eps(q, other)) : angle_eps(q, want), unit_eps(q));
       }
     }
     std::printf("[slerp %s] rotation angle %.3g: max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), angle, w.angle,
@@ -291,15 +314,18 @@ TYPED_TEST(Slerp, EndpointsAreExact) {
     for (int i = 0; i < 10; ++i) {
       orient::quat<T> a, b;
       make_pair(r, angle, a, b);
+      // Under fast-math the arc at exactly 180 degrees (|a . b| within rounding of 0) may differ
+      // between call sites (see MatchesReferenceAtAllAnglesForTInside01): no sign to compare.
+      if (orient_test::fast_math && std::abs(dot(a, b)) <= T(8) * std::numeric_limits<T>::epsilon()) continue;
       const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
-      for (const orient::quat<T>& q : all_paths(a, b, T(0))) EXPECT_EQ(q, a);
-      for (const orient::quat<T>& q : all_paths(a, b, T(1))) EXPECT_EQ(q, bb);
-      EXPECT_EQ(orient::detail::slerp_scalar(a, b, T(0)), a);
-      EXPECT_EQ(orient::detail::slerp_scalar(a, b, T(1)), b);
-      EXPECT_EQ(orient::slerp_fast(a, b, T(0)), a);
-      EXPECT_EQ(orient::slerp_fast(a, b, T(1)), bb);
-      EXPECT_EQ(orient::slerp_as_given(a, b, T(0)), a);
-      EXPECT_EQ(orient::slerp_as_given(a, b, T(1)), b);
+      for (const orient::quat<T>& q : all_paths(a, b, T(0))) EXPECT_TRUE(same_quat(q, a));
+      for (const orient::quat<T>& q : all_paths(a, b, T(1))) EXPECT_TRUE(same_quat(q, bb));
+      EXPECT_TRUE(same_quat(orient::detail::slerp_scalar(a, b, T(0)), a));
+      EXPECT_TRUE(same_quat(orient::detail::slerp_scalar(a, b, T(1)), b));
+      EXPECT_TRUE(same_quat(orient::slerp_fast(a, b, T(0)), a));
+      EXPECT_TRUE(same_quat(orient::slerp_fast(a, b, T(1)), bb));
+      EXPECT_TRUE(same_quat(orient::slerp_as_given(a, b, T(0)), a));
+      EXPECT_TRUE(same_quat(orient::slerp_as_given(a, b, T(1)), b));
     }
   }
 }
@@ -317,17 +343,22 @@ TYPED_TEST(Slerp, BAndMinusBGiveTheSameResultIncludingExactly180Degrees) {
       make_pair(r, angle, a, b);
       pairs.push_back({a, b});
     }
-  for (const auto& [a, b] : pairs)
+  for (const auto& [a, b] : pairs) {
+    // Under fast-math the sign of an a . b within rounding of 0 (exactly 180 degrees) depends on
+    // the compiler's evaluation at each call site, and -fno-signed-zeros makes the sign of an exact
+    // 0 unspecified: there the two equally short arcs may be chosen differently for b and -b.
+    if (orient_test::fast_math && std::abs(dot(a, b)) <= T(8) * std::numeric_limits<T>::epsilon()) continue;
     for (const T t : {T(0), T(0.2), T(0.5), T(0.9), T(1), T(1.5)}) {
-      EXPECT_EQ(orient::slerp(a, b, t), orient::slerp(a, -b, t));
-      EXPECT_EQ(orient::detail::slerp_shortest_scalar(a, b, t), orient::detail::slerp_shortest_scalar(a, -b, t));
+      EXPECT_TRUE(same_quat(orient::slerp(a, b, t), orient::slerp(a, -b, t)));
+      EXPECT_TRUE(same_quat(orient::detail::slerp_shortest_scalar(a, b, t), orient::detail::slerp_shortest_scalar(a, -b, t)));
       // Both implementations choose the same b' (same_hemisphere's), so they agree to rounding.
       EXPECT_LE(orient::angle_between(orient::detail::slerp_shortest_scalar(a, b, t),
                                       orient::detail::slerp_branch_free(a, orient::detail::same_hemisphere(a, b), t)),
                 T(16) * std::numeric_limits<T>::epsilon());
-      EXPECT_EQ(orient::nlerp(a, b, t), orient::nlerp(a, -b, t));
-      EXPECT_EQ(orient::slerp_fast(a, b, t), orient::slerp_fast(a, -b, t));
+      EXPECT_TRUE(same_quat(orient::nlerp(a, b, t), orient::nlerp(a, -b, t)));
+      EXPECT_TRUE(same_quat(orient::slerp_fast(a, b, t), orient::slerp_fast(a, -b, t)));
     }
+  }
 }
 
 TYPED_TEST(Slerp, AsGivenTakesTheLongArcWhenAskedTo) {
