@@ -322,6 +322,7 @@ TYPED_TEST(RobustInterp, ArcLengthSubdivisionsBelowOneAreOne) {
 template <class T> std::vector<T> dyadic_times() { return {T(-1.5), T(-0.5), T(0.75), T(1.75)}; }
 template <class T> std::vector<T> scaled_by(const std::vector<T>& v, int s) {
   std::vector<T> out;
+  out.reserve(v.size());
   for (const T x : v) out.push_back(std::ldexp(x, s));
   return out;
 }

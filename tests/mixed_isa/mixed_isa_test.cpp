@@ -4,8 +4,11 @@
 // function, and the baseline translation unit can run AVX / FMA instructions, or get results that
 // depend on link order (docs/robustness.md, "Mixing translation units built with different flags").
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 #include <gtest/gtest.h>
 
@@ -43,12 +46,34 @@ TEST(MixedIsa, EachTranslationUnitRunsItsOwnOutOfLineCode) {
 
 // The baseline translation unit gives exactly what the same code gives in another baseline
 // translation unit (the test's own), in either link order.
+/// The bit patterns of x and y agree element by element (floating-point values compared as their
+/// 32- or 64-bit patterns: -0 differs from +0, equal NaNs are equal).
+template <class F, std::size_t N>::testing::AssertionResult same_bits(const F (&x)[N], const F (&y)[N]) {
+  using U = std::conditional_t<sizeof(F) == 4, std::uint32_t, std::uint64_t>;
+  static_assert(sizeof(F) == sizeof(U), "float or double");
+  for (std::size_t i = 0; i < N; ++i) {
+    U bx, by;
+    std::memcpy(&bx, &x[i], sizeof bx);
+    std::memcpy(&by, &y[i], sizeof by);
+    if (bx != by) return ::testing::AssertionFailure() << "element " << i << ": " << x[i] << " vs " << y[i];
+  }
+  return ::testing::AssertionSuccess();
+}
+
 TEST(MixedIsa, BaselineResultsAreTheBaselineBuildsBitForBit) {
-  mixed_isa::results base = mixed_isa::probe_base();
-  mixed_isa::results main = mixed_isa::probe_main();
-  base.isa_namespace = main.isa_namespace = nullptr;
-  base.configuration = main.configuration = nullptr;
-  EXPECT_EQ(std::memcmp(&base, &main, sizeof base), 0);
+  const mixed_isa::results base = mixed_isa::probe_base();
+  const mixed_isa::results main = mixed_isa::probe_main();
+  EXPECT_EQ(base.has_fma_code, main.has_fma_code);
+  EXPECT_TRUE(same_bits(base.two_vectors_same, main.two_vectors_same));
+  EXPECT_TRUE(same_bits(base.two_vectors, main.two_vectors));
+  EXPECT_TRUE(same_bits(base.slerp_f, main.slerp_f));
+  EXPECT_TRUE(same_bits(base.slerp_d, main.slerp_d));
+  EXPECT_TRUE(same_bits(base.euler_d, main.euler_d));
+  EXPECT_TRUE(same_bits(base.from_euler_d, main.from_euler_d));
+  const double sin_base[1] = {base.sin_d}, sin_main[1] = {main.sin_d};
+  EXPECT_TRUE(same_bits(sin_base, sin_main));
+  EXPECT_TRUE(same_bits(base.batch_slerp_f, main.batch_slerp_f));
+  EXPECT_TRUE(same_bits(base.batch_euler_d, main.batch_euler_d));
 }
 
 // Both configurations are right: from_two_vectors(a, a) is the identity exactly (with FMA too),
