@@ -313,6 +313,7 @@ template <class T> std::vector<T> angle_inputs(std::uint64_t seed) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0),
       expo(-30.0, std::log2(static_cast<double>(orient::kernels::sincos_domain<T>)));
   std::vector<T> xs;
+  xs.reserve(20000);
   for (int i = 0; i < 20000; ++i) xs.push_back(static_cast<T>(unit(rng) * 3.5));
   for (int i = 0; i < 20000; ++i)
     xs.push_back(static_cast<T>(unit(rng) * static_cast<double>(orient::kernels::sincos_domain<T>)));
@@ -443,6 +444,7 @@ TYPED_TEST(FastMath, KernelsAtan2AtanSqrt) {
   using F = orient_fm::functions<T>;
   const auto pairs = atan2_inputs<T>(2);
   std::vector<real> e;
+  e.reserve(pairs.size());
   for (const auto& [y, x] : pairs) e.push_back(atan2(real(y), real(x)));
   both<T>("kernels::atan2", atan2_bound<T>, [&](const F& f, worst& w) {
     for (std::size_t i = 0; i < pairs.size(); ++i)
@@ -451,6 +453,7 @@ TYPED_TEST(FastMath, KernelsAtan2AtanSqrt) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), expo(-60.0, 60.0), sig(1.0, 4.0);
   std::vector<T> xs;
+  xs.reserve(30000);
   for (int i = 0; i < 30000; ++i) xs.push_back(static_cast<T>(unit(rng) * std::exp2(expo(rng))));
   for (int i = 0; i < 30000; ++i) xs.push_back(static_cast<T>(unit(rng) * 3));
   both<T>("kernels::atan", atan2_bound<T>, [&](const F& f, worst& w) {
@@ -458,6 +461,7 @@ TYPED_TEST(FastMath, KernelsAtan2AtanSqrt) {
   });
   // sqrt: correctly rounded (0.5 ulp) in the IEEE build.
   std::vector<T> rs;
+  rs.reserve(30000);
   for (int i = 0; i < 30000; ++i) rs.push_back(static_cast<T>(std::ldexp(sig(rng), static_cast<int>(expo(rng)))));
   both<T>("kernels::sqrt", 0.5, [&](const F& f, worst& w) {
     for (const T x : rs) w.add(ulp_error(f.sqrt(x), sqrt(real(x))), show(x));
@@ -486,6 +490,7 @@ TEST(FastMathDetail, KernelDetails) {
     yx.push_back({x * 0.41421356237309503 * (1.0 + i * 0x1p-52), x});
   }
   std::vector<real> ey;
+  ey.reserve(yx.size());
   for (const auto& [y, x] : yx) ey.push_back(atan2(real(y), real(x)));
   both_d("detail::atan_first_octant<double>", "double", 1.5, [&](const orient_fm::detail_functions& f, worst& w) {
     for (std::size_t i = 0; i < yx.size(); ++i) {
@@ -503,10 +508,12 @@ TEST(FastMathDetail, KernelDetails) {
   });
   // sinc_taylor on [0, 1.5708]: double 1.5 ulp; float variant 2^-36 relative.
   std::vector<double> xs;
+  xs.reserve(40002);
   for (int i = 0; i < 40000; ++i) xs.push_back(u01(rng) * orient::kernels::detail::sinc_taylor_domain);
   xs.push_back(0.0);
   xs.push_back(orient::kernels::detail::sinc_taylor_domain);
   std::vector<real> es;
+  es.reserve(xs.size());
   for (const double x : xs) es.push_back(x == 0 ? real(1) : real(sin(real(x)) / real(x)));
   both_d("detail::sinc_taylor<double>", "double", 1.5, [&](const orient_fm::detail_functions& f, worst& w) {
     for (std::size_t i = 0; i < xs.size(); ++i) w.add(ulp_error(f.sinc_taylor_d(xs[i]), es[i]), show(xs[i]));
@@ -517,6 +524,7 @@ TEST(FastMathDetail, KernelDetails) {
   });
   // sincos_in_float: 1 eps relative for |x| <= pi/4, 1 eps absolute for |x| <= 3.5 (float eps).
   std::vector<float> fx;
+  fx.reserve(40000);
   for (int i = 0; i < 40000; ++i) fx.push_back(static_cast<float>((2 * u01(rng) - 1) * 3.5));
   both_d("detail::sincos_in_float (eps abs/rel)", "float", 1.0, [&](const orient_fm::detail_functions& f, worst& w) {
     for (const float x : fx) {
@@ -531,6 +539,7 @@ TEST(FastMathDetail, KernelDetails) {
   });
   // atan_unit_d / _f on [0, 1]: 1.3 / 1.4 ulp.
   std::vector<double> ts;
+  ts.reserve(40000);
   for (int i = 0; i < 40000; ++i) ts.push_back(u01(rng));
   for (int i = 1; i <= 200; ++i) ts.push_back(1.0 - i * 0x1p-53);
   both_d("detail::atan_unit_d", "double", 1.3, [&](const orient_fm::detail_functions& f, worst& w) {
@@ -545,6 +554,7 @@ TEST(FastMathDetail, KernelDetails) {
   // sincos_d_lanes32 is sincos_d bit for bit, and both within 0.9 ulp.
   std::vector<double> dx;
   std::uniform_real_distribution<double> dom(-16384.0, 16384.0);
+  dx.reserve(20000);
   for (int i = 0; i < 20000; ++i) dx.push_back(dom(rng));
   both_d("detail::sincos_d_lanes32", "double", 0.9, [&](const orient_fm::detail_functions& f, worst& w) {
     for (const double x : dx) {
@@ -685,12 +695,14 @@ TYPED_TEST(FastMath, MatrixAndEulerConversions) {
   using F = orient_fm::functions<T>;
   ref::rng r(8);
   std::vector<orient::quat<T>> qs;
+  qs.reserve(2000);
   for (int i = 0; i < 2000; ++i) qs.push_back(r.unit_quat_of<T>());
   for (const double a : {0.0, 1e-7, 3.14159265358979}) qs.push_back(ref::to<T>(ref::rotation_by(r, real(a))));
   both<T>("to_mat3(q) (element)", 3.5, [&](const F& f, worst& w) {
     for (const auto& q : qs) w.add(ref::to_mat3_case<T>::make(q).error(f.to_mat3(q)), show(q));
   });
   std::vector<orient::mat3<T>> ms;
+  ms.reserve(qs.size());
   for (const auto& q : qs) ms.push_back(ref::to<T>(ref::to_mat3(ref::from(q))));
   both<T>("to_quat(mat3) (rotation)", 1.5, [&](const F& f, worst& w) {
     for (const auto& m : ms) w.add(ref::to_quat_case<T>::make(m).error(f.to_quat(m)), show(m));
@@ -701,6 +713,7 @@ TYPED_TEST(FastMath, MatrixAndEulerConversions) {
   for (const orient::euler_order& order : orders) {
     const std::string name = order.name();
     std::vector<orient::euler<T>> es;
+    es.reserve(1000);
     for (int i = 0; i < 1000; ++i) es.push_back({T(r.uniform(-4.2, 4.2)), T(r.uniform(-4.2, 4.2)), T(r.uniform(-4.2, 4.2))});
     // euler.hpp / euler_accuracy_test.cpp: from_euler 4 eps rotation (unit 2), to_euler 4 eps
     // (rotation of the returned angles), to_euler(mat3) 4.5 against the nearest rotation.
