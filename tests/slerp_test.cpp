@@ -117,9 +117,9 @@ TYPED_TEST(Slerp, MatchesReferenceAtAllAnglesForTInside01) {
       const bool either_arc = orient_test::fast_math && std::abs(dot(a, b)) <= T(8) * std::numeric_limits<T>::epsilon();
       for (const T t : ts_inside<T>(r)) {
         const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t));
-        const ref::quat other = ref::slerp_as_given(ref::from(a), ref::from(-bb), ref::real(t));
-        for (const orient::quat<T>& q : all_paths(a, b, t))
-          w.add(either_arc ? std::min(angle_eps(q, want), angle_eps(q, other)) : angle_eps(q, want), unit_eps(q));
+        // The other arc's 113-bit slerp only where it is needed (fast-math builds at 180 degrees).
+        const ref::quat other = either_arc ? ref::slerp_as_given(ref::from(a), ref::from(-bb), ref::real(t)) : want;
+        for (const orient::quat<T>& q : all_paths(a, b, t)) w.add(std::min(angle_eps(q, want), angle_eps(q, other)), unit_eps(q));
       }
     }
     std::printf("[slerp %s] rotation angle %.3g: max error %.2f eps, unit %.2f eps\n", ft::type_name<T>(), angle, w.angle,
