@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the libFuzzer targets of a fuzz build one after another and fails on any crash, sanitizer
+# Runs the libFuzzer targets of a fuzz build, one per core at a time, and fails on any crash, sanitizer
 # report, FUZZ_CHECK, timeout or out-of-memory. Two modes (fuzz/README.md):
 #
 #   fuzz/run_fuzzers.sh <build-dir> [seconds per target, default 20] [target ...]
@@ -19,8 +19,8 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 
 # CI mode: "executions seed" per target. The executions are chosen for about 20 s per target with
-# a core to itself (measured as CPU time on the 2-core reference machine: 19-23 s each, 4 min for
-# all; wall time is up to twice that while builds share the machine). Re-measure when a target gets
+# a core to itself (measured as CPU time on the 2-core reference machine: 19-23 s each, 4 min of
+# CPU for all, 2 min of wall time in two lanes). Re-measure when a target gets
 # slower or faster. The seeds are arbitrary constants. A target missing here fails the CI run.
 declare -A ci_plan=(
   [fuzz_batch]="61000 101"
@@ -93,21 +93,20 @@ if ((ci)); then
   fi
 fi
 
-failed=()
-printf '%-20s %8s %12s %10s %14s %9s %6s %6s\n' target replayed seed "execs/s" "total execs" "new units" s result >"$work/summary"
-for t in "${targets[@]}"; do
-  name="${t#fuzz_}"
-  exe="$build/fuzz/$t"
-  log="$work/$name.log"
-  corpus=()
+# One target, start to end: its console lines go to $work/<name>.out, its summary row to
+# $work/<name>.row, and $work/<name>.failed exists if it failed.
+run_target() {
+  local t=$1
+  local name="${t#fuzz_}"
+  local exe="$build/fuzz/$t"
+  local log="$work/$name.log"
+  local corpus=()
   if [[ -d "$here/corpus/$name" ]]; then
     while IFS= read -r f; do corpus+=("$f"); done < <(find "$here/corpus/$name" -maxdepth 1 -type f | LC_ALL=C sort)
   fi
   mkdir -p "$work/$name"
   : >"$log"
-  rc=0
-  replayed=-
-  start=$SECONDS
+  local rc=0 replayed=- start=$SECONDS runs seed
   if ((ci)); then
     read -r runs seed <<<"${ci_plan[$t]}"
     echo "=== $t: replay ${#corpus[@]} corpus files, then $runs executions from seed $seed"
@@ -120,7 +119,7 @@ for t in "${targets[@]}"; do
     # order into an empty corpus directory (a directory's file order depends on the file system).
     if ! run_failed "$rc" "$log"; then
       printf '%s\n' "${corpus[@]}" | paste -sd, - >"$work/$name.seeds"
-      seeds_arg=()
+      local seeds_arg=()
       ((${#corpus[@]})) && seeds_arg=(-seed_inputs=@"$work/$name.seeds")
       "${norandom[@]}" "$exe" "${common[@]}" -seed="$seed" -runs="$runs" -reload=0 "${seeds_arg[@]}" -print_final_stats=1 \
         -artifact_prefix="$artifacts/$t-" "$work/$name" >>"$log" 2>&1 || rc=$?
@@ -132,18 +131,40 @@ for t in "${targets[@]}"; do
       -artifact_prefix="$artifacts/$t-" "$work/$name" >"$log" 2>&1 || rc=$?
     seed="$(sed -n 's/^INFO: Seed: *//p' "$log" | head -1)"
   fi
-  elapsed=$((SECONDS - start))
+  local elapsed=$((SECONDS - start))
+  local execs rate added result=ok
   execs="$(final_stat number_of_executed_units "$log")"
   rate="$(final_stat average_exec_per_sec "$log")"
   added="$(final_stat new_units_added "$log")"
-  result=ok
   if run_failed "$rc" "$log"; then
-    failed+=("$t")
+    : >"$work/$name.failed"
     result=FAIL
     report_failure "$t" "$rc" "$log"
   fi
   printf '%-20s %8s %12s %10s %14s %9s %6s %6s\n' "$t" "$replayed" "${seed:-?}" "${rate:-?}" "${execs:-?}" "${added:-?}" "$elapsed" "$result" \
-    >>"$work/summary"
+    >"$work/$name.row"
+}
+
+# Each libFuzzer run is single-threaded: the targets run in as many lanes as there are cores
+# (ORIENT_FUZZ_JOBS overrides). The fixed-seed runs do not depend on what runs beside them.
+jobs=${ORIENT_FUZZ_JOBS:-$(nproc)}
+running=0
+for t in "${targets[@]}"; do
+  if ((running >= jobs)); then
+    wait -n || true
+    running=$((running - 1))
+  fi
+  name="${t#fuzz_}"
+  { run_target "$t" >"$work/$name.out" 2>&1; cat "$work/$name.out"; } &
+  running=$((running + 1))
+done
+wait
+failed=()
+printf '%-20s %8s %12s %10s %14s %9s %6s %6s\n' target replayed seed "execs/s" "total execs" "new units" s result >"$work/summary"
+for t in "${targets[@]}"; do
+  name="${t#fuzz_}"
+  cat "$work/$name.row" >>"$work/summary" 2>/dev/null || { echo "$t: no result" >>"$work/summary"; : >"$work/$name.failed"; }
+  [[ -e "$work/$name.failed" ]] && failed+=("$t")
 done
 echo
 cat "$work/summary"

@@ -1,12 +1,12 @@
 # Unit tests: every tests/*.cpp is one GoogleTest executable, each test case one ctest test.
-# The high-precision reference (tests/reference/) uses boost::multiprecision (header-only).
+# The high-precision reference (tests/reference/) is the orient_reference library (cmake/reference.cmake).
 find_package(GTest REQUIRED)
 # Boost, glm::glm and Eigen3::Eigen come from cmake/peer_libraries.cmake.
 include(GoogleTest)
 
 add_library(orient_test_support INTERFACE)
 target_include_directories(orient_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(orient_test_support INTERFACE orient::orient orient_warnings Boost::headers
+target_link_libraries(orient_test_support INTERFACE orient::orient orient_warnings orient_reference Boost::headers
                       GTest::gtest GTest::gtest_main)
 
 file(GLOB ORIENT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -207,6 +207,7 @@ configuration config() {
 // ==== the driver ===================================================================================
 
 #include <gtest/gtest.h>
+#include <boost/multiprecision/cpp_bin_float.hpp>
 
 #include <algorithm>
 #include <array>

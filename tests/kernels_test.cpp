@@ -15,6 +15,7 @@
 // fast-math contract). NaN results are recognised by bit pattern (orient::detail::is_nan), so a NaN
 // counts as an infinite error in every build.
 #include <gtest/gtest.h>
+#include <boost/multiprecision/cpp_bin_float.hpp>
 
 #include <orient/kernels.hpp>
 

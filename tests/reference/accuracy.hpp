@@ -123,7 +123,7 @@ inline real max_abs_diff(const quat& a, const quat& b) {
 
 /// An error in eps of T, +infinity for a non-finite result (so it fails every bound).
 template <class T> inline double eps_error(const real& error) {
-  if (!(boost::multiprecision::isfinite)(error)) return std::numeric_limits<double>::infinity();
+  if (!mp::isfinite(error)) return std::numeric_limits<double>::infinity();
   return in_eps<T>(error);
 }
 

@@ -1,25 +1,136 @@
 // High-precision reference for orient's accuracy tests and the accuracy-table tool.
 //
-// Everything here is computed in boost::multiprecision's cpp_bin_float_quad (113-bit significand,
-// header-only, portable across g++ and clang++): 2^-112 ~ 1.9e-34, i.e. 49 bits more than long
-// double and 60 more than double, so the reference's own error is negligible against the errors
-// we measure (we report them to two digits in units of eps of the tested type).
+// Everything here is computed in 113-bit binary floating point (boost::multiprecision's
+// cpp_bin_float_quad, portable across g++ and clang++): 2^-112 ~ 1.9e-34, i.e. 49 bits more than
+// long double and 60 more than double, so the reference's own error is negligible against the
+// errors we measure (we report them to two digits in units of eps of the tested type).
+//
+// `ref::real` wraps that type behind out-of-line operations compiled once, in mp.cpp (the
+// orient_reference library), for two reasons:
+// - Build time: Boost.Multiprecision's templates cost about 10 s of g++ -O2 and 25 s of clang-tidy
+//   in every translation unit that included them, ~20 test and tool sources; they are now
+//   compiled once.
+// - Floating-point mode: mp.cpp is always compiled with IEEE semantics (-fno-fast-math), so the
+//   reference is the same in a -ffast-math test build as in the default one, and a program that
+//   mixes IEEE and fast-math translation units has one definition of each reference operation.
+// Conversions from float, double, long double and integers are exact; conversions back round
+// once, to nearest (static_cast<T>), as Boost's do.
 //
 // Conventions are orient's (docs/conventions.md): Hamilton quaternions acting as v' = q v q*,
 // column vectors, m[row][col].
 #pragma once
 
-#include <boost/multiprecision/cpp_bin_float.hpp>
-
 #include <orient/orient.hpp>
 
 #include <algorithm>
 #include <cstddef>
+#include <iosfwd>
 #include <limits>
+#include <type_traits>
 
 namespace ref {
 
-using real = boost::multiprecision::cpp_bin_float_quad;
+// The arithmetic lives in its own namespace so that its functions (sin, sqrt, ...) are found for
+// `real` arguments by argument-dependent lookup only: an unqualified sin(double) in namespace ref
+// must not silently become a 113-bit sin.
+namespace mp {
+
+class real {
+ public:
+  real() noexcept;
+  /// Exact from any arithmetic type except bool (every float, double, long double and 64-bit
+  /// integer is a 113-bit value).
+  template <class A, std::enable_if_t<std::is_arithmetic_v<A> && !std::is_same_v<A, bool>, int> = 0>
+  real(A value) noexcept  // implicit: a number, used like one
+      : real(from_arithmetic(value)) {}
+  /// Parses a decimal string, rounding to nearest.
+  explicit real(const char* decimal);
+  real(const real& other) noexcept;
+  real& operator=(const real& other) noexcept;
+  ~real() = default;  // the wrapped type is trivially destructible (checked in mp.cpp)
+
+  /// Rounds once, to nearest.
+  explicit operator float() const;
+  explicit operator double() const;
+  explicit operator long double() const;
+  /// Truncates toward zero (the value must fit).
+  explicit operator long long() const;
+  explicit operator int() const { return static_cast<int>(static_cast<long long>(*this)); }
+
+  real& operator+=(const real& b);
+  real& operator-=(const real& b);
+  real& operator*=(const real& b);
+  real& operator/=(const real& b);
+
+ private:
+  friend struct access;
+  struct uninitialised {};
+  explicit real(uninitialised /*unused*/) noexcept {}
+  template <class A> static real from_arithmetic(A value) {
+    if constexpr (std::is_floating_point_v<A>)
+      return from_long_double(static_cast<long double>(value));
+    else if constexpr (std::is_signed_v<A>)
+      return from_long_long(static_cast<long long>(value));
+    else
+      return from_unsigned_long_long(static_cast<unsigned long long>(value));
+  }
+  static real from_long_double(long double value) noexcept;
+  static real from_long_long(long long value) noexcept;
+  static real from_unsigned_long_long(unsigned long long value) noexcept;
+
+  alignas(16) unsigned char storage_[32];  // a cpp_bin_float_quad (size and alignment checked in mp.cpp)
+};
+
+real operator+(const real& a, const real& b);
+real operator-(const real& a, const real& b);
+real operator*(const real& a, const real& b);
+real operator/(const real& a, const real& b);
+real operator-(const real& a);
+inline real operator+(const real& a) { return a; }
+bool operator==(const real& a, const real& b);
+bool operator<(const real& a, const real& b);
+inline bool operator!=(const real& a, const real& b) { return !(a == b); }
+inline bool operator>(const real& a, const real& b) { return b < a; }
+// NaN compares false with everything, so <= is not !(b < a).
+inline bool operator<=(const real& a, const real& b) { return a < b || a == b; }
+inline bool operator>=(const real& a, const real& b) { return b < a || a == b; }
+/// The value to 36 significant digits (enough to round-trip 113 bits).
+std::ostream& operator<<(std::ostream& out, const real& x);
+
+// <cmath>'s functions, correctly rounded or within an ulp or two of 113 bits (Boost's).
+real abs(const real& x);
+real fabs(const real& x);
+real sqrt(const real& x);
+real cbrt(const real& x);
+real sin(const real& x);
+real cos(const real& x);
+real tan(const real& x);
+real asin(const real& x);
+real acos(const real& x);
+real atan(const real& x);
+real atan2(const real& y, const real& x);
+real exp(const real& x);
+real log(const real& x);
+real log2(const real& x);
+real log10(const real& x);
+real pow(const real& x, const real& y);
+real hypot(const real& x, const real& y);
+real floor(const real& x);
+real ceil(const real& x);
+real trunc(const real& x);
+real round(const real& x);
+real fmod(const real& x, const real& y);
+real ldexp(const real& x, int e);
+real frexp(const real& x, int* e);
+real copysign(const real& x, const real& y);
+bool signbit(const real& x);
+bool isnan(const real& x);
+bool isinf(const real& x);
+bool isfinite(const real& x);
+
+}  // namespace mp
+
+using mp::real;
 
 struct vec3 {
   real x, y, z;
@@ -188,12 +299,7 @@ template <class T> inline double in_eps(const real& error) {
   return static_cast<double>(error / real(std::numeric_limits<T>::epsilon()));
 }
 
-/// pi to 113 bits. Parsed from a decimal string rather than taken from boost::math::constants:
-/// with g++ in gnu++ mode Boost detects __float128 and builds that constant from a __float128
-/// literal, which needs libquadmath at link time (undefined isnanq, frexpq, ...).
-inline real pi() {
-  static const real value("3.14159265358979323846264338327950288419716939937510582097494459");
-  return value;
-}
+/// pi to 113 bits (mp.cpp).
+real pi();
 
 }  // namespace ref

@@ -9,7 +9,7 @@
 file(GLOB ORIENT_ACCURACY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(accuracy_table ${ORIENT_ACCURACY_SOURCES})
 target_include_directories(accuracy_table PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(accuracy_table PRIVATE orient::orient orient_warnings Boost::headers glm::glm Eigen3::Eigen)
+target_link_libraries(accuracy_table PRIVATE orient::orient orient_warnings orient_reference Boost::headers glm::glm Eigen3::Eigen)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" ORIENT_ACCURACY_BUILD_TYPE_UPPER)
 target_compile_definitions(accuracy_table PRIVATE
   ORIENT_ACCURACY_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"

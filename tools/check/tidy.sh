@@ -11,6 +11,36 @@ runner=$(command -v run-clang-tidy-14 || command -v run-clang-tidy)
 # The project's sources, and the generated one-header translation units in C++17 (the C++20 copies
 # add nothing for clang-tidy). The package-test consumer is a separate project, not in the database.
 build_abs=$(cd "$build" && pwd)
-"$runner" -p "$build" -quiet -j "$(nproc)" "^($PWD/(tests|examples|bench|tools)/|$build_abs/tests/headers/cxx17/)" \
+# clang-tidy analyses every database entry of a file it is given, so a source compiled twice is
+# analysed twice. The database it reads keeps one entry per distinct way a source is compiled:
+# entries that differ only in their object file or include paths (the mixed-ISA test's two link
+# orders, the demo's sources in the demo and in its adapter test) are one; the benchmarks' -march=native copies are dropped (their
+# baseline entries analyse the same source, and tests/mixed_isa/probe_avx2.cpp analyses the
+# headers' AVX2/FMA paths). Entries that differ in macros (tests/fast_math_test.cpp's three parts)
+# all stay.
+python3 - "$build/compile_commands.json" "$build/tidy-db" <<'PY'
+import json, os, shlex, sys
+entries = json.load(open(sys.argv[1]))
+def key(e):
+    # What decides the code clang-tidy sees: the macros, the target and language options. Include
+    # paths and the object file differ between targets that compile one source the same way.
+    words = shlex.split(e["command"]) if "command" in e else list(e["arguments"])
+    return e["file"], tuple(w for w in words if w.startswith(("-D", "-U", "-m", "-f", "-std", "-O"))
+                            and not w.startswith("-DORIENT_BENCH_FLAGS="))
+seen, out = set(), []
+baseline = {e["file"] for e in entries if "-march=native" not in e.get("command", " ".join(e.get("arguments", [])))}
+for e in entries:
+    command = e.get("command", " ".join(e.get("arguments", [])))
+    if "-march=native" in command and e["file"] in baseline:
+        continue
+    k = key(e)
+    if k not in seen:
+        seen.add(k)
+        out.append(e)
+os.makedirs(sys.argv[2], exist_ok=True)
+json.dump(out, open(os.path.join(sys.argv[2], "compile_commands.json"), "w"), indent=1)
+print(f"tidy: {len(out)} of {len(entries)} database entries are distinct")
+PY
+"$runner" -p "$build/tidy-db" -quiet -j "$(nproc)" "^($PWD/(tests|examples|bench|tools)/|$build_abs/tests/headers/cxx17/)" \
   > "$build/clang-tidy.log" 2>&1 || { grep -E 'error:|warning:' "$build/clang-tidy.log" | sort -u | head -100; echo "tidy: findings above (full log $build/clang-tidy.log)"; exit 1; }
-echo "tidy: clean ($(grep -c '"file"' "$build/compile_commands.json") translation units)"
+echo "tidy: clean"
