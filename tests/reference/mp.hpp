@@ -40,9 +40,10 @@ class real {
   real() noexcept;
   /// Exact from any arithmetic type except bool (every float, double, long double and 64-bit
   /// integer is a 113-bit value).
+  /// Implicit, as the wrapped type's is: the reference formulas mix it with literals (1 - 2 * x).
   template <class A, std::enable_if_t<std::is_arithmetic_v<A> && !std::is_same_v<A, bool>, int> = 0>
-  real(A value) noexcept  // implicit: a number, used like one
-      : real(from_arithmetic(value)) {}
+  // cppcheck-suppress noExplicitConstructor
+  real(A value) noexcept : real(from_arithmetic(value)) {}
   /// Parses a decimal string, rounding to nearest.
   explicit real(const char* decimal);
   real(const real& other) noexcept;
@@ -65,6 +66,8 @@ class real {
  private:
   friend struct access;
   struct uninitialised {};
+  // The storage is constructed by the caller (mp.cpp, access::make), with placement new.
+  // cppcheck-suppress uninitMemberVarPrivate
   explicit real(uninitialised /*unused*/) noexcept {}
   template <class A> static real from_arithmetic(A value) {
     if constexpr (std::is_floating_point_v<A>)
