@@ -188,7 +188,10 @@ TEST(KernelsSinCos, FloatStridedOverDomainAndNearMultiplesOfPiOver2) {
   worst ms, mc, mn;
   std::vector<float> sub;
   for (std::size_t i = 0; i < adversarial.size(); i += 257) sub.push_back(adversarial[i]);
-  for (float x : {1048576.0f, -1048576.0f, 1e-20f, 1e-40f, 3e-4f, 0.785f, 0.7853982f, 2.3561945f}) sub.push_back(x);
+  for (float x : {1048576.0f, -1048576.0f, 1e-20f, 3e-4f, 0.785f, 0.7853982f, 2.3561945f}) sub.push_back(x);
+  // A subnormal argument only where subnormals survive: with FTZ/DAZ (fast-math start-up code) the
+  // kernel sees 0, while the reference, built IEEE, converts the float exactly.
+  if (orient_test::subnormals_supported()) sub.push_back(1e-40f);
   float_sincos_mp(sub, ms, mc, mn);
   report("sin  float vs 113-bit", ms);
   report("cos  float vs 113-bit", mc);
