@@ -142,7 +142,8 @@ template <class V> inline V normalize_scaled(const V& a) noexcept {
 /// a / |a|. A zero vector gives NaN components (0 * inf), never a silent default direction. When
 /// |a|^2 over- or underflows (components beyond ~sqrt(max of T), or all below ~sqrt(min of T)) a
 /// is scaled by its largest component first, so any finite non-zero a gives a unit vector (never 0
-/// or infinity). tests/robustness_vector_test.cpp.
+/// or infinity). Tested: tests/vector_test.cpp (Vector.Normalize*), tests/robustness_core_test.cpp
+/// (RobustCore.VectorNormalizeZeroNaNHugeTiny).
 template <class T> inline vec3<T> normalize(const vec3<T>& a) noexcept {
   const T n2 = dot(a, a);
   if (!detail::normal_square_length(n2)) return detail::normalize_scaled(a);

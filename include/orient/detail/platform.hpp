@@ -1,7 +1,7 @@
 // orient: the one place that knows about compilers, instruction sets and floating-point modes.
 //
 // Every other header uses the macros below instead of testing __GNUC__, __clang__, __AVX__, __FMA__
-// or __FAST_MATH__ itself (tools/check/layering.sh enforces it).
+// or __FAST_MATH__ itself (tools/check/layering.py enforces it).
 //
 // Inlining:
 //   ORIENT_FORCE_INLINE          `inline` plus always_inline where the compiler has it.
