@@ -314,7 +314,7 @@ template <class T> std::vector<T> angle_inputs(std::uint64_t seed) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0),
       expo(-30.0, std::log2(static_cast<double>(orient::kernels::sincos_domain<T>)));
   std::vector<T> xs;
-  xs.reserve(20000);
+  xs.reserve(50000);  // the three random sets below; the near-multiples of pi/2 grow it once more
   for (int i = 0; i < 20000; ++i) xs.push_back(static_cast<T>(unit(rng) * 3.5));
   for (int i = 0; i < 20000; ++i)
     xs.push_back(static_cast<T>(unit(rng) * static_cast<double>(orient::kernels::sincos_domain<T>)));
@@ -454,7 +454,7 @@ TYPED_TEST(FastMath, KernelsAtan2AtanSqrt) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), expo(-60.0, 60.0), sig(1.0, 4.0);
   std::vector<T> xs;
-  xs.reserve(30000);
+  xs.reserve(60000);
   for (int i = 0; i < 30000; ++i) xs.push_back(static_cast<T>(unit(rng) * std::exp2(expo(rng))));
   for (int i = 0; i < 30000; ++i) xs.push_back(static_cast<T>(unit(rng) * 3));
   both<T>("kernels::atan", atan2_bound<T>, [&](const F& f, worst& w) {
