@@ -21,22 +21,22 @@ build_abs=$(cd "$build" && pwd)
 python3 - "$build/compile_commands.json" "$build/tidy-db" <<'PY'
 import json, os, shlex, sys
 entries = json.load(open(sys.argv[1]))
+def words(e):
+    return shlex.split(e["command"]) if "command" in e else list(e["arguments"])
 def key(e):
     # What decides the code clang-tidy sees: the macros, the target and language options. Include
     # paths and the object file differ between targets that compile one source the same way.
-    words = shlex.split(e["command"]) if "command" in e else list(e["arguments"])
-    return e["file"], tuple(w for w in words if w.startswith(("-D", "-U", "-m", "-f", "-std", "-O"))
+    return e["file"], tuple(w for w in words(e) if w.startswith(("-D", "-U", "-m", "-f", "-std", "-O"))
                             and not w.startswith("-DORIENT_BENCH_FLAGS="))
+native = lambda e: "-march=native" in words(e)
+baseline = {e["file"] for e in entries if not native(e)}
 seen, out = set(), []
-baseline = {e["file"] for e in entries if "-march=native" not in e.get("command", " ".join(e.get("arguments", [])))}
 for e in entries:
-    command = e.get("command", " ".join(e.get("arguments", [])))
-    if "-march=native" in command and e["file"] in baseline:
-        continue
     k = key(e)
-    if k not in seen:
-        seen.add(k)
-        out.append(e)
+    if (native(e) and e["file"] in baseline) or k in seen:
+        continue
+    seen.add(k)
+    out.append(e)
 os.makedirs(sys.argv[2], exist_ok=True)
 json.dump(out, open(os.path.join(sys.argv[2], "compile_commands.json"), "w"), indent=1)
 print(f"tidy: {len(out)} of {len(entries)} database entries are distinct")
