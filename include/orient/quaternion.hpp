@@ -99,7 +99,9 @@ namespace detail {
 /// |component| m (exact for m a power of two, else one rounding per component), so that |q/m|^2 is in
 /// [1, 4]. A zero q gives 0/0 = NaN, an infinite component inf/inf = NaN, NaN stays NaN (fmax
 /// ignores NaN, but NaN / m is NaN and so is the norm).
-template <class T> inline quat<T> normalize_scaled(const quat<T>& q) noexcept {
+/// Out of line (ORIENT_NOINLINE): a call keeps this rarely taken branch a branch. Inlined, GCC's
+/// -ffast-math if-converts it and computes it for every input: normalize 2.3x slower.
+template <class T> ORIENT_NOINLINE quat<T> normalize_scaled(const quat<T>& q) noexcept {
   const T m = std::fmax(std::fmax(std::abs(q.w), std::abs(q.x)), std::fmax(std::abs(q.y), std::abs(q.z)));
   const quat<T> p = q / m;
   return p * (T(1) / std::sqrt(dot(p, p)));

@@ -130,7 +130,9 @@ template <class T> inline bool normal_square_length(T n2) noexcept {
 }
 /// a / |a| computed as (a / m) / |a / m| with m the largest |component|, for |a|^2 outside the
 /// normal range of T (over- or underflowing squares). Zero gives 0/0 = NaN, infinity inf/inf = NaN.
-template <class V> inline V normalize_scaled(const V& a) noexcept {
+/// Out of line (ORIENT_NOINLINE): a call keeps this rarely taken branch a branch. Inlined, GCC's
+/// -ffast-math if-converts it and computes it for every input: normalize 2.3x slower.
+template <class V> ORIENT_NOINLINE V normalize_scaled(const V& a) noexcept {
   using T = typename V::value_type;
   T m = T(0);
   for (std::size_t i = 0; i < sizeof(V) / sizeof(T); ++i) m = std::fmax(m, std::abs(a[i]));
