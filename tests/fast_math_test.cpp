@@ -404,7 +404,7 @@ template <class T, class F> void both(const std::string& what, double bound, F m
 
 // Documented bounds (kernels.hpp; kernels_test.cpp asserts the same numbers).
 template <class T> constexpr double sincos_bound = std::is_same<T, float>::value ? 0.52 : 0.9;
-template <class T> constexpr double sinc_bound = std::is_same<T, float>::value ? 0.52 : 1.6;
+template <class T> constexpr double sinc_bound = std::is_same<T, float>::value ? 0.52 : 1.1;
 template <class T> constexpr double atan2_bound = std::is_same<T, float>::value ? 0.52 : 1.5;
 
 TYPED_TEST(FastMath, KernelsSinCosSinc) {

@@ -259,6 +259,21 @@ TEST(FuzzRegressionsKernels, Atan2SubnormalPairs) {
   }
 }
 
+// fuzz_kernels (10-minute run): double sinc(2.5002431869576753) was 1.61 ulp against the asserted
+// 1.6: sin x rounded first (0.70 ulp) and that error doubled in the quotient, whose significand is
+// 1.6x sin's (sinc = sin x / x). sinc now divides sin x's unrounded head and tail. The other inputs
+// are the worst of a 2e7-point random search before (18.25...: 1.57 ulp) and after the change.
+// Reference: long double sinl (< 2^-11 ulp of a double).
+TEST(FuzzRegressionsKernels, DoubleSincBeyondPiOver4) {
+  for (const double x : {2.5002431869576753, -2.5002431869576753, 18.254925441871396, 384.04372178492235, 93.462980995051922}) {
+    const long double exact = std::sin(static_cast<long double>(x)) / static_cast<long double>(x);
+    const long double ulp = std::ldexp(1.0L, std::ilogb(exact) - 52);
+    const double got = orient::kernels::sinc(x);
+    EXPECT_LE(std::fabs(static_cast<long double>(got) - exact) / ulp, 1.1L) << x;
+    EXPECT_EQ(orient::kernels::sinc_bounded(x), got) << x;
+  }
+}
+
 // fuzz_rotate (session 4, CI): with s = 2 / |q|^2 applied last, v + s (w c + u x c), the second
 // cross product of a tiny non-unit q and a subnormal v underflowed to 0, and rotate returned v for
 // a half turn (-v exactly). rotate's t = s (u x v) keeps it representable. Exact answer: -v; the

@@ -135,7 +135,7 @@ long double (*volatile libm_atan2)(long double, long double) = ::atan2l;
 // Documented bounds (kernels.hpp header comment), asserted here (times 4 under fast-math).
 constexpr double float_bound = 0.52 * bound_scale;  // every float kernel: correctly rounded double result, rounded once
 constexpr double sincos_double_bound = 0.9 * bound_scale;
-constexpr double sinc_double_bound = 1.6 * bound_scale;
+constexpr double sinc_double_bound = 1.1 * bound_scale;
 constexpr double atan2_double_bound = 1.5 * bound_scale;
 
 // ---- sin / cos ----------------------------------------------------------------------------------

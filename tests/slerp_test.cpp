@@ -477,8 +477,10 @@ TYPED_TEST(Slerp, UnitToTwoEpsNearNinetyDegrees4D) {
                 wd.unit);
     all.add(wd.angle, wd.unit);
   }
-  EXPECT_LE(all.unit, 2.0);   // the contract
-  EXPECT_LE(all.angle, 2.5);  // the contract
+  // The contract; under fast-math 4x it (docs/robustness.md), like every accuracy bound here
+  // (measured there: g++ -O2 -ffast-math double 2.56 eps, the compensations fold).
+  EXPECT_LE(all.unit, 2.0 * orient_test::bound_scale);
+  EXPECT_LE(all.angle, 2.5 * orient_test::bound_scale);
 }
 
 TYPED_TEST(Slerp, AgreesWithThePowerForm) {

@@ -21,12 +21,12 @@
 //
 //   function        float                          double
 //   sin, cos        |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 0.81 ulp (sin), 0.83 ulp (cos)
-//   sinc            |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 1.56 ulp (sin(x)/x beyond pi/4)
+//   sinc            |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 1.02 ulp (sin(x)/x beyond pi/4)
 //   atan2           all inputs:  0.5004 ulp        all inputs:  1.47 ulp
 //   atan            all inputs:  0.5004 ulp        all inputs:  1.03 ulp
 //
-// (Measured worst cases over the test sets; the tests assert 0.52 for float and 0.9 / 1.6 / 1.5 /
-// 1.5 for double.) Float kernels are essentially correctly rounded: the double result they
+// (Measured worst cases over the test sets and a 2e7-point random search for sinc; the tests
+// assert 0.52 for float and 0.9 / 1.1 / 1.5 / 1.5 for double.) Float kernels are essentially correctly rounded: the double result they
 // round is accurate to 2^-35 relative or better.
 //
 // Speed (bench/kernels_bench.cpp, arrays of 4096, ns per element, ratio to libm; g++ 12, shared
@@ -35,7 +35,9 @@
 //     sin/cos_bounded 0.22x / 0.10x; sinc_bounded 0.24x / 0.11x; atan2 0.13x / 0.10x; atan
 //     0.25x / 0.16x. The checked sin/cos/sincos/sinc do not vectorise (libm fallback call):
 //     f32 1.0-1.9x libm, f64 0.6-0.9x.
-//   -O2 (scalar): double sincos 0.7x libm, sin/cos 0.75-0.8x, atan2 0.6x; float atan2 0.9x; but
+//   -O2 (scalar): double sincos 0.7x libm, sin/cos 0.75-0.8x, atan2 0.6x; float atan2 0.9x; double
+//     sinc 1.36x libm's sin(x)/x without FMA (its division residual takes Dekker's product; with
+//     -mfma 0.93x); but
 //     glibc's float sinf/cosf/atanf are faster than these kernels in scalar code (sincos f32 1.7x,
 //     sin/cos f32 1-2.7x, atan 2x) -- the float kernels pay for their double evaluation and the
 //     bit-mask selects that make them vectorise.
@@ -78,14 +80,16 @@
 // accuracy); what NaN, infinite or subnormal arguments give is unspecified, signed zeros are not
 // kept, and no argument causes undefined behaviour. How:
 //   - rounding to the quadrant index: reassociation folds (v + 1.5 2^52) - 1.5 2^52 to v; there k is
-//     converted from the integer bits of v + 1.5 2^52 (detail::round_to_index; an int32 -> double
-//     conversion, defined for any bits, never a double -> integer one);
+//     |v + 1.5 2^52| - 1.5 2^52 (detail::round_to_index: the same value, as v + 1.5 2^52 > 0, but
+//     the absolute value is not an addition the optimiser can cancel; no float -> integer
+//     conversion anywhere, so NaN is never undefined behaviour);
 //   - clang: the functions whose rounding is part of the algorithm begin with
 //     ORIENT_EXACT_ARITHMETIC (#pragma clang fp reassociate(off)), so they compute as written,
 //     also when inlined and vectorised; only contraction and reciprocals (x / y -> x (1 / y)) remain;
 //   - GCC, which has no such scope (ORIENT_UNSCOPED_REASSOCIATION): the Cody-Waite steps of the
-//     reductions pass through detail::kept (an integer OR with a zero the optimiser cannot see),
-//     so x - k c1 - k c2 is not merged into x - k (c1 + c2); the double reduction is a three-part
+//     reductions pass through detail::kept (a minimum with a bound the value never reaches, which
+//     the optimiser cannot see), so x - k c1 - k c2 is not merged into x - k (c1 + c2); the
+//     double reduction is a three-part
 //     Cody-Waite one with a Fast2Sum tail (relative error 2^-53 of r instead of 2^-116). The other
 //     compensations (atan2's TwoSum, the double-double k pi/4 + t, sqrt's Dekker product without
 //     FMA) fold to zero, which costs about one ulp.
@@ -94,7 +98,7 @@
 //                              g++ 12 -O2 / -O3 -ffast-math      clang++ 14 -O3 -march=native -ffast-math
 //   float sin cos sinc atan2 atan     0.5001 (unchanged)                0.5001 (unchanged)
 //   double sin / cos / sincos         1.47 / 1.48                       0.81 / 0.83 (unchanged)
-//   double sinc                       2.23                              1.56
+//   double sinc                       2.35                              0.94
 //   double atan2 / atan               2.32 / 2.14                       2.14 / 1.42
 //   double sqrt                       1.0 from std::sqrt (no FMA)       correctly rounded
 //   detail::atan_first_octant<false>  2.38                              2.15
@@ -151,35 +155,31 @@ ORIENT_KERNELS_INLINE double from_bits(std::uint64_t b) noexcept {
 /// k = round(x c) and its integer bits n (the low bits of t = x c + round_magic, two's complement),
 /// for |x c| < 2^31. t is one expression, so that a compiler contracting x c + magic into an FMA
 /// does it in every build. Where the compiler may reassociate (ORIENT_ASSOCIATIVE_MATH) it would
-/// fold t - magic to x c, a non-integer k; there k is converted from the low 32 bits of n instead
-/// (sign-extended: an int32 -> double conversion, defined for any bits and vectorisable), the same
-/// value wherever |x c| < 2^31. No double is ever converted to an integer.
+/// fold t - magic to x c, a non-integer k; there k = |t| - magic, equal to t - magic because t > 0
+/// for |x c| < 2^51, which the optimiser cannot know (x is unbounded), so it cannot cancel the
+/// magic across the absolute value: one AND of the sign bit, vectorisable, in the floating-point
+/// registers. No double is ever converted to an integer (NaN in gives NaN out, never UB).
 ORIENT_KERNELS_INLINE double round_to_index(double x, double c, std::uint64_t& n) noexcept {
   ORIENT_EXACT_ARITHMETIC
   const double t = x * c + round_magic;
   n = low_bits(t);
 #if ORIENT_ASSOCIATIVE_MATH
-  // uint32 -> int32 is modulo 2^32 on every supported compiler (and by the C++20 standard).
-  return static_cast<double>(static_cast<std::int32_t>(static_cast<std::uint32_t>(n)));
+  return std::fabs(t) - round_magic;
 #else
   return t - round_magic;
 #endif
 }
 
 /// v with its rounding kept where the compiler reassociates regardless of ORIENT_EXACT_ARITHMETIC
-/// (ORIENT_UNSCOPED_REASSOCIATION, GCC's -fassociative-math): v's bits OR z, where z is zero
-/// whenever the caller uses it (the sign bit of t = v + round_magic > 0 in the kernels' domains) but
-/// not provably zero to the optimiser, so the expressions on either side of it are not merged (a
-/// Cody-Waite step x - k c1 - k c2 would otherwise become x - k (c1 + c2), the rounded pi/2 that the
-/// split exists to avoid). An integer OR: unlike __builtin_assoc_barrier it survives vectorisation.
-ORIENT_KERNELS_INLINE double kept(double v, std::uint64_t z) noexcept { return from_bits(low_bits(v) | z); }
-ORIENT_KERNELS_INLINE float kept(float v, std::uint32_t z) noexcept {
-  std::uint32_t b;
-  std::memcpy(&b, &v, sizeof b);
-  b |= z;
-  std::memcpy(&v, &b, sizeof v);
-  return v;
-}
+/// (ORIENT_UNSCOPED_REASSOCIATION, GCC's -fassociative-math): min(t, v), where t is the reduction's
+/// t = x c + magic (~1.5 2^52 in double, 1.5 2^23 in float), which v (|v| <= pi/4 + a few ulp) never
+/// reaches, but which the optimiser cannot bound, so the additions on either side of the minimum
+/// are not merged (a Cody-Waite step x - k c1 - k c2 would otherwise become x - k (c1 + c2), the
+/// rounded pi/2 that the split exists to avoid). One minsd / minps in the floating-point registers,
+/// kept by the vectoriser (GCC 12's __builtin_assoc_barrier is lost when the loop vectorises).
+/// NaN v gives NaN (the comparison is false).
+ORIENT_KERNELS_INLINE double kept(double v, double t) noexcept { return t < v ? t : v; }
+ORIENT_KERNELS_INLINE float kept(float v, float t) noexcept { return t < v ? t : v; }
 
 /// Branch-free select c ? a : b, by bit masks. Plain ternaries on doubles become unpredictable
 /// branches in GCC's scalar code (-O2: quadrant and octant choices mispredict half the time);
@@ -248,7 +248,7 @@ ORIENT_KERNELS_INLINE double reduce_f(double x, std::uint64_t& n) noexcept {
   ORIENT_EXACT_ARITHMETIC
   const double k = round_to_index(x, two_over_pi, n);
 #if ORIENT_UNSCOPED_REASSOCIATION
-  return kept(x - k * 0x1.921fb544p+0, n >> 63) - k * 0x1.0b4611a626331p-34;
+  return kept(x - k * 0x1.921fb544p+0, from_bits(n)) - k * 0x1.0b4611a626331p-34;
 #else
   return (x - k * 0x1.921fb544p+0) - k * 0x1.0b4611a626331p-34;
 #endif
@@ -274,7 +274,7 @@ ORIENT_KERNELS_INLINE double reduce_d(double x, double& lo, std::uint64_t& n) no
   // The TwoSum below would fold to zero: a three-part Cody-Waite reduction instead, each step kept
   // (x - k c1 exact, a - k c2 rounded relative to r), and hi's rounding error as lo. |error of
   // hi + lo| <= 2^-53 |r| + 2^-78 |k|: relative to r, so sin/cos stay accurate near their zeros.
-  const std::uint64_t z = n >> 63;
+  const double z = from_bits(n);  // t
   const double a0 = kept(x - k * 0x1.921fb5444p+0, z);
   const double s0 = kept(a0 - k * 0x1.68c234c4c4p-39, z);
   const double h0 = s0 - k * 0x1.3145c06e0e689p-78;
@@ -306,9 +306,25 @@ ORIENT_KERNELS_INLINE double cos_c_d(double u) noexcept {
          u2 * ((0x1.a01a019c09798p-16 + u * -0x1.27e4f79123332p-22) + u2 * (0x1.1ee99a411ad1ep-29 + u * -0x1.8f848bf933ccbp-37));
 }
 
-/// sin(r_hi + r_lo) ~ r_hi + (r_hi u S(u) + r_lo (1 - u/2)), cos(r_hi + r_lo) ~ 1 - u/2 + u^2 C(u) - r_hi r_lo
-/// with the rounding error of 1 - u/2 recovered exactly (1 - w is exact for w in [0.69, 1]).
-/// (sincos_d without its quadrant assembly: sin and cos of the reduced argument, and n.)
+/// sin and cos of the reduced argument r_hi + r_lo, each as an unrounded sum head + tail:
+///   sin(r_hi + r_lo) ~ r_hi + (r_hi u S(u) + r_lo (1 - u/2)),
+///   cos(r_hi + r_lo) ~ w + (((1 - w) - u/2) + (u^2 C(u) - r_hi r_lo)),  w = 1 - u/2,
+/// the rounding error of w recovered exactly (1 - w is exact for w in [0.69, 1]); |tail| <= 0.11 |head|.
+struct sincos_parts_d {
+  double sin_head, sin_tail, cos_head, cos_tail;
+};
+ORIENT_KERNELS_INLINE sincos_parts_d sincos_parts_reduced_d(double x, std::uint64_t& n) noexcept {
+  ORIENT_EXACT_ARITHMETIC
+  double lo;
+  const double r = reduce_d(x, lo, n);
+  const double u = r * r;
+  const double h = 0.5 * u;
+  const double w = 1.0 - h;
+  return {r, r * u * sin_s_d(u) + lo * (1.0 - 0.5 * u), w, ((1.0 - w) - h) + (u * u * cos_c_d(u) - r * lo)};
+}
+/// sincos_d without its quadrant assembly: sin and cos of the reduced argument, and n. The sums of
+/// sincos_parts_reduced_d's terms, written out: summed from that struct, GCC -ffast-math compiled
+/// them differently, double sin 1.57 ulp instead of 1.47.
 ORIENT_KERNELS_INLINE sincos_result<double> sincos_reduced_d(double x, std::uint64_t& n) noexcept {
   ORIENT_EXACT_ARITHMETIC
   double lo;
@@ -439,6 +455,25 @@ template <bool Float> ORIENT_KERNELS_INLINE double atan2_d(double y, double x) n
   return std::copysign(pick(!(mx < inf), special, angle), y);
 }
 
+// ---- exact products --------------------------------------------------------------------------------
+
+/// c - a b with a b formed exactly: one fma, or without FMA Dekker's product (Veltkamp split of a
+/// and b into 26-bit halves; valid for |a|, |b| < 2^995). Where c is within a few ulp of a b, c - p
+/// is exact (Sterbenz) and the result is the residual rounded once.
+ORIENT_KERNELS_INLINE double product_residual(double c, double a, double b) noexcept {
+  ORIENT_EXACT_ARITHMETIC
+#if ORIENT_HAS_FMA
+  return std::fma(-a, b, c);
+#else
+  const double ca = 0x1p27 * a + a, cb = 0x1p27 * b + b;
+  const double ah = ca - (ca - a), al = a - ah;
+  const double bh = cb - (cb - b), bl = b - bh;
+  const double p = a * b;
+  const double err = ((ah * bh - p) + (ah * bl + al * bh)) + al * bl;
+  return (c - p) - err;
+#endif
+}
+
 // ---- sqrt ----------------------------------------------------------------------------------------
 
 /// sqrt for x >= 0 by Newton's iteration on 1/sqrt, without libm: std::sqrt keeps a call to libm on
@@ -462,19 +497,7 @@ template <int Steps, bool Correct> ORIENT_KERNELS_INLINE double sqrt_newton(doub
   double y = from_bits(std::uint64_t{0x5fe6eb50c7b537a9} - (low_bits(xs) >> 1));
   for (int i = 0; i < Steps; ++i) y = y * (1.5 - hx * y * y);
   double s = xs * y;
-  if constexpr (Correct) {
-#if ORIENT_HAS_FMA
-    const double e = std::fma(-s, s, xs);
-#else
-    // s^2 = p + err exactly (Veltkamp split of s into 26-bit halves, Dekker's product).
-    const double c = 0x1p27 * s + s;
-    const double sh = c - (c - s), sl = s - sh;
-    const double p = s * s;
-    const double err = ((sh * sh - p) + 2.0 * sh * sl) + sl * sl;
-    const double e = (xs - p) - err;
-#endif
-    s = s + (0.5 * y) * e;
-  }
+  if constexpr (Correct) s = s + (0.5 * y) * product_residual(xs, s, s);
   const double r = s * back;
   // +-0 (keeps the sign), +inf (Newton gives NaN there), x < 0 -> NaN, NaN -> itself.
   const double special = pick(x < 0.0, std::numeric_limits<double>::quiet_NaN(), x);
@@ -598,14 +621,13 @@ ORIENT_KERNELS_INLINE sincos_result<float> sincos_in_float(float x) noexcept {
   std::uint32_t n;
   std::memcpy(&n, &t, sizeof n);
 #if ORIENT_ASSOCIATIVE_MATH
-  // (t - magic) would fold to x 2/pi: k from the integer bits instead (round_to_index). The low 23
-  // bits of t are 2^22 + n; an int32 -> float conversion, defined for any bits.
-  const float k = static_cast<float>(static_cast<std::int32_t>(n & 0x7fffffu) - 0x400000);
+  // (t - magic) would fold to x 2/pi: |t| - magic instead (round_to_index), t > 0 in the domain.
+  const float k = std::fabs(t) - magic;
 #else
   const float k = t - magic;
 #endif
 #if ORIENT_UNSCOPED_REASSOCIATION
-  const float r = kept(x - k * pi2_c1_f, n >> 31) - k * pi2_c2_f;  // t > 0: n >> 31 is 0
+  const float r = kept(x - k * pi2_c1_f, t) - k * pi2_c2_f;  // |x - k c1| < pi/4 (1 + 2^-5) < t
 #else
   const float r = (x - k * pi2_c1_f) - k * pi2_c2_f;
 #endif
@@ -705,7 +727,10 @@ ORIENT_KERNELS_INLINE long double cos(long double x) noexcept { return std::cos(
 
 /// sinc(x) = sin(x)/x with sinc(0) = 1, |x| <= sincos_domain<T>, no fallback. For |x| < pi/4 it is
 /// the sin polynomial without its leading r, 1 + x^2 S(x^2) (no cancellation, no division); beyond,
-/// sin(x)/x. sinc(+-inf) = 0, NaN -> NaN. Error: float 0.5004 ulp, double 1.56 ulp.
+/// sin(x)/x: in double without rounding sin x first (its head and tail are divided, with the
+/// division's residual formed exactly), since a rounded sin x costs up to 2x its own error in the
+/// quotient (1.61 ulp found by fuzz_kernels). sinc(+-inf) = 0, NaN -> NaN.
+/// Error: float 0.5004 ulp, double 1.02 ulp.
 ORIENT_KERNELS_INLINE float sinc_bounded(float xf) noexcept {
   const double x = static_cast<double>(xf);
   const double ax = std::fabs(x);
@@ -719,10 +744,20 @@ ORIENT_KERNELS_INLINE float sinc_bounded(float xf) noexcept {
   return static_cast<float>(detail::pick(ax == std::numeric_limits<double>::infinity(), 0.0, v));
 }
 ORIENT_KERNELS_INLINE double sinc_bounded(double x) noexcept {
+  ORIENT_EXACT_ARITHMETIC
   const double ax = std::fabs(x);
   const double u = x * x;
   const double small_value = 1.0 + u * detail::sin_s_d(u);
-  const double big = detail::sincos_d(x).sin / x;
+  // Beyond: sin x = H + T unrounded (the quadrant's head and tail), divided without rounding
+  // sin x first: q0 ~ H / x, then q0 + ((H - q0 x) + T) / x with H - q0 x formed exactly.
+  std::uint64_t n;
+  const detail::sincos_parts_d p = detail::sincos_parts_reduced_d(x, n);
+  const bool odd = (n & 1u) != 0;
+  const double head = detail::flip_if_bit1(detail::pick(odd, p.cos_head, p.sin_head), n);
+  const double tail = detail::flip_if_bit1(detail::pick(odd, p.cos_tail, p.sin_tail), n);
+  const double inv = 1.0 / x;
+  const double q0 = head * inv;
+  const double big = q0 + (detail::product_residual(head, q0, x) + tail) * inv;
   const double v = detail::pick(ax < 0.78125, small_value, big);
   return detail::pick(ax == std::numeric_limits<double>::infinity(), 0.0, v);
 }

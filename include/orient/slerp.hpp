@@ -245,10 +245,10 @@ slerp_general(const quat<T>& a, const quat<T>& b, T t) noexcept {
 ///                                     A <= pi/2, so its series needs no range reduction
 ///   result = s0 a + (s s1) b          s0, s1 as in slerp_branch_free; (s s1) b == s1 b' exactly.
 /// d2 == 0 (a == b', or, for double a and b, so close that |a - b'|^2 underflows) returns a, and
-/// b' = s b at t = 1. The kernels are as accurate as the ones they
-/// replace (float variants 2^-35 relative; double atan 1.39 ulp, sinc 1.39 ulp against atan2's 1.47
-/// and sinc_bounded's 1.56, tests/kernels_test.cpp), and the accuracy contract holds on either path
-/// (tests/slerp_test.cpp measures both).
+/// b' = s b at t = 1. The kernels are about as accurate as the general ones (float variants 2^-35
+/// relative; double atan 1.39 ulp against atan2's 1.47, sinc 1.39 ulp against sinc_bounded's 1.02,
+/// tests/kernels_test.cpp), and the accuracy contract holds on either path (tests/slerp_test.cpp
+/// measures both).
 template <class T>
 ORIENT_KERNELS_INLINE quat<T> slerp_short_path(const quat<T>& a, const quat<T>& b, T t, T s, double d2, double p2) noexcept {
   constexpr bool is_float = std::is_same<T, float>::value;
