@@ -555,9 +555,13 @@ TYPED_TEST(Slerp, FastSlerpIsWithinItsStatedBound) {
       orient::quat<T> a, b;
       make_pair(r, angle, a, b);
       const orient::quat<T> bb = orient::detail::same_hemisphere(a, b);
+      // At 180 degrees under fast-math the arc may be chosen either way (MatchesReferenceAtAllAngles...).
+      const bool either_arc = orient_test::fast_math && std::abs(dot(a, b)) <= T(8) * std::numeric_limits<T>::epsilon();
       for (const T t : ts_inside<T>(r)) {
         const orient::quat<T> q = orient::slerp_fast(a, b, t);
-        all.add(angle_eps(q, ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t))), unit_eps(q));
+        const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t));
+        const ref::quat other = either_arc ? ref::slerp_as_given(ref::from(a), ref::from(-bb), ref::real(t)) : want;
+        all.add(std::min(angle_eps(q, want), angle_eps(q, other)), unit_eps(q));
       }
     }
   }
