@@ -46,7 +46,8 @@ endif()
 if(NOT ORIENT_TESTS)
   # Every public header compiles on its own, in C++17 and in C++20, with the project's warnings.
   file(GLOB ORIENT_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include/orient
-       ${PROJECT_SOURCE_DIR}/include/orient/*.hpp ${PROJECT_SOURCE_DIR}/include/orient/detail/*.hpp)
+       ${PROJECT_SOURCE_DIR}/include/orient/*.hpp ${PROJECT_SOURCE_DIR}/include/orient/batch/*.hpp
+       ${PROJECT_SOURCE_DIR}/include/orient/detail/*.hpp)
   foreach(std 17 20)
     set(sources)
     foreach(header IN LISTS ORIENT_PUBLIC_HEADERS)

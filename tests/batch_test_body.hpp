@@ -6,7 +6,7 @@
 // documented difference between the two code paths, in eps of T.
 //
 // The body of two test executables, one per element path of the batch layer
-// (ORIENT_BATCH_VECTOR_ELEMENTS, batch.hpp): batch_test.cpp defines it to 1 (the vectorisable
+// (ORIENT_BATCH_VECTOR_ELEMENTS, orient/batch/elements.hpp): batch_test.cpp defines it to 1 (the vectorisable
 // element bodies, the default on AVX targets), batch_scalar_elements_test.cpp to 0 (the scalar
 // API per element, the default elsewhere). Each includes this file once, after the definition.
 #pragma once

@@ -33,6 +33,6 @@ for configuration in "${configurations[@]}"; do
     --suppress='unusedStructMember:tests/*' --suppress='knownConditionTrueFalse:tests/*' \
     --template='{file}:{line}: {severity} [{id}] {message}' \
     -I include -I tests \
-    include/orient/*.hpp include/orient/detail/*.hpp tests/*.cpp
+    include/orient/*.hpp include/orient/batch/*.hpp include/orient/detail/*.hpp tests/*.cpp
 done
 echo "cppcheck: clean"

@@ -110,7 +110,7 @@ plot '{dat}' using 2:xtic(1) title 'orient', '' using 3 title 'GLM', '' using 4 
 # ---- batch (structure-of-arrays) section: tools/perf owner of this block is the batch layer -------
 
 # Flops per element of orient's batch loops (adds + muls; an FMA counts 2, a division or compare 1,
-# selects and integer bit operations 0), counted by hand from include/orient/batch.hpp and
+# selects and integer bit operations 0), counted by hand from include/orient/batch/elements.hpp and
 # kernels.hpp -- estimates to +-15 %. Per op: (float flops, double flops) for f32 (the float ops
 # evaluate sin/cos/atan2 in double, at half the lanes), and the double flops for f64. Breakdown:
 #   quat_mul        16 mul + 12 add

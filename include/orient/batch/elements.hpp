@@ -1,0 +1,441 @@
+// orient/batch/elements.hpp (internal to the batch layer, namespace orient::batch::detail): the
+// element bodies of the batch operations -- the scalar formulas written branch-free (mask selects,
+// orient's Newton sqrt and reciprocal sqrt, the *_bounded kernels, no libm call) so that the loops
+// of orient/batch/ops.hpp vectorise -- and the choice, per operation, between these bodies and the
+// scalar API's function (ORIENT_BATCH_VECTOR_ELEMENTS, below). docs/batch.md has which loops
+// vectorise with which compiler and flags, and the speed.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+#include <utility>
+
+#include "../euler.hpp"
+#include "../kernels.hpp"
+#include "../rotation_matrix.hpp"
+#include "../slerp.hpp"
+#include "views.hpp"
+
+/// ORIENT_BATCH_VECTOR_ELEMENTS selects the element bodies of to_quat, normalize, nlerp, slerp,
+/// from_euler and to_euler: 1 = the branch-free bodies below (orient's Newton sqrt, mask selects,
+/// the *_bounded kernels), written so that the loops vectorise; 0 = the scalar API's function per
+/// element (orient::to_quat, orient::slerp, ...), except float normalize / nlerp, which keep the
+/// vector body (it vectorises with SSE2 too). Default (platform.hpp): 1 when the target has AVX, where
+/// those loops vectorise and are 2-10x faster than the scalar loop; 0 otherwise, where GCC keeps
+/// most of them scalar and the vector-style bodies are slower than the scalar API's (g++ 12,
+/// ns per element, scalar API / vector body at -O3 without -march: to_quat 7.8 / 33, slerp 62 / 86,
+/// to_euler 38 / 65 in float; docs/batch.md has the -O2 table). The other ops (multiply, rotate,
+/// to_mat3) use the scalar formulas either way. Define it to 0 or 1 before including orient to
+/// override; it is part of the ISA namespace's name, so translation units built with different
+/// values do not share these inline functions.
+
+namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
+namespace batch {
+
+/// true when the batch layer uses its own vectorisable element bodies (ORIENT_BATCH_VECTOR_ELEMENTS).
+inline constexpr bool vector_elements = ORIENT_BATCH_VECTOR_ELEMENTS != 0;
+
+namespace detail {
+
+// ---- branch-free square root and reciprocal square root -----------------------------------------
+
+template <class T> struct bits_of;
+template <> struct bits_of<float> { using type = std::uint32_t; };
+template <> struct bits_of<double> { using type = std::uint64_t; };
+
+template <class T> ORIENT_BATCH_INLINE typename bits_of<T>::type to_bits(T v) noexcept {
+  typename bits_of<T>::type b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+template <class T> ORIENT_BATCH_INLINE T from_bits(typename bits_of<T>::type b) noexcept {
+  T v;
+  std::memcpy(&v, &b, sizeof v);
+  return v;
+}
+
+/// Branch-free select c ? a : b by bit masks (kernels.hpp's pick, for float and double). Plain
+/// ternaries here let GCC thread the conditions into the caller's (atan2 of a square root
+/// became control flow that blocked vectorisation); masks stay data flow.
+template <class T> ORIENT_BATCH_INLINE T sel(bool c, T a, T b) noexcept {
+  using U = typename bits_of<T>::type;
+  const U m = static_cast<U>(U(0) - static_cast<U>(c));
+  return from_bits<T>(static_cast<U>((to_bits(a) & m) | (to_bits(b) & static_cast<U>(~m))));
+}
+
+/// Constants of the Newton reciprocal square root for T:
+///   guess   y0 = bits^-1(magic - bits(x) / 2), relative error < 3.5 % for every normal x (the
+///           exponent is halved and negated, the linear interpolation of the significand is off
+///           by at most that; Lomont 2003, "Fast inverse square root", gives the constants)
+///   steps   y <- y (3/2 - (x/2) y^2): the relative error e goes to ~(3/2) e^2, so
+///           3.5e-2 -> 1.8e-3 -> 5e-6 -> 4e-11 -> 2e-21; float needs 3 steps (below its rounding),
+///           double 4.
+///   tiny    below `tiny` (subnormal range and just above) x is first scaled by 2^(2 s), which
+///           the guess needs (subnormal bits are not log-linear), and the result by 2^-s.
+template <class T> struct rsqrt_constants;
+template <> struct rsqrt_constants<float> {
+  static constexpr std::uint32_t magic = 0x5f375a86u;
+  static constexpr int steps = 3;
+  static constexpr float tiny = 0x1p-100f, up = 0x1p60f, back = 0x1p30f;
+};
+template <> struct rsqrt_constants<double> {
+  static constexpr std::uint64_t magic = 0x5fe6eb50c7b537a9u;
+  static constexpr int steps = 4;
+  static constexpr double tiny = 0x1p-900, up = 0x1p200, back = 0x1p100;
+};
+
+/// The guess and Newton steps of rsqrt_constants for a normal x (1/sqrt(x) to T's rounding), finite
+/// for x = 0; no scaling, no special cases.
+template <class T> ORIENT_BATCH_INLINE T rsqrt_newton(T x) noexcept {
+  using C = rsqrt_constants<T>;
+  T y = from_bits<T>(static_cast<typename bits_of<T>::type>(C::magic - (to_bits(x) >> 1)));
+  const T h = T(0.5) * x;
+  for (int k = 0; k < C::steps; ++k) y = y * (T(1.5) - h * y * y);
+  return y;
+}
+
+/// 1/sqrt(xs) of the scaled argument xs (x itself, or x 2^(2s) for tiny x), finite for x = 0;
+/// no special cases (see rsqrt/sqrt).
+template <class T> ORIENT_BATCH_INLINE T rsqrt_scaled(T x, T& xs, bool& tiny) noexcept {
+  using C = rsqrt_constants<T>;
+  tiny = x < C::tiny;
+  xs = sel(tiny, x * C::up, x);
+  return rsqrt_newton(xs);
+}
+
+/// std::copysign(m, s) for m >= 0 (or NaN) by bit masks: clang 14 does not vectorise the call.
+template <class T> ORIENT_BATCH_INLINE T copy_sign(T m, T s) noexcept {
+  using U = typename bits_of<T>::type;
+  constexpr U sign_bit = U(1) << (sizeof(U) * 8 - 1);
+  return from_bits<T>(static_cast<U>((to_bits(m) & ~sign_bit) | (to_bits(s) & sign_bit)));
+}
+
+/// 1/sqrt(x): +inf for +-0, 0 for +inf, NaN for x < 0 and NaN (IEEE's 1/sqrt). Branch-free.
+/// Error (rsqrt_constants): the Newton steps converge below T's rounding, so the result carries the
+/// rounding of the last step only: <= 1.5 ulp (tests/batch_test.cpp checks it against 1/std::sqrt).
+template <class T> ORIENT_BATCH_INLINE T rsqrt(T x) noexcept {
+  constexpr T inf = std::numeric_limits<T>::infinity();
+  T xs;
+  bool tiny;
+  const T ys = rsqrt_scaled(x, xs, tiny);
+  const T y = sel(tiny, ys * rsqrt_constants<T>::back, ys);
+  const T r = sel(x == T(0), inf, sel(x == inf, T(0), y));
+  return sel(x < T(0), std::numeric_limits<T>::quiet_NaN(), r);
+}
+
+/// sqrt(x) = x / sqrt(x), with one Newton correction s + (x - s^2) y/2 of s = x y, done on the
+/// scaled argument (so that subnormal x keep full precision): <= 1 ulp. sqrt(+-0) = +-0,
+/// sqrt(+inf) = +inf, NaN for x < 0 and NaN. Branch-free. Where subnormals are flushed to zero
+/// (FTZ, as -ffast-math sets it), sqrt and rsqrt of x above about 1 / (64 min(T)) are inaccurate
+/// (the Newton steps' y^2, near 1 / x, is subnormal); the batch ops only pass them arguments of
+/// order |q|^2 <= 16.
+template <class T> ORIENT_BATCH_INLINE T sqrt(T x) noexcept {
+  constexpr T inf = std::numeric_limits<T>::infinity();
+  T xs;
+  bool tiny;
+  const T y = rsqrt_scaled(x, xs, tiny);  // finite for x = 0, so 0 * y = 0 below
+  const T s0 = xs * y;
+  const T s1 = s0 + (xs - s0 * s0) * (T(0.5) * y);
+  const T s = sel(tiny, s1 * (T(1) / rsqrt_constants<T>::back), s1);  // exact power-of-two scaling
+  const T r = sel(x == inf, inf, sel(x == T(0), x, s));
+  return sel(x < T(0), std::numeric_limits<T>::quiet_NaN(), r);
+}
+
+/// The working type of the Euler extraction (as the scalar to_euler: float is computed in double).
+template <class T> using work_t = orient::detail::euler_work_t<T>;
+
+// ---- element functions (the scalar formulas, branch-free) -----------------------------------------
+
+/// nlerp / slerp's b' = sign(a . b) b, canonical(b) when a . b == 0 (detail::same_hemisphere),
+/// as one sign factor.
+template <class T> ORIENT_BATCH_INLINE quat<T> same_hemisphere_v(const quat<T>& a, const quat<T>& b) noexcept {
+  const T d = dot(a, b);
+  // Flat selects (a nested ternary chain is control flow GCC does not always if-convert).
+  T lead = b.z;
+  lead = sel(b.y != T(0), b.y, lead);
+  lead = sel(b.x != T(0), b.x, lead);
+  lead = sel(b.w != T(0), b.w, lead);
+  const T key = sel((d < T(0)) | (d > T(0)), d, lead);
+  const T s = sel(key < T(0), T(-1), T(1));
+  return s * b;
+}
+
+/// The range [below, above] of |c|^2 over which normalize_map uses the Newton reciprocal square
+/// root directly: float 2^+-120, double 2^+-1000. Inside it y ~ 1 / |c| and the steps' y^2 and
+/// h y^2 are normal numbers, so the result is as accurate as for |c| = 1 (the steps are exact under
+/// scaling by an even power of two).
+template <class T> struct normalize_range;
+template <> struct normalize_range<float> { static constexpr float above = 0x1p120f, below = 0x1p-120f; };
+template <> struct normalize_range<double> { static constexpr double above = 0x1p1000, below = 0x1p-1000; };
+
+/// The loop of normalize and nlerp (vector element bodies): out[i] = c / |c| with c = f(in[i]...),
+/// by the Newton reciprocal square root of |c|^2 (rsqrt_newton, <= 1.5 ulp). Where |c|^2 leaves
+/// normalize_range -- |c|^2 over- or underflowed (huge, tiny, subnormal components), c = 0, or an
+/// infinite component -- the loop stores c itself and notes it in an OR-reduced flag; only then a
+/// second, scalar pass finishes every stored element that is not unit (|v|^2 outside (1/2, 2): those
+/// c, and NaN elements, which stay NaN) with orient::normalize, whose scaled branch gives the unit
+/// result (NaN for zero and infinite c). The second pass reads and writes out only, so in-place
+/// calls (out == an input, or any exact aliasing validate() accepts) are fine. For the common case
+/// the vector loop is all there is: two comparisons and one select per component besides the
+/// Newton steps, none of rsqrt's special cases (tiny-argument scaling, zero / inf / negative
+/// selects) on the dependency chain; the result equals c * rsqrt(|c|^2) bit for bit for |c|^2 in
+/// [2^-100, above] (docs/batch.md has the speed).
+template <class F, class Out, class... In> inline void normalize_map(F f, const Out& out, const In&... in) noexcept {
+  using S = typename value_t<Out>::value_type;
+  using U = typename bits_of<S>::type;
+  using R = normalize_range<S>;
+  const std::size_t n = common_size(out, in...);
+  U outside = 0;
+  ORIENT_BATCH_LOOP
+  for (std::size_t i = 0; i < n; ++i) {
+    // cppcheck-suppress redundantAssignment ; false positive of cppcheck 2.10: f is the callable parameter, called, not assigned
+    const quat<S> c = f(access<In>::load(in, i)...);
+    const S n2 = dot(c, c);
+    const bool keep = (n2 > R::above) | (n2 < R::below);
+    const quat<S> r = c * rsqrt_newton(n2);
+    access<Out>::store(out, i, quat<S>{sel(keep, c.w, r.w), sel(keep, c.x, r.x), sel(keep, c.y, r.y), sel(keep, c.z, r.z)});
+    outside |= static_cast<U>(keep);
+  }
+  if (outside == 0) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    const quat<S> v = access<Out>::load(out, i);
+    const S v2 = dot(v, v);
+    if (!(v2 > S(0.5) && v2 < S(2))) access<Out>::store(out, i, orient::normalize(v));
+  }
+}
+
+/// to_quat(mat3) with the four magnitudes computed together and the largest-component choice as
+/// selects (rotation_matrix.hpp has the derivation).
+template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_v(const mat3<T>& m) noexcept {
+  const T r00 = m(0, 0), r11 = m(1, 1), r22 = m(2, 2);
+  const T wx = m(2, 1) - m(1, 2), wy = m(0, 2) - m(2, 0), wz = m(1, 0) - m(0, 1);
+  const T xy = m(1, 0) + m(0, 1), xz = m(0, 2) + m(2, 0), yz = m(2, 1) + m(1, 2);
+  const T dw = r00 + r11 + r22, dx = r00 - r11 - r22, dy = r11 - r00 - r22, dz = r22 - r00 - r11;
+  const auto magnitude = [](T d, T a, T b, T c) {
+    const T big = T(1) + d, small_value = (a * a + b * b + c * c) / (T(3) - d);
+    return T(0.5) * sqrt(sel(d > T(0), big, small_value));
+  };
+  const T w = magnitude(dw, wx, wy, wz), x = magnitude(dx, wx, xy, xz);
+  const T y = magnitude(dy, wy, xy, yz), z = magnitude(dz, wz, xz, yz);
+  const bool kw = (dw >= dx) & (dw >= dy) & (dw >= dz);
+  const bool kx = (!kw) & (dx >= dy) & (dx >= dz);
+  const bool ky = (!kw) & (!kx) & (dy >= dz);
+  // Bitwise & and selects: GCC 12 keeps && chains and ternaries here as control flow for AVX2
+  // targets (the loop then stays scalar; AVX-512's mask registers if-convert them).
+  const T sw = sel(kw, T(1), sel(kx, wx, sel(ky, wy, wz)));
+  const T sx = sel(kw, wx, sel(kx, T(1), sel(ky, xy, xz)));
+  const T sy = sel(kw, wy, sel(kx, xy, sel(ky, T(1), yz)));
+  const T sz = sel(kw, wz, sel(kx, xz, sel(ky, yz, T(1))));
+  const quat<T> q{copy_sign(w, sw), copy_sign(x, sx), copy_sign(y, sy), copy_sign(z, sz)};
+  const T flip = sel(q.w < T(0), T(-1), T(1));
+  return flip * q;
+}
+
+/// nlerp's quaternion before the normalisation: (1 - t) a + t b', b' = same_hemisphere_v(a, b).
+template <class T> ORIENT_BATCH_INLINE quat<T> nlerp_sum_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  const quat<T> bb = same_hemisphere_v(a, b);
+  return (T(1) - t) * a + t * bb;
+}
+
+/// atan t for t = tan(A/2) in [0, 1] (b' is in a's hemisphere, so A <= pi/2) and u = t^2:
+/// kernels::detail::atan_unit_d / _f (float evaluated in float, twice the lanes of a double
+/// evaluation).
+template <class T> ORIENT_BATCH_INLINE T slerp_half_angle(T t, T u) noexcept {
+  if constexpr (std::is_same<T, float>::value)
+    return kernels::detail::atan_unit_f(t, u);
+  else
+    return kernels::detail::atan_unit_d(t, u);
+}
+
+/// sincos(t A) for slerp_v: float evaluated in float (twice the lanes of the double evaluation;
+/// |x| <= 2^18 pi/2, absolute error 0.77 eps for |x| <= 3.5, kernels_test); double as
+/// kernels::sincos_bounded, with the 32-bit quadrant index (kernels::detail::sincos_d_lanes32, same
+/// results: it lets GCC interleave two vectors of the latency-bound loop).
+template <class T> ORIENT_BATCH_INLINE kernels::sincos_result<T> slerp_sincos(T x) noexcept {
+  if constexpr (std::is_same<T, float>::value)
+    return kernels::detail::sincos_in_float(x);
+  else
+    return kernels::detail::sincos_d_lanes32(x);
+}
+
+/// orient::slerp's result r = sin((1-t) A)/sin A a + sin(t A)/sin A b' with one sincos: with
+/// nd = |a - b'|, ns = |a + b'| and p = nd ns = sqrt(nd^2 ns^2) (one square root),
+///   tan(A/2) = nd / ns = p / ns^2,  tan^2(A/2) = nd^2 / ns^2,  A/2 = atan(tan(A/2))  (slerp_half_angle),
+///   sin A = 2 p / (nd^2 + ns^2),  cos A = (ns^2 - nd^2) / (nd^2 + ns^2)
+/// exactly in real arithmetic (ns^2 - nd^2 cancels only near A = pi/2, where cot A ~ 0 and its
+/// absolute error stays at a few eps; b' is in a's hemisphere, so A <= pi/2 and tan(A/2) <= 1), and
+/// with sin((1-t) A) = sin A cos tA - cos A sin tA the weights are
+///   s1 = sin(tA) / sin A,  s0 = cos(tA) - cot(A) sin(tA),
+/// from one sincos(tA) (slerp_sincos) and one division 1 / (2 p) shared by 1/sin A and cot A.
+/// (The scalar slerp takes sinc((1-t) A), sinc(t A) and sinc(A): two kernels and four more
+/// divisions.) p = 0 (nd = 0: a == b' to rounding) gives the weights 1 - t, t.
+/// The loop is latency-bound (GCC's vector body holds one or two elements' dependency chains), so
+/// the formula is chosen for a short chain: the three divisions depend on p or on nothing but the
+/// norms and run side by side, and the atan is one polynomial in tan^2 without an octant reduction
+/// or a division of its own (kernels::atan2 before). tan(A/2) = nd^2 / p would save the division by
+/// ns^2 through 1 / p, and a reciprocal square root the square root, but both measured less
+/// accurate (2.1-2.5 eps in the variants measured) and no faster. Measured over 2^20 random pairs (angles from 1e-9 to pi,
+/// every 97th exactly 180 degrees, t in [0, 1], q and -q) against long double: 1.71 eps (float)
+/// and 1.72 eps (double) per component, 2.5 eps from the scalar slerp. Speed, g++ 12 -O3
+/// -march=native (AVX-512), ns per element, scratch A/B: double 6.6 -> 4.5 (this formula and the
+/// 32-bit quadrant index), float 2.6 -> 2.1.
+template <class T> ORIENT_BATCH_INLINE quat<T> slerp_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  const quat<T> bb = same_hemisphere_v(a, b);
+  const quat<T> d = a - bb, s = a + bb;
+  const T nd2 = dot(d, d), ns2 = dot(s, s);
+  const T p = sqrt(nd2 * ns2);  // nd ns
+  const T angle = T(2) * slerp_half_angle(p / ns2, nd2 / ns2);
+  const T u = T(1) - t;
+  const T rec = T(1) / (T(2) * p);  // inf for p = 0 (nd = 0): not used then
+  const T inv_sin_a = (nd2 + ns2) * rec, cot_a = (ns2 - nd2) * rec;
+  const bool zero = p == T(0);
+  const auto sc = slerp_sincos(t * angle);
+  const T s0 = sel(zero, u, sc.cos - cot_a * sc.sin);
+  const T s1 = sel(zero, t, sc.sin * inv_sin_a);
+  const quat<T> r = s0 * a + s1 * bb;
+  // Bitwise & of the comparisons: && would be control flow that GCC does not if-convert here. As in
+  // the scalar slerp, a == b' returns a only for a finite t (t - t == 0): slerp(a, a, NaN) is NaN.
+  const bool equal = (a.w == bb.w) & (a.x == bb.x) & (a.y == bb.y) & (a.z == bb.z) & (t - t == T(0));
+  return {sel(equal, a.w, r.w), sel(equal, a.x, r.x), sel(equal, a.y, r.y), sel(equal, a.z, r.z)};
+}
+
+/// from_euler for the convention euler_orders[I] (axes known at compile time).
+template <std::size_t I, class T> ORIENT_BATCH_INLINE quat<T> from_euler_v(const euler<T>& e) noexcept {
+  constexpr euler_order order = euler_orders[I];
+  constexpr bool in = order.is_intrinsic();
+  constexpr std::size_t first = order.axis(in ? 2 : 0), mid = order.axis(1), last = order.axis(in ? 0 : 2);
+  const auto c0 = kernels::sincos_bounded((in ? e.a2 : e.a0) / T(2));
+  const auto c1 = kernels::sincos_bounded(e.a1 / T(2));
+  const auto c2 = kernels::sincos_bounded((in ? e.a0 : e.a2) / T(2));
+  quat<T> q = orient::detail::axis_quat(first, c0.cos, c0.sin);
+  q = orient::detail::axis_times(mid, c1.cos, c1.sin, q);
+  return orient::detail::axis_times(last, c2.cos, c2.sin, q);
+}
+
+/// atan2 in the Euler working precision: for float input (W = double) the float-accuracy kernel
+/// evaluated in double (its 2^-35 relative error is far below float's rounding), for double the
+/// double kernel.
+template <class T> ORIENT_BATCH_INLINE work_t<T> euler_atan2(work_t<T> y, work_t<T> x) noexcept {
+  if constexpr (std::is_same<T, float>::value)
+    return kernels::detail::atan2_d<true>(y, x);
+  else
+    return kernels::atan2(y, x);
+}
+
+/// to_euler (detail::decompose_in with the default lock tolerance, full = false) for the
+/// convention euler_orders[I], every choice a select. The scalar's lock branch takes one atan2 of
+/// (2AB, (A-B)(A+B)) or (2CD, (C-D)(C+D)); here its arguments are selected into the atan2 that
+/// computes the outer angle otherwise, so an element costs three atan2 whether locked or not.
+template <std::size_t I, class T> ORIENT_BATCH_INLINE euler<T> to_euler_v(const quat<T>& qt) noexcept {
+  using W = work_t<T>;
+  constexpr euler_order order = euler_orders[I];
+  constexpr bool in = order.is_intrinsic();
+  constexpr std::size_t i = order.axis(in ? 2 : 0), j = order.axis(1), k = order.axis(in ? 0 : 2);
+  constexpr std::size_t l = 3 - i - j;
+  constexpr bool tait_bryan = k != i;
+  constexpr W eps = (j == (i + 1) % 3) ? W(1) : W(-1);
+  constexpr W sign = tait_bryan ? eps : W(1);
+  const W qw = static_cast<W>(qt.w);
+  const W v[3] = {static_cast<W>(qt.x), static_cast<W>(qt.y), static_cast<W>(qt.z)};
+  W A, B, C, D;
+  if constexpr (!tait_bryan) {
+    A = qw;
+    B = v[i];
+    C = v[j];
+    D = eps * v[l];
+  } else {
+    A = qw - v[j];
+    B = v[i] + eps * v[l];
+    C = v[j] + qw;
+    D = eps * v[l] - v[i];
+  }
+  const W rab = sqrt(A * A + B * B), rcd = sqrt(C * C + D * D);
+  const bool valid = rab + rcd > W(0);
+  const bool near_zero = rcd <= rab;
+  const W small_value = sel(near_zero, rcd, rab), large = sel(near_zero, rab, rcd);
+  constexpr W half_tol = static_cast<W>(orient::detail::default_lock_tolerance<T>) / W(2);
+  const bool lock = small_value <= large * half_tol;
+  constexpr W half_pi = pi_v<W> / W(2);
+  const W lock_a1 = tait_bryan ? sel(near_zero, -half_pi, half_pi) : sel(near_zero, W(0), pi_v<W>);
+  const W free_a1 = tait_bryan ? W(2) * euler_atan2<T>(rcd - rab, rcd + rab) : W(2) * euler_atan2<T>(rcd, rab);
+  const W a1 = sel(lock, lock_a1, free_a1);
+  // At lock: 2p = arg((A + iB)^2) near b = 0, 2m = arg((C + iD)^2) near b = pi.
+  const W ly = sel(near_zero, W(2) * A * B, W(2) * C * D);
+  const W lx = sel(near_zero, (A - B) * (A + B), (C - D) * (C + D));
+  const W y0 = B * C - A * D, x0 = A * C + B * D, y2 = B * C + A * D, x2 = A * C - B * D;
+  W e0, e2;
+  if constexpr (!in) {
+    // Extrinsic: E2 = 0 and E0 = 2p (near 0) or -2m (near pi) at lock.
+    const W t0 = euler_atan2<T>(sel(lock, ly, y0), sel(lock, lx, x0));
+    e0 = sel(lock & (!near_zero), -t0, t0);
+    e2 = sel(lock, W(0), sign * euler_atan2<T>(y2, x2));
+  } else {
+    // Intrinsic: E0 = 0 and E2 = sign 2p (near 0) or sign 2m (near pi) at lock.
+    e0 = sel(lock, W(0), euler_atan2<T>(y0, x0));
+    e2 = sign * euler_atan2<T>(sel(lock, ly, y2), sel(lock, lx, x2));
+  }
+  constexpr W nan = std::numeric_limits<W>::quiet_NaN();
+  const W u0 = in ? e2 : e0, u2 = in ? e0 : e2;
+  return {static_cast<T>(sel(valid, u0, nan)), static_cast<T>(sel(valid, a1, nan)), static_cast<T>(sel(valid, u2, nan))};
+}
+
+// ---- element dispatch: the bodies above, or the scalar API (ORIENT_BATCH_VECTOR_ELEMENTS) -------
+
+template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_e(const mat3<T>& m) noexcept {
+  if constexpr (vector_elements)
+    return to_quat_v(m);
+  else
+    return orient::to_quat(m);
+}
+/// normalize and nlerp in float keep the vector body on every target: with SSE2 alone GCC
+/// vectorises them (4 lanes), 1.6x (normalize) and 1.1x (nlerp) faster than the scalar loop at -O3
+/// and 1.1x / 1.04x at -O2; in double, and for the other ops, the vector body is slower there.
+template <class T> inline constexpr bool vector_normalize = vector_elements || std::is_same<T, float>::value;
+
+template <class T> ORIENT_BATCH_INLINE quat<T> slerp_e(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  if constexpr (vector_elements)
+    return slerp_v(a, b, t);
+  else
+    return orient::slerp(a, b, t);
+}
+template <std::size_t I, class T> ORIENT_BATCH_INLINE quat<T> from_euler_e(const euler<T>& e) noexcept {
+  if constexpr (vector_elements)
+    return from_euler_v<I>(e);
+  else
+    return orient::from_euler(e, euler_orders[I]);
+}
+template <std::size_t I, class T> ORIENT_BATCH_INLINE euler<T> to_euler_e(const quat<T>& q) noexcept {
+  if constexpr (vector_elements)
+    return to_euler_v<I>(q);
+  else
+    return orient::to_euler(q, euler_orders[I]);
+}
+
+/// Calls f(std::integral_constant<std::size_t, order.index()>) once: the convention becomes a
+/// template argument, so the loop inside f has no per-element dispatch. false for an invalid order.
+template <class F, std::size_t... I> inline bool with_order(const euler_order& order, F&& f, std::index_sequence<I...>) noexcept {
+  const std::size_t idx = order.index();
+  return ((idx == I ? (f(std::integral_constant<std::size_t, I>{}), true) : false) || ...);
+}
+
+template <class Out> inline void fill_nan(const Out& out) noexcept {
+  using V = value_t<Out>;
+  using S = typename V::value_type;
+  constexpr S nan = std::numeric_limits<S>::quiet_NaN();
+  V value{};
+  if constexpr (std::is_same<V, quat<S>>::value)
+    value = {nan, nan, nan, nan};
+  else
+    value = {nan, nan, nan};
+  for (std::size_t i = 0; i < out.size; ++i) access<Out>::store(out, i, value);
+}
+
+}  // namespace detail
+}  // namespace batch
+}  // namespace ORIENT_ISA_NAMESPACE
+}  // namespace orient
