@@ -7,7 +7,7 @@ include(GoogleTest)
 add_library(orient_test_support INTERFACE)
 target_include_directories(orient_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orient_test_support INTERFACE orient::orient orient_warnings orient_reference Boost::headers
-                      GTest::gtest GTest::gtest_main)
+                      GTest::gtest GTest::gmock GTest::gtest_main)
 
 file(GLOB ORIENT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # ORIENT_TESTS: a list of test names (tests/<name>.cpp) to build instead of all of them (the

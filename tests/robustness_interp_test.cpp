@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fp_mode.hpp"
+#include "matchers.hpp"
 #include "reference/slerp_ref.hpp"
 
 namespace {
@@ -179,8 +180,8 @@ TYPED_TEST(RobustInterp, CurvesWithBadKeysAndCheckedKeys) {
   // Evaluation outside the key range is clamped to the end keys; NaN t gives NaN.
   const orient::squad_spline<T> sq(times, some_keys<T>());
   ASSERT_TRUE(sq.valid());
-  EXPECT_TRUE(ft::rot_dist(sq.evaluate(T(-10)), some_keys<T>().front()) <= T(2) * ft::eps<T>);
-  EXPECT_TRUE(ft::rot_dist(sq.evaluate(T(1e6)), some_keys<T>().back()) <= T(2) * ft::eps<T>);
+  EXPECT_THAT(sq.evaluate(T(-10)), ft::IsSameRotation(some_keys<T>().front(), 2));
+  EXPECT_THAT(sq.evaluate(T(1e6)), ft::IsSameRotation(some_keys<T>().back(), 2));
   EXPECT_TRUE(rb::any_nan(sq.evaluate(rb::nan<T>)));
   const auto bs = orient::cumulative_bspline<T>::interpolate(times, some_keys<T>());
   ASSERT_TRUE(bs.valid());

@@ -1,6 +1,7 @@
 // Bad-input contract, part 2 (docs/robustness.md): matrix.hpp, rotation_matrix.hpp, transform.hpp,
 // euler.hpp, angles.hpp.
 #include "fp_mode.hpp"
+#include "matchers.hpp"
 #include "robustness_support.hpp"
 
 #include <initializer_list>
@@ -284,7 +285,7 @@ TYPED_TEST(RobustMatrix, ToQuatBadMatrices) {
   EXPECT_EQ(orient::checked_to_quat(scaled).error, status::not_orthonormal);
   const auto near = orient::checked_to_quat_nearest(scaled);
   ASSERT_TRUE(near);
-  EXPECT_LE(ft::rot_dist(near.value, orient::to_quat(some_rotation<T>())), T(8) * ft::eps<T>);
+  EXPECT_THAT(near.value, ft::IsSameRotation(orient::to_quat(some_rotation<T>()), 8));
   EXPECT_TRUE(orient::checked_to_quat(some_rotation<T>()));
   // A near-singular matrix (rank 2 plus rounding) is singular, not "a rotation".
   const mat3<T> flat = mat3<T>::from_rows(T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0));
