@@ -752,9 +752,8 @@ ORIENT_KERNELS_INLINE double sinc_bounded(double x) noexcept {
   // sin x first: q0 ~ H / x, then q0 + ((H - q0 x) + T) / x with H - q0 x formed exactly.
   std::uint64_t n;
   const detail::sincos_parts_d p = detail::sincos_parts_reduced_d(x, n);
-  const bool odd = (n & 1u) != 0;
-  const double head = detail::flip_if_bit1(detail::pick(odd, p.cos_head, p.sin_head), n);
-  const double tail = detail::flip_if_bit1(detail::pick(odd, p.cos_tail, p.sin_tail), n);
+  const double head = detail::quadrant<double>(n, p.sin_head, p.cos_head).sin;
+  const double tail = detail::quadrant<double>(n, p.sin_tail, p.cos_tail).sin;
   const double inv = 1.0 / x;
   const double q0 = head * inv;
   const double big = q0 + (detail::product_residual(head, q0, x) + tail) * inv;
