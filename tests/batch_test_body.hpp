@@ -172,7 +172,7 @@ void expect_agree(const std::vector<V>& scalar, Get batch_at, Dist dist, double 
 
 TYPED_TEST(Batch, SqrtAndRsqrtAgainstLibm) {
   using T = TypeParam;
-  using U = typename batch::detail::bits_of<T>::type;
+  using U = typename orient::detail::lane_bits<T>::type;
   std::mt19937_64 engine(7);
   // Every exponent, subnormals included: random bit patterns of positive finite numbers. Where
   // subnormals are flushed (FTZ, fast-math) neither subnormal x nor x above 1 / (64 min) (where the

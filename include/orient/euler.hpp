@@ -46,6 +46,7 @@
 #include "angles.hpp"
 #include "checked.hpp"
 #include "config.hpp"
+#include "detail/lanes.hpp"
 #include "kernels.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
@@ -285,7 +286,7 @@ template <class T> ORIENT_KERNELS_INLINE kernels::sincos_result<T> half_angle_si
 #endif
     const bool ok = std::fabs(h) < euler_angle_limit<T> / T(2);
     constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-    return {kernels::detail::pick(ok, sc.sin, nan), kernels::detail::pick(ok, sc.cos, nan)};
+    return {detail::pick(ok, sc.sin, nan), detail::pick(ok, sc.cos, nan)};
   }
 }
 
@@ -384,18 +385,33 @@ namespace detail {
 /// 1.3 eps (measured over all 24 conventions). 2 eps recognises all of those, 1 eps only 91 %.
 template <class T> inline constexpr T default_lock_tolerance = T(2) * eps_v<T>;
 
-/// atan2 and sqrt of the Euler extraction, in working precision W. F (float accuracy, W = double):
-/// the float kernels' atan2 polynomial evaluated in double (relative error 2^-35, kernels.hpp), far
-/// below float's eps and cheaper than the double-accuracy kernel. kernels:: (not libm) because they
-/// are branch-free and vectorise; the sqrt is kernels::detail::loop_sqrt (no errno call with AVX).
+/// atan2 of the Euler extraction, in working precision W. F (float accuracy, W = double): the float
+/// kernels' atan2 polynomial evaluated in double (relative error 2^-35, kernels.hpp), far below
+/// float's eps and cheaper than the double-accuracy kernel. kernels:: (not libm) because they are
+/// branch-free and vectorise.
 template <class W, bool F> ORIENT_KERNELS_INLINE W euler_atan2(W y, W x) noexcept {
   if constexpr (F)
     return kernels::detail::atan2_d<true>(y, x);
   else
     return kernels::atan2(y, x);
 }
-template <class W, bool F> ORIENT_KERNELS_INLINE W euler_sqrt(W x) noexcept {
-  return kernels::detail::loop_sqrt(x);  // correctly rounded either way (kernels.hpp)
+
+/// The square root of the scalar extraction: kernels::detail::loop_sqrt (correctly rounded; no errno
+/// call with AVX, so loops vectorise). The batch layer passes its own (batch/elements.hpp).
+struct euler_loop_sqrt {
+  template <class W> static ORIENT_FORCE_INLINE W sqrt(W x) noexcept { return kernels::detail::loop_sqrt(x); }
+};
+
+/// A convention as the extrinsic axis sequence (i, j, k) the extraction works with: intrinsic
+/// (i, j, k) is extrinsic (k, j, i) with the angles reversed. Constant when the order is (the batch
+/// layer's loops), so every test on it folds away.
+struct euler_axes {
+  std::size_t i, j, k;
+  bool intrinsic;
+};
+ORIENT_FORCE_INLINE constexpr euler_axes extrinsic_axes(const euler_order& order) noexcept {
+  const bool in = order.is_intrinsic();
+  return {order.axis(in ? 2 : 0), order.axis(1), order.axis(in ? 0 : 2), in};
 }
 
 /// The Bernardes-Viollet coordinates of q for an extrinsic sequence (i, j, k): q in the frame where
@@ -407,136 +423,75 @@ template <class T> struct hopf_coordinates {
   bool tait_bryan;
 };
 
-template <class T, bool F = false>
-ORIENT_KERNELS_INLINE hopf_coordinates<T> to_hopf(const quat<T>& q, std::size_t i, std::size_t j, std::size_t k) noexcept {
+template <class Sqrt, class T>
+ORIENT_FORCE_INLINE hopf_coordinates<T> to_hopf(const quat<T>& q, const euler_axes& axes) noexcept {
   const T v[3] = {q.x, q.y, q.z};
-  const std::size_t l = 3 - i - j;                  // the axis not in {i, j}
-  const T eps = (j == (i + 1) % 3) ? T(1) : T(-1);  // e_i e_j = eps e_l
+  const std::size_t i = axes.i, j = axes.j;
+  const std::size_t l = 3 - i - j;                     // the axis not in {i, j}
+  const T parity = (j == (i + 1) % 3) ? T(1) : T(-1);  // e_i e_j = parity e_l
   hopf_coordinates<T> h{};
-  h.tait_bryan = (k != i);
+  h.tait_bryan = (axes.k != i);
   if (!h.tait_bryan) {
     h.A = q.w;
     h.B = v[i];
     h.C = v[j];
-    h.D = eps * v[l];
+    h.D = parity * v[l];
     h.sign = T(1);
   } else {
     // Multiplying by the fixed rotation that turns axis k into axis i (a quarter turn about j)
     // maps the Tait-Bryan sequence to the proper one; the map is sqrt(2) times orthogonal.
     h.A = q.w - v[j];
-    h.B = v[i] + eps * v[l];
+    h.B = v[i] + parity * v[l];
     h.C = v[j] + q.w;
-    h.D = eps * v[l] - v[i];
-    h.sign = eps;
+    h.D = parity * v[l] - v[i];
+    h.sign = parity;
   }
-  h.rab = euler_sqrt<T, F>(h.A * h.A + h.B * h.B);
-  h.rcd = euler_sqrt<T, F>(h.C * h.C + h.D * h.D);
+  h.rab = Sqrt::sqrt(h.A * h.A + h.B * h.B);
+  h.rcd = Sqrt::sqrt(h.C * h.C + h.D * h.D);
   return h;
 }
 
-/// The core of to_euler / to_euler_ex, in the working precision T. `full` also fills
-/// lock_distance and coupled_angle; `second`, when given, receives the other solution.
-template <class T, bool F = false>
-inline euler_decomposition<T> decompose_in(const quat<T>& q, const euler_order& order, T lock_tolerance, T snap_tolerance,
-                                           bool full, euler<T>* second) noexcept {
+/// What euler_core finds: the canonical angles (NaN for a zero or NaN q), the coordinates they
+/// came from, which lock is nearer and whether q is within the tolerance of it.
+template <class T> struct euler_core_result {
+  euler<T> angles;
+  hopf_coordinates<T> h;
+  bool near_zero;  // b = 0 (|CD| <= |AB|) is the nearer lock, else b = pi
+  bool lock;
+};
+
+/// The one Euler extraction of orient, in working precision T: to_euler, to_euler_ex, the
+/// continuity-preserving to_euler and batch::to_euler all call it (F: float accuracy in double
+/// arithmetic; Sqrt: the square root, see euler_loop_sqrt). Lock test: min(rab, rcd) <=
+/// max(rab, rcd) lock_slope, lock_slope = tan(tolerance / 2) (tolerance / 2 for the default, where
+/// they agree to far below eps). No branch on the data: the lock case is folded into the same
+/// three atan2 by selecting their arguments (at lock, the outer angle that carries the determined
+/// combination is atan2 of 2p's or -2m's arguments, the other is 0; the middle angle is the lock
+/// value), the zero / NaN quaternion into a final select, so loops over it vectorise.
+/// (atan2(-y, x) == -atan2(y, x) exactly, kernels and libm alike, so -2m is atan2 of the negated
+/// argument.) Derivation of the angles in docs/euler.md.
+template <bool F, class Sqrt, class T>
+ORIENT_FORCE_INLINE euler_core_result<T> euler_core(const quat<T>& q, const euler_axes& axes, T lock_slope) noexcept {
   constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-  euler_decomposition<T> r{{nan, nan, nan}, false, nan, 1, nan};
-  if (!order.valid()) return r;
-  const bool in = order.is_intrinsic();
-  // Intrinsic (i, j, k) = extrinsic (k, j, i) with reversed angles.
-  const std::size_t i = order.axis(in ? 2 : 0), j = order.axis(1), k = order.axis(in ? 0 : 2);
-  const hopf_coordinates<T> h = to_hopf<T, F>(q, i, j, k);
-  const T A = h.A, B = h.B, C = h.C, D = h.D;
-  if (!(h.rab + h.rcd > T(0))) return r;  // zero quaternion (or NaN): NaN angles
-  // Which lock is nearer: b = 0 (|CD| small) or b = pi (|AB| small), b the proper-form middle angle.
-  const bool near_zero = h.rcd <= h.rab;
-  const T small_value = near_zero ? h.rcd : h.rab, large = near_zero ? h.rab : h.rcd;
-  // lock distance = 2 atan2(small, large) <= tol  <=>  small <= large tan(tol / 2); the tangent is
-  // only evaluated for a non-default tolerance.
-  const T half_tol = lock_tolerance / T(2);
-  const T tan_half_tol = lock_tolerance == snap_tolerance ? half_tol : std::tan(std::fmin(half_tol, pi_v<T> / T(4)));
-  const bool lock = small_value <= large * tan_half_tol;
-
-  // Middle angle (user's a1; the same in both frames).
-  T a1;
-  if (lock) {
-    a1 = h.tait_bryan ? (near_zero ? -pi_v<T> / T(2) : pi_v<T> / T(2)) : (near_zero ? T(0) : pi_v<T>);
-  } else if (h.tait_bryan) {
-    a1 = T(2) * euler_atan2<T, F>(h.rcd - h.rab, h.rcd + h.rab);  // b - pi/2, b/2 = atan2(rcd, rab)
-  } else {
-    a1 = T(2) * euler_atan2<T, F>(h.rcd, h.rab);
-  }
-
-  // Outer angles in the extrinsic proper form: P0 = p - m, P2 = p + m; E2 = sign * P2.
-  T e0, e2;
-  // 2p = arg((A + iB)^2), -2m = arg(conj(C + iD)^2).
-  const auto two_p = [&] { return euler_atan2<T, F>(T(2) * A * B, (A - B) * (A + B)); };
-  const auto two_m = [&] { return euler_atan2<T, F>(T(2) * C * D, (C - D) * (C + D)); };
-  if (!lock) {
-    const T y0 = B * C - A * D, x0 = A * C + B * D, y2 = B * C + A * D, x2 = A * C - B * D;
-    e0 = euler_atan2<T, F>(y0, x0);
-    e2 = h.sign * euler_atan2<T, F>(y2, x2);
-    if (second) {
-      // The other solution: b -> -b flips (C, D), i.e. adds pi to both outer angles; as atan2 of
-      // negated arguments it is as exact as the first. Middle: -b (proper) or pi - a1 (Tait-Bryan,
-      // = 2 atan2(rcd + rab, rcd - rab) by the same half-angle identity), no rounded pi added.
-      const T s0 = euler_atan2<T, F>(-y0, -x0), s2 = h.sign * euler_atan2<T, F>(-y2, -x2);
-      const T s1 = h.tait_bryan ? T(2) * euler_atan2<T, F>(h.rcd + h.rab, h.rcd - h.rab) : -a1;
-      *second = in ? euler<T>{s2, s1, s0} : euler<T>{s0, s1, s2};
-    }
-  } else if (!in) {
-    // User's a2 is the extrinsic E2 := 0, so E0 = P0 = 2p (near b = 0) or -2m (near b = pi).
-    e2 = T(0);
-    e0 = near_zero ? two_p() : -two_m();
-  } else {
-    // User's a2 is the extrinsic E0 := 0, so P2 = 2p (near b = 0) or 2m (near b = pi).
-    e0 = T(0);
-    e2 = h.sign * (near_zero ? two_p() : two_m());
-  }
-  r.angles = in ? euler<T>{e2, a1, e0} : euler<T>{e0, a1, e2};
-  r.gimbal_lock = lock;
-  // Near b = 0: E0 + sign E2 = 2p; near b = pi: E0 - sign E2 = -2m (derivation in docs/euler.md).
-  r.coupling = near_zero ? (h.sign > T(0) ? 1 : -1) : (h.sign > T(0) ? -1 : 1);
-  if (full) {
-    r.lock_distance = T(2) * euler_atan2<T, F>(small_value, large);
-    if (lock) {
-      r.coupled_angle = r.angles.a0;
-    } else {
-      const T value = near_zero ? two_p() : -two_m();
-      // Intrinsic (U0, U2) = (E2, E0): U0 + sign U2 = sign 2p near b = 0, U0 - sign U2 = sign 2m
-      // near b = pi.
-      r.coupled_angle = in ? (near_zero ? h.sign * value : -h.sign * value) : value;
-    }
-  }
-  return r;
-}
-
-/// decompose_in(q, order, tol, tol, false, nullptr).angles without a branch on the data: the lock
-/// case is folded into the same three atan2 by selecting their arguments (at lock, the outer angle
-/// that carries the determined combination is atan2 of 2p's or -2m's arguments, the other is 0; the
-/// middle angle is the lock value), and the zero / NaN quaternion into a final select. The same
-/// operations on the same values as decompose_in, so the results agree bit for bit (tested), and
-/// loops over to_euler vectorise. (atan2(-y, x) == -atan2(y, x) exactly, kernels and libm alike, so
-/// -2m is atan2 of the negated argument.)
-template <class T, bool F>
-ORIENT_KERNELS_INLINE euler<T> canonical_euler_in(const quat<T>& q, const euler_order& order, T lock_tolerance) noexcept {
-  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-  if (!order.valid()) return {nan, nan, nan};
-  using kernels::detail::pick;
-  const bool in = order.is_intrinsic();
-  const std::size_t i = order.axis(in ? 2 : 0), j = order.axis(1), k = order.axis(in ? 0 : 2);
-  const hopf_coordinates<T> h = to_hopf<T, F>(q, i, j, k);
+  const bool in = axes.intrinsic;
+  const hopf_coordinates<T> h = to_hopf<Sqrt>(q, axes);
   const T A = h.A, B = h.B, C = h.C, D = h.D;
   const bool valid = h.rab + h.rcd > T(0);
+  // Which lock is nearer: b = 0 (|CD| small) or b = pi (|AB| small), b the proper-form middle angle.
   const bool near_zero = h.rcd <= h.rab;
   const T small_value = pick(near_zero, h.rcd, h.rab), large = pick(near_zero, h.rab, h.rcd);
-  const bool lock = small_value <= large * (lock_tolerance / T(2));
+  const bool lock = small_value <= large * lock_slope;
+  // Middle angle (user's a1; the same in both frames): b - pi/2 = 2 atan2(rcd - rab, rcd + rab)
+  // (Tait-Bryan), b = 2 atan2(rcd, rab) (proper).
   const T lock_a1 = h.tait_bryan ? pick(near_zero, -pi_v<T> / T(2), pi_v<T> / T(2)) : pick(near_zero, T(0), pi_v<T>);
   const T free_a1 =
       h.tait_bryan ? T(2) * euler_atan2<T, F>(h.rcd - h.rab, h.rcd + h.rab) : T(2) * euler_atan2<T, F>(h.rcd, h.rab);
   const T a1 = pick(lock, lock_a1, free_a1);
+  // Outer angles in the extrinsic proper form: E0 = p - m, E2 = sign (p + m), as products of
+  // complex numbers; 2p = arg((A + iB)^2), -2m = arg(conj(C + iD)^2).
   const T y0 = B * C - A * D, x0 = A * C + B * D, y2 = B * C + A * D, x2 = A * C - B * D;
-  // Lock arguments: 2p near b = 0; near b = pi, -2m for the extrinsic E0 and 2m for the intrinsic E2.
+  // Lock arguments: 2p near b = 0; near b = pi, -2m for the extrinsic E0 and 2m for the intrinsic E2
+  // (the user's a2 is the one set to 0: E2 extrinsic, E0 intrinsic).
   const T ly = pick(near_zero, T(2) * A * B, (in ? T(2) : T(-2)) * C * D);
   const T lx = pick(near_zero, (A - B) * (A + B), (C - D) * (C + D));
   T e0, e2;
@@ -548,17 +503,61 @@ ORIENT_KERNELS_INLINE euler<T> canonical_euler_in(const quat<T>& q, const euler_
     e2 = h.sign * euler_atan2<T, F>(pick(lock, ly, y2), pick(lock, lx, x2));
   }
   const euler<T> r = in ? euler<T>{e2, a1, e0} : euler<T>{e0, a1, e2};
-  return {pick(valid, r.a0, nan), pick(valid, r.a1, nan), pick(valid, r.a2, nan)};
+  return {{pick(valid, r.a0, nan), pick(valid, r.a1, nan), pick(valid, r.a2, nan)}, h, near_zero, lock};
 }
 
-/// Working precision of the Euler extraction: float is computed in double (the float kernels
-/// evaluate in double anyway, and the result is then limited only by the final rounding to float).
-template <class T> using euler_work_t = std::conditional_t<std::is_same<T, float>::value, double, T>;
+/// euler_core plus the lock report: lock_distance and coupled_angle when `full`, and, when `second`
+/// is given and q is not at lock, the other solution.
+template <class T, bool F = false>
+inline euler_decomposition<T> decompose_in(const quat<T>& q, const euler_order& order, T lock_tolerance, T snap_tolerance,
+                                           bool full, euler<T>* second) noexcept {
+  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+  euler_decomposition<T> r{{nan, nan, nan}, false, nan, 1, nan};
+  if (!order.valid()) return r;
+  // lock distance = 2 atan2(small, large) <= tol  <=>  small <= large tan(tol / 2); the tangent is
+  // only evaluated for a non-default tolerance.
+  const T half_tol = lock_tolerance / T(2);
+  const T lock_slope = lock_tolerance == snap_tolerance ? half_tol : std::tan(std::fmin(half_tol, pi_v<T> / T(4)));
+  const euler_axes axes = extrinsic_axes(order);
+  const euler_core_result<T> c = euler_core<F, euler_loop_sqrt>(q, axes, lock_slope);
+  const hopf_coordinates<T>& h = c.h;
+  if (!(h.rab + h.rcd > T(0))) return r;  // zero quaternion (or NaN): NaN angles
+  const bool in = axes.intrinsic, near_zero = c.near_zero;
+  const T A = h.A, B = h.B, C = h.C, D = h.D;
+  r.angles = c.angles;
+  r.gimbal_lock = c.lock;
+  // Near b = 0: E0 + sign E2 = 2p; near b = pi: E0 - sign E2 = -2m (derivation in docs/euler.md).
+  r.coupling = near_zero ? (h.sign > T(0) ? 1 : -1) : (h.sign > T(0) ? -1 : 1);
+  const auto two_p = [&] { return euler_atan2<T, F>(T(2) * A * B, (A - B) * (A + B)); };
+  const auto two_m = [&] { return euler_atan2<T, F>(T(2) * C * D, (C - D) * (C + D)); };
+  if (second && !c.lock) {
+    // The other solution: b -> -b flips (C, D), i.e. adds pi to both outer angles; as atan2 of
+    // negated arguments it is as exact as the first. Middle: -b (proper) or pi - a1 (Tait-Bryan,
+    // = 2 atan2(rcd + rab, rcd - rab) by the same half-angle identity), no rounded pi added.
+    const T y0 = B * C - A * D, x0 = A * C + B * D, y2 = B * C + A * D, x2 = A * C - B * D;
+    const T s0 = euler_atan2<T, F>(-y0, -x0), s2 = h.sign * euler_atan2<T, F>(-y2, -x2);
+    const T s1 = h.tait_bryan ? T(2) * euler_atan2<T, F>(h.rcd + h.rab, h.rcd - h.rab) : -r.angles.a1;
+    *second = in ? euler<T>{s2, s1, s0} : euler<T>{s0, s1, s2};
+  }
+  if (full) {
+    const T small_value = near_zero ? h.rcd : h.rab, large = near_zero ? h.rab : h.rcd;
+    r.lock_distance = T(2) * euler_atan2<T, F>(small_value, large);
+    if (c.lock) {
+      r.coupled_angle = r.angles.a0;
+    } else {
+      const T value = near_zero ? two_p() : -two_m();
+      // Intrinsic (U0, U2) = (E2, E0): U0 + sign U2 = sign 2p near b = 0, U0 - sign U2 = sign 2m
+      // near b = pi.
+      r.coupled_angle = in ? (near_zero ? h.sign * value : -h.sign * value) : value;
+    }
+  }
+  return r;
+}
 
 template <class T>
 inline euler_decomposition<T> decompose(const quat<T>& q, const euler_order& order, T lock_tolerance, bool full,
                                         euler<T>* second = nullptr) noexcept {
-  using W = euler_work_t<T>;
+  using W = working_t<T>;
   if constexpr (std::is_same<W, T>::value) {
     return decompose_in<T, false>(q, order, lock_tolerance, default_lock_tolerance<T>, full, second);
   } else {
@@ -601,20 +600,20 @@ inline euler_decomposition<T> to_euler_ex(const quat<T>& q, const euler_order& o
 
 /// Canonical Euler angles of q in convention `order`: to_euler_ex(q, order).angles (bit for bit),
 /// without the two extra atan2 for the lock report and without a branch on the data
-/// (detail::canonical_euler_in), so loops over it vectorise. Same ranges, lock rule, domain and error
+/// (detail::euler_core), so loops over it vectorise. Same ranges, lock rule, domain and error
 /// bound. Speed (bench/orient_bench.cpp, intrinsic xyz / zyx, g++ 12 -O3 -march=native, ratio to the
 /// faster of GLM and Eigen in the same run, CPU time): float 62 -> 6.3 ns (ratio 0.64 -> 0.07), double
 /// 58 -> 8.0 ns (0.72 -> 0.10).
 template <class T> ORIENT_KERNELS_INLINE euler<T> to_euler(const quat<T>& q, const euler_order& order) noexcept {
-  using W = detail::euler_work_t<T>;
-  if constexpr (std::is_same<W, T>::value) {
-    return detail::canonical_euler_in<T, false>(q, order, detail::default_lock_tolerance<T>);
-  } else {
-    const euler<W> e = detail::canonical_euler_in<W, true>(
-        quat<W>{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)}, order,
-        static_cast<W>(detail::default_lock_tolerance<T>));
-    return {static_cast<T>(e.a0), static_cast<T>(e.a1), static_cast<T>(e.a2)};
-  }
+  using W = detail::working_t<T>;
+  constexpr W nan = std::numeric_limits<W>::quiet_NaN();
+  const quat<W> qw{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
+  const W lock_slope = static_cast<W>(detail::default_lock_tolerance<T>) / W(2);
+  const euler<W> e = order.valid() ? detail::euler_core<!std::is_same<W, T>::value, detail::euler_loop_sqrt>(
+                                         qw, detail::extrinsic_axes(order), lock_slope)
+                                         .angles
+                                   : euler<W>{nan, nan, nan};
+  return {static_cast<T>(e.a0), static_cast<T>(e.a1), static_cast<T>(e.a2)};
 }
 
 /// Canonical Euler angles of a rotation matrix: to_euler(to_quat(m), order). m must be a rotation
@@ -724,7 +723,7 @@ inline euler<T> nearest_euler(const quat<T>& q, const euler_order& order, const 
 template <class T>
 inline euler<T> to_euler(const quat<T>& q, const euler_order& order, const euler<T>& previous,
                          T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
-  using W = detail::euler_work_t<T>;
+  using W = detail::working_t<T>;
   const euler<W> r = detail::nearest_euler(
       quat<W>{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)}, order,
       euler<W>{static_cast<W>(previous.a0), static_cast<W>(previous.a1), static_cast<W>(previous.a2)},

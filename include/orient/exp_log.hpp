@@ -20,6 +20,7 @@
 
 #include "checked.hpp"
 #include "config.hpp"
+#include "detail/lanes.hpp"
 #include "kernels.hpp"
 #include "quaternion.hpp"
 #include "vector.hpp"
@@ -72,7 +73,7 @@ template <class T> inline bool positive_finite(T w) noexcept { return w > T(0) &
 /// kept), as a sign factor chosen by a bit-mask select: the branch mispredicted on random
 /// rotations half the time (to_rotation_vector 30% faster without it, g++ 12).
 template <class T> inline quat<T> with_nonnegative_w(const quat<T>& q) noexcept {
-  return kernels::detail::pick(q.w < T(0), T(-1), T(1)) * q;
+  return detail::pick(q.w < T(0), T(-1), T(1)) * q;
 }
 
 /// atan2(vn, w) for vn >= sqrt(min of T) and w >= 0 (the first quadrant; NaN w gives NaN): with
@@ -94,7 +95,8 @@ template <class T> inline T atan2_first_quadrant(T vn, T w) noexcept {
     const bool above = y > x;
     const double mn = above ? x : y, mx = above ? y : x;  // NaN w: mx = NaN, a = NaN
     const double a = kd::atan_first_octant<std::is_same<T, float>::value>(mn, mx, kd::first_octant_mid(mn * mn, mx * mx));
-    return static_cast<T>(kd::pick(above, (2.0 * kd::pi4_hi - a) + 2.0 * kd::pi4_lo, a));  // pi/2 in two parts, exact doubling
+    return static_cast<T>(
+        detail::pick(above, (2.0 * kd::pi4_hi - a) + 2.0 * kd::pi4_lo, a));  // pi/2 in two parts, exact doubling
   }
 }
 }  // namespace detail

@@ -113,6 +113,7 @@
 #include <limits>
 
 #include "config.hpp"
+#include "detail/lanes.hpp"
 
 /// Every kernel is forced inline (GCC at -O2 otherwise keeps atan2's body out of line, which loses
 /// the constant folding of atan(x) = atan2(x, 1) and costs a factor 2-3 in scalar loops).
@@ -181,25 +182,8 @@ ORIENT_KERNELS_INLINE double round_to_index(double x, double c, std::uint64_t& n
 ORIENT_KERNELS_INLINE double kept(double v, double t) noexcept { return t < v ? t : v; }
 ORIENT_KERNELS_INLINE float kept(float v, float t) noexcept { return t < v ? t : v; }
 
-/// Branch-free select c ? a : b, by bit masks. Plain ternaries on doubles become unpredictable
-/// branches in GCC's scalar code (-O2: quadrant and octant choices mispredict half the time);
-/// the masks cost a few integer operations and vectorise.
-ORIENT_KERNELS_INLINE double pick(bool c, double a, double b) noexcept {
-  const std::uint64_t m = std::uint64_t{0} - static_cast<std::uint64_t>(c);
-  return from_bits((low_bits(a) & m) | (low_bits(b) & ~m));
-}
-/// The same select for float (32-bit masks) and long double (a plain ternary: never vectorised).
-ORIENT_KERNELS_INLINE float pick(bool c, float a, float b) noexcept {
-  const std::uint32_t m = std::uint32_t{0} - static_cast<std::uint32_t>(c);
-  std::uint32_t ua, ub;
-  std::memcpy(&ua, &a, sizeof ua);
-  std::memcpy(&ub, &b, sizeof ub);
-  const std::uint32_t r = (ua & m) | (ub & ~m);
-  float v;
-  std::memcpy(&v, &r, sizeof v);
-  return v;
-}
-ORIENT_KERNELS_INLINE long double pick(bool c, long double a, long double b) noexcept { return c ? a : b; }
+/// Branch-free select (detail/lanes.hpp).
+using orient::detail::pick;
 /// v with its sign flipped where bit 1 of q is set (q & 2 shifted to the sign bit).
 ORIENT_KERNELS_INLINE double flip_if_bit1(double v, std::uint64_t q) noexcept {
   return from_bits(low_bits(v) ^ ((q & 2u) << 62));

@@ -31,6 +31,7 @@
 #include <type_traits>
 
 #include "config.hpp"
+#include "detail/lanes.hpp"
 #include "kernels.hpp"
 #include "quaternion.hpp"
 
@@ -94,8 +95,8 @@ template <class T> ORIENT_KERNELS_INLINE T slerp_sinc(T x) noexcept {
     return (std::fabs(x) < (slerp_argument_limit<T>)) ? s : std::numeric_limits<T>::quiet_NaN();
   } else {
     // kernels' bit-mask select: GCC 12 keeps a plain ternary here as a branch, which blocks vectorisation.
-    return static_cast<T>(kernels::detail::pick(std::fabs(x) < slerp_argument_limit<T>, static_cast<double>(s),
-                                                std::numeric_limits<double>::quiet_NaN()));
+    return static_cast<T>(
+        detail::pick(std::fabs(x) < slerp_argument_limit<T>, static_cast<double>(s), std::numeric_limits<double>::quiet_NaN()));
   }
 }
 
@@ -103,11 +104,7 @@ template <class T> ORIENT_KERNELS_INLINE T slerp_sinc(T x) noexcept {
 
 namespace detail {
 
-/// The type slerp's final combination s0 a + s1 b is formed in: double for float (the float
-/// products are exact there, so the float result is rounded once), else T itself.
-template <class T> using slerp_work_t = typename std::conditional<std::is_same<T, float>::value, double, T>::type;
-
-/// The combination r = c0 a + c1 b of slerp's formula in W = slerp_work_t<T> (the caller rounds to
+/// The combination r = c0 a + c1 b of slerp's formula in W = working_t<T> (double for float, detail/lanes.hpp; the caller rounds to
 /// T), for double and long double followed by the unit step: for t strictly inside (0, 1), one
 /// Newton step towards unit length, r + r (1 - |r|^2) / 2, when 1 - |r|^2 is within 16 eps (r is
 /// then unit up to the coefficients' rounding; else r is left as it is). Why: the three sinc
@@ -125,9 +122,9 @@ template <class T> using slerp_work_t = typename std::conditional<std::is_same<T
 /// float: no step; the combination in double (the float products are exact there) rounds the
 /// result once, which is enough (measured 1.9 eps in a 10^5-sample run, before 2.0).
 template <class T, bool Rare>
-ORIENT_KERNELS_INLINE quat<slerp_work_t<T>> slerp_combine(slerp_work_t<T> c0, slerp_work_t<T> c1, const quat<T>& a,
-                                                          const quat<T>& b, T t) noexcept {
-  using W = slerp_work_t<T>;
+ORIENT_KERNELS_INLINE quat<working_t<T>> slerp_combine(working_t<T> c0, working_t<T> c1, const quat<T>& a, const quat<T>& b,
+                                                       T t) noexcept {
+  using W = working_t<T>;
   const W w = c0 * static_cast<W>(a.w) + c1 * static_cast<W>(b.w), x = c0 * static_cast<W>(a.x) + c1 * static_cast<W>(b.x);
   const W y = c0 * static_cast<W>(a.y) + c1 * static_cast<W>(b.y), z = c0 * static_cast<W>(a.z) + c1 * static_cast<W>(b.z);
   if constexpr (std::is_same<T, float>::value) {
@@ -147,7 +144,7 @@ ORIENT_KERNELS_INLINE quat<slerp_work_t<T>> slerp_combine(slerp_work_t<T> c0, sl
       }
       return {w, x, y, z};
     } else {
-      const W c = kernels::detail::pick(inside, W(0.5) * d, W(0));
+      const W c = detail::pick(inside, W(0.5) * d, W(0));
       return {w + w * c, x + x * c, y + y * c, z + z * c};
     }
   }
@@ -177,13 +174,12 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_branch_free(const quat<T>
   // Divisions, not a shared reciprocal: x / x == 1 exactly, so the endpoints are exact.
   const T s0 = u * (detail::slerp_sinc(u * angle) / sa);
   const T s1 = t * (detail::slerp_sinc(t * angle) / sa);
-  using W = slerp_work_t<T>;
+  using W = working_t<T>;
   const quat<W> r = slerp_combine<T, false>(static_cast<W>(s0), static_cast<W>(s1), a, b, t);
   // a == b: exactly a (the formula gives (1-t) a + t a, a rounding away), for finite t only, so
   // that slerp(a, a, NaN) is NaN, not a (t - t == 0; fuzz/fuzz_slerp).
   // (bitwise &, not a == b's short-circuit &&, which is control flow that stops GCC vectorising)
   const bool same = (a.w == b.w) & (a.x == b.x) & (a.y == b.y) & (a.z == b.z) & (t - t == T(0));
-  using kernels::detail::pick;
   return {pick(same, a.w, static_cast<T>(r.w)), pick(same, a.x, static_cast<T>(r.x)), pick(same, a.y, static_cast<T>(r.y)),
           pick(same, a.z, static_cast<T>(r.z))};
 }

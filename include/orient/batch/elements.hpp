@@ -14,6 +14,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "../detail/lanes.hpp"
 #include "../euler.hpp"
 #include "../kernels.hpp"
 #include "../rotation_matrix.hpp"
@@ -44,29 +45,11 @@ namespace detail {
 
 // ---- branch-free square root and reciprocal square root -----------------------------------------
 
-template <class T> struct bits_of;
-template <> struct bits_of<float> { using type = std::uint32_t; };
-template <> struct bits_of<double> { using type = std::uint64_t; };
-
-template <class T> ORIENT_BATCH_INLINE typename bits_of<T>::type to_bits(T v) noexcept {
-  typename bits_of<T>::type b;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-template <class T> ORIENT_BATCH_INLINE T from_bits(typename bits_of<T>::type b) noexcept {
-  T v;
-  std::memcpy(&v, &b, sizeof v);
-  return v;
-}
-
-/// Branch-free select c ? a : b by bit masks (kernels.hpp's pick, for float and double). Plain
-/// ternaries here let GCC thread the conditions into the caller's (atan2 of a square root
-/// became control flow that blocked vectorisation); masks stay data flow.
-template <class T> ORIENT_BATCH_INLINE T sel(bool c, T a, T b) noexcept {
-  using U = typename bits_of<T>::type;
-  const U m = static_cast<U>(U(0) - static_cast<U>(c));
-  return from_bits<T>(static_cast<U>((to_bits(a) & m) | (to_bits(b) & static_cast<U>(~m))));
-}
+// Bit access and the select (detail/lanes.hpp).
+using orient::detail::from_bits;
+using orient::detail::lane_bits;
+using orient::detail::pick;
+using orient::detail::to_bits;
 
 /// Constants of the Newton reciprocal square root for T:
 ///   guess   y0 = bits^-1(magic - bits(x) / 2), relative error < 3.5 % for every normal x (the
@@ -93,7 +76,7 @@ template <> struct rsqrt_constants<double> {
 /// for x = 0; no scaling, no special cases.
 template <class T> ORIENT_BATCH_INLINE T rsqrt_newton(T x) noexcept {
   using C = rsqrt_constants<T>;
-  T y = from_bits<T>(static_cast<typename bits_of<T>::type>(C::magic - (to_bits(x) >> 1)));
+  T y = from_bits<T>(static_cast<typename lane_bits<T>::type>(C::magic - (to_bits(x) >> 1)));
   const T h = T(0.5) * x;
   for (int k = 0; k < C::steps; ++k) y = y * (T(1.5) - h * y * y);
   return y;
@@ -104,13 +87,13 @@ template <class T> ORIENT_BATCH_INLINE T rsqrt_newton(T x) noexcept {
 template <class T> ORIENT_BATCH_INLINE T rsqrt_scaled(T x, T& xs, bool& tiny) noexcept {
   using C = rsqrt_constants<T>;
   tiny = x < C::tiny;
-  xs = sel(tiny, x * C::up, x);
+  xs = pick(tiny, x * C::up, x);
   return rsqrt_newton(xs);
 }
 
 /// std::copysign(m, s) for m >= 0 (or NaN) by bit masks: clang 14 does not vectorise the call.
 template <class T> ORIENT_BATCH_INLINE T copy_sign(T m, T s) noexcept {
-  using U = typename bits_of<T>::type;
+  using U = typename lane_bits<T>::type;
   constexpr U sign_bit = U(1) << (sizeof(U) * 8 - 1);
   return from_bits<T>(static_cast<U>((to_bits(m) & ~sign_bit) | (to_bits(s) & sign_bit)));
 }
@@ -123,9 +106,9 @@ template <class T> ORIENT_BATCH_INLINE T rsqrt(T x) noexcept {
   T xs;
   bool tiny;
   const T ys = rsqrt_scaled(x, xs, tiny);
-  const T y = sel(tiny, ys * rsqrt_constants<T>::back, ys);
-  const T r = sel(x == T(0), inf, sel(x == inf, T(0), y));
-  return sel(x < T(0), std::numeric_limits<T>::quiet_NaN(), r);
+  const T y = pick(tiny, ys * rsqrt_constants<T>::back, ys);
+  const T r = pick(x == T(0), inf, pick(x == inf, T(0), y));
+  return pick(x < T(0), std::numeric_limits<T>::quiet_NaN(), r);
 }
 
 /// sqrt(x) = x / sqrt(x), with one Newton correction s + (x - s^2) y/2 of s = x y, done on the
@@ -141,13 +124,13 @@ template <class T> ORIENT_BATCH_INLINE T sqrt(T x) noexcept {
   const T y = rsqrt_scaled(x, xs, tiny);  // finite for x = 0, so 0 * y = 0 below
   const T s0 = xs * y;
   const T s1 = s0 + (xs - s0 * s0) * (T(0.5) * y);
-  const T s = sel(tiny, s1 * (T(1) / rsqrt_constants<T>::back), s1);  // exact power-of-two scaling
-  const T r = sel(x == inf, inf, sel(x == T(0), x, s));
-  return sel(x < T(0), std::numeric_limits<T>::quiet_NaN(), r);
+  const T s = pick(tiny, s1 * (T(1) / rsqrt_constants<T>::back), s1);  // exact power-of-two scaling
+  const T r = pick(x == inf, inf, pick(x == T(0), x, s));
+  return pick(x < T(0), std::numeric_limits<T>::quiet_NaN(), r);
 }
 
 /// The working type of the Euler extraction (as the scalar to_euler: float is computed in double).
-template <class T> using work_t = orient::detail::euler_work_t<T>;
+using orient::detail::working_t;
 
 // ---- element functions (the scalar formulas, branch-free) -----------------------------------------
 
@@ -157,11 +140,11 @@ template <class T> ORIENT_BATCH_INLINE quat<T> same_hemisphere_v(const quat<T>& 
   const T d = dot(a, b);
   // Flat selects (a nested ternary chain is control flow GCC does not always if-convert).
   T lead = b.z;
-  lead = sel(b.y != T(0), b.y, lead);
-  lead = sel(b.x != T(0), b.x, lead);
-  lead = sel(b.w != T(0), b.w, lead);
-  const T key = sel((d < T(0)) | (d > T(0)), d, lead);
-  const T s = sel(key < T(0), T(-1), T(1));
+  lead = pick(b.y != T(0), b.y, lead);
+  lead = pick(b.x != T(0), b.x, lead);
+  lead = pick(b.w != T(0), b.w, lead);
+  const T key = pick((d < T(0)) | (d > T(0)), d, lead);
+  const T s = pick(key < T(0), T(-1), T(1));
   return s * b;
 }
 
@@ -187,7 +170,7 @@ template <> struct normalize_range<double> { static constexpr double above = 0x1
 /// [2^-100, above] (docs/batch.md has the speed).
 template <class F, class Out, class... In> inline void normalize_map(F f, const Out& out, const In&... in) noexcept {
   using S = typename value_t<Out>::value_type;
-  using U = typename bits_of<S>::type;
+  using U = typename lane_bits<S>::type;
   using R = normalize_range<S>;
   const std::size_t n = common_size(out, in...);
   U outside = 0;
@@ -198,7 +181,7 @@ template <class F, class Out, class... In> inline void normalize_map(F f, const 
     const S n2 = dot(c, c);
     const bool keep = (n2 > R::above) | (n2 < R::below);
     const quat<S> r = c * rsqrt_newton(n2);
-    access<Out>::store(out, i, quat<S>{sel(keep, c.w, r.w), sel(keep, c.x, r.x), sel(keep, c.y, r.y), sel(keep, c.z, r.z)});
+    access<Out>::store(out, i, quat<S>{pick(keep, c.w, r.w), pick(keep, c.x, r.x), pick(keep, c.y, r.y), pick(keep, c.z, r.z)});
     outside |= static_cast<U>(keep);
   }
   if (outside == 0) return;
@@ -218,7 +201,7 @@ template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_v(const mat3<T>& m) noexc
   const T dw = r00 + r11 + r22, dx = r00 - r11 - r22, dy = r11 - r00 - r22, dz = r22 - r00 - r11;
   const auto magnitude = [](T d, T a, T b, T c) {
     const T big = T(1) + d, small_value = (a * a + b * b + c * c) / (T(3) - d);
-    return T(0.5) * sqrt(sel(d > T(0), big, small_value));
+    return T(0.5) * sqrt(pick(d > T(0), big, small_value));
   };
   const T w = magnitude(dw, wx, wy, wz), x = magnitude(dx, wx, xy, xz);
   const T y = magnitude(dy, wy, xy, yz), z = magnitude(dz, wz, xz, yz);
@@ -227,12 +210,12 @@ template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_v(const mat3<T>& m) noexc
   const bool ky = (!kw) & (!kx) & (dy >= dz);
   // Bitwise & and selects: GCC 12 keeps && chains and ternaries here as control flow for AVX2
   // targets (the loop then stays scalar; AVX-512's mask registers if-convert them).
-  const T sw = sel(kw, T(1), sel(kx, wx, sel(ky, wy, wz)));
-  const T sx = sel(kw, wx, sel(kx, T(1), sel(ky, xy, xz)));
-  const T sy = sel(kw, wy, sel(kx, xy, sel(ky, T(1), yz)));
-  const T sz = sel(kw, wz, sel(kx, xz, sel(ky, yz, T(1))));
+  const T sw = pick(kw, T(1), pick(kx, wx, pick(ky, wy, wz)));
+  const T sx = pick(kw, wx, pick(kx, T(1), pick(ky, xy, xz)));
+  const T sy = pick(kw, wy, pick(kx, xy, pick(ky, T(1), yz)));
+  const T sz = pick(kw, wz, pick(kx, xz, pick(ky, yz, T(1))));
   const quat<T> q{copy_sign(w, sw), copy_sign(x, sx), copy_sign(y, sy), copy_sign(z, sz)};
-  const T flip = sel(q.w < T(0), T(-1), T(1));
+  const T flip = pick(q.w < T(0), T(-1), T(1));
   return flip * q;
 }
 
@@ -295,13 +278,13 @@ template <class T> ORIENT_BATCH_INLINE quat<T> slerp_v(const quat<T>& a, const q
   const T inv_sin_a = (nd2 + ns2) * rec, cot_a = (ns2 - nd2) * rec;
   const bool zero = p == T(0);
   const auto sc = slerp_sincos(t * angle);
-  const T s0 = sel(zero, u, sc.cos - cot_a * sc.sin);
-  const T s1 = sel(zero, t, sc.sin * inv_sin_a);
+  const T s0 = pick(zero, u, sc.cos - cot_a * sc.sin);
+  const T s1 = pick(zero, t, sc.sin * inv_sin_a);
   const quat<T> r = s0 * a + s1 * bb;
   // Bitwise & of the comparisons: && would be control flow that GCC does not if-convert here. As in
   // the scalar slerp, a == b' returns a only for a finite t (t - t == 0): slerp(a, a, NaN) is NaN.
   const bool equal = (a.w == bb.w) & (a.x == bb.x) & (a.y == bb.y) & (a.z == bb.z) & (t - t == T(0));
-  return {sel(equal, a.w, r.w), sel(equal, a.x, r.x), sel(equal, a.y, r.y), sel(equal, a.z, r.z)};
+  return {pick(equal, a.w, r.w), pick(equal, a.x, r.x), pick(equal, a.y, r.y), pick(equal, a.z, r.z)};
 }
 
 /// from_euler for the convention euler_orders[I] (axes known at compile time).
@@ -317,71 +300,20 @@ template <std::size_t I, class T> ORIENT_BATCH_INLINE quat<T> from_euler_v(const
   return orient::detail::axis_times(last, c2.cos, c2.sin, q);
 }
 
-/// atan2 in the Euler working precision: for float input (W = double) the float-accuracy kernel
-/// evaluated in double (its 2^-35 relative error is far below float's rounding), for double the
-/// double kernel.
-template <class T> ORIENT_BATCH_INLINE work_t<T> euler_atan2(work_t<T> y, work_t<T> x) noexcept {
-  if constexpr (std::is_same<T, float>::value)
-    return kernels::detail::atan2_d<true>(y, x);
-  else
-    return kernels::atan2(y, x);
-}
+/// The batch layer's square root for orient::detail::euler_core (sqrt above).
+struct euler_newton_sqrt {
+  template <class W> static ORIENT_BATCH_INLINE W sqrt(W x) noexcept { return detail::sqrt(x); }
+};
 
-/// to_euler (detail::decompose_in with the default lock tolerance, full = false) for the
-/// convention euler_orders[I], every choice a select. The scalar's lock branch takes one atan2 of
-/// (2AB, (A-B)(A+B)) or (2CD, (C-D)(C+D)); here its arguments are selected into the atan2 that
-/// computes the outer angle otherwise, so an element costs three atan2 whether locked or not.
+/// to_euler for the convention euler_orders[I]: orient::detail::euler_core (the scalar to_euler's
+/// extraction, every choice a select) with the axes known at compile time and the Newton sqrt.
 template <std::size_t I, class T> ORIENT_BATCH_INLINE euler<T> to_euler_v(const quat<T>& qt) noexcept {
-  using W = work_t<T>;
-  constexpr euler_order order = euler_orders[I];
-  constexpr bool in = order.is_intrinsic();
-  constexpr std::size_t i = order.axis(in ? 2 : 0), j = order.axis(1), k = order.axis(in ? 0 : 2);
-  constexpr std::size_t l = 3 - i - j;
-  constexpr bool tait_bryan = k != i;
-  constexpr W eps = (j == (i + 1) % 3) ? W(1) : W(-1);
-  constexpr W sign = tait_bryan ? eps : W(1);
-  const W qw = static_cast<W>(qt.w);
-  const W v[3] = {static_cast<W>(qt.x), static_cast<W>(qt.y), static_cast<W>(qt.z)};
-  W A, B, C, D;
-  if constexpr (!tait_bryan) {
-    A = qw;
-    B = v[i];
-    C = v[j];
-    D = eps * v[l];
-  } else {
-    A = qw - v[j];
-    B = v[i] + eps * v[l];
-    C = v[j] + qw;
-    D = eps * v[l] - v[i];
-  }
-  const W rab = sqrt(A * A + B * B), rcd = sqrt(C * C + D * D);
-  const bool valid = rab + rcd > W(0);
-  const bool near_zero = rcd <= rab;
-  const W small_value = sel(near_zero, rcd, rab), large = sel(near_zero, rab, rcd);
-  constexpr W half_tol = static_cast<W>(orient::detail::default_lock_tolerance<T>) / W(2);
-  const bool lock = small_value <= large * half_tol;
-  constexpr W half_pi = pi_v<W> / W(2);
-  const W lock_a1 = tait_bryan ? sel(near_zero, -half_pi, half_pi) : sel(near_zero, W(0), pi_v<W>);
-  const W free_a1 = tait_bryan ? W(2) * euler_atan2<T>(rcd - rab, rcd + rab) : W(2) * euler_atan2<T>(rcd, rab);
-  const W a1 = sel(lock, lock_a1, free_a1);
-  // At lock: 2p = arg((A + iB)^2) near b = 0, 2m = arg((C + iD)^2) near b = pi.
-  const W ly = sel(near_zero, W(2) * A * B, W(2) * C * D);
-  const W lx = sel(near_zero, (A - B) * (A + B), (C - D) * (C + D));
-  const W y0 = B * C - A * D, x0 = A * C + B * D, y2 = B * C + A * D, x2 = A * C - B * D;
-  W e0, e2;
-  if constexpr (!in) {
-    // Extrinsic: E2 = 0 and E0 = 2p (near 0) or -2m (near pi) at lock.
-    const W t0 = euler_atan2<T>(sel(lock, ly, y0), sel(lock, lx, x0));
-    e0 = sel(lock & (!near_zero), -t0, t0);
-    e2 = sel(lock, W(0), sign * euler_atan2<T>(y2, x2));
-  } else {
-    // Intrinsic: E0 = 0 and E2 = sign 2p (near 0) or sign 2m (near pi) at lock.
-    e0 = sel(lock, W(0), euler_atan2<T>(y0, x0));
-    e2 = sign * euler_atan2<T>(sel(lock, ly, y2), sel(lock, lx, x2));
-  }
-  constexpr W nan = std::numeric_limits<W>::quiet_NaN();
-  const W u0 = in ? e2 : e0, u2 = in ? e0 : e2;
-  return {static_cast<T>(sel(valid, u0, nan)), static_cast<T>(sel(valid, a1, nan)), static_cast<T>(sel(valid, u2, nan))};
+  using W = working_t<T>;
+  constexpr orient::detail::euler_axes axes = orient::detail::extrinsic_axes(euler_orders[I]);
+  constexpr W lock_slope = static_cast<W>(orient::detail::default_lock_tolerance<T>) / W(2);
+  const quat<W> q{static_cast<W>(qt.w), static_cast<W>(qt.x), static_cast<W>(qt.y), static_cast<W>(qt.z)};
+  const euler<W> e = orient::detail::euler_core<std::is_same<T, float>::value, euler_newton_sqrt>(q, axes, lock_slope).angles;
+  return {static_cast<T>(e.a0), static_cast<T>(e.a1), static_cast<T>(e.a2)};
 }
 
 // ---- element dispatch: the bodies above, or the scalar API (ORIENT_BATCH_VECTOR_ELEMENTS) -------
