@@ -62,6 +62,14 @@ expect_state() {
   [[ $(cat "$name.out") == "$want" ]] || fail "$name: state line '$(cat "$name.out")', expected '$want'"
 }
 
+# quit_demo: Escape to the demo window $wid. The demo quits on the key press and destroys its
+# window, so the release that `xdotool key` sends after it can arrive at a window that no longer
+# exists (BadWindow, seen when the machine is loaded): only the press is sent (the key stays down
+# in this test's own Xvfb, which ends with the test).
+quit_demo() {
+  xdotool keydown --window "$wid" Escape || fail "xdotool: Escape was not delivered"
+}
+
 scene_x=440  # the panel's width at 1280 px (min(430, 0.36 W)) plus a margin
 
 case $scenario in
@@ -187,8 +195,9 @@ EOF
     # a2 += 10 (e e), a0 += 30 (q x6), a1 up to 90 (w x18), extrinsic (f), interpolation mode (m), quit (Escape)
     keys=(e e q q q q q q)
     for _ in $(seq 1 18); do keys+=(w); done
-    keys+=(f m Escape)
+    keys+=(f m)
     xdotool key --window "$wid" --delay 30 "${keys[@]}" || fail "xdotool key failed"
+    quit_demo
     wait "$demo_pid"
     rc=$?
     demo_pid=
@@ -211,7 +220,7 @@ EOF
       mousemove --window "$wid" 850 400 sleep 0.3 mousedown 1 sleep 0.2 \
       mousemove --window "$wid" 900 420 sleep 0.2 mousemove --window "$wid" 960 440 sleep 0.2 \
       mousemove --window "$wid" 1000 450 sleep 0.2 mouseup 1 sleep 0.3 || fail "xdotool mouse failed"
-    xdotool key --window "$wid" Escape || fail "xdotool key failed"
+    quit_demo
     wait "$demo_pid"
     rc=$?
     demo_pid=
