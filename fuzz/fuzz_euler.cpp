@@ -1,4 +1,4 @@
-// Fuzz target: Euler angles (euler.hpp): from_euler, euler_to_mat3, to_euler, to_euler_ex and the
+// Fuzz target: Euler angles (euler.hpp): from_euler, to_mat3, to_euler, to_euler_decomposition and the
 // continuity to_euler(q, order, previous) for all 24 conventions (and invalid orders built from raw
 // bytes), plus parse_euler_order on raw strings.
 #include <string_view>
@@ -52,14 +52,14 @@ template <class T> void run(fz::input& in, std::uint8_t selector) {
   if (finite_angles && amax < 0x1p51L) {
     FUZZ_CHECK(fz::finite(fe) && fz::unit_error(fe) <= 3.0L, "%s %s: from_euler unit %Lg eps", fz::type_name<T>(), order.name(),
                fz::unit_error(fe));
-    // euler_to_mat3 equals to_mat3(from_euler) up to rounding: both a few eps per element when
+    // to_mat3 equals to_mat3(from_euler) up to rounding: both a few eps per element when
     // the angles are moderate (sin/cos of large angles are exact either way, but the halving in
-    // from_euler vs the full angle in euler_to_mat3 differ by eps |a| of phase).
-    const mat3<T> m = euler_to_mat3(e, order), mq = to_mat3(fe);
+    // from_euler vs the full angle in to_mat3 differ by eps |a| of phase).
+    const mat3<T> m = to_mat3(e, order), mq = to_mat3(fe);
     LD worst = 0;
     for (std::size_t i = 0; i < 9; ++i)
       worst = std::fmax(worst, std::fabs(static_cast<LD>(m.data()[i]) - static_cast<LD>(mq.data()[i])));
-    FUZZ_CHECK(worst <= (8.0L + 4.0L * amax) * static_cast<LD>(E), "%s %s: euler_to_mat3 vs to_mat3(from_euler) %Lg eps",
+    FUZZ_CHECK(worst <= (8.0L + 4.0L * amax) * static_cast<LD>(E), "%s %s: to_mat3 vs to_mat3(from_euler) %Lg eps",
                fz::type_name<T>(), order.name(), worst / static_cast<LD>(E));
   } else {
     FUZZ_CHECK(fz::all_nan(fe), "%s: from_euler of a non-finite angle or one >= 2^51 is not NaN (%g %g %g)", fz::type_name<T>(),
@@ -68,7 +68,7 @@ template <class T> void run(fz::input& in, std::uint8_t selector) {
 
   // to_euler of a unit q: canonical ranges, and the angles describe q: to_euler <= 3.4 eps,
   // from_euler <= 2.2 eps, q's own unit error: 8 eps.
-  const euler_decomposition<T> x = to_euler_ex(q, order);
+  const euler_decomposition<T> x = to_euler_decomposition(q, order);
   const euler<T> a = x.angles;
   const T pi = pi_v<T>;
   FUZZ_CHECK(std::fabs(a.a0) <= pi && std::fabs(a.a2) <= pi, "%s %s: outer angles out of range %g %g", fz::type_name<T>(),
@@ -99,15 +99,15 @@ template <class T> void run(fz::input& in, std::uint8_t selector) {
   {
     const mat3<T> m = to_mat3(q);
     const LD em = fz::angle_error(from_euler(to_euler(m, order), order), q);
-    FUZZ_CHECK(em <= 12.0L && to_euler_ex(m, order).angles == to_euler(m, order), "%s %s: to_euler(mat3) off by %Lg eps",
-               fz::type_name<T>(), order.name(), em);
+    FUZZ_CHECK(em <= 12.0L && to_euler_decomposition(m, order).angles == to_euler(m, order),
+               "%s %s: to_euler(mat3) off by %Lg eps", fz::type_name<T>(), order.name(), em);
   }
   // A caller's lock tolerance in [0, pi/2]: lock reported exactly when lock_distance <= it (up to the
   // tangent's rounding), and snapping costs at most the tolerance in rotation (doc): 8 eps + tol.
   {
     const T tol = std::fabs(prev.a1);
     if (tol <= pi / T(2)) {
-      const euler_decomposition<T> y = to_euler_ex(q, order, tol);
+      const euler_decomposition<T> y = to_euler_decomposition(q, order, tol);
       const LD ey = fz::angle_error(from_euler(y.angles, order), q);
       FUZZ_CHECK(ey <= 8.0L + 2.0L * static_cast<LD>(tol) / static_cast<LD>(E),
                  "%s %s: lock tolerance %g: rotation off by %Lg eps", fz::type_name<T>(), order.name(), d(tol), ey);

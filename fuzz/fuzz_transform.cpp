@@ -1,5 +1,5 @@
 // Fuzz target: quaternion -> mat3 / mat4 (rotation_matrix.hpp) and transform.hpp: compose_trs,
-// decompose_trs, rigid_inverse, inverse, rotation_x/y/z.
+// checked_decompose_trs, rigid_inverse, inverse, rotation_x/y/z.
 #include "fuzz_support.hpp"
 
 namespace {
@@ -44,8 +44,8 @@ template <class T> void run(fz::input& in, std::uint8_t selector) {
   if (moderate(sc.x) && moderate(sc.y) && moderate(sc.z) && fz::finite(t) && std::fabs(t.x) <= T(1e6) &&
       std::fabs(t.y) <= T(1e6) && std::fabs(t.z) <= T(1e6)) {
     const mat4<T> m = compose_trs(trs<T>{t, q, sc});
-    const auto x = decompose_trs(m);
-    FUZZ_CHECK(x.ok(), "%s: decompose_trs(compose_trs) refused: %s", fz::type_name<T>(), to_string(x.error));
+    const auto x = checked_decompose_trs(m);
+    FUZZ_CHECK(x.ok(), "%s: checked_decompose_trs(compose_trs) refused: %s", fz::type_name<T>(), to_string(x.error));
     // Scales: column norms of R S (R 8-eps orthonormal): 8 eps relative; rotation: the columns'
     // nearest rotation, within to_mat3's + to_quat's few eps: 16 eps; translation exact.
     for (std::size_t i = 0; i < 3; ++i)
@@ -53,7 +53,7 @@ template <class T> void run(fz::input& in, std::uint8_t selector) {
                      8.0L * static_cast<LD>(fz::eps<T>) * static_cast<LD>(sc[i]),
                  "%s: scale %zu: %g vs %g", fz::type_name<T>(), i, d(x.value.scale[i]), d(sc[i]));
     FUZZ_CHECK(fz::angle_error(x.value.rotation, q) <= 16.0L && x.value.translation == t,
-               "%s: decompose_trs rotation off by %Lg eps", fz::type_name<T>(), fz::angle_error(x.value.rotation, q));
+               "%s: checked_decompose_trs rotation off by %Lg eps", fz::type_name<T>(), fz::angle_error(x.value.rotation, q));
     // rigid_inverse of [R t] and inverse(): M^-1 M = I within (8 + 8 |t|) eps (|t| <= 1e6 * sqrt 3).
     const mat4<T> rt = compose_trs(trs<T>{t, q, {T(1), T(1), T(1)}});
     const T tn = norm(t);
@@ -84,7 +84,7 @@ template <class T> void run(fz::input& in, std::uint8_t selector) {
     }
   }
 
-  // decompose_trs of a raw (or raw-perturbed) matrix: whatever it accepts is a valid TRS.
+  // checked_decompose_trs of a raw (or raw-perturbed) matrix: whatever it accepts is a valid TRS.
   mat4<T> m{};
   if (selector & 1u) {
     for (std::size_t i = 0; i < 16; ++i) m.data()[i] = in.value<T>();
@@ -93,7 +93,7 @@ template <class T> void run(fz::input& in, std::uint8_t selector) {
     for (std::size_t i = 0; i < 16; ++i)
       if (in.byte() & 1u) m.data()[i] = in.value<T>();
   }
-  const auto x = decompose_trs(m);
+  const auto x = checked_decompose_trs(m);
   if (x) {
     const mat3<LD> a = upper_left(mat4<LD>{
         {static_cast<LD>(m.data()[0]), static_cast<LD>(m.data()[1]), static_cast<LD>(m.data()[2]), static_cast<LD>(m.data()[3]),
@@ -101,10 +101,11 @@ template <class T> void run(fz::input& in, std::uint8_t selector) {
          static_cast<LD>(m.data()[8]), static_cast<LD>(m.data()[9]), static_cast<LD>(m.data()[10]), static_cast<LD>(m.data()[11]),
          static_cast<LD>(m.data()[12]), static_cast<LD>(m.data()[13]), static_cast<LD>(m.data()[14]),
          static_cast<LD>(m.data()[15])}});
-    FUZZ_CHECK(fz::finite(m) && determinant(a) > 0, "%s: decompose_trs accepted det %Lg", fz::type_name<T>(), determinant(a));
+    FUZZ_CHECK(fz::finite(m) && determinant(a) > 0, "%s: checked_decompose_trs accepted det %Lg", fz::type_name<T>(),
+               determinant(a));
     FUZZ_CHECK(fz::finite(x.value.rotation) && fz::unit_error(x.value.rotation) <= 4.0L && x.value.scale.x > T(0) &&
                    x.value.scale.y > T(0) && x.value.scale.z > T(0) && fz::finite(x.value.scale),
-               "%s: decompose_trs accepted, invalid result: q (%g %g %g %g) s (%g %g %g)", fz::type_name<T>(),
+               "%s: checked_decompose_trs accepted, invalid result: q (%g %g %g %g) s (%g %g %g)", fz::type_name<T>(),
                d(x.value.rotation.w), d(x.value.rotation.x), d(x.value.rotation.y), d(x.value.rotation.z), d(x.value.scale.x),
                d(x.value.scale.y), d(x.value.scale.z));
   } else {

@@ -257,7 +257,7 @@ TYPED_TEST(AccuracyFoundation, NearestRotation) {
   }
 }
 
-// decompose_trs: rotation against the nearest rotation of the given columns divided by their exact
+// checked_decompose_trs: rotation against the nearest rotation of the given columns divided by their exact
 // norms (4 eps: the division by the rounded norm adds ~1 eps per element to the nearest_rotation
 // bound... see NearestRotation), scales relative 1.5 eps (a correctly rounded norm: sum of three
 // squares, 1.5 ulp, sqrt halves it, plus 0.5 ulp), translation copied exactly.
@@ -266,14 +266,14 @@ TYPED_TEST(AccuracyFoundation, DecomposeTrs) {
   for (const auto& set : ref::decompose_sets<T>(samples / 2)) {
     ref::error_stats rot, scale;
     for (const auto& c : set.cases) {
-      const auto d = orient::decompose_trs(c.m);
+      const auto d = orient::checked_decompose_trs(c.m);
       ASSERT_TRUE(d.ok()) << orient::to_string(d.error);
       rot.add(c.rotation(d.value.rotation));
       scale.add(c.scale(d.value.scale));
       EXPECT_TRUE(c.translation_exact(d.value.translation));
     }
-    check<T>("decompose_trs", "rotation", set.name, rot, 4.0);
-    check<T>("decompose_trs", "scale rel", set.name, scale, 1.5);
+    check<T>("checked_decompose_trs", "rotation", set.name, rot, 4.0);
+    check<T>("checked_decompose_trs", "scale rel", set.name, scale, 1.5);
   }
 }
 

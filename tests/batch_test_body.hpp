@@ -270,7 +270,7 @@ TYPED_TEST(Batch, QuaternionOpsAgreeWithScalar) {
           ref, [&](std::size_t i) { return out[i]; }, qd, 2.0, "nlerp", n, off);
 
       // slerp: the batch element is a different formula of the same function (one sincos of tA,
-      // one square root, float evaluated in float; detail::slerp_v), measured 1.71 / 1.72 eps from
+      // one square root, float evaluated in float; detail::slerp_lanes), measured 1.71 / 1.72 eps from
       // exact slerp, the scalar 1.68 / 1.76 eps: within 2.5 eps each, so 5 eps between them.
       batch::slerp(a.view(), b.view(), ts, out.view());
       for (std::size_t i = 0; i < n; ++i) ref[i] = orient::slerp(qa[i], qb[i], t[i]);

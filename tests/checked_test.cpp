@@ -74,7 +74,7 @@ TYPED_TEST(CheckedEntryPoints, AgreeWithUncheckedOnValidInput) {
     expect_same_value(cn.value, orient::to_quat_nearest(m), 8);
     const orient::trs<T> x{ft::uniform_vec3<T>(r, -3, 3), q, ft::uniform_vec3<T>(r, 0.5, 2)};
     const orient::mat4<T> m4 = orient::compose_trs(x);
-    EXPECT_TRUE(orient::decompose_trs(m4));
+    EXPECT_TRUE(orient::checked_decompose_trs(m4));
     // checked_inverse takes its unscaled path here: the same value as inverse.
     const auto ci = orient::checked_inverse(m);
     const auto ci4 = orient::checked_inverse(m4);
@@ -91,7 +91,7 @@ TYPED_TEST(CheckedEntryPoints, RefusedValuesAreNaNFilled) {
   EXPECT_TRUE(ft::all_nan(orient::checked_normalize(orient::quat<T>{T(0), T(0), T(0), T(0)}).value));
   EXPECT_TRUE(ft::all_nan(orient::checked_to_quat(orient::mat3<T>{}).value));
   EXPECT_TRUE(ft::all_nan(orient::checked_to_quat_nearest(T(-1) * orient::mat3<T>::identity()).value));
-  const auto d = orient::decompose_trs(orient::mat4<T>{});
+  const auto d = orient::checked_decompose_trs(orient::mat4<T>{});
   EXPECT_FALSE(d);
   EXPECT_TRUE(ft::all_nan(d.value.translation) && ft::all_nan(d.value.scale) && ft::all_nan(d.value.rotation));
   EXPECT_TRUE(ft::all_nan(orient::checked_inverse(orient::mat3<T>{}).value));

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "fp_mode.hpp"
+#include "matchers.hpp"
 #include "reference/mp.hpp"
 #include "reference/random.hpp"
 #include "reference/slerp_ref.hpp"
@@ -238,17 +239,17 @@ TYPED_TEST(Curves, AngularVelocityMatchesFiniteDifferences) {
   for (const bool uniform : {true, false}) {
     const key_set<T> k = random_keys<T>(r, 6, uniform);
     for_each_curve(k, [&](const auto& c, const char* name) {
-      double worst = 0;
+      ft::worst_case worst;
       for (std::size_t i = 0; i + 1 < k.keys.size(); ++i)
         for (const double f : {0.1, 0.37, 0.5, 0.81}) {
           const T t = k.times[i] + static_cast<T>(f) * (k.times[i + 1] - k.times[i]);
           const auto w = c.body_angular_velocity_in(i, t);
           const auto fd = fd_body_rate(c, i, t, h);
-          worst = std::max(worst, vnorm(w - fd) / std::max(vnorm(w), 1e-3));
+          worst.add(vnorm(w - fd) / std::max(vnorm(w), 1e-3), [&] { return ft::describe("segment", i, "t", t); });
         }
       std::printf("[%s %s %s] angular velocity vs finite differences: %.2g relative\n", name, ft::type_name<T>(),
-                  uniform ? "uniform" : "non-uniform", worst);
-      EXPECT_LE(worst, tol) << name;
+                  uniform ? "uniform" : "non-uniform", worst.error);
+      EXPECT_LE(worst.error, tol) << name << ": " << worst;
     });
   }
 }
@@ -406,7 +407,7 @@ TYPED_TEST(Curves, UniformBsplineMatchesKimKimShinClosedForm) {
   const auto c = orient::cumulative_bspline<T>::uniform(ctrl, T(0), T(1));
   ASSERT_TRUE(c.valid());
   ASSERT_EQ(c.segment_count(), 3u);
-  double worst = 0;
+  ft::worst_case worst;
   for (std::size_t seg = 0; seg < 3; ++seg)
     for (const T u : {T(0), T(0.25), T(0.5), T(0.9)}) {
       // q(u) = p_i Exp(B1 d_{i+1}) Exp(B2 d_{i+2}) Exp(B3 d_{i+3}), docs/algorithms.md.
@@ -416,11 +417,11 @@ TYPED_TEST(Curves, UniformBsplineMatchesKimKimShinClosedForm) {
       const auto d = [&](std::size_t j) { return orient::to_rotation_vector(orient::conjugate(ctrl[j - 1]) * ctrl[j]); };
       const orient::quat<T> want = ctrl[seg] * orient::from_rotation_vector(b1 * d(seg + 1)) *
                                    orient::from_rotation_vector(b2 * d(seg + 2)) * orient::from_rotation_vector(b3 * d(seg + 3));
-      worst =
-          std::max(worst, ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate(static_cast<T>(seg) + u)), ref::from(want))));
+      worst.add(ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate(static_cast<T>(seg) + u)), ref::from(want))),
+                [&] { return ft::describe("segment", seg, "u", u); });
     }
   // Two evaluations of the same product with differently rounded basis values: a few eps each.
-  EXPECT_LE(worst, 16.0);
+  EXPECT_LE(worst.error, 16.0) << worst;
   // Sign of control points is irrelevant (canonical logarithms).
   std::vector<orient::quat<T>> flipped = ctrl;
   flipped[2] = -flipped[2];

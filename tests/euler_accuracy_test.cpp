@@ -88,7 +88,7 @@ TYPED_TEST(EulerAccuracy, MatrixFromEulerPerElement) {
     double worst = 0;
     for (int n = 0; n < 300; ++n) {
       const euler<T> e{uniform<T>(r, -3.2, 3.2), uniform<T>(r, -3.2, 3.2), uniform<T>(r, -3.2, 3.2)};
-      const orient::mat3<T> m = orient::euler_to_mat3(e, order);
+      const orient::mat3<T> m = orient::to_mat3(e, order);
       const ref::mat3 exact = ref::euler_matrix(ref::real(e.a0), ref::real(e.a1), ref::real(e.a2), order);
       const double err = ref::in_eps<T>(ref::max_element_error(m, exact));
       worst = std::max(worst, err);
@@ -96,7 +96,7 @@ TYPED_TEST(EulerAccuracy, MatrixFromEulerPerElement) {
       // bounds it with room; measured below 2.5.
       ASSERT_LE(err, 4.0 * bound_scale);
     }
-    report("euler_to_mat3 per element", order, ft::type_name<T>(), worst);
+    report("to_mat3 per element", order, ft::type_name<T>(), worst);
   });
 }
 
@@ -167,7 +167,7 @@ void near_lock(const euler_order order, const std::size_t index, double delta, i
     if (delta == 0) {
       // Exact lock survives rounding to T (the lock conditions are equalities of |components|),
       // so scipy's rule applies: a2 == 0 and a1 is the lock value exactly.
-      const auto d = orient::to_euler_ex(q, order);
+      const auto d = orient::to_euler_decomposition(q, order);
       ASSERT_TRUE(d.gimbal_lock);
       ASSERT_EQ(e.a2, T(0));
       ASSERT_EQ(e.a1, static_cast<T>(ref::lock_value(order, lock_sign)));
@@ -248,8 +248,8 @@ TYPED_TEST(EulerAccuracy, GimbalLockReportAndCoupledAngle) {
           const ref::real middle = ref::lock_value(order, lock_sign) - ref::real(lock_sign * delta);
           const ref::real a0 = ref::real(r.uniform(-3.1, 3.1)), a2 = ref::real(r.uniform(-3.1, 3.1));
           const quat<T> q = ref::to<T>(ref::euler_quat(a0, middle, a2, order));
-          const auto d = orient::to_euler_ex(q, order);
-          // to_euler_ex and to_euler agree bit for bit (IEEE builds: the same arithmetic; under
+          const auto d = orient::to_euler_decomposition(q, order);
+          // to_euler_decomposition and to_euler agree bit for bit (IEEE builds: the same arithmetic; under
           // fast-math the compiler may reassociate the two inlined copies differently, so there they
           // agree to the rounding of the angles, 4 eps).
           if (!orient_test::fast_math) {

@@ -2,7 +2,7 @@
 //
 // 1. GLM's 12 builders eulerAngleXYZ ... eulerAngleZYZ(t1, t2, t3) are the intrinsic conventions:
 //    M = R_X(t1) R_Y(t2) R_Z(t3), orient's intrinsic::xyz etc. (docs/design.md). They must agree with
-//    from_euler / euler_to_mat3 element by element.
+//    from_euler / to_mat3 element by element.
 // 2. GLM's 12 extractEulerAngle* recover angles from a matrix (an Eigen-like "undo the first
 //    rotation" method): away from lock both GLM's and orient's angles reproduce the rotation; we
 //    compare rotations (GLM's ranges differ from the canonical ones for proper Euler sequences).
@@ -90,7 +90,7 @@ TYPED_TEST(EulerGlm, BuildersMatchTheIntrinsicConventions) {
       const euler<T> e{static_cast<T>(r.uniform(-3.2, 3.2)), static_cast<T>(r.uniform(-3.2, 3.2)),
                        static_cast<T>(r.uniform(-3.2, 3.2))};
       const orient::mat3<T> g = from_glm(c.build(e.a0, e.a1, e.a2));
-      const orient::mat3<T> o = orient::euler_to_mat3(e, c.order);
+      const orient::mat3<T> o = orient::to_mat3(e, c.order);
       const orient::mat3<T> oq = orient::to_mat3(orient::from_euler(e, c.order));
       for (std::size_t i = 0; i < 3; ++i)
         for (std::size_t j = 0; j < 3; ++j) {
@@ -103,7 +103,7 @@ TYPED_TEST(EulerGlm, BuildersMatchTheIntrinsicConventions) {
           ASSERT_LE(static_cast<double>(std::abs(g(i, j) - oq(i, j)) / orient::eps_v<T>), 12.0) << c.name;
         }
     }
-    std::printf("  %s GLM eulerAngle%s vs orient euler_to_mat3: max %.2f eps per element\n",
+    std::printf("  %s GLM eulerAngle%s vs orient to_mat3: max %.2f eps per element\n",
                 std::is_same<T, float>::value ? "float " : "double", c.name, worst);
   }
 }

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "matchers.hpp"
 #include "reference/euler_cases.hpp"
 #include "reference/euler_ref.hpp"
 #include "reference/random.hpp"
@@ -185,7 +186,7 @@ TYPED_TEST(Euler, FromEulerIsTheProductOfElementaryRotationsInTheStatedOrder) {
       // docs/design.md: extrinsic xyz is Rz(a2) Ry(a1) Rx(a0), intrinsic xyz is Rx(a0) Ry(a1) Rz(a2).
       const orient::mat4<T> expected = order.is_intrinsic() ? m0 * m1 * m2 : m2 * m1 * m0;
       const orient::mat4<T> from_q = orient::to_mat4(orient::from_euler(e, order));
-      const orient::mat4<T> direct = orient::euler_to_mat4(e, order);
+      const orient::mat4<T> direct = orient::to_mat4(e, order);
       for (std::size_t i = 0; i < 4; ++i)
         for (std::size_t j = 0; j < 4; ++j) {
           // Each side is within ~4 eps per element of the exact matrix (from_euler 2.2 eps rotation
@@ -223,7 +224,7 @@ TYPED_TEST(Euler, AtExactLockTheThirdAngleIsZeroAndTheCombinationIsKept) {
       for (int n = 0; n < 30; ++n) {
         const ref::real a0 = ref::real(r.uniform(-3.1, 3.1)), a2 = ref::real(r.uniform(-3.1, 3.1));
         const quat<T> q = ref::to<T>(ref::euler_quat(a0, ref::lock_value(order, lock), a2, order));
-        const auto d = orient::to_euler_ex(q, order);
+        const auto d = orient::to_euler_decomposition(q, order);
         ASSERT_TRUE(d.gimbal_lock);
         EXPECT_EQ(d.lock_distance, T(0));
         EXPECT_EQ(d.angles.a2, T(0));
@@ -246,11 +247,11 @@ TYPED_TEST(Euler, NominalLockFromRoundedAnglesAndMatricesIsRecognised) {
       const T lock =
           order.is_tait_bryan() ? (n % 2 ? orient::pi_v<T> / 2 : -orient::pi_v<T> / 2) : (n % 2 ? orient::pi_v<T> : T(0));
       const euler<T> e{uniform<T>(r, -3, 3), lock, uniform<T>(r, -3, 3)};
-      const auto dq = orient::to_euler_ex(orient::from_euler(e, order), order);
+      const auto dq = orient::to_euler_decomposition(orient::from_euler(e, order), order);
       ASSERT_TRUE(dq.gimbal_lock) << "lock distance " << dq.lock_distance / orient::eps_v<T> << " eps";
       EXPECT_EQ(dq.angles.a2, T(0));
       EXPECT_EQ(dq.angles.a1, lock);
-      const auto dm = orient::to_euler_ex(orient::euler_to_mat3(e, order), order);
+      const auto dm = orient::to_euler_decomposition(orient::to_mat3(e, order), order);
       ASSERT_TRUE(dm.gimbal_lock) << "lock distance " << dm.lock_distance / orient::eps_v<T> << " eps";
     }
   });
@@ -265,8 +266,8 @@ TYPED_TEST(Euler, LargerLockToleranceSnapsNearLockAtTheStatedCost) {
       const double delta = tolerance * r.uniform(0.05, 0.9);
       const ref::real middle = ref::lock_value(order, 1) - ref::real(delta);
       const quat<T> q = ref::to<T>(ref::euler_quat(ref::real(r.uniform(-3, 3)), middle, ref::real(r.uniform(-3, 3)), order));
-      const auto loose = orient::to_euler_ex(q, order, static_cast<T>(tolerance));
-      const auto strict = orient::to_euler_ex(q, order);
+      const auto loose = orient::to_euler_decomposition(q, order, static_cast<T>(tolerance));
+      const auto strict = orient::to_euler_decomposition(q, order);
       ASSERT_TRUE(loose.gimbal_lock);
       ASSERT_FALSE(strict.gimbal_lock);
       EXPECT_EQ(loose.angles.a2, T(0));
@@ -299,7 +300,7 @@ TYPED_TEST(Euler, IdentityAndElementaryRotationsGiveExactAngles) {
       EXPECT_EQ(e.a2, T(0));
     } else {
       // The identity is a proper-Euler lock (middle angle 0): a2 = 0 and a0 = 0.
-      const auto d = orient::to_euler_ex(quat<T>::identity(), order);
+      const auto d = orient::to_euler_decomposition(quat<T>::identity(), order);
       EXPECT_TRUE(d.gimbal_lock);
       EXPECT_EQ(d.angles.a0, T(0));
       EXPECT_EQ(d.angles.a1, T(0));
@@ -338,7 +339,7 @@ TYPED_TEST(Euler, AtLockTheNearestPointOfTheFamilyIsChosen) {
     for (int n = 0; n < 40; ++n) {
       const ref::real a0 = ref::real(r.uniform(-3, 3)), a2 = ref::real(r.uniform(-3, 3));
       const quat<T> q = ref::to<T>(ref::euler_quat(a0, ref::lock_value(order, n % 2 ? 1 : -1), a2, order));
-      const auto d = orient::to_euler_ex(q, order);
+      const auto d = orient::to_euler_decomposition(q, order);
       ASSERT_TRUE(d.gimbal_lock);
       const euler<T> previous{uniform<T>(r, -5, 5), d.angles.a1 + uniform<T>(r, -0.2, 0.2), uniform<T>(r, -5, 5)};
       const euler<T> e = orient::to_euler(q, order, previous);
@@ -465,21 +466,22 @@ template <class T> void near_lock_path(double closest, double max_jump) {
   // carry noise ~eps / closest there; the extraction must not show it as jumps.
   const euler_order order = orient::intrinsic::zyx;
   euler<T> prev{};
-  double jump = 0, worst = 0;
+  double jump = 0;
+  ft::worst_case worst;
   for (int k = 0; k <= 200; ++k) {
     const double t = k / 200.0;
     const ref::real pitch = ref::pi() / 2 - ref::real(closest) - ref::real(0.4 * (t - 0.5) * (t - 0.5));
     const quat<T> q = ref::to<T>(ref::euler_quat(ref::real(0.3 + 0.5 * t), pitch, ref::real(0.2 - 0.3 * t), order));
     const euler<T> e = k == 0 ? orient::to_euler(q, order) : orient::to_euler(q, order, prev);
-    worst = std::max(worst, error_eps(e, order, q));
+    worst.add(error_eps(e, order, q), [&] { return ft::describe("step", k, "q", q, "angles", e); });
     if (k > 0)
       for (std::size_t i = 0; i < 3; ++i) jump = std::max(jump, static_cast<double>(std::abs(e[i] - prev[i])));
     prev = e;
   }
-  std::printf("  closest approach %g: max jump %.3g rad, worst rotation error %.2f eps\n", closest, jump, worst);
+  std::printf("  closest approach %g: max jump %.3g rad, worst rotation error %.2f eps\n", closest, jump, worst.error);
   // The path's own motion is <= 0.5 / 200 = 0.0025 per step and per angle.
   EXPECT_LE(jump, max_jump) << "closest approach " << closest;
-  EXPECT_LE(worst, 4.0);
+  EXPECT_LE(worst.error, 4.0) << "closest approach " << closest << ": " << worst;
 }
 
 TEST(EulerContinuity, PathPassingJustOutsideTheLockToleranceHasNoNoiseJumps) {

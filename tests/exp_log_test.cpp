@@ -5,6 +5,7 @@
 // fast-math contract of docs/robustness.md), through tol() and the `* bound_scale` factors below.
 #include "fp_mode.hpp"
 #include "functional_support.hpp"
+#include "matchers.hpp"
 
 #include <cstdio>
 #include <random>
@@ -419,19 +420,20 @@ TYPED_TEST(ExpLog, Atan2FirstQuadrantMatchesAtan2) {
     }
     in.push_back({T(1), T(0)});
     in.push_back({T(0.5), T(0)});
-    double worst = 0;
+    ft::worst_case worst;
     for (const auto& [vn, w] : in) {
       if (vn < std::sqrt(std::numeric_limits<T>::min())) continue;  // outside the documented domain
       const long double e = std::atan2(static_cast<long double>(vn), static_cast<long double>(w));
       const long double ulp = std::ldexp(1.0L, std::ilogb(e) - std::numeric_limits<T>::digits + 1);
       const T got = orient::detail::atan2_first_quadrant(vn, w);
-      worst = std::max(worst, static_cast<double>(std::fabs(static_cast<long double>(got) - e) / ulp));
+      worst.add(static_cast<double>(std::fabs(static_cast<long double>(got) - e) / ulp),
+                [&, vn = vn, w = w] { return ft::describe("atan2_first_quadrant(", vn, ",", w, ") =", got); });
     }
-    std::printf("[atan2_first_quadrant] %s %.3f ulp\n", ft::type_name<T>(), worst);
+    std::printf("[atan2_first_quadrant] %s %.3f ulp\n", ft::type_name<T>(), worst.error);
     // Documented: float correctly rounded to 2^-11 ulp (evaluated in double); double 1.47 ulp for
     // the octant kernel plus one rounding of pi/2 - a, <= 1.5 ulp.
     const double bound = std::is_same<T, float>::value ? 0.502 : 1.5;
-    EXPECT_LE(worst, bound * bound_scale);
+    EXPECT_LE(worst.error, bound * bound_scale) << worst;
     if (orient_test::fast_math) {  // pi/2 within 4 x its half-ulp rounding
       EXPECT_LE(std::fabs(static_cast<long double>(orient::detail::atan2_first_quadrant(T(1), T(0))) - std::atan2(1.0L, 0.0L)),
                 2.0L * static_cast<long double>(std::numeric_limits<T>::epsilon()));

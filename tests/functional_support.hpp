@@ -100,22 +100,44 @@ template <class T> orient::mat4<T> well_conditioned_mat4(ref::rng& r) {
 }  // namespace ft
 
 namespace orient {
-// gtest prints values of failing assertions through these.
-template <class T> void PrintTo(const vec3<T>& v, std::ostream* os) { *os << "(" << v.x << ", " << v.y << ", " << v.z << ")"; }
+// gtest prints values of failing assertions through these, with enough digits (max_digits10) that
+// a printed input can be typed back in and reproduces the failure.
+namespace test_print {
+template <class T> struct digits {
+  std::ostream& os;
+  std::streamsize saved;
+  explicit digits(std::ostream& o) : os(o), saved(o.precision(std::numeric_limits<T>::max_digits10)) {}
+  ~digits() { os.precision(saved); }
+  digits(const digits&) = delete;
+  digits& operator=(const digits&) = delete;
+};
+}  // namespace test_print
+template <class T> void PrintTo(const vec3<T>& v, std::ostream* os) {
+  const test_print::digits<T> d(*os);
+  *os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+}
 template <class T> void PrintTo(const vec4<T>& v, std::ostream* os) {
+  const test_print::digits<T> d(*os);
   *os << "(" << v.x << ", " << v.y << ", " << v.z << ", " << v.w << ")";
 }
 template <class T> void PrintTo(const mat3<T>& m, std::ostream* os) {
+  const test_print::digits<T> d(*os);
   *os << "[";
   for (std::size_t r = 0; r < 3; ++r) *os << (r ? "; " : "") << m(r, 0) << " " << m(r, 1) << " " << m(r, 2);
   *os << "]";
 }
 template <class T> void PrintTo(const mat4<T>& m, std::ostream* os) {
+  const test_print::digits<T> d(*os);
   *os << "[";
   for (std::size_t r = 0; r < 4; ++r) *os << (r ? "; " : "") << m(r, 0) << " " << m(r, 1) << " " << m(r, 2) << " " << m(r, 3);
   *os << "]";
 }
 template <class T> void PrintTo(const quat<T>& q, std::ostream* os) {
+  const test_print::digits<T> d(*os);
   *os << "(w " << q.w << ", x " << q.x << ", y " << q.y << ", z " << q.z << ")";
+}
+template <class T> void PrintTo(const euler<T>& e, std::ostream* os) {
+  const test_print::digits<T> d(*os);
+  *os << "{" << e.a0 << ", " << e.a1 << ", " << e.a2 << "}";
 }
 }  // namespace orient

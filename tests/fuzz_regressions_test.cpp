@@ -128,7 +128,7 @@ TYPED_TEST(FuzzRegressions, WrapAngleNearOddMultiplesOfPi) {
   EXPECT_LE(worst, 4.0L * static_cast<long double>(ft::eps<T>));
 }
 
-// fuzz_transform: decompose_trs of float columns of norm 2e-22 (squares subnormal): the singularity
+// fuzz_transform: checked_decompose_trs of float columns of norm 2e-22 (squares subnormal): the singularity
 // bound eps sx sy sz underflowed to 0, the column norms were the square roots of subnormals (3%
 // off), and a NaN rotation was returned with status ok. Now the norms are scaled and the bound is
 // |det| > eps for the normalised columns. Tested at both ends of the range for every type.
@@ -138,7 +138,7 @@ TYPED_TEST(FuzzRegressions, DecomposeTrsTinyAndHugeScales) {
   const T tiny = std::sqrt(L<T>::min()) / T(64), huge = std::sqrt(L<T>::max()) * T(64);
   for (const orient::vec3<T>& s : {orient::vec3<T>{tiny, tiny, T(0.07)}, orient::vec3<T>{tiny, tiny, tiny},
                                    orient::vec3<T>{huge, T(1), huge}, orient::vec3<T>{huge, tiny, T(3)}}) {
-    const auto d = orient::decompose_trs(orient::compose_trs(orient::trs<T>{{T(1), T(2), T(3)}, q, s}));
+    const auto d = orient::checked_decompose_trs(orient::compose_trs(orient::trs<T>{{T(1), T(2), T(3)}, q, s}));
     ASSERT_TRUE(d) << orient::to_string(d.error) << " s = " << s.x << " " << s.y << " " << s.z;
     // 4 eps in rotation (accuracy_foundation_test's decompose bound); 2 eps relative in scale.
     EXPECT_LE(ft::angle_error_eps(d.value.rotation, ref::from(q)), 4.0);
@@ -151,7 +151,7 @@ TYPED_TEST(FuzzRegressions, DecomposeTrsTinyAndHugeScales) {
   m(0, 1) = tiny;
   m(1, 1) = tiny * e;
   m(2, 2) = tiny;
-  EXPECT_EQ(orient::decompose_trs(m).error, orient::status::singular);
+  EXPECT_EQ(orient::checked_decompose_trs(m).error, orient::status::singular);
 }
 
 // fuzz_curves: arc_length_parametrization of a valid curve (times 0, 1) with a NaN key: the table

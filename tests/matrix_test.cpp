@@ -320,7 +320,7 @@ template <class M, class T> bool inside(const M& m, const T* p) { return p >= m.
 TYPED_TEST(Matrix, OutOfRangeIndicesAreAssertedAndNeverOutOfBounds) {
   using T = TypeParam;
   // Documented precondition (row, col < 3 resp. 4), debug-asserted; in release builds the index is
-  // clamped, so m(3, 3) of a mat3 (which read data_[12], past the nine elements) stays inside.
+  // clamped, so m(3, 3) of a mat3 (which read elements[12], past the nine elements) stays inside.
   mat3<T> m = mat3<T>::from_rows(T(1), T(2), T(3), T(4), T(5), T(6), T(7), T(8), T(9));
   mat4<T> n = mat4<T>::identity();
   const mat3<T>& cm = m;

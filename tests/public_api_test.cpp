@@ -8,6 +8,7 @@
 
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "scalar_names.hpp"
 
@@ -107,5 +108,35 @@ TYPED_TEST(PublicApi, EulerAndInterpolation) {
   EXPECT_EQ(sizeof(orders) / sizeof(orders[0]), 24u);
   EXPECT_EQ(e[1], T(0.2));
 }
+
+// The names of earlier versions (deprecated, kept for one version) still compile and give the
+// renamed functions' results, bit for bit.
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+#endif
+TYPED_TEST(PublicApi, DeprecatedNamesForwardToTheRenamedFunctions) {
+  using T = TypeParam;
+  using namespace orient;
+  const euler<T> e{T(0.3), T(-1.1), T(2.5)};
+  const quat<T> q = from_euler(e, intrinsic::zyx);
+  EXPECT_EQ(euler_to_mat3(e, intrinsic::zyx), to_mat3(e, intrinsic::zyx));
+  EXPECT_EQ(euler_to_mat4(e, intrinsic::zyx), to_mat4(e, intrinsic::zyx));
+  EXPECT_EQ(to_euler_ex(q, extrinsic::xyz).angles, to_euler_decomposition(q, extrinsic::xyz).angles);
+  EXPECT_EQ(to_euler_ex(to_mat3(q), extrinsic::zxz, T(0.01)).angles,
+            to_euler_decomposition(to_mat3(q), extrinsic::zxz, T(0.01)).angles);
+  mat4<T> m = to_mat4(q);
+  m(0, 3) = T(2);
+  EXPECT_EQ(decompose_trs(m).value.rotation, checked_decompose_trs(m).value.rotation);
+  const std::vector<T> knots{T(0), T(0), T(0), T(0), T(1), T(1), T(1), T(1)};
+  const std::vector<quat<T>> control{quat<T>::identity(), q, q, quat<T>::identity()};
+  const cumulative_bspline<T> old_form(knots, control);
+  const auto new_form = cumulative_bspline<T>::from_knots(knots, control);
+  ASSERT_TRUE(new_form.valid());
+  EXPECT_EQ(old_form.evaluate(T(0.25)), new_form.evaluate(T(0.25)));
+}
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
 
 }  // namespace

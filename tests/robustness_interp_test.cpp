@@ -129,9 +129,9 @@ TYPED_TEST(RobustInterp, CurvesRefuseBadTimes) {
   EXPECT_TRUE(ft::all_nan(orient::bezier_spline<T>().evaluate(T(0))));
   // B-spline knots: decreasing or NaN knots are refused.
   std::vector<T> knots{T(0), T(1), T(2), T(3), T(5), T(4), T(6), T(7)};
-  EXPECT_FALSE(orient::cumulative_bspline<T>(knots, keys).valid());
+  EXPECT_FALSE(orient::cumulative_bspline<T>::from_knots(knots, keys).valid());
   knots[4] = rb::nan<T>;
-  EXPECT_FALSE(orient::cumulative_bspline<T>(knots, keys).valid());
+  EXPECT_FALSE(orient::cumulative_bspline<T>::from_knots(knots, keys).valid());
 }
 
 // Refusals hold in every build: checked_keys classifies NaN and infinity by bits, so it refuses
@@ -425,16 +425,18 @@ TYPED_TEST(RobustInterp, CurveRatesWithGapsBeyondTheLargestT) {
     const vec3<T> back{std::ldexp(w_huge.x, e), std::ldexp(w_huge.y, e), std::ldexp(w_huge.z, e)};
     return orient::norm(back - w) / orient::norm(w) / ft::eps<T>;
   };
-  T worst = T(0);
+  ft::worst_case worst;
   for (const T x : dyadic_samples(base)) {
     const T t = std::ldexp(x, e);
-    worst = (std::max)(worst, rate_error(bz_huge.angular_velocity(t), bz.angular_velocity(x)));
-    worst = (std::max)(worst, rate_error(sq_huge.angular_velocity(t), sq.angular_velocity(x)));
-    worst = (std::max)(worst, rate_error(bs_huge.angular_velocity(t), bs.angular_velocity(x)));
+    worst.add(static_cast<double>(rate_error(bz_huge.angular_velocity(t), bz.angular_velocity(x))),
+              [&] { return ft::describe("bezier_spline at t", t); });
+    worst.add(static_cast<double>(rate_error(sq_huge.angular_velocity(t), sq.angular_velocity(x))),
+              [&] { return ft::describe("squad_spline at t", t); });
+    worst.add(static_cast<double>(rate_error(bs_huge.angular_velocity(t), bs.angular_velocity(x))),
+              [&] { return ft::describe("cumulative_bspline at t", t); });
   }
-  std::printf("[%s] angular velocity at times near max: %.2f eps of the unscaled curves'\n", ft::type_name<T>(),
-              static_cast<double>(worst));
-  EXPECT_LE(worst, T(16));
+  std::printf("[%s] angular velocity at times near max: %.2f eps of the unscaled curves'\n", ft::type_name<T>(), worst.error);
+  EXPECT_LE(worst.error, 16.0) << worst;
   // Arc length: rate x time, each scaled exactly or subnormal: the same length to 8 eps.
   const orient::arc_length_parametrization<orient::bezier_spline<T>> a(bz), a_huge(bz_huge);
   EXPECT_LE(std::abs(a_huge.total_length() - a.total_length()), T(8) * ft::eps<T> * a.total_length())

@@ -110,7 +110,7 @@ TYPED_TEST(RobustMatrix, CheckedInverseOfHugeAndTinyMatrices) {
     ASSERT_EQ(c3.error, status::ok) << "mat3 scale " << s;
     EXPECT_LE(inverse_error_eps<T>(c3.value, kInvA, {sl, sl, sl}), tol) << "mat3 scale " << s;
     mat4<T> sm{};
-    for (std::size_t i = 0; i < 16; ++i) sm.data_[i] = s * m.data_[i];
+    for (std::size_t i = 0; i < 16; ++i) sm.elements[i] = s * m.elements[i];
     const auto c4 = orient::checked_inverse(sm);
     ASSERT_EQ(c4.error, status::ok) << "mat4 scale " << s;
     EXPECT_LE(inverse_error_eps<T>(c4.value, kInvM, {sl, sl, sl, sl}), tol) << "mat4 scale " << s;
@@ -169,7 +169,7 @@ TYPED_TEST(RobustMatrix, CheckedInverseRefusesSingularAtEveryScale) {
   for (const T s : inverse_scales<T>()) {
     EXPECT_EQ(orient::checked_inverse(s * rank2).error, status::singular) << s;
     mat4<T> r4{};
-    for (std::size_t i = 0; i < 16; ++i) r4.data_[i] = s * rank3.data_[i];
+    for (std::size_t i = 0; i < 16; ++i) r4.elements[i] = s * rank3.elements[i];
     EXPECT_EQ(orient::checked_inverse(r4).error, status::singular) << s;
     mat4<T> zero_column = inv_m<T>();
     for (std::size_t i = 0; i < 4; ++i) zero_column(i, 1) = T(0);
@@ -309,17 +309,17 @@ TYPED_TEST(RobustMatrix, DecomposeTrsRefusals) {
   using T = TypeParam;
   const orient::trs<T> x{{T(1), T(2), T(3)}, orient::normalize(quat<T>{T(1), T(2), T(3), T(4)}), {T(2), T(0.5), T(1)}};
   const mat4<T> m = orient::compose_trs(x);
-  ASSERT_TRUE(orient::decompose_trs(m));
+  ASSERT_TRUE(orient::checked_decompose_trs(m));
   mat4<T> bad = m;
   bad(3, 0) = T(0.5);
-  EXPECT_EQ(orient::decompose_trs(bad).error, status::not_affine);
+  EXPECT_EQ(orient::checked_decompose_trs(bad).error, status::not_affine);
   bad = m;
   bad(0, 3) = rb::inf<T>;
-  EXPECT_EQ(orient::decompose_trs(bad).error, status::not_finite);
+  EXPECT_EQ(orient::checked_decompose_trs(bad).error, status::not_finite);
   const orient::trs<T> flat{{T(0), T(0), T(0)}, quat<T>::identity(), {T(1), T(0), T(1)}};
-  EXPECT_EQ(orient::decompose_trs(orient::compose_trs(flat)).error, status::singular);
+  EXPECT_EQ(orient::checked_decompose_trs(orient::compose_trs(flat)).error, status::singular);
   const orient::trs<T> mirror{{T(0), T(0), T(0)}, quat<T>::identity(), {T(-1), T(1), T(1)}};
-  EXPECT_EQ(orient::decompose_trs(orient::compose_trs(mirror)).error, status::reflection);
+  EXPECT_EQ(orient::checked_decompose_trs(orient::compose_trs(mirror)).error, status::reflection);
 }
 
 TYPED_TEST(RobustMatrix, ProjectPointAtInfinity) {
@@ -341,7 +341,7 @@ TYPED_TEST(RobustMatrix, EulerInvalidOrderAndBadQuaternion) {
   EXPECT_STREQ(invalid.name(), "invalid");
   const orient::euler<T> e{T(0.1), T(0.2), T(0.3)};
   EXPECT_TRUE(ft::all_nan(orient::from_euler(e, invalid)));
-  EXPECT_TRUE(std::isnan(orient::euler_to_mat3(e, invalid)(0, 0)));
+  EXPECT_TRUE(std::isnan(orient::to_mat3(e, invalid)(0, 0)));
   const orient::euler<T> a = orient::to_euler(quat<T>::identity(), invalid);
   EXPECT_TRUE(std::isnan(a.a0) && std::isnan(a.a1) && std::isnan(a.a2));
   const orient::euler<T> b = orient::to_euler(quat<T>::identity(), invalid, e);
@@ -403,12 +403,12 @@ TYPED_TEST(RobustMatrix, RefusedParseValueGivesNaNConversions) {
   const orient::euler<T> e{T(0.1), T(0.2), T(0.3)};
   const quat<T> q = orient::normalize(quat<T>{T(0.9), T(-0.3), T(0.2), T(0.4)});
   EXPECT_TRUE(rb::all_nan(orient::from_euler(e, o)));
-  EXPECT_TRUE(rb::all_nan(orient::euler_to_mat3(e, o)));
-  EXPECT_TRUE(rb::all_nan(orient::upper_left(orient::euler_to_mat4(e, o))));
+  EXPECT_TRUE(rb::all_nan(orient::to_mat3(e, o)));
+  EXPECT_TRUE(rb::all_nan(orient::upper_left(orient::to_mat4(e, o))));
   EXPECT_TRUE(rb::all_nan(orient::to_euler(q, o)));
   EXPECT_TRUE(rb::all_nan(orient::to_euler(q, o, e)));
   EXPECT_TRUE(rb::all_nan(orient::to_euler(orient::to_mat3(q), o)));
-  EXPECT_TRUE(rb::all_nan(orient::to_euler_ex(q, o).angles));
+  EXPECT_TRUE(rb::all_nan(orient::to_euler_decomposition(q, o).angles));
 }
 
 TYPED_TEST(RobustMatrix, OutOfRangeEulerAxesGiveAnInvalidOrder) {
@@ -439,14 +439,14 @@ TYPED_TEST(RobustMatrix, OutOfRangeEulerAxesGiveAnInvalidOrder) {
 TYPED_TEST(RobustMatrix, EulerToMat3FollowsFromEulerBeyondTheKernelDomain) {
   ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   using T = TypeParam;
-  // One rule for both: euler_to_mat3(e) is to_mat3(from_euler(e)) up to rounding for every e. In
+  // One rule for both: to_mat3(e) is to_mat3(from_euler(e)) up to rounding for every e. In
   // float and double from_euler refuses |angle| >= 2^51 (the kernels' reduction has no digit of
-  // sin / cos left there), and so does euler_to_mat3 now (it gave the std::sin rotation of 1e30);
+  // sin / cos left there), and so does to_mat3 now (it gave the std::sin rotation of 1e30);
   // long double uses std:: in both and is exact for every finite angle.
   constexpr bool exact_everywhere = std::is_same<T, long double>::value;
   const T limit = T(0x1p51), max = std::numeric_limits<T>::max();
   const auto both = [](const orient::euler<T>& e, const orient::euler_order& o) {
-    return std::make_pair(orient::euler_to_mat3(e, o), orient::to_mat3(orient::from_euler(e, o)));
+    return std::make_pair(orient::to_mat3(e, o), orient::to_mat3(orient::from_euler(e, o)));
   };
   for (const orient::euler_order& o : orient::euler_orders) {
     for (int pos = 0; pos < 3; ++pos) {
@@ -457,7 +457,7 @@ TYPED_TEST(RobustMatrix, EulerToMat3FollowsFromEulerBeyondTheKernelDomain) {
       };
       // Inside the reduction range the two agree to the angle's rounding: from_euler's reduction
       // of a/2 loses at most half an ulp of a/2, a rotation by <= ulp(a) / 2 <= eps |a|; plus the
-      // 1.2 eps of euler_to_mat3 and ~3 eps of to_mat3(from_euler) per element.
+      // 1.2 eps of to_mat3 and ~3 eps of to_mat3(from_euler) per element.
       for (const T a : {T(1e3), T(-1e5), std::nextafter(T(0x1p20), T(0))}) {
         const auto [m, r] = both(with(a), o);
         const double tol = (5.0 + std::fabs(static_cast<double>(a))) * static_cast<double>(ft::eps<T>);

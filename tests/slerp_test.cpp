@@ -20,6 +20,7 @@
 
 #include "element_checks.hpp"
 #include "fp_mode.hpp"
+#include "matchers.hpp"
 #include "reference/mp.hpp"
 #include "reference/random.hpp"
 #include "reference/slerp_ref.hpp"
@@ -486,7 +487,7 @@ TYPED_TEST(Slerp, UnitToTwoEpsNearNinetyDegrees4D) {
 TYPED_TEST(Slerp, AgreesWithThePowerForm) {
   using T = TypeParam;
   ref::rng r(107);
-  double worst_err = 0;
+  ft::worst_case worst_err;
   for (const double angle : {1e-6, 1e-3, 0.5, 2.0, 3.1}) {
     for (int i = 0; i < 10; ++i) {
       orient::quat<T> a, b;
@@ -496,13 +497,13 @@ TYPED_TEST(Slerp, AgreesWithThePowerForm) {
       for (const T t : {T(0.1), T(0.5), T(0.77), T(1.5)}) {
         const orient::quat<T> via_pow = a * orient::pow(rel, t);
         const double e = ref::in_eps<T>(ref::rotation_angle(ref::from(via_pow), ref::from(orient::slerp(a, b, t))));
-        worst_err = std::max(worst_err, e);
+        worst_err.add(e, [&] { return ft::describe("a", a, "b", b, "t", t); });
       }
     }
   }
-  std::printf("[slerp %s] vs a*pow(a* b', t): max difference %.2f eps\n", ft::type_name<T>(), worst_err);
+  std::printf("[slerp %s] vs a*pow(a* b', t): max difference %.2f eps\n", ft::type_name<T>(), worst_err.error);
   // Two products (~1.5 eps each), log and exp (<= 2 and 3 eps), and slerp's 2.5 eps: 10 eps.
-  EXPECT_LE(worst_err, 10.0);
+  EXPECT_LE(worst_err.error, 10.0) << worst_err;
 }
 
 // ---- nlerp ---------------------------------------------------------------------------------------
@@ -603,7 +604,7 @@ TYPED_TEST(Slerp, AgreesWithGlmWhereGlmIsRight) {
   using T = TypeParam;
   if constexpr (!std::is_same_v<T, long double>) {
     ref::rng r(110);
-    double worst_glm = 0, worst_orient = 0;
+    ft::worst_case worst_glm, worst_orient;
     for (const double angle : {1e-3, 0.5, 2.0, 3.0}) {
       for (int i = 0; i < 20; ++i) {
         orient::quat<T> a, b;
@@ -612,14 +613,16 @@ TYPED_TEST(Slerp, AgreesWithGlmWhereGlmIsRight) {
         for (const T t : {T(0.1), T(0.5), T(0.9)}) {
           const ref::quat want = ref::slerp_as_given(ref::from(a), ref::from(bb), ref::real(t));
           const glm_quat<T> g = glm::slerp(glm_quat<T>(a.w, a.x, a.y, a.z), glm_quat<T>(b.w, b.x, b.y, b.z), t);
-          worst_glm = std::max(worst_glm, angle_eps(orient::quat<T>{g.w, g.x, g.y, g.z}, want));
-          worst_orient = std::max(worst_orient, angle_eps(orient::slerp(a, b, t), want));
+          const auto input = [&] { return ft::describe("a", a, "b", b, "t", t); };
+          worst_glm.add(angle_eps(orient::quat<T>{g.w, g.x, g.y, g.z}, want), input);
+          worst_orient.add(angle_eps(orient::slerp(a, b, t), want), input);
         }
       }
     }
-    std::printf("[glm::slerp %s] max error %.2f eps (orient %.2f eps)\n", ft::type_name<T>(), worst_glm, worst_orient);
-    EXPECT_LE(worst_glm, 4.0);  // GLM's acos slerp is accurate away from tiny angles (docs/peers.md: 1-3 eps)
-    EXPECT_LE(worst_orient, 2.5);
+    std::printf("[glm::slerp %s] max error %.2f eps (orient %.2f eps)\n", ft::type_name<T>(), worst_glm.error,
+                worst_orient.error);
+    EXPECT_LE(worst_glm.error, 4.0) << worst_glm;  // GLM's acos slerp is accurate away from tiny angles (docs/peers.md: 1-3 eps)
+    EXPECT_LE(worst_orient.error, 2.5) << worst_orient;
   }
 }
 

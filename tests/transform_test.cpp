@@ -171,7 +171,7 @@ TYPED_TEST(Transform, DecomposeTrsRoundTrip) {
   ref::rng r(87);
   for (int n = 0; n < 1000; ++n) {
     const orient::trs<T> x{ft::uniform_vec3<T>(r, -10, 10), r.unit_quat_of<T>(), ft::uniform_vec3<T>(r, 0.1, 4)};
-    const auto d = orient::decompose_trs(orient::compose_trs(x));
+    const auto d = orient::checked_decompose_trs(orient::compose_trs(x));
     ASSERT_TRUE(d) << orient::to_string(d.error);
     EXPECT_EQ(d.value.translation, x.translation);  // copied, exact
     for (std::size_t i = 0; i < 3; ++i) EXPECT_LE(std::abs(d.value.scale[i] - x.scale[i]), ft::n_eps<T>(4) * x.scale[i]);
@@ -183,7 +183,7 @@ TYPED_TEST(Transform, DecomposeTrsRoundTrip) {
 TYPED_TEST(Transform, DecomposeTrsOfTwoNegativeScalesIsAHalfTurn) {
   using T = TypeParam;
   // diag(-2, -3, 4) has det > 0: it is a half turn about z with scale (2, 3, 4), not a reflection.
-  const auto d = orient::decompose_trs(orient::scaling(vec3<T>{T(-2), T(-3), T(4)}));
+  const auto d = orient::checked_decompose_trs(orient::scaling(vec3<T>{T(-2), T(-3), T(4)}));
   ASSERT_TRUE(d) << orient::to_string(d.error);
   EXPECT_EQ(d.value.scale, (vec3<T>{T(2), T(3), T(4)}));
   EXPECT_TRUE(orient::same_rotation(d.value.rotation, quat<T>{T(0), T(0), T(0), T(1)}));
@@ -196,7 +196,7 @@ TYPED_TEST(Transform, DecomposeTrsReportsReflection) {
     vec3<T> s = ft::uniform_vec3<T>(r, 0.5, 2);
     s[static_cast<std::size_t>(n % 3)] *= T(-1);
     const orient::trs<T> x{ft::uniform_vec3<T>(r, -1, 1), r.unit_quat_of<T>(), s};
-    const auto d = orient::decompose_trs(orient::compose_trs(x));
+    const auto d = orient::checked_decompose_trs(orient::compose_trs(x));
     EXPECT_FALSE(d);
     EXPECT_EQ(d.error, orient::status::reflection);
     EXPECT_TRUE(ft::all_nan(d.value.rotation));
@@ -208,7 +208,7 @@ TYPED_TEST(Transform, DecomposeTrsReportsSingular) {
   for (std::size_t i = 0; i < 3; ++i) {
     vec3<T> s{T(1), T(2), T(3)};
     s[i] = T(0);
-    const auto d = orient::decompose_trs(orient::scaling(s));
+    const auto d = orient::checked_decompose_trs(orient::scaling(s));
     EXPECT_EQ(d.error, orient::status::singular) << i;
   }
   // Rank 2 without a zero column: the third column is the sum of the first two.
@@ -216,7 +216,7 @@ TYPED_TEST(Transform, DecomposeTrsReportsSingular) {
   m(0, 2) = T(1);
   m(1, 2) = T(1);
   m(2, 2) = T(0);
-  EXPECT_EQ(orient::decompose_trs(m).error, orient::status::singular);
+  EXPECT_EQ(orient::checked_decompose_trs(m).error, orient::status::singular);
 }
 
 TYPED_TEST(Transform, DecomposeTrsReportsNotAffine) {
@@ -224,14 +224,14 @@ TYPED_TEST(Transform, DecomposeTrsReportsNotAffine) {
   for (std::size_t c = 0; c < 4; ++c) {
     mat4<T> m = mat4<T>::identity();
     m(3, c) += T(0.5);
-    const auto d = orient::decompose_trs(m);
+    const auto d = orient::checked_decompose_trs(m);
     EXPECT_EQ(d.error, orient::status::not_affine) << c;
   }
   // A perspective matrix is not affine either.
   mat4<T> p = mat4<T>::identity();
   p(3, 2) = T(-1);
   p(3, 3) = T(0);
-  EXPECT_EQ(orient::decompose_trs(p).error, orient::status::not_affine);
+  EXPECT_EQ(orient::checked_decompose_trs(p).error, orient::status::not_affine);
 }
 
 TYPED_TEST(Transform, DecomposeTrsReportsNotFinite) {
@@ -239,7 +239,7 @@ TYPED_TEST(Transform, DecomposeTrsReportsNotFinite) {
   for (std::size_t i = 0; i < 16; ++i) {
     mat4<T> m = mat4<T>::identity();
     m.data()[i] = i % 2 ? std::numeric_limits<T>::infinity() : std::numeric_limits<T>::quiet_NaN();
-    const auto d = orient::decompose_trs(m);
+    const auto d = orient::checked_decompose_trs(m);
     EXPECT_EQ(d.error, orient::status::not_finite) << i;
   }
 }
@@ -259,7 +259,7 @@ TYPED_TEST(Transform, DecomposeTrsAbsorbsRoundingButKeepsRotation) {
       q = q * qk;
       scale *= sk;
     }
-    const auto d = orient::decompose_trs(m);
+    const auto d = orient::checked_decompose_trs(m);
     ASSERT_TRUE(d) << orient::to_string(d.error);
     EXPECT_LE(orient::angle_between(d.value.rotation, q), ft::n_eps<T>(64));
     for (std::size_t i = 0; i < 3; ++i) EXPECT_LE(std::abs(d.value.scale[i] - scale), ft::n_eps<T>(64) * scale);

@@ -320,7 +320,7 @@ void panel(app& s, float width, float height, double frame_ms) {
     ImGui::Text("previous  %8.3f %8.3f %8.3f", s.ex.continuous[0], s.ex.continuous[1], s.ex.continuous[2]);
     ImGui::TextDisabled("canonical: a0,a2 in [-180,180], a1 in %s", s.conv.proper() ? "[0,180]" : "[-90,90]");
     ImGui::TextDisabled("previous: to_euler(q, order, last frame's)");
-    ImGui::Text("to_euler_ex: lock %s (tolerance 1e-9 rad)", s.ex.gimbal_lock ? "YES" : "no");
+    ImGui::Text("to_euler_decomposition: lock %s (tolerance 1e-9 rad)", s.ex.gimbal_lock ? "YES" : "no");
     ImGui::Text("  at default tolerance (2 eps): %s", s.ex.lock_at_default_tolerance ? "yes" : "no");
     ImGui::Text("  distance from lock %.3g deg", s.ex.lock_distance_deg);
     ImGui::Text("  determined: a0 %c a2 = %.3f", s.ex.coupling > 0 ? '+' : '-', s.ex.coupled_deg);

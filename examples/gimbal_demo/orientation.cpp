@@ -75,11 +75,11 @@ quat from_angles(const angles_deg& a, const convention& c) { return orient::from
 extraction extract(const quat& q, const convention& c, const angles_deg& previous_deg) {
   extraction e;
   const orient::euler_order order = to_order(c);
-  const orient::euler_decomposition<real> d = orient::to_euler_ex(q, order, lock_tolerance_rad);
+  const orient::euler_decomposition<real> d = orient::to_euler_decomposition(q, order, lock_tolerance_rad);
   e.available = true;
   e.canonical = to_deg(d.angles);
   e.continuous = to_deg(orient::to_euler(q, order, to_rad(previous_deg), lock_tolerance_rad));
-  e.lock_at_default_tolerance = orient::to_euler_ex(q, order).gimbal_lock;
+  e.lock_at_default_tolerance = orient::to_euler_decomposition(q, order).gimbal_lock;
   e.gimbal_lock = d.gimbal_lock;
   e.lost_angle = d.gimbal_lock ? 2 : -1;
   e.lock_distance_deg = deg(d.lock_distance);
@@ -110,11 +110,11 @@ gimbal_chain make_chain(const angles_deg& a, const convention& c) {
 }
 
 lock_state lock_of(const angles_deg& a, const convention& c) {
-  // What orient reports for the rotation the angles describe: to_euler_ex with lock_tolerance_rad.
+  // What orient reports for the rotation the angles describe: to_euler_decomposition with lock_tolerance_rad.
   lock_state s;
-  const orient::euler_decomposition<real> d = orient::to_euler_ex(from_angles(a, c), to_order(c), lock_tolerance_rad);
+  const orient::euler_decomposition<real> d = orient::to_euler_decomposition(from_angles(a, c), to_order(c), lock_tolerance_rad);
   s.locked = d.gimbal_lock;
-  s.source = "to_euler_ex";
+  s.source = "to_euler_decomposition";
   if (s.locked) {
     s.lost_angle = 2;  // scipy's rule: the third angle is set to 0, its motion folded into the first
     s.coplanar_rings = {0, 1};

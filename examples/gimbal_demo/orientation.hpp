@@ -59,7 +59,7 @@ struct gimbal_chain {
 };
 gimbal_chain make_chain(const angles_deg& a, const convention& c);
 
-/// The lock tolerance the demo passes to to_euler_ex / to_euler (radians of middle angle). The demo's
+/// The lock tolerance the demo passes to to_euler_decomposition / to_euler (radians of middle angle). The demo's
 /// angles have a resolution of 0.001 degree (1.7e-5 rad), so only the exact lock values fall within
 /// 1e-9 rad; orient's default (1 eps) misses about 9% of them in double, because from_euler of an
 /// exact lock angle (e.g. XYZ -91,90,-105) lands up to 1.8 eps from the locked set.
@@ -70,12 +70,12 @@ struct extraction {
   bool available = false;                  // false when this build's orient has no to_euler
   angles_deg canonical{};                  // to_euler(q, order), degrees, canonical ranges
   angles_deg continuous{};                 // to_euler(q, order, previous), degrees
-  bool gimbal_lock = false;                // as reported by orient (to_euler_ex)
+  bool gimbal_lock = false;                // as reported by orient (to_euler_decomposition)
   int lost_angle = -1;                     // the angle to_euler sets to 0 at lock (scipy's rule), -1 if none
   real lock_distance_deg = 0;              // |a1 - nearest lock value|
   int coupling = 1;                        // near lock only a0 + coupling * a2 is determined
   real coupled_deg = 0;                    // that combination
-  bool lock_at_default_tolerance = false;  // to_euler_ex with orient's default tolerance (1 eps)
+  bool lock_at_default_tolerance = false;  // to_euler_decomposition with orient's default tolerance (1 eps)
   std::string note;                        // a gap note when this build has no to_euler
 };
 extraction extract(const quat& q, const convention& c, const angles_deg& previous_deg);

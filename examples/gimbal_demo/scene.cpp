@@ -53,7 +53,7 @@ using fmat3 = orient::mat3<float>;
 
 fmat4 to_float(const mat4& m) {
   fmat4 r{};
-  for (std::size_t i = 0; i < 16; ++i) r.data_[i] = static_cast<float>(m.data_[i]);
+  for (std::size_t i = 0; i < 16; ++i) r.elements[i] = static_cast<float>(m.elements[i]);
   return r;
 }
 

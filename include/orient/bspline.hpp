@@ -17,7 +17,8 @@
 // body angular velocity and acceleration in rad per unit time (and squared); the world ones are
 // rotate(q, .) of these (for the acceleration because omega x omega = 0).
 //
-// Knots may be non-uniform (Cox-de Boor basis with its first two derivatives). Two ways to build one:
+// Knots may be non-uniform (Cox-de Boor basis with its first two derivatives). Three ways to build one:
+//   cumulative_bspline::from_knots(knots, control)  approximating, any non-decreasing knots (control.size() + 4)
 //   cumulative_bspline::uniform(control, t0, dt)   approximating B-spline with uniform knots (the 1995 paper)
 //   cumulative_bspline::interpolate(times, keys)   interpolating: knots at the key times (clamped at the
 //       ends), control points solved for so that q(t_i) = q_i, with natural end conditions (angular
@@ -71,16 +72,37 @@ template <class T> class cumulative_bspline {
 
   cumulative_bspline() = default;
 
-  /// General form: knots.size() == control.size() + 4, knots non-decreasing, control.size() >= 4; the
-  /// domain is [knots[3], knots[control.size()]].
-  cumulative_bspline(std::vector<T> knots, std::vector<quat<T>> control) { init(std::move(knots), std::move(control)); }
+  /// General form, from knots and control points (an approximating curve: it does not pass through
+  /// the control points): knots.size() == control.size() + 4, knots non-decreasing,
+  /// control.size() >= 4; the domain is [knots[3], knots[control.size()]]. Anything else gives a
+  /// curve with valid() == false. For a curve through keys at given times, use interpolate().
+  static cumulative_bspline from_knots(std::vector<T> knots, std::vector<quat<T>> control) {
+    cumulative_bspline c;
+    c.init(std::move(knots), std::move(control));
+    return c;
+  }
+  /// The constructor of earlier versions, from_knots(knots, control) by another name. Deprecated
+  /// because cumulative_bspline(times, keys), written like bezier_spline(times, keys) and
+  /// squad_spline(times, keys), which pass through their keys, compiled and built an invalid curve.
+  [[deprecated(
+      "orient: cumulative_bspline(knots, control) is cumulative_bspline::from_knots(knots, control); "
+      "for a curve through keys at given times use cumulative_bspline::interpolate(times, keys)")]] cumulative_bspline(std::
+                                                                                                                           vector<
+                                                                                                                               T>
+                                                                                                                               knots,
+                                                                                                                       std::vector<
+                                                                                                                           quat<
+                                                                                                                               T>>
+                                                                                                                           control) {
+    init(std::move(knots), std::move(control));
+  }
 
   /// Approximating cubic B-spline with uniform knots t0 + (i - 3) dt (Kim, Kim & Shin's uniform case):
   /// domain [t0, t0 + (control.size() - 3) dt], segment j uses control points j .. j+3.
   static cumulative_bspline uniform(std::vector<quat<T>> control, T t0 = T(0), T dt = T(1)) {
     std::vector<T> knot_times(control.size() + 4);
     for (std::size_t i = 0; i < knot_times.size(); ++i) knot_times[i] = t0 + (static_cast<T>(i) - T(3)) * dt;
-    return cumulative_bspline(std::move(knot_times), std::move(control));
+    return from_knots(std::move(knot_times), std::move(control));
   }
 
   /// Interpolating C2 curve through keys at strictly increasing times (see the file comment).

@@ -6,7 +6,7 @@
 // say why they refuse it. A checked<V> converts to true when the value is valid.
 // The full list (docs/robustness.md): checked_unit, checked_normalize (quaternion.hpp),
 // checked_from_axis_angle (exp_log.hpp), checked_from_two_vectors (two_vectors.hpp), checked_inverse
-// (matrix.hpp), checked_to_quat, checked_to_quat_nearest (rotation_matrix.hpp), decompose_trs
+// (matrix.hpp), checked_to_quat, checked_to_quat_nearest (rotation_matrix.hpp), checked_decompose_trs
 // (transform.hpp), parse_euler_order (euler.hpp), checked_keys (curve_support.hpp).
 #pragma once
 

@@ -12,7 +12,7 @@
 //
 // to_euler returns canonical angles: a0, a2 in [-pi, pi]; a1 in [-pi/2, pi/2] (Tait-Bryan) or
 // [0, pi] (proper Euler). At gimbal lock (a1 = +-pi/2, resp. 0 or pi) only a0 + a2 or a0 - a2 is
-// determined; then a2 = 0 (scipy's rule) and a1 is exactly the lock value. to_euler_ex() also
+// determined; then a2 = 0 (scipy's rule) and a1 is exactly the lock value. to_euler_decomposition() also
 // reports the distance from lock and the determined combination; to_euler(q, order, previous)
 // picks, among all triples describing q, the one nearest to `previous` (animation curves).
 //
@@ -31,7 +31,7 @@
 // Measured rotation error (tests/euler_accuracy_test.cpp, 113-bit reference) in the doc comments.
 // Bad input (docs/robustness.md): an invalid order, a zero or NaN quaternion give NaN angles (and
 // NaN quaternions / matrices from angles that are NaN or infinite, and in float and double from
-// |angle| >= 2^51, from_euler and euler_to_mat3 alike); parse_euler_order reports unknown_name for
+// |angle| >= 2^51, from_euler and to_mat3 alike); parse_euler_order reports unknown_name for
 // anything but the 24 scipy spellings, with an invalid order as its value.
 #pragma once
 
@@ -222,7 +222,7 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// status::unknown_name for anything else: mixed case ("XyZ"), repeated consecutive axes ("xxy"),
 /// other letters ("abc"), wrong length ("ab", ""). The value of a failed parse is an invalid order
 /// (axes 3 3 3: valid() is false, name() is "invalid"), the order's counterpart of a NaN-filled
-/// value: from_euler, euler_to_mat3 and to_euler given it return NaN, so an ignored status cannot
+/// value: from_euler, to_mat3 and to_euler given it return NaN, so an ignored status cannot
 /// pass for a convention. constexpr.
 constexpr checked<euler_order> parse_euler_order(std::string_view name) noexcept {
   const checked<euler_order> bad{euler_order{3, 3, 3, euler_frame::extrinsic}, status::unknown_name};
@@ -261,7 +261,7 @@ template <class T> constexpr quat<T> axis_times(std::size_t axis, T c, T s, cons
   }
 }
 
-/// The |angle| from which from_euler and euler_to_mat3 return NaN: 2^51 for float and double (see
+/// The |angle| from which from_euler and to_mat3 return NaN: 2^51 for float and double (see
 /// half_angle_sincos), none for long double (std::sin / std::cos, exact for every finite angle).
 template <class T>
 inline constexpr T euler_angle_limit = std::is_same<T, long double>::value ? std::numeric_limits<T>::infinity() : T(0x1p51);
@@ -308,11 +308,11 @@ template <class T> inline quat<T> axis_quat(std::size_t axis, T c, T s) noexcept
 /// for |a| <= 2 sincos_domain (2^15 rad double, 2^21 float); up to |a| = 2^51 the kernels' reduction
 /// adds at most half an ulp of a/2 (relative eps/2 of the angle, like one more rounding of it), and
 /// from |a| = 2^51 on, or for infinite angles, the result is NaN (see detail::half_angle_sincos;
-/// euler_to_mat3 follows the same rule; long double uses std:: and is exact for every finite
+/// to_mat3 follows the same rule; long double uses std:: and is exact for every finite
 /// angle). NaN for an invalid order. Measured rotation error <= 2.2 eps (float, double, long double, all 24
 /// conventions, |a| < 4.2), unit to 1.3 eps (tests/euler_accuracy_test.cpp), unchanged by the kernels.
-/// Speed (bench/orient_bench.cpp, g++ 12 -O3 -march=native, ratio to the faster of GLM and Eigen in
-/// the same run, CPU time): float 10.3 -> 2.3 ns (ratio 0.63 -> 0.15), double 32.7 -> 4.2 ns (0.97 -> 0.13).
+/// Cost: three sincos of the half angles and the products of three axis quaternions (9 multiplies
+/// beyond the first); branch-free, so loops over it vectorise (speed: docs/performance.md).
 template <class T> ORIENT_KERNELS_INLINE quat<T> from_euler(const euler<T>& e, const euler_order& order) noexcept {
   if (!order.valid()) return detail::nan_quat<T>();
   // Extrinsic form: the factor applied first is on the right.
@@ -334,7 +334,7 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> from_euler(const euler<T>& e, c
 /// infinite (detail::euler_angle_limit: from_euler refuses those, so both functions say NaN rather
 /// than one of them a rotation; long double: both exact for every finite angle).
 /// Measured <= 1.2 eps per element (tests/euler_accuracy_test.cpp).
-template <class T> inline mat3<T> euler_to_mat3(const euler<T>& e, const euler_order& order) noexcept {
+template <class T> inline mat3<T> to_mat3(const euler<T>& e, const euler_order& order) noexcept {
   constexpr T limit = detail::euler_angle_limit<T>;
   if (!order.valid() || !(std::fabs(e.a0) < limit && std::fabs(e.a1) < limit && std::fabs(e.a2) < limit)) {
     const T nan = std::numeric_limits<T>::quiet_NaN();
@@ -346,14 +346,14 @@ template <class T> inline mat3<T> euler_to_mat3(const euler<T>& e, const euler_o
   return order.is_intrinsic() ? r0 * (r1 * r2) : r2 * (r1 * r0);
 }
 
-/// euler_to_mat3() as a homogeneous 4x4 matrix (no translation).
-template <class T> inline mat4<T> euler_to_mat4(const euler<T>& e, const euler_order& order) noexcept {
-  return to_mat4(euler_to_mat3(e, order));
+/// to_mat3() as a homogeneous 4x4 matrix (no translation).
+template <class T> inline mat4<T> to_mat4(const euler<T>& e, const euler_order& order) noexcept {
+  return to_mat4(to_mat3(e, order));
 }
 
 // ---- rotation -> Euler ---------------------------------------------------------------------------
 
-/// Everything to_euler_ex() learns about a rotation besides its canonical angles.
+/// Everything to_euler_decomposition() learns about a rotation besides its canonical angles.
 template <class T> struct euler_decomposition {
   /// The canonical triple (as to_euler returns it).
   euler<T> angles;
@@ -460,7 +460,7 @@ template <class T> struct euler_core_result {
   bool lock;
 };
 
-/// The one Euler extraction of orient, in working precision T: to_euler, to_euler_ex, the
+/// The one Euler extraction of orient, in working precision T: to_euler, to_euler_decomposition, the
 /// continuity-preserving to_euler and batch::to_euler all call it (F: float accuracy in double
 /// arithmetic; Sqrt: the square root, see euler_loop_sqrt). Lock test: min(rab, rcd) <=
 /// max(rab, rcd) lock_slope, lock_slope = tan(tolerance / 2) (tolerance / 2 for the default, where
@@ -593,17 +593,15 @@ inline euler_decomposition<T> decompose(const quat<T>& q, const euler_order& ord
 /// orient::kernels (float: the float-accuracy polynomial evaluated in double); the measured maxima
 /// are unchanged by that (3.02 double, 2.80 float, worst over all tests of the file).
 template <class T>
-inline euler_decomposition<T> to_euler_ex(const quat<T>& q, const euler_order& order,
-                                          T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
+inline euler_decomposition<T> to_euler_decomposition(const quat<T>& q, const euler_order& order,
+                                                     T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
   return detail::decompose(q, order, lock_tolerance, true);
 }
 
-/// Canonical Euler angles of q in convention `order`: to_euler_ex(q, order).angles (bit for bit),
+/// Canonical Euler angles of q in convention `order`: to_euler_decomposition(q, order).angles (bit for bit),
 /// without the two extra atan2 for the lock report and without a branch on the data
 /// (detail::euler_core), so loops over it vectorise. Same ranges, lock rule, domain and error
-/// bound. Speed (bench/orient_bench.cpp, intrinsic xyz / zyx, g++ 12 -O3 -march=native, ratio to the
-/// faster of GLM and Eigen in the same run, CPU time): float 62 -> 6.3 ns (ratio 0.64 -> 0.07), double
-/// 58 -> 8.0 ns (0.72 -> 0.10).
+/// bound. Cost: two square roots and three atan2 (float: in double); speed: docs/performance.md.
 template <class T> ORIENT_KERNELS_INLINE euler<T> to_euler(const quat<T>& q, const euler_order& order) noexcept {
   using W = detail::working_t<T>;
   constexpr W nan = std::numeric_limits<W>::quiet_NaN();
@@ -623,11 +621,11 @@ template <class T> inline euler<T> to_euler(const mat3<T>& m, const euler_order&
   return to_euler(to_quat(m), order);
 }
 
-/// to_euler_ex for a rotation matrix.
+/// to_euler_decomposition for a rotation matrix.
 template <class T>
-inline euler_decomposition<T> to_euler_ex(const mat3<T>& m, const euler_order& order,
-                                          T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
-  return to_euler_ex(to_quat(m), order, lock_tolerance);
+inline euler_decomposition<T> to_euler_decomposition(const mat3<T>& m, const euler_order& order,
+                                                     T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
+  return to_euler_decomposition(to_quat(m), order, lock_tolerance);
 }
 
 // ---- continuity-preserving extraction ------------------------------------------------------------
@@ -708,7 +706,7 @@ inline euler<T> nearest_euler(const quat<T>& q, const euler_order& order, const 
 /// "Nearest" is the Euclidean distance between angle triples, over every triple that describes q:
 /// the two solutions (a0, a1, a2) and (a0 + pi, pi - a1, a2 + pi) [Tait-Bryan] or
 /// (a0 + pi, -a1, a2 + pi) [proper Euler], each angle shifted by any multiple of 2 pi and, at gimbal
-/// lock (lock_distance <= lock_tolerance, as in to_euler_ex), the whole line a0 + coupling a2 =
+/// lock (lock_distance <= lock_tolerance, as in to_euler_decomposition), the whole line a0 + coupling a2 =
 /// coupled_angle (mod 2 pi), of which we take the point nearest to previous:
 ///   d = wrap(coupled - (p0 + c p2)),  a0 = p0 + d/2,  a2 = p2 + c d/2.
 /// Near (not at) lock, where the exact triples' outer angles carry noise ~eps / lock_distance, the
@@ -736,6 +734,29 @@ template <class T>
 inline euler<T> to_euler(const mat3<T>& m, const euler_order& order, const euler<T>& previous,
                          T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
   return to_euler(to_quat(m), order, previous, lock_tolerance);
+}
+
+// ---- names of earlier versions (removed in the next version) ----------------------------------
+
+template <class T>
+[[deprecated("orient: renamed to_mat3(e, order)")]] inline mat3<T> euler_to_mat3(const euler<T>& e,
+                                                                                 const euler_order& order) noexcept {
+  return to_mat3(e, order);
+}
+template <class T>
+[[deprecated("orient: renamed to_mat4(e, order)")]] inline mat4<T> euler_to_mat4(const euler<T>& e,
+                                                                                 const euler_order& order) noexcept {
+  return to_mat4(e, order);
+}
+template <class T>
+[[deprecated("orient: renamed to_euler_decomposition")]] inline euler_decomposition<T> to_euler_ex(
+    const quat<T>& q, const euler_order& order, T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
+  return to_euler_decomposition(q, order, lock_tolerance);
+}
+template <class T>
+[[deprecated("orient: renamed to_euler_decomposition")]] inline euler_decomposition<T> to_euler_ex(
+    const mat3<T>& m, const euler_order& order, T lock_tolerance = detail::default_lock_tolerance<T>) noexcept {
+  return to_euler_decomposition(m, order, lock_tolerance);
 }
 
 }  // namespace ORIENT_ISA_NAMESPACE

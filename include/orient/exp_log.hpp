@@ -145,10 +145,9 @@ template <class T> inline quat<T> from_rotation_vector(const vec3<T>& r) noexcep
 /// Works for non-unit q (the angle is that of q / |q|), including components whose squares over- or
 /// underflow (rescaled, as in to_axis_angle); the zero quaternion gives NaN. At exactly pi both +r and -r are valid; the
 /// sign of the given vector part is kept. Measured <= 2 eps relative for angles 1e-10 .. pi
-/// (docs/accuracy.md: 1.23 eps float, 1.61 double, was 1.46 with kernels::atan2). Speed: the sign of w by a select and
-/// detail::atan2_first_quadrant instead of kernels::atan2 made it 2x faster (g++ 12 -O3
-/// -march=native, ns per element: float 22.9 -> 11.8, double 39.7 -> 19.0, in a scratch A/B run
-/// on the noisy shared VM); docs/performance.md has the comparison with GLM (acos-based, whose angle
+/// (docs/accuracy.md: 1.23 eps float, 1.61 double). Cost: one square root, one first-quadrant atan2
+/// (detail::atan2_first_quadrant) and one division, no branch on the data (the sign of w is a
+/// select); docs/performance.md has the speed and the comparison with GLM (acos-based, whose angle
 /// and axis are inaccurate near 0 and pi) and Eigen.
 template <class T> inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
   const quat<T> c = detail::with_nonnegative_w(q);

@@ -23,22 +23,22 @@ namespace orient {
 template <class T> struct mat3 {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   using value_type = T;
-  /// Column-major: element (row, col) is data_[col * 3 + row]. Zero-initialised by mat3<T>{}.
-  T data_[9];
+  /// Column-major: element (row, col) is elements[col * 3 + row]. Zero-initialised by mat3<T>{}.
+  T elements[9];
 
   /// Element (row, col). Precondition row, col in 0..2 (debug-asserted); out of range, the index is
   /// clamped to the last element (a wrong element, never an access out of bounds). The same for
   /// column(c) and row(r). With constant or loop-bounded indices the clamp folds away.
   ORIENT_FORCE_INLINE constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
     ORIENT_ASSERT(row < 3 && col < 3, "mat3: row and column must be 0, 1 or 2");
-    return data_[col * 3 + row < 9 ? col * 3 + row : 8];
+    return elements[col * 3 + row < 9 ? col * 3 + row : 8];
   }
   ORIENT_FORCE_INLINE constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
     ORIENT_ASSERT(row < 3 && col < 3, "mat3: row and column must be 0, 1 or 2");
-    return data_[col * 3 + row < 9 ? col * 3 + row : 8];
+    return elements[col * 3 + row < 9 ? col * 3 + row : 8];
   }
-  ORIENT_FORCE_INLINE constexpr T* data() noexcept { return data_; }
-  ORIENT_FORCE_INLINE constexpr const T* data() const noexcept { return data_; }
+  ORIENT_FORCE_INLINE constexpr T* data() noexcept { return elements; }
+  ORIENT_FORCE_INLINE constexpr const T* data() const noexcept { return elements; }
 
   ORIENT_FORCE_INLINE static constexpr mat3 identity() noexcept {
     return {{T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(1)}};
@@ -54,33 +54,33 @@ template <class T> struct mat3 {
   ORIENT_FORCE_INLINE constexpr vec3<T> column(std::size_t c) const noexcept {
     ORIENT_ASSERT(c < 3, "mat3::column: index must be 0, 1 or 2");
     const std::size_t b = c < 3 ? c * 3 : 6;
-    return {data_[b], data_[b + 1], data_[b + 2]};
+    return {elements[b], elements[b + 1], elements[b + 2]};
   }
   ORIENT_FORCE_INLINE constexpr vec3<T> row(std::size_t r) const noexcept {
     ORIENT_ASSERT(r < 3, "mat3::row: index must be 0, 1 or 2");
     const std::size_t b = r < 3 ? r : 2;
-    return {data_[b], data_[3 + b], data_[6 + b]};
+    return {elements[b], elements[3 + b], elements[6 + b]};
   }
 };
 
 template <class T> struct mat4 {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   using value_type = T;
-  /// Column-major: element (row, col) is data_[col * 4 + row]. Zero-initialised by mat4<T>{}.
-  T data_[16];
+  /// Column-major: element (row, col) is elements[col * 4 + row]. Zero-initialised by mat4<T>{}.
+  T elements[16];
 
   /// Element (row, col). Precondition row, col in 0..3 (debug-asserted); out of range, clamped to
   /// the last element as for mat3 (never an access out of bounds). The same for column(c), row(r).
   ORIENT_FORCE_INLINE constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
     ORIENT_ASSERT(row < 4 && col < 4, "mat4: row and column must be 0..3");
-    return data_[col * 4 + row < 16 ? col * 4 + row : 15];
+    return elements[col * 4 + row < 16 ? col * 4 + row : 15];
   }
   ORIENT_FORCE_INLINE constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
     ORIENT_ASSERT(row < 4 && col < 4, "mat4: row and column must be 0..3");
-    return data_[col * 4 + row < 16 ? col * 4 + row : 15];
+    return elements[col * 4 + row < 16 ? col * 4 + row : 15];
   }
-  ORIENT_FORCE_INLINE constexpr T* data() noexcept { return data_; }
-  ORIENT_FORCE_INLINE constexpr const T* data() const noexcept { return data_; }
+  ORIENT_FORCE_INLINE constexpr T* data() noexcept { return elements; }
+  ORIENT_FORCE_INLINE constexpr const T* data() const noexcept { return elements; }
 
   ORIENT_FORCE_INLINE static constexpr mat4 identity() noexcept {
     return {{T(1), T(0), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0), T(1)}};
@@ -88,12 +88,12 @@ template <class T> struct mat4 {
   ORIENT_FORCE_INLINE constexpr vec4<T> column(std::size_t c) const noexcept {
     ORIENT_ASSERT(c < 4, "mat4::column: index must be 0..3");
     const std::size_t b = c < 4 ? c * 4 : 12;
-    return {data_[b], data_[b + 1], data_[b + 2], data_[b + 3]};
+    return {elements[b], elements[b + 1], elements[b + 2], elements[b + 3]};
   }
   ORIENT_FORCE_INLINE constexpr vec4<T> row(std::size_t r) const noexcept {
     ORIENT_ASSERT(r < 4, "mat4::row: index must be 0..3");
     const std::size_t b = r < 4 ? r : 3;
-    return {data_[b], data_[4 + b], data_[8 + b], data_[12 + b]};
+    return {elements[b], elements[4 + b], elements[8 + b], elements[12 + b]};
   }
 };
 
@@ -102,13 +102,13 @@ inline namespace ORIENT_ISA_NAMESPACE {
 // ---- generic element-wise helpers ---------------------------------------------------------------
 template <class T> constexpr bool operator==(const mat3<T>& a, const mat3<T>& b) noexcept {
   for (std::size_t i = 0; i < 9; ++i)
-    if (!(a.data_[i] == b.data_[i])) return false;
+    if (!(a.elements[i] == b.elements[i])) return false;
   return true;
 }
 template <class T> constexpr bool operator!=(const mat3<T>& a, const mat3<T>& b) noexcept { return !(a == b); }
 template <class T> constexpr bool operator==(const mat4<T>& a, const mat4<T>& b) noexcept {
   for (std::size_t i = 0; i < 16; ++i)
-    if (!(a.data_[i] == b.data_[i])) return false;
+    if (!(a.elements[i] == b.elements[i])) return false;
   return true;
 }
 template <class T> constexpr bool operator!=(const mat4<T>& a, const mat4<T>& b) noexcept { return !(a == b); }
@@ -126,17 +126,17 @@ template <class T> constexpr vec3<T> operator*(const mat3<T>& m, const vec3<T>& 
 }
 template <class T> constexpr mat3<T> operator*(T s, const mat3<T>& m) noexcept {
   mat3<T> r{};
-  for (std::size_t i = 0; i < 9; ++i) r.data_[i] = s * m.data_[i];
+  for (std::size_t i = 0; i < 9; ++i) r.elements[i] = s * m.elements[i];
   return r;
 }
 template <class T> constexpr mat3<T> operator+(const mat3<T>& a, const mat3<T>& b) noexcept {
   mat3<T> r{};
-  for (std::size_t i = 0; i < 9; ++i) r.data_[i] = a.data_[i] + b.data_[i];
+  for (std::size_t i = 0; i < 9; ++i) r.elements[i] = a.elements[i] + b.elements[i];
   return r;
 }
 template <class T> constexpr mat3<T> operator-(const mat3<T>& a, const mat3<T>& b) noexcept {
   mat3<T> r{};
-  for (std::size_t i = 0; i < 9; ++i) r.data_[i] = a.data_[i] - b.data_[i];
+  for (std::size_t i = 0; i < 9; ++i) r.elements[i] = a.elements[i] - b.elements[i];
   return r;
 }
 template <class T> constexpr mat3<T> transpose(const mat3<T>& m) noexcept {
@@ -183,7 +183,7 @@ inline constexpr int inverse_exponent_bound = (std::numeric_limits<T>::max_expon
 /// |det M| > eps |M|_F^3: checked_inverse's regularity test for mat3.
 template <class T> inline bool regular_for_inverse(const mat3<T>& m) noexcept {
   T f2 = T(0);
-  for (std::size_t i = 0; i < 9; ++i) f2 += m.data_[i] * m.data_[i];
+  for (std::size_t i = 0; i < 9; ++i) f2 += m.elements[i] * m.elements[i];
   const T f = std::sqrt(f2);
   return std::abs(determinant(m)) > eps_v<T> * f * f * f;
 }
@@ -212,8 +212,8 @@ template <class T> inline mat3<T> nan_mat3() noexcept {
 template <class T> inline checked<mat3<T>> checked_inverse(const mat3<T>& m) noexcept {
   T big = T(0);
   for (std::size_t i = 0; i < 9; ++i) {
-    if (!detail::is_finite(m.data_[i])) return {detail::nan_mat3<T>(), status::not_finite};
-    big = (std::max)(big, std::abs(m.data_[i]));
+    if (!detail::is_finite(m.elements[i])) return {detail::nan_mat3<T>(), status::not_finite};
+    big = (std::max)(big, std::abs(m.elements[i]));
   }
   constexpr T hi = detail::exp2_constant<T>(detail::inverse_exponent_bound<T, 3>), lo = T(1) / hi;
   if (big >= lo && big <= hi) {
@@ -225,12 +225,12 @@ template <class T> inline checked<mat3<T>> checked_inverse(const mat3<T>& m) noe
   int e = 0;
   (void)std::frexp(big, &e);  // big = f 2^e, f in [1/2, 1)
   mat3<T> s{};
-  for (std::size_t i = 0; i < 9; ++i) s.data_[i] = std::ldexp(m.data_[i], -e);
+  for (std::size_t i = 0; i < 9; ++i) s.elements[i] = std::ldexp(m.elements[i], -e);
   if (!detail::regular_for_inverse(s)) return {detail::nan_mat3<T>(), status::singular};
   mat3<T> r = inverse(s);  // inverse(2^-e M) = 2^e inverse(M)
   for (std::size_t i = 0; i < 9; ++i) {
-    r.data_[i] = std::ldexp(r.data_[i], -e);
-    if (!detail::is_finite(r.data_[i])) return {detail::nan_mat3<T>(), status::not_finite};
+    r.elements[i] = std::ldexp(r.elements[i], -e);
+    if (!detail::is_finite(r.elements[i])) return {detail::nan_mat3<T>(), status::not_finite};
   }
   return {r, status::ok};
 }
@@ -309,7 +309,7 @@ template <class T> inline bool regular_for_inverse(const mat4<T>& m) noexcept {
 template <class T> inline mat4<T> nan_mat4() noexcept {
   constexpr T nan = std::numeric_limits<T>::quiet_NaN();
   mat4<T> r{};
-  for (std::size_t i = 0; i < 16; ++i) r.data_[i] = nan;
+  for (std::size_t i = 0; i < 16; ++i) r.elements[i] = nan;
   return r;
 }
 
@@ -366,7 +366,7 @@ template <class T> inline checked<mat4<T>> checked_inverse(const mat4<T>& m) noe
 namespace detail {
 /// The 3x3 rotation by an angle with cosine c and sine s about coordinate axis n (0 = x, 1 = y,
 /// 2 = z): c and s sit in the plane of the next two axes in cyclic order, so the zeros stay exact.
-/// Shared by rotation_x/y/z (transform.hpp) and euler_to_mat3 (euler.hpp).
+/// Shared by rotation_x/y/z (transform.hpp) and to_mat3 (euler.hpp).
 template <class T> constexpr mat3<T> axis_mat3(std::size_t n, T c, T s) noexcept {
   mat3<T> m = mat3<T>::identity();
   const std::size_t i = (n + 1) % 3, j = (n + 2) % 3;

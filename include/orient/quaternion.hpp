@@ -61,11 +61,8 @@ template <class T> constexpr quat<T> operator/(const quat<T>& a, T s) noexcept {
 /// the rotation "b, then a". Not commutative.
 /// Each component is four products summed left to right, in one pattern for x, y, z alike, the
 /// order of that formula: a.w b_i + a_i b.w + (a.v x b.v)_i. Any order of four products has the
-/// same worst-case rounding, but the order decides the code GCC 12 makes of it: the earlier
-/// row-by-row order (signs and operand order mixed per component) gave poor float code. ns/op,
-/// A/B in one binary, old -> new: orient_bench's harness f32 0.86 -> 0.53 at -O3 -march=native,
-/// 2.35 -> 1.43 at -O2; page-aligned arrays (8 placements of the output, median) f32 0.33 -> 0.30,
-/// f64 0.72 -> 0.66 at -O3 -march=native, f32 2.42 -> 1.41 at -O2; f64 at -O2 unchanged (2.4).
+/// same worst-case rounding (measured <= 1.1 eps per component), but one pattern for all three
+/// components makes better float code than a mixed order (docs/performance.md has the measurement).
 template <class T> constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
   return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
           a.w * b.y + a.y * b.w + a.z * b.x - a.x * b.z, a.w * b.z + a.z * b.w + a.x * b.y - a.y * b.x};

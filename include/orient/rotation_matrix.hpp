@@ -33,9 +33,8 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// The factor 2 of s is taken into the products instead (2x y = (x + x) y, exact): (2xy - 2wz) h is
 /// the same real number as (xy - wz) 2h, so every element rounds to the same result, but all nine
 /// now wait only for h = 1 / |q|^2 itself, not for s = h + h after it (one addition less on the
-/// critical path, which is what limits this latency-bound function; orient_bench's harness, ns/op,
-/// A/B in one binary, old -> new: f32 3.90 -> 2.97, f64 4.13 -> 3.21 at -O3 -march=native,
-/// 3.72 -> 3.33 and 3.58 -> 3.42 at -O2).
+/// critical path, which is what limits this latency-bound function; docs/performance.md has the
+/// measurement).
 /// Bit-identical to the (xy - wz) s form (checked on 2e6 random unit and non-unit q, -O2 and -O3
 /// -march=native) except where a product is subnormal: 2 round(xy) and round(2xy) may then differ
 /// by one subnormal ulp. A near-unit shortcut 1 / |q|^2 ~ 2 - |q|^2 behind a predictable branch
@@ -109,20 +108,20 @@ template <class T> inline quat<T> to_quat(const mat3<T>& m) noexcept {
 }
 
 /// The unit quaternion of the rotation part of a homogeneous matrix (its upper-left 3x3 block,
-/// which must be a rotation: no scale or shear; use decompose_trs() otherwise).
+/// which must be a rotation: no scale or shear; use checked_decompose_trs() otherwise).
 template <class T> inline quat<T> to_quat(const mat4<T>& m) noexcept { return to_quat(upper_left(m)); }
 
 namespace detail {
 
 template <class T> inline T frobenius_norm(const mat3<T>& m) noexcept {
   T s = T(0);
-  for (std::size_t i = 0; i < 9; ++i) s += m.data_[i] * m.data_[i];
+  for (std::size_t i = 0; i < 9; ++i) s += m.elements[i] * m.elements[i];
   return std::sqrt(s);
 }
 
 template <class T> inline bool all_finite(const mat3<T>& m) noexcept {
   for (std::size_t i = 0; i < 9; ++i)
-    if (!is_finite(m.data_[i])) return false;  // bit classification: the same in every fp mode
+    if (!is_finite(m.elements[i])) return false;  // bit classification: the same in every fp mode
   return true;
 }
 
@@ -132,11 +131,11 @@ template <class T> inline bool all_finite(const mat3<T>& m) noexcept {
 /// passed checked_to_quat_nearest with det subnormal and gave NaN). M itself when it is 0 or not finite.
 template <class T> inline mat3<T> scaled_by_power_of_two(const mat3<T>& m) noexcept {
   T big = T(0);
-  for (std::size_t i = 0; i < 9; ++i) big = std::fmax(big, std::abs(m.data_[i]));
+  for (std::size_t i = 0; i < 9; ++i) big = std::fmax(big, std::abs(m.elements[i]));
   if (!(big > T(0)) || !is_finite(big)) return m;
   const T f = std::ldexp(T(1), -std::ilogb(big));
   mat3<T> r = m;
-  for (std::size_t i = 0; i < 9; ++i) r.data_[i] *= f;
+  for (std::size_t i = 0; i < 9; ++i) r.elements[i] *= f;
   return r;
 }
 
@@ -144,7 +143,7 @@ template <class T> inline mat3<T> scaled_by_power_of_two(const mat3<T>& m) noexc
 template <class T> inline T orthonormality_defect(const mat3<T>& m) noexcept {
   const mat3<T> g = transpose(m) * m - mat3<T>::identity();
   T worst = T(0);
-  for (std::size_t i = 0; i < 9; ++i) worst = std::fmax(worst, std::abs(g.data_[i]));
+  for (std::size_t i = 0; i < 9; ++i) worst = std::fmax(worst, std::abs(g.elements[i]));
   return worst;
 }
 

@@ -100,10 +100,6 @@ template <class T> ORIENT_KERNELS_INLINE T slerp_sinc(T x) noexcept {
   }
 }
 
-}  // namespace detail
-
-namespace detail {
-
 /// The combination r = c0 a + c1 b of slerp's formula in W = working_t<T> (double for float, detail/lanes.hpp; the caller rounds to
 /// T), for double and long double followed by the unit step: for t strictly inside (0, 1), one
 /// Newton step towards unit length, r + r (1 - |r|^2) / 2, when 1 - |r|^2 is within 16 eps (r is
@@ -185,10 +181,8 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_branch_free(const quat<T>
 }
 
 /// slerp_branch_free out of line (or slerp_long_arc for a long arc), for the scalar code's rare
-/// cases: inlined, its ~700 instructions
-/// sat in the middle of every slerp loop and cost the short path registers (spills); a cold call
-/// keeps the loop small (with the float sign test of slerp_shortest_scalar, in one orient_bench -O2
-/// run: float 2.14 -> 1.92 of the faster peer, double 1.48 -> 1.36).
+/// cases: inlined, its ~700 instructions would sit in the middle of every slerp loop and cost the
+/// short path registers (spills); a cold call keeps the loop small (docs/performance.md).
 /// Whether slerp_as_given(a, b, t) takes its long-arc path: the 4D angle A exceeds 2 pi / 3, i.e.
 /// |a - b|^2 > 3 |a + b|^2 (tan(A/2) > sqrt 3). False for NaN and for every a, b' slerp passes.
 template <class T> ORIENT_KERNELS_INLINE bool slerp_is_long_arc(const quat<T>& a, const quat<T>& b) noexcept {
@@ -422,11 +416,8 @@ inline constexpr bool slerp_uses_branch_free =
 ///     t in [0, 1] and A < pi/2 (first-octant atan, sinc by its Taylor series, no range reduction)
 ///     after one well-predicted branch, and slerp_branch_free otherwise. (clang 14 -O3 -march=native,
 ///     float, orient / faster peer: 3.3 with the branch-free body, 1.5 with the scalar path.)
-///   Both meet the bounds above; tests/slerp_test.cpp checks both in every build.
-/// Speed (bench/orient_bench.cpp, ns per call, g++ 12, shared 2-core EPYC VM, CPU time, ratio to the
-/// faster of GLM and Eigen; before and after in one run each): -O3 -march=native float 62 -> 8.6
-/// (3.17 -> 0.45), double 75 -> 10.2 (2.29 -> 0.31); -O2 (scalar path, slerp) float 63.4 -> 35.7
-/// (3.49 -> 1.92), double 89.8 -> 44.9 (2.78 -> 1.36); Eigen (the faster peer) 18.6 / 33.0 ns.
+///   Both meet the bounds above; tests/slerp_test.cpp checks both in every build. Speed of each,
+///   against GLM and Eigen: docs/performance.md.
 template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, T t) noexcept {
   ORIENT_ASSERT(detail::unit_or_nan(a) && detail::unit_or_nan(b), "slerp: a and b must be unit quaternions");
   if constexpr (detail::slerp_uses_branch_free<T>) {

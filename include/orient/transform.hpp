@@ -9,7 +9,7 @@
 //   rotation_y(a)  = [[c,0,s,0],[0,1,0,0],[-s,0,c,0],[0,0,0,1]]   counter-clockwise looking down
 //   rotation_z(a)  = [[c,-s,0,0],[s,c,0,0],[0,0,1,0],[0,0,0,1]]   the axis towards the origin)
 // Bad input (docs/robustness.md): NaN propagates; project_point with w = 0 gives inf / NaN;
-// decompose_trs reports not_finite, not_affine, singular and reflection.
+// checked_decompose_trs reports not_finite, not_affine, singular and reflection.
 #pragma once
 
 #include <cmath>
@@ -118,10 +118,10 @@ template <class T> constexpr mat4<T> compose_trs(const trs<T>& x) noexcept {
 /// reflection (det < 0: no positive scale and rotation can produce it, and guessing which axis to
 /// negate would silently return a wrong rotation). Shear is not detected beyond the rotation's
 /// nearest-rotation fit.
-template <class T> inline checked<trs<T>> decompose_trs(const mat4<T>& m) noexcept {
+template <class T> inline checked<trs<T>> checked_decompose_trs(const mat4<T>& m) noexcept {
   const trs<T> bad{detail::nan_vec3<T>(), detail::nan_quat<T>(), detail::nan_vec3<T>()};
   for (std::size_t i = 0; i < 16; ++i)
-    if (!detail::is_finite(m.data_[i])) return {bad, status::not_finite};
+    if (!detail::is_finite(m.elements[i])) return {bad, status::not_finite};
   const T affine_tolerance = T(16) * eps_v<T>;
   if (!(std::abs(m(3, 0)) <= affine_tolerance && std::abs(m(3, 1)) <= affine_tolerance && std::abs(m(3, 2)) <= affine_tolerance &&
         std::abs(m(3, 3) - T(1)) <= affine_tolerance))
@@ -144,6 +144,12 @@ template <class T> inline checked<trs<T>> decompose_trs(const mat4<T>& m) noexce
   if (!(std::abs(det) > eps_v<T>)) return {bad, status::singular};
   if (det < T(0)) return {bad, status::reflection};
   return {{{m(0, 3), m(1, 3), m(2, 3)}, to_quat_nearest(r), s}, status::ok};
+}
+
+/// Renamed checked_decompose_trs (it returns a checked<>, like every checked_ function).
+template <class T>
+[[deprecated("orient: renamed checked_decompose_trs")]] inline checked<trs<T>> decompose_trs(const mat4<T>& m) noexcept {
+  return checked_decompose_trs(m);
 }
 
 }  // namespace ORIENT_ISA_NAMESPACE

@@ -158,7 +158,7 @@ template <class T> inline double relative_error(const orient::vec3<T>& r, const 
 /// max_ij |M_ij - E_ij| in eps of T.
 template <class T> inline double element_error(const orient::mat3<T>& m, const mat3& e) {
   for (std::size_t i = 0; i < 9; ++i)
-    if (!orient::detail::is_finite(m.data_[i])) return std::numeric_limits<double>::infinity();
+    if (!orient::detail::is_finite(m.elements[i])) return std::numeric_limits<double>::infinity();
   return eps_error<T>(max_abs_diff(from(m), e));
 }
 
@@ -272,7 +272,7 @@ template <class T> struct nearest_case {
   double error(const orient::quat<T>& q) const { return rotation_error(q, expected_q); }
 };
 
-/// decompose_trs(M) for M = T R S rounded to T. Reference, following the definition of the
+/// checked_decompose_trs(M) for M = T R S rounded to T. Reference, following the definition of the
 /// decomposition on the GIVEN matrix: scale = exact column norms of its upper-left block, rotation
 /// = nearest rotation of the columns divided by them, translation = the last column, copied.
 template <class T> struct decompose_case {

@@ -25,7 +25,7 @@ template <class T> struct from_euler_case {
   double error(const orient::quat<T>& q) const { return rotation_error(q, expected); }
   double matrix_error(const orient::mat3<T>& m) const {
     for (std::size_t i = 0; i < 9; ++i)
-      if (!orient::detail::is_finite(m.data_[i])) return std::numeric_limits<double>::infinity();
+      if (!orient::detail::is_finite(m.elements[i])) return std::numeric_limits<double>::infinity();
     return eps_error<T>(rotation_angle(to_quat(nearest_rotation(from(m))), expected));
   }
 };

@@ -236,15 +236,16 @@ template <class T> void nearest_rows(accuracy::report& r, std::size_t n) {
 }
 
 template <class T> void decompose_rows(accuracy::report& r, std::size_t n) {
-  auto& sec = r.at("decompose_trs(M)", "tested: rotation <= 4 eps, scale <= 1.5 eps relative, translation exact (no DESIGN row)",
-                   "GLM `decompose(M, scale, orientation, translation, skew, perspective)` (gtx/matrix_decompose; a refused "
-                   "decomposition counts as inf); Eigen has "
-                   "no TRS split");
+  auto& sec =
+      r.at("checked_decompose_trs(M)", "tested: rotation <= 4 eps, scale <= 1.5 eps relative, translation exact (no DESIGN row)",
+           "GLM `decompose(M, scale, orientation, translation, skew, perspective)` (gtx/matrix_decompose; a refused "
+           "decomposition counts as inf); Eigen has "
+           "no TRS split");
   for (const auto& set : ref::decompose_sets<T>(n)) {
     accuracy::trio rot, sc;
     rot.present[glm_impl] = sc.present[glm_impl] = true;
     for (const auto& c : set.cases) {
-      const auto d = orient::decompose_trs(c.m);
+      const auto d = orient::checked_decompose_trs(c.m);
       rot.s[orient_impl].add(d.ok() ? c.rotation(d.value.rotation) : std::numeric_limits<double>::infinity());
       sc.s[orient_impl].add(d.ok() ? c.scale(d.value.scale) : std::numeric_limits<double>::infinity());
       gvec3<T> scale, translation, skew;

@@ -314,6 +314,37 @@ Where orient is still slower than a peer, it does more arithmetic for a document
 """
 
 
+# Second closing section: the A/B measurements behind design choices in the headers (whose comments
+# state the contract and point here). Kept by hand; not regenerated.
+HISTORY_TEXT = """## Design changes, measured before and after
+
+Each change below was measured A/B (the same benchmark, old and new code, in one run or one binary;
+g++ 12, the shared 2-core EPYC VM, CPU time, ns per element; ratio = orient / the faster of GLM and
+Eigen). The header comments say what the code does and why; the numbers that justified it are here.
+
+- from_euler on orient::kernels' sincos instead of libm, no branch on the data (-O3 -march=native):
+  float 10.3 -> 2.3 ns (ratio 0.63 -> 0.15), double 32.7 -> 4.2 ns (0.97 -> 0.13).
+- to_euler branch-free (detail::euler_core, kernels::atan2; intrinsic xyz / zyx, -O3 -march=native):
+  float 62 -> 6.3 ns (0.64 -> 0.07), double 58 -> 8.0 ns (0.72 -> 0.10).
+- to_rotation_vector with the sign of w as a select and detail::atan2_first_quadrant instead of
+  kernels::atan2 (-O3 -march=native, scratch A/B): float 22.9 -> 11.8, double 39.7 -> 19.0; double
+  accuracy 1.46 -> 1.61 eps worst (docs/accuracy.md), within its 2-eps bound.
+- slerp, the branch-free body with AVX and the scalar short path without (before: one body with
+  libm): -O3 -march=native float 62 -> 8.6 (3.17 -> 0.45), double 75 -> 10.2 (2.29 -> 0.31); -O2
+  float 63.4 -> 35.7 (3.49 -> 1.92), double 89.8 -> 44.9 (2.78 -> 1.36); Eigen, the faster peer,
+  18.6 / 33.0 ns. Moving the rare cases (slerp_branch_free, slerp_long_arc) out of line, with the
+  float sign test of slerp_shortest_scalar: -O2 ratio float 2.14 -> 1.92, double 1.48 -> 1.36.
+- batch slerp's one-sincos formula (detail::slerp_lanes) and the 32-bit quadrant index, against the
+  scalar slerp's three sinc (-O3 -march=native, AVX-512): double 6.6 -> 4.5, float 2.6 -> 2.1.
+- quat_mul's one summation pattern for x, y, z (the row-by-row order before): orient_bench f32
+  0.86 -> 0.53 at -O3 -march=native, 2.35 -> 1.43 at -O2; page-aligned arrays (8 placements of the
+  output, median) f32 0.33 -> 0.30 and f64 0.72 -> 0.66 at -O3 -march=native, f32 2.42 -> 1.41 at
+  -O2, f64 at -O2 unchanged (2.4).
+- to_mat3 with the 2 of s folded into the products: f32 3.90 -> 2.97, f64 4.13 -> 3.21 at -O3
+  -march=native, 3.72 -> 3.33 and 3.58 -> 3.42 at -O2.
+"""
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("build_dir")
@@ -352,7 +383,7 @@ def main():
     for flags, results in results_by_flags.items():
         lines += [f"## {flags}", "", table(without_batch(results)), ""]
     lines += batch_section(results_by_flags)
-    lines += [GAPS_TEXT]
+    lines += [GAPS_TEXT, HISTORY_TEXT]
     with open(os.path.join(ROOT, "docs", "performance.md"), "w") as f:
         f.write("\n".join(lines))
     print("wrote docs/performance.md" + (" and docs/performance.png" if have_chart else ""))

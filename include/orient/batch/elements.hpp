@@ -136,7 +136,7 @@ using orient::detail::working_t;
 
 /// nlerp / slerp's b' = sign(a . b) b, canonical(b) when a . b == 0 (detail::same_hemisphere),
 /// as one sign factor.
-template <class T> ORIENT_BATCH_INLINE quat<T> same_hemisphere_v(const quat<T>& a, const quat<T>& b) noexcept {
+template <class T> ORIENT_BATCH_INLINE quat<T> same_hemisphere_lanes(const quat<T>& a, const quat<T>& b) noexcept {
   const T d = dot(a, b);
   // Flat selects (a nested ternary chain is control flow GCC does not always if-convert).
   T lead = b.z;
@@ -194,7 +194,7 @@ template <class F, class Out, class... In> inline void normalize_map(F f, const 
 
 /// to_quat(mat3) with the four magnitudes computed together and the largest-component choice as
 /// selects (rotation_matrix.hpp has the derivation).
-template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_v(const mat3<T>& m) noexcept {
+template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_lanes(const mat3<T>& m) noexcept {
   const T r00 = m(0, 0), r11 = m(1, 1), r22 = m(2, 2);
   const T wx = m(2, 1) - m(1, 2), wy = m(0, 2) - m(2, 0), wz = m(1, 0) - m(0, 1);
   const T xy = m(1, 0) + m(0, 1), xz = m(0, 2) + m(2, 0), yz = m(2, 1) + m(1, 2);
@@ -219,9 +219,9 @@ template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_v(const mat3<T>& m) noexc
   return flip * q;
 }
 
-/// nlerp's quaternion before the normalisation: (1 - t) a + t b', b' = same_hemisphere_v(a, b).
-template <class T> ORIENT_BATCH_INLINE quat<T> nlerp_sum_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
-  const quat<T> bb = same_hemisphere_v(a, b);
+/// nlerp's quaternion before the normalisation: (1 - t) a + t b', b' = same_hemisphere_lanes(a, b).
+template <class T> ORIENT_BATCH_INLINE quat<T> nlerp_sum_lanes(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  const quat<T> bb = same_hemisphere_lanes(a, b);
   return (T(1) - t) * a + t * bb;
 }
 
@@ -235,7 +235,7 @@ template <class T> ORIENT_BATCH_INLINE T slerp_half_angle(T t, T u) noexcept {
     return kernels::detail::atan_unit_d(t, u);
 }
 
-/// sincos(t A) for slerp_v: float evaluated in float (twice the lanes of the double evaluation;
+/// sincos(t A) for slerp_lanes: float evaluated in float (twice the lanes of the double evaluation;
 /// |x| <= 2^18 pi/2, absolute error 0.77 eps for |x| <= 3.5, kernels_test); double as
 /// kernels::sincos_bounded, with the 32-bit quadrant index (kernels::detail::sincos_d_lanes32, same
 /// results: it lets GCC interleave two vectors of the latency-bound loop).
@@ -264,11 +264,10 @@ template <class T> ORIENT_BATCH_INLINE kernels::sincos_result<T> slerp_sincos(T 
 /// ns^2 through 1 / p, and a reciprocal square root the square root, but both measured less
 /// accurate (2.1-2.5 eps in the variants measured) and no faster. Measured over 2^20 random pairs (angles from 1e-9 to pi,
 /// every 97th exactly 180 degrees, t in [0, 1], q and -q) against long double: 1.71 eps (float)
-/// and 1.72 eps (double) per component, 2.5 eps from the scalar slerp. Speed, g++ 12 -O3
-/// -march=native (AVX-512), ns per element, scratch A/B: double 6.6 -> 4.5 (this formula and the
-/// 32-bit quadrant index), float 2.6 -> 2.1.
-template <class T> ORIENT_BATCH_INLINE quat<T> slerp_v(const quat<T>& a, const quat<T>& b, T t) noexcept {
-  const quat<T> bb = same_hemisphere_v(a, b);
+/// and 1.72 eps (double) per component, 2.5 eps from the scalar slerp. Speed: docs/batch.md;
+/// what this formula gained over the scalar one's: docs/performance.md.
+template <class T> ORIENT_BATCH_INLINE quat<T> slerp_lanes(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  const quat<T> bb = same_hemisphere_lanes(a, b);
   const quat<T> d = a - bb, s = a + bb;
   const T nd2 = dot(d, d), ns2 = dot(s, s);
   const T p = sqrt(nd2 * ns2);  // nd ns
@@ -288,7 +287,7 @@ template <class T> ORIENT_BATCH_INLINE quat<T> slerp_v(const quat<T>& a, const q
 }
 
 /// from_euler for the convention euler_orders[I] (axes known at compile time).
-template <std::size_t I, class T> ORIENT_BATCH_INLINE quat<T> from_euler_v(const euler<T>& e) noexcept {
+template <std::size_t I, class T> ORIENT_BATCH_INLINE quat<T> from_euler_lanes(const euler<T>& e) noexcept {
   constexpr euler_order order = euler_orders[I];
   constexpr bool in = order.is_intrinsic();
   constexpr std::size_t first = order.axis(in ? 2 : 0), mid = order.axis(1), last = order.axis(in ? 0 : 2);
@@ -307,7 +306,7 @@ struct euler_newton_sqrt {
 
 /// to_euler for the convention euler_orders[I]: orient::detail::euler_core (the scalar to_euler's
 /// extraction, every choice a select) with the axes known at compile time and the Newton sqrt.
-template <std::size_t I, class T> ORIENT_BATCH_INLINE euler<T> to_euler_v(const quat<T>& qt) noexcept {
+template <std::size_t I, class T> ORIENT_BATCH_INLINE euler<T> to_euler_lanes(const quat<T>& qt) noexcept {
   using W = working_t<T>;
   constexpr orient::detail::euler_axes axes = orient::detail::extrinsic_axes(euler_orders[I]);
   constexpr W lock_slope = static_cast<W>(orient::detail::default_lock_tolerance<T>) / W(2);
@@ -320,7 +319,7 @@ template <std::size_t I, class T> ORIENT_BATCH_INLINE euler<T> to_euler_v(const 
 
 template <class T> ORIENT_BATCH_INLINE quat<T> to_quat_e(const mat3<T>& m) noexcept {
   if constexpr (vector_elements)
-    return to_quat_v(m);
+    return to_quat_lanes(m);
   else
     return orient::to_quat(m);
 }
@@ -331,19 +330,19 @@ template <class T> inline constexpr bool vector_normalize = vector_elements || s
 
 template <class T> ORIENT_BATCH_INLINE quat<T> slerp_e(const quat<T>& a, const quat<T>& b, T t) noexcept {
   if constexpr (vector_elements)
-    return slerp_v(a, b, t);
+    return slerp_lanes(a, b, t);
   else
     return orient::slerp(a, b, t);
 }
 template <std::size_t I, class T> ORIENT_BATCH_INLINE quat<T> from_euler_e(const euler<T>& e) noexcept {
   if constexpr (vector_elements)
-    return from_euler_v<I>(e);
+    return from_euler_lanes<I>(e);
   else
     return orient::from_euler(e, euler_orders[I]);
 }
 template <std::size_t I, class T> ORIENT_BATCH_INLINE euler<T> to_euler_e(const quat<T>& q) noexcept {
   if constexpr (vector_elements)
-    return to_euler_v<I>(q);
+    return to_euler_lanes<I>(q);
   else
     return orient::to_euler(q, euler_orders[I]);
 }

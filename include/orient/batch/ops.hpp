@@ -24,7 +24,7 @@
 // normalize / nlerp use a Newton reciprocal square root (<= 2 eps from the scalar result; huge,
 // tiny and subnormal quaternions, which the scalar normalize rescales, are finished by that scalar
 // normalize in a second pass, see detail::normalize_map); to_quat (2 eps), from_euler (4 eps) and
-// slerp (5 eps; one sincos, see slerp_v) use orient's sqrt and kernels instead of libm; to_euler's
+// slerp (5 eps; one sincos, see slerp_lanes) use orient's sqrt and kernels instead of libm; to_euler's
 // angles describe rotations within 12 eps of the scalar's (near gimbal lock the angles themselves
 // are ill-conditioned, so the test compares rotations; at lock the middle angle is the same exact
 // lock value). rotate with one quaternion applies its matrix (<= 8 eps |v| from the scalar rotate,
@@ -115,14 +115,15 @@ template <class A, class B, class Tv, class Out> inline void nlerp(const A& a, c
       detail::holds_v<A, quat<S>> && detail::holds_v<B, quat<S>> && detail::holds_v<Out, quat<S>> && detail::holds_v<Tv, S>,
       "nlerp: quaternion views and a span of parameters of one scalar type");
   if constexpr (detail::vector_normalize<S>)
-    detail::normalize_map(
-        [](const quat<S>& p, const quat<S>& q, S u) ORIENT_BATCH_LAMBDA { return detail::nlerp_sum_v(p, q, u); }, out, a, b, t);
+    detail::normalize_map([](const quat<S>& p, const quat<S>& q, S u)
+                              ORIENT_BATCH_LAMBDA { return detail::nlerp_sum_lanes(p, q, u); },
+                          out, a, b, t);
   else
     detail::map<false>([](const quat<S>& p, const quat<S>& q, S u) { return orient::nlerp(p, q, u); }, out, a, b, t);
 }
 
 /// out[i] = slerp(a[i], b[i], t[i]) (shortest arc, as orient::slerp in slerp.hpp; the formula with
-/// one sincos(t A) is at detail::slerp_v). A <= pi/2, so |t| <= 2^18 (float) / 2^12 (double) keeps
+/// one sincos(t A) is at detail::slerp_lanes). A <= pi/2, so |t| <= 2^18 (float) / 2^12 (double) keeps
 /// t A inside the sincos kernels' domains (2^18 pi/2, 2^14).
 template <class A, class B, class Tv, class Out> inline void slerp(const A& a, const B& b, const Tv& t, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;

@@ -6,7 +6,7 @@
 //   quat_view<T>     T *w, *x, *y, *z, size (structure of arrays)
 //   vec3_view<T>     T *x, *y, *z, size
 //   euler_view<T>    T *a0, *a1, *a2, size
-//   mat3_view<T>     T* m[9], size          m[col * 3 + row], the column-major order of mat3::data_
+//   mat3_view<T>     T* m[9], size          m[col * 3 + row], the column-major order of mat3::elements
 // A mutable view converts to its const view. Every batch function takes any mix of the matching
 // views: e.g. multiply(quat_view<const float>, span<const quat<float>>, quat_view<float>).
 //
@@ -180,15 +180,15 @@ template <class T> struct access<mat3_view<T>> {
   ORIENT_BATCH_INLINE static void store(const mat3_view<T>& v, std::size_t i, const value& a) noexcept {
     // Written out: GCC 12 at -O2 keeps a k-loop over the nine arrays as an inner loop that reloads
     // each pointer per element (to_mat3 f32 9.3 ns/element vs 4.8 for the scalar loop).
-    v.m[0][i] = a.data_[0];
-    v.m[1][i] = a.data_[1];
-    v.m[2][i] = a.data_[2];
-    v.m[3][i] = a.data_[3];
-    v.m[4][i] = a.data_[4];
-    v.m[5][i] = a.data_[5];
-    v.m[6][i] = a.data_[6];
-    v.m[7][i] = a.data_[7];
-    v.m[8][i] = a.data_[8];
+    v.m[0][i] = a.elements[0];
+    v.m[1][i] = a.elements[1];
+    v.m[2][i] = a.elements[2];
+    v.m[3][i] = a.elements[3];
+    v.m[4][i] = a.elements[4];
+    v.m[5][i] = a.elements[5];
+    v.m[6][i] = a.elements[6];
+    v.m[7][i] = a.elements[7];
+    v.m[8][i] = a.elements[8];
   }
   static const void* array(const mat3_view<T>& v, std::size_t k) noexcept { return v.m[k]; }
   static constexpr std::size_t element_bytes = sizeof(S);
@@ -200,7 +200,8 @@ template <class S> ORIENT_BATCH_INLINE quat<S> copy_of(const quat<S>& q) noexcep
 template <class S> ORIENT_BATCH_INLINE vec3<S> copy_of(const vec3<S>& v) noexcept { return {v.x, v.y, v.z}; }
 template <class S> ORIENT_BATCH_INLINE euler<S> copy_of(const euler<S>& e) noexcept { return {e.a0, e.a1, e.a2}; }
 template <class S> ORIENT_BATCH_INLINE mat3<S> copy_of(const mat3<S>& m) noexcept {
-  return {{m.data_[0], m.data_[1], m.data_[2], m.data_[3], m.data_[4], m.data_[5], m.data_[6], m.data_[7], m.data_[8]}};
+  return {{m.elements[0], m.elements[1], m.elements[2], m.elements[3], m.elements[4], m.elements[5], m.elements[6], m.elements[7],
+           m.elements[8]}};
 }
 template <class S> ORIENT_BATCH_INLINE void assign(quat<S>& d, const quat<S>& q) noexcept {
   d.w = q.w;
@@ -219,15 +220,15 @@ template <class S> ORIENT_BATCH_INLINE void assign(euler<S>& d, const euler<S>& 
   d.a2 = e.a2;
 }
 template <class S> ORIENT_BATCH_INLINE void assign(mat3<S>& d, const mat3<S>& m) noexcept {
-  d.data_[0] = m.data_[0];
-  d.data_[1] = m.data_[1];
-  d.data_[2] = m.data_[2];
-  d.data_[3] = m.data_[3];
-  d.data_[4] = m.data_[4];
-  d.data_[5] = m.data_[5];
-  d.data_[6] = m.data_[6];
-  d.data_[7] = m.data_[7];
-  d.data_[8] = m.data_[8];
+  d.elements[0] = m.elements[0];
+  d.elements[1] = m.elements[1];
+  d.elements[2] = m.elements[2];
+  d.elements[3] = m.elements[3];
+  d.elements[4] = m.elements[4];
+  d.elements[5] = m.elements[5];
+  d.elements[6] = m.elements[6];
+  d.elements[7] = m.elements[7];
+  d.elements[8] = m.elements[8];
 }
 template <class S> ORIENT_BATCH_INLINE S copy_of(const S& s) noexcept { return s; }
 template <class S> ORIENT_BATCH_INLINE void assign(S& d, const S& s) noexcept { d = s; }
