@@ -1,6 +1,9 @@
 // Fuzz target: quaternion -> mat3 / mat4 (rotation_matrix.hpp) and transform.hpp: compose_trs,
-// checked_decompose_trs, rigid_inverse, inverse, rotation_x/y/z.
+// checked_decompose_trs, rigid_inverse, inverse, rotation_x/y/z; view.hpp: look_rotation(_lh),
+// look_at and the checked projections.
 #include "fuzz_support.hpp"
+
+#include <utility>
 
 namespace {
 
@@ -112,6 +115,50 @@ template <class T> void run(fz::input& in, std::uint8_t selector) {
     FUZZ_CHECK(fz::all_nan(x.value.rotation) && fz::all_nan(x.value.scale), "refused but not NaN");
     if (!fz::finite(m))
       FUZZ_CHECK(x.error == status::not_finite, "%s: non-finite matrix reported as %s", fz::type_name<T>(), to_string(x.error));
+  }
+
+  // view.hpp: look_rotation of a finite non-zero forward and a finite up (parallel, zero, huge or
+  // tiny included) is a unit rotation taking -z (lh: +z) to forward's direction; anything else NaN.
+  {
+    const orient::vec3<T> f = in.vec3<T>(), u = in.vec3<T>();
+    const quat<T> lr = look_rotation(f, u), ll = look_rotation_lh(f, u);
+    if (fz::finite(f) && fz::finite(u) && !(f == orient::vec3<T>{})) {
+      const orient::vec3<LD> fn = normalize(fz::widen(f));
+      const LD er = norm(rotate(fz::widen(lr), orient::vec3<LD>{0, 0, -1}) - fn) / static_cast<LD>(fz::eps<T>);
+      const LD el = norm(rotate(fz::widen(ll), orient::vec3<LD>{0, 0, 1}) - fn) / static_cast<LD>(fz::eps<T>);
+      FUZZ_CHECK(fz::finite(lr) && fz::finite(ll) && fz::unit_error(lr) <= 4.0L && fz::unit_error(ll) <= 4.0L && er <= 16.0L &&
+                     el <= 16.0L,
+                 "%s: look_rotation(%g %g %g, %g %g %g): axis off by %Lg / %Lg eps", fz::type_name<T>(), d(f.x), d(f.y), d(f.z),
+                 d(u.x), d(u.y), d(u.z), er, el);
+    } else {
+      FUZZ_CHECK(fz::all_nan(lr) || !fz::finite(lr), "%s: look_rotation of bad input is finite", fz::type_name<T>());
+    }
+    // Projections: accepted -> no NaN element and clip w = +-distance; refused -> all NaN, with
+    // not_finite exactly when an argument is not finite.
+    const T a = in.value<T>(), b = in.value<T>(), n = in.value<T>(), e = in.value<T>();
+    const clip_space c{(selector & 2u) != 0, (selector & 4u) != 0};
+    const bool three_finite = std::isfinite(a) && std::isfinite(b) && std::isfinite(n);
+    const bool four_finite = three_finite && std::isfinite(e);
+    const std::pair<checked<mat4<T>>, bool> projections[] = {{checked_perspective(a, b, n, e, c), four_finite},
+                                                             {checked_frustum(-a, b, -b, a, n, e, c), four_finite},
+                                                             {checked_orthographic(a, b, n, e, -a, -n, c), four_finite},
+                                                             {checked_perspective_infinite(a, b, n, c), three_finite}};
+    for (const auto& [p, all_finite] : projections) {
+      bool any_nan = false, all_nan = true;
+      for (std::size_t i = 0; i < 16; ++i) {
+        any_nan = any_nan || std::isnan(p.value.data()[i]);
+        all_nan = all_nan && std::isnan(p.value.data()[i]);
+      }
+      if (p) {
+        FUZZ_CHECK(!any_nan, "%s: an accepted projection has a NaN element (%g %g %g %g)", fz::type_name<T>(), d(a), d(b), d(n),
+                   d(e));
+      } else {
+        FUZZ_CHECK(all_nan && ((p.error == status::not_finite) == !all_finite) &&
+                       (p.error == status::not_finite || p.error == status::out_of_domain),
+                   "%s: a refused projection (%s) is not all NaN or has the wrong status", fz::type_name<T>(),
+                   to_string(p.error));
+      }
+    }
   }
 }
 

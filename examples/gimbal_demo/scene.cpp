@@ -301,15 +301,10 @@ void renderer::draw(const scene_input& in) {
   // Camera: an orbit about the origin, its orientation an orient quaternion.
   const quat q_cam = axis_angle(vec3{0, 1, 0}, rad(in.cam.yaw_deg)) * axis_angle(vec3{1, 0, 0}, -rad(in.cam.pitch_deg));
   const vec3 eye = rotate(q_cam, vec3{0, 0, in.cam.distance});
-  const mat4 view = orient::rigid_inverse(orient::translation(eye) * to_mat4(q_cam));
+  // Looking at the origin with the camera's own up: the view matrix of q_cam at eye.
+  const mat4 view = orient::look_at(eye, vec3{0, 0, 0}, rotate(q_cam, vec3{0, 1, 0}));
   const real aspect = static_cast<real>(w) / static_cast<real>(h);
-  const real f = 1 / std::tan(rad(38) / 2), zn = 0.1, zf = 100;
-  mat4 proj{};
-  proj(0, 0) = f / aspect;
-  proj(1, 1) = f;
-  proj(2, 2) = (zf + zn) / (zn - zf);
-  proj(2, 3) = 2 * zf * zn / (zn - zf);
-  proj(3, 2) = -1;
+  const mat4 proj = orient::perspective(rad(38), aspect, real(0.1), real(100));  // OpenGL clip space
   view_proj_ = to_float(proj * view);
 
   glUseProgram(program_);

@@ -26,6 +26,7 @@ enum class status {
   not_affine,       ///< a 4x4 matrix whose last row is not (0 0 0 1)
   unknown_name,     ///< a convention or other name that could not be parsed
   bad_times,        ///< curve keys: fewer than two, count differs from the times, or times not finite and strictly increasing
+  out_of_domain,    ///< an argument outside the function's domain (a projection's z_near == z_far, aspect <= 0, ...)
 };
 
 inline namespace ORIENT_ISA_NAMESPACE {
@@ -53,6 +54,8 @@ constexpr const char* to_string(status s) noexcept {
       return "unknown name";
     case status::bad_times:
       return "bad key times (fewer than two, or not finite and strictly increasing)";
+    case status::out_of_domain:
+      return "an argument outside the function's domain";
   }
   return "unknown status";
 }

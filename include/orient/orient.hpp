@@ -19,3 +19,4 @@
 #include "transform.hpp"
 #include "two_vectors.hpp"
 #include "vector.hpp"
+#include "view.hpp"
