@@ -430,9 +430,9 @@ TYPED_TEST(ExpLog, Atan2FirstQuadrantMatchesAtan2) {
                 [&, vn = vn, w = w] { return ft::describe("atan2_first_quadrant(", vn, ",", w, ") =", got); });
     }
     std::printf("[atan2_first_quadrant] %s %.3f ulp\n", ft::type_name<T>(), worst.error);
-    // Documented: float correctly rounded to 2^-11 ulp (evaluated in double); double 1.47 ulp for
-    // the octant kernel plus one rounding of pi/2 - a, <= 1.5 ulp.
-    const double bound = std::is_same<T, float>::value ? 0.502 : 1.5;
+    // Documented: float correctly rounded to 2^-11 ulp (evaluated in double); double the octant
+    // kernel's 1.52 ulp (kernels.hpp, atan2_d), or pi/2 - a with one more rounding, <= 1.52 ulp.
+    const double bound = std::is_same<T, float>::value ? 0.502 : 1.52;
     EXPECT_LE(worst.error, bound * bound_scale) << worst;
     if (orient_test::fast_math) {  // pi/2 within 4 x its half-ulp rounding
       EXPECT_LE(std::fabs(static_cast<long double>(orient::detail::atan2_first_quadrant(T(1), T(0))) - std::atan2(1.0L, 0.0L)),

@@ -274,6 +274,19 @@ TEST(FuzzRegressionsKernels, DoubleSincBeyondPiOver4) {
   }
 }
 
+// fuzz_kernels (10-minute run, 2026-12-24): double atan2 1.505 ulp, above the 1.5 then documented.
+// t = 0.0625005... is just above 1/16 and atan t just below, so t's rounding (0.5 ulp of t) is a
+// whole ulp of the result; kernels.hpp (atan2_d) derives 1.52 ulp. The exact value by long double's
+// atan2 (64-bit significand: 2^-11 ulp of double).
+TEST(FuzzRegressionsKernels, DoubleAtan2WhereTAndItsArctangentAreInDifferentBinades) {
+  const double y = -0.062500527325798486, x = 0.99999999999999989;
+  const long double exact = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
+  const long double ulp = std::ldexp(1.0L, std::ilogb(exact) - 52);
+  const long double err = std::fabs(static_cast<long double>(orient::kernels::atan2(y, x)) - exact) / ulp;
+  EXPECT_LE(err, 1.52L);
+  EXPECT_EQ(orient::kernels::atan2(-y, x), -orient::kernels::atan2(y, x));
+}
+
 // fuzz_rotate (session 4, CI): with s = 2 / |q|^2 applied last, v + s (w c + u x c), the second
 // cross product of a tiny non-unit q and a subnormal v underflowed to 0, and rotate returned v for
 // a half turn (-v exactly). rotate's t = s (u x v) keeps it representable. Exact answer: -v; the

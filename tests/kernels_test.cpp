@@ -136,7 +136,7 @@ long double (*volatile libm_atan2)(long double, long double) = ::atan2l;
 constexpr double float_bound = 0.52 * bound_scale;  // every float kernel: correctly rounded double result, rounded once
 constexpr double sincos_double_bound = 0.9 * bound_scale;
 constexpr double sinc_double_bound = 1.1 * bound_scale;
-constexpr double atan2_double_bound = 1.5 * bound_scale;
+constexpr double atan2_double_bound = 1.52 * bound_scale;  // derived in kernels.hpp (atan2_d): 1.5 + the polynomial
 
 // ---- sin / cos ----------------------------------------------------------------------------------
 
@@ -473,7 +473,7 @@ template <class T> void atan2_special_values() {
         EXPECT_EQ(got, want) << "atan2(" << y << ", " << x << ")";
         EXPECT_EQ(std::signbit(got), std::signbit(want)) << "atan2(" << y << ", " << x << ") sign";
       } else {
-        EXPECT_LE(ulp_error_mp(got, atan2(real(y), real(x))), 1.5) << "atan2(" << y << ", " << x << ")";
+        EXPECT_LE(ulp_error_mp(got, atan2(real(y), real(x))), atan2_double_bound) << "atan2(" << y << ", " << x << ")";
       }
     }
   for (T x : {T(0), -T(0), std::numeric_limits<T>::denorm_min(), inf, -inf, nan, T(1), T(-1)}) {
@@ -621,7 +621,7 @@ TEST(KernelsDetail, AtanFirstOctantMatchesAtan2) {
     }
   }
   std::printf("[atan_first_octant] double %.3f ulp, float variant relative error 2^%.1f\n", worst_d, std::log2(worst_f));
-  EXPECT_LE(worst_d, 1.5 * bound_scale);        // atan2_d's documented bound (1.47 ulp): the same arithmetic
+  EXPECT_LE(worst_d, atan2_double_bound);       // atan2_d's documented bound: the same arithmetic
   EXPECT_LE(worst_f, 0x1.0p-34 * bound_scale);  // the float polynomial's 2^-35.1 plus a few double roundings
 }
 

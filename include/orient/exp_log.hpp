@@ -81,8 +81,10 @@ template <class T> inline quat<T> with_nonnegative_w(const quat<T>& q) noexcept 
 /// (the reduction, polynomials and compensation of kernels::atan2 without its octant, sign and
 /// special-value logic), and the result is a, or pi/2 - a (pi/2 in two parts) above the diagonal,
 /// chosen by a select. Float is evaluated in double (the float polynomial, 2^-35 relative), so
-/// only the final rounding counts. Double: a carries 1.47 ulp of a <= pi/4, pi/2 - a one more
-/// rounding: <= 1.5 ulp of the result. Measured through to_rotation_vector and to_axis_angle
+/// only the final rounding counts. Double: a carries up to 1.52 ulp of a <= pi/4 (kernels.hpp,
+/// atan2_d: 1.5 plus the polynomial, where mn / mx and a fall in different binades), and pi/2 - a
+/// (>= pi/4, so its ulp is at least twice a's) one more rounding: <= 1.52 ulp of the result
+/// (exp_log_test asserts it; measured 1.47). Measured through to_rotation_vector and to_axis_angle
 /// (docs/accuracy.md). Its domain keeps the kernel's x + m y finite: m = 1 needs mx < mn /
 /// tan(pi/8), and mn <= vn <= sqrt(max of T) on the callers' fast path. Long double: std::atan2.
 /// Twice as fast as kernels::atan2 in to_rotation_vector (g++ 12, -O2 and -O3 -march=native).

@@ -22,11 +22,11 @@
 //   function        float                          double
 //   sin, cos        |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 0.81 ulp (sin), 0.83 ulp (cos)
 //   sinc            |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 1.02 ulp (sin(x)/x beyond pi/4)
-//   atan2           all inputs:  0.5004 ulp        all inputs:  1.47 ulp
+//   atan2           all inputs:  0.5004 ulp        all inputs:  1.505 ulp (bound 1.52, see atan2_d)
 //   atan            all inputs:  0.5004 ulp        all inputs:  1.03 ulp
 //
 // (Measured worst cases over the test sets and a 2e7-point random search for sinc; the tests
-// assert 0.52 for float and 0.9 / 1.1 / 1.5 / 1.5 for double.) Float kernels are essentially correctly rounded: the double result they
+// assert 0.52 for float and 0.9 / 1.1 / 1.52 / 1.5 for double.) Float kernels are essentially correctly rounded: the double result they
 // round is accurate to 2^-35 relative or better.
 //
 // Speed (bench/kernels_bench.cpp, arrays of 4096, ns per element, ratio to libm; g++ 12, shared
@@ -367,8 +367,15 @@ inline constexpr double tan_pi_8 = 0x1.a827999fcef32p-2;  // sqrt(2) - 1, rounde
 /// double, where no scaling is needed because float inputs cannot overflow double, and no error
 /// compensation either). For double, the rounding errors of min - max and min + max are recovered
 /// (TwoSum) and fed into atan's first-order term, and k pi/4 + sg t is summed as a double-double,
-/// so that the result carries about one rounding of t and one final rounding (measured 1.47 ulp:
-/// the rounding of the division itself is not recovered).
+/// so that the result carries about one rounding of t and one final rounding: the rounding of the
+/// division itself is not recovered. Bound, derived: 0.5 ulp for the final rounding, plus t's
+/// rounding, 0.5 ulp(t) / (1 + t^2), which is up to 1 ulp of the result where t is just above a
+/// power of two and atan t just below it (ulp(t) = 2 ulp(atan t); t in [2^k, 2^k (1 + 4^k / 3))),
+/// plus < 0.02 ulp from the polynomial and the double-double sum: 1.52 ulp. Measured 1.47 ulp on
+/// the random test sets; fuzz/fuzz_kernels found 1.505 at atan2(-0.0625005273..., 0.99999...9)
+/// (t just above 1/16; fuzz/corpus/kernels/repro-atan2-d-1.50488). Recovering the division's
+/// rounding as well (its residual by fma or Dekker's product) would remove that term at the cost
+/// of a product residual per call.
 ///
 /// Branch-free by construction: min/max (minsd/maxsd), octant bits combined in integers, the
 /// mid-range choice as a 0/1 factor (m * v is exact), and one final select for infinities/NaN,
@@ -510,7 +517,7 @@ ORIENT_KERNELS_INLINE double first_octant_mid(double y2, double x2) noexcept {
 /// atan(y / x) for 0 <= y <= x, 0 < x < 2^1020 (the first octant), in [0, pi/4], with m =
 /// first_octant_mid(y^2, x^2): atan2_d with everything the octant fixes removed -- k = m, sg = +1, no
 /// sign, swap, zero, infinity or scaling logic. Same reduction, polynomials and (for double) TwoSum
-/// compensation as atan2_d, so the same error: float 0.5004 ulp, double 1.47 ulp
+/// compensation as atan2_d, so the same error: float 0.5004 ulp, double 1.52 ulp (atan2_d)
 /// (tests/kernels_test.cpp asserts it against the 113-bit reference). Outside that domain the
 /// result is unspecified (NaN in gives NaN). For scalar code: about half of atan2_d's instructions.
 template <bool Float> ORIENT_KERNELS_INLINE double atan_first_octant(double y, double x, double m) noexcept {
@@ -763,7 +770,7 @@ ORIENT_KERNELS_INLINE long double sinc(long double x) noexcept { return sinc_bou
 
 /// atan2(y, x) in (-pi, pi], every input (C's atan2 for signed zeros, infinities and NaN).
 /// Octant reduction and k pi/4 +- atan(t), |t| <= tan(pi/8) (header comment). Branch-free.
-/// Error: float 0.5004 ulp, double 1.47 ulp.
+/// Error: float 0.5004 ulp, double 1.52 ulp (measured 1.505; atan2_d says why it exceeds 1.5).
 ORIENT_KERNELS_INLINE float atan2(float y, float x) noexcept {
   return static_cast<float>(detail::atan2_d<true>(static_cast<double>(y), static_cast<double>(x)));
 }
