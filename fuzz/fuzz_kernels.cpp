@@ -30,7 +30,8 @@ template <class T> void run(fz::input& in, std::uint8_t /*selector*/) {
   const LD xl = static_cast<LD>(x), yl = static_cast<LD>(y);
   // Bounds asserted by tests/kernels_test.cpp (header comment): float 0.52 ulp for everything;
   // double sin/cos 0.9, sinc 1.1, atan2/atan 1.5. The reference's own error is < 2^-11 ulp.
-  const LD b_sc = is_float ? 0.52L : 0.9L, b_sinc = is_float ? 0.52L : 1.1L, b_at = is_float ? 0.52L : 1.52L;  // double atan2: kernels.hpp derives 1.52 (1.505 found here)
+  const LD b_sc = is_float ? 0.52L : 0.9L, b_sinc = is_float ? 0.52L : 1.1L,
+           b_at = is_float ? 0.52L : 1.52L;  // double atan2: kernels.hpp derives 1.52 (1.505 found here)
   const T dom = kernels::sincos_domain<T>;
 
   const auto sc = kernels::sincos(x);
