@@ -69,6 +69,14 @@ template <class T> bool finite(const quat<T>& q) {
 template <class T> bool is_nan(T x) { return orient::detail::is_nan(x); }
 template <class T> double unit_error(const quat<T>& q) { return ref::in_eps<T>(ref::unit_defect(ref::from(q))); }
 
+/// |R(q) axis - f / |f||, exactly (113-bit), in eps of T: how far q turns the view axis (0, 0, -1)
+/// (right-handed) or (0, 0, 1) from forward's direction. Measured exactly so that the check
+/// sees look_rotation's error only, not that of a rotate and a normalize in T.
+template <class T> double view_axis_error(const quat<T>& q, const vec3<T>& f, bool lh) {
+  const ref::vec3 axis = ref::rotate(ref::from(q), ref::vec3{0, 0, ref::real(lh ? 1 : -1)});
+  return ref::in_eps<T>(ref::norm(axis - ref::normalize(ref::from(f))));
+}
+
 /// A unit vector at angle `angle` from the unit a, in a random plane, exact then rounded to T.
 template <class T> vec3<T> at_angle(ref::rng& r, const ref::vec3& a, double angle) {
   const ref::vec3 p = ref::normalize(ref::cross(a, r.unit_vec3()));
@@ -108,8 +116,9 @@ TYPED_TEST(View, LookRotationMapsTheViewAxisToForwardAndUpToItsSide) {
   for (int n = 0; n < 200; ++n) {
     const vec3<T> f = ref::to<T>(r.unit_vec3()), u = ref::to<T>(r.unit_vec3());
     const quat<T> q = orient::look_rotation(f, u), ql = orient::look_rotation_lh(f, u);
-    EXPECT_LE(orient::norm(orient::rotate(q, vec3<T>{0, 0, -1}) - orient::normalize(f)), T(8) * ft::eps<T>);
-    EXPECT_LE(orient::norm(orient::rotate(ql, vec3<T>{0, 0, 1}) - orient::normalize(f)), T(8) * ft::eps<T>);
+    // The frame's axis is -f / |f| (or f / |f|) to 1 eps, to_quat adds <= 1.5 eps: 4 eps.
+    EXPECT_LE(view_axis_error(q, f, false), 4.0 * bound_scale) << ft::describe("forward", f, "up", u);
+    EXPECT_LE(view_axis_error(ql, f, true), 4.0 * bound_scale) << ft::describe("forward", f, "up", u);
     // +y lands on up's side of the view axis, in the plane of forward and up.
     const vec3<T> y = orient::rotate(q, vec3<T>{0, 1, 0}), yl = orient::rotate(ql, vec3<T>{0, 1, 0});
     EXPECT_GT(orient::dot(y, u), T(0));
@@ -130,8 +139,9 @@ TYPED_TEST(View, LookRotationAtParallelAntiparallelAndZeroUpIsAValidRotation) {
         const quat<T> q = look(f, u, lh);
         ASSERT_TRUE(finite(q)) << ft::describe("forward", f, "up", u);
         EXPECT_LE(unit_error(q), 2.0 * bound_scale) << ft::describe("forward", f, "up", u);
-        const vec3<T> axis = orient::rotate(q, vec3<T>{0, 0, lh ? T(1) : T(-1)});
-        EXPECT_LE(orient::norm(axis - orient::normalize(f)), T(8) * ft::eps<T>) << ft::describe("forward", f, "up", u);
+        // As for any up (LookRotationMapsTheViewAxis...): 4 eps. (Measured in T arithmetic, with a
+        // rotate and a normalize of its own, this reached 9.9 eps under clang -O1.)
+        EXPECT_LE(view_axis_error(q, f, lh), 4.0 * bound_scale) << ft::describe("forward", f, "up", u, "lh", lh);
       }
     }
   }
@@ -435,8 +445,10 @@ TYPED_TEST(ViewGlm, AgreesWithGlm) {
     worst.add(static_cast<double>(ft::rot_dist(ql, quat<T>{gl.w, gl.x, gl.y, gl.z}) / ft::eps<T>), view_input);
   }
   std::printf("[view vs glm %s] worst %.2f eps\n", ft::type_name<T>(), worst.error);
-  // Both libraries round a few times per element (GLM: tan, not cot; 2 f n / (f - n) as written).
-  EXPECT_LE(worst.error, 8.0) << worst;
+  // Both libraries round a few times per element (GLM: tan, not cot; 2 f n / (f - n) as written);
+  // under fast-math both are compiled with it, so the contract's factor 4 applies (measured 12 in
+  // double with g++ -O2 -ffast-math).
+  EXPECT_LE(worst.error, 8.0 * bound_scale) << worst;
 }
 
 // GLM 0.9.9.8's frustumLH_ZO / frustumLH_NO use the right-handed sign of the off-centre terms

@@ -103,9 +103,12 @@ template <class T> inline camera_frame<T> look_frame(const vec3<T>& forward, con
   const vec3<T> u = up_zero ? up : normalize(up);
   vec3<T> x = cross(u, z);
   // For up nearly parallel to forward, up x z is short and its rounding error (~eps absolute) is a
-  // large part of it: one Gram-Schmidt step makes it perpendicular to z to rounding again, so the
-  // frame stays orthonormal and the viewing axis exact; only the roll, which up no longer
+  // large part of it, possibly along z. Two Gram-Schmidt steps make it perpendicular to z to
+  // rounding again (one is not enough when that error dominates: x nearly parallel to z, and the
+  // step's own subtraction cancels; after it x . z was 2e-6 in float, the view axis 10 eps off),
+  // so the frame stays orthonormal and the viewing axis exact; only the roll, which up no longer
   // determines well, carries the error (eps / sin(angle)).
+  x = x - dot(x, z) * z;
   x = x - dot(x, z) * z;
   // Parallel (or zero) up: no right axis is determined; any_perpendicular(z) is unit-length to 2 eps
   // and perpendicular to z to 0.6 eps, a valid frame for every finite non-zero forward.
