@@ -531,8 +531,19 @@ template <class T> void sqrt_matches_ieee() {
   long mismatches = 0;
   double worst_ulp = 0;
   T worst_at = 0;
+  // The reference: std::sqrt in IEEE builds. Under fast-math the compiler may replace std::sqrt
+  // itself by an estimate (clang 14 -O3 -march=native -ffast-math on an AVX-512 Zen 4 machine
+  // compiles std::sqrt(float) to vrsqrtss and one Newton step: 3 ulp off at x = 3.93), so there
+  // the correctly rounded root comes from the 113-bit reference, built IEEE in its own translation
+  // unit (113 >= 2 x 53 + 2: rounding it to T is correct rounding).
+  const auto correct_sqrt = [](T x) {
+    if constexpr (orient_test::fast_math)
+      return x == T(0) ? x : static_cast<T>(sqrt(real(x)));
+    else
+      return std::sqrt(x);
+  };
   const auto check = [&](T x) {
-    const T got = k::sqrt(x), want = std::sqrt(x);
+    const T got = k::sqrt(x), want = correct_sqrt(x);
     if (got != want) ++mismatches;
     const double e = static_cast<double>(std::fabs(got - want) / ulp_at<T>(want));
     if (!(e <= worst_ulp)) {
@@ -547,7 +558,7 @@ template <class T> void sqrt_matches_ieee() {
     check(sq);
     check(std::nextafter(sq, T(4)));
   }
-  std::printf("  sqrt: %ld differences from std::sqrt, worst %.3f ulp at %.17g\n", mismatches, worst_ulp,
+  std::printf("  sqrt: %ld differences from the correctly rounded root, worst %.3f ulp at %.17g\n", mismatches, worst_ulp,
               static_cast<double>(worst_at));
   if (orient_test::fast_math) {
     EXPECT_LE(worst_ulp, 2.0 - 0.5) << "at " << worst_at;  // exact error <= 4 x 0.5 ulp
