@@ -384,6 +384,10 @@ namespace detail {
 /// pi/2 lands up to 1.8 eps away (double; 0.7 float), to_quat of a rounded locked matrix up to
 /// 1.3 eps (measured over all 24 conventions). 2 eps recognises all of those, 1 eps only 91 %.
 template <class T> inline constexpr T default_lock_tolerance = T(2) * eps_v<T>;
+/// euler_core's lock slope for the default tolerance, in the working precision: tolerance / 2
+/// (tan(tolerance / 2) to far below eps). Shared by to_euler and batch::to_euler.
+template <class T>
+inline constexpr working_t<T> default_lock_slope = static_cast<working_t<T>>(default_lock_tolerance<T>) / working_t<T>(2);
 
 /// atan2 of the Euler extraction, in working precision W. F (float accuracy, W = double): the float
 /// kernels' atan2 polynomial evaluated in double (relative error 2^-35, kernels.hpp), far below
@@ -606,7 +610,7 @@ template <class T> ORIENT_KERNELS_INLINE euler<T> to_euler(const quat<T>& q, con
   using W = detail::working_t<T>;
   constexpr W nan = std::numeric_limits<W>::quiet_NaN();
   const quat<W> qw{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
-  const W lock_slope = static_cast<W>(detail::default_lock_tolerance<T>) / W(2);
+  constexpr W lock_slope = detail::default_lock_slope<T>;
   const euler<W> e = order.valid() ? detail::euler_core<!std::is_same<W, T>::value, detail::euler_loop_sqrt>(
                                          qw, detail::extrinsic_axes(order), lock_slope)
                                          .angles

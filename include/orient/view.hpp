@@ -86,6 +86,11 @@ inline namespace ORIENT_ISA_NAMESPACE {
 
 namespace detail {
 
+/// Whether every value is finite (bit classification, as quaternion.hpp's all_finite(q)).
+template <class T> inline bool all_finite(std::initializer_list<T> values) noexcept {
+  return std::all_of(values.begin(), values.end(), [](T v) { return detail::is_finite(v); });
+}
+
 /// The camera frame's axes in world coordinates, the columns of the camera-to-world rotation.
 template <class T> struct camera_frame { vec3<T> x, y, z; };
 
@@ -94,9 +99,7 @@ template <class T> struct camera_frame { vec3<T> x, y, z; };
 template <class T> inline camera_frame<T> look_frame(const vec3<T>& forward, const vec3<T>& up, bool left_handed) noexcept {
   const vec3<T> f = normalize(forward);  // NaN for zero or non-finite forward
   const vec3<T> z = left_handed ? f : -f;
-  const T nan = std::numeric_limits<T>::quiet_NaN();
-  if (!(detail::is_finite(up.x) && detail::is_finite(up.y) && detail::is_finite(up.z)))
-    return {{nan, nan, nan}, {nan, nan, nan}, {nan, nan, nan}};
+  if (!all_finite({up.x, up.y, up.z})) return {nan_vec3<T>(), nan_vec3<T>(), nan_vec3<T>()};
   // up / |up|: only its direction matters, and normalising first keeps the cross product from
   // overflowing or underflowing for huge or tiny up (normalize rescales; zero up stays zero).
   const bool up_zero = up.x == T(0) && up.y == T(0) && up.z == T(0);
@@ -115,10 +118,6 @@ template <class T> inline camera_frame<T> look_frame(const vec3<T>& forward, con
   if (!(dot(x, x) > T(0))) x = any_perpendicular(z);
   x = normalize(x);
   return {x, cross(z, x), z};
-}
-
-template <class T> inline bool all_finite(std::initializer_list<T> values) noexcept {
-  return std::all_of(values.begin(), values.end(), [](T v) { return detail::is_finite(v); });
 }
 
 /// The depth rows of a projection, for the view-space distance d = -z (right-handed) or z (left):

@@ -309,7 +309,7 @@ struct euler_newton_sqrt {
 template <std::size_t I, class T> ORIENT_BATCH_INLINE euler<T> to_euler_lanes(const quat<T>& qt) noexcept {
   using W = working_t<T>;
   constexpr orient::detail::euler_axes axes = orient::detail::extrinsic_axes(euler_orders[I]);
-  constexpr W lock_slope = static_cast<W>(orient::detail::default_lock_tolerance<T>) / W(2);
+  constexpr W lock_slope = orient::detail::default_lock_slope<T>;
   const quat<W> q{static_cast<W>(qt.w), static_cast<W>(qt.x), static_cast<W>(qt.y), static_cast<W>(qt.z)};
   const euler<W> e = orient::detail::euler_core<std::is_same<T, float>::value, euler_newton_sqrt>(q, axes, lock_slope).angles;
   return {static_cast<T>(e.a0), static_cast<T>(e.a1), static_cast<T>(e.a2)};
