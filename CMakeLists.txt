@@ -35,6 +35,9 @@ if(ORIENT_BUILD_TESTS OR ORIENT_BUILD_EXAMPLES OR ORIENT_BUILD_BENCHMARKS OR ORI
 endif()
 
 include(cmake/install.cmake)
+if(ORIENT_IS_TOP_LEVEL)
+  include(cmake/docs.cmake)
+endif()
 
 if(ORIENT_BUILD_TESTS OR ORIENT_BUILD_BENCHMARKS OR ORIENT_BUILD_TOOLS)
   include(cmake/peer_libraries.cmake)
