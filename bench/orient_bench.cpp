@@ -25,6 +25,57 @@
 namespace {
 using namespace bench_support;
 
+// An intrinsic order by name, through a volatile read the optimiser cannot fold: the order is
+// known only at run time, as when it comes from a file.
+orient::euler_order opaque_order(const char* name) {
+  static volatile std::size_t index = 0;
+  index = orient::parse_euler_order(std::string(name) == "xyz" ? "XYZ" : "ZYX").value.index();
+  return orient::euler_orders[index];
+}
+
+// GLM's Euler functions for the intrinsic Tait-Bryan orders, chosen by a run-time order the way an
+// engine calling GLM would (GLM's eulerAngleXYZ(a, b, c) = Rx(a) Ry(b) Rz(c), orient's intrinsic xyz).
+template <class T> glm::mat<4, 4, T> glm_euler_matrix(const orient::euler_order& order, const orient::euler<T>& e) {
+  switch (order.index()) {
+    case 12:
+      return glm::eulerAngleXYZ(e.a0, e.a1, e.a2);
+    case 13:
+      return glm::eulerAngleXZY(e.a0, e.a1, e.a2);
+    case 14:
+      return glm::eulerAngleYXZ(e.a0, e.a1, e.a2);
+    case 15:
+      return glm::eulerAngleYZX(e.a0, e.a1, e.a2);
+    case 16:
+      return glm::eulerAngleZXY(e.a0, e.a1, e.a2);
+    default:
+      return glm::eulerAngleZYX(e.a0, e.a1, e.a2);
+  }
+}
+template <class T> glm::vec<3, T> glm_euler_angles(const orient::euler_order& order, const glm::mat<4, 4, T>& m) {
+  glm::vec<3, T> r;
+  switch (order.index()) {
+    case 12:
+      glm::extractEulerAngleXYZ(m, r.x, r.y, r.z);
+      break;
+    case 13:
+      glm::extractEulerAngleXZY(m, r.x, r.y, r.z);
+      break;
+    case 14:
+      glm::extractEulerAngleYXZ(m, r.x, r.y, r.z);
+      break;
+    case 15:
+      glm::extractEulerAngleYZX(m, r.x, r.y, r.z);
+      break;
+    case 16:
+      glm::extractEulerAngleZXY(m, r.x, r.y, r.z);
+      break;
+    default:
+      glm::extractEulerAngleZYX(m, r.x, r.y, r.z);
+      break;
+  }
+  return r;
+}
+
 template <class T> void register_all() {
   const inputs<T>& in = shared_inputs<T>();
   const char* ty = type_name<T>();
@@ -233,6 +284,51 @@ template <class T> void register_all() {
     std::vector<evec> o(count);
     run(s, o, [&](std::size_t i) { return evec(eq[i].toRotationMatrix().eulerAngles(2, 1, 0)); });
   });
+
+  // ---- Euler angles with the order read at run time (as from a BVH or FBX file): intrinsic xyz and zyx
+  // again, but the order comes from a variable the compiler cannot see through, loop-invariant like a
+  // joint's order over its frames. Eigen takes run-time axes itself (AngleAxis about Unit(i),
+  // eulerAngles(i, j, k)); GLM has one function per order, so its caller switches on the order.
+  for (const char* name : {"xyz", "zyx"}) {
+    const std::string op = std::string("_runtime_") + name;
+    add("euler_to_quat" + op, ty, "orient", [&, name](benchmark::State& s) {
+      std::vector<orient::quat<T>> o(count);
+      const orient::euler_order order = opaque_order(name);
+      run(s, o, [&](std::size_t i) { return orient::from_euler(in.e[i], order); });
+    });
+    add("euler_to_quat" + op, ty, "glm", [&, name](benchmark::State& s) {
+      std::vector<gquat> o(count);
+      const orient::euler_order order = opaque_order(name);
+      run(s, o, [&](std::size_t i) { return glm::quat_cast(glm_euler_matrix(order, in.e[i])); });
+    });
+    add("euler_to_quat" + op, ty, "eigen", [&, name](benchmark::State& s) {
+      std::vector<equat> o(count);
+      const orient::euler_order order = opaque_order(name);
+      const Eigen::Index i0 = static_cast<Eigen::Index>(order.axis(0)), i1 = static_cast<Eigen::Index>(order.axis(1)),
+                         i2 = static_cast<Eigen::Index>(order.axis(2));
+      run(s, o, [&](std::size_t i) {
+        using aa = Eigen::AngleAxis<T>;
+        return equat(aa(in.e[i].a0, evec::Unit(i0)) * aa(in.e[i].a1, evec::Unit(i1)) * aa(in.e[i].a2, evec::Unit(i2)));
+      });
+    });
+    add("quat_to_euler" + op, ty, "orient", [&, name](benchmark::State& s) {
+      std::vector<orient::euler<T>> o(count);
+      const orient::euler_order order = opaque_order(name);
+      run(s, o, [&](std::size_t i) { return orient::to_euler(in.q[i], order); });
+    });
+    add("quat_to_euler" + op, ty, "glm", [&, name](benchmark::State& s) {
+      std::vector<gvec> o(count);
+      const orient::euler_order order = opaque_order(name);
+      run(s, o, [&](std::size_t i) { return glm_euler_angles(order, glm::mat4_cast(gq[i])); });
+    });
+    add("quat_to_euler" + op, ty, "eigen", [&, name](benchmark::State& s) {
+      std::vector<evec> o(count);
+      const orient::euler_order order = opaque_order(name);
+      const Eigen::Index i0 = static_cast<Eigen::Index>(order.axis(0)), i1 = static_cast<Eigen::Index>(order.axis(1)),
+                         i2 = static_cast<Eigen::Index>(order.axis(2));
+      run(s, o, [&](std::size_t i) { return evec(eq[i].toRotationMatrix().eulerAngles(i0, i1, i2)); });
+    });
+  }
 
   // ---- curves (orient only: peers have no comparable spline), 64 keys, one evaluation per element ----
   static const std::vector<orient::quat<T>> keys(in.q.begin(), in.q.begin() + 64);

@@ -136,8 +136,10 @@ class euler_order {
   ORIENT_FORCE_INLINE constexpr bool is_tait_bryan() const noexcept { return axes_[0] != axes_[2]; }
   /// One of the 24 conventions: every axis in 0..2 and consecutive axes different.
   ORIENT_FORCE_INLINE constexpr bool valid() const noexcept {
-    return axes_[0] < 3 && axes_[1] < 3 && axes_[2] < 3 && axes_[0] != axes_[1] && axes_[1] != axes_[2] &&
-           (frame_ == euler_frame::extrinsic || frame_ == euler_frame::intrinsic);
+    // & rather than &&: no short-circuit branches, so loops over an order known only at run time
+    // keep no control flow (from_euler, to_euler vectorise; the result is the same).
+    return (axes_[0] < 3) & (axes_[1] < 3) & (axes_[2] < 3) & (axes_[0] != axes_[1]) & (axes_[1] != axes_[2]) &
+           ((frame_ == euler_frame::extrinsic) | (frame_ == euler_frame::intrinsic));
   }
   /// The same rotation family described in the other frame: intrinsic (i, j, k) with (a0, a1, a2)
   /// equals extrinsic (k, j, i) with (a2, a1, a0). Reverse the angles too when you use it.
@@ -509,16 +511,27 @@ inline constexpr const char* euler_order_names[25] = {"xyz", "xzy", "yxz", "yzx"
 
 // ---- Euler -> rotation ---------------------------------------------------------------------------
 
-/// (c + s e_axis) * p: a quaternion times an elementary one on the left, 2 products per component.
-template <class T> constexpr quat<T> axis_times(std::size_t axis, T c, T s, const quat<T>& p) noexcept {
-  switch (axis) {
-    case 0:
-      return {c * p.w - s * p.x, c * p.x + s * p.w, c * p.y - s * p.z, c * p.z + s * p.y};
-    case 1:
-      return {c * p.w - s * p.y, c * p.x + s * p.z, c * p.y + s * p.w, c * p.z - s * p.x};
-    default:
-      return {c * p.w - s * p.z, c * p.x - s * p.y, c * p.y + s * p.x, c * p.z + s * p.w};
-  }
+/// (c + s e_axis) * p: a quaternion times an elementary one on the left, 2 products per component:
+///   axis 0: (c w - s x, c x + s w, c y - s z, c z + s y)
+///   axis 1: (c w - s y, c x + s z, c y + s w, c z - s x)
+///   axis 2: (c w - s z, c x - s y, c y + s x, c z + s w)
+/// written as one expression whose second operands are selected by the axis (c y - s z is
+/// c y + s (-z), the same rounding). The selects are bit-mask blends (detail::pick): with a constant
+/// axis they fold away; with an axis known only at run time (an order read from a file) they are
+/// integer operations a loop vectoriser widens, so a loop over from_euler still vectorises, where a
+/// switch or a ?: (compiled as branches) would not.
+template <class T> ORIENT_FORCE_INLINE quat<T> axis_times(std::size_t axis, T c, T s, const quat<T>& p) noexcept {
+  const bool x_axis = axis == 0, y_axis = axis == 1;
+  const T on_axis = pick(x_axis, p.x, pick(y_axis, p.y, p.z));
+  const T to_x = pick(x_axis, p.w, pick(y_axis, p.z, -p.y));
+  const T to_y = pick(x_axis, -p.z, pick(y_axis, p.w, p.x));
+  const T to_z = pick(x_axis, p.y, pick(y_axis, -p.x, p.w));
+  return {c * p.w - s * on_axis, c * p.x + s * to_x, c * p.y + s * to_y, c * p.z + s * to_z};
+}
+
+/// Component `axis` (0 = x, 1 = y, anything else z) of q's vector part, by blends (see axis_times).
+template <class T> ORIENT_FORCE_INLINE T axis_component(std::size_t axis, const quat<T>& q) noexcept {
+  return pick(axis == 0, q.x, pick(axis == 1, q.y, q.z));
 }
 
 /// The |angle| from which from_euler and to_mat3 return NaN: 2^51 for float and double (see
@@ -551,10 +564,8 @@ template <class T> ORIENT_KERNELS_INLINE kernels::sincos_result<T> half_angle_si
 }
 
 /// The elementary quaternion cos(h) + sin(h) e_axis.
-template <class T> inline quat<T> axis_quat(std::size_t axis, T c, T s) noexcept {
-  quat<T> q{c, T(0), T(0), T(0)};
-  (axis == 0 ? q.x : (axis == 1 ? q.y : q.z)) = s;
-  return q;
+template <class T> ORIENT_FORCE_INLINE quat<T> axis_quat(std::size_t axis, T c, T s) noexcept {
+  return {c, pick(axis == 0, s, T(0)), pick(axis == 1, s, T(0)), pick(axis > 1, s, T(0))};
 }
 
 // ---- rotation -> Euler ---------------------------------------------------------------------------
@@ -604,27 +615,23 @@ template <class T> struct hopf_coordinates {
 
 template <class Sqrt, class T>
 ORIENT_FORCE_INLINE hopf_coordinates<T> to_hopf(const quat<T>& q, const euler_axes& axes) noexcept {
-  const T v[3] = {q.x, q.y, q.z};
+  // q's components along the sequence's axes, selected (not indexed: a loop over an order known
+  // only at run time still vectorises, see axis_times).
   const std::size_t i = axes.i, j = axes.j;
-  const std::size_t l = 3 - i - j;                     // the axis not in {i, j}
-  const T parity = (j == (i + 1) % 3) ? T(1) : T(-1);  // e_i e_j = parity e_l
+  const std::size_t l = 3 - i - j;  // the axis not in {i, j}
+  const T vi = axis_component(i, q), vj = axis_component(j, q), vl = axis_component(l, q);
+  const T parity = pick(j == (i + 1) % 3, T(1), T(-1));  // e_i e_j = parity e_l
   hopf_coordinates<T> h{};
   h.tait_bryan = (axes.k != i);
-  if (!h.tait_bryan) {
-    h.A = q.w;
-    h.B = v[i];
-    h.C = v[j];
-    h.D = parity * v[l];
-    h.sign = T(1);
-  } else {
-    // Multiplying by the fixed rotation that turns axis k into axis i (a quarter turn about j)
-    // maps the Tait-Bryan sequence to the proper one; the map is sqrt(2) times orthogonal.
-    h.A = q.w - v[j];
-    h.B = v[i] + parity * v[l];
-    h.C = v[j] + q.w;
-    h.D = parity * v[l] - v[i];
-    h.sign = parity;
-  }
+  const bool tb = h.tait_bryan;
+  // Proper Euler: (w, v_i, v_j, parity v_l). Tait-Bryan: multiplying by the fixed rotation that
+  // turns axis k into axis i (a quarter turn about j) maps the sequence to the proper one; the map
+  // is sqrt(2) times orthogonal. Both formed, one picked (blends: no branch on the order).
+  h.A = pick(tb, q.w - vj, q.w);
+  h.B = pick(tb, vi + parity * vl, vi);
+  h.C = pick(tb, vj + q.w, vj);
+  h.D = pick(tb, parity * vl - vi, parity * vl);
+  h.sign = pick(tb, parity, T(1));
   h.rab = Sqrt::sqrt(h.A * h.A + h.B * h.B);
   h.rcd = Sqrt::sqrt(h.C * h.C + h.D * h.D);
   return h;
@@ -662,26 +669,25 @@ ORIENT_FORCE_INLINE euler_core_result<T> euler_core(const quat<T>& q, const eule
   const bool lock = small_value <= large * lock_slope;
   // Middle angle (user's a1; the same in both frames): b - pi/2 = 2 atan2(rcd - rab, rcd + rab)
   // (Tait-Bryan), b = 2 atan2(rcd, rab) (proper).
-  const T lock_a1 = h.tait_bryan ? pick(near_zero, -pi_v<T> / T(2), pi_v<T> / T(2)) : pick(near_zero, T(0), pi_v<T>);
-  const T free_a1 =
-      h.tait_bryan ? T(2) * euler_atan2<T, F>(h.rcd - h.rab, h.rcd + h.rab) : T(2) * euler_atan2<T, F>(h.rcd, h.rab);
+  // Every choice below that depends on the order is a blend of arguments (detail::pick), not a
+  // branch, so a loop over an order known only at run time vectorises like one over a constant.
+  const bool tb = h.tait_bryan;
+  const T lock_a1 = pick(tb, pick(near_zero, -pi_v<T> / T(2), pi_v<T> / T(2)), pick(near_zero, T(0), pi_v<T>));
+  const T free_a1 = T(2) * euler_atan2<T, F>(pick(tb, h.rcd - h.rab, h.rcd), pick(tb, h.rcd + h.rab, h.rab));
   const T a1 = pick(lock, lock_a1, free_a1);
   // Outer angles in the extrinsic proper form: E0 = p - m, E2 = sign (p + m), as products of
   // complex numbers; 2p = arg((A + iB)^2), -2m = arg(conj(C + iD)^2).
   const T y0 = B * C - A * D, x0 = A * C + B * D, y2 = B * C + A * D, x2 = A * C - B * D;
   // Lock arguments: 2p near b = 0; near b = pi, -2m for the extrinsic E0 and 2m for the intrinsic E2
   // (the user's a2 is the one set to 0: E2 extrinsic, E0 intrinsic).
-  const T ly = pick(near_zero, T(2) * A * B, (in ? T(2) : T(-2)) * C * D);
+  const T ly = pick(near_zero, T(2) * A * B, pick(in, T(2), T(-2)) * C * D);
   const T lx = pick(near_zero, (A - B) * (A + B), (C - D) * (C + D));
-  T e0, e2;
-  if (!in) {
-    e0 = euler_atan2<T, F>(pick(lock, ly, y0), pick(lock, lx, x0));
-    e2 = pick(lock, T(0), h.sign * euler_atan2<T, F>(y2, x2));
-  } else {
-    e0 = pick(lock, T(0), euler_atan2<T, F>(y0, x0));
-    e2 = h.sign * euler_atan2<T, F>(pick(lock, ly, y2), pick(lock, lx, x2));
-  }
-  const euler<T> r = in ? euler<T>{e2, a1, e0} : euler<T>{e0, a1, e2};
+  // At lock the extrinsic form takes E0 from the lock arguments and sets E2 = 0, the intrinsic
+  // form the other way round.
+  const bool lock0 = lock && !in, lock2 = lock && in;
+  const T e0 = pick(lock2, T(0), euler_atan2<T, F>(pick(lock0, ly, y0), pick(lock0, lx, x0)));
+  const T e2 = pick(lock0, T(0), h.sign * euler_atan2<T, F>(pick(lock2, ly, y2), pick(lock2, lx, x2)));
+  const euler<T> r{pick(in, e2, e0), a1, pick(in, e0, e2)};
   return {{pick(valid, r.a0, nan), pick(valid, r.a1, nan), pick(valid, r.a2, nan)}, h, near_zero, lock};
 }
 
@@ -829,8 +835,8 @@ ORIENT_FORCE_INLINE constexpr const char* euler_order::name() const noexcept { r
 inline namespace ORIENT_ISA_NAMESPACE {
 
 template <class T> ORIENT_KERNELS_INLINE quat<T> from_euler(const euler<T>& e, const euler_order& order) noexcept {
-  if (!order.valid()) return detail::nan_quat<T>();
-  // Extrinsic form: the factor applied first is on the right.
+  // Extrinsic form: the factor applied first is on the right. No branch on the order (an invalid
+  // one selects NaN at the end): with an order known only at run time the loop still vectorises.
   const bool in = order.is_intrinsic();
   const std::size_t first = order.axis(in ? 2 : 0), last = order.axis(in ? 0 : 2);
   const T h0 = (in ? e.a2 : e.a0) / T(2), h1 = e.a1 / T(2), h2 = (in ? e.a0 : e.a2) / T(2);
@@ -838,7 +844,11 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> from_euler(const euler<T>& e, c
                                   c2 = detail::half_angle_sincos(h2);
   quat<T> q = detail::axis_quat(first, c0.cos, c0.sin);
   q = detail::axis_times(order.axis(1), c1.cos, c1.sin, q);
-  return detail::axis_times(last, c2.cos, c2.sin, q);
+  q = detail::axis_times(last, c2.cos, c2.sin, q);
+  const bool valid = order.valid();
+  constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+  return {detail::pick(valid, q.w, nan), detail::pick(valid, q.x, nan), detail::pick(valid, q.y, nan),
+          detail::pick(valid, q.z, nan)};
 }
 
 template <class T> inline mat3<T> to_mat3(const euler<T>& e, const euler_order& order) noexcept {
@@ -864,11 +874,14 @@ template <class T> ORIENT_KERNELS_INLINE euler<T> to_euler(const quat<T>& q, con
   constexpr W nan = std::numeric_limits<W>::quiet_NaN();
   const quat<W> qw{static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
   constexpr W lock_slope = detail::default_lock_slope<T>;
-  const euler<W> e = order.valid() ? detail::euler_core<!std::is_same<W, T>::value, detail::euler_loop_sqrt>(
-                                         qw, detail::extrinsic_axes(order), lock_slope)
-                                         .angles
-                                   : euler<W>{nan, nan, nan};
-  return {static_cast<T>(e.a0), static_cast<T>(e.a1), static_cast<T>(e.a2)};
+  // Computed for every order (an invalid one has axes 3: arithmetic on them is defined, the result
+  // discarded) and NaN selected for an invalid one: no branch, so loops over a run-time order vectorise.
+  const euler<W> e =
+      detail::euler_core<!std::is_same<W, T>::value, detail::euler_loop_sqrt>(qw, detail::extrinsic_axes(order), lock_slope)
+          .angles;
+  const bool valid = order.valid();
+  return {static_cast<T>(detail::pick(valid, e.a0, nan)), static_cast<T>(detail::pick(valid, e.a1, nan)),
+          static_cast<T>(detail::pick(valid, e.a2, nan))};
 }
 
 template <class T>
