@@ -26,12 +26,17 @@ inline constexpr long double deg_per_rad = 180.0L / 3.14159265358979323846264338
 
 /// degrees * pi / 180, rounded once to T (see detail::rad_per_deg). constexpr, exact-ish: <= 0.5 ulp
 /// plus a possible double rounding (<= 1 ulp in all).
+/// \param degrees an angle in degrees (NaN and infinity pass through)
+/// \return the angle in radians
 template <class T> constexpr T deg_to_rad(T degrees) noexcept {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   return static_cast<T>(static_cast<long double>(degrees) * detail::rad_per_deg);
 }
 
 /// radians * 180 / pi, rounded once to T. constexpr, <= 1 ulp.
+/// \param radians an angle in radians (NaN and infinity pass through; overflows to inf near the
+///        largest finite value)
+/// \return the angle in degrees
 template <class T> constexpr T rad_to_deg(T radians) noexcept {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   return static_cast<T>(static_cast<long double>(radians) * detail::deg_per_rad);
@@ -41,6 +46,8 @@ template <class T> constexpr T rad_to_deg(T radians) noexcept {
 /// high and a low part (Cody & Waite) and the high product fused (fma), so the reduction adds no
 /// more than about one ulp of the result for |x| up to many thousand turns. wrap_angle(x) == x
 /// exactly when |x| <= pi (the T-rounded pi).
+/// \param x an angle in radians, any finite value
+/// \return the angle in [-pi, pi] congruent to x; NaN for NaN or infinite x
 template <class T> inline T wrap_angle(T x) noexcept {
   ORIENT_EXACT_ARITHMETIC  // the Cody-Waite reduction below must round as written
       ORIENT_REQUIRE_FLOATING_POINT(T);

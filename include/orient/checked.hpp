@@ -16,7 +16,7 @@ namespace orient {
 
 /// Why a checked entry point refused its input (status::ok when it did not).
 enum class status {
-  ok,
+  ok,               ///< no error: the input was accepted
   not_finite,       ///< an input component is NaN or infinite
   zero_norm,        ///< a quaternion or vector of zero (or underflowing) length
   not_unit,         ///< a quaternion or axis farther from unit length than the tolerance
@@ -33,6 +33,8 @@ enum class status {
 inline namespace ORIENT_ISA_NAMESPACE {
 
 /// A short English description of s, for error messages.
+/// \param s a status
+/// \return a static, null-terminated string ("unknown status" for a value outside the enumeration)
 constexpr const char* to_string(status s) noexcept {
   switch (s) {
     case status::ok:
@@ -68,10 +70,12 @@ constexpr const char* to_string(status s) noexcept {
 /// A value with the status of the check that produced it. `value` is meaningful only when
 /// `error == status::ok` (it is NaN-filled otherwise, so that it cannot pass for a valid result).
 template <class V> struct checked {
-  V value;
-  status error;
+  V value;       ///< the result; meaningful only when `error == status::ok` (NaN-filled otherwise)
+  status error;  ///< status::ok, or why the input was refused
 
+  /// True when the value is valid (`error == status::ok`).
   ORIENT_FORCE_INLINE constexpr explicit operator bool() const noexcept { return error == status::ok; }
+  /// True when the value is valid (`error == status::ok`).
   ORIENT_FORCE_INLINE constexpr bool ok() const noexcept { return error == status::ok; }
 };
 

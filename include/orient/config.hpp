@@ -86,6 +86,7 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// that translation units built with different flags run their own code. Out of line on purpose:
 /// each configuration has its own copy, so a call returns the caller's configuration whatever the
 /// link order.
+/// \return a static, null-terminated string naming the configuration
 ORIENT_NOINLINE inline const char* configuration_name() noexcept { return ORIENT_ISA_CONFIGURATION_STRING; }
 
 namespace detail {

@@ -81,7 +81,9 @@ namespace orient {
 /// n2 and n3 must be perpendicular; lengths need not be 1.
 template <class T> struct davenport_axes {
   ORIENT_REQUIRE_FLOATING_POINT(T);
-  vec3<T> n1, n2, n3;
+  ///@{
+  vec3<T> n1, n2, n3;  ///< the axes of angles a0, a1, a2: finite, non-zero, n2 perpendicular to n1 and to n3
+  ///@}
 };
 
 inline namespace ORIENT_ISA_NAMESPACE {
@@ -94,12 +96,22 @@ template <class T> inline constexpr T davenport_axis_tolerance = T(8) * eps_v<T>
 /// The unit quaternion of Davenport angles e about `axes` (extrinsic: q_n3(a2) q_n2(a1) q_n1(a0);
 /// intrinsic: q_n1(a0) q_n2(a1) q_n3(a2)). NaN for invalid axes (see the file comment) or non-finite
 /// angles.
+/// \param axes the three axes (any finite non-zero lengths; normalised)
+/// \param e the angles a0, a1, a2 in radians, for n1, n2, n3
+/// \param frame extrinsic (fixed axes) or intrinsic (moving axes)
+/// \param axis_tolerance how far from perpendicular consecutive axes may be, as |cos| of their angle
+/// \return the unit quaternion; NaN for invalid axes or non-finite angles
 template <class T>
 inline quat<T> from_davenport(const davenport_axes<T>& axes, const euler<T>& e, euler_frame frame,
                               T axis_tolerance = davenport_axis_tolerance<T>) noexcept;
 
 /// from_davenport with the axes' status: not_finite, zero_norm or out_of_domain (consecutive axes not
 /// perpendicular within axis_tolerance); then value is NaN.
+/// \param axes the three axes (any finite non-zero lengths; normalised)
+/// \param e the angles a0, a1, a2 in radians, for n1, n2, n3
+/// \param frame extrinsic (fixed axes) or intrinsic (moving axes)
+/// \param axis_tolerance how far from perpendicular consecutive axes may be, as |cos| of their angle
+/// \return the unit quaternion and status::ok, or NaN and the axes' status
 template <class T>
 inline checked<quat<T>> checked_from_davenport(const davenport_axes<T>& axes, const euler<T>& e, euler_frame frame,
                                                T axis_tolerance = davenport_axis_tolerance<T>) noexcept;
@@ -108,6 +120,12 @@ inline checked<quat<T>> checked_from_davenport(const davenport_axes<T>& axes, co
 /// information as to_euler_decomposition reports it (a2 = 0 at lock; lock_tolerance in radians of the
 /// middle angle). Ranges: a0, a2 in [-pi, pi], a1 in sigma [-lambda, pi - lambda] (file comment).
 /// NaN angles (gimbal_lock false, coupling 0) for invalid axes or a zero or non-finite q.
+/// \param q the rotation, any finite non-zero quaternion
+/// \param axes the three axes (any finite non-zero lengths; normalised)
+/// \param frame extrinsic (fixed axes) or intrinsic (moving axes)
+/// \param lock_tolerance radians of the middle angle within which the rotation counts as gimbal-locked
+/// \param axis_tolerance how far from perpendicular consecutive axes may be, as |cos| of their angle
+/// \return the angles with the gimbal-lock information (gimbal_lock, lock_distance, coupling, coupled_angle)
 template <class T>
 inline euler_decomposition<T> to_davenport_decomposition(const quat<T>& q, const davenport_axes<T>& axes, euler_frame frame,
                                                          T lock_tolerance = euler_lock_tolerance<T>,
@@ -115,12 +133,23 @@ inline euler_decomposition<T> to_davenport_decomposition(const quat<T>& q, const
 
 /// to_davenport_decomposition with the status of the axes and of q (not_finite, zero_norm,
 /// out_of_domain); then value's angles are NaN.
+/// \param q the rotation, any finite non-zero quaternion
+/// \param axes the three axes (any finite non-zero lengths; normalised)
+/// \param frame extrinsic (fixed axes) or intrinsic (moving axes)
+/// \param lock_tolerance radians of the middle angle within which the rotation counts as gimbal-locked
+/// \param axis_tolerance how far from perpendicular consecutive axes may be, as |cos| of their angle
+/// \return the decomposition and status::ok, or NaN angles and the status of the axes or of q
 template <class T>
 inline checked<euler_decomposition<T>> checked_to_davenport_decomposition(
     const quat<T>& q, const davenport_axes<T>& axes, euler_frame frame, T lock_tolerance = euler_lock_tolerance<T>,
     T axis_tolerance = davenport_axis_tolerance<T>) noexcept;
 
 /// Canonical Davenport angles of q about `axes`: to_davenport_decomposition(q, axes, frame).angles.
+/// \param q the rotation, any finite non-zero quaternion
+/// \param axes the three axes (any finite non-zero lengths; normalised)
+/// \param frame extrinsic (fixed axes) or intrinsic (moving axes)
+/// \return the angles a0, a2 in [-pi, pi], a1 in sigma [-lambda, pi - lambda]; NaN for invalid axes or a
+///         zero or non-finite q
 template <class T> inline euler<T> to_davenport(const quat<T>& q, const davenport_axes<T>& axes, euler_frame frame) noexcept {
   return to_davenport_decomposition(q, axes, frame).angles;
 }
@@ -242,6 +271,7 @@ inline checked<euler_decomposition<T>> davenport_decompose(const quat<T>& q, con
 }  // namespace detail
 
 // Definitions of the functions declared above.
+/// \cond ORIENT_DEFINITIONS
 
 template <class T>
 inline quat<T> from_davenport(const davenport_axes<T>& axes, const euler<T>& e, euler_frame frame, T axis_tolerance) noexcept {
@@ -267,5 +297,6 @@ inline checked<euler_decomposition<T>> checked_to_davenport_decomposition(const 
   return detail::davenport_decompose(q, axes, frame, lock_tolerance, axis_tolerance);
 }
 
+/// \endcond
 }  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient

@@ -86,23 +86,35 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// The modified Rodrigues parameters of the rotation of q (any finite non-zero quaternion): p = s v /
 /// (|q| + |w|) = tan(theta / 4) axis, |p| <= 1, the same for q and -q (s = sign(w); at w == 0 the first
 /// non-zero vector component is made positive). NaN for a zero or non-finite q.
+/// \param q the rotation, any finite non-zero quaternion (need not be unit)
+/// \return the MRP p, |p| <= 1; all NaN for a zero or non-finite q
 template <class T> inline vec3<T> to_mrp(const quat<T>& q) noexcept;
 
 /// The unit quaternion of the MRP p (any finite p): ((1 - |p|^2), 2 p) / (1 + |p|^2), w < 0 for |p|
 /// > 1; no overflow for huge p (near identity, as its shadow). NaN for non-finite p.
+/// \param p modified Rodrigues parameters, any finite vector (|p| > 1 too)
+/// \return the unit quaternion; all NaN for a non-finite p
 template <class T> inline quat<T> from_mrp(const vec3<T>& p) noexcept;
 
 /// The shadow MRP -p / |p|^2 (the same rotation; from_mrp gives the opposite quaternion). Scaled: no
 /// intermediate over- or underflow. NaN for a zero or non-finite p.
+/// \param p modified Rodrigues parameters, finite and non-zero
+/// \return -p / |p|^2; all NaN for a zero or non-finite p
 template <class T> inline vec3<T> mrp_shadow(const vec3<T>& p) noexcept;
 
 /// The Gibbs vector (classical Rodrigues parameters) g = v / w = tan(theta / 2) axis of q (any finite
 /// non-zero quaternion; the same for q and -q). At w == 0 (180 degrees): +-infinity where v is non-zero
 /// (signs as for to_mrp), +0 where it is zero. NaN for a zero or non-finite q.
+/// \param q the rotation, any finite non-zero quaternion (need not be unit)
+/// \return the Gibbs vector g (components +-infinity or +0 at 180 degrees); all NaN for a zero or
+///         non-finite q
 template <class T> inline vec3<T> to_gibbs(const quat<T>& q) noexcept;
 
 /// The unit quaternion (1, g) / sqrt(1 + |g|^2) of the Gibbs vector g (any finite g; w > 0, no
 /// overflow for huge g). NaN for a non-finite g (an infinite Gibbs vector has lost its axis).
+/// \param g a Gibbs vector, any finite vector
+/// \return the unit quaternion, w > 0 (>= 0 after underflow for |g| beyond 1 / min); all NaN for a
+///         non-finite g
 template <class T> inline quat<T> from_gibbs(const vec3<T>& g) noexcept;
 
 namespace detail {
@@ -145,6 +157,7 @@ template <class W> ORIENT_NOINLINE quat<W> from_huge_mrp(const vec3<W>& p) noexc
 }  // namespace detail
 
 // Definitions of the functions declared above.
+/// \cond ORIENT_DEFINITIONS
 
 template <class T> inline vec3<T> to_mrp(const quat<T>& q) noexcept {
   using W = detail::working_t<T>;
@@ -202,5 +215,6 @@ template <class T> inline quat<T> from_gibbs(const vec3<T>& g) noexcept {
   return detail::narrow4<T>(quat<W>{c * k, k * t.x, k * t.y, k * t.z});
 }
 
+/// \endcond
 }  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient
