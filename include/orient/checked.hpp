@@ -73,9 +73,11 @@ template <class V> struct checked {
   V value;       ///< the result; meaningful only when `error == status::ok` (NaN-filled otherwise)
   status error;  ///< status::ok, or why the input was refused
 
-  /// True when the value is valid (`error == status::ok`).
+  /// Whether the value is valid, for `if (auto r = checked_...(...))`.
+  /// \return `error == status::ok`
   ORIENT_FORCE_INLINE constexpr explicit operator bool() const noexcept { return error == status::ok; }
-  /// True when the value is valid (`error == status::ok`).
+  /// Whether the value is valid.
+  /// \return `error == status::ok`
   ORIENT_FORCE_INLINE constexpr bool ok() const noexcept { return error == status::ok; }
 };
 

@@ -63,15 +63,22 @@ namespace orient {
 /// the angle about axis i of the sequence. An aggregate like vec3: euler<double>{yaw, pitch, roll}.
 template <class T> struct euler {
   ORIENT_REQUIRE_FLOATING_POINT(T);
-  using value_type = T;
-  T a0, a1, a2;
+  using value_type = T;  ///< the scalar type T
+  ///@{
+  T a0, a1, a2;  ///< the angles in radians: a0 about axis 0 of the sequence, a1 about axis 1, a2 about axis 2
+  ///@}
 
   /// e[0] = a0, e[1] = a1, e[2] = a2. Precondition i in 0..2 (debug-asserted); a larger i gives a2,
   /// never an access out of bounds.
+  /// \param i the angle's position in the sequence, 0, 1 or 2
+  /// \return a reference to angle i
   ORIENT_FORCE_INLINE constexpr T& operator[](std::size_t i) noexcept {
     ORIENT_ASSERT(i < 3, "euler::operator[]: index must be 0, 1 or 2");
     return i == 0 ? a0 : (i == 1 ? a1 : a2);
   }
+  /// e[0] = a0, e[1] = a1, e[2] = a2, read-only; the same precondition (a larger i gives a2).
+  /// \param i the angle's position in the sequence, 0, 1 or 2
+  /// \return a const reference to angle i
   ORIENT_FORCE_INLINE constexpr const T& operator[](std::size_t i) const noexcept {
     ORIENT_ASSERT(i < 3, "euler::operator[]: index must be 0, 1 or 2");
     return i == 0 ? a0 : (i == 1 ? a1 : a2);
@@ -82,23 +89,34 @@ inline namespace ORIENT_ISA_NAMESPACE {
 
 /// Exact component-wise comparison. Different triples can describe the same rotation: compare
 /// from_euler() results with same_rotation() when that is what you mean.
+/// \param a, b the triples to compare
+/// \return true when a.a0 == b.a0, a.a1 == b.a1 and a.a2 == b.a2 (false if any is NaN)
 template <class T> constexpr bool operator==(const euler<T>& a, const euler<T>& b) noexcept {
   return a.a0 == b.a0 && a.a1 == b.a1 && a.a2 == b.a2;
 }
+/// Exact component-wise comparison: !(a == b).
+/// \param a, b the triples to compare
+/// \return true when any angle differs (or is NaN)
 template <class T> constexpr bool operator!=(const euler<T>& a, const euler<T>& b) noexcept { return !(a == b); }
 
 /// All three angles converted from degrees to radians (angles.hpp).
+/// \param e Euler angles in degrees
+/// \return the angles in radians, each deg_to_rad(e.ai)
 template <class T> constexpr euler<T> deg_to_rad(const euler<T>& e) noexcept {
   return {deg_to_rad(e.a0), deg_to_rad(e.a1), deg_to_rad(e.a2)};
 }
 /// All three angles converted from radians to degrees.
+/// \param e Euler angles in radians
+/// \return the angles in degrees, each rad_to_deg(e.ai)
 template <class T> constexpr euler<T> rad_to_deg(const euler<T>& e) noexcept {
   return {rad_to_deg(e.a0), rad_to_deg(e.a1), rad_to_deg(e.a2)};
 }
 
 /// The triple with every angle converted to U: orient::cast<float>(ed). Widening is exact,
-/// narrowing rounds each angle once, to nearest (relative <= eps_v<U> / 2; cast(vec3) in
+/// narrowing rounds each angle once, to nearest (relative <= `eps_v<U>` / 2; cast(vec3) in
 /// vector.hpp has the rules for range and NaN).
+/// \param e the triple to convert
+/// \return the triple in U
 template <class U, class T> constexpr euler<U> cast(const euler<T>& e) noexcept {
   return {static_cast<U>(e.a0), static_cast<U>(e.a1), static_cast<U>(e.a2)};
 }
@@ -118,34 +136,49 @@ enum class euler_frame : std::uint8_t { extrinsic = 0, intrinsic = 1 };
 /// narrowed modulo 256), so euler_order(256, 1, 2, f) is invalid, never a disguised "xyz".
 class euler_order {
  public:
+  /// The sequence (axis0, axis1, axis2) in `frame`; any axes are accepted (valid() says whether they
+  /// form one of the 24 conventions; an axis >= 3 is stored as 3).
+  /// \param axis0, axis1, axis2 the axes of angles a0, a1, a2: 0 = x, 1 = y, 2 = z
+  /// \param frame extrinsic (fixed axes) or intrinsic (moving axes)
   ORIENT_FORCE_INLINE constexpr euler_order(std::size_t axis0, std::size_t axis1, std::size_t axis2, euler_frame frame) noexcept
       : axes_{stored_axis(axis0), stored_axis(axis1), stored_axis(axis2)}, frame_(frame) {}
 
   /// Axis i (0 = x, 1 = y, 2 = z; 3 in an invalid order) of the sequence. Precondition i in 0..2
   /// (debug-asserted); a larger i reads axis 2, never out of bounds.
+  /// \param i the position in the sequence, 0, 1 or 2
+  /// \return the axis: 0 = x, 1 = y, 2 = z, 3 in an invalid order
   ORIENT_FORCE_INLINE constexpr std::size_t axis(std::size_t i) const noexcept {
     ORIENT_ASSERT(i < 3, "euler_order::axis: index must be 0, 1 or 2");
     return axes_[i < 3 ? i : 2];
   }
+  /// The frame: extrinsic (fixed axes) or intrinsic (moving axes).
+  /// \return the euler_frame given to the constructor
   ORIENT_FORCE_INLINE constexpr euler_frame frame() const noexcept { return frame_; }
+  /// \return true for an intrinsic (moving-axis, upper-case "XYZ") convention
   ORIENT_FORCE_INLINE constexpr bool is_intrinsic() const noexcept { return frame_ == euler_frame::intrinsic; }
+  /// \return true for an extrinsic (fixed-axis, lower-case "xyz") convention
   ORIENT_FORCE_INLINE constexpr bool is_extrinsic() const noexcept { return frame_ == euler_frame::extrinsic; }
   /// First and last axes equal (xyx, zxz, ...): middle angle in [0, pi], lock at 0 and pi.
+  /// \return true for a proper-Euler sequence
   ORIENT_FORCE_INLINE constexpr bool is_proper_euler() const noexcept { return axes_[0] == axes_[2]; }
   /// Three different axes (xyz, zyx, ...): middle angle in [-pi/2, pi/2], lock at +-pi/2.
+  /// \return true for a Tait-Bryan sequence
   ORIENT_FORCE_INLINE constexpr bool is_tait_bryan() const noexcept { return axes_[0] != axes_[2]; }
   /// One of the 24 conventions: every axis in 0..2 and consecutive axes different.
+  /// \return true when the conversion functions accept this order
   ORIENT_FORCE_INLINE constexpr bool valid() const noexcept {
     return axes_[0] < 3 && axes_[1] < 3 && axes_[2] < 3 && axes_[0] != axes_[1] && axes_[1] != axes_[2] &&
            (frame_ == euler_frame::extrinsic || frame_ == euler_frame::intrinsic);
   }
   /// The same rotation family described in the other frame: intrinsic (i, j, k) with (a0, a1, a2)
   /// equals extrinsic (k, j, i) with (a2, a1, a0). Reverse the angles too when you use it.
+  /// \return the reversed sequence in the other frame
   ORIENT_FORCE_INLINE constexpr euler_order reversed() const noexcept {
     return {axes_[2], axes_[1], axes_[0], is_intrinsic() ? euler_frame::extrinsic : euler_frame::intrinsic};
   }
   /// Position in euler_orders (0..11 extrinsic xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz,
   /// 12..23 the intrinsic ones in the same order); 24 for an invalid order.
+  /// \return the index, 0..24
   ORIENT_FORCE_INLINE constexpr std::size_t index() const noexcept {
     if (!valid()) return 24;
     // Tait-Bryan sequences are numbered 0..5 by (first axis, second axis), proper ones 6..11.
@@ -155,11 +188,18 @@ class euler_order {
   }
   /// scipy's spelling: lower case for extrinsic ("xyz"), upper case for intrinsic ("XYZ");
   /// "invalid" for an invalid order. A static string.
+  /// \return the name, a static null-terminated string
   ORIENT_FORCE_INLINE constexpr const char* name() const noexcept;
 
+  /// Same axes and same frame.
+  /// \param a, b the orders to compare
+  /// \return true when a and b are the same convention (or both invalid with the same stored axes)
   friend ORIENT_FORCE_INLINE constexpr bool operator==(const euler_order& a, const euler_order& b) noexcept {
     return a.axes_[0] == b.axes_[0] && a.axes_[1] == b.axes_[1] && a.axes_[2] == b.axes_[2] && a.frame_ == b.frame_;
   }
+  /// !(a == b).
+  /// \param a, b the orders to compare
+  /// \return true when the axes or the frame differ
   friend ORIENT_FORCE_INLINE constexpr bool operator!=(const euler_order& a, const euler_order& b) noexcept { return !(a == b); }
 
  private:
@@ -173,39 +213,41 @@ class euler_order {
 };
 
 /// euler_order::name(): "xyz" (extrinsic), "XYZ" (intrinsic), "invalid".
+/// \param order the convention
+/// \return order.name(), a static null-terminated string
 constexpr const char* to_string(const euler_order& order) noexcept { return order.name(); }
 
 /// Extrinsic (fixed-axis) conventions: extrinsic::xyz is R = R_z(a2) R_y(a1) R_x(a0); scipy 'xyz'.
 namespace extrinsic {
-inline constexpr euler_order xyz{0, 1, 2, euler_frame::extrinsic};
-inline constexpr euler_order xzy{0, 2, 1, euler_frame::extrinsic};
-inline constexpr euler_order yxz{1, 0, 2, euler_frame::extrinsic};
-inline constexpr euler_order yzx{1, 2, 0, euler_frame::extrinsic};
-inline constexpr euler_order zxy{2, 0, 1, euler_frame::extrinsic};
-inline constexpr euler_order zyx{2, 1, 0, euler_frame::extrinsic};
-inline constexpr euler_order xyx{0, 1, 0, euler_frame::extrinsic};
-inline constexpr euler_order xzx{0, 2, 0, euler_frame::extrinsic};
-inline constexpr euler_order yxy{1, 0, 1, euler_frame::extrinsic};
-inline constexpr euler_order yzy{1, 2, 1, euler_frame::extrinsic};
-inline constexpr euler_order zxz{2, 0, 2, euler_frame::extrinsic};
-inline constexpr euler_order zyz{2, 1, 2, euler_frame::extrinsic};
+inline constexpr euler_order xyz{0, 1, 2, euler_frame::extrinsic};  ///< R = R_z(a2) R_y(a1) R_x(a0), scipy 'xyz'
+inline constexpr euler_order xzy{0, 2, 1, euler_frame::extrinsic};  ///< R = R_y(a2) R_z(a1) R_x(a0), scipy 'xzy'
+inline constexpr euler_order yxz{1, 0, 2, euler_frame::extrinsic};  ///< R = R_z(a2) R_x(a1) R_y(a0), scipy 'yxz'
+inline constexpr euler_order yzx{1, 2, 0, euler_frame::extrinsic};  ///< R = R_x(a2) R_z(a1) R_y(a0), scipy 'yzx'
+inline constexpr euler_order zxy{2, 0, 1, euler_frame::extrinsic};  ///< R = R_y(a2) R_x(a1) R_z(a0), scipy 'zxy'
+inline constexpr euler_order zyx{2, 1, 0, euler_frame::extrinsic};  ///< R = R_x(a2) R_y(a1) R_z(a0), scipy 'zyx'
+inline constexpr euler_order xyx{0, 1, 0, euler_frame::extrinsic};  ///< R = R_x(a2) R_y(a1) R_x(a0), scipy 'xyx'
+inline constexpr euler_order xzx{0, 2, 0, euler_frame::extrinsic};  ///< R = R_x(a2) R_z(a1) R_x(a0), scipy 'xzx'
+inline constexpr euler_order yxy{1, 0, 1, euler_frame::extrinsic};  ///< R = R_y(a2) R_x(a1) R_y(a0), scipy 'yxy'
+inline constexpr euler_order yzy{1, 2, 1, euler_frame::extrinsic};  ///< R = R_y(a2) R_z(a1) R_y(a0), scipy 'yzy'
+inline constexpr euler_order zxz{2, 0, 2, euler_frame::extrinsic};  ///< R = R_z(a2) R_x(a1) R_z(a0), scipy 'zxz'
+inline constexpr euler_order zyz{2, 1, 2, euler_frame::extrinsic};  ///< R = R_z(a2) R_y(a1) R_z(a0), scipy 'zyz'
 }  // namespace extrinsic
 
 /// Intrinsic (moving-axis) conventions: intrinsic::xyz is R = R_x(a0) R_y(a1) R_z(a2), GLM's
 /// eulerAngleXYZ, scipy 'XYZ'. intrinsic::zyx is the aerospace yaw-pitch-roll (a0 = yaw).
 namespace intrinsic {
-inline constexpr euler_order xyz{0, 1, 2, euler_frame::intrinsic};
-inline constexpr euler_order xzy{0, 2, 1, euler_frame::intrinsic};
-inline constexpr euler_order yxz{1, 0, 2, euler_frame::intrinsic};
-inline constexpr euler_order yzx{1, 2, 0, euler_frame::intrinsic};
-inline constexpr euler_order zxy{2, 0, 1, euler_frame::intrinsic};
-inline constexpr euler_order zyx{2, 1, 0, euler_frame::intrinsic};
-inline constexpr euler_order xyx{0, 1, 0, euler_frame::intrinsic};
-inline constexpr euler_order xzx{0, 2, 0, euler_frame::intrinsic};
-inline constexpr euler_order yxy{1, 0, 1, euler_frame::intrinsic};
-inline constexpr euler_order yzy{1, 2, 1, euler_frame::intrinsic};
-inline constexpr euler_order zxz{2, 0, 2, euler_frame::intrinsic};
-inline constexpr euler_order zyz{2, 1, 2, euler_frame::intrinsic};
+inline constexpr euler_order xyz{0, 1, 2, euler_frame::intrinsic};  ///< R = R_x(a0) R_y(a1) R_z(a2), scipy 'XYZ'
+inline constexpr euler_order xzy{0, 2, 1, euler_frame::intrinsic};  ///< R = R_x(a0) R_z(a1) R_y(a2), scipy 'XZY'
+inline constexpr euler_order yxz{1, 0, 2, euler_frame::intrinsic};  ///< R = R_y(a0) R_x(a1) R_z(a2), scipy 'YXZ'
+inline constexpr euler_order yzx{1, 2, 0, euler_frame::intrinsic};  ///< R = R_y(a0) R_z(a1) R_x(a2), scipy 'YZX'
+inline constexpr euler_order zxy{2, 0, 1, euler_frame::intrinsic};  ///< R = R_z(a0) R_x(a1) R_y(a2), scipy 'ZXY'
+inline constexpr euler_order zyx{2, 1, 0, euler_frame::intrinsic};  ///< R = R_z(a0) R_y(a1) R_x(a2), scipy 'ZYX'
+inline constexpr euler_order xyx{0, 1, 0, euler_frame::intrinsic};  ///< R = R_x(a0) R_y(a1) R_x(a2), scipy 'XYX'
+inline constexpr euler_order xzx{0, 2, 0, euler_frame::intrinsic};  ///< R = R_x(a0) R_z(a1) R_x(a2), scipy 'XZX'
+inline constexpr euler_order yxy{1, 0, 1, euler_frame::intrinsic};  ///< R = R_y(a0) R_x(a1) R_y(a2), scipy 'YXY'
+inline constexpr euler_order yzy{1, 2, 1, euler_frame::intrinsic};  ///< R = R_y(a0) R_z(a1) R_y(a2), scipy 'YZY'
+inline constexpr euler_order zxz{2, 0, 2, euler_frame::intrinsic};  ///< R = R_z(a0) R_x(a1) R_z(a2), scipy 'ZXZ'
+inline constexpr euler_order zyz{2, 1, 2, euler_frame::intrinsic};  ///< R = R_z(a0) R_y(a1) R_z(a2), scipy 'ZYZ'
 }  // namespace intrinsic
 
 /// All 24 conventions, in euler_order::index() order (12 extrinsic, then 12 intrinsic).
@@ -224,6 +266,8 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// (axes 3 3 3: valid() is false, name() is "invalid"), the order's counterpart of a NaN-filled
 /// value: from_euler, to_mat3 and to_euler given it return NaN, so an ignored status cannot
 /// pass for a convention. constexpr.
+/// \param name the convention's name, e.g. "xyz" or "ZXZ"
+/// \return the order and status::ok, or an invalid order and status::unknown_name
 constexpr checked<euler_order> parse_euler_order(std::string_view name) noexcept {
   const checked<euler_order> bad{euler_order{3, 3, 3, euler_frame::extrinsic}, status::unknown_name};
   if (name.size() != 3) return bad;
@@ -261,6 +305,9 @@ constexpr checked<euler_order> parse_euler_order(std::string_view name) noexcept
 /// conventions, |a| < 4.2), unit to 1.3 eps (tests/euler_accuracy_test.cpp), unchanged by the kernels.
 /// Cost: three sincos of the half angles and the products of three axis quaternions (9 multiplies
 /// beyond the first); branch-free, so loops over it vectorise (speed: docs/performance.md).
+/// \param e Euler angles in radians, angle i about axis i of the sequence
+/// \param order the convention; an invalid one gives NaN angles
+/// \return the unit quaternion; NaN for an invalid order or an angle the kernels refuse (see above)
 template <class T> ORIENT_KERNELS_INLINE quat<T> from_euler(const euler<T>& e, const euler_order& order) noexcept;
 
 /// The conventions by name: from_euler(e, "ZXY") is from_euler(e, parse_euler_order("ZXY").value),
@@ -269,6 +316,9 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> from_euler(const euler<T>& e, c
 /// scipy's spelling); any other name gives NaN, as an invalid euler_order does (call
 /// parse_euler_order for the status: status::unknown_name). The name is parsed on every call (three
 /// characters; constexpr): in a loop, parse it once and pass the euler_order.
+/// \param e Euler angles in radians, angle i about axis i of the sequence
+/// \param order_name the convention as scipy spells it ("xyz" extrinsic, "XYZ" intrinsic); any other name gives NaN
+/// \return from_euler(e, parse_euler_order(order_name).value)
 template <class T> inline quat<T> from_euler(const euler<T>& e, std::string_view order_name) noexcept {
   return from_euler(e, parse_euler_order(order_name).value);
 }
@@ -281,17 +331,29 @@ template <class T> inline quat<T> from_euler(const euler<T>& e, std::string_view
 /// infinite (detail::euler_angle_limit: from_euler refuses those, so both functions say NaN rather
 /// than one of them a rotation; long double: both exact for every finite angle).
 /// Measured <= 1.2 eps per element (tests/euler_accuracy_test.cpp).
+/// \param e Euler angles in radians, angle i about axis i of the sequence
+/// \param order the convention; an invalid one gives NaN angles
+/// \return the rotation matrix; NaN for an invalid order or a refused angle
 template <class T> inline mat3<T> to_mat3(const euler<T>& e, const euler_order& order) noexcept;
 /// to_mat3 with the convention by name (see from_euler(e, name)).
+/// \param e Euler angles in radians, angle i about axis i of the sequence
+/// \param order_name the convention as scipy spells it ("xyz" extrinsic, "XYZ" intrinsic); any other name gives NaN
+/// \return to_mat3(e, parse_euler_order(order_name).value)
 template <class T> inline mat3<T> to_mat3(const euler<T>& e, std::string_view order_name) noexcept {
   return to_mat3(e, parse_euler_order(order_name).value);
 }
 
 /// to_mat3() as a homogeneous 4x4 matrix (no translation).
+/// \param e Euler angles in radians, angle i about axis i of the sequence
+/// \param order the convention; an invalid one gives NaN angles
+/// \return the 4x4 matrix with to_mat3(e, order) in its upper left, last row and column (0 0 0 1)
 template <class T> inline mat4<T> to_mat4(const euler<T>& e, const euler_order& order) noexcept {
   return to_mat4(to_mat3(e, order));
 }
 /// to_mat4 with the convention by name.
+/// \param e Euler angles in radians, angle i about axis i of the sequence
+/// \param order_name the convention as scipy spells it ("xyz" extrinsic, "XYZ" intrinsic); any other name gives NaN
+/// \return to_mat4(e, parse_euler_order(order_name).value)
 template <class T> inline mat4<T> to_mat4(const euler<T>& e, std::string_view order_name) noexcept {
   return to_mat4(to_mat3(e, order_name));
 }
@@ -345,6 +407,10 @@ template <class T> inline constexpr T euler_lock_tolerance = T(2) * eps_v<T>;
 /// float ~2.1 eps since it is computed in double). tests/euler_accuracy_test.cpp. atan2 and sqrt are
 /// orient::kernels (float: the float-accuracy polynomial evaluated in double); the measured maxima
 /// are unchanged by that (3.02 double, 2.80 float, worst over all tests of the file).
+/// \param q the rotation, any finite non-zero quaternion (need not be unit)
+/// \param order the convention; an invalid one gives NaN angles
+/// \param lock_tolerance radians of middle angle within which the rotation counts as gimbal-locked
+/// \return the canonical angles with gimbal_lock, lock_distance, coupling and coupled_angle
 template <class T>
 inline euler_decomposition<T> to_euler_decomposition(
     const quat<T>& q, const euler_order& order, detail::type_identity_t<T> lock_tolerance = euler_lock_tolerance<T>) noexcept;
@@ -353,8 +419,14 @@ inline euler_decomposition<T> to_euler_decomposition(
 /// without the two extra atan2 for the lock report and without a branch on the data
 /// (detail::euler_core), so loops over it vectorise. Same ranges, lock rule, domain and error
 /// bound. Cost: two square roots and three atan2 (float: in double); speed: docs/performance.md.
+/// \param q the rotation, any finite non-zero quaternion (need not be unit)
+/// \param order the convention; an invalid one gives NaN angles
+/// \return the canonical angles; NaN for a zero or NaN q or an invalid order
 template <class T> ORIENT_KERNELS_INLINE euler<T> to_euler(const quat<T>& q, const euler_order& order) noexcept;
 /// to_euler with the convention by name (see from_euler(e, name)).
+/// \param q the rotation, any finite non-zero quaternion (need not be unit)
+/// \param order_name the convention as scipy spells it ("xyz" extrinsic, "XYZ" intrinsic); any other name gives NaN
+/// \return to_euler(q, parse_euler_order(order_name).value)
 template <class T> inline euler<T> to_euler(const quat<T>& q, std::string_view order_name) noexcept {
   return to_euler(q, parse_euler_order(order_name).value);
 }
@@ -362,25 +434,45 @@ template <class T> inline euler<T> to_euler(const quat<T>& q, std::string_view o
 /// Canonical Euler angles of a rotation matrix: to_euler(to_quat(m), order). m must be a rotation
 /// (orthonormal, det +1; use to_quat_nearest / checked_to_quat for anything else). Measured
 /// rotation error against m <= 3 eps (to_quat's <= 1.5 eps plus to_euler's).
+/// \param m a rotation matrix (orthonormal, det +1)
+/// \param order the convention; an invalid one gives NaN angles
+/// \return the canonical angles
 template <class T> inline euler<T> to_euler(const mat3<T>& m, const euler_order& order) noexcept {
   return to_euler(to_quat(m), order);
 }
+/// to_euler of a rotation matrix with the convention by name (see from_euler(e, name)).
+/// \param m a rotation matrix (orthonormal, det +1)
+/// \param order_name the convention as scipy spells it ("xyz" extrinsic, "XYZ" intrinsic); any other name gives NaN
+/// \return to_euler(to_quat(m), parse_euler_order(order_name).value)
 template <class T> inline euler<T> to_euler(const mat3<T>& m, std::string_view order_name) noexcept {
   return to_euler(to_quat(m), parse_euler_order(order_name).value);
 }
 
-/// to_euler_decomposition for a rotation matrix.
+/// to_euler_decomposition for a rotation matrix: to_euler_decomposition(to_quat(m), order, lock_tolerance).
+/// \param m a rotation matrix (orthonormal, det +1)
+/// \param order the convention; an invalid one gives NaN angles
+/// \param lock_tolerance radians of middle angle within which the rotation counts as gimbal-locked
+/// \return the canonical angles with the gimbal-lock information
 template <class T>
 inline euler_decomposition<T> to_euler_decomposition(
     const mat3<T>& m, const euler_order& order, detail::type_identity_t<T> lock_tolerance = euler_lock_tolerance<T>) noexcept {
   return to_euler_decomposition(to_quat(m), order, lock_tolerance);
 }
 /// to_euler_decomposition with the convention by name (see from_euler(e, name)).
+/// \param q the rotation, any finite non-zero quaternion (need not be unit)
+/// \param order_name the convention as scipy spells it ("xyz" extrinsic, "XYZ" intrinsic); any other name gives NaN
+/// \param lock_tolerance radians of middle angle within which the rotation counts as gimbal-locked
+/// \return to_euler_decomposition(q, parse_euler_order(order_name).value, lock_tolerance)
 template <class T>
 inline euler_decomposition<T> to_euler_decomposition(
     const quat<T>& q, std::string_view order_name, detail::type_identity_t<T> lock_tolerance = euler_lock_tolerance<T>) noexcept {
   return to_euler_decomposition(q, parse_euler_order(order_name).value, lock_tolerance);
 }
+/// to_euler_decomposition of a rotation matrix with the convention by name (see from_euler(e, name)).
+/// \param m a rotation matrix (orthonormal, det +1)
+/// \param order_name the convention as scipy spells it ("xyz" extrinsic, "XYZ" intrinsic); any other name gives NaN
+/// \param lock_tolerance radians of middle angle within which the rotation counts as gimbal-locked
+/// \return to_euler_decomposition(to_quat(m), parse_euler_order(order_name).value, lock_tolerance)
 template <class T>
 inline euler_decomposition<T> to_euler_decomposition(
     const mat3<T>& m, std::string_view order_name, detail::type_identity_t<T> lock_tolerance = euler_lock_tolerance<T>) noexcept {
@@ -407,23 +499,45 @@ inline euler_decomposition<T> to_euler_decomposition(
 /// is as accurate as the first; 2 pi shifts use fma and a two-part 2 pi; float works in double.
 /// Rotation error: to_euler's plus the final rounding of each returned angle (half an ulp of its
 /// magnitude: 1 eps per angle below 4 rad, 2 eps below 8 rad). Measured <= 4 eps while all
-/// |angles| < 4 and <= 6 eps below 8 (tests/euler_test.cpp, Continuity* and *Nearest*).
+/// |angles| < 4 and <= 6 eps below 8 (tests/euler_test.cpp, `Continuity*` and `*Nearest*`).
+/// \param q the rotation, any finite non-zero quaternion (need not be unit)
+/// \param order the convention; an invalid one gives NaN angles
+/// \param previous the angles (radians) to stay nearest to, e.g. the previous sample's
+/// \param lock_tolerance radians of middle angle within which the rotation counts as gimbal-locked
+/// \return the triple describing q nearest to previous (not necessarily canonical); NaN for a zero or
+///         NaN q or an invalid order
 template <class T>
 inline euler<T> to_euler(const quat<T>& q, const euler_order& order, const euler<T>& previous,
                          detail::type_identity_t<T> lock_tolerance = euler_lock_tolerance<T>) noexcept;
 
 /// Continuity-preserving extraction from a rotation matrix: to_euler(to_quat(m), order, previous).
+/// \param m a rotation matrix (orthonormal, det +1)
+/// \param order the convention; an invalid one gives NaN angles
+/// \param previous the angles (radians) to stay nearest to, e.g. the previous sample's
+/// \param lock_tolerance radians of middle angle within which the rotation counts as gimbal-locked
+/// \return the triple describing m nearest to previous
 template <class T>
 inline euler<T> to_euler(const mat3<T>& m, const euler_order& order, const euler<T>& previous,
                          detail::type_identity_t<T> lock_tolerance = euler_lock_tolerance<T>) noexcept {
   return to_euler(to_quat(m), order, previous, lock_tolerance);
 }
-/// The continuity-preserving extractions with the convention by name (see from_euler(e, name)).
+/// The continuity-preserving extraction with the convention by name (see from_euler(e, name)).
+/// \param q the rotation, any finite non-zero quaternion (need not be unit)
+/// \param order_name the convention as scipy spells it ("xyz" extrinsic, "XYZ" intrinsic); any other name gives NaN
+/// \param previous the angles (radians) to stay nearest to, e.g. the previous sample's
+/// \param lock_tolerance radians of middle angle within which the rotation counts as gimbal-locked
+/// \return to_euler(q, parse_euler_order(order_name).value, previous, lock_tolerance)
 template <class T>
 inline euler<T> to_euler(const quat<T>& q, std::string_view order_name, const euler<T>& previous,
                          detail::type_identity_t<T> lock_tolerance = euler_lock_tolerance<T>) noexcept {
   return to_euler(q, parse_euler_order(order_name).value, previous, lock_tolerance);
 }
+/// The continuity-preserving extraction from a rotation matrix with the convention by name.
+/// \param m a rotation matrix (orthonormal, det +1)
+/// \param order_name the convention as scipy spells it ("xyz" extrinsic, "XYZ" intrinsic); any other name gives NaN
+/// \param previous the angles (radians) to stay nearest to, e.g. the previous sample's
+/// \param lock_tolerance radians of middle angle within which the rotation counts as gimbal-locked
+/// \return to_euler(to_quat(m), parse_euler_order(order_name).value, previous, lock_tolerance)
 template <class T>
 inline euler<T> to_euler(const mat3<T>& m, std::string_view order_name, const euler<T>& previous,
                          detail::type_identity_t<T> lock_tolerance = euler_lock_tolerance<T>) noexcept {
@@ -453,23 +567,52 @@ inline euler<T> to_euler(const mat3<T>& m, std::string_view order_name, const eu
 /// The round trip to_euler_deg(from_euler_deg({30, 45, 60})) gives 30, 45, 60 within 6 ulp of each
 /// angle in every convention (measured worst 1 ulp float, 3 double, 2 long double).
 /// NaN for an invalid order (or name) and for what the radian functions refuse.
+/// \param e_deg Euler angles in degrees, angle i about axis i of the sequence
+/// \param order the convention; an invalid one gives NaN
+/// \return from_euler(deg_to_rad(e_deg), order), the unit quaternion
 template <class T> inline quat<T> from_euler_deg(const euler<T>& e_deg, const euler_order& order) noexcept {
   return from_euler(deg_to_rad(e_deg), order);
 }
+/// from_euler_deg with the convention by name (see from_euler(e, name)); accuracy as from_euler_deg(e_deg, order).
+/// \param e_deg Euler angles in degrees, angle i about axis i of the sequence
+/// \param order_name the convention as scipy spells it ("xyz" extrinsic, "XYZ" intrinsic); any other name gives NaN
+/// \return from_euler(deg_to_rad(e_deg), parse_euler_order(order_name).value)
 template <class T> inline quat<T> from_euler_deg(const euler<T>& e_deg, std::string_view order_name) noexcept {
   return from_euler(deg_to_rad(e_deg), parse_euler_order(order_name).value);
 }
+/// Canonical Euler angles of q in degrees: rad_to_deg(to_euler(q, order)); exact +-90 / 180 at gimbal lock,
+/// accuracy at from_euler_deg(e_deg, order).
+/// \param q the rotation, any finite non-zero quaternion (need not be unit)
+/// \param order the convention; an invalid one gives NaN
+/// \return the canonical angles in degrees
 template <class T> inline euler<T> to_euler_deg(const quat<T>& q, const euler_order& order) noexcept {
   return rad_to_deg(to_euler(q, order));
 }
+/// to_euler_deg with the convention by name (see from_euler(e, name)).
+/// \param q the rotation, any finite non-zero quaternion (need not be unit)
+/// \param order_name the convention as scipy spells it ("xyz" extrinsic, "XYZ" intrinsic); any other name gives NaN
+/// \return rad_to_deg(to_euler(q, parse_euler_order(order_name).value))
 template <class T> inline euler<T> to_euler_deg(const quat<T>& q, std::string_view order_name) noexcept {
   return rad_to_deg(to_euler(q, parse_euler_order(order_name).value));
 }
+/// The continuity-preserving to_euler in degrees: rad_to_deg(to_euler(q, order, deg_to_rad(previous_deg),
+/// lock_tolerance)) (see from_euler_deg(e_deg, order)).
+/// \param q the rotation, any finite non-zero quaternion (need not be unit)
+/// \param order the convention; an invalid one gives NaN
+/// \param previous_deg the angles (degrees) to stay nearest to, e.g. the previous sample's
+/// \param lock_tolerance in radians of middle angle, as in to_euler
+/// \return the triple (degrees) describing q nearest to previous_deg
 template <class T>
 inline euler<T> to_euler_deg(const quat<T>& q, const euler_order& order, const euler<T>& previous_deg,
                              detail::type_identity_t<T> lock_tolerance = euler_lock_tolerance<T>) noexcept {
   return rad_to_deg(to_euler(q, order, deg_to_rad(previous_deg), lock_tolerance));
 }
+/// The continuity-preserving to_euler_deg with the convention by name (see from_euler(e, name)).
+/// \param q the rotation, any finite non-zero quaternion (need not be unit)
+/// \param order_name the convention as scipy spells it ("xyz" extrinsic, "XYZ" intrinsic); any other name gives NaN
+/// \param previous_deg the angles (degrees) to stay nearest to, e.g. the previous sample's
+/// \param lock_tolerance in radians of middle angle, as in to_euler
+/// \return rad_to_deg(to_euler(q, parse_euler_order(order_name).value, deg_to_rad(previous_deg), lock_tolerance))
 template <class T>
 inline euler<T> to_euler_deg(const quat<T>& q, std::string_view order_name, const euler<T>& previous_deg,
                              detail::type_identity_t<T> lock_tolerance = euler_lock_tolerance<T>) noexcept {
@@ -478,21 +621,39 @@ inline euler<T> to_euler_deg(const quat<T>& q, std::string_view order_name, cons
 
 // ---- names of earlier versions (removed in the next version) ----------------------------------
 
+/// \deprecated Renamed to_mat3(e, order); removed in the next version.
+/// \param e Euler angles in radians, angle i about axis i of the sequence
+/// \param order the convention; an invalid one gives NaN
+/// \return to_mat3(e, order)
 template <class T>
 [[deprecated("orient: renamed to_mat3(e, order)")]] inline mat3<T> euler_to_mat3(const euler<T>& e,
                                                                                  const euler_order& order) noexcept {
   return to_mat3(e, order);
 }
+/// \deprecated Renamed to_mat4(e, order); removed in the next version.
+/// \param e Euler angles in radians, angle i about axis i of the sequence
+/// \param order the convention; an invalid one gives NaN
+/// \return to_mat4(e, order)
 template <class T>
 [[deprecated("orient: renamed to_mat4(e, order)")]] inline mat4<T> euler_to_mat4(const euler<T>& e,
                                                                                  const euler_order& order) noexcept {
   return to_mat4(e, order);
 }
+/// \deprecated Renamed to_euler_decomposition(q, order, lock_tolerance); removed in the next version.
+/// \param q the rotation, any finite non-zero quaternion (need not be unit)
+/// \param order the convention; an invalid one gives NaN
+/// \param lock_tolerance radians of middle angle within which the rotation counts as gimbal-locked
+/// \return to_euler_decomposition(q, order, lock_tolerance)
 template <class T>
 [[deprecated("orient: renamed to_euler_decomposition")]] inline euler_decomposition<T> to_euler_ex(
     const quat<T>& q, const euler_order& order, detail::type_identity_t<T> lock_tolerance = euler_lock_tolerance<T>) noexcept {
   return to_euler_decomposition(q, order, lock_tolerance);
 }
+/// \deprecated Renamed to_euler_decomposition(m, order, lock_tolerance); removed in the next version.
+/// \param m a rotation matrix (orthonormal, det +1)
+/// \param order the convention; an invalid one gives NaN
+/// \param lock_tolerance radians of middle angle within which the rotation counts as gimbal-locked
+/// \return to_euler_decomposition(m, order, lock_tolerance)
 template <class T>
 [[deprecated("orient: renamed to_euler_decomposition")]] inline euler_decomposition<T> to_euler_ex(
     const mat3<T>& m, const euler_order& order, detail::type_identity_t<T> lock_tolerance = euler_lock_tolerance<T>) noexcept {
@@ -823,6 +984,7 @@ inline euler<T> nearest_euler(const quat<T>& q, const euler_order& order, const 
 }  // namespace ORIENT_ISA_NAMESPACE
 
 // Definitions of the functions declared above.
+/// \cond ORIENT_DEFINITIONS
 
 ORIENT_FORCE_INLINE constexpr const char* euler_order::name() const noexcept { return detail::euler_order_names[index()]; }
 
@@ -882,5 +1044,6 @@ inline euler<T> to_euler(const quat<T>& q, const euler_order& order, const euler
   return {static_cast<T>(r.a0), static_cast<T>(r.a1), static_cast<T>(r.a2)};
 }
 
+/// \endcond
 }  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient
