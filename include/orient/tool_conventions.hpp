@@ -100,87 +100,95 @@ namespace tools {
 /// Maya rotateOrder (transform node attribute, values xyz yzx zxy xzy yxz zyx): the first letter is applied first, about the parent's axes. Angles rotateX, rotateY, rotateZ (degrees
 /// in the UI): from_per_axis.
 namespace maya {
-inline constexpr euler_order xyz = extrinsic::xyz;
-inline constexpr euler_order yzx = extrinsic::yzx;
-inline constexpr euler_order zxy = extrinsic::zxy;
-inline constexpr euler_order xzy = extrinsic::xzy;
-inline constexpr euler_order yxz = extrinsic::yxz;
-inline constexpr euler_order zyx = extrinsic::zyx;
+inline constexpr euler_order xyz = extrinsic::xyz;  ///< rotateOrder xyz: extrinsic::xyz
+inline constexpr euler_order yzx = extrinsic::yzx;  ///< rotateOrder yzx: extrinsic::yzx
+inline constexpr euler_order zxy = extrinsic::zxy;  ///< rotateOrder zxy: extrinsic::zxy
+inline constexpr euler_order xzy = extrinsic::xzy;  ///< rotateOrder xzy: extrinsic::xzy
+inline constexpr euler_order yxz = extrinsic::yxz;  ///< rotateOrder yxz: extrinsic::yxz
+inline constexpr euler_order zyx = extrinsic::zyx;  ///< rotateOrder zyx: extrinsic::zyx
 }  // namespace maya
 
 /// Blender Object.rotation_mode / PoseBone.rotation_mode Euler modes and mathutils.Euler.order.
 /// rotation_euler is (x, y, z) in radians: from_per_axis.
 namespace blender {
-inline constexpr euler_order XYZ = extrinsic::xyz;
-inline constexpr euler_order XZY = extrinsic::xzy;
-inline constexpr euler_order YXZ = extrinsic::yxz;
-inline constexpr euler_order YZX = extrinsic::yzx;
-inline constexpr euler_order ZXY = extrinsic::zxy;
-inline constexpr euler_order ZYX = extrinsic::zyx;
+inline constexpr euler_order XYZ = extrinsic::xyz;  ///< rotation_mode 'XYZ': extrinsic::xyz
+inline constexpr euler_order XZY = extrinsic::xzy;  ///< rotation_mode 'XZY': extrinsic::xzy
+inline constexpr euler_order YXZ = extrinsic::yxz;  ///< rotation_mode 'YXZ': extrinsic::yxz
+inline constexpr euler_order YZX = extrinsic::yzx;  ///< rotation_mode 'YZX': extrinsic::yzx
+inline constexpr euler_order ZXY = extrinsic::zxy;  ///< rotation_mode 'ZXY': extrinsic::zxy
+inline constexpr euler_order ZYX = extrinsic::zyx;  ///< rotation_mode 'ZYX': extrinsic::zyx
 }  // namespace blender
 
 /// FBX SDK FbxEuler::EOrder (the node's RotationOrder property); Lcl Rotation is (x, y, z) in degrees.
 namespace fbx {
-inline constexpr euler_order eOrderXYZ = extrinsic::xyz;
-inline constexpr euler_order eOrderXZY = extrinsic::xzy;
-inline constexpr euler_order eOrderYZX = extrinsic::yzx;
-inline constexpr euler_order eOrderYXZ = extrinsic::yxz;
-inline constexpr euler_order eOrderZXY = extrinsic::zxy;
-inline constexpr euler_order eOrderZYX = extrinsic::zyx;
+inline constexpr euler_order eOrderXYZ = extrinsic::xyz;  ///< FbxEuler::eOrderXYZ: extrinsic::xyz
+inline constexpr euler_order eOrderXZY = extrinsic::xzy;  ///< FbxEuler::eOrderXZY: extrinsic::xzy
+inline constexpr euler_order eOrderYZX = extrinsic::yzx;  ///< FbxEuler::eOrderYZX: extrinsic::yzx
+inline constexpr euler_order eOrderYXZ = extrinsic::yxz;  ///< FbxEuler::eOrderYXZ: extrinsic::yxz
+inline constexpr euler_order eOrderZXY = extrinsic::zxy;  ///< FbxEuler::eOrderZXY: extrinsic::zxy
+inline constexpr euler_order eOrderZYX = extrinsic::zyx;  ///< FbxEuler::eOrderZYX: extrinsic::zyx
 }  // namespace fbx
 
 /// 3ds Max Euler XYZ rotation controller, axisOrder 1-6 (EULERTYPE_XYZ ... in the SDK); x_rotation,
 /// y_rotation, z_rotation: from_per_axis.
 namespace max3ds {
-inline constexpr euler_order XYZ = extrinsic::xyz;
-inline constexpr euler_order XZY = extrinsic::xzy;
-inline constexpr euler_order YZX = extrinsic::yzx;
-inline constexpr euler_order YXZ = extrinsic::yxz;
-inline constexpr euler_order ZXY = extrinsic::zxy;
-inline constexpr euler_order ZYX = extrinsic::zyx;
+inline constexpr euler_order XYZ = extrinsic::xyz;  ///< axis order XYZ: extrinsic::xyz
+inline constexpr euler_order XZY = extrinsic::xzy;  ///< axis order XZY: extrinsic::xzy
+inline constexpr euler_order YZX = extrinsic::yzx;  ///< axis order YZX: extrinsic::yzx
+inline constexpr euler_order YXZ = extrinsic::yxz;  ///< axis order YXZ: extrinsic::yxz
+inline constexpr euler_order ZXY = extrinsic::zxy;  ///< axis order ZXY: extrinsic::zxy
+inline constexpr euler_order ZYX = extrinsic::zyx;  ///< axis order ZYX: extrinsic::zyx
 }  // namespace max3ds
 
 /// Houdini Rotate Order (rOrd: xyz, xzy, yxz, yzx, zxy, zyx); Rotate (rx, ry, rz) in degrees.
 namespace houdini {
-inline constexpr euler_order xyz = extrinsic::xyz;
-inline constexpr euler_order xzy = extrinsic::xzy;
-inline constexpr euler_order yxz = extrinsic::yxz;
-inline constexpr euler_order yzx = extrinsic::yzx;
-inline constexpr euler_order zxy = extrinsic::zxy;
-inline constexpr euler_order zyx = extrinsic::zyx;
+inline constexpr euler_order xyz = extrinsic::xyz;  ///< Rotate Order xyz: extrinsic::xyz
+inline constexpr euler_order xzy = extrinsic::xzy;  ///< Rotate Order xzy: extrinsic::xzy
+inline constexpr euler_order yxz = extrinsic::yxz;  ///< Rotate Order yxz: extrinsic::yxz
+inline constexpr euler_order yzx = extrinsic::yzx;  ///< Rotate Order yzx: extrinsic::yzx
+inline constexpr euler_order zxy = extrinsic::zxy;  ///< Rotate Order zxy: extrinsic::zxy
+inline constexpr euler_order zyx = extrinsic::zyx;  ///< Rotate Order zyx: extrinsic::zyx
 }  // namespace houdini
 
 /// three.js Euler.order: intrinsic, the letters in the order of the product (R = R_X R_Y R_Z for
 /// 'XYZ'), as orient's upper case. Euler (x, y, z) in radians: from_per_axis.
 namespace threejs {
-inline constexpr euler_order XYZ = intrinsic::xyz;
-inline constexpr euler_order XZY = intrinsic::xzy;
-inline constexpr euler_order YXZ = intrinsic::yxz;
-inline constexpr euler_order YZX = intrinsic::yzx;
-inline constexpr euler_order ZXY = intrinsic::zxy;
-inline constexpr euler_order ZYX = intrinsic::zyx;
+inline constexpr euler_order XYZ = intrinsic::xyz;  ///< Euler.order 'XYZ': intrinsic::xyz
+inline constexpr euler_order XZY = intrinsic::xzy;  ///< Euler.order 'XZY': intrinsic::xzy
+inline constexpr euler_order YXZ = intrinsic::yxz;  ///< Euler.order 'YXZ': intrinsic::yxz
+inline constexpr euler_order YZX = intrinsic::yzx;  ///< Euler.order 'YZX': intrinsic::yzx
+inline constexpr euler_order ZXY = intrinsic::zxy;  ///< Euler.order 'ZXY': intrinsic::zxy
+inline constexpr euler_order ZYX = intrinsic::zyx;  ///< Euler.order 'ZYX': intrinsic::zyx
 }  // namespace threejs
 
 /// Unity Quaternion.Euler(x, y, z), Transform.eulerAngles, Quaternion.eulerAngles: z, then x, then y
 /// about the fixed axes, in Unity's left-handed axes; from_per_axis({x, y, z}, unity::order) is the
 /// triple {z, x, y}. Degrees; eulerAngles returns each angle in [0, 360), to_euler in [-180, 180].
 namespace unity {
-inline constexpr euler_order order = extrinsic::zxy;
+inline constexpr euler_order order = extrinsic::zxy;  ///< Unity's order: extrinsic::zxy (z, then x, then y)
 }  // namespace unity
 
 /// ROS: tf2::Quaternion::setRPY(roll, pitch, yaw) and Matrix3x3::getRPY: {roll, pitch, yaw} with
 /// extrinsic::xyz, radians (REP 103).
 namespace ros {
-inline constexpr euler_order rpy = extrinsic::xyz;
+inline constexpr euler_order rpy = extrinsic::xyz;  ///< fixed-axis roll, pitch, yaw: extrinsic::xyz
 }  // namespace ros
 
 /// Unreal Engine FRotator (Pitch, Yaw, Roll), degrees: tools::from_rotator gives the triple for
 /// unreal::order in Unreal's own (left-handed, X forward, Y right, Z up) axes.
 namespace unreal {
-inline constexpr euler_order order = intrinsic::zyx;
+inline constexpr euler_order order = intrinsic::zyx;  ///< FRotator's order: intrinsic::zyx of {yaw, -pitch, -roll}
 
 /// The angles of an FRotator, in orient's unit (radians: deg_to_rad of FRotator's degrees).
 template <class T> struct rotator { T pitch, yaw, roll; };
+/// \var rotator::pitch
+/// FRotator's Pitch in radians, positive nose up (+X towards +Z).
+//
+/// \var rotator::yaw
+/// FRotator's Yaw in radians, positive +X towards +Y (clockwise seen from above).
+//
+/// \var rotator::roll
+/// FRotator's Roll in radians, positive +Z towards +Y (clockwise looking along +X).
 }  // namespace unreal
 
 inline namespace ORIENT_ISA_NAMESPACE {
@@ -188,6 +196,9 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// The triple in the sequence order of `order` from one angle per axis: e[i] = v[order.axis(i)]
 /// (v = (rotateX, rotateY, rotateZ), Unity's Vector3, Blender's rotation_euler, FBX Lcl Rotation, ...).
 /// Exact. NaN for an invalid or proper-Euler order (one angle per axis does not fill a repeated axis).
+/// \param v one angle per axis: v.x about x, v.y about y, v.z about z
+/// \param order the tool's convention (a Tait-Bryan order)
+/// \return the triple e with e[i] = v[order.axis(i)]; all NaN for an invalid or proper-Euler order
 template <class T> constexpr euler<T> from_per_axis(const vec3<T>& v, const euler_order& order) noexcept {
   if (!order.valid() || order.is_proper_euler()) {
     const T nan = std::numeric_limits<T>::quiet_NaN();
@@ -197,6 +208,9 @@ template <class T> constexpr euler<T> from_per_axis(const vec3<T>& v, const eule
 }
 
 /// The inverse of from_per_axis: v[order.axis(i)] = e[i]. Exact. NaN for an invalid or proper-Euler order.
+/// \param e the triple in the sequence order of `order`
+/// \param order the tool's convention (a Tait-Bryan order)
+/// \return one angle per axis (x, y, z); all NaN for an invalid or proper-Euler order
 template <class T> constexpr vec3<T> to_per_axis(const euler<T>& e, const euler_order& order) noexcept {
   const T nan = std::numeric_limits<T>::quiet_NaN();
   vec3<T> v{nan, nan, nan};
@@ -209,9 +223,13 @@ template <class T> constexpr vec3<T> to_per_axis(const euler<T>& e, const euler_
 /// -roll}. Pitch and roll change sign because Unreal's positive pitch (nose up: +X towards +Z) and
 /// positive roll (+Z towards +Y) are the coordinate rotations R_y(-pitch), R_x(-roll), while its yaw
 /// (+X towards +Y) is R_z(+yaw). Exact.
+/// \param r the rotator's angles (radians)
+/// \return {r.yaw, -r.pitch, -r.roll}, the triple for unreal::order
 template <class T> constexpr euler<T> from_rotator(const unreal::rotator<T>& r) noexcept { return {r.yaw, -r.pitch, -r.roll}; }
 
 /// The inverse of from_rotator: {pitch, yaw, roll} = {-e.a1, e.a0, -e.a2}. Exact.
+/// \param e a triple for unreal::order in Unreal's axes
+/// \return the rotator {-e.a1, e.a0, -e.a2} (radians)
 template <class T> constexpr unreal::rotator<T> to_rotator(const euler<T>& e) noexcept { return {-e.a1, e.a0, -e.a2}; }
 
 }  // namespace ORIENT_ISA_NAMESPACE
