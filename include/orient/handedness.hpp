@@ -152,6 +152,7 @@ class axis_map {
   /// The map taking source x to x_to, source y to y_to and source z to z_to. Invalid unless the
   /// three name different axes (any directions); enum values outside signed_axis's seven are invalid
   /// too, never narrowed into a valid axis.
+  /// \param x_to, y_to, z_to the signed target axes of source x, y and z
   ORIENT_FORCE_INLINE constexpr axis_map(signed_axis x_to, signed_axis y_to, signed_axis z_to) noexcept
       : preimage_{bad, bad, bad} {
     const std::uint8_t image[3] = {static_cast<std::uint8_t>(x_to), static_cast<std::uint8_t>(y_to),
@@ -164,14 +165,18 @@ class axis_map {
   }
 
   /// The identity map.
+  /// \return axis_map(), every axis to itself
   ORIENT_FORCE_INLINE static constexpr axis_map identity() noexcept { return axis_map(); }
 
   /// Whether the map is one of the 48 signed permutations.
+  /// \return false for the invalid map
   ORIENT_FORCE_INLINE constexpr bool valid() const noexcept { return preimage_[0] < 6; }
 
   /// Where source axis i (0 = x, 1 = y, 2 = z) goes: column i of M is the unit vector of image(i).
   /// signed_axis::invalid for an invalid map. Precondition i in 0..2 (debug-asserted); a larger i
   /// reads axis 2.
+  /// \param i the source axis, 0 = x, 1 = y, 2 = z
+  /// \return the signed target axis of source axis i
   ORIENT_FORCE_INLINE constexpr signed_axis image(std::size_t i) const noexcept {
     ORIENT_ASSERT(i < 3, "axis_map::image: index must be 0, 1 or 2");
     const std::size_t a = i < 3 ? i : 2;
@@ -182,6 +187,8 @@ class axis_map {
 
   /// Where target axis j comes from: target component j of convert(m, v) is +-v[preimage(j) axis],
   /// row j of M. signed_axis::invalid for an invalid map. Precondition j in 0..2 (debug-asserted).
+  /// \param j the target axis, 0 = x, 1 = y, 2 = z
+  /// \return the signed source axis target axis j comes from
   ORIENT_FORCE_INLINE constexpr signed_axis preimage(std::size_t j) const noexcept {
     ORIENT_ASSERT(j < 3, "axis_map::preimage: index must be 0, 1 or 2");
     return static_cast<signed_axis>(preimage_[j < 3 ? j : 2]);
@@ -189,6 +196,7 @@ class axis_map {
 
   /// Position among the 48 maps, 0..47: 8 * (permutation of the images' axes, lexicographic: xyz xzy
   /// yxz yzx zxy zyx) + (bit i set when source axis i is negated); 48 for the invalid map.
+  /// \return the index, 0..48
   ORIENT_FORCE_INLINE constexpr std::size_t index() const noexcept {
     if (!valid()) return 48;
     std::size_t axes[3] = {0, 0, 0}, signs = 0;
@@ -203,11 +211,18 @@ class axis_map {
 
   /// The text of the map, as parse_axis_map reads it ("x,z,-y", no '+'); "invalid" for the invalid
   /// map. A static string.
+  /// \return the text, a static null-terminated string
   ORIENT_FORCE_INLINE constexpr const char* name() const noexcept;
 
+  /// The same map.
+  /// \param a, b the maps to compare
+  /// \return true when a and b map every axis alike (all invalid maps are equal)
   friend ORIENT_FORCE_INLINE constexpr bool operator==(const axis_map& a, const axis_map& b) noexcept {
     return a.preimage_[0] == b.preimage_[0] && a.preimage_[1] == b.preimage_[1] && a.preimage_[2] == b.preimage_[2];
   }
+  /// !(a == b).
+  /// \param a, b the maps to compare
+  /// \return true when the maps differ
   friend ORIENT_FORCE_INLINE constexpr bool operator!=(const axis_map& a, const axis_map& b) noexcept { return !(a == b); }
 
  private:
@@ -219,14 +234,16 @@ class axis_map {
 /// Euler angles with their convention: what convert(map, angles, order) returns.
 template <class T> struct euler_in_order {
   ORIENT_REQUIRE_FLOATING_POINT(T);
-  using value_type = T;
-  euler<T> angles;
-  euler_order order;
+  using value_type = T;  ///< the scalar type T
+  euler<T> angles;       ///< the angles in radians, angle i about order.axis(i)
+  euler_order order;     ///< their convention
 };
 
 inline namespace ORIENT_ISA_NAMESPACE {
 
 /// The same axis in the opposite direction; invalid (and any value outside the enum) stays invalid.
+/// \param a a signed axis
+/// \return -a: neg_x for x, x for neg_x, ...; invalid for invalid
 constexpr signed_axis operator-(signed_axis a) noexcept {
   const std::uint8_t c = static_cast<std::uint8_t>(a);
   return c < 6 ? static_cast<signed_axis>(c < 3 ? c + 3 : c - 3) : signed_axis::invalid;
@@ -234,6 +251,8 @@ constexpr signed_axis operator-(signed_axis a) noexcept {
 
 /// det M: +1 when source and target have the same handedness, -1 when the map is a reflection
 /// (a change of handedness), 0 for the invalid map.
+/// \param m the map
+/// \return +1, -1, or 0 for the invalid map
 constexpr int determinant(const axis_map& m) noexcept {
   if (!m.valid()) return 0;
   const std::size_t p0 = static_cast<std::size_t>(m.image(0)) % 3u, p1 = static_cast<std::size_t>(m.image(1)) % 3u;
@@ -246,9 +265,14 @@ constexpr int determinant(const axis_map& m) noexcept {
 
 /// The map back: inverse(m) * m == m * inverse(m) == identity, to_mat3(inverse(m)) == transpose of
 /// to_mat3(m). Invalid for the invalid map.
+/// \param m the map
+/// \return the inverse map
 constexpr axis_map inverse(const axis_map& m) noexcept { return axis_map(m.preimage(0), m.preimage(1), m.preimage(2)); }
 
 /// Composition: b, then a (the matrix product to_mat3(a) * to_mat3(b)). Invalid if either is.
+/// \param a the map applied second
+/// \param b the map applied first
+/// \return the composed map a * b
 constexpr axis_map operator*(const axis_map& a, const axis_map& b) noexcept {
   if (!a.valid() || !b.valid()) return axis_map(signed_axis::invalid, signed_axis::invalid, signed_axis::invalid);
   signed_axis image[3] = {signed_axis::invalid, signed_axis::invalid, signed_axis::invalid};
@@ -264,6 +288,8 @@ constexpr axis_map operator*(const axis_map& a, const axis_map& b) noexcept {
 /// terms, each an optional sign and an axis letter, every axis once, nothing else (no spaces).
 /// status::unknown_name for anything else, with the invalid map as value (so an ignored status gives
 /// NaN conversions, never a plausible map). constexpr: constexpr axis_map m = parse_axis_map(...).value.
+/// \param text the map's text, e.g. "x,z,-y"
+/// \return the map and status::ok, or the invalid map and status::unknown_name
 constexpr checked<axis_map> checked_parse_axis_map(std::string_view text) noexcept {
   const axis_map invalid(signed_axis::invalid, signed_axis::invalid, signed_axis::invalid);
   const checked<axis_map> bad{invalid, status::unknown_name};
@@ -299,36 +325,59 @@ constexpr checked<axis_map> checked_parse_axis_map(std::string_view text) noexce
 }
 
 /// checked_parse_axis_map(text).value: the map, or the invalid map (every conversion then NaN).
+/// \param text the map's text, e.g. "x,z,-y"
+/// \return the map; the invalid map for a text checked_parse_axis_map refuses
 constexpr axis_map parse_axis_map(std::string_view text) noexcept { return checked_parse_axis_map(text).value; }
 
 /// axis_map::name(): "x,z,-y", "invalid".
+/// \param m the map
+/// \return m.name(), a static null-terminated string
 constexpr const char* to_string(const axis_map& m) noexcept { return m.name(); }
 
 /// The exact matrix M of the map: M(p(i), i) = s_i, zeros elsewhere (entries 0 and +-1). NaN in
-/// every element for the invalid map. Call as to_mat3<double>(m).
+/// every element for the invalid map. Call as `to_mat3<double>(m)`.
+/// \param m the map
+/// \return M; all NaN for the invalid map
 template <class T> constexpr mat3<T> to_mat3(const axis_map& m) noexcept;
 
 /// M as a homogeneous 4x4 matrix [M 0; 0 1]; NaN for the invalid map.
+/// \param m the map
+/// \return [M 0; 0 1]; all NaN for the invalid map
 template <class T> constexpr mat4<T> to_mat4(const axis_map& m) noexcept;
 
 /// M v: the coordinates in the target system of the vector or point v. Exact; NaN for the invalid map.
+/// \param m the map
+/// \param v a vector or point in the source system
+/// \return M v
 template <class T> constexpr vec3<T> convert(const axis_map& m, const vec3<T>& v) noexcept;
 
 /// det(M) M v: an axial vector (rotation vector, angular velocity, torque, a rotation axis, the cross
 /// product of two vectors) in the target system: convert_axial(m, cross(a, b)) == cross(convert(m,
 /// a), convert(m, b)). Exact; NaN for the invalid map.
+/// \param m the map
+/// \param v an axial vector in the source system
+/// \return det(M) M v
 template <class T> constexpr vec3<T> convert_axial(const axis_map& m, const vec3<T>& v) noexcept;
 
 /// The quaternion of M R(q) M^T: (q.w, det(M) M (q.x, q.y, q.z)), for any q (not only unit ones).
 /// Exact; NaN for the invalid map.
+/// \param m the map
+/// \param q a quaternion in the source system, any (not only unit)
+/// \return (q.w, det(M) M (q.x, q.y, q.z))
 template <class T> constexpr quat<T> convert(const axis_map& m, const quat<T>& q) noexcept;
 
 /// M R M^T for any 3x3 matrix R (rotation, scale, inertia tensor): element (p(i), p(j)) = s_i s_j
 /// R(i, j). Exact; NaN for the invalid map.
+/// \param m the map
+/// \param r any 3x3 matrix in the source system
+/// \return M r M^T
 template <class T> constexpr mat3<T> convert(const axis_map& m, const mat3<T>& r) noexcept;
 
 /// M4 X M4^T with M4 = [M 0; 0 1] for any 4x4 matrix X: an affine [A t; 0 1] becomes [M A M^T, M t;
 /// 0 1], the last row (r, w) becomes (r M^T, w). Exact; NaN for the invalid map.
+/// \param m the map
+/// \param x any 4x4 matrix in the source system
+/// \return M4 x M4^T
 template <class T> constexpr mat4<T> convert(const axis_map& m, const mat4<T>& x) noexcept;
 
 /// Euler angles in the target system: {angles', order'} with order' = (p(a0), p(a1), p(a2)) in the
@@ -336,10 +385,17 @@ template <class T> constexpr mat4<T> convert(const axis_map& m, const mat4<T>& x
 /// none), so that from_euler(angles', order') is convert(m, from_euler(angles, order)) to the
 /// rounding of from_euler. Exact. NaN angles and an invalid order (axes 3 3 3) for the invalid map
 /// or an invalid order.
+/// \param m the map
+/// \param angles Euler angles in radians in the source system
+/// \param order their convention
+/// \return the angles and convention in the target system
 template <class T>
 constexpr euler_in_order<T> convert(const axis_map& m, const euler<T>& angles, const euler_order& order) noexcept;
 
 /// convert(m, e.angles, e.order): so that convert(inverse(m), convert(m, e)) gives e back bit for bit.
+/// \param m the map
+/// \param e Euler angles with their convention, in the source system
+/// \return the angles and convention in the target system
 template <class T> constexpr euler_in_order<T> convert(const axis_map& m, const euler_in_order<T>& e) noexcept {
   return convert(m, e.angles, e.order);
 }
@@ -351,38 +407,38 @@ template <class T> constexpr euler_in_order<T> convert(const axis_map& m, const 
 /// glTF 2.0 (right-handed, +Y up, +Z front, -X right) to Unity (left-handed, +Y up, +Z forward,
 /// +X right): flips X. Its own inverse.
 inline constexpr axis_map gltf_to_unity = parse_axis_map("-x,y,z");
-inline constexpr axis_map unity_to_gltf = parse_axis_map("-x,y,z");
+inline constexpr axis_map unity_to_gltf = parse_axis_map("-x,y,z");  ///< Unity to glTF 2.0: inverse(gltf_to_unity)
 /// glTF 2.0 to Blender (right-handed, +Z up, models face -Y): components (x, -z, y).
 inline constexpr axis_map gltf_to_blender = parse_axis_map("x,z,-y");
-inline constexpr axis_map blender_to_gltf = parse_axis_map("x,-z,y");
+inline constexpr axis_map blender_to_gltf = parse_axis_map("x,-z,y");  ///< Blender to glTF 2.0: inverse(gltf_to_blender)
 /// glTF 2.0 to Unreal Engine (left-handed, +Z up, +X forward, +Y right): components (z, -x, y).
 inline constexpr axis_map gltf_to_unreal = parse_axis_map("-y,z,x");
-inline constexpr axis_map unreal_to_gltf = parse_axis_map("z,-x,y");
+inline constexpr axis_map unreal_to_gltf = parse_axis_map("z,-x,y");  ///< Unreal Engine to glTF 2.0: inverse(gltf_to_unreal)
 /// glTF 2.0 to ROS REP 103 body frames (right-handed, x forward, y left, z up): components (z, x, y).
 inline constexpr axis_map gltf_to_ros = parse_axis_map("y,z,x");
-inline constexpr axis_map ros_to_gltf = parse_axis_map("z,x,y");
+inline constexpr axis_map ros_to_gltf = parse_axis_map("z,x,y");  ///< ROS to glTF 2.0: inverse(gltf_to_ros)
 /// Unity to Unreal Engine (both left-handed): components (z, x, y).
 inline constexpr axis_map unity_to_unreal = parse_axis_map("y,z,x");
-inline constexpr axis_map unreal_to_unity = parse_axis_map("z,x,y");
+inline constexpr axis_map unreal_to_unity = parse_axis_map("z,x,y");  ///< Unreal Engine to Unity: inverse(unity_to_unreal)
 /// Unity to Blender: components (-x, -z, y).
 inline constexpr axis_map unity_to_blender = parse_axis_map("-x,z,-y");
-inline constexpr axis_map blender_to_unity = parse_axis_map("-x,-z,y");
+inline constexpr axis_map blender_to_unity = parse_axis_map("-x,-z,y");  ///< Blender to Unity: inverse(unity_to_blender)
 /// Unreal Engine to Blender: components (-y, -x, z).
 inline constexpr axis_map unreal_to_blender = parse_axis_map("-y,-x,z");
-inline constexpr axis_map blender_to_unreal = parse_axis_map("-y,-x,z");
+inline constexpr axis_map blender_to_unreal = parse_axis_map("-y,-x,z");  ///< Blender to Unreal: inverse(unreal_to_blender)
 /// ROS to Unity: components (-y, z, x).
 inline constexpr axis_map ros_to_unity = parse_axis_map("z,-x,y");
-inline constexpr axis_map unity_to_ros = parse_axis_map("-y,z,x");
+inline constexpr axis_map unity_to_ros = parse_axis_map("-y,z,x");  ///< Unity to ROS: inverse(ros_to_unity)
 /// ROS to Unreal Engine: components (x, -y, z).
 inline constexpr axis_map ros_to_unreal = parse_axis_map("x,-y,z");
-inline constexpr axis_map unreal_to_ros = parse_axis_map("x,-y,z");
+inline constexpr axis_map unreal_to_ros = parse_axis_map("x,-y,z");  ///< Unreal Engine to ROS: inverse(ros_to_unreal)
 /// ROS to Blender: components (y, -x, z).
 inline constexpr axis_map ros_to_blender = parse_axis_map("-y,x,z");
-inline constexpr axis_map blender_to_ros = parse_axis_map("y,-x,z");
+inline constexpr axis_map blender_to_ros = parse_axis_map("y,-x,z");  ///< Blender to ROS: inverse(ros_to_blender)
 /// OpenGL view space (right-handed, camera looking along -Z, +Y up, +X right) to Direct3D view space
 /// (left-handed, looking along +Z): flips Z. Its own inverse.
 inline constexpr axis_map opengl_to_directx = parse_axis_map("x,y,-z");
-inline constexpr axis_map directx_to_opengl = parse_axis_map("x,y,-z");
+inline constexpr axis_map directx_to_opengl = parse_axis_map("x,y,-z");  ///< Direct3D to OpenGL: inverse(opengl_to_directx)
 
 inline namespace ORIENT_ISA_NAMESPACE {
 namespace detail {
@@ -435,6 +491,7 @@ template <class T> constexpr mat4<T> handedness_nan_mat4() noexcept {
 }  // namespace detail
 
 // Definitions of the functions declared above.
+/// \cond ORIENT_DEFINITIONS
 
 template <class T> constexpr mat3<T> to_mat3(const axis_map& m) noexcept {
   if (!m.valid()) return detail::handedness_nan_mat3<T>();
@@ -520,6 +577,7 @@ constexpr euler_in_order<T> convert(const axis_map& m, const euler<T>& angles, c
   return {euler<T>{out[0], out[1], out[2]}, euler_order{axes[0], axes[1], axes[2], order.frame()}};
 }
 
+/// \endcond
 }  // namespace ORIENT_ISA_NAMESPACE
 
 ORIENT_FORCE_INLINE constexpr const char* axis_map::name() const noexcept { return detail::axis_map_names.names[index()]; }
