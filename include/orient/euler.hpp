@@ -292,7 +292,9 @@ constexpr checked<euler_order> parse_euler_order(std::string_view name) noexcept
 // ---- Euler -> rotation ---------------------------------------------------------------------------
 
 /// The unit quaternion of Euler angles e in convention `order`:
-///   extrinsic (i, j, k):  q = q_k(a2) q_j(a1) q_i(a0),   intrinsic (i, j, k):  q = q_i(a0) q_j(a1) q_k(a2),
+///
+///     extrinsic (i, j, k):  q = q_k(a2) q_j(a1) q_i(a0),   intrinsic (i, j, k):  q = q_i(a0) q_j(a1) q_k(a2),
+///
 /// with q_n(a) = cos(a/2) + sin(a/2) e_n, multiplied as sparse quaternions (every component of the
 /// result is one product per factor, summed in two terms: no matrix, no renormalisation). sin/cos
 /// are orient::kernels::sincos_bounded (branch-free, so loops over from_euler vectorise; float
@@ -490,7 +492,9 @@ inline euler_decomposition<T> to_euler_decomposition(
 /// (a0 + pi, -a1, a2 + pi) [proper Euler], each angle shifted by any multiple of 2 pi and, at gimbal
 /// lock (lock_distance <= lock_tolerance, as in to_euler_decomposition), the whole line a0 + coupling a2 =
 /// coupled_angle (mod 2 pi), of which we take the point nearest to previous:
-///   d = wrap(coupled - (p0 + c p2)),  a0 = p0 + d/2,  a2 = p2 + c d/2.
+///
+///     d = wrap(coupled - (p0 + c p2)),  a0 = p0 + d/2,  a2 = p2 + c d/2.
+///
 /// Near (not at) lock, where the exact triples' outer angles carry noise ~eps / lock_distance, the
 /// result is moved along the lost combination towards previous by as much as costs <= eps/2 of
 /// rotation, so sampled paths that pass within a few eps of lock do not show that noise as jumps.
@@ -548,9 +552,11 @@ inline euler<T> to_euler(const mat3<T>& m, std::string_view order_name, const eu
 
 /// Euler angles in degrees at the edges of a program (user interfaces, file formats, Unity's and
 /// Unreal's inspectors): the radian functions with angles.hpp's conversions on the way in and out.
-///   from_euler_deg(e_deg, order)                 = from_euler(deg_to_rad(e_deg), order)
-///   to_euler_deg(q, order)                       = rad_to_deg(to_euler(q, order))
-///   to_euler_deg(q, order, previous_deg)         = rad_to_deg(to_euler(q, order, deg_to_rad(previous_deg)))
+///
+///     from_euler_deg(e_deg, order)                 = from_euler(deg_to_rad(e_deg), order)
+///     to_euler_deg(q, order)                       = rad_to_deg(to_euler(q, order))
+///     to_euler_deg(q, order, previous_deg)         = rad_to_deg(to_euler(q, order, deg_to_rad(previous_deg)))
+///
 /// (the lock tolerance stays in radians of middle angle, as in to_euler). Each conversion rounds
 /// once (the product with pi / 180 or 180 / pi is formed in long double, angles.hpp): <= 1 ulp of
 /// the angle in, <= 1 ulp out, on top of the radian functions' errors. Exact where it can be:
