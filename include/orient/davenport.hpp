@@ -81,9 +81,15 @@ namespace orient {
 /// n2 and n3 must be perpendicular; lengths need not be 1.
 template <class T> struct davenport_axes {
   ORIENT_REQUIRE_FLOATING_POINT(T);
-  ///@{
-  vec3<T> n1, n2, n3;  ///< the axes of angles a0, a1, a2: finite, non-zero, n2 perpendicular to n1 and to n3
-  ///@}
+  vec3<T> n1, n2, n3;
+  /// \var n1
+  /// The axis of angle a0 (finite, non-zero, perpendicular to n2).
+  //
+  /// \var n2
+  /// The axis of angle a1 (finite, non-zero).
+  //
+  /// \var n3
+  /// The axis of angle a2 (finite, non-zero, perpendicular to n2).
 };
 
 inline namespace ORIENT_ISA_NAMESPACE {

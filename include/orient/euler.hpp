@@ -64,9 +64,15 @@ namespace orient {
 template <class T> struct euler {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   using value_type = T;  ///< the scalar type T
-  ///@{
-  T a0, a1, a2;  ///< the angles in radians: a0 about axis 0 of the sequence, a1 about axis 1, a2 about axis 2
-  ///@}
+  T a0, a1, a2;
+  /// \var a0
+  /// The first angle, about axis 0 of the sequence, in radians.
+  //
+  /// \var a1
+  /// The middle angle, about axis 1 of the sequence, in radians.
+  //
+  /// \var a2
+  /// The last angle, about axis 2 of the sequence, in radians.
 
   /// e[0] = a0, e[1] = a1, e[2] = a2. Precondition i in 0..2 (debug-asserted); a larger i gives a2,
   /// never an access out of bounds.
