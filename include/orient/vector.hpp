@@ -38,25 +38,28 @@ template <class T> struct vec3 {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   /// The component type T (`typename V::value_type` in generic code).
   using value_type = T;
-  ///@{
-  /// A component: x, y, z, in this order (v[0], v[1], v[2]).
+  /// The first component, v[0].
   T x, y, z;
-  ///@}
+  /// \var y
+  /// The second component, v[1].
+  /// \var z
+  /// The third component, v[2].
 
-  ///@{
-  /// The component i: v[0] is x, v[1] is y, v[2] is z. i >= 3 is debug-asserted (release builds
-  /// return z: never out of bounds).
+  /// The component i, writable: v[0] is x, v[1] is y, v[2] is z. i >= 3 is debug-asserted (release
+  /// builds return z: never out of bounds).
   /// \param i the index: 0, 1 or 2
   /// \return a reference to that component
   ORIENT_FORCE_INLINE constexpr T& operator[](std::size_t i) noexcept {
     ORIENT_ASSERT(i < 3, "vec3::operator[]: index must be 0, 1 or 2");
     return i == 0 ? x : (i == 1 ? y : z);
   }
+  /// The component i, read-only: v[0] is x, v[1] is y, v[2] is z (i >= 3 as for the writable one).
+  /// \param i the index: 0, 1 or 2
+  /// \return a reference to that component
   ORIENT_FORCE_INLINE constexpr const T& operator[](std::size_t i) const noexcept {
     ORIENT_ASSERT(i < 3, "vec3::operator[]: index must be 0, 1 or 2");
     return i == 0 ? x : (i == 1 ? y : z);
   }
-  ///@}
 };
 
 /// A 4-component vector: the components x, y, z, w of the floating-point type T, in that order.
@@ -70,25 +73,30 @@ template <class T> struct vec4 {
   ORIENT_REQUIRE_FLOATING_POINT(T);
   /// The component type T (`typename V::value_type` in generic code).
   using value_type = T;
-  ///@{
-  /// A component: x, y, z, w, in this order (v[0] .. v[3]).
+  /// The first component, v[0].
   T x, y, z, w;
-  ///@}
+  /// \var y
+  /// The second component, v[1].
+  /// \var z
+  /// The third component, v[2].
+  /// \var w
+  /// The fourth component, v[3] (1 for a point, 0 for a direction in homogeneous coordinates).
 
-  ///@{
-  /// The component i: v[0] is x, v[1] y, v[2] z, v[3] w. i >= 4 is debug-asserted (release builds
-  /// return w: never out of bounds).
+  /// The component i, writable: v[0] is x, v[1] y, v[2] z, v[3] w. i >= 4 is debug-asserted (release
+  /// builds return w: never out of bounds).
   /// \param i the index: 0 to 3
   /// \return a reference to that component
   ORIENT_FORCE_INLINE constexpr T& operator[](std::size_t i) noexcept {
     ORIENT_ASSERT(i < 4, "vec4::operator[]: index must be 0 to 3");
     return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
   }
+  /// The component i, read-only: v[0] is x, v[1] y, v[2] z, v[3] w (i >= 4 as for the writable one).
+  /// \param i the index: 0 to 3
+  /// \return a reference to that component
   ORIENT_FORCE_INLINE constexpr const T& operator[](std::size_t i) const noexcept {
     ORIENT_ASSERT(i < 4, "vec4::operator[]: index must be 0 to 3");
     return i == 0 ? x : (i == 1 ? y : (i == 2 ? z : w));
   }
-  ///@}
 };
 
 inline namespace ORIENT_ISA_NAMESPACE {
