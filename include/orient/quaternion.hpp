@@ -25,39 +25,97 @@
 
 namespace orient {
 
+/// A quaternion q = w + x i + y j + z k (Hamilton's convention: i^2 = j^2 = k^2 = ijk = -1), stored
+/// as the four T w, x, y, z, in that order.
+///
+/// A unit quaternion is a rotation (docs/conventions.md): it acts on column vectors as the active
+/// rotation v' = `q v q*`, right-handed (rotate()), and `q * p` means "apply p, then q", the same
+/// order as the matrix product R(q) R(p). q and -q are the same rotation: compare rotations with
+/// same_rotation() or angle_between(), not ==.
+///
+/// `quat<T>{w, x, y, z}` is an aggregate: brace-initialised, trivially copyable, with no
+/// constructors (`quat<T>{}` is the zero quaternion; the identity rotation is identity()). The
+/// algebra is in quaternion.hpp: + - and scalar * / component-wise, the Hamilton product, exact ==,
+/// dot(), norm(), normalize(), renormalize(), conjugate(), inverse(), canonical(), rotate(),
+/// angle_between(), same_rotation() and the checked_normalize() / checked_unit() validations.
+/// Interop: `cast<U>(q)` changes the precision (explicit; the aggregate has no converting
+/// constructor), load_xyzw() / store_xyzw() read and write the x, y, z, w order of glTF, GPU
+/// buffers, GLM, Eigen, DirectXMath, Unity and Unreal (load_wxyz() / store_wxyz() orient's own
+/// member order). Scalar arguments (`q * 2`, `0.5 * q`, checked_unit()'s tolerance) convert to q's T.
+///
+/// Bad input (docs/robustness.md): NaN in gives NaN out; a zero quaternion gives NaN wherever a
+/// direction is needed (normalize(), inverse(), rotate(), angle_between()); components whose
+/// squares over- or underflow: normalize() and angle_between() rescale them (a rarely taken
+/// branch), inverse(), rotate() and to_mat3() give NaN, never a silently wrong result; validate
+/// untrusted quaternions with checked_unit() / checked_normalize(), whose refusals classify by bits
+/// and so hold under -ffast-math too.
 template <class T> struct quat {
   ORIENT_REQUIRE_FLOATING_POINT(T);
+  /// The component type T (`typename Q::value_type` in generic code).
   using value_type = T;
+  /// The scalar (real) part, stored first.
   T w, x, y, z;
+  /// \var x
+  /// The coefficient of i, the first component of the vector part vec().
+  /// \var y
+  /// The coefficient of j.
+  /// \var z
+  /// The coefficient of k.
 
   /// The identity rotation 1 + 0i + 0j + 0k.
+  /// \return `quat{1, 0, 0, 0}`
   ORIENT_FORCE_INLINE static constexpr quat identity() noexcept { return {T(1), T(0), T(0), T(0)}; }
   /// The vector (imaginary) part (x, y, z).
+  /// \return `vec3<T>{x, y, z}`
   ORIENT_FORCE_INLINE constexpr vec3<T> vec() const noexcept { return {x, y, z}; }
 };
 
 inline namespace ORIENT_ISA_NAMESPACE {
 
 /// Builds w + v from a scalar and a vector part (w converted to v's T: make_quat(1, v)).
+/// \param w the scalar part, converted to T
+/// \param v the vector part (x, y, z)
+/// \return `quat<T>{w, v.x, v.y, v.z}`
 template <class T> constexpr quat<T> make_quat(detail::type_identity_t<T> w, const vec3<T>& v) noexcept {
   return {w, v.x, v.y, v.z};
 }
 
+/// The component-wise sum a + b.
+/// \param a,b the quaternions
+/// \return a + b
 template <class T> constexpr quat<T> operator+(const quat<T>& a, const quat<T>& b) noexcept {
   return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z};
 }
+/// The component-wise difference a - b.
+/// \param a,b the quaternions
+/// \return a - b
 template <class T> constexpr quat<T> operator-(const quat<T>& a, const quat<T>& b) noexcept {
   return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z};
 }
+/// The negated quaternion -a: the same rotation as a.
+/// \param a the quaternion
+/// \return (-a.w, -a.x, -a.y, -a.z)
 template <class T> constexpr quat<T> operator-(const quat<T>& a) noexcept { return {-a.w, -a.x, -a.y, -a.z}; }
-/// Scalar products and quotient. The scalar is not deduced (detail::type_identity_t): it converts to
-/// the quaternion's T, so q * 2, 0.5 * q and q / 2 work for quat<float> (the result is quat<float>).
+/// The product s a of a scalar and a quaternion. The scalar is not deduced
+/// (detail::type_identity_t): it converts to the quaternion's T, so q * 2, 0.5 * q and q / 2 work
+/// for `quat<float>` (the result is `quat<float>`).
+/// \param s the scalar, converted to T
+/// \param a the quaternion
+/// \return (s a.w, s a.x, s a.y, s a.z)
 template <class T> constexpr quat<T> operator*(detail::type_identity_t<T> s, const quat<T>& a) noexcept {
   return {s * a.w, s * a.x, s * a.y, s * a.z};
 }
+/// The product a s of a quaternion and a scalar (the scalar converts to T, as for s * a).
+/// \param a the quaternion
+/// \param s the scalar, converted to T
+/// \return (a.w s, a.x s, a.y s, a.z s)
 template <class T> constexpr quat<T> operator*(const quat<T>& a, detail::type_identity_t<T> s) noexcept {
   return {a.w * s, a.x * s, a.y * s, a.z * s};
 }
+/// The quotient a / s, component by component (the scalar converts to T, as for s * a).
+/// \param a the quaternion
+/// \param s the divisor, converted to T
+/// \return (a.w / s, a.x / s, a.y / s, a.z / s)
 template <class T> constexpr quat<T> operator/(const quat<T>& a, detail::type_identity_t<T> s) noexcept {
   return {a.w / s, a.x / s, a.y / s, a.z / s};
 }
@@ -68,32 +126,66 @@ template <class T> constexpr quat<T> operator/(const quat<T>& a, detail::type_id
 /// order of that formula: a.w b_i + a_i b.w + (a.v x b.v)_i. Any order of four products has the
 /// same worst-case rounding (measured <= 1.1 eps per component), but one pattern for all three
 /// components makes better float code than a mixed order (docs/performance.md has the measurement).
+/// \param a the rotation applied second
+/// \param b the rotation applied first
+/// \return the product a b
 template <class T> constexpr quat<T> operator*(const quat<T>& a, const quat<T>& b) noexcept {
   return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
           a.w * b.y + a.y * b.w + a.z * b.x - a.x * b.z, a.w * b.z + a.z * b.w + a.x * b.y - a.y * b.x};
 }
 
+/// Adds b to a: a = a + b.
+/// \param a the quaternion to update
+/// \param b the quaternion to add
+/// \return a
 template <class T> constexpr quat<T>& operator+=(quat<T>& a, const quat<T>& b) noexcept { return a = a + b; }
+/// Subtracts b from a: a = a - b.
+/// \param a the quaternion to update
+/// \param b the quaternion to subtract
+/// \return a
 template <class T> constexpr quat<T>& operator-=(quat<T>& a, const quat<T>& b) noexcept { return a = a - b; }
+/// Composes in place: a = a * b, the rotation "b, then a" (b is applied first, as in a * b).
+/// \param a the quaternion to update
+/// \param b the rotation applied before a
+/// \return a
 template <class T> constexpr quat<T>& operator*=(quat<T>& a, const quat<T>& b) noexcept { return a = a * b; }
+/// Scales a: a = a * s.
+/// \param a the quaternion to update
+/// \param s the scalar, converted to T
+/// \return a
 template <class T> constexpr quat<T>& operator*=(quat<T>& a, detail::type_identity_t<T> s) noexcept { return a = a * s; }
+/// Divides a: a = a / s.
+/// \param a the quaternion to update
+/// \param s the divisor, converted to T
+/// \return a
 template <class T> constexpr quat<T>& operator/=(quat<T>& a, detail::type_identity_t<T> s) noexcept { return a = a / s; }
 
 /// Exact component-wise equality. q == -q is false although both are the same rotation: use
 /// same_rotation() to compare rotations.
+/// \param a,b the quaternions
+/// \return true when a.w == b.w, a.x == b.x, a.y == b.y and a.z == b.z (NaN compares unequal)
 template <class T> constexpr bool operator==(const quat<T>& a, const quat<T>& b) noexcept {
   return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z;
 }
+/// The negation of a == b: true for q != -q although both are the same rotation.
+/// \param a,b the quaternions
+/// \return !(a == b)
 template <class T> constexpr bool operator!=(const quat<T>& a, const quat<T>& b) noexcept { return !(a == b); }
 
 /// Four-dimensional dot product a.w b.w + a.x b.x + a.y b.y + a.z b.z; for unit quaternions
 /// |dot| = cos of half the rotation angle between them.
+/// \param a,b the quaternions
+/// \return a . b
 template <class T> constexpr T dot(const quat<T>& a, const quat<T>& b) noexcept {
   return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
 }
-/// |q|^2.
+/// |q|^2 = w^2 + x^2 + y^2 + z^2.
+/// \param q the quaternion
+/// \return dot(q, q)
 template <class T> constexpr T norm_squared(const quat<T>& q) noexcept { return dot(q, q); }
 /// |q| = sqrt(w^2 + x^2 + y^2 + z^2). Not overflow-protected: components must stay below sqrt(max of T)/2.
+/// \param q the quaternion
+/// \return |q|
 template <class T> inline T norm(const quat<T>& q) noexcept { return std::sqrt(dot(q, q)); }
 
 /// q / |q|. Result unit to 1.5 eps (one rounded reciprocal square root, four products).
@@ -105,15 +197,21 @@ template <class T> inline T norm(const quat<T>& q) noexcept { return std::sqrt(d
 /// infinity (underflow), in every floating-point mode, also where FTZ flushes subnormal squares
 /// (detail::norm2_within, detail::square_floor).
 /// tests/robustness_core_test.cpp.
+/// \param q the quaternion, any value
+/// \return the unit quaternion q / |q|; NaN for a zero q or a NaN or infinite component
 template <class T> inline quat<T> normalize(const quat<T>& q) noexcept;
 
-/// One cheap Newton step towards unit length, for long chains of products (q = q * dq) that drift:
-///   renormalize(q) = q (3 - |q|^2) / 2  when ||q|^2 - 1| > 2 eps,  else q itself (bit for bit).
+/// One cheap Newton step towards unit length, for long chains of products (`q = q * dq`) that drift:
+///
+///     renormalize(q) = q (3 - |q|^2) / 2  when ||q|^2 - 1| > 2 eps,  else q itself (bit for bit).
+///
 /// With |q|^2 = 1 + d the result has |.|^2 = (1 + d)(1 - d/2)^2 = 1 - 3 d^2 / 4 + d^3 / 4: the defect
 /// is squared, so one step suffices for |d| up to ~sqrt(eps), plus ~2 eps of rounding. No square root,
 /// no division. For |d| >= 1 it does not converge (|q|^2 >= 3 gives a zero or negated q): use
 /// normalize() for quaternions that are not already nearly unit. Measured in tests/drift_test.cpp:
 /// applied after every one of 10^6 products |q| - 1 stays within 2 eps (docs/robustness.md).
+/// \param q a quaternion near unit length (it does not converge for ||q|^2 - 1| >= 1)
+/// \return q moved one Newton step towards unit length, or q itself when it is unit to 2 eps
 template <class T> constexpr quat<T> renormalize(const quat<T>& q) noexcept {
   const T n2 = dot(q, q);
   const T d = n2 - T(1);
@@ -122,6 +220,8 @@ template <class T> constexpr quat<T> renormalize(const quat<T>& q) noexcept {
 }
 
 /// q* = w - xi - yj - zk; the inverse rotation for a unit q. Exact.
+/// \param q the quaternion
+/// \return (q.w, -q.x, -q.y, -q.z)
 template <class T> constexpr quat<T> conjugate(const quat<T>& q) noexcept { return {q.w, -q.x, -q.y, -q.z}; }
 
 /// q^-1 = q* / |q|^2, for any non-zero q (a zero q gives NaN). For unit q prefer conjugate(), which is exact.
@@ -130,36 +230,51 @@ template <class T> constexpr quat<T> conjugate(const quat<T>& q) noexcept { retu
 /// (detail::nan_if_norm2_out_of_range; before, float (1e20, 0, 0, 0) gave the zero quaternion). normalize()
 /// rescales such a q (q^-1 = normalize(q)* / |q| up to the scale). Under -ffinite-math-only NaN
 /// results are unspecified (tests/fp_mode.hpp).
+/// \param q a non-zero quaternion
+/// \return q^-1, so that q * q^-1 is the identity; NaN when |q|^2 is outside [min, max / 2]
 template <class T> constexpr quat<T> inverse(const quat<T>& q) noexcept;
 
 /// The representative of q's rotation with w >= 0 (and, when w == 0, with the first nonzero of
 /// x, y, z positive), so that q and -q map to one quaternion. Exact.
+/// \param q the quaternion
+/// \return q or -q, whichever has w > 0 (or, for w == 0, the first nonzero of x, y, z positive)
 template <class T> constexpr quat<T> canonical(const quat<T>& q) noexcept {
   const T lead = q.w != T(0) ? q.w : (q.x != T(0) ? q.x : (q.y != T(0) ? q.y : q.z));
   return lead < T(0) ? -q : q;
 }
 
 /// Rotates v by the unit quaternion q without building a matrix:
-///   t = s (u x v),  v' = v + w t + u x t,   with u = (x, y, z) and s = 2 / |q|^2,
+///
+///     t = s (u x v),  v' = v + w t + u x t,   with u = (x, y, z) and s = 2 / |q|^2,
+///
 /// which is q v q^-1 exactly in real arithmetic for any non-zero q (the 2/|q|^2 factor corrects a
 /// q a few eps off unit length at no extra cost). Measured error <= 5 eps relative to |v| for q unit
 /// to 2 eps (docs/accuracy.md).
+///
 /// s is applied to u x v first, not last: the form v + s (w c + u x c), c = u x v, measured 5-10%
 /// faster (the division overlaps the cross products), but for a tiny non-unit q and a subnormal v
 /// the second cross product underflows to 0 and s = 2 / |q|^2 cannot restore it: q = (0, 1.3e-10,
 /// 0, 0), v = (0, 6.9e-310, 0) gave v instead of -v (fuzz/fuzz_rotate). Here t = s (u x v) ~ |v| / |q|
 /// keeps the second product above the underflow threshold.
+///
 /// |q|^2 must be in the normal range, [min, max / 2] of T: outside it (components beyond ~9e18
 /// float, where |q|^2 overflowed and s = 0 returned v unrotated; or all below ~1.1e-19 float, e.g.
 /// subnormal, where s overflows) the result is NaN (detail::nan_if_norm2_out_of_range, no branch:
 /// loops over rotate vectorise); normalize() rescales such a q first. A zero q, or NaN or infinity in q,
 /// gives NaN. Under -ffinite-math-only NaN results are unspecified (tests/fp_mode.hpp).
+/// \param q the rotation, unit or a few eps off (any non-zero q rotates, without scaling v)
+/// \param v the vector
+/// \return the rotated vector q v q^-1; NaN when |q|^2 is outside [min, max / 2] of T
 template <class T> constexpr vec3<T> rotate(const quat<T>& q, const vec3<T>& v) noexcept;
 
-/// The rotation angle of q^-1 p, in [0, pi], i.e. of the rotations q / |q| and p / |p| represent
-/// (any non-zero scale of either, as Eigen's angularDistance), by Kahan's chord formula
-///   angle = 4 atan2(|q - s p|, |q + s p|),  s = sign(q . p),
+/// The rotation angle of q^-1 p, in [0, pi]: the angle between the rotations q / |q| and p / |p|
+/// represent (any non-zero scale of either, as Eigen's angularDistance). Computed by Kahan's chord
+/// formula
+///
+///     angle = 4 atan2(|q - s p|, |q + s p|),  s = sign(q . p),
+///
 /// which is well conditioned at every angle, unlike 2 acos(|q . p|) (error ~sqrt(eps) near 0).
+///
 /// Inputs of different lengths make |q - s p| pick up the length mismatch
 /// (|q|^2 - |p|^2) / |q + s p| along q + s p; below angles of ~sqrt(eps) that radial part swamps
 /// the chord (in float it is ~1e-7 next to a chord of 5e-9 at 1e-8 rad). It is removed by
@@ -174,18 +289,27 @@ template <class T> constexpr vec3<T> rotate(const quat<T>& q, const vec3<T>& v) 
 /// (|q|^2 outside the normal range), are first brought within sqrt 2 of each other by exact powers
 /// of two (a rarely taken branch), so the mismatch, and with it the projection's rounding, stays
 /// below 0.42 |q| (q scaled by 2 or 1/2 gives exactly the result for q).
+///
 /// Accuracy: for q, p unit to a few eps: <= 4 eps relative error for angles 1e-8 .. pi
 /// (docs/accuracy.md). For q, p of different lengths: float as for unit inputs (double arithmetic);
 /// double and long double add ~2 eps absolute (the projection's rounding, from which relative
 /// accuracy at tiny angles cannot be recovered without wider arithmetic): measured in
 /// tests/quaternion_test.cpp (AngleBetweenIsScaleInvariant).
+///
 /// A zero quaternion is no rotation: angle NaN, so same_rotation(0, p) is false (the chord formula
 /// alone would give 0 against any p; found by fuzz/fuzz_quaternion). NaN or infinity in: NaN.
+/// \param q,p the rotations, any non-zero scale
+/// \return the angle of the rotation from one to the other, in [0, pi] radians; NaN for a zero, NaN
+///         or infinite q or p
 template <class T> inline T angle_between(const quat<T>& q, const quat<T>& p) noexcept;
 
 /// True when q and p describe the same rotation to within `tolerance` radians of rotation angle
 /// (q and -q are the same rotation). The default tolerance, 8 eps, covers two results each
 /// within the library's 4-eps contract.
+/// \param q,p the rotations
+/// \param tolerance the largest rotation angle still counted as the same, in radians (converted
+///        to T)
+/// \return angle_between(q, p) <= tolerance (false for a zero or NaN q or p)
 template <class T>
 inline bool same_rotation(const quat<T>& q, const quat<T>& p, detail::type_identity_t<T> tolerance = T(8) * eps_v<T>) noexcept {
   return angle_between(q, p) <= tolerance;
@@ -194,6 +318,8 @@ inline bool same_rotation(const quat<T>& q, const quat<T>& p, detail::type_ident
 /// q / |q|, refusing what normalize() would turn into NaN: not_finite for a NaN or infinite
 /// component, zero_norm for the zero quaternion. A q whose |q|^2 overflows or underflows is first
 /// scaled by its largest component, so every other finite, non-zero q is normalised accurately.
+/// \param q the quaternion, untrusted
+/// \return {q / |q|, status::ok}, or an all-NaN value with status::not_finite or status::zero_norm
 template <class T> inline checked<quat<T>> checked_normalize(const quat<T>& q) noexcept;
 
 /// Validates q as a unit quaternion without changing it: not_finite for a NaN or infinite
@@ -201,20 +327,27 @@ template <class T> inline checked<quat<T>> checked_normalize(const quat<T>& q) n
 /// not_unit when ||q|^2 - 1| > tolerance. The default tolerance, 64 eps of |q|^2 (32 eps of |q|),
 /// accepts every output of orient (each unit to <= 4 eps) and products of a few dozen of them, and
 /// refuses data that was never normalised. On success value is q itself (bit for bit).
+/// \param q the quaternion, untrusted
+/// \param tolerance the largest accepted ||q|^2 - 1| (converted to T)
+/// \return {q, status::ok}, or an all-NaN value with status::not_finite, status::zero_norm or
+///         status::not_unit
 template <class T>
 inline checked<quat<T>> checked_unit(const quat<T>& q, detail::type_identity_t<T> tolerance = T(64) * eps_v<T>) noexcept;
 
 // ---- precision conversion and arrays -------------------------------------------------------------
 
-/// The quaternion with every component converted to U: orient::cast<float>(qd), cast<double>(qf)
-/// (the aggregate has no converting constructor; see cast(vec3) in vector.hpp). Widening is exact.
-/// Narrowing rounds each component once, to nearest: relative error <= eps_v<U> / 2 per component,
-/// absolute <= eps_v<U> / 4 for the components of a unit quaternion (|c| < 1; 1 itself is exact);
-/// so a unit quaternion of a wider type becomes a quaternion unit to eps_v<U> / 2 (plus its own
-/// defect) and the same rotation to eps_v<U> (rotation angle ~2 |q' - q| <= 2 sqrt(4) eps / 4).
-/// Measured against the 113-bit reference (tests/ergonomics_test.cpp, 2e4 random rotations): per
-/// component 0.498 eps relative, 0.250 absolute; unit 0.39 (to float) / 0.41 (long double to
-/// double); rotation 0.76 / 0.79 eps. Beyond U's range +-inf, NaN stays NaN (cast(vec3) has the details).
+/// The quaternion with every component converted to U: `orient::cast<float>(qd)`,
+/// `cast<double>(qf)` (the aggregate has no converting constructor; see cast(vec3) in vector.hpp).
+/// Widening is exact. Narrowing rounds each component once, to nearest: relative error <=
+/// `eps_v<U>` / 2 per component, absolute <= `eps_v<U>` / 4 for the components of a unit
+/// quaternion (|c| < 1; 1 itself is exact); so a unit quaternion of a wider type becomes a
+/// quaternion unit to `eps_v<U>` / 2 (plus its own defect) and the same rotation to `eps_v<U>`
+/// (rotation angle ~2 |q' - q| <= 2 sqrt(4) eps / 4). Measured against the 113-bit reference
+/// (tests/ergonomics_test.cpp, 2e4 random rotations): per component 0.498 eps relative, 0.250
+/// absolute; unit 0.39 (to float) / 0.41 (long double to double); rotation 0.76 / 0.79 eps. Beyond
+/// U's range +-inf, NaN stays NaN (cast(vec3) has the details).
+/// \param q the quaternion
+/// \return `quat<U>{U(q.w), U(q.x), U(q.y), U(q.z)}`
 template <class U, class T> constexpr quat<U> cast(const quat<T>& q) noexcept {
   return {static_cast<U>(q.w), static_cast<U>(q.x), static_cast<U>(q.y), static_cast<U>(q.z)};
 }
@@ -224,11 +357,15 @@ template <class U, class T> constexpr quat<U> cast(const quat<T>& q) noexcept {
 /// Quaternion coeffs(), DirectXMath's XMFLOAT4, Unity's and Unreal's quaternions. orient's own
 /// order (quat<T>'s members) is w, x, y, z: load_wxyz. p must point to 4 readable T (a null p is
 /// debug-asserted). Exact (component copies; nothing is normalised or validated: checked_unit).
+/// \param p a pointer to 4 consecutive T: x, y, z, w
+/// \return `quat<T>{p[3], p[0], p[1], p[2]}`
 template <class T> constexpr quat<T> load_xyzw(const T* p) noexcept {
   ORIENT_ASSERT(p != nullptr, "load_xyzw: null pointer");
   return {p[3], p[0], p[1], p[2]};
 }
 /// Writes q as x, y, z, w to p[0] .. p[3] (p must point to 4 writable T). Exact.
+/// \param q the quaternion
+/// \param p a pointer to 4 consecutive writable T
 template <class T> constexpr void store_xyzw(const quat<T>& q, T* p) noexcept {
   ORIENT_ASSERT(p != nullptr, "store_xyzw: null pointer");
   p[0] = q.x;
@@ -237,11 +374,15 @@ template <class T> constexpr void store_xyzw(const quat<T>& q, T* p) noexcept {
   p[3] = q.w;
 }
 /// The quaternion stored as w, x, y, z (p[0] = w): orient's member order, Boost's and Ogre's. Exact.
+/// \param p a pointer to 4 consecutive T: w, x, y, z
+/// \return `quat<T>{p[0], p[1], p[2], p[3]}`
 template <class T> constexpr quat<T> load_wxyz(const T* p) noexcept {
   ORIENT_ASSERT(p != nullptr, "load_wxyz: null pointer");
   return {p[0], p[1], p[2], p[3]};
 }
 /// Writes q as w, x, y, z to p[0] .. p[3]. Exact.
+/// \param q the quaternion
+/// \param p a pointer to 4 consecutive writable T
 template <class T> constexpr void store_wxyz(const quat<T>& q, T* p) noexcept {
   ORIENT_ASSERT(p != nullptr, "store_wxyz: null pointer");
   p[0] = q.w;
