@@ -20,42 +20,90 @@
 
 namespace orient {
 
+/// A 3x3 matrix of the floating-point type T, stored column-major: element (row, col), 0-based, is
+/// elements[col * 3 + row].
+///
+/// Column-major is the OpenGL / GLM memory layout: data() can be handed to `glUniformMatrix*` with
+/// transpose = GL_FALSE. Matrices act on column vectors: v' = M v, and (A * B) v = A (B v). A
+/// rotation matrix (to_mat3() of a quaternion, rotation_matrix.hpp) has the rotated axes as its
+/// columns.
+///
+/// `mat3<T>{}` is the zero matrix (an aggregate of the one array elements: trivially copyable, no
+/// constructors); identity(), from_rows() (as the matrix reads on paper) and from_columns() build
+/// the others. m(row, col), column() and row() read it. matrix.hpp's free functions: == and !=
+/// (exact), the products M * N, M * v and s * M, + and -, transpose(), determinant(), inverse(),
+/// checked_inverse(), to_mat4() and `cast<U>(m)`.
+///
+/// Bad input (docs/robustness.md): arithmetic propagates NaN and infinity; inverse() of a singular
+/// matrix gives infinities or NaN (validate with checked_inverse(), which also inverts matrices of
+/// any scale, from subnormal to huge elements); element indices out of range are a debug-asserted
+/// precondition and never read or write out of bounds.
 template <class T> struct mat3 {
   ORIENT_REQUIRE_FLOATING_POINT(T);
+  /// The element type T (`typename M::value_type` in generic code).
   using value_type = T;
-  /// Column-major: element (row, col) is elements[col * 3 + row]. Zero-initialised by mat3<T>{}.
+  /// The 9 elements, column-major: element (row, col) is elements[col * 3 + row]. Zero-initialised
+  /// by `mat3<T>{}`.
   T elements[9];
 
   /// Element (row, col). Precondition row, col in 0..2 (debug-asserted); out of range, the index is
   /// clamped to the last element (a wrong element, never an access out of bounds). The same for
   /// column(c) and row(r). With constant or loop-bounded indices the clamp folds away.
+  /// \param row the row, 0, 1 or 2
+  /// \param col the column, 0, 1 or 2
+  /// \return a reference to element (row, col), elements[col * 3 + row]
   ORIENT_FORCE_INLINE constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
     ORIENT_ASSERT(row < 3 && col < 3, "mat3: row and column must be 0, 1 or 2");
     return elements[col * 3 + row < 9 ? col * 3 + row : 8];
   }
+  /// Element (row, col), read-only (the index rules of the writable m(row, col)).
+  /// \param row the row, 0, 1 or 2
+  /// \param col the column, 0, 1 or 2
+  /// \return a reference to element (row, col), elements[col * 3 + row]
   ORIENT_FORCE_INLINE constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
     ORIENT_ASSERT(row < 3 && col < 3, "mat3: row and column must be 0, 1 or 2");
     return elements[col * 3 + row < 9 ? col * 3 + row : 8];
   }
+  /// The 9 elements in column-major order, for APIs that take a pointer (`glUniformMatrix3fv`
+  /// with transpose = GL_FALSE).
+  /// \return elements
   ORIENT_FORCE_INLINE constexpr T* data() noexcept { return elements; }
+  /// The 9 elements in column-major order, read-only.
+  /// \return elements
   ORIENT_FORCE_INLINE constexpr const T* data() const noexcept { return elements; }
 
+  /// The identity matrix I.
+  /// \return the matrix with ones on the diagonal and zeros elsewhere
   ORIENT_FORCE_INLINE static constexpr mat3 identity() noexcept {
     return {{T(1), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(1)}};
   }
   /// The matrix whose columns are c0, c1, c2.
+  /// \param c0,c1,c2 the columns 0, 1 and 2
+  /// \return the matrix [c0 c1 c2]
   ORIENT_FORCE_INLINE static constexpr mat3 from_columns(const vec3<T>& c0, const vec3<T>& c1, const vec3<T>& c2) noexcept {
     return {{c0.x, c0.y, c0.z, c1.x, c1.y, c1.z, c2.x, c2.y, c2.z}};
   }
   /// The matrix written row by row, as it reads on paper.
+  /// \param m00,m01,m02 row 0: the elements (0, 0), (0, 1), (0, 2)
+  /// \param m10,m11,m12 row 1
+  /// \param m20,m21,m22 row 2
+  /// \return the matrix with element (i, j) = mij
   ORIENT_FORCE_INLINE static constexpr mat3 from_rows(T m00, T m01, T m02, T m10, T m11, T m12, T m20, T m21, T m22) noexcept {
     return {{m00, m10, m20, m01, m11, m21, m02, m12, m22}};
   }
+  /// The column c, (m(0, c), m(1, c), m(2, c)), as a copy. c >= 3 is debug-asserted (release builds
+  /// return the last column).
+  /// \param c the column index, 0, 1 or 2
+  /// \return the column c
   ORIENT_FORCE_INLINE constexpr vec3<T> column(std::size_t c) const noexcept {
     ORIENT_ASSERT(c < 3, "mat3::column: index must be 0, 1 or 2");
     const std::size_t b = c < 3 ? c * 3 : 6;
     return {elements[b], elements[b + 1], elements[b + 2]};
   }
+  /// The row r, (m(r, 0), m(r, 1), m(r, 2)), as a copy. r >= 3 is debug-asserted (release builds
+  /// return the last row).
+  /// \param r the row index, 0, 1 or 2
+  /// \return the row r
   ORIENT_FORCE_INLINE constexpr vec3<T> row(std::size_t r) const noexcept {
     ORIENT_ASSERT(r < 3, "mat3::row: index must be 0, 1 or 2");
     const std::size_t b = r < 3 ? r : 2;
@@ -63,33 +111,66 @@ template <class T> struct mat3 {
   }
 };
 
+/// A 4x4 matrix of the floating-point type T, stored column-major: element (row, col), 0-based, is
+/// elements[col * 4 + row].
+///
+/// The layout and rules of mat3 (column-major as OpenGL and GLM, acting on column vectors, indices
+/// out of range debug-asserted and never out of bounds; `mat4<T>{}` is zero). The homogeneous
+/// transforms (transform.hpp) are mat4: [R t; 0 1] for points (x, y, z, 1), the rotation or linear
+/// part in the upper-left 3x3 block (upper_left(), to_mat4()) and the translation in the last column.
+/// matrix.hpp's free functions: == and != (exact), M * N, M * v, transpose(), determinant(),
+/// inverse(), checked_inverse(), upper_left() and `cast<U>(m)`.
 template <class T> struct mat4 {
   ORIENT_REQUIRE_FLOATING_POINT(T);
+  /// The element type T (`typename M::value_type` in generic code).
   using value_type = T;
-  /// Column-major: element (row, col) is elements[col * 4 + row]. Zero-initialised by mat4<T>{}.
+  /// The 16 elements, column-major: element (row, col) is elements[col * 4 + row]. Zero-initialised
+  /// by `mat4<T>{}`.
   T elements[16];
 
   /// Element (row, col). Precondition row, col in 0..3 (debug-asserted); out of range, clamped to
   /// the last element as for mat3 (never an access out of bounds). The same for column(c), row(r).
+  /// \param row the row, 0 to 3
+  /// \param col the column, 0 to 3
+  /// \return a reference to element (row, col), elements[col * 4 + row]
   ORIENT_FORCE_INLINE constexpr T& operator()(std::size_t row, std::size_t col) noexcept {
     ORIENT_ASSERT(row < 4 && col < 4, "mat4: row and column must be 0..3");
     return elements[col * 4 + row < 16 ? col * 4 + row : 15];
   }
+  /// Element (row, col), read-only (the index rules of the writable m(row, col)).
+  /// \param row the row, 0 to 3
+  /// \param col the column, 0 to 3
+  /// \return a reference to element (row, col), elements[col * 4 + row]
   ORIENT_FORCE_INLINE constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept {
     ORIENT_ASSERT(row < 4 && col < 4, "mat4: row and column must be 0..3");
     return elements[col * 4 + row < 16 ? col * 4 + row : 15];
   }
+  /// The 16 elements in column-major order, for APIs that take a pointer (`glUniformMatrix4fv`
+  /// with transpose = GL_FALSE).
+  /// \return elements
   ORIENT_FORCE_INLINE constexpr T* data() noexcept { return elements; }
+  /// The 16 elements in column-major order, read-only.
+  /// \return elements
   ORIENT_FORCE_INLINE constexpr const T* data() const noexcept { return elements; }
 
+  /// The identity matrix I.
+  /// \return the matrix with ones on the diagonal and zeros elsewhere
   ORIENT_FORCE_INLINE static constexpr mat4 identity() noexcept {
     return {{T(1), T(0), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0), T(1)}};
   }
+  /// The column c, (m(0, c), ..., m(3, c)), as a copy. c >= 4 is debug-asserted (release builds
+  /// return the last column).
+  /// \param c the column index, 0 to 3
+  /// \return the column c
   ORIENT_FORCE_INLINE constexpr vec4<T> column(std::size_t c) const noexcept {
     ORIENT_ASSERT(c < 4, "mat4::column: index must be 0..3");
     const std::size_t b = c < 4 ? c * 4 : 12;
     return {elements[b], elements[b + 1], elements[b + 2], elements[b + 3]};
   }
+  /// The row r, (m(r, 0), ..., m(r, 3)), as a copy. r >= 4 is debug-asserted (release builds return
+  /// the last row).
+  /// \param r the row index, 0 to 3
+  /// \return the row r
   ORIENT_FORCE_INLINE constexpr vec4<T> row(std::size_t r) const noexcept {
     ORIENT_ASSERT(r < 4, "mat4::row: index must be 0..3");
     const std::size_t b = r < 4 ? r : 3;
@@ -100,55 +181,92 @@ template <class T> struct mat4 {
 inline namespace ORIENT_ISA_NAMESPACE {
 
 // ---- generic element-wise helpers ---------------------------------------------------------------
+/// Exact element-wise comparison (NaN compares unequal).
+/// \param a,b the matrices
+/// \return true when all 9 pairs of elements are equal
 template <class T> constexpr bool operator==(const mat3<T>& a, const mat3<T>& b) noexcept {
   for (std::size_t i = 0; i < 9; ++i)
     if (!(a.elements[i] == b.elements[i])) return false;
   return true;
 }
+/// The negation of a == b (so true when either has a NaN element).
+/// \param a,b the matrices
+/// \return !(a == b)
 template <class T> constexpr bool operator!=(const mat3<T>& a, const mat3<T>& b) noexcept { return !(a == b); }
+/// Exact element-wise comparison (NaN compares unequal).
+/// \param a,b the matrices
+/// \return true when all 16 pairs of elements are equal
 template <class T> constexpr bool operator==(const mat4<T>& a, const mat4<T>& b) noexcept {
   for (std::size_t i = 0; i < 16; ++i)
     if (!(a.elements[i] == b.elements[i])) return false;
   return true;
 }
+/// The negation of a == b (so true when either has a NaN element).
+/// \param a,b the matrices
+/// \return !(a == b)
 template <class T> constexpr bool operator!=(const mat4<T>& a, const mat4<T>& b) noexcept { return !(a == b); }
 
 // ---- mat3 ----------------------------------------------------------------------------------------
+/// The matrix product a b: (a * b) v = a (b v), "apply b, then a".
+/// \param a the matrix applied second
+/// \param b the matrix applied first
+/// \return a b, each element a row of a times a column of b
 template <class T> constexpr mat3<T> operator*(const mat3<T>& a, const mat3<T>& b) noexcept {
   mat3<T> r{};
   for (std::size_t c = 0; c < 3; ++c)
     for (std::size_t i = 0; i < 3; ++i) r(i, c) = a(i, 0) * b(0, c) + a(i, 1) * b(1, c) + a(i, 2) * b(2, c);
   return r;
 }
+/// The matrix-vector product M v: v transformed by m.
+/// \param m the matrix
+/// \param v the column vector
+/// \return m v, component i the row i of m times v
 template <class T> constexpr vec3<T> operator*(const mat3<T>& m, const vec3<T>& v) noexcept {
   return {m(0, 0) * v.x + m(0, 1) * v.y + m(0, 2) * v.z, m(1, 0) * v.x + m(1, 1) * v.y + m(1, 2) * v.z,
           m(2, 0) * v.x + m(2, 1) * v.y + m(2, 2) * v.z};
 }
 /// s M, element-wise; s converts to the matrix's T (not deduced: 2 * m for mat3<float>).
+/// s M, element-wise; s converts to the matrix's T (not deduced: 2 * m for `mat3<float>`).
+/// \param s the scalar, converted to T
+/// \param m the matrix
+/// \return the matrix with every element multiplied by s
 template <class T> constexpr mat3<T> operator*(detail::type_identity_t<T> s, const mat3<T>& m) noexcept {
   mat3<T> r{};
   for (std::size_t i = 0; i < 9; ++i) r.elements[i] = s * m.elements[i];
   return r;
 }
+/// The element-wise sum a + b.
+/// \param a,b the matrices
+/// \return a + b
 template <class T> constexpr mat3<T> operator+(const mat3<T>& a, const mat3<T>& b) noexcept {
   mat3<T> r{};
   for (std::size_t i = 0; i < 9; ++i) r.elements[i] = a.elements[i] + b.elements[i];
   return r;
 }
+/// The element-wise difference a - b.
+/// \param a,b the matrices
+/// \return a - b
 template <class T> constexpr mat3<T> operator-(const mat3<T>& a, const mat3<T>& b) noexcept {
   mat3<T> r{};
   for (std::size_t i = 0; i < 9; ++i) r.elements[i] = a.elements[i] - b.elements[i];
   return r;
 }
+/// The transpose M^T (exact): rows become columns; for a rotation matrix, its inverse.
+/// \param m the matrix
+/// \return the matrix whose element (i, j) is m(j, i)
 template <class T> constexpr mat3<T> transpose(const mat3<T>& m) noexcept {
   return mat3<T>::from_rows(m(0, 0), m(1, 0), m(2, 0), m(0, 1), m(1, 1), m(2, 1), m(0, 2), m(1, 2), m(2, 2));
 }
-/// det M = c0 . (c1 x c2), the signed volume of the columns.
+/// det M = c0 .\ (c1 x c2), the signed volume of the columns.
+/// \param m the matrix
+/// \return det M
 template <class T> constexpr T determinant(const mat3<T>& m) noexcept {
   return dot(m.column(0), cross(m.column(1), m.column(2)));
 }
 /// M^-1 = adj(M) / det(M) by cofactors. A singular M gives infinities or NaN; validate with
 /// checked_inverse() when M may be singular.
+/// \param m the matrix, non-singular
+/// \return M^-1; infinities or NaN for a singular M
 template <class T> constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
   // The rows of the inverse are the cross products of pairs of columns, divided by det.
   const vec3<T> c0 = m.column(0), c1 = m.column(1), c2 = m.column(2);
@@ -159,11 +277,12 @@ template <class T> constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
 }
 
 /// inverse(M), refusing a matrix it cannot invert meaningfully:
-///   not_finite  a NaN or infinite element, or an inverse with an element beyond the largest finite
-///               T (M tiny: float 1e-39 I);
-///   singular    |det M| <= eps |M|_F^3 (relative to the matrix's scale, the same test as
-///               checked_to_quat: the inverse would then carry relative errors ~ eps / (|det| /
-///               |M|_F^3) >= 1); the zero matrix.
+///   - status::not_finite: a NaN or infinite element, or an inverse with an element beyond the
+///     largest finite T (M tiny: float 1e-39 I);
+///   - status::singular: |det M| <= eps |M|_F^3 (relative to the matrix's scale, the same test as
+///     checked_to_quat: the inverse would then carry relative errors ~ eps / (|det| / |M|_F^3) >= 1);
+///     the zero matrix.
+///
 /// Any scale: when the largest |element| m is outside [2^-32, 2^32] (float; 2^+-321 double, see
 /// detail::inverse_exponent_bound), where |M|_F^3, det M or 1 / det would over- or underflow, M is
 /// scaled by the power of two 2^-e that puts m in [1/2, 1) (exact), tested and inverted, and the inverse is
@@ -172,20 +291,33 @@ template <class T> constexpr mat3<T> inverse(const mat3<T>& m) noexcept {
 /// (inside the range always). An inverse whose elements fall below the normal range (M near the
 /// largest finite T) is returned with them rounded to subnormals or zero (absolute error <= half
 /// the smallest subnormal).
+/// \param m the matrix, untrusted: any elements
+/// \return {M^-1, status::ok}, or an all-NaN matrix with status::not_finite or status::singular
 template <class T> inline checked<mat3<T>> checked_inverse(const mat3<T>& m) noexcept;
 
 // ---- mat4 ----------------------------------------------------------------------------------------
+/// The matrix product a b: (a * b) v = a (b v), "apply b, then a".
+/// \param a the matrix applied second
+/// \param b the matrix applied first
+/// \return a b, each element a row of a times a column of b
 template <class T> constexpr mat4<T> operator*(const mat4<T>& a, const mat4<T>& b) noexcept {
   mat4<T> r{};
   for (std::size_t c = 0; c < 4; ++c)
     for (std::size_t i = 0; i < 4; ++i) r(i, c) = a(i, 0) * b(0, c) + a(i, 1) * b(1, c) + a(i, 2) * b(2, c) + a(i, 3) * b(3, c);
   return r;
 }
+/// The matrix-vector product M v: v transformed by m (a point (x, y, z, 1) by a homogeneous transform).
+/// \param m the matrix
+/// \param v the column vector
+/// \return m v, component i the row i of m times v
 template <class T> constexpr vec4<T> operator*(const mat4<T>& m, const vec4<T>& v) noexcept {
   vec4<T> r{};
   for (std::size_t i = 0; i < 4; ++i) r[i] = m(i, 0) * v.x + m(i, 1) * v.y + m(i, 2) * v.z + m(i, 3) * v.w;
   return r;
 }
+/// The transpose M^T (exact): rows become columns.
+/// \param m the matrix
+/// \return the matrix whose element (i, j) is m(j, i)
 template <class T> constexpr mat4<T> transpose(const mat4<T>& m) noexcept {
   mat4<T> r{};
   for (std::size_t c = 0; c < 4; ++c)
@@ -193,6 +325,8 @@ template <class T> constexpr mat4<T> transpose(const mat4<T>& m) noexcept {
   return r;
 }
 /// Determinant by cofactor expansion over 2x2 minors (Laplace expansion along the first two rows).
+/// \param m the matrix
+/// \return det M
 template <class T> constexpr T determinant(const mat4<T>& m) noexcept {
   const T s0 = m(0, 0) * m(1, 1) - m(1, 0) * m(0, 1), s1 = m(0, 0) * m(1, 2) - m(1, 0) * m(0, 2);
   const T s2 = m(0, 0) * m(1, 3) - m(1, 0) * m(0, 3), s3 = m(0, 1) * m(1, 2) - m(1, 1) * m(0, 2);
@@ -204,6 +338,8 @@ template <class T> constexpr T determinant(const mat4<T>& m) noexcept {
 }
 /// General inverse by the 2x2-minor (Laplace) expansion: adj(M) / det(M). A singular M gives
 /// infinities or NaN; for rigid transforms rigid_inverse() (transform.hpp) is exact and cheaper.
+/// \param m the matrix, non-singular
+/// \return M^-1; infinities or NaN for a singular M
 template <class T> constexpr mat4<T> inverse(const mat4<T>& m) noexcept {
   const T s0 = m(0, 0) * m(1, 1) - m(1, 0) * m(0, 1), s1 = m(0, 0) * m(1, 2) - m(1, 0) * m(0, 2);
   const T s2 = m(0, 0) * m(1, 3) - m(1, 0) * m(0, 3), s3 = m(0, 1) * m(1, 2) - m(1, 1) * m(0, 2);
@@ -233,10 +369,12 @@ template <class T> constexpr mat4<T> inverse(const mat4<T>& m) noexcept {
 }
 
 /// inverse(M) for a general 4x4 matrix, refusing what it cannot invert meaningfully:
-///   not_finite  a NaN or infinite element, or an inverse with an element beyond the largest finite T;
-///   singular    |det M| <= eps |c0| |c1| |c2| |c3| with c_j the columns of M (Hadamard's ratio
-///               |det| / prod |c_j| is in [0, 1], and is the determinant of M with unit columns), or
-///               a zero column.
+///   - status::not_finite: a NaN or infinite element, or an inverse with an element beyond the
+///     largest finite T;
+///   - status::singular: |det M| <= eps |c0| |c1| |c2| |c3| with c_j the columns of M (Hadamard's
+///     ratio |det| / prod |c_j| is in [0, 1], and is the determinant of M with unit columns), or a
+///     zero column.
+///
 /// The test is relative to each column's scale, not to |M|_F^4 as mat3's: the translation column of
 /// a homogeneous transform has other units than the rotation block, and [I t; 0 1] with |t| = 1e4
 /// would have |det| / |M|_F^4 = 1e-16, far below float's eps, although its inverse [I -t; 0 1] is
@@ -248,13 +386,19 @@ template <class T> constexpr mat4<T> inverse(const mat4<T>& m) noexcept {
 /// inverted, and row j of its inverse is scaled by 2^-e_j. The result equals inverse(M) bit for
 /// bit whenever inverse(M) itself neither over- nor underflows; elements below the normal range
 /// are rounded to subnormals or zero, as for mat3.
+/// \param m the matrix, untrusted: any elements
+/// \return {M^-1, status::ok}, or an all-NaN matrix with status::not_finite or status::singular
 template <class T> inline checked<mat4<T>> checked_inverse(const mat4<T>& m) noexcept;
 
 /// The upper-left 3x3 block of a 4x4 matrix.
+/// \param m the 4x4 matrix
+/// \return the 3x3 matrix of the elements m(i, j), i, j in 0..2
 template <class T> constexpr mat3<T> upper_left(const mat4<T>& m) noexcept {
   return mat3<T>::from_rows(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));
 }
 /// The homogeneous 4x4 matrix with m in its upper-left block, zero translation and (0 0 0 1) last row.
+/// \param m the 3x3 block (a rotation or another linear map)
+/// \return [m 0; 0 1]
 template <class T> constexpr mat4<T> to_mat4(const mat3<T>& m) noexcept {
   mat4<T> r = mat4<T>::identity();
   for (std::size_t c = 0; c < 3; ++c)
@@ -262,16 +406,21 @@ template <class T> constexpr mat4<T> to_mat4(const mat3<T>& m) noexcept {
   return r;
 }
 
-/// The matrix with every element converted to U: orient::cast<float>(md). Widening is exact;
-/// narrowing rounds each element once, to nearest (relative <= eps_v<U> / 2; cast(vec3) in
+/// The matrix with every element converted to U: `orient::cast<float>(md)`. Widening is exact;
+/// narrowing rounds each element once, to nearest (relative <= `eps_v<U>` / 2; cast(vec3) in
 /// vector.hpp has the rules for range and NaN). A rotation matrix cast to a narrower U stays
-/// orthonormal to eps_v<U>: max |M^T M - I| <= 2 (eps / 2) plus the source's own defect (measured
+/// orthonormal to `eps_v<U>`: max |M^T M - I| <= 2 (eps / 2) plus the source's own defect (measured
 /// exactly, tests/ergonomics_test.cpp: 0.80 eps to float, 0.72 to double).
+/// \param m the matrix
+/// \return the `mat3<U>` with elements U(m.elements[i])
 template <class U, class T> constexpr mat3<U> cast(const mat3<T>& m) noexcept {
   mat3<U> r{};
   for (std::size_t i = 0; i < 9; ++i) r.elements[i] = static_cast<U>(m.elements[i]);
   return r;
 }
+/// The mat4 with every element converted to U, with the rules of the mat3 cast (and of cast(vec3)).
+/// \param m the matrix
+/// \return the `mat4<U>` with elements U(m.elements[i])
 template <class U, class T> constexpr mat4<U> cast(const mat4<T>& m) noexcept {
   mat4<U> r{};
   for (std::size_t i = 0; i < 16; ++i) r.elements[i] = static_cast<U>(m.elements[i]);
