@@ -322,7 +322,7 @@ inline bool same_rotation(const quat<T>& q, const quat<T>& p, detail::type_ident
 /// \return {q / |q|, status::ok}, or an all-NaN value with status::not_finite or status::zero_norm
 template <class T> inline checked<quat<T>> checked_normalize(const quat<T>& q) noexcept;
 
-/// Validates q as a unit quaternion without changing it: not_finite for a NaN or infinite
+/// Validates q as a unit quaternion without changing it. It refuses: not_finite for a NaN or infinite
 /// component, zero_norm for the zero quaternion (|q|^2 == 0, also when the squares underflow),
 /// not_unit when ||q|^2 - 1| > tolerance. The default tolerance, 64 eps of |q|^2 (32 eps of |q|),
 /// accepts every output of orient (each unit to <= 4 eps) and products of a few dozen of them, and
@@ -352,7 +352,7 @@ template <class U, class T> constexpr quat<U> cast(const quat<T>& q) noexcept {
   return {static_cast<U>(q.w), static_cast<U>(q.x), static_cast<U>(q.y), static_cast<U>(q.z)};
 }
 
-/// The quaternion stored as x, y, z, w (p[0] = x, ..., p[3] = w): glTF's rotation, GPU buffers, and
+/// The quaternion stored as x, y, z, w (p[0] = x, ..., p[3] = w). That is glTF's rotation, GPU buffers, and
 /// the memory order of GLM's quat (0.9.9 and later, without GLM_FORCE_QUAT_DATA_WXYZ), Eigen's
 /// Quaternion coeffs(), DirectXMath's XMFLOAT4, Unity's and Unreal's quaternions. orient's own
 /// order (quat<T>'s members) is w, x, y, z: load_wxyz. p must point to 4 readable T (a null p is

@@ -324,7 +324,7 @@ template <class T> constexpr T cross(const vec2<T>& a, const vec2<T>& b) noexcep
 /// \param a the vector
 /// \return |a|
 template <class T> inline T norm(const vec2<T>& a) noexcept { return std::sqrt(dot(a, a)); }
-/// a / |a|, with vec3's rules (vector.hpp): a zero vector gives NaN components (0 * inf), never a
+/// a / |a|, with vec3's rules (vector.hpp). A zero vector gives NaN components (0 * inf), never a
 /// default direction; when |a|^2 over- or underflows a is scaled by its largest component first
 /// (detail::normalize_scaled, the same out-of-line branch as vec3's), so any finite non-zero a gives
 /// a unit vector, also where FTZ flushes subnormal squares (below detail::square_floor). Unit to
@@ -450,7 +450,7 @@ template <class T> inline rot2<T> from_angle(T theta) noexcept {
 /// \return the angle of r in radians, in (-pi, pi]; NaN for a zero r or NaN or infinite components
 template <class T> inline T angle(const rot2<T>& r) noexcept;
 
-/// The rotation r / |r| applied to v: (c x - s y, s x + c y) / |r|, so rotate(r, v) == to_mat2(r) v
+/// The rotation r / |r| applied to v: (c x - s y, s x + c y) / |r|. So rotate(r, v) == to_mat2(r) v
 /// for any non-zero r, and r a few eps off unit (a product of many rotations) still rotates without
 /// scaling. Zero r gives NaN; double and long double need |r|^2 in [min 2^p, max / 2] (p the significand
 /// bits: a subnormal square is then negligible, also where it is flushed to zero; else NaN; float is
@@ -502,8 +502,8 @@ template <class T> inline rot2<T> slerp(const rot2<T>& a, const rot2<T>& b, deta
 /// \return [[c, -s], [s, c]] for (c, s) = r / |r|; NaN for a zero or out-of-range r
 template <class T> inline mat2<T> to_mat2(const rot2<T>& r) noexcept;
 
-/// The 2D homogeneous transform "rotate by r, then translate by t": [[c, -s, tx], [s, c, ty], [0, 0, 1]]
-/// with (c, s) = r / |r| as in to_mat2, for points (x, y, 1) (orient's mat3 storage: column-major,
+/// The 2D homogeneous transform "rotate by r, then translate by t": [[c, -s, tx], [s, c, ty], [0, 0, 1]].
+/// It has (c, s) = r / |r| as in to_mat2 and acts on points (x, y, 1) (orient's mat3 storage: column-major,
 /// m(row, col); the translation is the last column). GLM's translate(mat3(1), t) * rotate(mat3(1), theta)
 /// (gtx/matrix_transform_2d). t is copied as it is.
 /// \param r the rotation, any non-zero scale
@@ -545,9 +545,9 @@ template <class T> inline rot2<T> to_rot2(const mat2<T>& m) noexcept;
 ///         status::singular or status::reflection
 template <class T> inline checked<rot2<T>> checked_to_rot2(const mat2<T>& m) noexcept;
 
-/// The angle of the rotation from a to b, in [0, pi] (docs/conventions.md: angles of rotations
-/// between two rotations are in [0, pi]; the signed angle is angle(conjugate(a) * b), accurate to
-/// absolute eps): |atan2| of conjugate(a) * b computed with error-free products (float: in double;
+/// The angle of the rotation from a to b, in [0, pi]. Angles between two rotations are in [0, pi]
+/// (docs/conventions.md); the signed angle is angle(conjugate(a) * b), accurate to absolute eps.
+/// This is |atan2| of conjugate(a) * b computed with error-free products (float: in double;
 /// double: fma or Dekker's product; long double: Dekker's product), so it is relative-accurate (<= 4
 /// eps) at every angle, 1e-30 included, and exactly 0 for a == b. Any non-zero scales of a and b (huge and
 /// tiny ones are scaled by powers of two first). Zero, NaN or infinite components give NaN.
