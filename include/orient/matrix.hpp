@@ -7,6 +7,9 @@
 // matrix gives infinities or NaN (validate with checked_inverse(), mat3 and mat4, which also
 // inverts matrices of any scale, from subnormal to huge elements); element indices out of range are
 // a debug-asserted precondition and never read or write out of bounds.
+/// \file
+/// 3x3 and 4x4 matrices: mat3, mat4 and their functions. mat3's page has the overview (column-major
+/// storage, column vectors, bad input).
 #pragma once
 
 #include <algorithm>

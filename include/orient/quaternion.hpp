@@ -14,6 +14,9 @@
 // load_xyzw / store_xyzw read and write the x, y, z, w order of glTF, GPU buffers, GLM, Eigen,
 // DirectXMath, Unity and Unreal (load_wxyz / store_wxyz orient's own member order). Scalar
 // arguments (q * 2, 0.5 * q, checked_unit's tolerance) convert to q's T (detail::type_identity_t).
+/// \file
+/// Hamilton quaternions and their algebra: quat and its functions. quat's page has the overview
+/// (convention, member order, interop, bad input).
 #pragma once
 
 #include <cmath>

@@ -8,6 +8,9 @@
 // so finite huge and tiny vectors are still scaled; a zero vector's result is unspecified there.
 // cast<U>(v) changes the precision; load_xyz / store_xyz read and write 3 T; scalar operands
 // convert to the vector's T (2 * v for vec3<float>).
+/// \file
+/// 3- and 4-component vectors: vec3, vec4 and their functions. vec3's page has the overview
+/// (components, aggregate rules, the functions, bad input).
 #pragma once
 
 #include <cmath>
