@@ -74,12 +74,22 @@ namespace orient {
 /// Where a projection maps the view volume: handedness of the view space (left_handed: the camera
 /// looks along +z) and the depth range of clip space ([0, 1] or [-1, 1]).
 struct clip_space {
+  /// true: left-handed view space, the camera looks along +z (DirectX, Unity); false: right-handed,
+  /// along -z (OpenGL, GLM's default).
   bool left_handed;
+  /// true: depth 0 at the near plane, 1 at the far plane; false: depth -1 .. 1.
   bool zero_to_one;
 };
+/// Right-handed view, depth -1 at the near plane, +1 at the far plane (the default;
+/// glm::perspectiveRH_NO, OpenGL's glFrustum / gluPerspective).
 inline constexpr clip_space clip_opengl{false, false};
+/// Right-handed view, depth 0 .. 1 (glm::perspectiveRH_ZO; Vulkan, Metal, WebGPU, Direct3D with a
+/// right-handed view). Vulkan's clip-space y points down, the opposite of OpenGL's: negate element
+/// (1, 1) of the projection (or use a viewport of negative height) to keep +y up on screen.
 inline constexpr clip_space clip_vulkan{false, true};
+/// Left-handed view, depth 0 .. 1 (glm::perspectiveLH_ZO, XMMatrixPerspectiveFovLH).
 inline constexpr clip_space clip_directx{true, true};
+/// Left-handed view, depth -1 .. 1 (glm::perspectiveLH_NO).
 inline constexpr clip_space clip_opengl_lh{true, false};
 
 inline namespace ORIENT_ISA_NAMESPACE {
@@ -87,58 +97,130 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// The rotation taking the camera's -z axis to forward / |forward| and +y into the half plane of
 /// forward and up on up's side (right-handed view space, OpenGL; GLM's quatLookAtRH). Equivalently:
 /// to_mat3 of the result has the columns (right, true up, -forward) with right = forward x up
-/// normalised. up need not be unit or perpendicular to forward. See the file comment for up
-/// parallel to forward, bad input and the measured error.
+/// normalised. up need not be unit or perpendicular to forward.
+///
+/// Accuracy (tests/view_test.cpp, against the 113-bit reference of the rounded inputs): <= 3 eps
+/// (rotation angle) for up 0.3 .. 2.8 rad from forward (measured 1.90 float, 2.02 double, 1.67 long
+/// double). Nearer to (anti)parallel the roll is ill-conditioned (up's perpendicular part is what
+/// determines it): <= 3 eps / sin(angle) (measured 1.72 / sin); the frame stays orthonormal and the
+/// viewing axis exact to a few eps at every angle. Within 5.5 eps of GLM 0.9.9.8's quatLookAt.
+///
+/// Bad input (docs/robustness.md): a zero or non-finite forward gives NaN; up zero, parallel or
+/// antiparallel to forward gives a valid rotation whose right axis is any_perpendicular(forward)
+/// (two_vectors.hpp) -- no roll is better than another there, and the result is never NaN for finite
+/// non-zero forward; non-finite up gives NaN.
+/// \param forward the viewing direction (any non-zero length)
+/// \param up the direction that should point up on screen (any non-zero length)
+/// \return the unit quaternion of the camera-to-world rotation
 template <class T> inline quat<T> look_rotation(const vec3<T>& forward, const vec3<T>& up) noexcept;
 
 /// The rotation taking +z to forward / |forward| and +y towards up (left-handed tools: Unity's
 /// Quaternion.LookRotation, DirectX; GLM's quatLookAtLH): columns (up x forward normalised, true up,
 /// forward). Same domain and error as look_rotation.
+/// \param forward the viewing direction (any non-zero length)
+/// \param up the direction that should point up on screen (any non-zero length)
+/// \return the unit quaternion of the camera-to-world rotation
 template <class T> inline quat<T> look_rotation_lh(const vec3<T>& forward, const vec3<T>& up) noexcept;
 
 /// The view matrix of a camera at eye looking at target (right-handed: the camera looks along its -z;
 /// gluLookAt, glm::lookAtRH): rows (right, true up, -forward) of look_rotation(target - eye, up), and
 /// the translation -R^T eye. target == eye gives NaN; up as for look_rotation.
+/// Accuracy: elements <= 5 eps (translation relative to 1 + |eye|; measured 2.05); within 5.5 eps
+/// of GLM 0.9.9.8's lookAt.
+/// \param eye the camera's position
+/// \param target the point the camera looks at (!= eye)
+/// \param up the direction that should point up on screen (any non-zero length)
+/// \return the view matrix, world to camera
 template <class T> inline mat4<T> look_at(const vec3<T>& eye, const vec3<T>& target, const vec3<T>& up) noexcept;
 
 /// look_at for a left-handed view space (the camera looks along +z; glm::lookAtLH, XMMatrixLookAtLH).
+/// Same domain and error as look_at.
+/// \param eye the camera's position
+/// \param target the point the camera looks at (!= eye)
+/// \param up the direction that should point up on screen (any non-zero length)
+/// \return the view matrix, world to camera
 template <class T> inline mat4<T> look_at_lh(const vec3<T>& eye, const vec3<T>& target, const vec3<T>& up) noexcept;
+
+/// \name Perspective projection
+///@{
 
 /// Perspective projection with vertical field of view fovy (radians, in (0, pi)), aspect = width /
 /// height, near and far distances z_near, z_far > 0, z_near != z_far (z_far < z_near reverses the
 /// depth, as perspective_reversed_z does), in clip space `clip` (default OpenGL: right-handed,
 /// depth [-1, 1], glm::perspectiveRH_NO):
-///   cot = 1 / tan(fovy / 2);  m(0, 0) = cot / aspect,  m(1, 1) = cot,
-///   depth rows: clip w = distance along the view axis, depth(z_near) = -1 or 0, depth(z_far) = 1.
+///
+///     cot = 1 / tan(fovy / 2);  m(0, 0) = cot / aspect,  m(1, 1) = cot,
+///     depth rows: clip w = distance along the view axis, depth(z_near) = -1 or 0, depth(z_far) = 1.
+///
 /// Outside the domain: all NaN (checked_perspective says why).
+///
+/// Accuracy (tests/view_test.cpp, against the 113-bit reference of the rounded inputs), for this and
+/// every other projection: the corners of the view volume land on the clip cube's faces to <= 4 eps
+/// (measured 1.94); depth relative to its condition number c = (f + n) / (f - n) (depth [-1, 1]) or
+/// f / (f - n) ([0, 1]), which is that of the matrix form itself. Within 5.5 eps of GLM 0.9.9.8's
+/// perspective, infinitePerspective, frustum and ortho in every clip space (but see frustum).
+/// \param fovy vertical field of view, radians, in (0, pi)
+/// \param aspect width / height, > 0
+/// \param z_near distance to the near plane, > 0
+/// \param z_far distance to the far plane, > 0 and != z_near
+/// \param clip the clip space (default clip_opengl)
+/// \return the projection matrix, all NaN outside the domain; checked_perspective returns it with
+/// status::ok, or the NaN matrix with status::not_finite or status::out_of_domain
 template <class T>
 inline checked<mat4<T>> checked_perspective(T fovy, T aspect, T z_near, T z_far, const clip_space& clip = clip_opengl) noexcept;
 template <class T>
 inline mat4<T> perspective(T fovy, T aspect, T z_near, T z_far, const clip_space& clip = clip_opengl) noexcept {
   return checked_perspective(fovy, aspect, z_near, z_far, clip).value;
 }
+///@}
+
+/// \name Perspective projection, far plane at infinity
+///@{
 
 /// perspective with the far plane at infinity (the limit z_far -> inf: depth 1 at infinity):
 /// depth -1 (or 0) at z_near, m(2, 2) = s (-1 right-handed, +1 left-handed), m(3, 2) = s,
 /// m(2, 3) = -2 z_near (or -z_near). Domain as
 /// perspective without z_far.
+/// \param fovy vertical field of view, radians, in (0, pi)
+/// \param aspect width / height, > 0
+/// \param z_near distance to the near plane, > 0
+/// \param clip the clip space (default clip_opengl)
+/// \return the projection matrix, all NaN outside the domain; checked_perspective_infinite returns
+/// it with status::ok, or the NaN matrix with status::not_finite or status::out_of_domain
 template <class T>
 inline checked<mat4<T>> checked_perspective_infinite(T fovy, T aspect, T z_near, const clip_space& clip = clip_opengl) noexcept;
 template <class T>
 inline mat4<T> perspective_infinite(T fovy, T aspect, T z_near, const clip_space& clip = clip_opengl) noexcept {
   return checked_perspective_infinite(fovy, aspect, z_near, clip).value;
 }
+///@}
 
 /// Reversed-Z perspective: depth 1 at z_near and 0 (or -1) at z_far, i.e. perspective(fovy, aspect,
 /// z_far, z_near, clip) (default clip space clip_vulkan, depth [0, 1], where reversed Z pays off).
+/// \param fovy vertical field of view, radians, in (0, pi)
+/// \param aspect width / height, > 0
+/// \param z_near distance to the near plane (depth 1), > 0
+/// \param z_far distance to the far plane (depth 0, or -1), > 0 and != z_near
+/// \param clip the clip space (default clip_vulkan)
+/// \return the projection matrix, all NaN outside the domain (checked_perspective(fovy, aspect,
+/// z_far, z_near, clip) says why)
 template <class T>
 inline mat4<T> perspective_reversed_z(T fovy, T aspect, T z_near, T z_far, const clip_space& clip = clip_vulkan) noexcept {
   return checked_perspective(fovy, aspect, z_far, z_near, clip).value;
 }
 
+/// \name Reversed-Z perspective projection, far plane at infinity
+///@{
+
 /// Reversed-Z perspective with the far plane at infinity: depth 1 at z_near, 0 at infinity
 /// (m(2, 2) = 0, m(2, 3) = z_near for depth [0, 1]; for [-1, 1]: m(2, 2) = -s, m(2, 3) = 2 z_near,
-/// with s = -1 right-handed, +1 left-handed).
+/// with s = -1 right-handed, +1 left-handed). Domain as perspective_infinite.
+/// \param fovy vertical field of view, radians, in (0, pi)
+/// \param aspect width / height, > 0
+/// \param z_near distance to the near plane (depth 1), > 0
+/// \param clip the clip space (default clip_vulkan)
+/// \return the projection matrix, all NaN outside the domain; checked_perspective_reversed_z_infinite
+/// returns it with status::ok, or the NaN matrix with status::not_finite or status::out_of_domain
 template <class T>
 inline checked<mat4<T>> checked_perspective_reversed_z_infinite(T fovy, T aspect, T z_near,
                                                                 const clip_space& clip = clip_vulkan) noexcept {
@@ -153,12 +235,29 @@ template <class T>
 inline mat4<T> perspective_reversed_z_infinite(T fovy, T aspect, T z_near, const clip_space& clip = clip_vulkan) noexcept {
   return checked_perspective_reversed_z_infinite(fovy, aspect, z_near, clip).value;
 }
+///@}
+
+/// \name Perspective projection of a frustum
+///@{
 
 /// Perspective projection of the view frustum whose near rectangle is [left, right] x [bottom, top]
 /// at distance z_near (glFrustum, glm::frustumRH_NO for the default clip space):
-///   m(0, 0) = 2 n / (r - l), m(1, 1) = 2 n / (t - b), m(0, 2) = -s (r + l) / (r - l),
-///   m(1, 2) = -s (t + b) / (t - b), s = -1 right-handed, +1 left-handed; depth rows as perspective.
+///
+///     m(0, 0) = 2 n / (r - l), m(1, 1) = 2 n / (t - b), m(0, 2) = -s (r + l) / (r - l),
+///     m(1, 2) = -s (t + b) / (t - b), s = -1 right-handed, +1 left-handed; depth rows as perspective.
+///
 /// Domain: finite, left != right, bottom != top, 0 < z_near != z_far > 0.
+/// Accuracy as perspective. glm::frustumLH_* of an asymmetric frustum differs: GLM uses the
+/// right-handed sign of the off-centre terms (tests: GlmDefectLeftHandedOffCentreFrustum).
+/// \param left x of the near rectangle's left edge, != right
+/// \param right x of the near rectangle's right edge
+/// \param bottom y of the near rectangle's bottom edge, != top
+/// \param top y of the near rectangle's top edge
+/// \param z_near distance to the near plane, > 0
+/// \param z_far distance to the far plane, > 0 and != z_near
+/// \param clip the clip space (default clip_opengl)
+/// \return the projection matrix, all NaN outside the domain; checked_frustum returns it with
+/// status::ok, or the NaN matrix with status::not_finite or status::out_of_domain
 template <class T>
 inline checked<mat4<T>> checked_frustum(T left, T right, T bottom, T top, T z_near, T z_far,
                                         const clip_space& clip = clip_opengl) noexcept;
@@ -166,13 +265,28 @@ template <class T>
 inline mat4<T> frustum(T left, T right, T bottom, T top, T z_near, T z_far, const clip_space& clip = clip_opengl) noexcept {
   return checked_frustum(left, right, bottom, top, z_near, z_far, clip).value;
 }
+///@}
+
+/// \name Orthographic projection
+///@{
 
 /// Orthographic (parallel) projection of the box [left, right] x [bottom, top] x [z_near, z_far]
 /// (distances along the viewing direction, which may be negative or zero here; glOrtho,
 /// glm::orthoRH_NO for the default clip space):
-///   m(0, 0) = 2 / (r - l), m(0, 3) = -(r + l) / (r - l), the same for y, m(3, 3) = 1;
-///   depth = -1 (or 0) at distance z_near, 1 at z_far, linear.
-/// Domain: finite, left != right, bottom != top, z_near != z_far.
+///
+///     m(0, 0) = 2 / (r - l), m(0, 3) = -(r + l) / (r - l), the same for y, m(3, 3) = 1;
+///     depth = -1 (or 0) at distance z_near, 1 at z_far, linear.
+///
+/// Domain: finite, left != right, bottom != top, z_near != z_far. Accuracy as perspective.
+/// \param left x of the box's left side, != right
+/// \param right x of the box's right side
+/// \param bottom y of the box's bottom side, != top
+/// \param top y of the box's top side
+/// \param z_near distance of the near side along the viewing direction (any finite value)
+/// \param z_far distance of the far side along the viewing direction, != z_near
+/// \param clip the clip space (default clip_opengl)
+/// \return the projection matrix, all NaN outside the domain; checked_orthographic returns it with
+/// status::ok, or the NaN matrix with status::not_finite or status::out_of_domain
 template <class T>
 inline checked<mat4<T>> checked_orthographic(T left, T right, T bottom, T top, T z_near, T z_far,
                                              const clip_space& clip = clip_opengl) noexcept;
@@ -180,6 +294,7 @@ template <class T>
 inline mat4<T> orthographic(T left, T right, T bottom, T top, T z_near, T z_far, const clip_space& clip = clip_opengl) noexcept {
   return checked_orthographic(left, right, bottom, top, z_near, z_far, clip).value;
 }
+///@}
 
 namespace detail {
 
