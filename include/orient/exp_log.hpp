@@ -30,7 +30,9 @@ namespace orient {
 /// An axis (unit vector) and an angle in radians.
 template <class T> struct axis_angle {
   ORIENT_REQUIRE_FLOATING_POINT(T);
+  /// The rotation axis, a unit vector.
   vec3<T> axis;
+  /// The rotation angle, radians.
   T angle;
 };
 
@@ -38,16 +40,22 @@ inline namespace ORIENT_ISA_NAMESPACE {
 
 /// The axis and angle converted to U (widening exact, narrowing one rounding per component; see
 /// cast(vec3) in vector.hpp).
+/// \param a the axis and angle
+/// \return the axis and angle in U
 template <class U, class T> constexpr axis_angle<U> cast(const axis_angle<T>& a) noexcept {
   return {cast<U>(a.axis), static_cast<U>(a.angle)};
 }
 
 /// q = (cos(angle/2), sin(angle/2) axis). `axis` must be unit length: debug builds assert
-/// ||axis|^2 - 1| <= detail::assert_unit_tolerance (config.hpp: 2^-10 by default, the same test as
+/// `||axis|^2 - 1| <= detail::assert_unit_tolerance` (config.hpp: 2^-10 by default, the same test as
 /// the quaternion preconditions, so quantised axes pass and never-normalised ones do not; NaN
 /// passes). Any angle, including negative and beyond 2 pi. Error <= 1.5 eps plus the axis' own
 /// deviation from unit (measured with kernels::sincos: 1.03 eps float, 0.96 double; unit 0.67 / 0.68).
-/// The angle converts to the axis' T (not deduced: from_axis_angle(vec3<float>{...}, 0.5)).
+/// The angle converts to the axis' T (not deduced: `from_axis_angle(vec3<float>{...}, 0.5)`).
+/// checked_from_axis_angle validates the axis.
+/// \param axis the rotation axis, unit length
+/// \param angle the rotation angle, radians (any value)
+/// \return the unit quaternion of the rotation
 template <class T> inline quat<T> from_axis_angle(const vec3<T>& axis, detail::type_identity_t<T> angle) noexcept {
   ORIENT_ASSERT(!(std::abs(dot(axis, axis) - T(1)) > detail::assert_unit_tolerance<T>),
                 "from_axis_angle: axis must be unit length");
@@ -117,6 +125,8 @@ template <class T> inline T atan2_first_quadrant(T vn, T w) noexcept {
 /// Stable for tiny angles and at pi. Components whose squares over- or underflow are rescaled (a
 /// rarely taken branch), so huge, tiny and subnormal q give the rotation of q / |q|.
 /// The angle uses detail::atan2_first_quadrant (measured 0.500 ulp float, 1.44 ulp double).
+/// \param q the rotation (any non-zero quaternion)
+/// \return the unit axis and the angle in [0, pi], radians
 template <class T> inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
   const quat<T> c = detail::with_nonnegative_w(q);
   const vec3<T> v = c.vec();
@@ -141,6 +151,8 @@ template <class T> inline axis_angle<T> to_axis_angle(const quat<T>& q) noexcept
 /// sin(x)/x is accurate in IEEE arithmetic down to the smallest normals, so only r = 0 needs a branch.
 /// Measured <= 3 eps for angles 1e-10 .. pi (docs/accuracy.md; with kernels::sincos 2.27 eps float,
 /// 2.52 double, unit 1.06 / 1.23).
+/// \param r the rotation vector, angle (radians) times unit axis
+/// \return the unit quaternion of the rotation
 template <class T> inline quat<T> from_rotation_vector(const vec3<T>& r) noexcept {
   const T angle = norm(r);
   // Checked kernel: |r| is a user value and may exceed sincos_domain (then std:: is used).
@@ -158,6 +170,8 @@ template <class T> inline quat<T> from_rotation_vector(const vec3<T>& r) noexcep
 /// (detail::atan2_first_quadrant) and one division, no branch on the data (the sign of w is a
 /// select); docs/performance.md has the speed and the comparison with GLM (acos-based, whose angle
 /// and axis are inaccurate near 0 and pi) and Eigen.
+/// \param q the rotation (any non-zero quaternion)
+/// \return the rotation vector r = angle * axis, angle in [0, pi] radians
 template <class T> inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
   const quat<T> c = detail::with_nonnegative_w(q);
   const vec3<T> v = c.vec();
@@ -178,6 +192,8 @@ template <class T> inline vec3<T> to_rotation_vector(const quat<T>& q) noexcept 
 
 /// The quaternion exponential exp(w + v) = e^w (cos|v|, (sin|v| / |v|) v), for any quaternion.
 /// For a pure quaternion (0, r/2) this is from_rotation_vector(r).
+/// \param q any quaternion
+/// \return exp(q)
 template <class T> inline quat<T> exp(const quat<T>& q) noexcept {
   const vec3<T> v = q.vec();
   const T vn = norm(v);
@@ -189,7 +205,10 @@ template <class T> inline quat<T> exp(const quat<T>& q) noexcept {
 /// The principal quaternion logarithm log(q) = (ln|q|, (atan2(|v|, w) / |v|) v), for non-zero q,
 /// so that exp(log(q)) == q. Not canonicalised: for a unit q with w < 0 the vector part has length
 /// in (pi/2, pi], the "long way round"; use log(canonical(q)) or to_rotation_vector() for the
-/// rotation's own logarithm (half its rotation vector).
+/// rotation's own logarithm (half its rotation vector). The zero quaternion gives NaN; a negative
+/// real q (v = 0, w < 0) gives ln|q| + pi times the x axis (any unit vector would do).
+/// \param q a non-zero quaternion
+/// \return the principal logarithm of q
 template <class T> inline quat<T> log(const quat<T>& q) noexcept {
   const vec3<T> v = q.vec();
   const T vn = norm(v);
@@ -205,12 +224,19 @@ template <class T> inline quat<T> log(const quat<T>& q) noexcept {
 
 /// Principal power q^t = exp(t log q). For a unit q with w >= 0 this is the rotation by t times
 /// q's angle about q's axis; apply it to canonical(q) to get that for any sign of q.
+/// \param q a non-zero quaternion
+/// \param t the exponent (converted to q's T)
+/// \return q^t
 template <class T> inline quat<T> pow(const quat<T>& q, detail::type_identity_t<T> t) noexcept { return exp(t * log(q)); }
 
 /// from_axis_angle(axis, angle), refusing what it cannot turn into a unit quaternion: not_finite for
 /// a NaN or infinite axis component or angle, zero_norm for a zero axis, not_unit when
 /// ||axis|^2 - 1| > tolerance (default 64 eps: any normalised vector passes; the unchecked function
 /// would scale the vector part by |axis| and return a non-unit quaternion).
+/// \param axis the rotation axis
+/// \param angle the rotation angle, radians
+/// \param tolerance the largest accepted `||axis|^2 - 1|` (default 64 eps)
+/// \return the unit quaternion with status::ok, or NaN with not_finite, zero_norm or not_unit
 template <class T>
 inline checked<quat<T>> checked_from_axis_angle(const vec3<T>& axis, detail::type_identity_t<T> angle,
                                                 detail::type_identity_t<T> tolerance = T(64) * eps_v<T>) noexcept {

@@ -25,6 +25,13 @@
 namespace orient {
 inline namespace ORIENT_ISA_NAMESPACE {
 
+/// The translation by t:
+///
+///     translation(t) = [[1,0,0,tx],[0,1,0,ty],[0,0,1,tz],[0,0,0,1]]
+///
+/// (rows; the matrix acts on column vectors, p' = M p).
+/// \param t the translation
+/// \return the homogeneous 4x4 matrix
 template <class T> constexpr mat4<T> translation(const vec3<T>& t) noexcept {
   mat4<T> m = mat4<T>::identity();
   m(0, 3) = t.x;
@@ -33,6 +40,9 @@ template <class T> constexpr mat4<T> translation(const vec3<T>& t) noexcept {
   return m;
 }
 
+/// The per-axis scaling by s: diag(sx, sy, sz, 1).
+/// \param s the scale factor of each axis
+/// \return the homogeneous 4x4 matrix
 template <class T> constexpr mat4<T> scaling(const vec3<T>& s) noexcept {
   mat4<T> m = mat4<T>::identity();
   m(0, 0) = s.x;
@@ -48,24 +58,55 @@ template <class T> inline mat4<T> axis_rotation(std::size_t axis, T angle) noexc
 }
 }  // namespace detail
 
+/// The rotation by angle about the x axis (right-handed, counter-clockwise looking down the axis
+/// towards the origin), c = cos a, s = sin a:
+///
+///     rotation_x(a) = [[1,0,0,0],[0,c,-s,0],[0,s,c,0],[0,0,0,1]]
+///
+/// \param angle the rotation angle, radians
+/// \return the homogeneous 4x4 matrix
 template <class T> inline mat4<T> rotation_x(T angle) noexcept { return detail::axis_rotation<T>(0, angle); }
+/// The rotation by angle about the y axis (right-handed, counter-clockwise looking down the axis
+/// towards the origin), c = cos a, s = sin a:
+///
+///     rotation_y(a) = [[c,0,s,0],[0,1,0,0],[-s,0,c,0],[0,0,0,1]]
+///
+/// \param angle the rotation angle, radians
+/// \return the homogeneous 4x4 matrix
 template <class T> inline mat4<T> rotation_y(T angle) noexcept { return detail::axis_rotation<T>(1, angle); }
+/// The rotation by angle about the z axis (right-handed, counter-clockwise looking down the axis
+/// towards the origin), c = cos a, s = sin a:
+///
+///     rotation_z(a) = [[c,-s,0,0],[s,c,0,0],[0,0,1,0],[0,0,0,1]]
+///
+/// \param angle the rotation angle, radians
+/// \return the homogeneous 4x4 matrix
 template <class T> inline mat4<T> rotation_z(T angle) noexcept { return detail::axis_rotation<T>(2, angle); }
 
 /// M (p, 1): the point p moved by the affine transform M (translation applied). The last row of M
-/// is ignored, so no projective divide: use project_point() for perspective matrices.
+/// is ignored, so no projective divide: use project_point() for perspective matrices. NaN propagates.
+/// \param m the affine transform
+/// \param p the point
+/// \return the transformed point
 template <class T> constexpr vec3<T> transform_point(const mat4<T>& m, const vec3<T>& p) noexcept {
   return {m(0, 0) * p.x + m(0, 1) * p.y + m(0, 2) * p.z + m(0, 3), m(1, 0) * p.x + m(1, 1) * p.y + m(1, 2) * p.z + m(1, 3),
           m(2, 0) * p.x + m(2, 1) * p.y + m(2, 2) * p.z + m(2, 3)};
 }
 
 /// M (v, 0): the direction v transformed by M's upper-left block (translation not applied).
+/// \param m the transform
+/// \param v the direction
+/// \return the transformed direction
 template <class T> constexpr vec3<T> transform_vector(const mat4<T>& m, const vec3<T>& v) noexcept {
   return {m(0, 0) * v.x + m(0, 1) * v.y + m(0, 2) * v.z, m(1, 0) * v.x + m(1, 1) * v.y + m(1, 2) * v.z,
           m(2, 0) * v.x + m(2, 1) * v.y + m(2, 2) * v.z};
 }
 
-/// M (p, 1) followed by the divide by its fourth component: for projection matrices.
+/// M (p, 1) followed by the divide by its fourth component: for projection matrices. A fourth
+/// component w = 0 gives inf / NaN.
+/// \param m the (projective) transform
+/// \param p the point
+/// \return the transformed point after the divide
 template <class T> constexpr vec3<T> project_point(const mat4<T>& m, const vec3<T>& p) noexcept {
   const vec4<T> h = m * vec4<T>{p.x, p.y, p.z, T(1)};
   return vec3<T>{h.x, h.y, h.z} / h.w;
@@ -73,6 +114,8 @@ template <class T> constexpr vec3<T> project_point(const mat4<T>& m, const vec3<
 
 /// The inverse of a rigid transform [R t; 0 1] (R a rotation): [R^T, -R^T t; 0 1]. Exact apart from
 /// the rounding of R^T t, and much cheaper than inverse(); wrong for matrices with scale or shear.
+/// \param m the rigid transform (rotation and translation only)
+/// \return its inverse
 template <class T> constexpr mat4<T> rigid_inverse(const mat4<T>& m) noexcept {
   mat4<T> r = mat4<T>::identity();
   for (std::size_t c = 0; c < 3; ++c)
@@ -87,8 +130,11 @@ template <class T> constexpr mat4<T> rigid_inverse(const mat4<T>& m) noexcept {
 /// scale first, then rotate, then translate.
 template <class T> struct trs {
   ORIENT_REQUIRE_FLOATING_POINT(T);
+  /// The translation t, applied last.
   vec3<T> translation;
+  /// The rotation R, applied after the scale.
   quat<T> rotation;
+  /// The per-axis scale S, applied first.
   vec3<T> scale;
 };
 
@@ -96,11 +142,15 @@ inline namespace ORIENT_ISA_NAMESPACE {
 
 /// The transform with every component converted to U (cast of its vectors and quaternion,
 /// quaternion.hpp / vector.hpp: widening exact, narrowing one rounding per component).
+/// \param x the transform
+/// \return the transform in U
 template <class U, class T> constexpr trs<U> cast(const trs<T>& x) noexcept {
   return {cast<U>(x.translation), cast<U>(x.rotation), cast<U>(x.scale)};
 }
 
 /// T(t) R(q) S(s) as one homogeneous matrix.
+/// \param x the translation t, rotation q and scale s
+/// \return the homogeneous 4x4 matrix
 template <class T> constexpr mat4<T> compose_trs(const trs<T>& x) noexcept {
   const mat3<T> r = to_mat3(x.rotation);
   mat4<T> m = mat4<T>::identity();
@@ -124,6 +174,9 @@ template <class T> constexpr mat4<T> compose_trs(const trs<T>& x) noexcept {
 /// reflection (det < 0: no positive scale and rotation can produce it, and guessing which axis to
 /// negate would silently return a wrong rotation). Shear is not detected beyond the rotation's
 /// nearest-rotation fit.
+/// \param m the affine transform
+/// \return the translation, rotation and scale with status::ok, or NaN components with not_finite,
+/// not_affine, singular or reflection
 template <class T> inline checked<trs<T>> checked_decompose_trs(const mat4<T>& m) noexcept {
   const trs<T> bad{detail::nan_vec3<T>(), detail::nan_quat<T>(), detail::nan_vec3<T>()};
   for (std::size_t i = 0; i < 16; ++i)
@@ -152,7 +205,10 @@ template <class T> inline checked<trs<T>> checked_decompose_trs(const mat4<T>& m
   return {{{m(0, 3), m(1, 3), m(2, 3)}, to_quat_nearest(r), s}, status::ok};
 }
 
-/// Renamed checked_decompose_trs (it returns a checked<>, like every checked_ function).
+/// Renamed checked_decompose_trs (it returns a `checked<>`, like every checked_ function).
+/// \deprecated Use checked_decompose_trs.
+/// \param m the affine transform
+/// \return checked_decompose_trs(m)
 template <class T>
 [[deprecated("orient: renamed checked_decompose_trs")]] inline checked<trs<T>> decompose_trs(const mat4<T>& m) noexcept {
   return checked_decompose_trs(m);
