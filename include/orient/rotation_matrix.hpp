@@ -23,7 +23,13 @@
 namespace orient {
 inline namespace ORIENT_ISA_NAMESPACE {
 
-/// The rotation matrix of q (formula in the header comment). The 1/|q|^2 factor makes it exact in
+/// The rotation matrix of q, the active rotation v' = R v = q v q*:
+///
+///     R(q) = [[1-s(y^2+z^2), s(xy-wz),     s(xz+wy)    ],
+///             [s(xy+wz),     1-s(x^2+z^2), s(yz-wx)    ],
+///             [s(xz-wy),     s(yz+wx),     1-s(x^2+y^2)]],   s = 2 / |q|^2
+///
+/// The 1/|q|^2 factor makes it exact in
 /// real arithmetic for any non-zero q, so a q a few eps off unit length still gives an orthonormal
 /// matrix. The diagonal is evaluated in the homogeneous form r00 = (w^2 + x^2 - y^2 - z^2) / |q|^2
 /// rather than 1 - s (y^2 + z^2), and the off-diagonal entries as (xy - wz) s with s = 2 / |q|^2
@@ -46,18 +52,24 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// gave h = 0, the zero matrix, and a subnormal one a matrix of rounding noise. normalize()
 /// rescales such a q first. A zero q gives NaN entries, NaN in NaN out; under -ffinite-math-only
 /// NaN results are unspecified (tests/fp_mode.hpp).
+/// \param q the rotation (any non-zero quaternion with |q|^2 in the normal range)
+/// \return the 3x3 rotation matrix
 template <class T> constexpr mat3<T> to_mat3(const quat<T>& q) noexcept;
 
 /// The homogeneous 4x4 rotation matrix of q: R(q) in the upper-left block, no translation.
+/// \param q the rotation (as for to_mat3)
+/// \return the homogeneous 4x4 matrix
 template <class T> constexpr mat4<T> to_mat4(const quat<T>& q) noexcept { return to_mat4(to_mat3(q)); }
 
 /// The unit quaternion of a rotation matrix (orthonormal, det +1), with w >= 0.
 ///
 /// The symmetric matrix K = 4 q q^T has entries that are linear in R's entries:
-///   diagonal      4w^2 = 1 + d_w, 4x^2 = 1 + d_x, ...   d_w = r00 + r11 + r22, d_x = r00 - r11 - r22,
-///                                                       d_y = r11 - r00 - r22, d_z = r22 - r00 - r11
-///   off-diagonal  4wx = r21 - r12, 4wy = r02 - r20, 4wz = r10 - r01,
-///                 4xy = r10 + r01, 4xz = r02 + r20, 4yz = r21 + r12.
+///
+///     diagonal      4w^2 = 1 + d_w, 4x^2 = 1 + d_x, ...   d_w = r00 + r11 + r22, d_x = r00 - r11 - r22,
+///                                                         d_y = r11 - r00 - r22, d_z = r22 - r00 - r11
+///     off-diagonal  4wx = r21 - r12, 4wy = r02 - r20, 4wz = r10 - r01,
+///                   4xy = r10 + r01, 4xz = r02 + r20, 4yz = r21 + r12.
+///
 /// Each magnitude is computed on its own (Sarabandi & Thomas, "Accurate Computation of Quaternions
 /// from Rotation Matrices", ARK 2018): |q_i| = sqrt(1 + d_i) / 2 when d_i > 0, otherwise, where
 /// 1 + d_i would cancel, |q_i| = sqrt(N_i / (3 - d_i)) / 2 with N_i the sum of the squares of the
@@ -73,7 +85,9 @@ template <class T> constexpr mat4<T> to_mat4(const quat<T>& q) noexcept { return
 /// For a matrix that is not orthonormal the magnitudes
 /// are those of a nearby rotation to first order in the defect, and q is unit only to that order:
 /// use to_quat_nearest() when M may be far from orthonormal, and checked_to_quat() for untrusted
-/// data (reflections, NaN).
+/// data (reflections, NaN). NaN in gives NaN out.
+/// \param m a rotation matrix (orthonormal, det +1)
+/// \return the unit quaternion, w >= 0
 template <class T> inline quat<T> to_quat(const mat3<T>& m) noexcept {
   const T r00 = m(0, 0), r11 = m(1, 1), r22 = m(2, 2);
   const T wx = m(2, 1) - m(1, 2), wy = m(0, 2) - m(2, 0), wz = m(1, 0) - m(0, 1);  // 4wx, 4wy, 4wz
@@ -101,6 +115,8 @@ template <class T> inline quat<T> to_quat(const mat3<T>& m) noexcept {
 
 /// The unit quaternion of the rotation part of a homogeneous matrix (its upper-left 3x3 block,
 /// which must be a rotation: no scale or shear; use checked_decompose_trs() otherwise).
+/// \param m a homogeneous matrix whose upper-left block is a rotation
+/// \return the unit quaternion, w >= 0
 template <class T> inline quat<T> to_quat(const mat4<T>& m) noexcept { return to_quat(upper_left(m)); }
 
 /// The orthogonal polar factor of M: the rotation nearest to M in the Frobenius norm when
@@ -109,20 +125,29 @@ template <class T> inline quat<T> to_quat(const mat4<T>& m) noexcept { return to
 /// converges quadratically; a nearly orthonormal M needs 2-3 steps. For det M < 0 the result is
 /// the nearest orthogonal matrix, itself a reflection; for a singular M it is NaN. Use
 /// checked_to_quat_nearest() to have both reported.
+/// \param m the matrix (det M > 0 for a rotation)
+/// \return the orthogonal polar factor of M
 template <class T> inline mat3<T> nearest_rotation(const mat3<T>& m) noexcept;
 
 /// to_quat(nearest_rotation(M)): the quaternion of the rotation nearest to a matrix that is not
-/// (or not exactly) orthonormal, e.g. a drifted product or a noisy measurement. det M must be > 0.
+/// (or not exactly) orthonormal, e.g.\ a drifted product or a noisy measurement. det M must be > 0.
+/// \param m the matrix, det M > 0
+/// \return the unit quaternion of the nearest rotation, w >= 0
 template <class T> inline quat<T> to_quat_nearest(const mat3<T>& m) noexcept { return to_quat(nearest_rotation(m)); }
 
 /// Validates M as a rotation before converting it: not_finite, singular (|det| below eps times
 /// the cube of the matrix's scale), reflection (det < 0), not_orthonormal (max |M^T M - I| above
 /// `tolerance`, by default 64 eps, which accepts any product of a few dozen exact rotations).
+/// \param m the matrix
+/// \param tolerance the largest accepted max |M^T M - I| (default 64 eps)
+/// \return to_quat(M) with status::ok, or NaN with not_finite, singular, reflection or not_orthonormal
 template <class T>
 inline checked<quat<T>> checked_to_quat(const mat3<T>& m, detail::type_identity_t<T> tolerance = T(64) * eps_v<T>) noexcept;
 
 /// Like checked_to_quat(), but accepts any non-singular M with det > 0 and returns the quaternion
 /// of the nearest rotation: not_finite, singular and reflection are still reported.
+/// \param m the matrix
+/// \return to_quat_nearest(M) with status::ok, or NaN with not_finite, singular or reflection
 template <class T> inline checked<quat<T>> checked_to_quat_nearest(const mat3<T>& m) noexcept;
 
 namespace detail {

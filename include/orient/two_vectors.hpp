@@ -13,12 +13,15 @@
 namespace orient {
 inline namespace ORIENT_ISA_NAMESPACE {
 
-/// A unit vector perpendicular to the unit vector n, continuous except where n.z changes sign: the
-/// first vector of the orthonormal basis of Duff, Burgess, Christensen, Hery, Kensler, Liani,
+/// A unit vector perpendicular to the unit vector n, continuous except where n.z changes sign.
+///
+/// It is the first vector of the orthonormal basis of Duff, Burgess, Christensen, Hery, Kensler, Liani,
 /// Villemin, "Building an Orthonormal Basis, Revisited" (JCGT 6(1), 2017),
 /// (1 - x^2 k, -x y k, -s x) with s = sign(z) (copysign: -0 counts as negative), k = 1 / (1 + |z|),
 /// written without its cancellation: on the unit sphere 1 - x^2 k = |z| + y^2 k, so
-///   p = (|z| + y t, -x t, -s x),  t = y k.
+///
+///     p = (|z| + y t, -x t, -s x),  t = y k.
+///
 /// Then p . n = x |z| + x y t - x y t - x |z| = 0 is an identity for every n, unit or not, and no
 /// sum cancels. (Duff's form lost up to 3.4 eps of perpendicularity in 1 - x^2 k near n = +-x,
 /// found by fuzz/fuzz_two_vectors, and more for n off unit: its p . n is -x k (|n|^2 - 1).)
@@ -29,6 +32,8 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// unit to rounding for unit n (a priori u (p.x |z| + 4 p.x y^2 k + 3 p.y^2) <= 2 eps, measured
 /// 1.0 eps) and, for |n| = 1 + d, off by at most a further d (1 + y^2 k^2) <= 2 d.
 /// A NaN component of n gives NaN components.
+/// \param n a unit vector (or nearly unit: see above)
+/// \return a vector perpendicular to n, unit to rounding for unit n
 template <class T> inline vec3<T> any_perpendicular(const vec3<T>& n) noexcept {
   const T s = std::copysign(T(1), n.z);
   const T az = std::abs(n.z);
@@ -51,6 +56,9 @@ template <class T> inline vec3<T> any_perpendicular(const vec3<T>& n) noexcept {
 /// Inputs of other lengths are normalised first (with scaling, so huge and tiny finite lengths work).
 /// A zero or non-finite input gives NaN; validate untrusted input with checked_from_two_vectors().
 /// Measured direction residual <= 3 eps, unit to 2 eps (docs/accuracy.md).
+/// \param a the direction to rotate from (any finite non-zero length)
+/// \param b the direction to rotate to (any finite non-zero length)
+/// \return the unit quaternion of the shortest-arc rotation
 template <class T> inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcept {
   const T unit_tolerance = T(4) * eps_v<T>;
   const T a2 = dot(a, a), b2 = dot(b, b);
@@ -87,6 +95,9 @@ template <class T> inline quat<T> from_two_vectors(vec3<T> a, vec3<T> b) noexcep
 
 /// from_two_vectors(a, b), refusing what it would turn into NaN: not_finite for a NaN or infinite
 /// component, zero_norm for a zero vector. Any other lengths, however huge or tiny, are accepted.
+/// \param a the direction to rotate from
+/// \param b the direction to rotate to
+/// \return the unit quaternion with status::ok, or NaN with not_finite or zero_norm
 template <class T> inline checked<quat<T>> checked_from_two_vectors(const vec3<T>& a, const vec3<T>& b) noexcept {
   const auto finite = [](const vec3<T>& v) { return detail::is_finite(v.x) && detail::is_finite(v.y) && detail::is_finite(v.z); };
   if (!finite(a) || !finite(b)) return {detail::nan_quat<T>(), status::not_finite};
