@@ -1,92 +1,95 @@
-// orient: text output of orient's values: operator<< for std::ostream, and {fmt} formatters on request.
-//
-// Not included by orient.hpp (it pulls in <ostream>, <sstream> and <string>): include <orient/io.hpp>
-// where you print.
-//
-// Format. One line per value: the type's name, then its members in declaration order as name=value,
-// separated by ", " (no other spaces). The names say the component order, so it never has to be
-// remembered (quat stores w first, vec4 w last; GLM's to_string writes "quat(w, {x, y, z})"):
-//   vec3<T>                 vec3(x=1, y=2, z=3)
-//   vec4<T>                 vec4(x=1, y=2, z=3, w=4)
-//   quat<T>                 quat(w=1, x=0, y=0, z=0)                           (the identity)
-//   euler<T>                euler(a0=0.5, a1=0, a2=-1)                         (radians, sequence order)
-//   mat3<T>, mat4<T>        mat3(rows=[[1, 2, 3], [4, 5, 6], [7, 8, 9]])       row by row: row r lists m(r, 0),
-//                           m(r, 1), ... as the matrix reads on paper (not the column-major storage order)
-//   axis_angle<T>           axis_angle(axis=vec3(x=0, y=0, z=1), angle=0.5)
-//   trs<T>                  trs(translation=vec3(...), rotation=quat(...), scale=vec3(...))
-//   euler_decomposition<T>  euler_decomposition(angles=euler(...), gimbal_lock=false, lock_distance=...,
-//                           coupling=1, coupled_angle=...)
-//   clip_space              clip_space(left_handed=false, zero_to_one=true)    (booleans: true, false)
-//   euler_order             XYZ       its name(): scipy's spelling (upper case intrinsic, lower case
-//                                     extrinsic), which parse_euler_order reads back; "invalid" if invalid
-//   euler_frame             intrinsic, extrinsic
-//   status                  not_finite  the enumerator's name (to_string(s) is the English description);
-//                                     a value outside the enumeration prints as status(42)
-//   checked<V>              checked(value=quat(w=nan, x=nan, y=nan, z=nan), error=zero_norm): the value as
-//                           above, or, for other V, with V's own operator<< (checked_keys: value=3)
-//   vec2<T>                 vec2(x=1, y=2)                                     (rotation2d.hpp)
-//   mat2<T>                 mat2(rows=[[0, -1], [1, 0]])                       row by row, as mat3
-//   rot2<T>                 rot2(c=0.5, s=0.8660254037844386)                  (c = cos, s = sin)
-//   swing_twist_result<T>   swing_twist_result(swing=quat(...), twist=quat(...))
-//   axis_map                x,z,-y    its name(): the text parse_axis_map reads back (no spaces, so ", "
-//                                     still separates members: checked(value=x,z,-y, error=ok));
-//                                     "invalid" for the invalid map
-//   signed_axis             neg_y     the enumerator's name (x, y, z, neg_x, neg_y, neg_z, invalid); a
-//                                     value outside the enumeration prints as signed_axis(9)
-//   euler_in_order<T>       euler_in_order(angles=euler(a0=0.5, a1=0, a2=-1), order=ZYX)
-//   tools::unreal::rotator<T>  rotator(pitch=0.5, yaw=1, roll=0)               (radians, as stored)
-//   bezier_segment<T>       bezier_segment(p0=quat(...), p1=quat(...), p2=quat(...), p3=quat(...))
-//   shoemake_controls<T>    shoemake_controls(in=quat(...), out=quat(...))
-//   kernels::sincos_result<T>  sincos_result(sin=0, cos=1)
-// The operators of rotator and sincos_result are declared in their types' namespaces (tools::unreal,
-// kernels), where argument-dependent lookup finds them. Not printed: the curve classes
-// (bezier_spline, squad_spline, cumulative_bspline, arc_length_parametrization: containers of keys
-// and times behind an interface, not values to display; print their keys), the batch views (spans
-// over the caller's buffers) and batch::view_error (to_string(e) names it; io.hpp does not include
-// batch.hpp), and detail:: types.
-//
-// Numbers. Every component of scalar type T prints with std::numeric_limits<T>::max_digits10
-// significant digits (float 9, double 17, x87 long double 21) in printf's %g style in the "C" locale:
-// fixed or exponent notation, whichever %g picks, trailing zeros dropped (1, 0.5, -0, 1.00000002e+30,
-// 4.9406564584124654e-324). That is enough digits for the text to read back to the same bits: every
-// finite value round-trips exactly, subnormals and -0 included (tests/io_test.cpp, random bit patterns
-// of every exponent and the edge values, float, double and long double). Non-finite components print
-// as inf, -inf, nan and -nan, on every platform (MSVC's printf would write -nan(ind)); a NaN keeps its
-// sign, not its payload: it reads back as the default quiet NaN of that sign. Under -ffast-math the
-// text is the same: the classification and the sign are read from the bits (detail/fp_bits.hpp), and
-// a float is widened to double from its bits too (the conversion instruction reads a subnormal as 0
-// where DAZ is set). Reading the numbers back: std::strtof / strtod / strtold and std::from_chars
-// read all of them; std::istream's operator>> reads the finite ones (subnormals included) but, in
-// libstdc++, not inf and nan.
-//
-// Stream state. The stream's precision, flags (fixed, scientific, showpos, uppercase, boolalpha, ...)
-// and locale are neither used nor changed: the text is written to a private std::ostringstream in
-// the classic "C" locale (no decimal comma or digit grouping from the stream's locale or from
-// std::locale::global) and then inserted as one string, so the stream's width, fill and adjustment
-// apply to the whole text (as for std::complex) and the width is reset to 0, as after any formatted
-// output. Always max_digits10, never the stream's precision: a precision set on purpose cannot be told
-// from the default 6, and 6 digits would print a unit quaternion that reads back as another one, off
-// unit length by up to ~1e-6; print the members yourself for a shorter display. Errors are those of
-// any insertion (failbit, badbit; exceptions only if the stream's exceptions() mask asks for them, or
-// if allocating the string fails), so these functions are not noexcept. Narrow streams (std::ostream)
-// only: no std::wostream.
-//
-// {fmt}. Define ORIENT_IO_FMT to 1 before including this header (or in the build: -DORIENT_IO_FMT=1) to
-// also get fmt::formatter specialisations of every type above; this header then includes
-// <fmt/format.h> (#error if there is none). fmt::format("{}", x) is exactly the operator<< text. The
-// format spec takes fill (one character), alignment and width, which apply to the whole text:
-// "{:>60}", "{:*^70}", "{:{}}"; a precision or a presentation type ("{:.3}", "{:s}", "{:?}") is refused
-// with fmt::format_error (at compile time where fmt checks the format string): a precision would cut
-// the text, not round the numbers. Opt-in rather than automatic when <fmt/format.h> exists or when
-// {fmt} was included first: formatters that appear depending on what is installed, or on the order
-// of includes, would change what a build does without anyone asking. Tested with {fmt} 9.1.
-//
-// std::format. Define ORIENT_IO_STD_FORMAT to 1 (C++20, a standard library with <format>) to get
-// std::formatter specialisations of the same types, with the same text and the same spec rules
-// (std::format_error for a precision or a presentation type). Opt-in for the same reason as {fmt},
-// and because some standard libraries ship <format> as experimental (libc++ 16 needs
-// -fexperimental-library). Tested with clang++ 16 and libc++ 16 (tests/std_format/, run by .ci/run);
-// GCC 12's libstdc++ has no <format>.
+/// \file
+/// orient: text output of orient's values: operator<< for std::ostream, and {fmt} formatters on request.
+///
+/// Not included by orient.hpp (it pulls in `<ostream>`, `<sstream>` and `<string>`): include `<orient/io.hpp>`
+/// where you print.
+///
+/// Format. One line per value: the type's name, then its members in declaration order as name=value,
+/// separated by ", " (no other spaces). The names say the component order, so it never has to be
+/// remembered (quat stores w first, vec4 w last; GLM's to_string writes `quat(w, {x, y, z})`):
+///
+///     vec3<T>                 vec3(x=1, y=2, z=3)
+///     vec4<T>                 vec4(x=1, y=2, z=3, w=4)
+///     quat<T>                 quat(w=1, x=0, y=0, z=0)                           (the identity)
+///     euler<T>                euler(a0=0.5, a1=0, a2=-1)                         (radians, sequence order)
+///     mat3<T>, mat4<T>        mat3(rows=[[1, 2, 3], [4, 5, 6], [7, 8, 9]])       row by row: row r lists m(r, 0),
+///                             m(r, 1), ... as the matrix reads on paper (not the column-major storage order)
+///     axis_angle<T>           axis_angle(axis=vec3(x=0, y=0, z=1), angle=0.5)
+///     trs<T>                  trs(translation=vec3(...), rotation=quat(...), scale=vec3(...))
+///     euler_decomposition<T>  euler_decomposition(angles=euler(...), gimbal_lock=false, lock_distance=...,
+///                             coupling=1, coupled_angle=...)
+///     clip_space              clip_space(left_handed=false, zero_to_one=true)    (booleans: true, false)
+///     euler_order             XYZ       its name(): scipy's spelling (upper case intrinsic, lower case
+///                                       extrinsic), which parse_euler_order reads back; "invalid" if invalid
+///     euler_frame             intrinsic, extrinsic
+///     status                  not_finite  the enumerator's name (to_string(s) is the English description);
+///                                       a value outside the enumeration prints as status(42)
+///     checked<V>              checked(value=quat(w=nan, x=nan, y=nan, z=nan), error=zero_norm): the value as
+///                             above, or, for other V, with V's own operator<< (checked_keys: value=3)
+///     vec2<T>                 vec2(x=1, y=2)                                     (rotation2d.hpp)
+///     mat2<T>                 mat2(rows=[[0, -1], [1, 0]])                       row by row, as mat3
+///     rot2<T>                 rot2(c=0.5, s=0.8660254037844386)                  (c = cos, s = sin)
+///     swing_twist_result<T>   swing_twist_result(swing=quat(...), twist=quat(...))
+///     axis_map                x,z,-y    its name(): the text parse_axis_map reads back (no spaces, so ", "
+///                                       still separates members: checked(value=x,z,-y, error=ok));
+///                                       "invalid" for the invalid map
+///     signed_axis             neg_y     the enumerator's name (x, y, z, neg_x, neg_y, neg_z, invalid); a
+///                                       value outside the enumeration prints as signed_axis(9)
+///     euler_in_order<T>       euler_in_order(angles=euler(a0=0.5, a1=0, a2=-1), order=ZYX)
+///     tools::unreal::rotator<T>  rotator(pitch=0.5, yaw=1, roll=0)               (radians, as stored)
+///     bezier_segment<T>       bezier_segment(p0=quat(...), p1=quat(...), p2=quat(...), p3=quat(...))
+///     shoemake_controls<T>    shoemake_controls(in=quat(...), out=quat(...))
+///     kernels::sincos_result<T>  sincos_result(sin=0, cos=1)
+///
+/// The operators of rotator and sincos_result are declared in their types' namespaces (tools::unreal,
+/// kernels), where argument-dependent lookup finds them. Not printed: the curve classes
+/// (bezier_spline, squad_spline, cumulative_bspline, arc_length_parametrization: containers of keys
+/// and times behind an interface, not values to display; print their keys), the batch views (spans
+/// over the caller's buffers) and batch::view_error (to_string(e) names it; io.hpp does not include
+/// batch.hpp), and detail:: types.
+///
+/// Numbers. Every component of scalar type T prints with `std::numeric_limits<T>::max_digits10`
+/// significant digits (float 9, double 17, x87 long double 21) in printf's \%g style in the "C" locale:
+/// fixed or exponent notation, whichever \%g picks, trailing zeros dropped (1, 0.5, -0, 1.00000002e+30,
+/// 4.9406564584124654e-324). That is enough digits for the text to read back to the same bits: every
+/// finite value round-trips exactly, subnormals and -0 included (tests/io_test.cpp, random bit patterns
+/// of every exponent and the edge values, float, double and long double). Non-finite components print
+/// as inf, -inf, nan and -nan, on every platform (MSVC's printf would write -nan(ind)); a NaN keeps its
+/// sign, not its payload: it reads back as the default quiet NaN of that sign. Under -ffast-math the
+/// text is the same: the classification and the sign are read from the bits (detail/fp_bits.hpp), and
+/// a float is widened to double from its bits too (the conversion instruction reads a subnormal as 0
+/// where DAZ is set). Reading the numbers back: std::strtof / strtod / strtold and std::from_chars
+/// read all of them; std::istream's operator>> reads the finite ones (subnormals included) but, in
+/// libstdc++, not inf and nan.
+///
+/// Stream state. The stream's precision, flags (fixed, scientific, showpos, uppercase, boolalpha, ...)
+/// and locale are neither used nor changed: the text is written to a private std::ostringstream in
+/// the classic "C" locale (no decimal comma or digit grouping from the stream's locale or from
+/// std::locale::global) and then inserted as one string, so the stream's width, fill and adjustment
+/// apply to the whole text (as for std::complex) and the width is reset to 0, as after any formatted
+/// output. Always max_digits10, never the stream's precision: a precision set on purpose cannot be told
+/// from the default 6, and 6 digits would print a unit quaternion that reads back as another one, off
+/// unit length by up to ~1e-6; print the members yourself for a shorter display. Errors are those of
+/// any insertion (failbit, badbit; exceptions only if the stream's exceptions() mask asks for them, or
+/// if allocating the string fails), so these functions are not noexcept. Narrow streams (std::ostream)
+/// only: no std::wostream.
+///
+/// {fmt}. Define ORIENT_IO_FMT to 1 before including this header (or in the build: -DORIENT_IO_FMT=1) to
+/// also get fmt::formatter specialisations of every type above; this header then includes
+/// `<fmt/format.h>` (`#error` if there is none). `fmt::format("{}", x)` is exactly the operator<< text. The
+/// format spec takes fill (one character), alignment and width, which apply to the whole text:
+/// `"{:>60}"`, `"{:*^70}"`, `"{:{}}"`; a precision or a presentation type (`"{:.3}"`, `"{:s}"`, `"{:?}"`) is refused
+/// with fmt::format_error (at compile time where fmt checks the format string): a precision would cut
+/// the text, not round the numbers. Opt-in rather than automatic when `<fmt/format.h>` exists or when
+/// {fmt} was included first: formatters that appear depending on what is installed, or on the order
+/// of includes, would change what a build does without anyone asking. Tested with {fmt} 9.1.
+///
+/// std::format. Define ORIENT_IO_STD_FORMAT to 1 (C++20, a standard library with `<format>`) to get
+/// std::formatter specialisations of the same types, with the same text and the same spec rules
+/// (std::format_error for a precision or a presentation type). Opt-in for the same reason as {fmt},
+/// and because some standard libraries ship `<format>` as experimental (libc++ 16 needs
+/// -fexperimental-library). Tested with clang++ 16 and libc++ 16 (tests/std_format/, run by .ci/run);
+/// GCC 12's libstdc++ has no `<format>`.
 #pragma once
 
 #include <cstddef>
@@ -128,6 +131,9 @@
 #endif
 #endif
 #ifndef ORIENT_IO_STD_FORMAT
+/// Define to 1 (C++20, a standard library with `<format>`) to also get std::formatter specialisations
+/// of the printed types, with the operator<< text (see io.hpp); 0 by default. ORIENT_IO_FMT does the
+/// same for {fmt}.
 #define ORIENT_IO_STD_FORMAT 0
 #endif
 #if ORIENT_IO_STD_FORMAT
@@ -142,33 +148,150 @@
 namespace orient {
 inline namespace ORIENT_ISA_NAMESPACE {
 
+/// Writes v as `vec3(x=1, y=2, z=3)`. The number format and the stream rules: io.hpp.
+/// \param os the stream
+/// \param v the vector
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const vec3<T>& v);
+/// Writes v as `vec4(x=1, y=2, z=3, w=4)`. The number format and the stream rules: io.hpp.
+/// \param os the stream
+/// \param v the vector
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const vec4<T>& v);
+/// Writes q as `quat(w=1, x=0, y=0, z=0)` (here the identity). The number format and the stream rules:
+/// io.hpp.
+/// \param os the stream
+/// \param q the quaternion
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const quat<T>& q);
+/// Writes e as `euler(a0=0.5, a1=0, a2=-1)` (radians, sequence order). The number format and the stream
+/// rules: io.hpp.
+/// \param os the stream
+/// \param e the Euler angles
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const euler<T>& e);
+/// Writes m row by row as `mat3(rows=[[1, 2, 3], [4, 5, 6], [7, 8, 9]])`: row r lists m(r, 0), m(r, 1), ...
+/// as the matrix reads on paper (not the column-major storage order). The number format and the stream rules:
+/// io.hpp.
+/// \param os the stream
+/// \param m the matrix
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const mat3<T>& m);
+/// Writes m row by row as `mat4(rows=[[...], [...], [...], [...]])`, as for mat3. The number format and the
+/// stream rules: io.hpp.
+/// \param os the stream
+/// \param m the matrix
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const mat4<T>& m);
+/// Writes a as `axis_angle(axis=vec3(x=0, y=0, z=1), angle=0.5)`. The number format and the stream rules:
+/// io.hpp.
+/// \param os the stream
+/// \param a the axis and angle
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const axis_angle<T>& a);
+/// Writes x as `trs(translation=vec3(...), rotation=quat(...), scale=vec3(...))`. The number format and the
+/// stream rules: io.hpp.
+/// \param os the stream
+/// \param x the transform
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const trs<T>& x);
+/// Writes d as `euler_decomposition(angles=euler(...), gimbal_lock=false, lock_distance=..., coupling=1,
+/// coupled_angle=...)`. The number format and the stream rules: io.hpp.
+/// \param os the stream
+/// \param d the decomposition
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const euler_decomposition<T>& d);
+/// Writes c as `clip_space(left_handed=false, zero_to_one=true)` (booleans: true, false). The number format
+/// and the stream rules: io.hpp.
+/// \param os the stream
+/// \param c the clip space
+/// \return os
 inline std::ostream& operator<<(std::ostream& os, const clip_space& c);
+/// Writes its name(), e.g.\ `XYZ`: scipy's spelling (upper case intrinsic, lower case extrinsic), which
+/// parse_euler_order reads back; "invalid" if invalid. The number format and the stream rules: io.hpp.
+/// \param os the stream
+/// \param order the Euler order
+/// \return os
 inline std::ostream& operator<<(std::ostream& os, const euler_order& order);
+/// Writes `intrinsic` or `extrinsic`. The number format and the stream rules: io.hpp.
+/// \param os the stream
+/// \param frame the frame
+/// \return os
 inline std::ostream& operator<<(std::ostream& os, euler_frame frame);
+/// Writes the enumerator's name, e.g.\ `not_finite` (to_string(s) is the English description); a value
+/// outside the enumeration prints as `status(42)`. The number format and the stream rules: io.hpp.
+/// \param os the stream
+/// \param s the status
+/// \return os
 inline std::ostream& operator<<(std::ostream& os, status s);
-/// For every V that can be printed (orient's types above, or any V with an operator<<).
+/// Writes c as `checked(value=quat(w=nan, x=nan, y=nan, z=nan), error=zero_norm)`: the value as its own
+/// operator<< writes it (checked_keys: `value=3`), for every V that can be printed (orient's types above,
+/// or any V with an operator<<). The number format and the stream rules: io.hpp.
+/// \param os the stream
+/// \param c the value and its status
+/// \return os
 template <class V> auto operator<<(std::ostream& os, const checked<V>& c) -> decltype(void(os << c.value), os);
+/// Writes v as `vec2(x=1, y=2)`. The number format and the stream rules: io.hpp.
+/// \param os the stream
+/// \param v the vector
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const vec2<T>& v);
+/// Writes m row by row as `mat2(rows=[[0, -1], [1, 0]])`, as for mat3. The number format and the stream
+/// rules: io.hpp.
+/// \param os the stream
+/// \param m the matrix
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const mat2<T>& m);
+/// Writes r as `rot2(c=0.5, s=0.8660254037844386)` (c = cos, s = sin). The number format and the stream
+/// rules: io.hpp.
+/// \param os the stream
+/// \param r the 2D rotation
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const rot2<T>& r);
+/// Writes r as `swing_twist_result(swing=quat(...), twist=quat(...))`. The number format and the stream
+/// rules: io.hpp.
+/// \param os the stream
+/// \param r the swing and twist
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const swing_twist_result<T>& r);
+/// Writes its name(), e.g.\ `x,z,-y`: the text parse_axis_map reads back (no spaces, so ", " still separates
+/// members: `checked(value=x,z,-y, error=ok)`); "invalid" for the invalid map. The number format and the
+/// stream rules: io.hpp.
+/// \param os the stream
+/// \param m the axis map
+/// \return os
 inline std::ostream& operator<<(std::ostream& os, const axis_map& m);
+/// Writes the enumerator's name (x, y, z, neg_x, neg_y, neg_z, invalid); a value outside the enumeration
+/// prints as `signed_axis(9)`. The number format and the stream rules: io.hpp.
+/// \param os the stream
+/// \param a the signed axis
+/// \return os
 inline std::ostream& operator<<(std::ostream& os, signed_axis a);
+/// Writes e as `euler_in_order(angles=euler(a0=0.5, a1=0, a2=-1), order=ZYX)`. The number format and the
+/// stream rules: io.hpp.
+/// \param os the stream
+/// \param e the angles and their order
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const euler_in_order<T>& e);
+/// Writes b as `bezier_segment(p0=quat(...), p1=quat(...), p2=quat(...), p3=quat(...))`. The number format
+/// and the stream rules: io.hpp.
+/// \param os the stream
+/// \param b the segment
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const bezier_segment<T>& b);
+/// Writes c as `shoemake_controls(in=quat(...), out=quat(...))`. The number format and the stream rules:
+/// io.hpp.
+/// \param os the stream
+/// \param c the control points
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const shoemake_controls<T>& c);
 
 // In the namespaces of their types, where argument-dependent lookup finds them.
 namespace kernels {
+/// Writes r as `sincos_result(sin=0, cos=1)`. The number format and the stream rules: io.hpp.
+/// \param os the stream
+/// \param r the sine and cosine
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const sincos_result<T>& r);
 }  // namespace kernels
 
@@ -176,6 +299,11 @@ template <class T> std::ostream& operator<<(std::ostream& os, const sincos_resul
 
 namespace tools::unreal {
 inline namespace ORIENT_ISA_NAMESPACE {
+/// Writes r as `rotator(pitch=0.5, yaw=1, roll=0)` (radians, as stored). The number format and the stream
+/// rules: io.hpp.
+/// \param os the stream
+/// \param r the rotator
+/// \return os
 template <class T> std::ostream& operator<<(std::ostream& os, const rotator<T>& r);
 }  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace tools::unreal
@@ -590,6 +718,7 @@ template <class T> std::ostream& operator<<(std::ostream& os, const rotator<T>& 
 // The formatted types: templates on the scalar, then plain types (their members live in orient's
 // per-configuration namespace, like every orient function).
 // clang-format off
+/// X(name) for each formatted class template (internal to this header: undefined at its end).
 #define ORIENT_IO_TEMPLATES(X) \
   X(orient::vec3) \
   X(orient::vec4) \
@@ -609,6 +738,7 @@ template <class T> std::ostream& operator<<(std::ostream& os, const rotator<T>& 
   X(orient::bezier_segment) \
   X(orient::shoemake_controls) \
   X(orient::kernels::sincos_result)
+/// X(name) for each formatted plain type (internal to this header: undefined at its end).
 #define ORIENT_IO_PLAIN_TYPES(X) \
   X(orient::clip_space) \
   X(orient::euler_order) \
@@ -621,13 +751,20 @@ template <class T> std::ostream& operator<<(std::ostream& os, const rotator<T>& 
 #if ORIENT_IO_FMT
 // Name is a (template) name, not an expression: it cannot be parenthesised.
 // NOLINTBEGIN(bugprone-macro-parentheses)
+/// The {fmt} formatter of the class template Name (internal to this header: undefined after use).
 #define ORIENT_IO_FMT_TEMPLATE(Name) \
   template <class T> struct fmt::formatter<Name<T>, char> : orient::detail::fmt_formatter<Name<T>> {};
+/// The {fmt} formatter of the plain type Name (internal to this header: undefined after use).
 #define ORIENT_IO_FMT_PLAIN(Name) \
   template <> struct fmt::formatter<Name, char> : orient::detail::fmt_formatter<Name> {};
 // NOLINTEND(bugprone-macro-parentheses)
 ORIENT_IO_TEMPLATES(ORIENT_IO_FMT_TEMPLATE)
 ORIENT_IO_PLAIN_TYPES(ORIENT_IO_FMT_PLAIN)
+/// \namespace fmt
+/// {fmt}'s namespace (not part of orient): io.hpp specialises fmt::formatter for every printed type when
+/// ORIENT_IO_FMT is 1.
+
+/// The {fmt} formatter of `checked<V>` for every printable V: the operator<< text.
 template <class V>
 struct fmt::formatter<orient::checked<V>, char, std::enable_if_t<orient::detail::io_printable<V>::value>>
     : orient::detail::fmt_formatter<orient::checked<V>> {};
