@@ -121,60 +121,133 @@
 
 namespace orient {
 inline namespace ORIENT_ISA_NAMESPACE {
+/// Fast, accurate scalar kernels for the transcendental functions rotation math needs: sin, cos,
+/// sincos, sinc, atan2, atan and sqrt, range-reduced polynomials that vectorise and keep to about one
+/// ulp over a stated domain (kernels.hpp).
 namespace kernels {
 
 /// Both results of sincos(x).
 template <class T> struct sincos_result {
+  /// sin(x).
   T sin;
+  /// cos(x).
   T cos;
 };
+
+/// \name sincos_domain
+///@{
 
 /// The largest |x| for which sin/cos/sincos/sinc (and their _bounded twins) meet the error bound
 /// without falling back to std::: 2^20 for float, 2^14 for double (long double: always std::).
 template <class T> inline constexpr T sincos_domain = std::numeric_limits<T>::infinity();
 template <> inline constexpr float sincos_domain<float> = 1048576.0f;  // 2^20
 template <> inline constexpr double sincos_domain<double> = 16384.0;   // 2^14
+///@}
 
 // ---- public API ----------------------------------------------------------------------------------
 
-/// sin and cos of x, |x| <= sincos_domain<T>, no fallback: branch-free, vectorisable. Formula and
-/// error: see the header comment (float 0.5004 ulp, double 0.83 ulp). Outside the domain the result
-/// is unspecified (inaccurate, possibly NaN); +-inf and NaN give NaN.
+/// \name sincos_bounded
+///@{
+
+/// sin and cos of x, |x| <= `sincos_domain<T>`, no fallback: branch-free, vectorisable. Formula and
+/// error: see the header comment of kernels.hpp (float 0.5004 ulp, double 0.83 ulp). Outside the
+/// domain the result is unspecified (inaccurate, possibly NaN); +-inf and NaN give NaN. Long double:
+/// std::sin and std::cos.
+/// \param x the argument, radians
+/// \return {sin(x), cos(x)}
 ORIENT_KERNELS_INLINE sincos_result<float> sincos_bounded(float x) noexcept;
 ORIENT_KERNELS_INLINE sincos_result<double> sincos_bounded(double x) noexcept;
 ORIENT_KERNELS_INLINE sincos_result<long double> sincos_bounded(long double x) noexcept { return {std::sin(x), std::cos(x)}; }
+///@}
 
+/// \name sin_bounded
+///@{
+
+/// sin(x) alone, as sincos_bounded(x).sin: |x| <= `sincos_domain<T>`, no fallback, branch-free
+/// (float 0.5004 ulp, double 0.81 ulp); outside the domain unspecified. Long double: std::sin.
+/// \param x the argument, radians
+/// \return sin(x)
 ORIENT_KERNELS_INLINE float sin_bounded(float x) noexcept;
 ORIENT_KERNELS_INLINE double sin_bounded(double x) noexcept;
 ORIENT_KERNELS_INLINE long double sin_bounded(long double x) noexcept { return std::sin(x); }
+///@}
+
+/// \name cos_bounded
+///@{
+
+/// cos(x) alone, as sincos_bounded(x).cos: |x| <= `sincos_domain<T>`, no fallback, branch-free
+/// (float 0.5004 ulp, double 0.83 ulp); outside the domain unspecified. Long double: std::cos.
+/// \param x the argument, radians
+/// \return cos(x)
 ORIENT_KERNELS_INLINE float cos_bounded(float x) noexcept;
 ORIENT_KERNELS_INLINE double cos_bounded(double x) noexcept;
 ORIENT_KERNELS_INLINE long double cos_bounded(long double x) noexcept { return std::cos(x); }
+///@}
 
-/// sin and cos of any x: the kernel for |x| <= sincos_domain<T> (2^20 float, 2^14 double), std::sin
-/// and std::cos beyond it (one branch, taken only for huge |x|).
+/// \name sincos
+///@{
+
+/// sin and cos of any x: the kernel for |x| <= `sincos_domain<T>` (2^20 float, 2^14 double), std::sin
+/// and std::cos beyond it (one branch, taken only for huge |x|). Long double: std::sin and std::cos.
+/// \param x the argument, radians
+/// \return {sin(x), cos(x)}
 ORIENT_KERNELS_INLINE sincos_result<float> sincos(float x) noexcept;
 ORIENT_KERNELS_INLINE sincos_result<double> sincos(double x) noexcept;
 ORIENT_KERNELS_INLINE sincos_result<long double> sincos(long double x) noexcept { return {std::sin(x), std::cos(x)}; }
+///@}
 
+/// \name sin
+///@{
+
+/// sin of any x, as sincos(x).sin: the kernel for |x| <= `sincos_domain<T>` (float 0.5004 ulp,
+/// double 0.81 ulp), std::sin beyond it. Long double: std::sin.
+/// \param x the argument, radians
+/// \return sin(x)
 ORIENT_KERNELS_INLINE float sin(float x) noexcept;
 ORIENT_KERNELS_INLINE double sin(double x) noexcept;
 ORIENT_KERNELS_INLINE long double sin(long double x) noexcept { return std::sin(x); }
+///@}
+
+/// \name cos
+///@{
+
+/// cos of any x, as sincos(x).cos: the kernel for |x| <= `sincos_domain<T>` (float 0.5004 ulp,
+/// double 0.83 ulp), std::cos beyond it. Long double: std::cos.
+/// \param x the argument, radians
+/// \return cos(x)
 ORIENT_KERNELS_INLINE float cos(float x) noexcept;
 ORIENT_KERNELS_INLINE double cos(double x) noexcept;
 ORIENT_KERNELS_INLINE long double cos(long double x) noexcept { return std::cos(x); }
+///@}
 
-/// sinc(x) = sin(x)/x with sinc(0) = 1, |x| <= sincos_domain<T>, no fallback. For |x| < pi/4 it is
+/// \name sinc_bounded
+///@{
+
+/// sinc(x) = sin(x)/x with sinc(0) = 1, |x| <= `sincos_domain<T>`, no fallback. For |x| < pi/4 it is
 /// the sin polynomial without its leading r, 1 + x^2 S(x^2) (no cancellation, no division); beyond,
 /// sin(x)/x: in double without rounding sin x first (its head and tail are divided, with the
 /// division's residual formed exactly), since a rounded sin x costs up to 2x its own error in the
 /// quotient (1.61 ulp found by fuzz_kernels). sinc(+-inf) = 0, NaN -> NaN.
-/// Error: float 0.5004 ulp, double 1.02 ulp.
+/// Error: float 0.5004 ulp, double 1.02 ulp. Long double: std::sin(x) / x.
+/// \param xf the argument, radians
+/// \return sin(x)/x, 1 at x = 0
 ORIENT_KERNELS_INLINE float sinc_bounded(float xf) noexcept;
+/// sinc_bounded for double, as for float above: |x| <= 2^14, no fallback, error 1.02 ulp.
+/// \param x the argument, radians
+/// \return sin(x)/x, 1 at x = 0
 ORIENT_KERNELS_INLINE double sinc_bounded(double x) noexcept;
+/// sinc_bounded for long double: std::sin(x) / x, with sinc(0) = 1 and sinc(+-inf) = 0.
+/// \param x the argument, radians
+/// \return sin(x)/x, 1 at x = 0
 ORIENT_KERNELS_INLINE long double sinc_bounded(long double x) noexcept;
+///@}
+
+/// \name sinc
+///@{
 
 /// sinc(x) for any x: the kernel inside the domain, sin(x)/x (libm) beyond it.
+/// \param x the argument, radians
+/// \return sin(x)/x, 1 at x = 0
 ORIENT_KERNELS_INLINE float sinc(float x) noexcept {
   const float ax = std::fabs(x);
   if (ax > sincos_domain<float> && ax < std::numeric_limits<float>::infinity()) return std::sin(x) / x;
@@ -186,27 +259,50 @@ ORIENT_KERNELS_INLINE double sinc(double x) noexcept {
   return sinc_bounded(x);
 }
 ORIENT_KERNELS_INLINE long double sinc(long double x) noexcept { return sinc_bounded(x); }
+///@}
+
+/// \name atan2
+///@{
 
 /// atan2(y, x) in (-pi, pi], every input (C's atan2 for signed zeros, infinities and NaN).
 /// Octant reduction and k pi/4 +- atan(t), |t| <= tan(pi/8) (header comment). Branch-free.
 /// Error: float 0.5004 ulp, double 1.52 ulp (measured 1.505; atan2_d says why it exceeds 1.5).
+/// Long double: std::atan2.
+/// \param y the ordinate
+/// \param x the abscissa
+/// \return the angle of (x, y) from the +x axis, radians, in (-pi, pi]
 ORIENT_KERNELS_INLINE float atan2(float y, float x) noexcept;
 ORIENT_KERNELS_INLINE double atan2(double y, double x) noexcept;
 ORIENT_KERNELS_INLINE long double atan2(long double y, long double x) noexcept { return std::atan2(y, x); }
+///@}
+
+/// \name sqrt
+///@{
 
 /// sqrt(x), branch-free and without libm (detail::sqrt_newton), so that loops containing it vectorise
 /// without -fno-math-errno. Float is computed in double (3 Newton steps), double with 4, each with one
 /// exact-residual correction. Special values as std::sqrt (x < 0 -> NaN). Measured
 /// (tests/kernels_test.cpp, against std::sqrt): correctly rounded for every tested float and double.
 /// In scalar code std::sqrt is faster (one instruction); use this where a loop must vectorise.
+/// Long double: std::sqrt.
+/// \param x the argument
+/// \return the square root of x, correctly rounded
 ORIENT_KERNELS_INLINE float sqrt(float x) noexcept;
 ORIENT_KERNELS_INLINE double sqrt(double x) noexcept;
 ORIENT_KERNELS_INLINE long double sqrt(long double x) noexcept { return std::sqrt(x); }
+///@}
 
-/// atan(x) = atan2(x, 1), in [-pi/2, pi/2]. Error as atan2.
+/// \name atan
+///@{
+
+/// atan(x) = atan2(x, 1), in [-pi/2, pi/2]. Error as atan2 (measured float 0.5004 ulp, double 1.03
+/// ulp). Long double: std::atan.
+/// \param x the argument
+/// \return atan(x), radians, in [-pi/2, pi/2]
 ORIENT_KERNELS_INLINE float atan(float x) noexcept;
 ORIENT_KERNELS_INLINE double atan(double x) noexcept;
 ORIENT_KERNELS_INLINE long double atan(long double x) noexcept { return std::atan(x); }
+///@}
 
 namespace detail {
 

@@ -21,9 +21,18 @@
 #include "../slerp.hpp"
 #include "views.hpp"
 
+/// orient: header-only C++17 rotation math with measured error bounds (conventions:
+/// docs/conventions.md). Every function is declared in a per-configuration inline namespace, left out
+/// of the names here.
+namespace orient {
+inline namespace ORIENT_ISA_NAMESPACE {
+namespace batch {
+
+/// true when the batch layer uses its own vectorisable element bodies (ORIENT_BATCH_VECTOR_ELEMENTS).
+///
 /// ORIENT_BATCH_VECTOR_ELEMENTS selects the element bodies of to_quat, normalize, nlerp, slerp,
-/// from_euler and to_euler: 1 = the branch-free bodies below (orient's Newton sqrt, mask selects,
-/// the *_bounded kernels), written so that the loops vectorise; 0 = the scalar API's function per
+/// from_euler and to_euler: 1 = the branch-free bodies of batch/elements.hpp (orient's Newton sqrt,
+/// mask selects, the *_bounded kernels), written so that the loops vectorise; 0 = the scalar API's function per
 /// element (orient::to_quat, orient::slerp, ...), except float normalize / nlerp, which keep the
 /// vector body (it vectorises with SSE2 too). Default (platform.hpp): 1 when the target has AVX, where
 /// those loops vectorise and are 2-10x faster than the scalar loop; 0 otherwise, where GCC keeps
@@ -33,12 +42,6 @@
 /// to_mat3) use the scalar formulas either way. Define it to 0 or 1 before including orient to
 /// override; it is part of the ISA namespace's name, so translation units built with different
 /// values do not share these inline functions.
-
-namespace orient {
-inline namespace ORIENT_ISA_NAMESPACE {
-namespace batch {
-
-/// true when the batch layer uses its own vectorisable element bodies (ORIENT_BATCH_VECTOR_ELEMENTS).
 inline constexpr bool vector_elements = ORIENT_BATCH_VECTOR_ELEMENTS != 0;
 
 namespace detail {

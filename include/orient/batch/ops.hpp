@@ -47,6 +47,9 @@ namespace batch {
 // ---- operations -----------------------------------------------------------------------------------
 
 /// out[i] = a[i] * b[i], the Hamilton product (quaternion.hpp): 16 multiplications, 12 additions.
+/// \param a the left factors, a quaternion view
+/// \param b the right factors, a quaternion view
+/// \param out the output quaternion view (written)
 template <class A, class B, class Out> inline void multiply(const A& a, const B& b, const Out& out) noexcept {
   using Q = detail::value_t<Out>;
   static_assert(detail::holds_v<A, Q> && detail::holds_v<B, Q>, "multiply: quaternion views of one scalar type");
@@ -55,6 +58,9 @@ template <class A, class B, class Out> inline void multiply(const A& a, const B&
 
 /// out[i] = rotate(q, v[i]) for one quaternion q (non-zero, not necessarily unit): q's rotation
 /// matrix R = to_mat3(q) is formed once and applied as R v (9 multiplications, 6 additions).
+/// \param q the rotation, applied to every vector
+/// \param v the vectors, a vector view
+/// \param out the rotated vectors, a vector view (written)
 template <class S, class V, class Out> inline void rotate(const quat<S>& q, const V& v, const Out& out) noexcept {
   static_assert(detail::holds_v<V, vec3<S>> && detail::holds_v<Out, vec3<S>>, "rotate: vector views of q's scalar type");
   const mat3<S> m = to_mat3(q);
@@ -69,7 +75,10 @@ template <class S, class V, class Out> inline void rotate(const quat<S>& q, cons
 
 /// out[i] = rotate(q[i], v[i]), orient::rotate's formula (t = s (u x v), v' = v + w t + u x t,
 /// s = 2/|q|^2): one division and 36 multiply/add per element.
-/// (Overload resolution picks the one-quaternion rotate above for a quat<S>: it is more specialised.)
+/// (Overload resolution picks the one-quaternion rotate above for a `quat<S>`: it is more specialised.)
+/// \param q the rotations, a quaternion view (one per vector)
+/// \param v the vectors, a vector view
+/// \param out the rotated vectors, a vector view (written)
 template <class Q, class V, class Out> inline void rotate(const Q& q, const V& v, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<V, vec3<S>> && detail::holds_v<Out, vec3<S>>,
@@ -78,7 +87,9 @@ template <class Q, class V, class Out> inline void rotate(const Q& q, const V& v
 }
 
 /// out[i] = to_mat3(q[i]) (rotation_matrix.hpp: homogeneous diagonal, 1/|q|^2 applied once), to a
-/// mat3_view (nine arrays) or a span<mat3<T>>.
+/// mat3_view (nine arrays) or a `span<mat3<T>>`.
+/// \param q the rotations, a quaternion view
+/// \param out the rotation matrices, a matrix view (written)
 template <class Q, class Out> inline void to_mat3(const Q& q, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, mat3<S>>, "to_mat3: quaternion view in, matrix view out");
@@ -89,6 +100,8 @@ template <class Q, class Out> inline void to_mat3(const Q& q, const Out& out) no
 /// magnitudes, signs from the largest component, w >= 0), with the choice of the largest
 /// component made by selects and orient's branch-free sqrt. Same domain as the scalar (use the
 /// scalar checked_to_quat for untrusted matrices).
+/// \param m the rotation matrices, a matrix view
+/// \param out the unit quaternions (w >= 0), a quaternion view (written)
 template <class M, class Out> inline void to_quat(const M& m, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<M, mat3<S>> && detail::holds_v<Out, quat<S>>, "to_quat: matrix view in, quaternion view out");
@@ -99,6 +112,8 @@ template <class M, class Out> inline void to_quat(const M& m, const Out& out) no
 /// like the scalar normalize, huge, tiny and subnormal quaternions give the unit result (a second,
 /// scalar pass over the batch finishes them, only when there are any), a zero quaternion or an
 /// infinite component NaN.
+/// \param q the quaternions, a quaternion view
+/// \param out the unit quaternions, a quaternion view (written; may be q itself)
 template <class Q, class Out> inline void normalize(const Q& q, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, quat<S>>, "normalize: quaternion views");
@@ -108,8 +123,12 @@ template <class Q, class Out> inline void normalize(const Q& q, const Out& out) 
     detail::map<false>([](const quat<S>& p) { return orient::normalize(p); }, out, q);
 }
 
-/// out[i] = nlerp(a[i], b[i], t[i]) (shortest arc, slerp.hpp), t a span<const T>; the normalisation
+/// out[i] = nlerp(a[i], b[i], t[i]) (shortest arc, slerp.hpp), t a `span<const T>`; the normalisation
 /// as in normalize (so also for a huge t, where (1 - t) a + t b' overflows T when squared).
+/// \param a the start rotations, a quaternion view
+/// \param b the end rotations, a quaternion view
+/// \param t the interpolation parameters, a `span<const T>` (0 gives a, 1 gives b)
+/// \param out the output quaternion view (written)
 template <class A, class B, class Tv, class Out> inline void nlerp(const A& a, const B& b, const Tv& t, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(
@@ -126,6 +145,10 @@ template <class A, class B, class Tv, class Out> inline void nlerp(const A& a, c
 /// out[i] = slerp(a[i], b[i], t[i]) (shortest arc, as orient::slerp in slerp.hpp, and by the same
 /// branch-free formula, detail::slerp_lanes). Where |t A| or |(1 - t) A| reaches 2^18 (float: the
 /// float-evaluated sine's reduction) or slerp_argument_limit (double, 2^50), the element is NaN.
+/// \param a the start rotations, a quaternion view
+/// \param b the end rotations, a quaternion view
+/// \param t the interpolation parameters, a `span<const T>` (0 gives a, 1 gives b)
+/// \param out the output quaternion view (written)
 template <class A, class B, class Tv, class Out> inline void slerp(const A& a, const B& b, const Tv& t, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(
@@ -138,6 +161,9 @@ template <class A, class B, class Tv, class Out> inline void slerp(const A& a, c
 /// out[i] = from_euler(e[i], order) (euler.hpp: product of the three elementary half-angle
 /// quaternions), sin/cos by kernels::sincos_bounded: |angles| <= 2^21 (float) / 2^15 (double).
 /// The convention is dispatched once (24 loop instantiations); an invalid order fills out with NaN.
+/// \param e the Euler angles, radians, an Euler view
+/// \param order the convention, the same for every element
+/// \param out the unit quaternions, a quaternion view (written)
 template <class E, class Out> inline void from_euler(const E& e, const euler_order& order, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<E, euler<S>> && detail::holds_v<Out, quat<S>>, "from_euler: Euler view in, quaternion view out");
@@ -156,6 +182,9 @@ template <class E, class Out> inline void from_euler(const E& e, const euler_ord
 /// angles, canonical ranges, gimbal lock at the default tolerance with a2 = 0), float computed in
 /// double as the scalar does, atan2 by orient's kernel. Convention dispatched once; an invalid
 /// order fills out with NaN.
+/// \param q the rotations, a quaternion view
+/// \param order the convention, the same for every element
+/// \param out the Euler angles, radians, an Euler view (written)
 template <class Q, class Out> inline void to_euler(const Q& q, const euler_order& order, const Out& out) noexcept {
   using S = typename detail::value_t<Out>::value_type;
   static_assert(detail::holds_v<Q, quat<S>> && detail::holds_v<Out, euler<S>>, "to_euler: quaternion view in, Euler view out");

@@ -36,7 +36,10 @@ inline bool same(const byte_range& a, const byte_range& b) noexcept { return a.b
 /// Checks one call's views: view_error::size_mismatch unless all have out's size; view_error::overlap
 /// when an output array overlaps an input array without being exactly it (same start, same size),
 /// or overlaps another output array. Pass the output view(s) first, as in the call.
-/// Example: if (batch::validate(out, a, b) == batch::view_error::ok) batch::multiply(a, b, out);
+/// Example: `if (batch::validate(out, a, b) == batch::view_error::ok) batch::multiply(a, b, out);`
+/// \param out the output view of the call
+/// \param in the input views of the call
+/// \return view_error::ok, view_error::size_mismatch or view_error::overlap
 template <class Out, class... In> inline view_error validate(const Out& out, const In&... in) noexcept {
   const std::size_t n = out.size;
   if (!((in.size == n) && ...)) return view_error::size_mismatch;

@@ -51,51 +51,83 @@
 
 namespace orient {
 inline namespace ORIENT_ISA_NAMESPACE {
+/// The batch layer: orient's operations over arrays (structure-of-arrays views and arrays of structs),
+/// written so that the loops vectorise (orient/batch.hpp, docs/batch.md).
 namespace batch {
 
 // ---- views ---------------------------------------------------------------------------------------
 
 /// A contiguous array of E (E = T, quat<T>, vec3<T>, mat3<T>, euler<T>, or const of those).
 template <class E> struct span {
+  /// The first element.
   E* data;
+  /// The number of elements.
   std::size_t size;
+  /// Element i (not bounds-checked).
+  /// \param i the index, < size
+  /// \return data[i]
   constexpr E& operator[](std::size_t i) const noexcept { return data[i]; }
+  /// The same array as a const view.
+  /// \return a `span<const E>` over the same array and size
   constexpr operator span<const E>() const noexcept { return {data, size}; }
 };
 
 /// Quaternions as four arrays w[i] + x[i] i + y[i] j + z[i] k.
 template <class T> struct quat_view {
+  /// The scalar parts w[i].
   T* w;
+  /// The x components.
   T* x;
+  /// The y components.
   T* y;
+  /// The z components.
   T* z;
+  /// The number of quaternions (the length of each array).
   std::size_t size;
+  /// The same arrays as a const view.
+  /// \return a `quat_view<const T>` over the same arrays and size
   constexpr operator quat_view<const T>() const noexcept { return {w, x, y, z, size}; }
 };
 
 /// Vectors as three arrays.
 template <class T> struct vec3_view {
+  /// The x components.
   T* x;
+  /// The y components.
   T* y;
+  /// The z components.
   T* z;
+  /// The number of vectors (the length of each array).
   std::size_t size;
+  /// The same arrays as a const view.
+  /// \return a `vec3_view<const T>` over the same arrays and size
   constexpr operator vec3_view<const T>() const noexcept { return {x, y, z, size}; }
 };
 
 /// Euler triples as three arrays (angle i about axis i of the convention's sequence).
 template <class T> struct euler_view {
+  /// The first angles (about the sequence's first axis), radians.
   T* a0;
+  /// The second angles, radians.
   T* a1;
+  /// The third angles, radians.
   T* a2;
+  /// The number of triples (the length of each array).
   std::size_t size;
+  /// The same arrays as a const view.
+  /// \return an `euler_view<const T>` over the same arrays and size
   constexpr operator euler_view<const T>() const noexcept { return {a0, a1, a2, size}; }
 };
 
 /// 3x3 matrices as nine arrays, m[col * 3 + row][i] = element (row, col) of matrix i (mat3's
 /// column-major order).
 template <class T> struct mat3_view {
+  /// The nine arrays: m[col * 3 + row][i] is element (row, col) of matrix i.
   T* m[9];
+  /// The number of matrices (the length of each array).
   std::size_t size;
+  /// The same arrays as a const view.
+  /// \return a `mat3_view<const T>` over the same arrays and size
   constexpr operator mat3_view<const T>() const noexcept {
     return {{m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]}, size};
   }
@@ -110,18 +142,27 @@ template <class T> struct mat3_view {
 /// span<quat<T>>) input's array (normalize(v, v)); validate() sees it as one array of 16 (double:
 /// 32) bytes per element.
 template <class T> struct xyzw_view {
+  /// The array of 4 size T: x, y, z, w of quaternion 0, then of quaternion 1, ...
   T* data;
+  /// The number of quaternions.
   std::size_t size;
+  /// The same array as a const view.
+  /// \return an `xyzw_view<const T>` over the same array and size
   constexpr operator xyzw_view<const T>() const noexcept { return {data, size}; }
 };
 
 /// What validate() found.
 enum class view_error {
+  /// the views are valid: same size, no overlap other than exact
   ok,
   size_mismatch,  ///< the views of one call do not all have the same size
   overlap,        ///< an output overlaps an input other than exactly, or another output
 };
 
+/// A short English description of e: "ok", "views of different sizes", "output overlaps an input or
+/// another output"; "unknown view error" for a value outside the enumeration.
+/// \param e the result of validate()
+/// \return a static string
 constexpr const char* to_string(view_error e) noexcept {
   switch (e) {
     case view_error::ok:
