@@ -195,7 +195,7 @@ inline mat4<T> perspective_infinite(T fovy, T aspect, T z_near, const clip_space
 }
 ///@}
 
-/// Reversed-Z perspective: depth 1 at z_near and 0 (or -1) at z_far, i.e. perspective(fovy, aspect,
+/// Reversed-Z perspective: depth 1 at z_near and 0 (or -1) at z_far, i.e.\ perspective(fovy, aspect,
 /// z_far, z_near, clip) (default clip space clip_vulkan, depth [0, 1], where reversed Z pays off).
 /// \param fovy vertical field of view, radians, in (0, pi)
 /// \param aspect width / height, > 0
