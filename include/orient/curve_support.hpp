@@ -39,11 +39,14 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// the keys before the first such 180-degree neighbour and none from it on. The curves
 /// (bezier_spline, squad_spline, cumulative_bspline) do this to their keys at construction. An
 /// empty or one-key range is unchanged.
+/// \param first the first key of the range (kept as it is).
+/// \param last one past the last key of the range.
 template <class T> constexpr void align_hemispheres(quat<T>* first, quat<T>* last) noexcept {
   if (first == last) return;
   for (quat<T>* p = first + 1; p != last; ++p) *p = same_hemisphere(*(p - 1), *p);
 }
 /// align_hemispheres over a whole vector of keys, in place.
+/// \param keys the keys, aligned in place (the first is kept as it is).
 template <class T> inline void align_hemispheres(std::vector<quat<T>>& keys) noexcept {
   align_hemispheres(keys.data(), keys.data() + keys.size());
 }
@@ -265,6 +268,11 @@ template <class Curve, class T> class key_spline_evaluation {
 /// of the offending key (keys.size() when ok, or when the times are at fault).
 /// Non-finite times and keys are classified by bits, so they are refused in every build, also
 /// under -ffinite-math-only.
+/// \param times the key times, to be finite and strictly increasing, one per key.
+/// \param keys the keys, to be unit quaternions.
+/// \param tolerance the tolerance of checked_unit for each key (default 64 eps of T).
+/// \return the index of the first offending key (keys.size() when ok or when the times are at fault), with
+///   status ok, bad_times, or what checked_unit refuses for that key (not_finite, zero_norm, not_unit).
 template <class T>
 inline checked<std::size_t> checked_keys(const std::vector<T>& times, const std::vector<quat<T>>& keys,
                                          detail::type_identity_t<T> tolerance = T(64) * eps_v<T>) noexcept {

@@ -52,16 +52,19 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// slerp_fast (and of batch::slerp / batch::nlerp); align_hemispheres (curve_support.hpp) applies it
 /// along a sequence of keys. Non-unit q keep their length; a NaN reference makes the dot NaN, so
 /// the result is canonical(q) (still q or -q, the choice carries no information). constexpr.
+/// \param reference the quaternion whose side of the 3-sphere is wanted (any length; NaN gives canonical(q)).
+/// \param q the quaternion to keep or negate (any length; its length is kept).
+/// \return q or -q bit for bit: -q when dot(reference, q) < 0, q when it is > 0, canonical(q) when it is zero or NaN.
 template <class T> constexpr quat<T> same_hemisphere(const quat<T>& reference, const quat<T>& q) noexcept;
 
 /// Slerp along the 4D great-circle arc from a to b exactly as given, without the shortest-arc sign
-/// flip: for a . b < 0 this is the "long way round" (rotation through more than 180 degrees), which
-/// is what you want only when the caller has chosen the signs on purpose (e.g. extra spins, or keys
+/// flip: for dot(a, b) < 0 this is the "long way round" (rotation through more than 180 degrees), which
+/// is what you want only when the caller has chosen the signs on purpose (for instance extra spins, or keys
 /// already made hemisphere-consistent).
 ///
-///   A  = 2 atan2(|a - b|, |a + b|)            (the 4D angle, well conditioned for every A)
-///   s0 = (1-t) sinc((1-t) A) / sinc(A),  s1 = t sinc(t A) / sinc(A)
-///   result = s0 a + s1 b                      (= sin((1-t)A)/sin A a + sin(tA)/sin A b)
+///     A  = 2 atan2(|a - b|, |a + b|)            (the 4D angle, well conditioned for every A)
+///     s0 = (1-t) sinc((1-t) A) / sinc(A),  s1 = t sinc(t A) / sinc(A)
+///     result = s0 a + s1 b                      (= sin((1-t)A)/sin A a + sin(tA)/sin A b)
 ///
 /// Domain: unit a, b (to a few eps); any finite t (t outside [0, 1] extrapolates along the same great
 /// circle). Exact at t = 0 and t = 1 (s0, s1 are exactly 1 and 0) and for a == b (returns a).
@@ -74,11 +77,13 @@ template <class T> constexpr quat<T> same_hemisphere(const quat<T>& reference, c
 /// turn about a's own x axis, the same in every build (before: the zero quaternion at t = 1/2, or
 /// |q| up to 1.59). Because of that branch, loops over slerp_as_given do not vectorise; loops over
 /// slerp, which never takes it, do.
+///
 /// Measured error for A <= pi/2, t in [0, 1]: <= 2.5 eps (rotation angle), unit to 2 eps; on the long
 /// arc (A up to pi/2 + 0.5, tests/slerp_test.cpp): <= 4 eps (measured 1.23 / 2.76 / 3.45 eps for
 /// float / double / long double), unit to 3 eps (measured 1.00 / 1.16 / 0.72); see docs/interpolation.md.
 /// Beyond |t A| = detail::slerp_argument_limit (float 2^21, double 2^50, long double 2^61), and for
 /// infinite or NaN t, the result is NaN.
+///
 /// Two implementations of this one formula, chosen at compile time in one place
 /// (detail::slerp_uses_branch_free):
 ///   - with AVX (-march=native and the like): detail::slerp_branch_free, the branch-free one that
@@ -89,12 +94,18 @@ template <class T> constexpr quat<T> same_hemisphere(const quat<T>& reference, c
 ///     scalar): detail::slerp_scalar, which takes a short path for t in [0, 1] and A < pi/2
 ///     (first-octant atan, sinc by its Taylor series, no range reduction) after one well-predicted
 ///     branch, and slerp_branch_free for everything else.
-///   Both meet the bounds above; tests/slerp_test.cpp checks both in every build. Which build runs
-///   which, and their speed against GLM and Eigen: docs/interpolation.md, docs/performance.md.
+///
+/// Both meet the bounds above; tests/slerp_test.cpp checks both in every build. Which build runs
+/// which, and their speed against GLM and Eigen: docs/interpolation.md, docs/performance.md.
+/// \param a the start, a unit quaternion (returned at t = 0).
+/// \param b the end, a unit quaternion taken with its sign as given (returned at t = 1).
+/// \param t the fraction of the arc: any finite value (outside [0, 1] it extrapolates); converts to T.
+/// \return the point at fraction t of the 4D great-circle arc from a to b; NaN for infinite or NaN t
+///   and beyond |t A| = detail::slerp_argument_limit.
 template <class T>
 ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, detail::type_identity_t<T> t) noexcept;
 
-/// Shortest-arc slerp: slerp_as_given(a, b', t) with b' = sign(a . b) b (see the file comment), so
+/// Shortest-arc slerp: slerp_as_given(a, b', t) with b' = sign(a \. b) b (see the file comment), so
 /// slerp(a, b, t) == slerp(a, -b, t) exactly. This is the rotation a (a* b')^t, turning at the
 /// constant rate angle_between(a, b) per unit t, the short way.
 ///
@@ -113,6 +124,10 @@ ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b,
 /// t in [-1, 3] (at most 0.40 of the bound).
 /// t converts to the quaternions' T (not deduced: slerp(qd, qd, 0.5f) is slerp of quat<double>); so
 /// for slerp_as_given, nlerp, slerp_fast and slerp_fast_n.
+/// \param a the start rotation, a unit quaternion (returned at t = 0).
+/// \param b the end rotation, a unit quaternion (b and -b give the same result).
+/// \param t the fraction of the arc: any finite value (outside [0, 1] it extrapolates); converts to T.
+/// \return the unit quaternion a (a* b')^t, at fraction t of the shortest arc from a to b.
 template <class T> ORIENT_KERNELS_INLINE quat<T> slerp(const quat<T>& a, const quat<T>& b, detail::type_identity_t<T> t) noexcept;
 
 /// Normalised linear interpolation along the shortest arc: normalize((1-t) a + t b'), b' = sign(a . b) b.
@@ -121,6 +136,10 @@ template <class T> ORIENT_KERNELS_INLINE quat<T> slerp(const quat<T>& a, const q
 /// Domain: unit a, b; t in [0, 1] (outside, it moves along the great circle but the speed degrades).
 /// Measured: <= 2.5 eps from the exactly rounded formula (it is that formula, rounded once per step), unit
 /// to 1.5 eps. For a . b' == 0 and t = 1/2 the sum is not small (|sum| >= 1/sqrt 2), so never 0 / 0.
+/// \param a the start rotation, a unit quaternion (returned at t = 0).
+/// \param b the end rotation, a unit quaternion (b and -b give the same result).
+/// \param t the interpolation parameter, in [0, 1]; converts to T.
+/// \return the unit quaternion normalize((1-t) a + t b').
 template <class T> inline quat<T> nlerp(const quat<T>& a, const quat<T>& b, detail::type_identity_t<T> t) noexcept;
 
 // ---- fast slerp: Eberly's polynomial with the half-angle split -------------------------------------
@@ -133,15 +152,19 @@ inline constexpr int slerp_fast_terms = sizeof(T) <= sizeof(float) ? 6 : (sizeof
 /// Fast shortest-arc slerp with an explicit number of series terms N: no trigonometric function, one
 /// square root, no branch except the sign choice and the half.
 ///
-///   b' = sign(a . b) b,  h = (a + b') / |a + b'|         (half-angle split: the 4D angle a..h is <= pi/4)
-///   y  = 1 - a . h
-///   t <= 1/2:  u = 2t,     result = f(1-u, y) a + f(u, y) h
-///   t >  1/2:  u = 2t - 1, result = f(1-u, y) h + f(u, y) b'
-///   f(t, y) ~= sin(tA)/sin(A), Eberly's series truncated at N terms (detail::chebyshev_ratio).
+///     b' = sign(a . b) b,  h = (a + b') / |a + b'|         (half-angle split: the 4D angle a..h is <= pi/4)
+///     y  = 1 - a . h
+///     t <= 1/2:  u = 2t,     result = f(1-u, y) a + f(u, y) h
+///     t >  1/2:  u = 2t - 1, result = f(1-u, y) h + f(u, y) b'
+///     f(t, y) ~= sin(tA)/sin(A), Eberly's series truncated at N terms (detail::chebyshev_ratio).
 ///
 /// Exact at t = 0 (returns a) and t = 1 (returns b'), continuous at t = 1/2 (returns h from both sides).
 /// Domain: unit a, b; t in [0, 1] (outside, the polynomial extrapolates with growing error: use slerp).
 /// Error: coefficient truncation error as listed at detail::slerp_fast_mu, plus rounding.
+/// \param a the start rotation, a unit quaternion (returned exactly at t = 0).
+/// \param b the end rotation, a unit quaternion (b and -b give the same result; b' is returned at t = 1).
+/// \param t the interpolation parameter, in [0, 1]; converts to T.
+/// \return the approximation of slerp(a, b, t) by N series terms.
 template <int N, class T> inline quat<T> slerp_fast_n(const quat<T>& a, const quat<T>& b, detail::type_identity_t<T> t) noexcept;
 
 /// Fast shortest-arc slerp with slerp_fast_terms<T> terms (6 float, 16 double, 20 long double):
@@ -149,6 +172,10 @@ template <int N, class T> inline quat<T> slerp_fast_n(const quat<T>& a, const qu
 /// truncation error is below 0.1 eps of T, so its total error is rounding-level, but it is not slerp.
 /// Measured (tests/slerp_test.cpp, docs/interpolation.md): <= 3 eps rotation-angle error vs the exact
 /// slerp, unit to 2 eps, t in [0, 1], all angles; exact at t = 0 and t = 1.
+/// \param a the start rotation, a unit quaternion (returned exactly at t = 0).
+/// \param b the end rotation, a unit quaternion (b and -b give the same result; b' is returned at t = 1).
+/// \param t the interpolation parameter, in [0, 1]; converts to T.
+/// \return the approximation of slerp(a, b, t), within 3 eps of it in rotation angle.
 template <class T> inline quat<T> slerp_fast(const quat<T>& a, const quat<T>& b, detail::type_identity_t<T> t) noexcept {
   return slerp_fast_n<slerp_fast_terms<T>>(a, b, t);
 }
