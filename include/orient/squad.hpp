@@ -40,6 +40,12 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// shortest-arc (so the sign of each argument is irrelevant), then detail::renormalize (the three slerps
 /// leave up to ~2.5 eps of norm defect; an already unit result is left bit-for-bit alone). h in [0, 1];
 /// returns q1 exactly at h = 0 and q2 (up to sign) exactly at h = 1 for keys unit to 1 eps. s1, s2 are the inner control points (squad_intermediate).
+/// \param q1 the key at h = 0, a unit quaternion.
+/// \param q2 the key at h = 1, a unit quaternion.
+/// \param s1 the inner control point after q1, a unit quaternion (squad_intermediate).
+/// \param s2 the inner control point before q2, a unit quaternion (squad_intermediate).
+/// \param h the segment parameter, in [0, 1]; converts to T.
+/// \return the unit quaternion on the squad segment at h.
 template <class T>
 inline quat<T> squad(const quat<T>& q1, const quat<T>& q2, const quat<T>& s1, const quat<T>& s2,
                      detail::type_identity_t<T> h) noexcept {
@@ -47,10 +53,16 @@ inline quat<T> squad(const quat<T>& q1, const quat<T>& q2, const quat<T>& s1, co
 }
 
 /// Shoemake's inner control point of key q between prev and next:
-///   s = q Exp(-(Log(q* prev) + Log(q* next)) / 4),
+///
+///     s = q Exp(-(Log(q* prev) + Log(q* next)) / 4),
+///
 /// with canonical logarithms (so prev and next are taken on q's hemisphere whatever their signs). Makes a
 /// squad spline through uniformly timed keys C1 at q. For keys at constant angular velocity (next =
 /// q (q* prev)^-1) the two logarithms cancel and s = q exactly: no zero quaternion, unlike GLM.
+/// \param prev the key before q, a unit quaternion (either sign).
+/// \param q the key, a unit quaternion.
+/// \param next the key after q, a unit quaternion (either sign).
+/// \return the inner control point s, a unit quaternion.
 template <class T> inline quat<T> squad_intermediate(const quat<T>& prev, const quat<T>& q, const quat<T>& next) noexcept {
   const quat<T> qc = conjugate(q);
   const vec3<T> r = to_rotation_vector(qc * prev) + to_rotation_vector(qc * next);
@@ -65,17 +77,31 @@ template <class T> inline quat<T> squad_intermediate(const quat<T>& prev, const 
 /// velocity jumps at the key by the ratio of the gaps. This spline uses two per key, chosen so that the
 /// time derivative is continuous: with r+- = Log(q_i* q_{i+-1}), gaps d- = t_i - t_{i-1}, d+ = t_{i+1} - t_i,
 /// the body angular velocity at q_i is the three-point (parabolic) estimate
-///   v_i = (d- r+ / d+  -  d+ r- / d-) / (d- + d+),
+///
+///     v_i = (d- r+ / d+  -  d+ r- / d-) / (d- + d+),
+///
 /// and Log(q_i* s_i^+) = (v_i d+ - r+)/2, Log(q_i* s_i^-) = -(v_i d- + r-)/2 (both -(r+ + r-)/4, Shoemake's
 /// point, for equal gaps). End conditions: s_0^+ = q_0 and s_n^- = q_n (end velocity = the end chord's).
 /// Keys are made hemisphere-consistent first. Evaluation outside [t_0, t_n] is clamped. Invalid input
 /// gives valid() == false and NaN results. Owns std::vectors (allocated at construction only).
+///
+/// Evaluation, from the base detail::key_spline_evaluation: evaluate(t), the rotation at time t;
+/// body_angular_velocity(t), 2 vec(q* dq/dt) in rad per unit time; angular_velocity(t), the world one,
+/// rotate(evaluate(t), body_angular_velocity(t)); all three with t clamped to [t_0, t_n] (NaN stays NaN)
+/// and NaN for an invalid spline; and body_angular_velocity_in(i, t), segment i's at t not clamped.
 template <class T> class squad_spline : public detail::key_spline_evaluation<squad_spline<T>, T> {
  public:
+  /// The scalar type T.
   using value_type = T;
+  /// An empty spline, valid() == false.
   squad_spline() = default;
+  /// Keys at times 0, 1, 2, ...
+  /// \param keys the keys, unit quaternions (at least two; either sign).
   explicit squad_spline(const std::vector<quat<T>>& keys) : squad_spline(detail::uniform_key_times<T>(keys.size()), keys) {}
 
+  /// Keys at the given times.
+  /// \param times the key times: finite and strictly increasing, one per key (else valid() == false).
+  /// \param keys the keys, unit quaternions (at least two; either sign).
   squad_spline(const std::vector<T>& times, const std::vector<quat<T>>& keys) {
     if (!detail::valid_key_times(times, keys.size())) return;
     times_ = times;
@@ -113,18 +139,35 @@ template <class T> class squad_spline : public detail::key_spline_evaluation<squ
     valid_ = true;
   }
 
+  /// Whether the construction succeeded (at least two keys, as many times, finite and strictly increasing).
+  /// \return false for invalid input, whose evaluation gives NaN.
   bool valid() const noexcept { return valid_; }
+  /// The key times (the segment boundaries).
+  /// \return t_0..t_n (empty for an invalid spline).
   const std::vector<T>& times() const noexcept { return times_; }
+  /// The hemisphere-aligned keys.
+  /// \return q_0..q_n, each on its predecessor's side of the 3-sphere (empty for an invalid spline).
   const std::vector<quat<T>>& keys() const noexcept { return keys_; }
+  /// The number of segments.
+  /// \return the number of keys minus 1, or 0 for an invalid spline.
   std::size_t segment_count() const noexcept { return valid_ ? keys_.size() - 1 : 0; }
-  /// The inner control points of segment i: s_i^+ (after key i) and s_{i+1}^- (before key i+1).
+  /// The control point s_i^+ after key i: segment i's first inner control point (its second, s_{i+1}^-
+  /// before key i+1, is control_before(i + 1)).
+  /// \param i the key index, i <= segment_count().
+  /// \return s_i^+, the control point after key i (q_n itself for the last key, unused).
   quat<T> control_after(std::size_t i) const noexcept { return s_out_[i]; }
+  /// The control point s_i^- before key i: segment i-1's second inner control point.
+  /// \param i the key index, i <= segment_count().
+  /// \return s_i^-, the control point before key i (q_0 itself for the first key, unused).
   quat<T> control_before(std::size_t i) const noexcept { return s_in_[i]; }
 
   // evaluate(t), body_angular_velocity(t), angular_velocity(t) (t clamped to [t_0, t_n]) and
   // body_angular_velocity_in(i, t): detail::key_spline_evaluation.
 
   /// Segment i's formula at time t (not clamped).
+  /// \param i the segment index, i < segment_count().
+  /// \param t the time (not clamped to the segment's [t_i, t_{i+1}]).
+  /// \return the unit quaternion segment i's squad gives at t.
   quat<T> evaluate_in(std::size_t i, T t) const noexcept {
     const T h = detail::segment_fraction(t, times_[i], times_[i + 1]);
     return squad(keys_[i], keys_[i + 1], s_out_[i], s_in_[i + 1], h);
