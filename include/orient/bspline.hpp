@@ -60,22 +60,40 @@
 namespace orient {
 inline namespace ORIENT_ISA_NAMESPACE {
 
+/// The cumulative cubic B-spline on unit quaternions (Kim, Kim & Shin, SIGGRAPH '95), a C2 rotation curve:
+/// angular velocity and angular acceleration are continuous everywhere, and the curve is local.
+///
+///     q(t) = p_0 prod_j Exp(B~_j(t) d_j),   d_j = Log(p_{j-1}* p_j)   (full-angle rotation vectors)
+///
+/// Three ways to build one: from_knots(knots, control) and uniform(control, t0, dt), approximating curves
+/// that do not pass through their control points, and interpolate(times, keys), the curve through keys
+/// at given times (natural end conditions, control points solved for by Newton's method; converged() and
+/// residual() tell how well it fits). Evaluation: evaluate(t) for the value alone, evaluate_state(t) for
+/// the value with the body angular velocity and acceleration, t clamped to the domain. Invalid input
+/// gives valid() == false, error() says why, and NaN results. The derivation, the derivatives (Sommer et
+/// al., CVPR 2020) and the measured convergence of interpolate() are in bspline.hpp's header comment.
 template <class T> class cumulative_bspline {
  public:
+  /// The scalar type T.
   using value_type = T;
   /// Value, body angular velocity and body angular acceleration at one time.
   struct state {
+    /// The rotation, a unit quaternion.
     quat<T> q;
     vec3<T> omega;  ///< body angular velocity, rad / time
     vec3<T> alpha;  ///< body angular acceleration, rad / time^2
   };
 
+  /// An empty curve: valid() == false, error() == bad_times.
   cumulative_bspline() = default;
 
   /// General form, from knots and control points (an approximating curve: it does not pass through
   /// the control points): knots.size() == control.size() + 4, knots non-decreasing,
   /// control.size() >= 4; the domain is [knots[3], knots[control.size()]]. Anything else gives a
   /// curve with valid() == false. For a curve through keys at given times, use interpolate().
+  /// \param knots the knots, non-decreasing and finite, control.size() + 4 of them.
+  /// \param control the control points, unit quaternions (at least 4; either sign).
+  /// \return the curve on [knots[3], knots[control.size()]] (valid() == false for refused input).
   static cumulative_bspline from_knots(std::vector<T> knots, std::vector<quat<T>> control) {
     cumulative_bspline c;
     c.init(std::move(knots), std::move(control));
@@ -84,6 +102,8 @@ template <class T> class cumulative_bspline {
   /// The constructor of earlier versions, from_knots(knots, control) by another name. Deprecated
   /// because cumulative_bspline(times, keys), written like bezier_spline(times, keys) and
   /// squad_spline(times, keys), which pass through their keys, compiled and built an invalid curve.
+  /// \param knots the knots, non-decreasing and finite, control.size() + 4 of them.
+  /// \param control the control points, unit quaternions (at least 4; either sign).
   [[deprecated(
       "orient: cumulative_bspline(knots, control) is cumulative_bspline::from_knots(knots, control); "
       "for a curve through keys at given times use cumulative_bspline::interpolate(times, keys)")]] cumulative_bspline(std::
@@ -98,14 +118,18 @@ template <class T> class cumulative_bspline {
   }
 
   /// Approximating cubic B-spline with uniform knots t0 + (i - 3) dt (Kim, Kim & Shin's uniform case):
-  /// domain [t0, t0 + (control.size() - 3) dt], segment j uses control points j .. j+3.
+  /// domain [t0, t0 + (control.size() - 3) dt], segment j uses control points j..j+3.
+  /// \param control the control points, unit quaternions (at least 4; either sign).
+  /// \param t0 the start of the domain.
+  /// \param dt the knot spacing.
+  /// \return the curve (valid() == false for refused input, as from_knots).
   static cumulative_bspline uniform(std::vector<quat<T>> control, T t0 = T(0), T dt = T(1)) {
     std::vector<T> knot_times(control.size() + 4);
     for (std::size_t i = 0; i < knot_times.size(); ++i) knot_times[i] = t0 + (static_cast<T>(i) - T(3)) * dt;
     return from_knots(std::move(knot_times), std::move(control));
   }
 
-  /// Interpolating C2 curve through keys at strictly increasing times (see the file comment).
+  /// Interpolating C2 curve through keys at strictly increasing times (see the class comment).
   /// Refused (valid() == false, NaN results, error() says why): bad times (bad_times, as the other
   /// curves), and a key that is not a rotation at all, NaN or infinite (not_finite) or zero
   /// (zero_norm): the fit is global, so such a key would make the whole curve NaN, or, before this
@@ -113,6 +137,10 @@ template <class T> class cumulative_bspline {
   /// for the other curves (checked_keys reports them). Times at any scale: the fit runs on the times
   /// divided by a power of two that brings the mean gap near 1 when it is outside 2^-16 .. 2^17
   /// (exact scaling, so it is the same fit), and the curve keeps the given times.
+  /// \param times the key times: finite and strictly increasing, one per key.
+  /// \param keys the keys, unit quaternions (either sign; NaN, infinite and zero keys are refused).
+  /// \param max_iterations the largest number of Newton iterations.
+  /// \return the curve through the keys; converged() says whether the fit reached rounding level.
   static cumulative_bspline interpolate(const std::vector<T>& times, const std::vector<quat<T>>& keys, int max_iterations = 30) {
     cumulative_bspline c;
     if (!detail::valid_key_times(times, keys.size())) return c;  // error() == bad_times
@@ -149,22 +177,36 @@ template <class T> class cumulative_bspline {
     c.converged_ = !detail::is_nan(c.residual_) && c.residual_ <= T(64) * eps_v<T>;
     return c;
   }
+  /// Whether the curve was built: false for refused input (then error() says why), whose evaluation gives NaN.
+  /// \return true for a usable curve.
   bool valid() const noexcept { return valid_; }
   /// Why valid() is false: bad_times (times or knots refused, fewer than four control points, a
   /// default-constructed curve), not_finite or zero_norm (interpolate() refused a key); ok for a
   /// valid curve. Whether a valid interpolate() curve fits its keys is converged().
+  /// \return ok, bad_times, not_finite or zero_norm.
   status error() const noexcept { return error_; }
   /// For interpolate(): whether Newton's iteration reached rounding level (max key error <= 64 eps).
+  /// \return true when the fit's residual() is at most 64 eps; false for a curve not fitted.
   bool converged() const noexcept { return converged_; }
   /// For interpolate(): the largest rotation angle between the fitted formula at a key time and the key;
   /// NaN for a curve that was not fitted (refused input, uniform(), the knot constructor).
+  /// \return the largest key error of the fit, rad.
   T residual() const noexcept { return residual_; }
+  /// For interpolate(): the number of Newton iterations the fit took.
+  /// \return the iteration count (0 for a curve that was not fitted).
   int iterations() const noexcept { return iterations_; }
 
   /// The distinct knots in the domain: the segment boundaries (the key times for interpolate()).
+  /// \return the segment boundaries, increasing.
   const std::vector<T>& times() const noexcept { return breaks_; }
+  /// The knots, with their repetitions (control_points().size() + 4 of them).
+  /// \return the knot vector.
   const std::vector<T>& knots() const noexcept { return knots_; }
+  /// The control points p_j (hemisphere-aligned; for interpolate(), the fitted ones).
+  /// \return the control points, unit quaternions.
   const std::vector<quat<T>>& control_points() const noexcept { return control_; }
+  /// The number of segments (knot spans of positive length in the domain).
+  /// \return times().size() - 1, or 0 for an invalid curve.
   std::size_t segment_count() const noexcept { return valid_ ? breaks_.size() - 1 : 0; }
 
   /// Value, body angular velocity and acceleration at t (clamped to the domain).
@@ -172,6 +214,9 @@ template <class T> class cumulative_bspline {
   /// itself; the fitted formula there (state_in) differs from it by the fit's residual, rounding level
   /// for converged fits (measured <= 7.5 eps float, 5 eps double over 2658 random keys), and the angular
   /// velocity and acceleration are the formula's.
+  /// \param t the time, clamped to the domain (NaN gives NaN).
+  /// \return the rotation q, the body angular velocity omega (rad / time) and the body angular
+  ///   acceleration alpha (rad / time^2) at t; NaN for an invalid curve.
   state evaluate_state(T t) const noexcept {
     if (!valid_) return nan_state();
     const T tc = detail::clamp_time(breaks_, t);
@@ -189,6 +234,8 @@ template <class T> class cumulative_bspline {
   /// and three elementary rotations (cos(c |d_j| / 2), sin(c |d_j| / 2) d_j / |d_j|) from the axes
   /// and half angles of the d_j, kept beside them since construction: one sincos each, no square
   /// root, no division but the basis' own. The same rotation as evaluate_state(t).q up to rounding.
+  /// \param t the time, clamped to the domain (NaN gives NaN).
+  /// \return the rotation at t, a unit quaternion; NaN for an invalid curve.
   quat<T> evaluate(T t) const noexcept {
     if (!valid_) return detail::nan_quat<T>();
     const T tc = detail::clamp_time(breaks_, t);
@@ -199,21 +246,48 @@ template <class T> class cumulative_bspline {
     }
     return value_in_span(span_[i], tc);
   }
+  /// Body angular velocity 2 vec(q* dq/dt) at t: evaluate_state(t).omega.
+  /// \param t the time, clamped to the domain.
+  /// \return the body angular velocity, rad / time; NaN for an invalid curve.
   vec3<T> body_angular_velocity(T t) const noexcept { return evaluate_state(t).omega; }
+  /// Body angular acceleration at t: evaluate_state(t).alpha.
+  /// \param t the time, clamped to the domain.
+  /// \return the body angular acceleration, rad / time^2; NaN for an invalid curve.
   vec3<T> body_angular_acceleration(T t) const noexcept { return evaluate_state(t).alpha; }
+  /// World angular velocity at t: rotate(q, omega) of evaluate_state(t).
+  /// \param t the time, clamped to the domain.
+  /// \return the world angular velocity, rad / time; NaN for an invalid curve.
   vec3<T> angular_velocity(T t) const noexcept {
     const state s = evaluate_state(t);
     return rotate(s.q, s.omega);
   }
+  /// World angular acceleration at t: rotate(q, alpha) of evaluate_state(t).
+  /// \param t the time, clamped to the domain.
+  /// \return the world angular acceleration, rad / time^2; NaN for an invalid curve.
   vec3<T> angular_acceleration(T t) const noexcept {
     const state s = evaluate_state(t);
     return rotate(s.q, s.alpha);
   }
 
   /// Segment i's polynomial pieces at time t (not clamped): one-sided values at the segment boundaries.
+  /// \param i the segment index, i < segment_count().
+  /// \param t the time (not clamped to the segment).
+  /// \return the value, body angular velocity and acceleration of segment i's formula at t.
   state state_in(std::size_t i, T t) const noexcept { return state_in_span(span_[i], t); }
+  /// Segment i's value at time t (not clamped): state_in(i, t).q up to rounding.
+  /// \param i the segment index, i < segment_count().
+  /// \param t the time (not clamped to the segment).
+  /// \return the rotation segment i's formula gives at t.
   quat<T> evaluate_in(std::size_t i, T t) const noexcept { return value_in_span(span_[i], t); }
+  /// Segment i's body angular velocity at time t (not clamped): state_in(i, t).omega.
+  /// \param i the segment index, i < segment_count().
+  /// \param t the time (not clamped to the segment).
+  /// \return the body angular velocity, rad / time.
   vec3<T> body_angular_velocity_in(std::size_t i, T t) const noexcept { return state_in(i, t).omega; }
+  /// Segment i's body angular acceleration at time t (not clamped): state_in(i, t).alpha.
+  /// \param i the segment index, i < segment_count().
+  /// \param t the time (not clamped to the segment).
+  /// \return the body angular acceleration, rad / time^2.
   vec3<T> body_angular_acceleration_in(std::size_t i, T t) const noexcept { return state_in(i, t).alpha; }
 
  private:
