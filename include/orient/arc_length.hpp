@@ -44,10 +44,29 @@
 namespace orient {
 inline namespace ORIENT_ISA_NAMESPACE {
 
+/// The arc-length (constant angular speed) reparametrisation of a rotation curve: evaluate(s) turns at
+/// exactly 1 rad per unit s, s being the rotation angle swept since the curve's start.
+///
+///     arc_length_parametrization<Curve> a(curve);   // tabulates s at subdivision points
+///     a.total_length();  a.length_at(t);  a.parameter_at(s);  a.evaluate(s);
+///
+/// s(t) is the integral of the angular speed |omega(t)|, tabulated by adaptive 8-point Gauss-Legendre
+/// quadrature of the analytic speed; parameter_at(s) inverts it by Newton's method safeguarded by
+/// bisection. Requirements on Curve: value_type, times() (segment boundaries), evaluate(t),
+/// body_angular_velocity_in(segment, t) (bezier_spline, squad_spline and cumulative_bspline have them).
+/// The parametrisation keeps a pointer to the curve, which must outlive it, and owns a std::vector table
+/// (allocated at construction). t and s outside the range are clamped, NaN gives NaN. Method, measured
+/// accuracy and bad input: arc_length.hpp's header comment.
 template <class Curve> class arc_length_parametrization {
  public:
+  /// The curve's scalar type, Curve::value_type.
   using T = typename Curve::value_type;
 
+  /// Tabulates the arc length of curve.
+  /// \param curve the curve to reparametrise; it must outlive this object (a pointer to it is kept). An
+  ///   invalid curve (fewer than two times) gives valid() == false.
+  /// \param subdivisions the pieces each curve segment is cut into before the adaptive bisection
+  ///   (values below 1 are taken as 1).
   explicit arc_length_parametrization(const Curve& curve, int subdivisions = 4) : curve_(&curve) {
     const std::vector<T>& times = curve.times();
     if (times.size() < 2) return;
@@ -72,13 +91,17 @@ template <class Curve> class arc_length_parametrization {
 
   /// False for the parametrisation of an invalid curve (fewer than two times): its table is empty
   /// and every result is NaN.
+  /// \return whether the table holds the curve's arc length.
   bool valid() const noexcept { return !s_.empty(); }
 
   /// The total rotation angle swept by the curve over its time range (radians); NaN for an invalid
   /// curve (not 0, which would look like a curve at rest).
+  /// \return s at the end of the curve, rad (NaN for a NaN speed somewhere, inf for one that overflows).
   T total_length() const noexcept { return s_.empty() ? nan_value() : s_.back(); }
 
   /// s(t): the arc length from the start to time t (t clamped to the curve's range).
+  /// \param t the curve time (clamped to the curve's range; NaN gives NaN).
+  /// \return the rotation angle swept from the start to t, rad.
   T length_at(T t) const noexcept {
     if (s_.empty()) return nan_value();
     if (detail::is_nan(t)) return t;  // NaN in, NaN out (not the length at an end)
@@ -88,6 +111,8 @@ template <class Curve> class arc_length_parametrization {
   }
 
   /// t(s): the time at which the arc length reaches s (s clamped to [0, total_length()]).
+  /// \param s the arc length, rad (clamped to [0, total_length()]; NaN gives NaN).
+  /// \return the curve time t with length_at(t) == s; NaN when the length is NaN or infinite.
   T parameter_at(T s) const noexcept {
     if (s_.empty()) return nan_value();
     if (detail::is_nan(s)) return s;  // NaN in, NaN out (it used to give the start of the curve)
@@ -125,6 +150,8 @@ template <class Curve> class arc_length_parametrization {
   }
 
   /// The curve at arc length s: it turns at 1 rad per unit s.
+  /// \param s the arc length, rad (clamped to [0, total_length()]).
+  /// \return curve.evaluate(parameter_at(s)).
   auto evaluate(T s) const noexcept { return curve_->evaluate(parameter_at(s)); }
 
  private:
