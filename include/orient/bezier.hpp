@@ -36,8 +36,8 @@
 namespace orient {
 inline namespace ORIENT_ISA_NAMESPACE {
 
-/// Shoemake's Double(p, q) = 2 (p \. q) q - p: the reflection of p through q on the great circle through
-/// both, i.e. slerp_as_given(p, q, 2). Unit for unit p, q (|.|^2 = 1 exactly in real arithmetic).
+/// Shoemake's Double(p, q) = 2 (p .\ q) q - p: the reflection of p through q on the great circle through
+/// both, i.e.\ slerp_as_given(p, q, 2). Unit for unit p, q (|.|^2 = 1 exactly in real arithmetic).
 /// \param p the point to reflect, a unit quaternion.
 /// \param q the point to reflect through, a unit quaternion.
 /// \return 2 (p . q) q - p.

@@ -79,7 +79,9 @@ namespace orient {
 /// about an axis perpendicular to it.
 template <class T> struct swing_twist_result {
   ORIENT_REQUIRE_FLOATING_POINT(T);
+  /// The swing, about an axis perpendicular to the twist axis: q * conjugate(twist), with q's sign and length.
   quat<T> swing;
+  /// The twist about the twist axis, a unit quaternion with twist.w >= 0 (the same for q and -q).
   quat<T> twist;
 };
 
@@ -87,14 +89,21 @@ inline namespace ORIENT_ISA_NAMESPACE {
 
 /// The swing-twist decomposition q == swing * twist about twist_axis (any non-zero finite length):
 /// twist = (s w, s p a) / |(w, p)|, swing = q * conjugate(twist), with a = twist_axis / |twist_axis|,
-/// p = q.vec() . a, s = sign(w) (sign(p) for w == 0). twist.w >= 0 (the same twist for q and -q);
+/// p = q.vec() .\ a, s = sign(w) (sign(p) for w == 0). twist.w >= 0 (the same twist for q and -q);
 /// swing has q's sign and length. Projection exactly zero (a 180-degree swing, q's axis perpendicular
-/// to a): identity twist, swing == q. NaN for a zero or non-finite q or axis. See the file comment.
+/// to a): identity twist, swing == q. NaN for a zero or non-finite q or axis. See the file comment
+/// of swing_twist.hpp (signs, the singular case, measured accuracy).
+/// \param q the rotation, any finite non-zero quaternion (a unit quaternion for a rotation).
+/// \param twist_axis the twist axis, any non-zero finite length (only its direction matters).
+/// \return {swing, twist} with q == swing * twist (NaN in all components for bad input).
 template <class T> inline swing_twist_result<T> swing_twist(const quat<T>& q, const vec3<T>& twist_axis) noexcept;
 
-/// The signed angle, in (-pi_v<T>, pi_v<T>], of the twist of swing_twist(q, twist_axis): positive
+/// The signed angle, in (`-pi_v<T>`, `pi_v<T>`], of the twist of swing_twist(q, twist_axis): positive
 /// counter-clockwise about twist_axis (right-hand rule), 2 atan2(s p, |w|) (see swing_twist), the
 /// same for q and -q; 0 in the singular case; NaN for a zero or non-finite q or axis.
+/// \param q the rotation, any finite non-zero quaternion (a unit quaternion for a rotation).
+/// \param twist_axis the twist axis, any non-zero finite length (only its direction matters).
+/// \return the twist angle in radians, in (-pi, pi].
 template <class T> inline T twist_angle(const quat<T>& q, const vec3<T>& twist_axis) noexcept;
 
 namespace detail {
