@@ -58,7 +58,14 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// from turned towards to along the shortest arc by at most max_angle radians of rotation angle:
 /// to itself (as given) when angle_between(from, to) <= max_angle, from itself when max_angle <= 0,
 /// else slerp(from, to, max_angle / angle_between(from, to)). Never overshoots. NaN for NaN or
-/// infinite input or a zero quaternion. See the file comment for 180 degrees and the measured error.
+/// infinite input or a zero quaternion. See the file comment of rotate_towards.hpp for 180 degrees and
+/// the measured error.
+/// \param from the rotation to turn, a unit quaternion.
+/// \param to the rotation to turn towards, a unit quaternion.
+/// \param max_angle the largest turn, radians of rotation angle: <= 0 (or -inf) stays at from, +inf
+///   arrives at to, NaN gives NaN; converts to T.
+/// \return the rotation at min(max_angle, angle_between(from, to)) from `from` on the shortest arc to `to`
+///   (to itself, as given, on arrival).
 template <class T>
 inline quat<T> rotate_towards(const quat<T>& from, const quat<T>& to, detail::type_identity_t<T> max_angle) noexcept {
   if (!detail::all_finite(from) || !detail::all_finite(to) || detail::is_nan(max_angle) || from == quat<T>{} || to == quat<T>{})
