@@ -67,34 +67,67 @@ namespace orient {
 /// optimal transforms, as align_points documents; otherwise every member but error is NaN).
 template <class T> struct point_alignment {
   ORIENT_REQUIRE_FLOATING_POINT(T);
+  /// The rotation R (with align_vectors' sign, w >= 0); NaN unless error is ok or not_unique.
   quat<T> rotation;
+  /// The translation t = c_a - s R c_b; NaN unless error is ok or not_unique.
   vec3<T> translation;
+  /// The uniform scale s >= 0 (1 for align_points); NaN unless error is ok or not_unique.
   T scale;
+  /// sqrt(sum w |a_i - (s R b_i + t)|^2 / sum w); NaN unless error is ok or not_unique.
   T rmsd;
+  /// ok, not_unique (one of the optimal transforms), not_finite, out_of_domain or zero_norm.
   status error;
 
+  /// True when error == status::ok (not for not_unique).
   constexpr explicit operator bool() const noexcept { return error == status::ok; }
+  /// \return error == status::ok (false for not_unique).
   constexpr bool ok() const noexcept { return error == status::ok; }
 };
 
 inline namespace ORIENT_ISA_NAMESPACE {
 
 /// The rigid transform (rotation, translation) minimising sum |a_i - (R b_i + t)|^2 (Kabsch), its
-/// rmsd and a status; scale is 1. See the file comment.
+/// rmsd and a status; scale is 1. See the file comment of align_points.hpp (method, not_unique cases,
+/// statuses, measured accuracy) and docs/estimation.md.
+/// \param a the target points a_i: a contiguous range of `vec3<T>` (std::vector, std::array, C array,
+///   batch::span).
+/// \param b the points b_i to move onto the a_i (in the same order), a contiguous range of `vec3<T>` of
+///   a's size.
+/// \return {rotation, translation, scale = 1, rmsd, error}: a_i ~ rotate(rotation, b_i) + translation.
 template <class ARange, class BRange>
 inline point_alignment<typename detail::range_element_t<ARange>::value_type> align_points(const ARange& a,
                                                                                           const BRange& b) noexcept;
-/// The same with weights w_i >= 0 (a contiguous range of numbers, one per pair).
+/// align_points(a, b) with weights: the rigid transform minimising sum w_i |a_i - (R b_i + t)|^2, w_i >= 0 (a
+/// contiguous range of numbers, one per pair).
+/// \param a the target points a_i: a contiguous range of `vec3<T>` (std::vector, std::array, C array,
+///   batch::span).
+/// \param b the points b_i to move onto the a_i (in the same order), a contiguous range of `vec3<T>` of
+///   a's size.
+/// \param weights the weights w_i >= 0, finite, a contiguous range of numbers of a's size.
+/// \return {rotation, translation, scale = 1, rmsd, error}: a_i ~ rotate(rotation, b_i) + translation.
 template <class ARange, class BRange, class WRange>
 inline point_alignment<typename detail::range_element_t<ARange>::value_type> align_points(const ARange& a, const BRange& b,
                                                                                           const WRange& weights) noexcept;
 
 /// The similarity transform (uniform scale, rotation, translation) minimising
-/// sum |a_i - (s R b_i + t)|^2 (Umeyama), its rmsd and a status. See the file comment.
+/// sum |a_i - (s R b_i + t)|^2 (Umeyama), its rmsd and a status. See the file comment of
+/// align_points.hpp and docs/estimation.md.
+/// \param a the target points a_i: a contiguous range of `vec3<T>` (std::vector, std::array, C array,
+///   batch::span).
+/// \param b the points b_i to move onto the a_i (in the same order), a contiguous range of `vec3<T>` of
+///   a's size.
+/// \return {rotation, translation, scale, rmsd, error}: a_i ~ scale rotate(rotation, b_i) + translation.
 template <class ARange, class BRange>
 inline point_alignment<typename detail::range_element_t<ARange>::value_type> align_points_scaled(const ARange& a,
                                                                                                  const BRange& b) noexcept;
-/// The same with weights w_i >= 0.
+/// align_points_scaled(a, b) with weights: the similarity transform minimising sum w_i |a_i - (s R b_i + t)|^2,
+/// w_i >= 0.
+/// \param a the target points a_i: a contiguous range of `vec3<T>` (std::vector, std::array, C array,
+///   batch::span).
+/// \param b the points b_i to move onto the a_i (in the same order), a contiguous range of `vec3<T>` of
+///   a's size.
+/// \param weights the weights w_i >= 0, finite, a contiguous range of numbers of a's size.
+/// \return {rotation, translation, scale, rmsd, error}: a_i ~ scale rotate(rotation, b_i) + translation.
 template <class ARange, class BRange, class WRange>
 inline point_alignment<typename detail::range_element_t<ARange>::value_type> align_points_scaled(const ARange& a, const BRange& b,
                                                                                                  const WRange& weights) noexcept;

@@ -103,24 +103,39 @@ namespace orient {
 /// of the optimal rotations, as align_vectors documents; otherwise rotation and rmsd are NaN).
 template <class T> struct align_result {
   ORIENT_REQUIRE_FLOATING_POINT(T);
+  /// The rotation R mapping b onto a (rotation.w >= 0); NaN unless error is ok or not_unique.
   quat<T> rotation;
+  /// sqrt(sum w_i |a_i - R b_i|^2 / sum w_i) of the returned rotation; NaN unless error is ok or not_unique.
   T rmsd;
+  /// ok, not_unique (rotation is one of the optimal rotations), not_finite, out_of_domain or zero_norm.
   status error;
 
+  /// True when error == status::ok (not for not_unique).
   constexpr explicit operator bool() const noexcept { return error == status::ok; }
+  /// \return error == status::ok (false for not_unique).
   constexpr bool ok() const noexcept { return error == status::ok; }
 };
 
 inline namespace ORIENT_ISA_NAMESPACE {
 
 /// The rotation minimising sum |a_i - R b_i|^2 over the pairs of the contiguous ranges a and b of
-/// vec3<T> (Davenport's q-method), its rmsd, and a status. See the file comment.
+/// `vec3<T>` (Davenport's q-method), its rmsd, and a status. See the file comment of align_vectors.hpp
+/// (method, statuses, measured accuracy) and docs/estimation.md.
+/// \param a the target vectors a_i: a contiguous range of `vec3<T>` (std::vector, std::array, C array,
+///   batch::span), used as given (not normalised).
+/// \param b the vectors b_i to rotate onto the a_i, a contiguous range of `vec3<T>` of a's size.
+/// \return {rotation, rmsd, error}: rotate(rotation, b_i) ~ a_i.
 template <class ARange, class BRange>
 inline align_result<typename detail::range_element_t<ARange>::value_type> align_vectors(const ARange& a,
                                                                                         const BRange& b) noexcept;
 
 /// The rotation minimising sum w_i |a_i - R b_i|^2 (weights: a contiguous range of non-negative
 /// finite numbers, one per pair), its rmsd sqrt(sum w_i |a_i - R b_i|^2 / sum w_i), and a status.
+/// \param a the target vectors a_i: a contiguous range of `vec3<T>` (std::vector, std::array, C array,
+///   batch::span), used as given (not normalised).
+/// \param b the vectors b_i to rotate onto the a_i, a contiguous range of `vec3<T>` of a's size.
+/// \param weights the weights w_i >= 0, finite, a contiguous range of numbers of a's size.
+/// \return {rotation, rmsd, error}: rotate(rotation, b_i) ~ a_i.
 template <class ARange, class BRange, class WRange>
 inline align_result<typename detail::range_element_t<ARange>::value_type> align_vectors(const ARange& a, const BRange& b,
                                                                                         const WRange& weights) noexcept;
