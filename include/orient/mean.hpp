@@ -80,23 +80,37 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// The chordal L2 mean of the rotations quats (a contiguous range of quat<T> of any non-zero finite
 /// lengths): the unit eigenvector of the largest eigenvalue of sum q_i q_i^T / |q_i|^2, with w >= 0.
 /// NaN for an empty range or a zero or non-finite input; for tied eigenvalues one of the maximisers.
-/// See the file comment.
+/// See the file comment of mean.hpp (definition, ties, measured accuracy) and docs/estimation.md.
+/// \param quats the rotations: a contiguous range of `quat<T>` (std::vector, std::array, C array,
+///   batch::span), any non-zero finite lengths, either sign.
+/// \return the mean rotation, a unit quaternion with w >= 0; NaN for bad input.
 template <class Range> inline quat<typename detail::range_element_t<Range>::value_type> mean(const Range& quats) noexcept;
 
 /// The weighted chordal L2 mean: the eigenvector of sum w_i q_i q_i^T / |q_i|^2 (weights a contiguous
 /// range of non-negative finite numbers, one per quaternion). NaN for a negative or non-finite
 /// weight, all weights zero, or a size mismatch, besides the cases of mean(quats).
+/// \param quats the rotations: a contiguous range of `quat<T>` (std::vector, std::array, C array,
+///   batch::span), any non-zero finite lengths, either sign.
+/// \param weights the weights w_i >= 0, finite, a contiguous range of any arithmetic type of quats' size.
+/// \return the weighted mean rotation, a unit quaternion with w >= 0; NaN for bad input.
 template <class Range, class WRange>
 inline quat<typename detail::range_element_t<Range>::value_type> mean(const Range& quats, const WRange& weights) noexcept;
 
 /// mean(quats) with a status: not_finite, zero_norm (empty, zero quaternion), not_unique (tied
 /// eigenvalues: the value is mean()'s, one of the maximisers), else ok. NaN value unless ok or
 /// not_unique.
+/// \param quats the rotations: a contiguous range of `quat<T>` (std::vector, std::array, C array,
+///   batch::span), any non-zero finite lengths, either sign.
+/// \return the mean (as mean(quats)) and its status.
 template <class Range>
 inline checked<quat<typename detail::range_element_t<Range>::value_type>> checked_mean(const Range& quats) noexcept;
 
 /// mean(quats, weights) with a status: also out_of_domain (negative weight, size mismatch) and
 /// zero_norm (all weights zero).
+/// \param quats the rotations: a contiguous range of `quat<T>` (std::vector, std::array, C array,
+///   batch::span), any non-zero finite lengths, either sign.
+/// \param weights the weights w_i >= 0, finite, a contiguous range of any arithmetic type of quats' size.
+/// \return the weighted mean (as mean(quats, weights)) and its status.
 template <class Range, class WRange>
 inline checked<quat<typename detail::range_element_t<Range>::value_type>> checked_mean(const Range& quats,
                                                                                        const WRange& weights) noexcept;
