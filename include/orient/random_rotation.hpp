@@ -86,13 +86,22 @@ inline namespace ORIENT_ISA_NAMESPACE {
 
 /// A rotation uniformly distributed over SO(3) (Shoemake 1992), from three uniforms made from g's raw
 /// bits by orient's own, reproducible conversion (the same rotation for the same seed with every
-/// standard library). Unit to 2 eps; q and -q equally likely. See the file comment.
+/// standard library). Unit to 2 eps; q and -q equally likely. See the file comment of random_rotation.hpp
+/// (the bits-to-uniforms conversion, the method, measured accuracy).
+/// \param g any standard UniformRandomBitGenerator (std::mt19937_64, std::minstd_rand, ...); three uniforms
+///   are drawn from it.
+/// \return a random unit quaternion, uniform on the unit 3-sphere (either sign of w).
 template <class T, class URBG> inline quat<T> random_rotation(URBG& g) noexcept(noexcept(std::declval<URBG&>()()));
 
 /// A rotation uniformly distributed over the rotations by at most max_angle radians (the Haar measure
 /// restricted: angle density proportional to 1 - cos theta on [0, max_angle], uniform axis), by exact
 /// inversion of the angle's CDF (theta - sin theta) / (M - sin M); w >= 0. max_angle >= pi: the same
-/// as random_rotation<T>(g); max_angle <= 0: the identity; NaN: all-NaN. Draws three uniforms always.
+/// as `random_rotation<T>(g)`; max_angle <= 0: the identity; NaN: all-NaN. Draws three uniforms always.
+/// \param g any standard UniformRandomBitGenerator (std::mt19937_64, std::minstd_rand, ...); three uniforms
+///   are drawn from it.
+/// \param max_angle the largest rotation angle M, radians (>= pi or +inf: unrestricted; <= 0: identity).
+/// \return a random unit quaternion with rotation angle at most max_angle, w >= 0 (for max_angle >= pi,
+///   random_rotation(g)'s result, either sign; for NaN max_angle, all-NaN).
 template <class T, class URBG> inline quat<T> random_rotation(URBG& g, T max_angle) noexcept(noexcept(std::declval<URBG&>()()));
 
 namespace detail {
