@@ -111,6 +111,7 @@ template <class T> struct align_result {
   status error;
 
   /// True when error == status::ok (not for not_unique).
+  /// \return error == status::ok.
   constexpr explicit operator bool() const noexcept { return error == status::ok; }
   /// \return error == status::ok (false for not_unique).
   constexpr bool ok() const noexcept { return error == status::ok; }
