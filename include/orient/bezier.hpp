@@ -86,7 +86,7 @@ template <class T> struct bezier_segment {
   /// \var p2
   /// The third control point, a unit quaternion: the tangent at u = 1 comes from it.
   /// \var p3
-  /// The last control point, a unit quaternion: the value at u = 1.
+  /// The last control point, a unit quaternion: the value at u = 1 (up to sign).
 
   /// The value at u: bezier_point(p0, p1, p2, p3, u).
   /// \param u the curve parameter, in [0, 1] (outside it extrapolates).

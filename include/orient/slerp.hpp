@@ -130,7 +130,7 @@ ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b,
 /// \return the unit quaternion a (a* b')^t, at fraction t of the shortest arc from a to b.
 template <class T> ORIENT_KERNELS_INLINE quat<T> slerp(const quat<T>& a, const quat<T>& b, detail::type_identity_t<T> t) noexcept;
 
-/// Normalised linear interpolation along the shortest arc: normalize((1-t) a + t b'), b' = sign(a . b) b.
+/// Normalised linear interpolation along the shortest arc: normalize((1-t) a + t b'), b' = sign(a .\ b) b.
 /// Same endpoints and same path as slerp, but not constant speed: its rotation differs from slerp's by
 /// about (A^3/3) t(1-t)(1-2t) (max ~0.032 A^3 for the 4D angle A; 0.142 rad at 180 degrees).
 /// Domain: unit a, b; t in [0, 1] (outside, it moves along the great circle but the speed degrades).
