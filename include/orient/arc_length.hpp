@@ -112,7 +112,7 @@ template <class Curve> class arc_length_parametrization {
 
   /// t(s): the time at which the arc length reaches s (s clamped to [0, total_length()]).
   /// \param s the arc length, rad (clamped to [0, total_length()]; NaN gives NaN).
-  /// \return the curve time t with length_at(t) == s; NaN when the length is NaN or infinite.
+  /// \return the curve time t with length_at(t) == s to rounding; NaN when the length is NaN or infinite.
   T parameter_at(T s) const noexcept {
     if (s_.empty()) return nan_value();
     if (detail::is_nan(s)) return s;  // NaN in, NaN out (it used to give the start of the curve)

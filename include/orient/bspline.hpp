@@ -214,7 +214,7 @@ template <class T> class cumulative_bspline {
   /// itself; the fitted formula there (state_in) differs from it by the fit's residual, rounding level
   /// for converged fits (measured <= 7.5 eps float, 5 eps double over 2658 random keys), and the angular
   /// velocity and acceleration are the formula's.
-  /// \param t the time, clamped to the domain (NaN gives NaN).
+  /// \param t the time, clamped to the domain.
   /// \return the rotation q, the body angular velocity omega (rad / time) and the body angular
   ///   acceleration alpha (rad / time^2) at t; NaN for an invalid curve.
   state evaluate_state(T t) const noexcept {
@@ -234,7 +234,7 @@ template <class T> class cumulative_bspline {
   /// and three elementary rotations (cos(c |d_j| / 2), sin(c |d_j| / 2) d_j / |d_j|) from the axes
   /// and half angles of the d_j, kept beside them since construction: one sincos each, no square
   /// root, no division but the basis' own. The same rotation as evaluate_state(t).q up to rounding.
-  /// \param t the time, clamped to the domain (NaN gives NaN).
+  /// \param t the time, clamped to the domain.
   /// \return the rotation at t, a unit quaternion; NaN for an invalid curve.
   quat<T> evaluate(T t) const noexcept {
     if (!valid_) return detail::nan_quat<T>();

@@ -105,7 +105,7 @@ template <class T> constexpr quat<T> same_hemisphere(const quat<T>& reference, c
 template <class T>
 ORIENT_KERNELS_INLINE quat<T> slerp_as_given(const quat<T>& a, const quat<T>& b, detail::type_identity_t<T> t) noexcept;
 
-/// Shortest-arc slerp: slerp_as_given(a, b', t) with b' = sign(a .\ b) b (see the file comment), so
+/// Shortest-arc slerp: slerp_as_given(a, b', t) with b' = sign(a .\ b) b (see slerp.hpp's file comment), so
 /// slerp(a, b, t) == slerp(a, -b, t) exactly. This is the rotation a (a* b')^t, turning at the
 /// constant rate angle_between(a, b) per unit t, the short way.
 ///
