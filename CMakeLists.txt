@@ -1,5 +1,24 @@
 cmake_minimum_required(VERSION 3.20)
-project(orient VERSION 0.1.0 LANGUAGES CXX
+
+# The version has one source of truth, include/orient/version.hpp (docs/release.md): its macros are
+# read here, before project(), so the package version file, orient.pc and the packages agree with
+# what the headers say.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/orient/version.hpp orient_version_lines
+     REGEX "^#define ORIENT_VERSION_(MAJOR|MINOR|PATCH|STRING) ")
+foreach(part MAJOR MINOR PATCH)
+  if(NOT orient_version_lines MATCHES "#define ORIENT_VERSION_${part} ([0-9]+)")
+    message(FATAL_ERROR "include/orient/version.hpp: no ORIENT_VERSION_${part}")
+  endif()
+  set(orient_version_${part} ${CMAKE_MATCH_1})
+endforeach()
+set(orient_version_from_header ${orient_version_MAJOR}.${orient_version_MINOR}.${orient_version_PATCH})
+if(NOT orient_version_lines MATCHES "#define ORIENT_VERSION_STRING \"([^\"]*)\"" OR
+   NOT CMAKE_MATCH_1 STREQUAL orient_version_from_header)
+  message(FATAL_ERROR "include/orient/version.hpp: ORIENT_VERSION_STRING \"${CMAKE_MATCH_1}\" is not "
+                      "ORIENT_VERSION_MAJOR.MINOR.PATCH (${orient_version_from_header})")
+endif()
+
+project(orient VERSION ${orient_version_from_header} LANGUAGES CXX
         DESCRIPTION "Header-only C++17 rotation math: quaternions, Euler angles, matrices, interpolation")
 
 # Tests, examples and benchmarks are built by default only when orient is the top-level project, so

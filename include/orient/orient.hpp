@@ -30,4 +30,5 @@
 #include "transform.hpp"
 #include "two_vectors.hpp"
 #include "vector.hpp"
+#include "version.hpp"
 #include "view.hpp"
