@@ -56,6 +56,7 @@ endif()
 include(cmake/install.cmake)
 if(ORIENT_IS_TOP_LEVEL)
   include(cmake/docs.cmake)
+  include(cmake/packaging.cmake)
 endif()
 
 if(ORIENT_BUILD_TESTS OR ORIENT_BUILD_BENCHMARKS OR ORIENT_BUILD_TOOLS)

@@ -19,3 +19,6 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/orientConfig.cmake
 
 configure_file(${CMAKE_CURRENT_LIST_DIR}/orient.pc.in ${CMAKE_CURRENT_BINARY_DIR}/orient.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/orient.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+
+# The licence and the change log go with every install and package (share/doc/orient).
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
