@@ -4,6 +4,18 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string_view>
+
+// One version everywhere: the macros agree with each other and with the constants, and (when the
+// build passes it, tests/package/consumer/CMakeLists.txt) with the version CMake found.
+static_assert(ORIENT_VERSION == ORIENT_VERSION_MAJOR * 10000 + ORIENT_VERSION_MINOR * 100 + ORIENT_VERSION_PATCH);
+static_assert(orient::version_major == ORIENT_VERSION_MAJOR && orient::version_minor == ORIENT_VERSION_MINOR &&
+              orient::version_patch == ORIENT_VERSION_PATCH && orient::version_number == ORIENT_VERSION);
+static_assert(std::string_view(orient::version_string) == ORIENT_VERSION_STRING);
+#ifdef ORIENT_EXPECTED_VERSION
+static_assert(std::string_view(ORIENT_VERSION_STRING) == ORIENT_EXPECTED_VERSION,
+              "orient/version.hpp and the version CMake found differ");
+#endif
 
 template <class T> static int check() {
   using namespace orient;
@@ -20,6 +32,6 @@ template <class T> static int check() {
 
 int main() {
   const int failures = check<float>() + check<double>();
-  std::printf("orient consumer: %s\n", failures == 0 ? "ok" : "FAILED");
+  std::printf("orient %s consumer: %s\n", orient::version_string, failures == 0 ? "ok" : "FAILED");
   return failures;
 }
