@@ -9,7 +9,6 @@
 #        header is left at <build-dir>/orient_all.hpp)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-src=$PWD
 out=${1:-build/single-header}
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
