@@ -4,6 +4,9 @@
 // (docs/release.md). Semantic versioning: a new major may break code, a new minor adds, a patch fixes.
 #pragma once
 
+/// \file
+/// The version of orient: macros for the preprocessor, constants in namespace orient.
+
 /// Major version: incremented by a release that may break code written for the previous one.
 #define ORIENT_VERSION_MAJOR 0
 /// Minor version: incremented by a release that adds to the API without breaking it.
