@@ -1,7 +1,8 @@
 // orient: the library's version, the one source of truth for it. CMakeLists.txt reads the three
 // ORIENT_VERSION_* lines below (file(STRINGS) and a regex) and passes them to project(), so the
-// CMake package version file and orient.pc carry the same number; a bump is an edit here only
-// (docs/release.md). Semantic versioning: a new major may break code, a new minor adds, a patch fixes.
+// CMake package version file, orient.pc and the packages carry the same number (a release also
+// updates CHANGELOG.md and the FetchContent example's tag: docs/release.md). Semantic versioning:
+// a new major may break code, a new minor adds, a patch fixes.
 #pragma once
 
 /// \file
