@@ -1,49 +1,54 @@
-// orient: the rigid (or similarity) transform that best aligns two point sets: registration of
-// markers, scans, poses of a rigid body seen in two frames.
-//
-//   align_points(a, b)                  {rotation, translation, scale = 1, rmsd, error}: a_i ~ R b_i + t
-//   align_points(a, b, weights)
-//   align_points_scaled(a, b)           the same with a uniform scale: a_i ~ s R b_i + t
-//   align_points_scaled(a, b, weights)
-//
-// Problem: for points a_i, b_i (pairs in the same order) and weights w_i >= 0, minimise
-//   sum_i w_i |a_i - (s R b_i + t)|^2      over rotations R, translations t (and scales s > 0).
-// Method (W. Kabsch, "A solution for the best rotation to relate two sets of vectors", Acta Cryst.
-// A32, 1976; S. Umeyama, "Least-squares estimation of transformation parameters between two point
-// patterns", IEEE PAMI 13(4), 1991): the optimal t makes the weighted centroids meet, so with
-// c_a = sum w a / sum w, c_b likewise, and the centred points a'_i = a_i - c_a, b'_i = b_i - c_b,
-//   R = align_vectors(a', b', w).rotation   (Wahba's problem on the centred points, Davenport's
-//                                            q-method: always a proper rotation, never a reflection)
-//   s = max(0, sum w a' . (R b') / sum w |b'|^2)   (align_points_scaled; 1 for align_points)
-//   t = c_a - s R c_b
-//   rmsd = sqrt(sum w |a_i - (s R b_i + t)|^2 / sum w) = sqrt(sum w |a'_i - s R b'_i|^2 / sum w).
-// The centroids and centred points are formed in working_t<T> (double for float) after scaling each
-// set by a power of two (exact), so points far from the origin relative to their spread (1000 +- 1 in
-// float) keep their spread's digits, and 1e-30 or 1e30 coordinates work; a and b may have unrelated
-// scales (the scale s then carries the ratio). The rotation has align_vectors' sign (w >= 0).
-// Not unique (status::not_unique): the rotation about a line is free when the centred points of a or
-// of b are collinear (all on one line through the centroid: two points, or more on a line), and
-// align_vectors' minimal rotation is returned, with t and s fitted to it; every rotation is equally
-// good when all points of a, or all of b, coincide (one point, or n copies of one): then rotation is
-// the identity, s is 1 (align_points) or, for align_points_scaled, 1 when the b points coincide and
-// 0 when only the a points do (s R b' = 0 is then the optimum), and t = c_a - s R c_b. Reflected sets
-// (b a mirror image of a) give the proper rotation of least loss (not_unique when tied), never the
-// reflection that would fit them.
-// Statuses (rotation, translation, scale and rmsd NaN unless ok or not_unique): not_finite for a NaN
-// or infinite coordinate or weight (bit classification, also under -ffast-math); out_of_domain for a
-// negative weight or sizes that differ; zero_norm for no points or all weights zero.
-// Accuracy (tests/align_points_test.cpp: 150 random clouds of 3-20 points, centred within 3 of the
-// origin with a spread of 1, moved by random rotations, translations up to 10 and scales 1/4 .. 4,
-// rounded once; against the exact optimum of the rounded inputs, 113-bit): the rotation within
-// align_vectors' bound for the centred problem with the inputs' rounding kappa = sum |a||b| /
-// sum |a'||b'| times larger (4 + (n + 8) kappa / (2 g) eps; float 1.5 + 1e-8 kappa / g, all in
-// double), the scale to 2 + 2 (n + 4) kappa eps relative, the translation to the sum of those
-// relative to |c_a| + s |c_b|. Measured worst, float / double / long double: rotation 0.68 / 20.6 /
-// 8.98 eps (0.07 of the bound: large kappa, not the solver), scale 0.46 / 2.76 / 2.47 eps,
-// translation 0.35 / 6.56 / 2.60 eps. Cost: three passes over the points (validation, centroids,
-// then align_vectors' two and one for the scale and rmsd).
-// Domain: a and b contiguous ranges (std::vector, std::array, C arrays, orient::batch::span) of
-// vec3<T>, weights any contiguous range of numbers, all of the same size.
+/// \file
+/// orient: the rigid (or similarity) transform that best aligns two point sets: registration of
+/// markers, scans, poses of a rigid body seen in two frames.
+///
+///       align_points(a, b)                  {rotation, translation, scale = 1, rmsd, error}: a_i ~ R b_i + t
+///       align_points(a, b, weights)
+///       align_points_scaled(a, b)           the same with a uniform scale: a_i ~ s R b_i + t
+///       align_points_scaled(a, b, weights)
+///
+/// Problem: for points a_i, b_i (pairs in the same order) and weights w_i >= 0, minimise
+///
+///       sum_i w_i |a_i - (s R b_i + t)|^2      over rotations R, translations t (and scales s > 0).
+///
+/// Method (W. Kabsch, "A solution for the best rotation to relate two sets of vectors", Acta Cryst.
+/// A32, 1976; S. Umeyama, "Least-squares estimation of transformation parameters between two point
+/// patterns", IEEE PAMI 13(4), 1991): the optimal t makes the weighted centroids meet, so with
+/// c_a = sum w a / sum w, c_b likewise, and the centred points a'_i = a_i - c_a, b'_i = b_i - c_b,
+///
+///       R = align_vectors(a', b', w).rotation   (Wahba's problem on the centred points, Davenport's
+///                                                q-method: always a proper rotation, never a reflection)
+///       s = max(0, sum w a' . (R b') / sum w |b'|^2)   (align_points_scaled; 1 for align_points)
+///       t = c_a - s R c_b
+///       rmsd = sqrt(sum w |a_i - (s R b_i + t)|^2 / sum w) = sqrt(sum w |a'_i - s R b'_i|^2 / sum w).
+///
+/// The centroids and centred points are formed in working_t<T> (double for float) after scaling each
+/// set by a power of two (exact), so points far from the origin relative to their spread (1000 +- 1 in
+/// float) keep their spread's digits, and 1e-30 or 1e30 coordinates work; a and b may have unrelated
+/// scales (the scale s then carries the ratio). The rotation has align_vectors' sign (w >= 0).
+/// Not unique (status::not_unique): the rotation about a line is free when the centred points of a or
+/// of b are collinear (all on one line through the centroid: two points, or more on a line), and
+/// align_vectors' minimal rotation is returned, with t and s fitted to it; every rotation is equally
+/// good when all points of a, or all of b, coincide (one point, or n copies of one): then rotation is
+/// the identity, s is 1 (align_points) or, for align_points_scaled, 1 when the b points coincide and
+/// 0 when only the a points do (s R b' = 0 is then the optimum), and t = c_a - s R c_b. Reflected sets
+/// (b a mirror image of a) give the proper rotation of least loss (not_unique when tied), never the
+/// reflection that would fit them.
+/// Statuses (rotation, translation, scale and rmsd NaN unless ok or not_unique): not_finite for a NaN
+/// or infinite coordinate or weight (bit classification, also under -ffast-math); out_of_domain for a
+/// negative weight or sizes that differ; zero_norm for no points or all weights zero.
+/// Accuracy (tests/align_points_test.cpp: 150 random clouds of 3-20 points, centred within 3 of the
+/// origin with a spread of 1, moved by random rotations, translations up to 10 and scales 1/4 .. 4,
+/// rounded once; against the exact optimum of the rounded inputs, 113-bit): the rotation within
+/// align_vectors' bound for the centred problem with the inputs' rounding kappa = sum |a||b| /
+/// sum |a'||b'| times larger (4 + (n + 8) kappa / (2 g) eps; float 1.5 + 1e-8 kappa / g, all in
+/// double), the scale to 2 + 2 (n + 4) kappa eps relative, the translation to the sum of those
+/// relative to |c_a| + s |c_b|. Measured worst, float / double / long double: rotation 0.68 / 20.6 /
+/// 8.98 eps (0.07 of the bound: large kappa, not the solver), scale 0.46 / 2.76 / 2.47 eps,
+/// translation 0.35 / 6.56 / 2.60 eps. Cost: three passes over the points (validation, centroids,
+/// then align_vectors' two and one for the scale and rmsd).
+/// Domain: a and b contiguous ranges (std::vector, std::array, C arrays, orient::batch::span) of
+/// vec3<T>, weights any contiguous range of numbers, all of the same size.
 #pragma once
 
 #include <cmath>

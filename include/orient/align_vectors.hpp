@@ -1,83 +1,91 @@
-// orient: the rotation that best aligns pairs of vectors (Wahba's problem: attitude from vector
-// observations, sensor fusion of gravity and magnetic field, aligning directions of two frames).
-//
-//   align_vectors(a, b)            {rotation, rmsd, error}: the rotation R minimising
-//   align_vectors(a, b, weights)   sum_i w_i |a_i - R b_i|^2, so rotate(rotation, b_i) ~ a_i
-//
-// Problem (G. Wahba, "A least squares estimate of satellite attitude", SIAM Review 7(3), 1965): for
-// pairs (a_i, b_i) of vectors and weights w_i >= 0, the rotation R that maps the b_i onto the a_i best:
-//   minimise sum_i w_i |a_i - R b_i|^2  <=>  maximise sum_i w_i a_i . (R b_i) = trace(R B^T),
-//   B = sum_i w_i a_i b_i^T.
-// The vectors are used as given (not normalised): a longer pair weighs more, as in the sum (normalise
-// them, or put 1 / (|a_i| |b_i|) into the weights, for pure directions). rotation maps b onto a, the
-// convention of scipy's Rotation.align_vectors(a, b) and of orient's from_two_vectors(b, a).
-// Method: Davenport's q-method (P. B. Davenport 1968; F. L. Markley and D. Mortari, "Quaternion
-// attitude estimation using vector observations", J. Astronautical Sciences 48(2-3), 2000): with
-// orient's active Hamilton rotation R(q), trace(R(q) B^T) = q^T K q for the symmetric 4x4
-//   K = [ sigma  z^T            ]   sigma = trace B,  S = B + B^T,
-//       [ z      S - sigma I    ]   z = (B_32 - B_23, B_13 - B_31, B_21 - B_12),
-// so the optimal q is the unit eigenvector of K's largest eigenvalue, computed by orient's Jacobi
-// solver (detail/symmetric_eigen4.hpp, the one mean.hpp uses). Why the q-method and not Markley's
-// SVD method or the nearest rotation of B: the result is a unit quaternion, so always a proper rotation
-// (det +1, never a reflection, no sign correction of the SVD's determinant needed), one eigensolver
-// serves mean and align_vectors, and a rank-2 B (two observations: gravity and magnetic field) needs
-// no special case; the nearest-rotation-of-B trick (checked_to_quat_nearest(B)) reports `singular`
-// there, since B = sum of two rank-one terms has det B = 0. K's eigenvalues are +-s1 +- s2 +- s3'
-// (s1 >= s2 >= s3 B's singular values, s3' = sign(det B) s3; Markley and Mortari): lambda_1 =
-// s1 + s2 + s3', lambda_1 - lambda_2 = 2 (s2 + s3') (the conditioning), lambda_1 + lambda_3 = 2 s2.
-// Range: a, b and the weights are each scaled by a power of two (exact) to a largest component in
-// [1, 2), and B is accumulated in working_t<T> (double for float); so 1e-30 or 1e30 inputs work, and
-// scaling a, b or the weights by a power of two gives the same rotation bit for bit. (Components
-// below ~min / eps of W relative to the largest of their range, e.g. a 1e-320 pair beside a unit
-// one in double, are subnormal after scaling and carry an absolute rounding of W's denorm_min.)
-// Sign: rotation.w >= 0 (for w == 0 the first non-zero of x, y, z is positive), as mean's.
-// rmsd = sqrt(sum w_i |a_i - R b_i|^2 / sum w_i), computed directly from the residuals of the
-// returned rotation (no cancellation of lambda_1 against the vectors' lengths), in working_t<T> with a
-// common power-of-two scale. scipy's align_vectors returns rssd = sqrt(sum w_i |a_i - R b_i|^2) (the
-// root of the weighted sum): rssd = rmsd sqrt(sum w_i); for unit weights rmsd = rssd / sqrt(n).
-// rmsd does not change when every weight is scaled, rssd does.
-// Not unique (status::not_unique): when lambda_1 - lambda_2 <= tol, tol = 32 (n + 4) eps_W s with
-// s = sum w_i |a_i| |b_i| >= lambda_1 (B's elements carry up to (n + 1) eps_W s
-// of rounding, K's up to four of them, K's 2-norm error four times that, and each of the two
-// eigenvalues may be off by it): the optimum is a set of rotations. Two cases:
-//   - B of rank <= 1 (lambda_1 + lambda_3 <= tol: s2 = 0): one pair, or every a_i or every b_i along
-//     one line (collinear, including antiparallel pairs): the rotation about that line is free. The
-//     value is the minimal rotation: from_two_vectors(y, x) for B = s1 x y^T (x the largest column of B,
-//     y = B^T x), the shortest arc taking b's line onto a's, as scipy returns (with a warning); for one
-//     pair (a, b) it is from_two_vectors(b, a).
-//   - s2 = -s3' > 0 (det B < 0: reflected sets, e.g. a_i = -b_i for three independent b_i): several
-//     rotations are equally good; the value is the solver's first top eigenvector (a rotation of the
-//     optimal loss, with the canonical sign).
-// Two or more pairs not all collinear in both a and b (rank B >= 2, det B >= 0) fix the rotation
-// uniquely: status ok.
-// Domain (docs/robustness.md): a and b contiguous ranges (std::vector, std::array, C arrays,
-// orient::batch::span) of vec3<T>, weights any contiguous range of numbers, all of the same size.
-// Statuses (rotation and rmsd NaN unless ok or not_unique): not_finite for a NaN or infinite component
-// or weight (bit classification, also under -ffast-math); out_of_domain for a negative weight or sizes
-// that differ; zero_norm when nothing is left to align: no pairs, all weights zero, or every pair with
-// positive weight has a zero vector (B == 0). Pairs with a zero vector or a zero weight are otherwise
-// ignored for the rotation (they add nothing to B); a zero-vector pair of positive weight still counts
-// in rmsd's sums, as the definition says.
-// Accuracy (tests/align_vectors_test.cpp; rotation angle against the exact optimum of the same
-// inputs, the top eigenvector of the exact K in 113-bit arithmetic; in eps of T):
-// g = (lambda_1 - lambda_2) / lambda_1 in (0, 1] is the conditioning (2 (s2 + s3') / lambda_1; for
-// noisy data lambda_1 is replaced by s, the scale of B's rounding); n pairs:
-//                                              bound                measured  float   double  long double
-//   noise-free, n = 2..21 random vectors         (see below)          g >= 1/2    0.79    5.68    5.73
-//     error / bound                                                             0.53    0.39    0.44
-//   noisy (1e-6 to 0.5), n = 2..31, error / bound                               0.51    0.46    0.43
-//   two pairs against TRIAD (bisector frames), error / bound                    0.11    0.32    0.36
-//   gravity + magnetic field (weights 1, 100, g >= 0.086)                       0.75    30.7    38.3
-//   one pair: against the exact minimal rotation, error x cos(angle / 2)        0.49    1.50    1.33
-//   rmsd, absolute, in eps of max |a_i| (noisy data)                            0.19    0.78    0.87
-// Bound: float 1.5 + 1e-8 / g (B and K in double: the final rounding), double and long double
-// 4 + (n + 8) / (2 g) (a priori 2 (n + 8) / g: K's rounding over the gap, twice for the rotation
-// angle). The gravity + field case has g = 0.086 (gravity dominates lambda_1): 30 eps is its
-// conditioning, 0.28 of the bound. The recovered rotation of noise-free data differs from the truth
-// by that plus the rounding of the inputs over g. -ffast-math (g++ -O2, clang++ -O3 -march=native):
-// within 4x of the bound; measured in double 5.68 and 5.18 eps (noise-free, g >= 1/2).
-// Cost: two passes over the pairs (validation, then nine products per pair), one 4x4
-// eigen-decomposition (3 to 6 Jacobi sweeps), one more pass for rmsd.
+/// \file
+/// orient: the rotation that best aligns pairs of vectors (Wahba's problem: attitude from vector
+/// observations, sensor fusion of gravity and magnetic field, aligning directions of two frames).
+///
+///       align_vectors(a, b)            {rotation, rmsd, error}: the rotation R minimising
+///       align_vectors(a, b, weights)   sum_i w_i |a_i - R b_i|^2, so rotate(rotation, b_i) ~ a_i
+///
+/// Problem (G. Wahba, "A least squares estimate of satellite attitude", SIAM Review 7(3), 1965): for
+/// pairs (a_i, b_i) of vectors and weights w_i >= 0, the rotation R that maps the b_i onto the a_i best:
+///
+///       minimise sum_i w_i |a_i - R b_i|^2  <=>  maximise sum_i w_i a_i . (R b_i) = trace(R B^T),
+///       B = sum_i w_i a_i b_i^T.
+///
+/// The vectors are used as given (not normalised): a longer pair weighs more, as in the sum (normalise
+/// them, or put 1 / (|a_i| |b_i|) into the weights, for pure directions). rotation maps b onto a, the
+/// convention of scipy's Rotation.align_vectors(a, b) and of orient's from_two_vectors(b, a).
+/// Method: Davenport's q-method (P. B. Davenport 1968; F. L. Markley and D. Mortari, "Quaternion
+/// attitude estimation using vector observations", J. Astronautical Sciences 48(2-3), 2000): with
+/// orient's active Hamilton rotation R(q), trace(R(q) B^T) = q^T K q for the symmetric 4x4
+///
+///       K = [ sigma  z^T            ]   sigma = trace B,  S = B + B^T,
+///           [ z      S - sigma I    ]   z = (B_32 - B_23, B_13 - B_31, B_21 - B_12),
+///
+/// so the optimal q is the unit eigenvector of K's largest eigenvalue, computed by orient's Jacobi
+/// solver (detail/symmetric_eigen4.hpp, the one mean.hpp uses). Why the q-method and not Markley's
+/// SVD method or the nearest rotation of B: the result is a unit quaternion, so always a proper rotation
+/// (det +1, never a reflection, no sign correction of the SVD's determinant needed), one eigensolver
+/// serves mean and align_vectors, and a rank-2 B (two observations: gravity and magnetic field) needs
+/// no special case; the nearest-rotation-of-B trick (checked_to_quat_nearest(B)) reports `singular`
+/// there, since B = sum of two rank-one terms has det B = 0. K's eigenvalues are +-s1 +- s2 +- s3'
+/// (s1 >= s2 >= s3 B's singular values, s3' = sign(det B) s3; Markley and Mortari): lambda_1 =
+/// s1 + s2 + s3', lambda_1 - lambda_2 = 2 (s2 + s3') (the conditioning), lambda_1 + lambda_3 = 2 s2.
+/// Range: a, b and the weights are each scaled by a power of two (exact) to a largest component in
+/// [1, 2), and B is accumulated in working_t<T> (double for float); so 1e-30 or 1e30 inputs work, and
+/// scaling a, b or the weights by a power of two gives the same rotation bit for bit. (Components
+/// below ~min / eps of W relative to the largest of their range, e.g. a 1e-320 pair beside a unit
+/// one in double, are subnormal after scaling and carry an absolute rounding of W's denorm_min.)
+/// Sign: rotation.w >= 0 (for w == 0 the first non-zero of x, y, z is positive), as mean's.
+/// rmsd = sqrt(sum w_i |a_i - R b_i|^2 / sum w_i), computed directly from the residuals of the
+/// returned rotation (no cancellation of lambda_1 against the vectors' lengths), in working_t<T> with a
+/// common power-of-two scale. scipy's align_vectors returns rssd = sqrt(sum w_i |a_i - R b_i|^2) (the
+/// root of the weighted sum): rssd = rmsd sqrt(sum w_i); for unit weights rmsd = rssd / sqrt(n).
+/// rmsd does not change when every weight is scaled, rssd does.
+/// Not unique (status::not_unique): when lambda_1 - lambda_2 <= tol, tol = 32 (n + 4) eps_W s with
+/// s = sum w_i |a_i| |b_i| >= lambda_1 (B's elements carry up to (n + 1) eps_W s
+/// of rounding, K's up to four of them, K's 2-norm error four times that, and each of the two
+/// eigenvalues may be off by it): the optimum is a set of rotations. Two cases:
+///
+///   - B of rank <= 1 (lambda_1 + lambda_3 <= tol: s2 = 0): one pair, or every a_i or every b_i along
+///     one line (collinear, including antiparallel pairs): the rotation about that line is free. The
+///     value is the minimal rotation: from_two_vectors(y, x) for B = s1 x y^T (x the largest column of B,
+///     y = B^T x), the shortest arc taking b's line onto a's, as scipy returns (with a warning); for one
+///     pair (a, b) it is from_two_vectors(b, a).
+///   - s2 = -s3' > 0 (det B < 0: reflected sets, e.g. a_i = -b_i for three independent b_i): several
+///     rotations are equally good; the value is the solver's first top eigenvector (a rotation of the
+///     optimal loss, with the canonical sign).
+/// Two or more pairs not all collinear in both a and b (rank B >= 2, det B >= 0) fix the rotation
+/// uniquely: status ok.
+/// Domain (docs/robustness.md): a and b contiguous ranges (std::vector, std::array, C arrays,
+/// orient::batch::span) of vec3<T>, weights any contiguous range of numbers, all of the same size.
+/// Statuses (rotation and rmsd NaN unless ok or not_unique): not_finite for a NaN or infinite component
+/// or weight (bit classification, also under -ffast-math); out_of_domain for a negative weight or sizes
+/// that differ; zero_norm when nothing is left to align: no pairs, all weights zero, or every pair with
+/// positive weight has a zero vector (B == 0). Pairs with a zero vector or a zero weight are otherwise
+/// ignored for the rotation (they add nothing to B); a zero-vector pair of positive weight still counts
+/// in rmsd's sums, as the definition says.
+/// Accuracy (tests/align_vectors_test.cpp; rotation angle against the exact optimum of the same
+/// inputs, the top eigenvector of the exact K in 113-bit arithmetic; in eps of T):
+/// g = (lambda_1 - lambda_2) / lambda_1 in (0, 1] is the conditioning (2 (s2 + s3') / lambda_1; for
+/// noisy data lambda_1 is replaced by s, the scale of B's rounding); n pairs:
+///
+///                                                  bound                measured  float   double  long double
+///       noise-free, n = 2..21 random vectors         (see below)          g >= 1/2    0.79    5.68    5.73
+///         error / bound                                                             0.53    0.39    0.44
+///       noisy (1e-6 to 0.5), n = 2..31, error / bound                               0.51    0.46    0.43
+///       two pairs against TRIAD (bisector frames), error / bound                    0.11    0.32    0.36
+///       gravity + magnetic field (weights 1, 100, g >= 0.086)                       0.75    30.7    38.3
+///       one pair: against the exact minimal rotation, error x cos(angle / 2)        0.49    1.50    1.33
+///       rmsd, absolute, in eps of max |a_i| (noisy data)                            0.19    0.78    0.87
+///
+/// Bound: float 1.5 + 1e-8 / g (B and K in double: the final rounding), double and long double
+/// 4 + (n + 8) / (2 g) (a priori 2 (n + 8) / g: K's rounding over the gap, twice for the rotation
+/// angle). The gravity + field case has g = 0.086 (gravity dominates lambda_1): 30 eps is its
+/// conditioning, 0.28 of the bound. The recovered rotation of noise-free data differs from the truth
+/// by that plus the rounding of the inputs over g. -ffast-math (g++ -O2, clang++ -O3 -march=native):
+/// within 4x of the bound; measured in double 5.68 and 5.18 eps (noise-free, g >= 1/2).
+/// Cost: two passes over the pairs (validation, then nine products per pair), one 4x4
+/// eigen-decomposition (3 to 6 Jacobi sweeps), one more pass for rmsd.
 #pragma once
 
 #include <cmath>

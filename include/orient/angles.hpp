@@ -1,10 +1,13 @@
-// orient: plain angle helpers: degree <-> radian conversion and wrapping to [-pi, pi].
-//
-// Everything in orient takes radians. deg_to_rad / rad_to_deg are for the edges of a program
-// (user interfaces, file formats); they are constexpr so that constants can be written in degrees:
-//   constexpr double yaw = orient::deg_to_rad(90.0);
-// Bad input (docs/robustness.md): NaN and infinity give NaN from wrap_angle; deg_to_rad and
-// rad_to_deg pass NaN and infinity through (rad_to_deg overflows to inf near the largest finite value).
+/// \file
+/// orient: plain angle helpers: degree <-> radian conversion and wrapping to [-pi, pi].
+///
+/// Everything in orient takes radians. deg_to_rad / rad_to_deg are for the edges of a program
+/// (user interfaces, file formats); they are constexpr so that constants can be written in degrees:
+///
+///       constexpr double yaw = orient::deg_to_rad(90.0);
+///
+/// Bad input (docs/robustness.md): NaN and infinity give NaN from wrap_angle; deg_to_rad and
+/// rad_to_deg pass NaN and infinity through (rad_to_deg overflows to inf near the largest finite value).
 #pragma once
 
 #include <cmath>

@@ -1,34 +1,35 @@
-// orient: constant-angular-speed (arc-length) reparametrisation of a rotation curve.
-//
-// The angular speed of a curve q(t) is sigma(t) = |omega(t)| (rad per unit t); its arc length on SO(3)
-// (the total rotation angle swept) is s(t) = integral of sigma from t_0 to t. Evaluating the curve at
-// t(s), the inverse of s(t), turns it at exactly 1 rad per unit s.
-//
-//   arc_length_parametrization<Curve> a(curve);   // tabulates s at subdivision points
-//   a.total_length();  a.length_at(t);  a.parameter_at(s);  a.evaluate(s);
-//
-// Method: each curve segment (between consecutive times()) is cut into `subdivisions` equal pieces, each
-// bisected further while the 8-point Gauss-Legendre rule and its two-half version disagree by more than
-// 8 eps (adaptive), and s is tabulated at the pieces' ends by that quadrature of the analytic speed
-// (body_angular_velocity_in). s(t) inside a piece is the 8-point rule over [piece start, t].
-// parameter_at(s) finds the piece by binary search and solves s(t) = s by Newton's method
-// t <- t - (s(t) - s)/sigma(t), safeguarded by bisection on the piece's bracket whenever a step leaves
-// the bracket or sigma vanishes (the failure of plain Newton described by Van Verth & Bishop, "Essential
-// Mathematics for Games", FindParameterByDistance).
-//
-// Accuracy: the quadrature error for a piece of length h is O(h^16 sigma^(16)); with the default 4
-// pieces per segment of keys up to ~1.2 rad apart it is below rounding in double (measured: total length
-// agrees with a 2e5-step chord sum to 1e-10 relative, the limit of that check; speed w.r.t. s is 1 to
-// 1e-9 in double, 2e-4 in float by finite differences). Requirements on Curve: value_type, times()
-// (segment boundaries), evaluate(t), body_angular_velocity_in(segment, t). The parametrisation keeps a
-// pointer to the curve, which must outlive it, and owns a std::vector table (allocated at construction).
-// Bad input (docs/robustness.md): t and s outside the range are clamped, NaN gives NaN;
-// subdivisions < 1 is taken as 1 (the minimum: one piece per segment, still bisected adaptively);
-// an invalid curve (fewer than two times) gives an empty table, valid() == false and NaN from
-// total_length, length_at, parameter_at and evaluate; a valid curve whose speed is NaN somewhere (a
-// NaN key) has a NaN length, one whose speed overflows (time gaps in the subnormal range) an
-// infinite length, and parameter_at gives NaN for both. Time gaps beyond the largest T (times -max,
-// max) work: midpoints and half-widths are taken from halved times.
+/// \file
+/// orient: constant-angular-speed (arc-length) reparametrisation of a rotation curve.
+///
+/// The angular speed of a curve q(t) is sigma(t) = |omega(t)| (rad per unit t); its arc length on SO(3)
+/// (the total rotation angle swept) is s(t) = integral of sigma from t_0 to t. Evaluating the curve at
+/// t(s), the inverse of s(t), turns it at exactly 1 rad per unit s.
+///
+///       arc_length_parametrization<Curve> a(curve);   // tabulates s at subdivision points
+///       a.total_length();  a.length_at(t);  a.parameter_at(s);  a.evaluate(s);
+///
+/// Method: each curve segment (between consecutive times()) is cut into `subdivisions` equal pieces, each
+/// bisected further while the 8-point Gauss-Legendre rule and its two-half version disagree by more than
+/// 8 eps (adaptive), and s is tabulated at the pieces' ends by that quadrature of the analytic speed
+/// (body_angular_velocity_in). s(t) inside a piece is the 8-point rule over [piece start, t].
+/// parameter_at(s) finds the piece by binary search and solves s(t) = s by Newton's method
+/// t <- t - (s(t) - s)/sigma(t), safeguarded by bisection on the piece's bracket whenever a step leaves
+/// the bracket or sigma vanishes (the failure of plain Newton described by Van Verth & Bishop, "Essential
+/// Mathematics for Games", FindParameterByDistance).
+///
+/// Accuracy: the quadrature error for a piece of length h is O(h^16 sigma^(16)); with the default 4
+/// pieces per segment of keys up to ~1.2 rad apart it is below rounding in double (measured: total length
+/// agrees with a 2e5-step chord sum to 1e-10 relative, the limit of that check; speed w.r.t. s is 1 to
+/// 1e-9 in double, 2e-4 in float by finite differences). Requirements on Curve: value_type, times()
+/// (segment boundaries), evaluate(t), body_angular_velocity_in(segment, t). The parametrisation keeps a
+/// pointer to the curve, which must outlive it, and owns a std::vector table (allocated at construction).
+/// Bad input (docs/robustness.md): t and s outside the range are clamped, NaN gives NaN;
+/// subdivisions < 1 is taken as 1 (the minimum: one piece per segment, still bisected adaptively);
+/// an invalid curve (fewer than two times) gives an empty table, valid() == false and NaN from
+/// total_length, length_at, parameter_at and evaluate; a valid curve whose speed is NaN somewhere (a
+/// NaN key) has a NaN length, one whose speed overflows (time gaps in the subnormal range) an
+/// infinite length, and parameter_at gives NaN for both. Time gaps beyond the largest T (times -max,
+/// max) work: midpoints and half-widths are taken from halved times.
 #pragma once
 
 #include <algorithm>

@@ -1,25 +1,26 @@
-// orient: Shoemake's Bézier curves on the unit-quaternion sphere.
-//
-// Shoemake, "Animating Rotation with Quaternion Curves", SIGGRAPH '85 (Computer Graphics 19(3):245-254):
-// a cubic Bézier segment on the sphere is evaluated by de Casteljau's construction with slerp in place
-// of linear interpolation, and a spline through keys gets its inner control points from the
-// neighbouring keys by the "Double" and "Bisect" constructions.
-//
-//   reflect_through(p, q)   Shoemake's Double(p, q) = 2 (p . q) q - p, the reflection of p through q
-//   bisect(p, q)            Shoemake's Bisect(p, q) = (p + q') / |p + q'|, the midpoint of the short arc
-//   bezier_point(...)       one cubic segment, de Casteljau with slerp (6 slerps)
-//   bezier_segment<T>       a segment with value and analytic angular velocity
-//   bezier_spline<T>        C1 spline through keys at increasing times (Catmull-Rom analogue)
-//
-// Continuity: the spline is C1 in time (angular velocity continuous at keys: measured one-sided difference
-// 5-100 eps relative, rounding); the angular acceleration jumps at keys. Keys are interpolated exactly (the de Casteljau
-// chain returns its end points bit-for-bit). Storage: bezier_spline owns std::vectors of its times,
-// keys and control points (the only heap allocation, at construction); evaluation allocates nothing and
-// throws nothing.
-// Bad input (docs/robustness.md): bad key times give valid() == false and NaN (non-finite times are
-// classified by bits, so refused under -ffinite-math-only too); any finite increasing times work,
-// also gaps that overflow (-max, max); keys are not validated (a NaN key gives NaN near it): check
-// untrusted keys with checked_keys (curve_support.hpp).
+/// \file
+/// orient: Shoemake's Bézier curves on the unit-quaternion sphere.
+///
+/// Shoemake, "Animating Rotation with Quaternion Curves", SIGGRAPH '85 (Computer Graphics 19(3):245-254):
+/// a cubic Bézier segment on the sphere is evaluated by de Casteljau's construction with slerp in place
+/// of linear interpolation, and a spline through keys gets its inner control points from the
+/// neighbouring keys by the "Double" and "Bisect" constructions.
+///
+///       reflect_through(p, q)   Shoemake's Double(p, q) = 2 (p . q) q - p, the reflection of p through q
+///       bisect(p, q)            Shoemake's Bisect(p, q) = (p + q') / |p + q'|, the midpoint of the short arc
+///       bezier_point(...)       one cubic segment, de Casteljau with slerp (6 slerps)
+///       bezier_segment<T>       a segment with value and analytic angular velocity
+///       bezier_spline<T>        C1 spline through keys at increasing times (Catmull-Rom analogue)
+///
+/// Continuity: the spline is C1 in time (angular velocity continuous at keys: measured one-sided difference
+/// 5-100 eps relative, rounding); the angular acceleration jumps at keys. Keys are interpolated exactly (the de Casteljau
+/// chain returns its end points bit-for-bit). Storage: bezier_spline owns std::vectors of its times,
+/// keys and control points (the only heap allocation, at construction); evaluation allocates nothing and
+/// throws nothing.
+/// Bad input (docs/robustness.md): bad key times give valid() == false and NaN (non-finite times are
+/// classified by bits, so refused under -ffinite-math-only too); any finite increasing times work,
+/// also gaps that overflow (-max, max); keys are not validated (a NaN key gives NaN near it): check
+/// untrusted keys with checked_keys (curve_support.hpp).
 #pragma once
 
 #include <cmath>

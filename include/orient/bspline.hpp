@@ -1,47 +1,56 @@
-// orient: the cumulative cubic B-spline on unit quaternions, a C2 rotation curve.
-//
-// Kim, Kim & Shin, "A General Construction Scheme for Unit Quaternion Curves with Simple High Order
-// Derivatives", SIGGRAPH '95 (doi:10.1145/218380.218486): a Euclidean B-spline written in cumulative form
-//   p(t) = p_0 B~_0(t) + sum_j (p_j - p_{j-1}) B~_j(t),   B~_j = sum_{l >= j} B_l,
-// becomes on the rotation group
-//   q(t) = p_0 prod_j Exp(B~_j(t) d_j),   d_j = Log(p_{j-1}* p_j)   (full-angle rotation vectors).
-// On the knot span [u_k, u_{k+1}) only B_{k-3..k} are non-zero, so q(t) = p_{k-3} prod_{j=k-2..k} Exp(B~_j d_j).
-// The curve is C2 (angular velocity and angular acceleration continuous everywhere) and local. Control
-// points are made hemisphere-consistent at construction and d_j is the principal logarithm of the arc
-// between neighbours as stored, so negating control points (or keys) leaves the rotations unchanged.
-//
-// Derivatives (Sommer, Usenko, Schubert, Demmel & Cremers, "Efficient Derivative Computation for Cumulative
-// B-Splines on Lie Groups", CVPR 2020): with A_j = Exp(B~_j d_j) and w_j = B~_j' d_j,
-//   omega^(j) = A_j^T omega^(j-1) + w_j,
-//   alpha^(j) = A_j^T alpha^(j-1) + B~_j'' d_j + (A_j^T omega^(j-1)) x w_j,
-// body angular velocity and acceleration in rad per unit time (and squared); the world ones are
-// rotate(q, .) of these (for the acceleration because omega x omega = 0).
-//
-// Knots may be non-uniform (Cox-de Boor basis with its first two derivatives). Three ways to build one:
-//   cumulative_bspline::from_knots(knots, control)  approximating, any non-decreasing knots (control.size() + 4)
-//   cumulative_bspline::uniform(control, t0, dt)   approximating B-spline with uniform knots (the 1995 paper)
-//   cumulative_bspline::interpolate(times, keys)   interpolating: knots at the key times (clamped at the
-//       ends), control points solved for so that q(t_i) = q_i, with natural end conditions (angular
-//       acceleration 0 at t_0 and t_n). The system is nonlinear and block-tridiagonal (3x3 blocks); it is
-//       solved by Newton's method on world-frame corrections p_j <- Exp(delta_j) p_j, Jacobian blocks by
-//       central differences, block Thomas elimination and a backtracking line search, from the keys'
-//       slerp at the Greville abscissae. Measured: 2-15 iterations; 297 of 300 random key sets (2-16 keys
-//       0.05-1.5 rad apart, gap ratios up to 10) converge to rounding level, the 3 others (gap ratios
-//       5.7-8.5 with 1.5 rad steps) stop at a residual of 0.02-0.09 rad with converged() == false.
-//       At exactly the key times evaluate() returns the keys (see evaluate_state).
-// Why this C2 scheme: it has closed-form value, angular velocity and acceleration (cheap, O(1) per
-// evaluation), is C2 by construction for any knot spacing, and is local; scipy's RotationSpline (also C2)
-// needs a global solve with Jacobian corrections and has no closed form for the acceleration's continuity.
-//
-// Storage: owns std::vectors (knots, control points, d_j), allocated at construction; evaluation
-// allocates nothing and throws nothing. Invalid input gives valid() == false and NaN results.
-// Bad input (docs/robustness.md): bad times / knots (not finite, by bits, so also under
-// -ffinite-math-only) or fewer than 4 control points give valid() == false, error() == bad_times and
-// NaN; interpolate() also refuses NaN, infinite and zero keys (error() not_finite / zero_norm, see
-// there); non-unit keys are not refused: check untrusted keys with checked_keys (curve_support.hpp).
-// Time scales: any finite increasing times, from subnormal gaps to the range -max .. max (the
-// basis then works on halved knots); angular velocities and accelerations beyond the largest T
-// overflow (inf or NaN), as their true values do.
+/// \file
+/// orient: the cumulative cubic B-spline on unit quaternions, a C2 rotation curve.
+///
+/// Kim, Kim & Shin, "A General Construction Scheme for Unit Quaternion Curves with Simple High Order
+/// Derivatives", SIGGRAPH '95 (doi:10.1145/218380.218486): a Euclidean B-spline written in cumulative form
+///
+///       p(t) = p_0 B~_0(t) + sum_j (p_j - p_{j-1}) B~_j(t),   B~_j = sum_{l >= j} B_l,
+///
+/// becomes on the rotation group
+///
+///       q(t) = p_0 prod_j Exp(B~_j(t) d_j),   d_j = Log(p_{j-1}* p_j)   (full-angle rotation vectors).
+///
+/// On the knot span [u_k, u_{k+1}) only B_{k-3..k} are non-zero, so q(t) = p_{k-3} prod_{j=k-2..k} Exp(B~_j d_j).
+/// The curve is C2 (angular velocity and angular acceleration continuous everywhere) and local. Control
+/// points are made hemisphere-consistent at construction and d_j is the principal logarithm of the arc
+/// between neighbours as stored, so negating control points (or keys) leaves the rotations unchanged.
+///
+/// Derivatives (Sommer, Usenko, Schubert, Demmel & Cremers, "Efficient Derivative Computation for Cumulative
+/// B-Splines on Lie Groups", CVPR 2020): with A_j = Exp(B~_j d_j) and w_j = B~_j' d_j,
+///
+///       omega^(j) = A_j^T omega^(j-1) + w_j,
+///       alpha^(j) = A_j^T alpha^(j-1) + B~_j'' d_j + (A_j^T omega^(j-1)) x w_j,
+///
+/// body angular velocity and acceleration in rad per unit time (and squared); the world ones are
+/// rotate(q, .) of these (for the acceleration because omega x omega = 0).
+///
+/// Knots may be non-uniform (Cox-de Boor basis with its first two derivatives). Three ways to build one:
+///
+///       cumulative_bspline::from_knots(knots, control)  approximating, any non-decreasing knots (control.size() + 4)
+///       cumulative_bspline::uniform(control, t0, dt)   approximating B-spline with uniform knots (the 1995 paper)
+///       cumulative_bspline::interpolate(times, keys)   interpolating: knots at the key times (clamped at the
+///           ends), control points solved for so that q(t_i) = q_i, with natural end conditions (angular
+///           acceleration 0 at t_0 and t_n). The system is nonlinear and block-tridiagonal (3x3 blocks); it is
+///           solved by Newton's method on world-frame corrections p_j <- Exp(delta_j) p_j, Jacobian blocks by
+///           central differences, block Thomas elimination and a backtracking line search, from the keys'
+///           slerp at the Greville abscissae. Measured: 2-15 iterations; 297 of 300 random key sets (2-16 keys
+///           0.05-1.5 rad apart, gap ratios up to 10) converge to rounding level, the 3 others (gap ratios
+///           5.7-8.5 with 1.5 rad steps) stop at a residual of 0.02-0.09 rad with converged() == false.
+///           At exactly the key times evaluate() returns the keys (see evaluate_state).
+///
+/// Why this C2 scheme: it has closed-form value, angular velocity and acceleration (cheap, O(1) per
+/// evaluation), is C2 by construction for any knot spacing, and is local; scipy's RotationSpline (also C2)
+/// needs a global solve with Jacobian corrections and has no closed form for the acceleration's continuity.
+///
+/// Storage: owns std::vectors (knots, control points, d_j), allocated at construction; evaluation
+/// allocates nothing and throws nothing. Invalid input gives valid() == false and NaN results.
+/// Bad input (docs/robustness.md): bad times / knots (not finite, by bits, so also under
+/// -ffinite-math-only) or fewer than 4 control points give valid() == false, error() == bad_times and
+/// NaN; interpolate() also refuses NaN, infinite and zero keys (error() not_finite / zero_norm, see
+/// there); non-unit keys are not refused: check untrusted keys with checked_keys (curve_support.hpp).
+/// Time scales: any finite increasing times, from subnormal gaps to the range -max .. max (the
+/// basis then works on halved knots); angular velocities and accelerations beyond the largest T
+/// overflow (inf or NaN), as their true values do.
 #pragma once
 
 #include <cmath>

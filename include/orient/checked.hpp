@@ -1,13 +1,14 @@
-// orient: results of the checked entry points.
-//
-// The unchecked functions (to_quat, normalize, ...) are fast and assume valid input; their
-// behaviour on invalid input is documented (mostly NaN out), never undefined. The checked_*
-// functions validate untrusted data (matrices and quaternions read from files or the network) and
-// say why they refuse it. A checked<V> converts to true when the value is valid.
-// The full list (docs/robustness.md): checked_unit, checked_normalize (quaternion.hpp),
-// checked_from_axis_angle (exp_log.hpp), checked_from_two_vectors (two_vectors.hpp), checked_inverse
-// (matrix.hpp), checked_to_quat, checked_to_quat_nearest (rotation_matrix.hpp), checked_decompose_trs
-// (transform.hpp), parse_euler_order (euler.hpp), checked_keys (curve_support.hpp).
+/// \file
+/// orient: results of the checked entry points.
+///
+/// The unchecked functions (to_quat, normalize, ...) are fast and assume valid input; their
+/// behaviour on invalid input is documented (mostly NaN out), never undefined. The checked_*
+/// functions validate untrusted data (matrices and quaternions read from files or the network) and
+/// say why they refuse it. A checked<V> converts to true when the value is valid.
+/// The full list (docs/robustness.md): checked_unit, checked_normalize (quaternion.hpp),
+/// checked_from_axis_angle (exp_log.hpp), checked_from_two_vectors (two_vectors.hpp), checked_inverse
+/// (matrix.hpp), checked_to_quat, checked_to_quat_nearest (rotation_matrix.hpp), checked_decompose_trs
+/// (transform.hpp), parse_euler_order (euler.hpp), checked_keys (curve_support.hpp).
 #pragma once
 
 #include "config.hpp"

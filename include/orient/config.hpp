@@ -1,23 +1,25 @@
-// orient: configuration, assertions and small shared helpers.
-//
-// Debug assertions. ORIENT_ASSERT(cond, msg) checks preconditions of the unchecked fast paths (unit
-// quaternions for slerp / nlerp / slerp_fast, unit axes for from_axis_angle); docs/robustness.md lists
-// them. Configuration, decided once, when config.hpp is first included:
-//   - ORIENT_DISABLE_ASSERTS defined (any value): off.
-//   - else ORIENT_ENABLE_ASSERTS defined to 0 or 1: off / on.
-//   - else on exactly when NDEBUG is not defined (Debug builds), off in Release builds.
-// When off, ORIENT_ASSERT expands to ((void)0): the condition is not evaluated and costs nothing.
-// When on, a failed condition calls ORIENT_ASSERT_HANDLER(cond_text, msg, file, line) if the user
-// defined that macro before including orient, else prints the message to stderr and calls
-// std::abort(). A user handler may log, count or abort. If it returns, the function continues with
-// the bad input and gives its documented release behaviour for it (tests/assert_test.cpp). It must
-// not throw: every orient function is noexcept, so an exception leaving the handler reaches the
-// noexcept boundary and the program ends in std::terminate (the exception is never seen by the
-// caller). Conditions are written so that NaN input does not fire them (NaN in gives NaN out is
-// documented behaviour, not a precondition violation).
-// ORIENT_ASSERT_UNIT_TOLERANCE (a number, default 2^-10) is the ||q|^2 - 1| beyond which the
-// unit-quaternion assertions fire; see detail::assert_unit_tolerance below.
-// Checked entry points (checked.hpp, checked_*) are the way to validate untrusted data in every build.
+/// \file
+/// orient: configuration, assertions and small shared helpers.
+///
+/// Debug assertions. ORIENT_ASSERT(cond, msg) checks preconditions of the unchecked fast paths (unit
+/// quaternions for slerp / nlerp / slerp_fast, unit axes for from_axis_angle); docs/robustness.md lists
+/// them. Configuration, decided once, when config.hpp is first included:
+///
+///   - ORIENT_DISABLE_ASSERTS defined (any value): off.
+///   - else ORIENT_ENABLE_ASSERTS defined to 0 or 1: off / on.
+///   - else on exactly when NDEBUG is not defined (Debug builds), off in Release builds.
+/// When off, ORIENT_ASSERT expands to ((void)0): the condition is not evaluated and costs nothing.
+/// When on, a failed condition calls ORIENT_ASSERT_HANDLER(cond_text, msg, file, line) if the user
+/// defined that macro before including orient, else prints the message to stderr and calls
+/// std::abort(). A user handler may log, count or abort. If it returns, the function continues with
+/// the bad input and gives its documented release behaviour for it (tests/assert_test.cpp). It must
+/// not throw: every orient function is noexcept, so an exception leaving the handler reaches the
+/// noexcept boundary and the program ends in std::terminate (the exception is never seen by the
+/// caller). Conditions are written so that NaN input does not fire them (NaN in gives NaN out is
+/// documented behaviour, not a precondition violation).
+/// ORIENT_ASSERT_UNIT_TOLERANCE (a number, default 2^-10) is the ||q|^2 - 1| beyond which the
+/// unit-quaternion assertions fire; see detail::assert_unit_tolerance below.
+/// Checked entry points (checked.hpp, checked_*) are the way to validate untrusted data in every build.
 #pragma once
 
 #include <limits>
@@ -33,6 +35,8 @@
 #ifdef NDEBUG
 #define ORIENT_ENABLE_ASSERTS 0
 #else
+/// 1 when orient's debug assertions (ORIENT_ASSERT) are on, 0 when off: set by the user to 0 or 1
+/// before including orient, else 0 with ORIENT_DISABLE_ASSERTS or NDEBUG defined and 1 otherwise.
 #define ORIENT_ENABLE_ASSERTS 1
 #endif
 #endif
@@ -48,6 +52,9 @@
 #else
 #include <cstdio>
 #include <cstdlib>
+/// Debug assertion of a precondition: when ORIENT_ENABLE_ASSERTS is 1 and `cond` is false, calls
+/// ORIENT_ASSERT_HANDLER(cond_text, msg, file, line) if the user defined it, else prints `msg` to
+/// stderr and calls std::abort(); when assertions are off, ((void)0) (cond is not evaluated).
 #define ORIENT_ASSERT(cond, msg) ((cond) ? (void)0 : ::orient::detail::assert_fail(#cond, msg, __FILE__, __LINE__))
 namespace orient {
 inline namespace ORIENT_ISA_NAMESPACE {
@@ -65,11 +72,18 @@ namespace detail {
 #define ORIENT_ASSERT(cond, msg) ((void)0)
 #endif
 
+/// Everything orient declares: value types (vec3, quat, mat3, ...), conversions, interpolation and
+/// estimation as free functions, the `checked_` entry points; `orient::batch` holds the
+/// structure-of-arrays loops, `orient::kernels` the trigonometric kernels, `orient::tools` the
+/// conventions of modelling tools and engines. Conventions: docs/conventions.md. (Every function is
+/// declared in a per-build-configuration inline namespace, detail/platform.hpp, that the names here
+/// leave out: `orient::slerp` is the name to write.)
 namespace orient {
 
 /// Every orient type is templated on a floating-point scalar: float, double or long double.
 template <class T> inline constexpr bool is_scalar_v = std::is_floating_point_v<T>;
 
+/// A static_assert, in every orient type, that its scalar T is float, double or long double.
 #define ORIENT_REQUIRE_FLOATING_POINT(T) \
   static_assert(::orient::is_scalar_v<T>, "orient types need a floating-point scalar (float, double, long double)")
 

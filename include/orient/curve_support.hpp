@@ -1,17 +1,21 @@
-// orient: shared machinery of the quaternion curves (bezier.hpp, squad.hpp, bspline.hpp).
-//
-// - key-time validation and segment lookup for keys at increasing times;
-// - align_hemispheres (public): a key sequence made hemisphere-consistent in place (each key flipped to the
-//   side of its predecessor);
-// - the right Jacobian of SO(3) and its inverse, applied to a vector, with small-angle series;
-// - slerp with rates: the value and the body angular velocity of r(u) = slerp(p(u), q(u), w(u)) when
-//   p and q move, which makes the angular velocity of de Casteljau / squad chains analytic.
-//
-// Conventions: rotation vectors are full-angle (angle * axis, as to_rotation_vector). The body angular
-// velocity of a curve q(t) is omega_b = 2 vec(q* dq/dt); the world (spatial) one is omega = 2 vec(dq/dt q*)
-// = rotate(q, omega_b). Both are in radians per unit of the curve parameter.
-// Bad input: checked_keys() validates curve input (times and keys) before construction; see
-// docs/robustness.md.
+/// \file
+/// orient: shared machinery of the quaternion curves (bezier.hpp, squad.hpp, bspline.hpp).
+///
+/// - key-time validation and segment lookup for keys at increasing times;
+/// - align_hemispheres (public): a key sequence made hemisphere-consistent in place (each key flipped to the
+///
+///       side of its predecessor);
+///
+/// - the right Jacobian of SO(3) and its inverse, applied to a vector, with small-angle series;
+/// - slerp with rates: the value and the body angular velocity of r(u) = slerp(p(u), q(u), w(u)) when
+///
+///       p and q move, which makes the angular velocity of de Casteljau / squad chains analytic.
+///
+/// Conventions: rotation vectors are full-angle (angle * axis, as to_rotation_vector). The body angular
+/// velocity of a curve q(t) is omega_b = 2 vec(q* dq/dt); the world (spatial) one is omega = 2 vec(dq/dt q*)
+/// = rotate(q, omega_b). Both are in radians per unit of the curve parameter.
+/// Bad input: checked_keys() validates curve input (times and keys) before construction; see
+/// docs/robustness.md.
 #pragma once
 
 #include <algorithm>

@@ -1,66 +1,73 @@
-// orient: Davenport angles: three rotations about arbitrary axes n1, n2, n3 with n1 perpendicular to
-// n2 and n2 perpendicular to n3 (Euler angles are the case of coordinate axes).
-//
-//   from_davenport(axes, angles, frame)                  the rotation of three angles
-//   to_davenport(q, axes, frame)                         canonical angles of a rotation
-//   to_davenport_decomposition(q, axes, frame, tol)      the same with gimbal-lock information
-//   checked_from_davenport / checked_to_davenport_decomposition   with a status for invalid axes
-//
-// Convention (as orient's Euler angles, euler.hpp, and scipy's Rotation.from_davenport /
-// as_davenport): the angles euler<T>{a0, a1, a2} belong to n1, n2, n3; with q_n(a) = (cos(a/2),
-// sin(a/2) n) the active rotation by a about the unit axis n,
-//   extrinsic (fixed axes):   q = q_n3(a2) q_n2(a1) q_n1(a0)     (n1 applied first)
-//   intrinsic (moving axes):  q = q_n1(a0) q_n2(a1) q_n3(a2)
-// so axes (e_i, e_j, e_k) are exactly orient's Euler convention (i, j, k) in the same frame.
-// Axes need not be unit (they are normalised; any finite non-zero length); n1 and n3 may be any
-// directions perpendicular to n2 (equal: the "proper" case; perpendicular: the Tait-Bryan case).
-// n1 or n3 within the axis tolerance of perpendicular to n2 (|n1 . n2| / (|n1| |n2|) <= tol, default
-// davenport_axis_tolerance<T> = 8 eps, which accepts exactly perpendicular axes rounded to T) is made
-// exactly perpendicular by projection (Gram-Schmidt against n2); the angles are those of the projected
-// axes. Farther than that, zero or non-finite axes are invalid: NaN results, or status out_of_domain
-// (not perpendicular), zero_norm, not_finite from the checked_ functions.
-//
-// Method (Shuster & Markley, "Generalization of Euler Angles", J. Astronautical Sciences 51(2), 2003;
-// the same reduction as scipy's as_davenport). Reduce to extrinsic: intrinsic (n1, n2, n3) with (a0,
-// a1, a2) is extrinsic (N1, N2, N3) = (n3, n2, n1) with (a2, a1, a0). The offset angle between N1
-// and N3 about N2 is lambda = atan2(N3 . (N1 x N2), N3 . N1); if it is negative, N2 is replaced by -N2
-// (sigma = -1: the middle angle changes sign), so lambda is in [0, pi] (an N3 within 4 eps of +-N1
-// or +-N1 x N2 counts as exactly that: lambda exactly 0, pi or pi/2). In the orthonormal frame C =
-// [N1, N2, N1 x N2] (sigma N2 as its second column), N3 is R_y(-lambda) e_x, and
-//   q'' = conj(C) (q_{N2}(lambda) q) C = q_x(.) q_y(sigma a1 + lambda) q_x(.)
-// is a proper-Euler "xyx" rotation; its components are read off without a matrix: (p.w, p.v . N1,
-// p.v . N2, p.v . (N1 x N2)) with p = q_{N2}(lambda) q. For lambda = pi/2 (N3 = N1 x N2: the
-// Tait-Bryan case) no rotation by lambda is needed: conj(C) q C itself is the Tait-Bryan "xyz" rotation
-// (a0, sigma a1, a2) (intrinsic: "ZYX"), extracted as such (middle angle in [-pi/2, pi/2], no pi/2
-// subtracted); lambda = 0 and pi use the exact q_{N2}(lambda) = 1 and (0, N2). With coordinate axes
-// the reduced quaternion is then an exact signed permutation of q: to_davenport gives orient's Euler
-// angles to rounding and the same lock decisions. to_euler_decomposition(q'', xyx in the
-// caller's frame) gives the outer angles a0, a2 unchanged and the middle angle b'' in [0, pi];
-// a1 = sigma (b'' - lambda). Ranges: a0, a2 in [-pi, pi] and a1 in sigma [-lambda, pi - lambda] (scipy's
-// ranges: [-pi/2, pi/2] for Tait-Bryan axes, [0, pi] for proper ones, as orient's Euler angles).
-// Gimbal lock is the proper-Euler lock of q'' (b'' = 0 or pi: a1 = -sigma lambda or sigma (pi - lambda),
-// n3 parallel to where n1 goes): reported as euler_decomposition (gimbal_lock, lock_distance,
-// coupling, coupled_angle), with euler.hpp's rule (a2 = 0, a0 carries the determined combination) and
-// tolerance (euler_lock_tolerance<T>). from_davenport is the direct product of the three axis
-// quaternions (orient::kernels sincos of the half angles).
-//
-// Accuracy. Computed in working_t<T> (double for float). to_davenport adds to to_euler's error (<= 3.4
-// eps, euler.hpp) the product with q_{N2}(lambda) and the projections onto the frame (each ~1-2 eps of
-// rotation, conjugation preserves rotation distances) and the rounding of lambda in the middle angle
-// (<= 1 eps of pi absolute); lock detection and the lock tolerance are euler.hpp's, on q''.
-// Measured (tests/davenport_test.cpp, rotation error of the returned angles against q, 113-bit
-// reference; random axes (random n2, n1 and n3 at random angles about it), coordinate axes, random
-// and locked rotations):
-//                                   bound    measured  float    double   long double
-//   to_davenport (rotation)         8                  2.29     4.24     4.83      (random axes, locked too)
-//   from_davenport (rotation)       6                  1.84     3.49     3.65
-//   from_davenport ||q| - 1|        4                  0.37     2.54     2.97
-//   from_davenport(to_davenport(q)) 12                 2.02     5.11     5.40      (rotation)
-// The float figures are the rounding of the axes to float (the reference uses the axes as given, the
-// implementation their exactly perpendicular projection). With coordinate axes to_davenport returns
-// orient's Euler angles (measured: identical, all 24 conventions) and the same lock decisions.
-// from_davenport and from_euler agree to 2.8 eps.
-// -ffast-math: within 4x (docs/robustness.md); measured 5.84 (to_davenport, double, g++).
+/// \file
+/// orient: Davenport angles: three rotations about arbitrary axes n1, n2, n3 with n1 perpendicular to
+/// n2 and n2 perpendicular to n3 (Euler angles are the case of coordinate axes).
+///
+///       from_davenport(axes, angles, frame)                  the rotation of three angles
+///       to_davenport(q, axes, frame)                         canonical angles of a rotation
+///       to_davenport_decomposition(q, axes, frame, tol)      the same with gimbal-lock information
+///       checked_from_davenport / checked_to_davenport_decomposition   with a status for invalid axes
+///
+/// Convention (as orient's Euler angles, euler.hpp, and scipy's Rotation.from_davenport /
+/// as_davenport): the angles euler<T>{a0, a1, a2} belong to n1, n2, n3; with q_n(a) = (cos(a/2),
+/// sin(a/2) n) the active rotation by a about the unit axis n,
+///
+///       extrinsic (fixed axes):   q = q_n3(a2) q_n2(a1) q_n1(a0)     (n1 applied first)
+///       intrinsic (moving axes):  q = q_n1(a0) q_n2(a1) q_n3(a2)
+///
+/// so axes (e_i, e_j, e_k) are exactly orient's Euler convention (i, j, k) in the same frame.
+/// Axes need not be unit (they are normalised; any finite non-zero length); n1 and n3 may be any
+/// directions perpendicular to n2 (equal: the "proper" case; perpendicular: the Tait-Bryan case).
+/// n1 or n3 within the axis tolerance of perpendicular to n2 (|n1 . n2| / (|n1| |n2|) <= tol, default
+/// davenport_axis_tolerance<T> = 8 eps, which accepts exactly perpendicular axes rounded to T) is made
+/// exactly perpendicular by projection (Gram-Schmidt against n2); the angles are those of the projected
+/// axes. Farther than that, zero or non-finite axes are invalid: NaN results, or status out_of_domain
+/// (not perpendicular), zero_norm, not_finite from the checked_ functions.
+///
+/// Method (Shuster & Markley, "Generalization of Euler Angles", J. Astronautical Sciences 51(2), 2003;
+/// the same reduction as scipy's as_davenport). Reduce to extrinsic: intrinsic (n1, n2, n3) with (a0,
+/// a1, a2) is extrinsic (N1, N2, N3) = (n3, n2, n1) with (a2, a1, a0). The offset angle between N1
+/// and N3 about N2 is lambda = atan2(N3 . (N1 x N2), N3 . N1); if it is negative, N2 is replaced by -N2
+/// (sigma = -1: the middle angle changes sign), so lambda is in [0, pi] (an N3 within 4 eps of +-N1
+/// or +-N1 x N2 counts as exactly that: lambda exactly 0, pi or pi/2). In the orthonormal frame C =
+/// [N1, N2, N1 x N2] (sigma N2 as its second column), N3 is R_y(-lambda) e_x, and
+///
+///       q'' = conj(C) (q_{N2}(lambda) q) C = q_x(.) q_y(sigma a1 + lambda) q_x(.)
+///
+/// is a proper-Euler "xyx" rotation; its components are read off without a matrix: (p.w, p.v . N1,
+/// p.v . N2, p.v . (N1 x N2)) with p = q_{N2}(lambda) q. For lambda = pi/2 (N3 = N1 x N2: the
+/// Tait-Bryan case) no rotation by lambda is needed: conj(C) q C itself is the Tait-Bryan "xyz" rotation
+/// (a0, sigma a1, a2) (intrinsic: "ZYX"), extracted as such (middle angle in [-pi/2, pi/2], no pi/2
+/// subtracted); lambda = 0 and pi use the exact q_{N2}(lambda) = 1 and (0, N2). With coordinate axes
+/// the reduced quaternion is then an exact signed permutation of q: to_davenport gives orient's Euler
+/// angles to rounding and the same lock decisions. to_euler_decomposition(q'', xyx in the
+/// caller's frame) gives the outer angles a0, a2 unchanged and the middle angle b'' in [0, pi];
+/// a1 = sigma (b'' - lambda). Ranges: a0, a2 in [-pi, pi] and a1 in sigma [-lambda, pi - lambda] (scipy's
+/// ranges: [-pi/2, pi/2] for Tait-Bryan axes, [0, pi] for proper ones, as orient's Euler angles).
+/// Gimbal lock is the proper-Euler lock of q'' (b'' = 0 or pi: a1 = -sigma lambda or sigma (pi - lambda),
+/// n3 parallel to where n1 goes): reported as euler_decomposition (gimbal_lock, lock_distance,
+/// coupling, coupled_angle), with euler.hpp's rule (a2 = 0, a0 carries the determined combination) and
+/// tolerance (euler_lock_tolerance<T>). from_davenport is the direct product of the three axis
+/// quaternions (orient::kernels sincos of the half angles).
+///
+/// Accuracy. Computed in working_t<T> (double for float). to_davenport adds to to_euler's error (<= 3.4
+/// eps, euler.hpp) the product with q_{N2}(lambda) and the projections onto the frame (each ~1-2 eps of
+/// rotation, conjugation preserves rotation distances) and the rounding of lambda in the middle angle
+/// (<= 1 eps of pi absolute); lock detection and the lock tolerance are euler.hpp's, on q''.
+/// Measured (tests/davenport_test.cpp, rotation error of the returned angles against q, 113-bit
+/// reference; random axes (random n2, n1 and n3 at random angles about it), coordinate axes, random
+/// and locked rotations):
+///
+///                                       bound    measured  float    double   long double
+///       to_davenport (rotation)         8                  2.29     4.24     4.83      (random axes, locked too)
+///       from_davenport (rotation)       6                  1.84     3.49     3.65
+///       from_davenport ||q| - 1|        4                  0.37     2.54     2.97
+///       from_davenport(to_davenport(q)) 12                 2.02     5.11     5.40      (rotation)
+///
+/// The float figures are the rounding of the axes to float (the reference uses the axes as given, the
+/// implementation their exactly perpendicular projection). With coordinate axes to_davenport returns
+/// orient's Euler angles (measured: identical, all 24 conventions) and the same lock decisions.
+/// from_davenport and from_euler agree to 2.8 eps.
+/// -ffast-math: within 4x (docs/robustness.md); measured 5.84 (to_davenport, double, g++).
 #pragma once
 
 #include <cmath>

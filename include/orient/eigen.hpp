@@ -1,9 +1,10 @@
-// orient: optional conversions to and from Eigen (3.3+). Include this header only where Eigen is
-// available; nothing else in orient depends on Eigen.
-//
-// Conventions handled: Eigen::Quaternion's constructor takes (w, x, y, z) like orient::quat, but
-// its coeffs() are stored x, y, z, w; Eigen matrices are indexed (row, col) like orient's, in
-// column-major storage by default. Both libraries use Hamilton quaternions acting as q v q*.
+/// \file
+/// orient: optional conversions to and from Eigen (3.3+). Include this header only where Eigen is
+/// available; nothing else in orient depends on Eigen.
+///
+/// Conventions handled: Eigen::Quaternion's constructor takes (w, x, y, z) like orient::quat, but
+/// its coeffs() are stored x, y, z, w; Eigen matrices are indexed (row, col) like orient's, in
+/// column-major storage by default. Both libraries use Hamilton quaternions acting as q v q*.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,41 +1,48 @@
-// orient: Euler angles in all 24 conventions (12 axis sequences x intrinsic / extrinsic).
-//
-// Conventions (docs/conventions.md, docs/euler.md). An euler<T>{a0, a1, a2} holds three angles in radians,
-// angle i belonging to axis i of the sequence. With R_x, R_y, R_z the active right-handed rotations
-// about the coordinate axes (transform.hpp):
-//   extrinsic (fixed axes)  "xyz":  R = R_z(a2) R_y(a1) R_x(a0)    (x applied first)
-//   intrinsic (moving axes) "XYZ":  R = R_X(a0) R_Y(a1) R_Z(a2)    (GLM's eulerAngleXYZ)
-// These are scipy's 'xyz' and 'XYZ'. Intrinsic (i, j, k) with angles (a0, a1, a2) is extrinsic
-// (k, j, i) with angles (a2, a1, a0); the implementation uses that identity and one code path.
-// Sequences with three different axes are Tait-Bryan (xyz xzy yxz yzx zxy zyx), those whose first
-// and last axes agree are proper Euler (xyx xzx yxy yzy zxz zyz).
-//
-// to_euler returns canonical angles: a0, a2 in [-pi, pi]; a1 in [-pi/2, pi/2] (Tait-Bryan) or
-// [0, pi] (proper Euler). At gimbal lock (a1 = +-pi/2, resp. 0 or pi) only a0 + a2 or a0 - a2 is
-// determined; then a2 = 0 (scipy's rule) and a1 is exactly the lock value. to_euler_decomposition() also
-// reports the distance from lock and the determined combination; to_euler(q, order, previous)
-// picks, among all triples describing q, the one nearest to `previous` (animation curves).
-//
-// Method. q -> Euler uses the "direct" formulation of Bernardes & Viollet (PLoS ONE 17(11):
-// e0276302, 2022): after a fixed linear change of coordinates, every sequence is the proper-Euler
-// sequence (i, j, i), in which q has Hopf coordinates
-//     (A, B, C, D) = (cos(b/2) cos p, cos(b/2) sin p, sin(b/2) cos m, sin(b/2) sin m),
-// with b the middle angle and p = (a2 + a0) / 2, m = (a2 - a0) / 2. Unlike the paper (and scipy)
-// we never form p and m: the outer angles are the arguments of products of complex numbers,
-//     a0 = arg((A + iB) conj(C + iD)),   a2 = arg((A + iB)(C + iD)),
-// one atan2 each, already in [-pi, pi] (no wrapping, no rounded pi constants), and the Tait-Bryan
-// middle angle b - pi/2 is 2 atan2(r_cd - r_ab, r_cd + r_ab) (an angle-difference identity) instead
-// of a subtraction of a rounded pi/2. Near lock the outer angles are individually ill-conditioned,
-// but their error enters the rotation multiplied by sin(b/2) (resp. cos(b/2)), so the rotation the
-// returned angles describe stays accurate all the way to exact lock. No asin, no fixed threshold.
-// Measured rotation error (tests/euler_accuracy_test.cpp, 113-bit reference) in the doc comments.
-// Bad input (docs/robustness.md): an invalid order, a zero or NaN quaternion give NaN angles (and
-// NaN quaternions / matrices from angles that are NaN or infinite, and in float and double from
-// |angle| >= 2^51, from_euler and to_mat3 alike); parse_euler_order reports unknown_name for
-// anything but the 24 scipy spellings, with an invalid order as its value.
-// Every conversion also takes the convention by name (from_euler(e, "ZXY"): parse_euler_order's
-// spellings, NaN for any other), and from_euler_deg / to_euler_deg take and give degrees (exact
-// +-90 / 180 at gimbal lock; accuracy at their declaration).
+/// \file
+/// orient: Euler angles in all 24 conventions (12 axis sequences x intrinsic / extrinsic).
+///
+/// Conventions (docs/conventions.md, docs/euler.md). An euler<T>{a0, a1, a2} holds three angles in radians,
+/// angle i belonging to axis i of the sequence. With R_x, R_y, R_z the active right-handed rotations
+/// about the coordinate axes (transform.hpp):
+///
+///       extrinsic (fixed axes)  "xyz":  R = R_z(a2) R_y(a1) R_x(a0)    (x applied first)
+///       intrinsic (moving axes) "XYZ":  R = R_X(a0) R_Y(a1) R_Z(a2)    (GLM's eulerAngleXYZ)
+///
+/// These are scipy's 'xyz' and 'XYZ'. Intrinsic (i, j, k) with angles (a0, a1, a2) is extrinsic
+/// (k, j, i) with angles (a2, a1, a0); the implementation uses that identity and one code path.
+/// Sequences with three different axes are Tait-Bryan (xyz xzy yxz yzx zxy zyx), those whose first
+/// and last axes agree are proper Euler (xyx xzx yxy yzy zxz zyz).
+///
+/// to_euler returns canonical angles: a0, a2 in [-pi, pi]; a1 in [-pi/2, pi/2] (Tait-Bryan) or
+/// [0, pi] (proper Euler). At gimbal lock (a1 = +-pi/2, resp. 0 or pi) only a0 + a2 or a0 - a2 is
+/// determined; then a2 = 0 (scipy's rule) and a1 is exactly the lock value. to_euler_decomposition() also
+/// reports the distance from lock and the determined combination; to_euler(q, order, previous)
+/// picks, among all triples describing q, the one nearest to `previous` (animation curves).
+///
+/// Method. q -> Euler uses the "direct" formulation of Bernardes & Viollet (PLoS ONE 17(11):
+/// e0276302, 2022): after a fixed linear change of coordinates, every sequence is the proper-Euler
+/// sequence (i, j, i), in which q has Hopf coordinates
+///
+///         (A, B, C, D) = (cos(b/2) cos p, cos(b/2) sin p, sin(b/2) cos m, sin(b/2) sin m),
+///
+/// with b the middle angle and p = (a2 + a0) / 2, m = (a2 - a0) / 2. Unlike the paper (and scipy)
+/// we never form p and m: the outer angles are the arguments of products of complex numbers,
+///
+///         a0 = arg((A + iB) conj(C + iD)),   a2 = arg((A + iB)(C + iD)),
+///
+/// one atan2 each, already in [-pi, pi] (no wrapping, no rounded pi constants), and the Tait-Bryan
+/// middle angle b - pi/2 is 2 atan2(r_cd - r_ab, r_cd + r_ab) (an angle-difference identity) instead
+/// of a subtraction of a rounded pi/2. Near lock the outer angles are individually ill-conditioned,
+/// but their error enters the rotation multiplied by sin(b/2) (resp. cos(b/2)), so the rotation the
+/// returned angles describe stays accurate all the way to exact lock. No asin, no fixed threshold.
+/// Measured rotation error (tests/euler_accuracy_test.cpp, 113-bit reference) in the doc comments.
+/// Bad input (docs/robustness.md): an invalid order, a zero or NaN quaternion give NaN angles (and
+/// NaN quaternions / matrices from angles that are NaN or infinite, and in float and double from
+/// |angle| >= 2^51, from_euler and to_mat3 alike); parse_euler_order reports unknown_name for
+/// anything but the 24 scipy spellings, with an invalid order as its value.
+/// Every conversion also takes the convention by name (from_euler(e, "ZXY"): parse_euler_order's
+/// spellings, NaN for any other), and from_euler_deg / to_euler_deg take and give degrees (exact
+/// +-90 / 180 at gimbal lock; accuracy at their declaration).
 #pragma once
 
 #include <array>
@@ -132,7 +139,10 @@ template <class U, class T> constexpr euler<U> cast(const euler<T>& e) noexcept 
 // ---- conventions ---------------------------------------------------------------------------------
 
 /// Whether the axes of an Euler convention stay fixed (extrinsic) or move with the body (intrinsic).
-enum class euler_frame : std::uint8_t { extrinsic = 0, intrinsic = 1 };
+enum class euler_frame : std::uint8_t {
+  extrinsic = 0,  ///< about the fixed axes of the reference frame (scipy's lower-case "xyz")
+  intrinsic = 1,  ///< about the axes of the rotating body, each moved by the rotations before it ("XYZ")
+};
 
 /// An Euler-angle convention: an axis sequence (0 = x, 1 = y, 2 = z; consecutive axes differ) and a
 /// frame. A literal value type: constexpr, comparable, cheap to copy. Use the 24 constants

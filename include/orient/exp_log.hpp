@@ -1,17 +1,18 @@
-// orient: axis-angle, rotation vectors and the quaternion exponential, logarithm and power.
-//
-// A rotation by `angle` radians about the unit axis n is q = (cos(angle/2), sin(angle/2) n).
-// The rotation vector (exponential coordinates, "scaled axis") is r = angle * n.
-// Angles are recovered with atan2 of the vector norm and the scalar part, never acos or asin,
-// which lose sqrt(eps) of accuracy near 0 and near pi.
-// Bad input (docs/robustness.md): NaN in gives NaN out; the zero quaternion gives NaN from
-// to_axis_angle / to_rotation_vector / log; from_axis_angle needs a unit axis (debug-asserted;
-// checked_from_axis_angle validates it).
-// Fast-math builds (-ffast-math, -Ofast): finite input gives the IEEE build's result within 4x its
-// bound (the kernels keep their accuracy, kernels.hpp); the rescaling branches of to_axis_angle /
-// to_rotation_vector test |v|^2 and w by bit pattern, so huge and tiny finite q are still rescaled;
-// checked_from_axis_angle refuses NaN and infinity by bit pattern; the results for NaN or infinite
-// input to the unchecked functions are unspecified.
+/// \file
+/// orient: axis-angle, rotation vectors and the quaternion exponential, logarithm and power.
+///
+/// A rotation by `angle` radians about the unit axis n is q = (cos(angle/2), sin(angle/2) n).
+/// The rotation vector (exponential coordinates, "scaled axis") is r = angle * n.
+/// Angles are recovered with atan2 of the vector norm and the scalar part, never acos or asin,
+/// which lose sqrt(eps) of accuracy near 0 and near pi.
+/// Bad input (docs/robustness.md): NaN in gives NaN out; the zero quaternion gives NaN from
+/// to_axis_angle / to_rotation_vector / log; from_axis_angle needs a unit axis (debug-asserted;
+/// checked_from_axis_angle validates it).
+/// Fast-math builds (-ffast-math, -Ofast): finite input gives the IEEE build's result within 4x its
+/// bound (the kernels keep their accuracy, kernels.hpp); the rescaling branches of to_axis_angle /
+/// to_rotation_vector test |v|^2 and w by bit pattern, so huge and tiny finite q are still rescaled;
+/// checked_from_axis_angle refuses NaN and infinity by bit pattern; the results for NaN or infinite
+/// input to the unchecked functions are unspecified.
 #pragma once
 
 #include <cmath>

@@ -1,16 +1,17 @@
-// orient: optional conversions to and from GLM (0.9.9+). Include this header only where GLM is
-// available; nothing else in orient depends on GLM.
-//
-// Conventions handled: glm::qua's storage order and its four-number constructor depend on GLM's
-// version and configuration: GLM 0.9.9 and 1.0 store x, y, z, w (w, x, y, z with
-// GLM_FORCE_QUAT_DATA_WXYZ), and the constructor takes (w, x, y, z), except in GLM 1.0 with
-// GLM_FORCE_QUAT_DATA_XYZW, where it takes (x, y, z, w). So the conversions read and write the
-// named members w, x, y, z one by one (never memcpy, never the four-number constructor): right in
-// every configuration. Tested with Debian 12's GLM 0.9.9.8 in both of its layouts
-// (tests/glm_layout_*_test.cpp, the layout checked by the members' addresses), and the same tests
-// once against GLM 1.0.3's headers in all three configurations (docs/conventions.md, "GLM and
-// Eigen"). GLM matrices are column-major like orient's, indexed m[col][row], where orient
-// writes m(row, col).
+/// \file
+/// orient: optional conversions to and from GLM (0.9.9+). Include this header only where GLM is
+/// available; nothing else in orient depends on GLM.
+///
+/// Conventions handled: glm::qua's storage order and its four-number constructor depend on GLM's
+/// version and configuration: GLM 0.9.9 and 1.0 store x, y, z, w (w, x, y, z with
+/// GLM_FORCE_QUAT_DATA_WXYZ), and the constructor takes (w, x, y, z), except in GLM 1.0 with
+/// GLM_FORCE_QUAT_DATA_XYZW, where it takes (x, y, z, w). So the conversions read and write the
+/// named members w, x, y, z one by one (never memcpy, never the four-number constructor): right in
+/// every configuration. Tested with Debian 12's GLM 0.9.9.8 in both of its layouts
+/// (tests/glm_layout_*_test.cpp, the layout checked by the members' addresses), and the same tests
+/// once against GLM 1.0.3's headers in all three configurations (docs/conventions.md, "GLM and
+/// Eigen"). GLM matrices are column-major like orient's, indexed m[col][row], where orient
+/// writes m(row, col).
 #pragma once
 
 #include <glm/gtc/quaternion.hpp>

@@ -1,122 +1,131 @@
-// orient: coordinate systems whose axes differ by a permutation or a reflection (handedness, up axis).
-//
-//   axis_map                        a signed permutation of the axes: where each source axis goes
-//   parse_axis_map("x,z,-y")        the same from text; checked_parse_axis_map says why it refused
-//   determinant(m), inverse(m), a * b, to_mat3<T>(m), to_mat4<T>(m)
-//   convert(m, v)                   vectors and points:               M v
-//   convert_axial(m, v)             axial vectors (rotation vectors, angular velocities, cross
-//                                   products):                        det(M) M v
-//   convert(m, q)                   quaternions: the rotation M R(q) M^T, = (w, det(M) M (x, y, z))
-//   convert(m, R), convert(m, X)    3x3 and 4x4 matrices:             M R M^T,  M4 X M4^T
-//   convert(m, angles, order)       Euler angles: the triple and the order in the target system
-//   gltf_to_unity, ros_to_gltf, ... the maps between common systems (table below)
-//
-// Convention. An axis_map describes two coordinate systems, source and target, whose axes lie on the
-// same three lines in space, in another order or direction: source axis i is the target's signed axis
-// m.image(i) = s_i e_p(i). Its matrix M = to_mat3<T>(m) has column i equal to s_i e_p(i), i.e.
-// M(p(i), i) = s_i and zeros elsewhere; coordinates transform as v_target = M v_source. M is
-// orthogonal (M^-1 = M^T = to_mat3(inverse(m))), det M = +1 or -1; -1 means the two systems have
-// opposite handedness. There are 48 such maps (6 permutations x 8 sign patterns), 24 of each sign.
-//   Text: "x,z,-y" lists the images of source x, y and z (source x -> target +x, source y -> target
-// +z, source z -> target -y): three terms separated by commas, each an optional '+' or '-' and a
-// letter x, y or z (upper case accepted), every letter once, no spaces. name() spells it back without
-// '+' signs. As a formula on components the same map reads v_target = (v.x, -v.z, v.y), the rows of
-// M: inverse(m) is the map whose text is that formula, so the two readings are never the same map
-// (except for the maps that are their own inverses). Compositions: (a * b) is b, then a, as
-// to_mat3(a * b) == to_mat3(a) * to_mat3(b).
-//
-// What each conversion means. A vector, a point, a rotation or a transform keeps its physical meaning
-// and gets the target's coordinates. convert(m, q) is the rotation M R(q) M^T, the same motion seen in
-// the target system: by the same angle, about the converted axis det(M) M n, so (w, det(M) M v): w is
-// kept (canonical quaternions stay canonical, -q maps to -convert(m, q)). Under a reflection an axial
-// vector (a rotation axis, an angular velocity, a cross product) changes sign relative to the polar
-// ones: cross(convert(m, a), convert(m, b)) == convert_axial(m, cross(a, b)). convert(m, R) = M R M^T
-// holds for any 3x3 matrix (rotation, scale, inertia tensor, covariance): entry (p(i), p(j)) is s_i
-// s_j R(i, j). convert(m, X) = M4 X M4^T with M4 = [M 0; 0 1] holds for any 4x4 matrix: for an affine
-// transform [A t; 0 1] it is [M A M^T, M t; 0 1], both the frame X maps from and the frame it maps to
-// converted (to convert only one, multiply by to_mat4<T>(m) on that side). Euler angles: each
-// elementary rotation about source axis e_i by a is the rotation about M e_i = s e_j, i.e. about
-// target axis j by det(M) s a; so the order keeps its frame (extrinsic / intrinsic) and its kind
-// (Tait-Bryan / proper), its axes are permuted, and the angles change sign where det(M) s = -1:
-//   from_euler(r.angles, r.order) == convert(m, from_euler(angles, order)),  r = convert(m, angles, order),
-// to the rounding of the two from_euler calls (every permuted order is one of the 24: euler_order
-// represents all of them).
-//   orient's own formulas (to_mat3(q), rotation_z, from_euler) are coordinate algebra and hold in
-// either handedness: in a left-handed system rotation_z(+a) still turns +x towards +y, which seen in
-// that system's picture is clockwise looking from +z. Meshes: positions and normals convert as
-// vectors (convert), but a map with determinant -1 reverses the winding of every triangle (swap two
-// indices, or the front-face setting), and a glTF tangent's w (the bitangent sign) is multiplied by
-// determinant(m).
-//
-// Exactness. Every component of every result is a component of the input or its negation, moved: no
-// rounding, for every input (signed zeros, infinities and NaN payloads move with their components;
-// -fno-signed-zeros, part of -ffast-math, may lose the sign of a zero). So convert(inverse(m),
-// convert(m, x)) == x bit for bit for vectors, quaternions, matrices and Euler triples (with their
-// orders); in -ffast-math builds as values. Measured: 0 ulp (tests/handedness_test.cpp, all 48 maps,
-// float, double, long double, against the conjugation by the exact M computed in integers and the
-// 113-bit reference). The Euler identity above has only from_euler's own rounding: each side within
-// 4 eps of its exact rotation (docs/design.md), so bound 4 eps of quaternion distance. Measured
-// over 24 orders x 48 maps x 11 triples: 0 with g++ -O2 and with g++ -O2 -ffast-math, equal in every
-// sample, as from_euler's sparse products are only moved and negated too (its sines are odd); bit
-// for bit except the sign of zero components. clang++ -O3 -march=native -ffast-math, where
-// contraction regroups them: 0.71 eps (float), 0.79 (double), 0 (long double). All functions are
-// constexpr and noexcept; they branch on the map, never on the data.
-//
-// Bad input (docs/robustness.md). A map built from three signed axes that are not a permutation
-// (axis_map(x, x, y)), from out-of-range enum values, or by a failed parse is the invalid map:
-// valid() false, index() 48, name() "invalid", determinant 0, and every conversion with it returns
-// NaN in every component (the Euler conversion NaN angles and an invalid order); inverse and
-// composition keep it invalid, to_mat3 / to_mat4 give NaN matrices. An invalid source euler_order
-// likewise gives NaN angles and an invalid order. checked_parse_axis_map reports
-// status::unknown_name for a string that is not a map.
-//
-// The named maps, and the choice they make. Each system's documentation fixes two directions (up and
-// forward); the third follows from its handedness. A change of handedness is a reflection, and the
-// reflection may be composed with any of the 24 rotations of the axes: which axis "flips" is a
-// matter of what is kept. Every constant below keeps up, front (the direction a model, a character or
-// a robot faces) and so also the model's right: M = F_target F_source^T with F = [right up front]
-// of each system, as signed axes:
-//   system      handedness  up   front  right  source
-//   glTF 2.0    right       +Y   +Z     -X     glTF 2.0 specification, section 3.4 "Coordinate System
-//                                              and Units": "+Y as up, +Z as forward, and -X as right;
-//                                              the front of a glTF asset faces +Z"
-//                                              (registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
-//                                              #coordinate-system-and-units)
-//   Unity       left        +Y   +Z     +X     Unity Manual, "Rotation and orientation in Unity"
-//                                              (docs.unity3d.com/Manual/QuaternionAndEulerRotationsInUnity.html):
-//                                              left-handed; Scripting API Vector3.up (0, 1, 0),
-//                                              Vector3.forward (0, 0, 1), Vector3.right (1, 0, 0)
-//   Unreal      left        +Z   +X     +Y     Unreal Engine documentation, "Coordinate System and
-//                                              Spaces" (dev.epicgames.com/documentation/en-us/unreal-engine/
-//                                              coordinate-system-and-spaces-in-unreal-engine):
-//                                              left-handed, Z up; Kismet Math Library Vector_Up
-//                                              (0, 0, 1), Vector_Right (0, 1, 0), Vector_Backward (-1, 0, 0)
-//   Blender     right       +Z   -Y     -X     Blender Manual, import/export "Forward / Up Axis": "Blender
-//                                              uses Y Forward, Z Up (since the front view looks along the
-//                                              +Y direction)" (docs.blender.org/manual/en/3.1/addons/
-//                                              import_export/scene_x3d.html); in that view +X is right
-//                                              and +Z up on screen, +Y away: right-handed. A model facing
-//                                              the front view faces -Y, its own right is -X
-//   ROS         right       +Z   +X     -Y     REP 103 "Standard Units of Measure and Coordinate
-//                                              Conventions" (ros.org/reps/rep-0103.html): right-handed,
-//                                              "x forward, y left, z up" (body frames)
-// gltf_to_unity is therefore "-x,y,z" (flip X: glTF's +X is the model's left, Unity's its right), the
-// flip Khronos's UnityGLTF importer applies (a negative X scale); older importers flipped Z instead,
-// taking glTF's -Z (the camera's view) as forward. gltf_to_blender is "x,z,-y" (components (x, -z,
-// y), the swizzle of Blender's glTF importer); gltf_to_unreal "-y,z,x" (det -1); gltf_to_ros
-// "y,z,x"; the others are compositions of these, and each X_to_Y is exactly inverse(Y_to_X).
-// Cameras are a second convention on top: glTF and OpenGL cameras look along their local -Z, Unity's
-// and Direct3D's along +Z, ROS optical frames (suffix _optical) along +Z with +Y down. gltf_to_unity
-// keeps a glTF camera's viewing direction, which is then Unity's -Z: multiply the converted
-// orientation on the right by the half turn about up, q * quat{0, 0, 1, 0}, to get the Unity
-// camera's. For the view spaces themselves,
-// opengl_to_directx is "x,y,-z": the OpenGL camera looks along -Z and the Direct3D camera along +Z
-// (Microsoft Learn, "Coordinate Systems (Direct3D 9)": "Direct3D uses a left-handed coordinate
-// system", positive x right, positive y up; learn.microsoft.com/en-us/windows/win32/direct3d9/
-// coordinate-systems), both with +X right and +Y up: it flips Z where gltf_to_unity flips X, two
-// reflections that differ by the half turn about Y, because one keeps the camera's view and the
-// other the model's front. For another convention build the map with parse_axis_map, or compose a
-// constant with one.
+/// \file
+/// orient: coordinate systems whose axes differ by a permutation or a reflection (handedness, up axis).
+///
+///       axis_map                        a signed permutation of the axes: where each source axis goes
+///       parse_axis_map("x,z,-y")        the same from text; checked_parse_axis_map says why it refused
+///       determinant(m), inverse(m), a * b, to_mat3<T>(m), to_mat4<T>(m)
+///       convert(m, v)                   vectors and points:               M v
+///       convert_axial(m, v)             axial vectors (rotation vectors, angular velocities, cross
+///                                       products):                        det(M) M v
+///       convert(m, q)                   quaternions: the rotation M R(q) M^T, = (w, det(M) M (x, y, z))
+///       convert(m, R), convert(m, X)    3x3 and 4x4 matrices:             M R M^T,  M4 X M4^T
+///       convert(m, angles, order)       Euler angles: the triple and the order in the target system
+///       gltf_to_unity, ros_to_gltf, ... the maps between common systems (table below)
+///
+/// Convention. An axis_map describes two coordinate systems, source and target, whose axes lie on the
+/// same three lines in space, in another order or direction: source axis i is the target's signed axis
+/// m.image(i) = s_i e_p(i). Its matrix M = to_mat3<T>(m) has column i equal to s_i e_p(i), i.e.
+/// M(p(i), i) = s_i and zeros elsewhere; coordinates transform as v_target = M v_source. M is
+/// orthogonal (M^-1 = M^T = to_mat3(inverse(m))), det M = +1 or -1; -1 means the two systems have
+/// opposite handedness. There are 48 such maps (6 permutations x 8 sign patterns), 24 of each sign.
+///
+///       Text: "x,z,-y" lists the images of source x, y and z (source x -> target +x, source y -> target
+///
+/// +z, source z -> target -y): three terms separated by commas, each an optional '+' or '-' and a
+/// letter x, y or z (upper case accepted), every letter once, no spaces. name() spells it back without
+/// '+' signs. As a formula on components the same map reads v_target = (v.x, -v.z, v.y), the rows of
+/// M: inverse(m) is the map whose text is that formula, so the two readings are never the same map
+/// (except for the maps that are their own inverses). Compositions: (a * b) is b, then a, as
+/// to_mat3(a * b) == to_mat3(a) * to_mat3(b).
+///
+/// What each conversion means. A vector, a point, a rotation or a transform keeps its physical meaning
+/// and gets the target's coordinates. convert(m, q) is the rotation M R(q) M^T, the same motion seen in
+/// the target system: by the same angle, about the converted axis det(M) M n, so (w, det(M) M v): w is
+/// kept (canonical quaternions stay canonical, -q maps to -convert(m, q)). Under a reflection an axial
+/// vector (a rotation axis, an angular velocity, a cross product) changes sign relative to the polar
+/// ones: cross(convert(m, a), convert(m, b)) == convert_axial(m, cross(a, b)). convert(m, R) = M R M^T
+/// holds for any 3x3 matrix (rotation, scale, inertia tensor, covariance): entry (p(i), p(j)) is s_i
+/// s_j R(i, j). convert(m, X) = M4 X M4^T with M4 = [M 0; 0 1] holds for any 4x4 matrix: for an affine
+/// transform [A t; 0 1] it is [M A M^T, M t; 0 1], both the frame X maps from and the frame it maps to
+/// converted (to convert only one, multiply by to_mat4<T>(m) on that side). Euler angles: each
+/// elementary rotation about source axis e_i by a is the rotation about M e_i = s e_j, i.e. about
+/// target axis j by det(M) s a; so the order keeps its frame (extrinsic / intrinsic) and its kind
+/// (Tait-Bryan / proper), its axes are permuted, and the angles change sign where det(M) s = -1:
+///
+///       from_euler(r.angles, r.order) == convert(m, from_euler(angles, order)),  r = convert(m, angles, order),
+///
+/// to the rounding of the two from_euler calls (every permuted order is one of the 24: euler_order
+/// represents all of them).
+///
+///       orient's own formulas (to_mat3(q), rotation_z, from_euler) are coordinate algebra and hold in
+///
+/// either handedness: in a left-handed system rotation_z(+a) still turns +x towards +y, which seen in
+/// that system's picture is clockwise looking from +z. Meshes: positions and normals convert as
+/// vectors (convert), but a map with determinant -1 reverses the winding of every triangle (swap two
+/// indices, or the front-face setting), and a glTF tangent's w (the bitangent sign) is multiplied by
+/// determinant(m).
+///
+/// Exactness. Every component of every result is a component of the input or its negation, moved: no
+/// rounding, for every input (signed zeros, infinities and NaN payloads move with their components;
+/// -fno-signed-zeros, part of -ffast-math, may lose the sign of a zero). So convert(inverse(m),
+/// convert(m, x)) == x bit for bit for vectors, quaternions, matrices and Euler triples (with their
+/// orders); in -ffast-math builds as values. Measured: 0 ulp (tests/handedness_test.cpp, all 48 maps,
+/// float, double, long double, against the conjugation by the exact M computed in integers and the
+/// 113-bit reference). The Euler identity above has only from_euler's own rounding: each side within
+/// 4 eps of its exact rotation (docs/design.md), so bound 4 eps of quaternion distance. Measured
+/// over 24 orders x 48 maps x 11 triples: 0 with g++ -O2 and with g++ -O2 -ffast-math, equal in every
+/// sample, as from_euler's sparse products are only moved and negated too (its sines are odd); bit
+/// for bit except the sign of zero components. clang++ -O3 -march=native -ffast-math, where
+/// contraction regroups them: 0.71 eps (float), 0.79 (double), 0 (long double). All functions are
+/// constexpr and noexcept; they branch on the map, never on the data.
+///
+/// Bad input (docs/robustness.md). A map built from three signed axes that are not a permutation
+/// (axis_map(x, x, y)), from out-of-range enum values, or by a failed parse is the invalid map:
+/// valid() false, index() 48, name() "invalid", determinant 0, and every conversion with it returns
+/// NaN in every component (the Euler conversion NaN angles and an invalid order); inverse and
+/// composition keep it invalid, to_mat3 / to_mat4 give NaN matrices. An invalid source euler_order
+/// likewise gives NaN angles and an invalid order. checked_parse_axis_map reports
+/// status::unknown_name for a string that is not a map.
+///
+/// The named maps, and the choice they make. Each system's documentation fixes two directions (up and
+/// forward); the third follows from its handedness. A change of handedness is a reflection, and the
+/// reflection may be composed with any of the 24 rotations of the axes: which axis "flips" is a
+/// matter of what is kept. Every constant below keeps up, front (the direction a model, a character or
+/// a robot faces) and so also the model's right: M = F_target F_source^T with F = [right up front]
+/// of each system, as signed axes:
+///
+///       system      handedness  up   front  right  source
+///       glTF 2.0    right       +Y   +Z     -X     glTF 2.0 specification, section 3.4 "Coordinate System
+///                                                  and Units": "+Y as up, +Z as forward, and -X as right;
+///                                                  the front of a glTF asset faces +Z"
+///                                                  (registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+///                                                  #coordinate-system-and-units)
+///       Unity       left        +Y   +Z     +X     Unity Manual, "Rotation and orientation in Unity"
+///                                                  (docs.unity3d.com/Manual/QuaternionAndEulerRotationsInUnity.html):
+///                                                  left-handed; Scripting API Vector3.up (0, 1, 0),
+///                                                  Vector3.forward (0, 0, 1), Vector3.right (1, 0, 0)
+///       Unreal      left        +Z   +X     +Y     Unreal Engine documentation, "Coordinate System and
+///                                                  Spaces" (dev.epicgames.com/documentation/en-us/unreal-engine/
+///                                                  coordinate-system-and-spaces-in-unreal-engine):
+///                                                  left-handed, Z up; Kismet Math Library Vector_Up
+///                                                  (0, 0, 1), Vector_Right (0, 1, 0), Vector_Backward (-1, 0, 0)
+///       Blender     right       +Z   -Y     -X     Blender Manual, import/export "Forward / Up Axis": "Blender
+///                                                  uses Y Forward, Z Up (since the front view looks along the
+///                                                  +Y direction)" (docs.blender.org/manual/en/3.1/addons/
+///                                                  import_export/scene_x3d.html); in that view +X is right
+///                                                  and +Z up on screen, +Y away: right-handed. A model facing
+///                                                  the front view faces -Y, its own right is -X
+///       ROS         right       +Z   +X     -Y     REP 103 "Standard Units of Measure and Coordinate
+///                                                  Conventions" (ros.org/reps/rep-0103.html): right-handed,
+///                                                  "x forward, y left, z up" (body frames)
+///
+/// gltf_to_unity is therefore "-x,y,z" (flip X: glTF's +X is the model's left, Unity's its right), the
+/// flip Khronos's UnityGLTF importer applies (a negative X scale); older importers flipped Z instead,
+/// taking glTF's -Z (the camera's view) as forward. gltf_to_blender is "x,z,-y" (components (x, -z,
+/// y), the swizzle of Blender's glTF importer); gltf_to_unreal "-y,z,x" (det -1); gltf_to_ros
+/// "y,z,x"; the others are compositions of these, and each X_to_Y is exactly inverse(Y_to_X).
+/// Cameras are a second convention on top: glTF and OpenGL cameras look along their local -Z, Unity's
+/// and Direct3D's along +Z, ROS optical frames (suffix _optical) along +Z with +Y down. gltf_to_unity
+/// keeps a glTF camera's viewing direction, which is then Unity's -Z: multiply the converted
+/// orientation on the right by the half turn about up, q * quat{0, 0, 1, 0}, to get the Unity
+/// camera's. For the view spaces themselves,
+/// opengl_to_directx is "x,y,-z": the OpenGL camera looks along -Z and the Direct3D camera along +Z
+/// (Microsoft Learn, "Coordinate Systems (Direct3D 9)": "Direct3D uses a left-handed coordinate
+/// system", positive x right, positive y up; learn.microsoft.com/en-us/windows/win32/direct3d9/
+/// coordinate-systems), both with +X right and +Y up: it flips Z where gltf_to_unity flips X, two
+/// reflections that differ by the half turn about Y, because one keeps the camera's view and the
+/// other the model's front. For another convention build the map with parse_axis_map, or compose a
+/// constant with one.
 #pragma once
 
 #include <cstddef>
@@ -136,7 +145,15 @@ namespace orient {
 /// A coordinate axis with a direction: x, y, z and their negatives; invalid marks an axis that is
 /// none of those (an invalid map's image()). Unary minus flips the direction: -signed_axis::z ==
 /// signed_axis::neg_z.
-enum class signed_axis : std::uint8_t { x = 0, y = 1, z = 2, neg_x = 3, neg_y = 4, neg_z = 5, invalid = 6 };
+enum class signed_axis : std::uint8_t {
+  x = 0,        ///< +x
+  y = 1,        ///< +y
+  z = 2,        ///< +z
+  neg_x = 3,    ///< -x
+  neg_y = 4,    ///< -y
+  neg_z = 5,    ///< -z
+  invalid = 6,  ///< not an axis (the image of an invalid map)
+};
 
 /// A signed permutation of the three axes: the change of basis between two coordinate systems whose
 /// axes differ in order or direction (see the file comment). A literal value type: constexpr,

@@ -1,110 +1,116 @@
-// orient: fast, accurate scalar kernels for the transcendental functions rotation math needs:
-// sin, cos, sincos, sinc, atan2, atan (namespace orient::kernels).
-//
-// Why: libm's sin/atan2 dominate the cost of slerp and quaternion <-> Euler conversions (measured here:
-// atan2 ~40 ns, sin 7-16 ns per call here). These kernels are range-reduced polynomials, written
-// with selects instead of branches so that loops over arrays vectorise (GCC and clang, -O3
-// -march=native), and they keep to about one ulp over a stated domain. They are exact as written under
-// IEEE round-to-nearest (the default mode); fast-math builds: see "Fast-math builds" below. No FMA is assumed; with
-// GCC's default contraction under -march=native (FMA) the bounds hold as well (the test suite was run
-// both ways, and with clang).
-//
-// API (overloads for float, double and long double; long double forwards to std::):
-//
-//   sincos(x) -> sincos_result<T>{sin, cos}   sin(x)   cos(x)   sinc(x) = sin(x)/x (sinc(0) = 1)
-//   sincos_bounded(x), sin_bounded(x), cos_bounded(x), sinc_bounded(x)
-//   atan2(y, x)   atan(x)
-//   sqrt(x)       (correctly rounded like std::sqrt, but without its errno call: vectorises)
-//
-// Domains and measured maximum errors (tests/kernels_test.cpp asserts them against a 113-bit
-// reference; "ulp" is the ulp of the correctly rounded result, i.e. |computed - exact| / ulp(exact)):
-//
-//   function        float                          double
-//   sin, cos        |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 0.81 ulp (sin), 0.83 ulp (cos)
-//   sinc            |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 1.02 ulp (sin(x)/x beyond pi/4)
-//   atan2           all inputs:  0.5004 ulp        all inputs:  1.505 ulp (bound 1.52, see atan2_d)
-//   atan            all inputs:  0.5004 ulp        all inputs:  1.03 ulp
-//
-// (Measured worst cases over the test sets and a 2e7-point random search for sinc; the tests
-// assert 0.52 for float and 0.9 / 1.1 / 1.52 / 1.5 for double.) Float kernels are essentially correctly rounded: the double result they
-// round is accurate to 2^-35 relative or better.
-//
-// Speed (bench/kernels_bench.cpp, arrays of 4096, ns per element, ratio to libm; g++ 12, shared
-// 2-core EPYC VM, best of 7 -- expect +-30% noise):
-//   -O3 -march=native (loops vectorise): sincos_bounded f32 0.59 ns (0.11x libm), f64 0.97 (0.07x);
-//     sin/cos_bounded 0.22x / 0.10x; sinc_bounded 0.24x / 0.11x; atan2 0.13x / 0.10x; atan
-//     0.25x / 0.16x. The checked sin/cos/sincos/sinc do not vectorise (libm fallback call):
-//     f32 1.0-1.9x libm, f64 0.6-0.9x.
-//   -O2 (scalar): double sincos 0.7x libm, sin/cos 0.75-0.8x, atan2 0.6x; float atan2 0.9x; double
-//     sinc 1.36x libm's sin(x)/x without FMA (its division residual takes Dekker's product; with
-//     -mfma 0.93x); but
-//     glibc's float sinf/cosf/atanf are faster than these kernels in scalar code (sincos f32 1.7x,
-//     sin/cos f32 1-2.7x, atan 2x) -- the float kernels pay for their double evaluation and the
-//     bit-mask selects that make them vectorise.
-//
-// Beyond the sin/cos domain the checked functions (sincos, sin, cos, sinc) fall back to std::sin
-// and std::cos -- one well-predicted branch, so they stay exact everywhere, but a loop containing
-// the fallback call does not vectorise. The *_bounded twins have no fallback (branch-free, they
-// vectorise); outside the domain their result is unspecified (inaccurate, for huge |x| even NaN),
-// and they are only meant for arguments known to be small (half-angles, slerp angles, Euler angles).
-//
-// Special values, as C/IEEE specify: sin(+-0) = +-0, cos(+-0) = 1, sin/cos(+-inf) = NaN,
-// NaN -> NaN; atan2 follows C's atan2 for every combination of signed zeros, infinities and NaN;
-// atan(+-inf) = +-pi/2; sinc(+-inf) = 0 (the limit), sinc(NaN) = NaN.
-// Subnormal inputs are handled (sin x = x, atan x = x for them).
-//
-// How (details at each function):
-//   float kernels evaluate in double: one double Cody-Waite step (pi/2 in 33 + 53 bits) and short
-//   minimax polynomials accurate to 2^-37; the only float rounding is the final one, so float
-//   results are essentially correctly rounded (<= 0.5 ulp + 2^-12 ulp). (batch::slerp uses
-//   detail::sincos_in_float, evaluated in float: about 1 eps, absolute, but twice the vector
-//   lanes; and detail::atan_unit_d / _f, atan on [0, 1] without octant reduction: 1.2 / 1.3 ulp.)
-//   double sin/cos: n = round(x 2/pi), r = x - n pi/2 with pi/2 in three parts (39 + 39 + 53 bits;
-//   the first two products are exact for |n| < 2^14) carried as a double-double r_hi + r_lo, then
-//   sin r = r + r^3 S(r^2), cos r = 1 - r^2/2 + r^4 C(r^2), degree-5 minimax S and C.
-//   atan2: octant reduction to t = min/max in [0, 1], then t > tan(pi/8) is mapped to
-//   (t - 1)/(t + 1) in [-tan(pi/8), 0] (computed as (min - max)/(min + max): one division);
-//   atan t = t + t^3 A(t^2); the angle is assembled as k pi/4 +- atan t, k in 0..4, with pi/4 in two
-//   parts so that k pi/4 is exact.
-// No asin/acos: built on atan2 and sqrt(1 - x^2) they measured 1.9-2.0 ulp (double) but 5-7x
-// slower than glibc's asin/acos in scalar code, and sqrt's errno path keeps GCC from vectorising
-// them without -fno-math-errno. Rotation code uses atan2 of the two quantities it has instead.
-// Coefficients: tools/kernels/remez.cpp (weighted Remez exchange in 50-digit arithmetic; rerun it
-// to reproduce them -- the command is at its top).
-// Bad input (docs/robustness.md): NaN and +-inf give NaN from sin/cos/sincos, sinc(+-inf) = 0,
-// atan2 / atan follow IEEE atan2 at infinities and zeros; huge arguments take the std:: fallback.
-//
-// Fast-math builds (-ffast-math, -Ofast; detail/platform.hpp's ORIENT_ASSOCIATIVE_MATH and
-// ORIENT_FINITE_MATH_ONLY). For finite arguments in the domains above every kernel stays within 4x
-// its bound, relative also near the zeros of sin and cos (the reductions keep their relative
-// accuracy); what NaN, infinite or subnormal arguments give is unspecified, signed zeros are not
-// kept, and no argument causes undefined behaviour. How:
-//   - rounding to the quadrant index: reassociation folds (v + 1.5 2^52) - 1.5 2^52 to v; there the
-//     sum's bits are OR'ed with its binade's exponent field before the subtraction
-//     (detail::round_to_index: the same value, but an integer operation the optimiser cannot
-//     cancel; no float -> integer conversion anywhere, so NaN is never undefined behaviour);
-//   - clang: the functions whose rounding is part of the algorithm begin with
-//     ORIENT_EXACT_ARITHMETIC (#pragma clang fp reassociate(off)), so they compute as written,
-//     also when inlined and vectorised; only contraction and reciprocals (x / y -> x (1 / y)) remain;
-//   - GCC, which has no such scope (ORIENT_UNSCOPED_REASSOCIATION): the Cody-Waite steps of the
-//     reductions pass through detail::kept (a minimum with a bound the value never reaches, which
-//     the optimiser cannot see), so x - k c1 - k c2 is not merged into x - k (c1 + c2); the
-//     double reduction is a three-part
-//     Cody-Waite one with a Fast2Sum tail (relative error 2^-53 of r instead of 2^-116). The other
-//     compensations (atan2's TwoSum, the double-double k pi/4 + t, sqrt's Dekker product without
-//     FMA) fold to zero, which costs about one ulp.
-// Measured worst cases (tests/kernels_test.cpp and tests/fast_math_test.cpp, 113- and 240-bit
-// references, the suites assert 4x the bounds above), in ulp:
-//                              g++ 12 -O2 / -O3 -ffast-math      clang++ 14 -O3 -march=native -ffast-math
-//   float sin cos sinc atan2 atan     0.5001 (unchanged)                0.5001 (unchanged)
-//   double sin / cos / sincos         1.47 / 1.48                       0.81 / 0.83 (unchanged)
-//   double sinc                       2.35                              0.94
-//   double atan2 / atan               2.32 / 2.14                       2.14 / 1.42
-//   double sqrt                       1.0 from std::sqrt (no FMA)       correctly rounded
-//   detail::atan_first_octant<false>  2.38                              2.15
-//   detail::sinc_taylor<false>        1.51                              1.42
-//   detail::sincos_in_float           0.87 eps rel, 0.76 eps abs        0.70, 0.65
-//   detail::atan_unit_d / _f          1.03 / 1.10                       1.03 / 1.10
+/// \file
+/// orient: fast, accurate scalar kernels for the transcendental functions rotation math needs:
+/// sin, cos, sincos, sinc, atan2, atan (namespace orient::kernels).
+///
+/// Why: libm's sin/atan2 dominate the cost of slerp and quaternion <-> Euler conversions (measured here:
+/// atan2 ~40 ns, sin 7-16 ns per call here). These kernels are range-reduced polynomials, written
+/// with selects instead of branches so that loops over arrays vectorise (GCC and clang, -O3
+/// -march=native), and they keep to about one ulp over a stated domain. They are exact as written under
+/// IEEE round-to-nearest (the default mode); fast-math builds: see "Fast-math builds" below. No FMA is assumed; with
+/// GCC's default contraction under -march=native (FMA) the bounds hold as well (the test suite was run
+/// both ways, and with clang).
+///
+/// API (overloads for float, double and long double; long double forwards to std::):
+///
+///       sincos(x) -> sincos_result<T>{sin, cos}   sin(x)   cos(x)   sinc(x) = sin(x)/x (sinc(0) = 1)
+///       sincos_bounded(x), sin_bounded(x), cos_bounded(x), sinc_bounded(x)
+///       atan2(y, x)   atan(x)
+///       sqrt(x)       (correctly rounded like std::sqrt, but without its errno call: vectorises)
+///
+/// Domains and measured maximum errors (tests/kernels_test.cpp asserts them against a 113-bit
+/// reference; "ulp" is the ulp of the correctly rounded result, i.e. |computed - exact| / ulp(exact)):
+///
+///       function        float                          double
+///       sin, cos        |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 0.81 ulp (sin), 0.83 ulp (cos)
+///       sinc            |x| <= 2^20: 0.5004 ulp        |x| <= 2^14: 1.02 ulp (sin(x)/x beyond pi/4)
+///       atan2           all inputs:  0.5004 ulp        all inputs:  1.505 ulp (bound 1.52, see atan2_d)
+///       atan            all inputs:  0.5004 ulp        all inputs:  1.03 ulp
+///
+/// (Measured worst cases over the test sets and a 2e7-point random search for sinc; the tests
+/// assert 0.52 for float and 0.9 / 1.1 / 1.52 / 1.5 for double.) Float kernels are essentially correctly rounded: the double result they
+/// round is accurate to 2^-35 relative or better.
+///
+/// Speed (bench/kernels_bench.cpp, arrays of 4096, ns per element, ratio to libm; g++ 12, shared
+/// 2-core EPYC VM, best of 7 -- expect +-30% noise):
+///
+///       -O3 -march=native (loops vectorise): sincos_bounded f32 0.59 ns (0.11x libm), f64 0.97 (0.07x);
+///         sin/cos_bounded 0.22x / 0.10x; sinc_bounded 0.24x / 0.11x; atan2 0.13x / 0.10x; atan
+///         0.25x / 0.16x. The checked sin/cos/sincos/sinc do not vectorise (libm fallback call):
+///         f32 1.0-1.9x libm, f64 0.6-0.9x.
+///       -O2 (scalar): double sincos 0.7x libm, sin/cos 0.75-0.8x, atan2 0.6x; float atan2 0.9x; double
+///         sinc 1.36x libm's sin(x)/x without FMA (its division residual takes Dekker's product; with
+///         -mfma 0.93x); but
+///         glibc's float sinf/cosf/atanf are faster than these kernels in scalar code (sincos f32 1.7x,
+///         sin/cos f32 1-2.7x, atan 2x) -- the float kernels pay for their double evaluation and the
+///         bit-mask selects that make them vectorise.
+///
+/// Beyond the sin/cos domain the checked functions (sincos, sin, cos, sinc) fall back to std::sin
+/// and std::cos -- one well-predicted branch, so they stay exact everywhere, but a loop containing
+/// the fallback call does not vectorise. The *_bounded twins have no fallback (branch-free, they
+/// vectorise); outside the domain their result is unspecified (inaccurate, for huge |x| even NaN),
+/// and they are only meant for arguments known to be small (half-angles, slerp angles, Euler angles).
+///
+/// Special values, as C/IEEE specify: sin(+-0) = +-0, cos(+-0) = 1, sin/cos(+-inf) = NaN,
+/// NaN -> NaN; atan2 follows C's atan2 for every combination of signed zeros, infinities and NaN;
+/// atan(+-inf) = +-pi/2; sinc(+-inf) = 0 (the limit), sinc(NaN) = NaN.
+/// Subnormal inputs are handled (sin x = x, atan x = x for them).
+///
+/// How (details at each function):
+///
+///       float kernels evaluate in double: one double Cody-Waite step (pi/2 in 33 + 53 bits) and short
+///       minimax polynomials accurate to 2^-37; the only float rounding is the final one, so float
+///       results are essentially correctly rounded (<= 0.5 ulp + 2^-12 ulp). (batch::slerp uses
+///       detail::sincos_in_float, evaluated in float: about 1 eps, absolute, but twice the vector
+///       lanes; and detail::atan_unit_d / _f, atan on [0, 1] without octant reduction: 1.2 / 1.3 ulp.)
+///       double sin/cos: n = round(x 2/pi), r = x - n pi/2 with pi/2 in three parts (39 + 39 + 53 bits;
+///       the first two products are exact for |n| < 2^14) carried as a double-double r_hi + r_lo, then
+///       sin r = r + r^3 S(r^2), cos r = 1 - r^2/2 + r^4 C(r^2), degree-5 minimax S and C.
+///       atan2: octant reduction to t = min/max in [0, 1], then t > tan(pi/8) is mapped to
+///       (t - 1)/(t + 1) in [-tan(pi/8), 0] (computed as (min - max)/(min + max): one division);
+///       atan t = t + t^3 A(t^2); the angle is assembled as k pi/4 +- atan t, k in 0..4, with pi/4 in two
+///       parts so that k pi/4 is exact.
+///
+/// No asin/acos: built on atan2 and sqrt(1 - x^2) they measured 1.9-2.0 ulp (double) but 5-7x
+/// slower than glibc's asin/acos in scalar code, and sqrt's errno path keeps GCC from vectorising
+/// them without -fno-math-errno. Rotation code uses atan2 of the two quantities it has instead.
+/// Coefficients: tools/kernels/remez.cpp (weighted Remez exchange in 50-digit arithmetic; rerun it
+/// to reproduce them -- the command is at its top).
+/// Bad input (docs/robustness.md): NaN and +-inf give NaN from sin/cos/sincos, sinc(+-inf) = 0,
+/// atan2 / atan follow IEEE atan2 at infinities and zeros; huge arguments take the std:: fallback.
+///
+/// Fast-math builds (-ffast-math, -Ofast; detail/platform.hpp's ORIENT_ASSOCIATIVE_MATH and
+/// ORIENT_FINITE_MATH_ONLY). For finite arguments in the domains above every kernel stays within 4x
+/// its bound, relative also near the zeros of sin and cos (the reductions keep their relative
+/// accuracy); what NaN, infinite or subnormal arguments give is unspecified, signed zeros are not
+/// kept, and no argument causes undefined behaviour. How:
+///
+///   - rounding to the quadrant index: reassociation folds (v + 1.5 2^52) - 1.5 2^52 to v; there the
+///     sum's bits are OR'ed with its binade's exponent field before the subtraction
+///     (detail::round_to_index: the same value, but an integer operation the optimiser cannot
+///     cancel; no float -> integer conversion anywhere, so NaN is never undefined behaviour);
+///   - clang: the functions whose rounding is part of the algorithm begin with
+///     ORIENT_EXACT_ARITHMETIC (`#pragma clang fp reassociate(off)`), so they compute as written,
+///     also when inlined and vectorised; only contraction and reciprocals (x / y -> x (1 / y)) remain;
+///   - GCC, which has no such scope (ORIENT_UNSCOPED_REASSOCIATION): the Cody-Waite steps of the
+///     reductions pass through detail::kept (a minimum with a bound the value never reaches, which
+///     the optimiser cannot see), so x - k c1 - k c2 is not merged into x - k (c1 + c2); the
+///     double reduction is a three-part
+///     Cody-Waite one with a Fast2Sum tail (relative error 2^-53 of r instead of 2^-116). The other
+///     compensations (atan2's TwoSum, the double-double k pi/4 + t, sqrt's Dekker product without
+///     FMA) fold to zero, which costs about one ulp.
+/// Measured worst cases (tests/kernels_test.cpp and tests/fast_math_test.cpp, 113- and 240-bit
+/// references, the suites assert 4x the bounds above), in ulp:
+///
+///                                  g++ 12 -O2 / -O3 -ffast-math      clang++ 14 -O3 -march=native -ffast-math
+///       float sin cos sinc atan2 atan     0.5001 (unchanged)                0.5001 (unchanged)
+///       double sin / cos / sincos         1.47 / 1.48                       0.81 / 0.83 (unchanged)
+///       double sinc                       2.35                              0.94
+///       double atan2 / atan               2.32 / 2.14                       2.14 / 1.42
+///       double sqrt                       1.0 from std::sqrt (no FMA)       correctly rounded
+///       detail::atan_first_octant<false>  2.38                              2.15
+///       detail::sinc_taylor<false>        1.51                              1.42
+///       detail::sincos_in_float           0.87 eps rel, 0.76 eps abs        0.70, 0.65
+///       detail::atan_unit_d / _f          1.03 / 1.10                       1.03 / 1.10
 #pragma once
 
 #include <cmath>

@@ -1,64 +1,69 @@
-// orient: the mean of rotations given as quaternions (averaging orientation samples, poses of a
-// rigid body from several sensors, key frames).
-//
-//   mean(quats)                      the chordal L2 mean of the rotations, a unit quaternion, w >= 0
-//   mean(quats, weights)             the same, weighted (weights >= 0)
-//   checked_mean(quats[, weights])   the same with a status: not_finite, zero_norm, out_of_domain,
-//                                    not_unique (see "Ties")
-//
-// Definition (Markley, Cheng, Crassidis, Oshman, "Averaging Quaternions", J. Guidance, Control, and
-// Dynamics 30(4), 2007): the mean is the rotation R minimising sum_i w_i |R - R_i|_F^2 (the chordal,
-// Frobenius distance of the rotation matrices), equivalently the unit quaternion q maximising
-//   q^T M q,   M = sum_i w_i u_i u_i^T,   u_i = q_i / |q_i|,
-// the eigenvector of M's largest eigenvalue. u_i u_i^T is the same for q_i and -q_i, so the mean does
-// not depend on the inputs' signs (bit for bit: the products are the same), and no input needs to be
-// flipped to a common hemisphere first (the failure of averaging the components). For rotations
-// within a small spread the chordal mean agrees with the geodesic (Karcher) mean to third order in
-// the spread (Markley et al., section III); it is also scipy's Rotation.mean.
-// Method: M accumulated in working_t<T> (double for float, so the float result is rounded once) from
-// the normalised inputs (normalize(): any finite non-zero length, also 1e-30 and 1e30, is accepted;
-// only the direction matters) and the weights scaled by a power of two (exact, so integer weights are
-// exactly repetition when the products are: weight 2 is exactly the input twice), then the
-// eigen-decomposition of M by orient's cyclic Jacobi solver (detail/symmetric_eigen4.hpp).
-// Sign: the result has w >= 0 (for w == 0, the first non-zero of x, y, z is positive): the canonical
-// representative, the same for every choice of the inputs' signs and independent of their order to
-// rounding. (Flip it to the hemisphere of a reference p with `dot(m, p) < 0 ? -m : m` if continuity
-// with p matters.)
-// Ties (status::not_unique): when M's two largest eigenvalues are equal to within the rounding of M's
-// computation, lambda_1 - lambda_2 <= 8 (n + 4) eps_W trace(M) (n the number of inputs with positive
-// weight, eps_W the epsilon of working_t<T>: each element of M is a sum of n products, off by at most
-// (n + 3) eps_W trace(M), so the 2-norm of M's error is below 4 (n + 3) eps_W trace(M), the
-// eigensolver adds 4 eps_W trace(M), and each of the two eigenvalues may be off by that), the mean is
-// not determined: every unit vector of the top eigenspace is a maximiser, e.g. for two rotations 180
-// degrees apart with equal weights (q and q (0, a): every rotation on the geodesic between them at
-// equal distance) or for 1, i, j, k. The value then is the unit eigenvector that the solver returns
-// first for the largest eigenvalue (one of the maximisers, deterministic, with the canonical sign);
-// mean() returns it too. Float inputs 180 degrees apart to float rounding are not tied in double: the
-// mean of those exact float values is determined, and returned with status ok.
-// Domain (docs/robustness.md): quats any contiguous range of quat<T> (std::vector, std::array, a C
-// array, orient::batch::span), weights a contiguous range of any arithmetic type, of the same size.
-// checked_mean reports: not_finite for a NaN or infinite component or weight (bit classification,
-// valid under -ffast-math); out_of_domain for a negative weight or a size mismatch; zero_norm for an
-// empty range, a zero quaternion, or all weights zero. mean returns NaN (all components) for each of
-// these, and the tie's value for not_unique.
-// Accuracy (tests/mean_test.cpp, rotation angle against the eigenvector of the exact M of the same
-// inputs in 113-bit arithmetic, in eps of T; g = (lambda_1 - lambda_2) / trace(M) in (0, 1] is the
-// conditioning, 1 for identical inputs, -> 0 towards a tie; n inputs):
-//                                         bound                measured  float   double  long double
-//   random clusters, n = 2..41            (asserted, see below)            0.70    5.13    6.50   (g >= 1/2)
-//     error x g                                                             0.70    4.36    4.85
-//   n = 2000, spread 1 radian                                              0.39    3.20    4.67
-//   one input (the input itself)                                           0.58    2.45    2.50
-//   two inputs (the slerp midpoint)                                        0.5 x   0.5 x   0.47 x the bound
-// Bound: float 1.5 + 1e-8 / g (M in double: the final rounding), double and long double
-// 4 + (n + 8) / (2 g); a priori (worst-case sums) 2 (4 (n + 3) + 4) / g. The error grows with n
-// only as the rounding of M's n-term sums does (typically like sqrt(n)). Slerp's midpoint
-// slerp(a, b, 1/2) is the mean of {a, b} (exact identity), the mean of c exp(+-v_j) (perpendicular
-// v_j, |v_j| < 90 degrees) is c, mean(p q_i) = p mean(q_i) and mean(q_i p) = mean(q_i) p, all to these
-// bounds (tests/mean_test.cpp). -ffast-math (g++ -O2, clang++ -O3 -march=native): within 4x of the
-// bound (docs/robustness.md); measured in double 5.63 and 3.81 eps for the clusters with g >= 1/2.
-// Cost: two passes over the inputs (validation, then ten products per input), then one 4x4
-// eigen-decomposition (3 to 6 Jacobi sweeps).
+/// \file
+/// orient: the mean of rotations given as quaternions (averaging orientation samples, poses of a
+/// rigid body from several sensors, key frames).
+///
+///       mean(quats)                      the chordal L2 mean of the rotations, a unit quaternion, w >= 0
+///       mean(quats, weights)             the same, weighted (weights >= 0)
+///       checked_mean(quats[, weights])   the same with a status: not_finite, zero_norm, out_of_domain,
+///                                        not_unique (see "Ties")
+///
+/// Definition (Markley, Cheng, Crassidis, Oshman, "Averaging Quaternions", J. Guidance, Control, and
+/// Dynamics 30(4), 2007): the mean is the rotation R minimising sum_i w_i |R - R_i|_F^2 (the chordal,
+/// Frobenius distance of the rotation matrices), equivalently the unit quaternion q maximising
+///
+///       q^T M q,   M = sum_i w_i u_i u_i^T,   u_i = q_i / |q_i|,
+///
+/// the eigenvector of M's largest eigenvalue. u_i u_i^T is the same for q_i and -q_i, so the mean does
+/// not depend on the inputs' signs (bit for bit: the products are the same), and no input needs to be
+/// flipped to a common hemisphere first (the failure of averaging the components). For rotations
+/// within a small spread the chordal mean agrees with the geodesic (Karcher) mean to third order in
+/// the spread (Markley et al., section III); it is also scipy's Rotation.mean.
+/// Method: M accumulated in working_t<T> (double for float, so the float result is rounded once) from
+/// the normalised inputs (normalize(): any finite non-zero length, also 1e-30 and 1e30, is accepted;
+/// only the direction matters) and the weights scaled by a power of two (exact, so integer weights are
+/// exactly repetition when the products are: weight 2 is exactly the input twice), then the
+/// eigen-decomposition of M by orient's cyclic Jacobi solver (detail/symmetric_eigen4.hpp).
+/// Sign: the result has w >= 0 (for w == 0, the first non-zero of x, y, z is positive): the canonical
+/// representative, the same for every choice of the inputs' signs and independent of their order to
+/// rounding. (Flip it to the hemisphere of a reference p with `dot(m, p) < 0 ? -m : m` if continuity
+/// with p matters.)
+/// Ties (status::not_unique): when M's two largest eigenvalues are equal to within the rounding of M's
+/// computation, lambda_1 - lambda_2 <= 8 (n + 4) eps_W trace(M) (n the number of inputs with positive
+/// weight, eps_W the epsilon of working_t<T>: each element of M is a sum of n products, off by at most
+/// (n + 3) eps_W trace(M), so the 2-norm of M's error is below 4 (n + 3) eps_W trace(M), the
+/// eigensolver adds 4 eps_W trace(M), and each of the two eigenvalues may be off by that), the mean is
+/// not determined: every unit vector of the top eigenspace is a maximiser, e.g. for two rotations 180
+/// degrees apart with equal weights (q and q (0, a): every rotation on the geodesic between them at
+/// equal distance) or for 1, i, j, k. The value then is the unit eigenvector that the solver returns
+/// first for the largest eigenvalue (one of the maximisers, deterministic, with the canonical sign);
+/// mean() returns it too. Float inputs 180 degrees apart to float rounding are not tied in double: the
+/// mean of those exact float values is determined, and returned with status ok.
+/// Domain (docs/robustness.md): quats any contiguous range of quat<T> (std::vector, std::array, a C
+/// array, orient::batch::span), weights a contiguous range of any arithmetic type, of the same size.
+/// checked_mean reports: not_finite for a NaN or infinite component or weight (bit classification,
+/// valid under -ffast-math); out_of_domain for a negative weight or a size mismatch; zero_norm for an
+/// empty range, a zero quaternion, or all weights zero. mean returns NaN (all components) for each of
+/// these, and the tie's value for not_unique.
+/// Accuracy (tests/mean_test.cpp, rotation angle against the eigenvector of the exact M of the same
+/// inputs in 113-bit arithmetic, in eps of T; g = (lambda_1 - lambda_2) / trace(M) in (0, 1] is the
+/// conditioning, 1 for identical inputs, -> 0 towards a tie; n inputs):
+///
+///                                             bound                measured  float   double  long double
+///       random clusters, n = 2..41            (asserted, see below)            0.70    5.13    6.50   (g >= 1/2)
+///         error x g                                                             0.70    4.36    4.85
+///       n = 2000, spread 1 radian                                              0.39    3.20    4.67
+///       one input (the input itself)                                           0.58    2.45    2.50
+///       two inputs (the slerp midpoint)                                        0.5 x   0.5 x   0.47 x the bound
+///
+/// Bound: float 1.5 + 1e-8 / g (M in double: the final rounding), double and long double
+/// 4 + (n + 8) / (2 g); a priori (worst-case sums) 2 (4 (n + 3) + 4) / g. The error grows with n
+/// only as the rounding of M's n-term sums does (typically like sqrt(n)). Slerp's midpoint
+/// slerp(a, b, 1/2) is the mean of {a, b} (exact identity), the mean of c exp(+-v_j) (perpendicular
+/// v_j, |v_j| < 90 degrees) is c, mean(p q_i) = p mean(q_i) and mean(q_i p) = mean(q_i) p, all to these
+/// bounds (tests/mean_test.cpp). -ffast-math (g++ -O2, clang++ -O3 -march=native): within 4x of the
+/// bound (docs/robustness.md); measured in double 5.63 and 3.81 eps for the clusters with g >= 1/2.
+/// Cost: two passes over the inputs (validation, then ten products per input), then one 4x4
+/// eigen-decomposition (3 to 6 Jacobi sweeps).
 #pragma once
 
 #include <cmath>

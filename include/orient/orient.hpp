@@ -1,5 +1,6 @@
-// orient: header-only C++17 rotation math. This header includes the whole library.
-// Conventions: docs/conventions.md. Error bounds: docs/accuracy.md.
+/// \file
+/// orient: header-only C++17 rotation math. This header includes the whole library.
+/// Conventions: docs/conventions.md. Error bounds: docs/accuracy.md.
 #pragma once
 
 #include "align_points.hpp"

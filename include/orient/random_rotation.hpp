@@ -1,72 +1,81 @@
-// orient: uniformly distributed random rotations (Monte Carlo, test data, random restarts).
-//
-//   random_rotation<T>(g)             uniform over SO(3) (the Haar measure)
-//   random_rotation<T>(g, max_angle)  uniform over the rotations by at most max_angle (radians)
-//
-// g is any standard UniformRandomBitGenerator (std::mt19937_64, std::minstd_rand, pcg, ...): its raw
-// output is turned into uniforms by orient's own conversion, not std::uniform_real_distribution or
-// std::generate_canonical (whose results are implementation-defined and differ between standard
-// libraries), so that a fixed seed gives the same rotation with libstdc++, libc++ and MSVC.
-//
-// Bits to uniforms (the reproducibility promise): a 64-bit word is assembled from g's outputs, most
-// significant first. With span = g.max() - g.min(), b = floor(log2(span + 1)) bits are used per call:
-// an output o gives v = o - g.min(); when span + 1 is not a power of two, a v >= 2^b is rejected and g
-// called again (rejection keeps the bits uniform; a 2^64-range generator such as std::mt19937_64 is
-// called exactly once per word); the word is (v1 << b | v2) << b | ... over ceil(64 / b) accepted
-// values, keeping the low 64 bits. A uniform is then u = (word >> (64 - p)) 2^-p with p =
-// min(digits of W, 64), W = working_t<T> (p = 53 for float and double, 64 for x87 long double): an
-// exact multiple of 2^-p in [0, 1 - 2^-p], never 1. Both functions draw exactly three uniforms, in
-// the order u1, u2, u3, whatever the arguments, so the rest of g's stream does not depend on them.
-// The uniforms are the same bit for bit everywhere; the rotation is then the same to rounding of the
-// sin/cos used (orient's own kernels for float and double, std:: for long double; a compiler that
-// contracts to FMA may change the last bit), i.e. to ~2 eps on every platform (tests/
-// random_rotation_test.cpp keeps a golden value for std::mt19937_64 seeded with 20261225).
-//
-// Unrestricted (Shoemake, "Uniform Random Rotations", Graphics Gems III, 1992): with r1 = sqrt(1 -
-// u1), r2 = sqrt(u1), a1 = 2 pi u2, a2 = 2 pi u3 (sin and cos of 2 pi u from u = k / 4 + r, k an
-// integer, |r| <= 1/8, both exact: the sincos of 2 pi r turned by k quarter turns),
-//   q = (w, x, y, z) = (r2 cos a2, r1 sin a1, r1 cos a1, r2 sin a2),
-// uniform on the unit 3-sphere, so uniform over SO(3) (the sphere covers SO(3) twice, q and -q alike,
-// so q and -q are equally likely: w has either sign). u1 = 0 gives (0, sin a1, cos a1, 0), a 180-degree
-// rotation, not a special case; no uniform value gives NaN.
-//
-// Restricted to rotation angles theta <= max_angle = M: the Haar measure has the rotation angle
-// density (1 - cos theta) / pi on [0, pi] and an axis uniform on the sphere independent of it, so the
-// restriction has angle density (1 - cos theta) / h(M) on [0, M], h(t) = t - sin t, and the CDF
-// F(theta) = h(theta) / h(M). The sampler inverts F exactly:
-//   theta solves h(theta) = u1 h(M)
-// by Newton's method (h' = 1 - cos = 2 sin^2(theta / 2), no cancellation) safeguarded by bisection in
-// the bracket [0, M], from theta0 = M cbrt(u1), iterated to a step below eps theta (a fixed function of
-// u1 and M, so reproducible; ~4 steps). h is evaluated by its Taylor series t^3 / 6 (1 - t^2 / 20 (1 -
-// t^2 / 42 (...))) for t < 1 (no cancellation) and directly as t - sin t for t >= 1 (relative error
-// <= eps / (1 - sin 1) ~ 6.3 eps). The inversion is well-conditioned: d theta / theta = (1 / 3) du / u
-// for small angles, du / (u theta h'(theta) / h(theta)) <= ~du / u in general. For M below
-// sqrt(20 eps of W) (h(t) = t^3 / 6 to rounding there) theta = M cbrt(u1) directly, so a tiny M
-// (even 1e-300 or subnormal) does not underflow. The axis is uniform on the sphere (Archimedes: z
-// uniform in [-1, 1]): z = 1 - 2 u2, rho = 2 sqrt(u2 (1 - u2)) (= sqrt(1 - z^2) without cancellation),
-// phi = 2 pi u3 (computed as above), axis = (rho cos phi, rho sin phi, z), and
-//   q = (cos(theta / 2), sin(theta / 2) axis),  w >= 0.
-// (The restricted sampler returns the representative with w >= 0; the unrestricted one, both signs.)
-//
-// Domain and special values: max_angle >= pi (and +inf) is the unrestricted sampler, the same result
-// for the same generator state; max_angle <= 0 (and -inf: only the zero angle qualifies, or none)
-// gives the identity; NaN max_angle gives the all-NaN quaternion (classified by bits, so also under
-// -ffast-math). Both still draw their three uniforms. Not noexcept unless g() is (std::random_device
-// may throw).
-//
-// Accuracy (tests/random_rotation_test.cpp; against the same uniforms mapped in 113-bit arithmetic):
-//                                   bound    measured  float    double   long double
-//   unrestricted, rotation error    2 eps              0.78     1.72     1.75
-//   unrestricted ||q| - 1|          2 eps              0.38     0.81     0.84
-//   restricted, rotation error      6 eps              0.75     4.04     4.59      (worst near max_angle ~ pi;
-//     relative to max_angle below 1 rad: the angle's relative error)
-//   restricted ||q| - 1|            2 eps              0.39     0.83     0.83
-// float computes in double and rounds once. Distribution (same test, fixed seeds, std::mt19937_64):
-// the angle's Kolmogorov-Smirnov statistic against (theta - sin theta) / pi and against h(theta) /
-// h(M), a chi-square of the axes over 64 cells of equal area and the sign of w, each below its 1e-3
-// critical value. -ffast-math (g++ -O2, clang++ -O3 -march=native): the same bounds times 4 (docs/
-// robustness.md), the uniforms still bit for bit (measured: the IEEE figures, restricted unit defect
-// 1.03 in double; the golden value passes).
+/// \file
+/// orient: uniformly distributed random rotations (Monte Carlo, test data, random restarts).
+///
+///       random_rotation<T>(g)             uniform over SO(3) (the Haar measure)
+///       random_rotation<T>(g, max_angle)  uniform over the rotations by at most max_angle (radians)
+///
+/// g is any standard UniformRandomBitGenerator (std::mt19937_64, std::minstd_rand, pcg, ...): its raw
+/// output is turned into uniforms by orient's own conversion, not std::uniform_real_distribution or
+/// std::generate_canonical (whose results are implementation-defined and differ between standard
+/// libraries), so that a fixed seed gives the same rotation with libstdc++, libc++ and MSVC.
+///
+/// Bits to uniforms (the reproducibility promise): a 64-bit word is assembled from g's outputs, most
+/// significant first. With span = g.max() - g.min(), b = floor(log2(span + 1)) bits are used per call:
+/// an output o gives v = o - g.min(); when span + 1 is not a power of two, a v >= 2^b is rejected and g
+/// called again (rejection keeps the bits uniform; a 2^64-range generator such as std::mt19937_64 is
+/// called exactly once per word); the word is (v1 << b | v2) << b | ... over ceil(64 / b) accepted
+/// values, keeping the low 64 bits. A uniform is then u = (word >> (64 - p)) 2^-p with p =
+/// min(digits of W, 64), W = working_t<T> (p = 53 for float and double, 64 for x87 long double): an
+/// exact multiple of 2^-p in [0, 1 - 2^-p], never 1. Both functions draw exactly three uniforms, in
+/// the order u1, u2, u3, whatever the arguments, so the rest of g's stream does not depend on them.
+/// The uniforms are the same bit for bit everywhere; the rotation is then the same to rounding of the
+/// sin/cos used (orient's own kernels for float and double, std:: for long double; a compiler that
+/// contracts to FMA may change the last bit), i.e. to ~2 eps on every platform (tests/
+/// random_rotation_test.cpp keeps a golden value for std::mt19937_64 seeded with 20261225).
+///
+/// Unrestricted (Shoemake, "Uniform Random Rotations", Graphics Gems III, 1992): with r1 = sqrt(1 -
+/// u1), r2 = sqrt(u1), a1 = 2 pi u2, a2 = 2 pi u3 (sin and cos of 2 pi u from u = k / 4 + r, k an
+/// integer, |r| <= 1/8, both exact: the sincos of 2 pi r turned by k quarter turns),
+///
+///       q = (w, x, y, z) = (r2 cos a2, r1 sin a1, r1 cos a1, r2 sin a2),
+///
+/// uniform on the unit 3-sphere, so uniform over SO(3) (the sphere covers SO(3) twice, q and -q alike,
+/// so q and -q are equally likely: w has either sign). u1 = 0 gives (0, sin a1, cos a1, 0), a 180-degree
+/// rotation, not a special case; no uniform value gives NaN.
+///
+/// Restricted to rotation angles theta <= max_angle = M: the Haar measure has the rotation angle
+/// density (1 - cos theta) / pi on [0, pi] and an axis uniform on the sphere independent of it, so the
+/// restriction has angle density (1 - cos theta) / h(M) on [0, M], h(t) = t - sin t, and the CDF
+/// F(theta) = h(theta) / h(M). The sampler inverts F exactly:
+///
+///       theta solves h(theta) = u1 h(M)
+///
+/// by Newton's method (h' = 1 - cos = 2 sin^2(theta / 2), no cancellation) safeguarded by bisection in
+/// the bracket [0, M], from theta0 = M cbrt(u1), iterated to a step below eps theta (a fixed function of
+/// u1 and M, so reproducible; ~4 steps). h is evaluated by its Taylor series t^3 / 6 (1 - t^2 / 20 (1 -
+/// t^2 / 42 (...))) for t < 1 (no cancellation) and directly as t - sin t for t >= 1 (relative error
+/// <= eps / (1 - sin 1) ~ 6.3 eps). The inversion is well-conditioned: d theta / theta = (1 / 3) du / u
+/// for small angles, du / (u theta h'(theta) / h(theta)) <= ~du / u in general. For M below
+/// sqrt(20 eps of W) (h(t) = t^3 / 6 to rounding there) theta = M cbrt(u1) directly, so a tiny M
+/// (even 1e-300 or subnormal) does not underflow. The axis is uniform on the sphere (Archimedes: z
+/// uniform in [-1, 1]): z = 1 - 2 u2, rho = 2 sqrt(u2 (1 - u2)) (= sqrt(1 - z^2) without cancellation),
+/// phi = 2 pi u3 (computed as above), axis = (rho cos phi, rho sin phi, z), and
+///
+///       q = (cos(theta / 2), sin(theta / 2) axis),  w >= 0.
+///
+/// (The restricted sampler returns the representative with w >= 0; the unrestricted one, both signs.)
+///
+/// Domain and special values: max_angle >= pi (and +inf) is the unrestricted sampler, the same result
+/// for the same generator state; max_angle <= 0 (and -inf: only the zero angle qualifies, or none)
+/// gives the identity; NaN max_angle gives the all-NaN quaternion (classified by bits, so also under
+/// -ffast-math). Both still draw their three uniforms. Not noexcept unless g() is (std::random_device
+/// may throw).
+///
+/// Accuracy (tests/random_rotation_test.cpp; against the same uniforms mapped in 113-bit arithmetic):
+///
+///                                       bound    measured  float    double   long double
+///       unrestricted, rotation error    2 eps              0.78     1.72     1.75
+///       unrestricted ||q| - 1|          2 eps              0.38     0.81     0.84
+///       restricted, rotation error      6 eps              0.75     4.04     4.59      (worst near max_angle ~ pi;
+///         relative to max_angle below 1 rad: the angle's relative error)
+///       restricted ||q| - 1|            2 eps              0.39     0.83     0.83
+///
+/// float computes in double and rounds once. Distribution (same test, fixed seeds, std::mt19937_64):
+/// the angle's Kolmogorov-Smirnov statistic against (theta - sin theta) / pi and against h(theta) /
+/// h(M), a chi-square of the axes over 64 cells of equal area and the sign of w, each below its 1e-3
+/// critical value. -ffast-math (g++ -O2, clang++ -O3 -march=native): the same bounds times 4 (docs/
+/// robustness.md), the uniforms still bit for bit (measured: the IEEE figures, restricted unit defect
+/// 1.03 in double; the golden value passes).
 #pragma once
 
 #include <cmath>

@@ -1,74 +1,89 @@
-// orient: Rodrigues parameters, classical (the Gibbs vector) and modified (MRP): three-number
-// rotations for attitude estimation and optimisation (spacecraft attitude filters, bundle adjustment).
-//
-//   to_mrp(q)          p = s v / (|q| + |w|), the MRP of angle <= pi: |p| = tan(theta / 4) <= 1
-//   from_mrp(p)        q = (1 - |p|^2, 2 p) / (1 + |p|^2), any p (|p| > 1 too; huge |p| near identity)
-//   mrp_shadow(p)      -p / |p|^2, the other MRP of the same rotation (|p| <-> 1 / |p|)
-//   to_gibbs(q)        g = v / w = tan(theta / 2) axis (infinite at 180 degrees, see below)
-//   from_gibbs(g)      q = (1, g) / sqrt(1 + |g|^2), w > 0
-//
-// Names (Shuster, "A Survey of Attitude Representations", J. Astronautical Sciences 41(4), 1993;
-// Schaub & Junkins, "Analytical Mechanics of Space Systems"): for the rotation by theta about the unit
-// axis a, q = (cos(theta / 2), sin(theta / 2) a), the three vectors along a are
-//   rotation vector  theta a            orient's to_rotation_vector / from_rotation_vector (exp_log.hpp)
-//   Gibbs vector     tan(theta / 2) a   the classical Rodrigues parameters (Rodrigues 1840, Gibbs)
-//   MRP              tan(theta / 4) a   the modified Rodrigues parameters (Wiener 1962, Marandi & Modi)
-// Ceres (rotation.h: AngleAxisToQuaternion, QuaternionToAngleAxis, AngleAxisToRotationMatrix) and
-// OpenCV (cv::Rodrigues) call the rotation vector theta a "angle-axis" or "Rodrigues" (after Rodrigues'
-// rotation formula, which maps it to a matrix): that is NOT either parameter set here, but orient's
-// rotation vector. Neither Ceres nor Eigen has Gibbs vectors or MRPs.
-// scipy (Rotation.as_mrp / from_mrp): the same MRP formulas and the same choice |p| <= 1 (scipy's
-// quaternions are scalar-last, (x, y, z, w)); scipy's from_mrp keeps the formula's sign w = (1 - |p|^2)
-// / (1 + |p|^2), as from_mrp does here. At exactly 180 degrees (w == 0) scipy returns v / 1 for q's
-// own sign; orient picks the sign below, so to_mrp(q) == to_mrp(-q) always. scipy has no Gibbs vector.
-//
-// Signs. to_mrp: s = sign(w), so p is the same for q and -q (bit for bit) and |p| <= 1 (angle in [0,
-// pi]); for w == +-0 (exactly 180 degrees, |p| == 1: both p and -p are the rotation) s makes the first
-// non-zero of (x, y, z) positive. to_gibbs: v / w is the same for q and -q without a choice.
-// from_mrp: w = (1 - |p|^2) / (1 + |p|^2) has the sign of 1 - |p|: p and mrp_shadow(p) give q and -q.
-// from_gibbs: w > 0 (>= 0 after underflow for |g| beyond 1 / min).
-//
-// Formulas and their conditioning, q = (w, v) any finite non-zero quaternion (the rotation of q / |q|):
-// - to_mrp: p = s v / (|q| + |w|): the denominator is a sum of non-negative terms (no cancellation,
-//   unlike v / (1 + w) for w near -1, which the sign choice avoids anyway); the MRP is bounded and
-//   well-conditioned everywhere, 180 degrees included. q is scaled by a power of two when |q|^2 would
-//   over- or underflow.
-// - from_mrp: with n2 = |p|^2, q = ((1 - n2) / (1 + n2), (2 / (1 + n2)) p); 1 - n2 loses only absolute
-//   accuracy near |p| = 1, harmless for a unit quaternion component. When n2 overflows (|p| beyond
-//   ~sqrt(max / 2)) the limit form q = (-1, 2 p / |p|^2) with p scaled by 2^-e first (|p| / 2^e in
-//   [1, 2 sqrt 3)): never overflow, huge p give the near-identity -(1, -2 p / |p|^2) ("the shadow set").
-// - mrp_shadow: -p / |p|^2 with p scaled by 2^-e first (never an intermediate over- or underflow; the
-//   result over- or underflows only when its value does). Zero p: NaN (its shadow is at infinity).
-// - to_gibbs: g = v / w in T, one rounding per component. At w == +-0 (180 degrees) g does not exist:
-//   to_gibbs returns +-infinity in each component where v is non-zero, with the sign of s v (s as for
-//   to_mrp: the first non-zero component positive, the same for q and -q), and +0 where v is exactly
-//   zero: the axis' signs and zero pattern survive, its ratios do not. |v_i / w| above max (w tiny but
-//   non-zero) also gives +-infinity (that is the value's rounding).
-// - from_gibbs: (1, g) / sqrt(1 + |g|^2), with g scaled by 2^-e when max |g_i| > 1 (so (2^-e, g 2^-e)
-//   is normalised: no overflow for any finite g; |g| = 1e300 gives w = 1e-300, a 180-degree rotation
-//   to rounding). An infinite component is bad input (the axis is lost): NaN.
-// Computed in working_t<T> (double for float, rounded once), except to_gibbs (one division in T).
-//
-// Bad input (docs/robustness.md): NaN or infinite components (any function), a zero q, a zero p for
-// mrp_shadow give all-NaN results, classified by bits (detail::is_finite), so in every floating-point
-// mode; subnormal inputs may be flushed to zero under -ffast-math.
-//
-// Accuracy (tests/rodrigues_test.cpp, against the formulas in 113-bit arithmetic of the rounded input;
-// eps of T; rotation errors are rotation angles, vector errors |x - exact| / |exact|):
-//                                   bound    measured  float    double   long double
-//   to_mrp                          3                  0.47     1.31     1.27
-//   from_mrp (rotation)             3                  0.78     1.18     1.30
-//   from_mrp ||q| - 1|              2                  0.34     1.11     1.29
-//   mrp_shadow                      3                  0.47     1.40     1.48
-//   to_gibbs (per component, rel.)  0.5                0.49     0.49     0.49
-//   from_gibbs (rotation)           3                  0.77     0.69     0.75
-//   from_gibbs ||q| - 1|            2                  0.35     1.11     1.19
-//   from_mrp(to_mrp(q)) vs q        4                  1.18     2.69     2.45      (rotation)
-//   from_gibbs(to_gibbs(q)) vs q    4                  0.99     1.41     1.19      (rotation)
-//   to_mrp(from_mrp(p)) vs p        6                  0.93     1.77     1.80      (or vs its shadow, |p| > 1)
-// measured at random rotations, rotations by 1e-30 .. 1e-3 radians, within 1e-10 of and at exactly 180
-// degrees, |p| and |g| from subnormal to max, and scipy's test cases (test_rotation.py: from_mrp /
-// as_mrp, with scipy's tolerance, rtol 4 sqrt(eps)). -ffast-math: within 4x (docs/robustness.md).
+/// \file
+/// orient: Rodrigues parameters, classical (the Gibbs vector) and modified (MRP): three-number
+/// rotations for attitude estimation and optimisation (spacecraft attitude filters, bundle adjustment).
+///
+///       to_mrp(q)          p = s v / (|q| + |w|), the MRP of angle <= pi: |p| = tan(theta / 4) <= 1
+///       from_mrp(p)        q = (1 - |p|^2, 2 p) / (1 + |p|^2), any p (|p| > 1 too; huge |p| near identity)
+///       mrp_shadow(p)      -p / |p|^2, the other MRP of the same rotation (|p| <-> 1 / |p|)
+///       to_gibbs(q)        g = v / w = tan(theta / 2) axis (infinite at 180 degrees, see below)
+///       from_gibbs(g)      q = (1, g) / sqrt(1 + |g|^2), w > 0
+///
+/// Names (Shuster, "A Survey of Attitude Representations", J. Astronautical Sciences 41(4), 1993;
+/// Schaub & Junkins, "Analytical Mechanics of Space Systems"): for the rotation by theta about the unit
+/// axis a, q = (cos(theta / 2), sin(theta / 2) a), the three vectors along a are
+///
+///       rotation vector  theta a            orient's to_rotation_vector / from_rotation_vector (exp_log.hpp)
+///       Gibbs vector     tan(theta / 2) a   the classical Rodrigues parameters (Rodrigues 1840, Gibbs)
+///       MRP              tan(theta / 4) a   the modified Rodrigues parameters (Wiener 1962, Marandi & Modi)
+///
+/// Ceres (rotation.h: AngleAxisToQuaternion, QuaternionToAngleAxis, AngleAxisToRotationMatrix) and
+/// OpenCV (cv::Rodrigues) call the rotation vector theta a "angle-axis" or "Rodrigues" (after Rodrigues'
+/// rotation formula, which maps it to a matrix): that is NOT either parameter set here, but orient's
+/// rotation vector. Neither Ceres nor Eigen has Gibbs vectors or MRPs.
+/// scipy (Rotation.as_mrp / from_mrp): the same MRP formulas and the same choice |p| <= 1 (scipy's
+/// quaternions are scalar-last, (x, y, z, w)); scipy's from_mrp keeps the formula's sign w = (1 - |p|^2)
+/// / (1 + |p|^2), as from_mrp does here. At exactly 180 degrees (w == 0) scipy returns v / 1 for q's
+/// own sign; orient picks the sign below, so to_mrp(q) == to_mrp(-q) always. scipy has no Gibbs vector.
+///
+/// Signs. to_mrp: s = sign(w), so p is the same for q and -q (bit for bit) and |p| <= 1 (angle in [0,
+/// pi]); for w == +-0 (exactly 180 degrees, |p| == 1: both p and -p are the rotation) s makes the first
+/// non-zero of (x, y, z) positive. to_gibbs: v / w is the same for q and -q without a choice.
+/// from_mrp: w = (1 - |p|^2) / (1 + |p|^2) has the sign of 1 - |p|: p and mrp_shadow(p) give q and -q.
+/// from_gibbs: w > 0 (>= 0 after underflow for |g| beyond 1 / min).
+///
+/// Formulas and their conditioning, q = (w, v) any finite non-zero quaternion (the rotation of q / |q|):
+/// - to_mrp: p = s v / (|q| + |w|): the denominator is a sum of non-negative terms (no cancellation,
+///
+///       unlike v / (1 + w) for w near -1, which the sign choice avoids anyway); the MRP is bounded and
+///       well-conditioned everywhere, 180 degrees included. q is scaled by a power of two when |q|^2 would
+///       over- or underflow.
+///
+/// - from_mrp: with n2 = |p|^2, q = ((1 - n2) / (1 + n2), (2 / (1 + n2)) p); 1 - n2 loses only absolute
+///
+///       accuracy near |p| = 1, harmless for a unit quaternion component. When n2 overflows (|p| beyond
+///       ~sqrt(max / 2)) the limit form q = (-1, 2 p / |p|^2) with p scaled by 2^-e first (|p| / 2^e in
+///       [1, 2 sqrt 3)): never overflow, huge p give the near-identity -(1, -2 p / |p|^2) ("the shadow set").
+///
+/// - mrp_shadow: -p / |p|^2 with p scaled by 2^-e first (never an intermediate over- or underflow; the
+///
+///       result over- or underflows only when its value does). Zero p: NaN (its shadow is at infinity).
+///
+/// - to_gibbs: g = v / w in T, one rounding per component. At w == +-0 (180 degrees) g does not exist:
+///
+///       to_gibbs returns +-infinity in each component where v is non-zero, with the sign of s v (s as for
+///       to_mrp: the first non-zero component positive, the same for q and -q), and +0 where v is exactly
+///       zero: the axis' signs and zero pattern survive, its ratios do not. |v_i / w| above max (w tiny but
+///       non-zero) also gives +-infinity (that is the value's rounding).
+///
+/// - from_gibbs: (1, g) / sqrt(1 + |g|^2), with g scaled by 2^-e when max |g_i| > 1 (so (2^-e, g 2^-e)
+///
+///       is normalised: no overflow for any finite g; |g| = 1e300 gives w = 1e-300, a 180-degree rotation
+///       to rounding). An infinite component is bad input (the axis is lost): NaN.
+///
+/// Computed in working_t<T> (double for float, rounded once), except to_gibbs (one division in T).
+///
+/// Bad input (docs/robustness.md): NaN or infinite components (any function), a zero q, a zero p for
+/// mrp_shadow give all-NaN results, classified by bits (detail::is_finite), so in every floating-point
+/// mode; subnormal inputs may be flushed to zero under -ffast-math.
+///
+/// Accuracy (tests/rodrigues_test.cpp, against the formulas in 113-bit arithmetic of the rounded input;
+/// eps of T; rotation errors are rotation angles, vector errors |x - exact| / |exact|):
+///
+///                                       bound    measured  float    double   long double
+///       to_mrp                          3                  0.47     1.31     1.27
+///       from_mrp (rotation)             3                  0.78     1.18     1.30
+///       from_mrp ||q| - 1|              2                  0.34     1.11     1.29
+///       mrp_shadow                      3                  0.47     1.40     1.48
+///       to_gibbs (per component, rel.)  0.5                0.49     0.49     0.49
+///       from_gibbs (rotation)           3                  0.77     0.69     0.75
+///       from_gibbs ||q| - 1|            2                  0.35     1.11     1.19
+///       from_mrp(to_mrp(q)) vs q        4                  1.18     2.69     2.45      (rotation)
+///       from_gibbs(to_gibbs(q)) vs q    4                  0.99     1.41     1.19      (rotation)
+///       to_mrp(from_mrp(p)) vs p        6                  0.93     1.77     1.80      (or vs its shadow, |p| > 1)
+///
+/// measured at random rotations, rotations by 1e-30 .. 1e-3 radians, within 1e-10 of and at exactly 180
+/// degrees, |p| and |g| from subnormal to max, and scipy's test cases (test_rotation.py: from_mrp /
+/// as_mrp, with scipy's tolerance, rtol 4 sqrt(eps)). -ffast-math: within 4x (docs/robustness.md).
 #pragma once
 
 #include <cmath>

@@ -1,15 +1,17 @@
-// orient: conversions between unit quaternions and rotation matrices.
-//
-//   R(q) = [[1-s(y^2+z^2), s(xy-wz),     s(xz+wy)    ],
-//           [s(xy+wz),     1-s(x^2+z^2), s(yz-wx)    ],
-//           [s(xz-wy),     s(yz+wx),     1-s(x^2+y^2)]],   s = 2 / |q|^2,
-// the active rotation v' = R v = q v q*. Matrix -> quaternion computes each magnitude on its own
-// (Sarabandi & Thomas 2018) with the signs taken from the largest component (Shepperd 1978's
-// selection), which is accurate over all of SO(3) including exactly 180 degrees, unlike the
-// trace-only formula and unlike the published Sarabandi/Cayley sign rule.
-// Bad input (docs/robustness.md): NaN in gives NaN out; to_quat assumes a rotation (a zero,
-// reflected or far-from-orthonormal matrix gives a non-unit result): validate untrusted matrices with
-// checked_to_quat / checked_to_quat_nearest, which report not_finite, singular, reflection, not_orthonormal.
+/// \file
+/// orient: conversions between unit quaternions and rotation matrices.
+///
+///       R(q) = [[1-s(y^2+z^2), s(xy-wz),     s(xz+wy)    ],
+///               [s(xy+wz),     1-s(x^2+z^2), s(yz-wx)    ],
+///               [s(xz-wy),     s(yz+wx),     1-s(x^2+y^2)]],   s = 2 / |q|^2,
+///
+/// the active rotation v' = R v = q v q*. Matrix -> quaternion computes each magnitude on its own
+/// (Sarabandi & Thomas 2018) with the signs taken from the largest component (Shepperd 1978's
+/// selection), which is accurate over all of SO(3) including exactly 180 degrees, unlike the
+/// trace-only formula and unlike the published Sarabandi/Cayley sign rule.
+/// Bad input (docs/robustness.md): NaN in gives NaN out; to_quat assumes a rotation (a zero,
+/// reflected or far-from-orthonormal matrix gives a non-unit result): validate untrusted matrices with
+/// checked_to_quat / checked_to_quat_nearest, which report not_finite, singular, reflection, not_orthonormal.
 #pragma once
 
 #include <cmath>

@@ -1,31 +1,32 @@
-// orient: spherical linear interpolation (slerp), normalised lerp (nlerp) and a fast polynomial slerp.
-//
-// All functions take unit quaternions a, b and a parameter t, and return the point at fraction t of the
-// great-circle arc of the unit 3-sphere from a to b (slerp) or its cheaper approximations. In rotation
-// terms, slerp(a, b, t) = a (a* b)^t: the rotation that turns from a towards b about a fixed axis at a
-// constant angular rate, reaching b at t = 1.
-//
-//   name                      arc                         cost                      error (docs/interpolation.md)
-//   slerp(a, b, t)            shortest (b and -b same)    atan + 2 sin + 1 sqrt     <= 2.5 eps, unit to 2 eps
-//                             (orient::kernels, not libm: see slerp_as_given for speed)
-//   slerp_as_given(a, b, t)   the 4D arc from a to b      same                      same for a . b >= 0; long arc 4 eps,
-//                                                                                   unit 3 eps; b = -a: see there
-//   nlerp(a, b, t)            shortest                    1 sqrt                    <= 2.5 eps from its formula
-//   slerp_fast(a, b, t)       shortest                    1 sqrt, ~2N fma, no trig  <= 3 eps (measured 1.6-1.8), unit 2 eps
-//
-// Shortest arc: b and -b are the same rotation; slerp and nlerp replace b by b' = sign(a . b) b, so
-// the 4D angle A between a and b' is at most pi/2 (rotation angle 2A <= pi). When a . b == 0 exactly
-// (the rotations are 180 degrees apart, both arcs are equally short), b' = canonical(b), so b and -b
-// still give the same result. Near 180 degrees the choice of arc flips discontinuously; that is
-// inherent to "shortest", not an accident of rounding.
-//
-// same_hemisphere(reference, q) (public) is the b' = sign(a . b) b these functions use, with its tie
-// rule at a . b == 0; t converts to the quaternions' T (slerp(qd, qd, 0.5f)).
-//
-// Bad input (docs/robustness.md): a, b must be unit (debug-asserted, ||q|^2 - 1| <= 2^-10 by default,
-// config.hpp; validate with checked_unit); NaN in any argument gives NaN; t outside [0, 1]
-// extrapolates (slerp, slerp_as_given: accurately along the great circle, NaN beyond
-// |t A| = detail::slerp_argument_limit; nlerp, slerp_fast: with growing error); infinite t gives NaN.
+/// \file
+/// orient: spherical linear interpolation (slerp), normalised lerp (nlerp) and a fast polynomial slerp.
+///
+/// All functions take unit quaternions a, b and a parameter t, and return the point at fraction t of the
+/// great-circle arc of the unit 3-sphere from a to b (slerp) or its cheaper approximations. In rotation
+/// terms, slerp(a, b, t) = a (a* b)^t: the rotation that turns from a towards b about a fixed axis at a
+/// constant angular rate, reaching b at t = 1.
+///
+///       name                      arc                         cost                      error (docs/interpolation.md)
+///       slerp(a, b, t)            shortest (b and -b same)    atan + 2 sin + 1 sqrt     <= 2.5 eps, unit to 2 eps
+///                                 (orient::kernels, not libm: see slerp_as_given for speed)
+///       slerp_as_given(a, b, t)   the 4D arc from a to b      same                      same for a . b >= 0; long arc 4 eps,
+///                                                                                       unit 3 eps; b = -a: see there
+///       nlerp(a, b, t)            shortest                    1 sqrt                    <= 2.5 eps from its formula
+///       slerp_fast(a, b, t)       shortest                    1 sqrt, ~2N fma, no trig  <= 3 eps (measured 1.6-1.8), unit 2 eps
+///
+/// Shortest arc: b and -b are the same rotation; slerp and nlerp replace b by b' = sign(a . b) b, so
+/// the 4D angle A between a and b' is at most pi/2 (rotation angle 2A <= pi). When a . b == 0 exactly
+/// (the rotations are 180 degrees apart, both arcs are equally short), b' = canonical(b), so b and -b
+/// still give the same result. Near 180 degrees the choice of arc flips discontinuously; that is
+/// inherent to "shortest", not an accident of rounding.
+///
+/// same_hemisphere(reference, q) (public) is the b' = sign(a . b) b these functions use, with its tie
+/// rule at a . b == 0; t converts to the quaternions' T (slerp(qd, qd, 0.5f)).
+///
+/// Bad input (docs/robustness.md): a, b must be unit (debug-asserted, ||q|^2 - 1| <= 2^-10 by default,
+/// config.hpp; validate with checked_unit); NaN in any argument gives NaN; t outside [0, 1]
+/// extrapolates (slerp, slerp_as_given: accurately along the great circle, NaN beyond
+/// |t A| = detail::slerp_argument_limit; nlerp, slerp_fast: with growing error); infinite t gives NaN.
 #pragma once
 
 #include <algorithm>

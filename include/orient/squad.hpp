@@ -1,25 +1,30 @@
-// orient: squad, Shoemake's spherical quadrangle interpolation, and a C1 squad spline.
-//
-// Shoemake, "Quaternion Calculus and Fast Animation", SIGGRAPH '87 course notes (as given by Watt & Watt
-// 1992, p. 366); complete C1 proofs in Kim, Kim & Shin 1996 and Dam, Koch & Lillholm, DIKU-TR-98/5.
-//
-//   squad(q1, q2, s1, s2, h) = slerp(slerp(q1, q2, h), slerp(s1, s2, h), 2h(1-h))
-//   squad_intermediate(prev, q, next) = q Exp(-(Log(q* prev) + Log(q* next)) / 4)
-//
-// (Exp/Log are the full-angle rotation-vector maps, from_rotation_vector / to_rotation_vector; the
-// half-angle quaternion log form exp(-(log(q^-1 prev) + log(q^-1 next))/4) is the same point.)
-//
-// Two defects of common implementations are avoided (GLM 0.9.9.8, measured):
-// - GLM's intermediate() returns a zero quaternion for keys at constant angular velocity, where the
-//   correct intermediate is q itself; here the logarithms are canonical (atan2-based) and the exponential
-//   of the zero vector is the identity, so the result is q.
-// - GLM's squad() takes the given signs: keys in opposite hemispheres give errors up to pi. Here every
-//   slerp is shortest-arc and squad_intermediate / squad_spline align the neighbours' hemispheres first,
-//   so negating any input leaves every rotation unchanged.
-// Bad input (docs/robustness.md): bad key times give valid() == false and NaN (non-finite times are
-// classified by bits, so refused under -ffinite-math-only too); any finite increasing times work,
-// also gaps that overflow (-max, max); keys are not validated: check untrusted keys with
-// checked_keys (curve_support.hpp). NaN t gives NaN.
+/// \file
+/// orient: squad, Shoemake's spherical quadrangle interpolation, and a C1 squad spline.
+///
+/// Shoemake, "Quaternion Calculus and Fast Animation", SIGGRAPH '87 course notes (as given by Watt & Watt
+/// 1992, p. 366); complete C1 proofs in Kim, Kim & Shin 1996 and Dam, Koch & Lillholm, DIKU-TR-98/5.
+///
+///       squad(q1, q2, s1, s2, h) = slerp(slerp(q1, q2, h), slerp(s1, s2, h), 2h(1-h))
+///       squad_intermediate(prev, q, next) = q Exp(-(Log(q* prev) + Log(q* next)) / 4)
+///
+/// (Exp/Log are the full-angle rotation-vector maps, from_rotation_vector / to_rotation_vector; the
+/// half-angle quaternion log form exp(-(log(q^-1 prev) + log(q^-1 next))/4) is the same point.)
+///
+/// Two defects of common implementations are avoided (GLM 0.9.9.8, measured):
+/// - GLM's intermediate() returns a zero quaternion for keys at constant angular velocity, where the
+///
+///       correct intermediate is q itself; here the logarithms are canonical (atan2-based) and the exponential
+///       of the zero vector is the identity, so the result is q.
+///
+/// - GLM's squad() takes the given signs: keys in opposite hemispheres give errors up to pi. Here every
+///
+///       slerp is shortest-arc and squad_intermediate / squad_spline align the neighbours' hemispheres first,
+///       so negating any input leaves every rotation unchanged.
+///
+/// Bad input (docs/robustness.md): bad key times give valid() == false and NaN (non-finite times are
+/// classified by bits, so refused under -ffinite-math-only too); any finite increasing times work,
+/// also gaps that overflow (-max, max); keys are not validated: check untrusted keys with
+/// checked_keys (curve_support.hpp). NaN t gives NaN.
 #pragma once
 
 #include <cmath>

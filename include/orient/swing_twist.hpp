@@ -1,67 +1,72 @@
-// orient: swing-twist decomposition of a rotation about an axis (animation: twist bones, joint limits).
-//
-//   swing_twist(q, twist_axis)   {swing, twist} with q == swing * twist: twist a rotation about
-//                                twist_axis, swing a rotation about an axis perpendicular to it
-//   twist_angle(q, twist_axis)   the signed angle of that twist, in (-pi, pi]
-//
-// Convention (docs/conventions.md): Hamilton product, q * p = "apply p, then q", so q == swing * twist
-// means "apply the twist about twist_axis first (a bone about its own length axis in its rest pose),
-// then the swing", which carries the axis where q does: rotate(swing, a) == rotate(q, a). The twist
-// axis need not be unit: any non-zero finite length is normalised internally (with scaling, so 1e-30
-// or 1e30 give the result of the unit axis); only its direction matters.
-//
-// Formula, a = twist_axis / |twist_axis|, q = (w, v), p = v . a:
-//   twist = (s w, s p a) / |(w, p)|        the projection of q onto the rotations about a, normalised
-//   swing = q * conjugate(twist)           (= (s |(w, p)|, s (w (v - p a) - p (v x a)) / |(w, p)|))
-// with s = sign(w), or sign(p) when w == 0. The swing's vector part w (v - p a) - p (v x a) is
-// perpendicular to a; the twist's is parallel to it.
-// Signs: s makes twist.w >= 0, so twist is the canonical representative of the twist, the same for q
-// and -q (bit for bit), and swing = q * conjugate(twist) carries q's sign: swing_twist(-q) gives the
-// same twist and exactly -swing. For w == 0 (a 180-degree twist) s = sign(p) makes the twist (0, |p| a)
-// / |p|, +180 degrees about a. Reversing the axis (-a) gives the same twist and swing (for w != 0).
-// twist_angle is 2 atan2(s p, |w|) (orient::kernels::atan2, never acos), counter-clockwise about a
-// (right-hand rule) positive, the same for q and -q; -pi_v<T> is returned as pi_v<T>, so the range
-// is (-pi_v<T>, pi_v<T>]. It is the angle of swing_twist's twist: twist == (cos(angle / 2), sin(angle
-// / 2) a) to rounding.
-//
-// The singular case: when the projection (w, p) is exactly zero (w == 0 and p == 0: q is a rotation
-// by exactly 180 degrees about an axis perpendicular to a, a pure swing of 180 degrees) the twist is
-// undefined: every twist about a completes some swing. orient returns the identity twist and
-// swing == q (as given), twist_angle 0. Near it the split is ill-conditioned, as the problem itself
-// is: a change of q by d moves the exact twist by up to |d| / |(w, p)| (rotation angle 2 |d| / |(w,
-// p)|), and along a ray (w, p) = r (c, s) the twist is the constant 2 atan2(s, c) for every r > 0,
-// tiny or subnormal, then the identity at r = 0. |(w, p)| / |q| = cos(swing angle / 2).
-// Every result is valid there too: unit twist, swing perpendicular to a, q == swing * twist to
-// rounding, no NaN, whatever the size of the projection.
-//
-// Domain: q any finite non-zero quaternion (a unit quaternion for a rotation): twist is unit, swing
-// has q's length (both unit for unit q), swing * twist == q. Computed in working_t<T> (double for
-// float, so the float results are rounded once), with q scaled by a power of two when |q|^2 over- or
-// underflows (a rarely taken branch; swing keeps q's scale).
-// Bad input (docs/robustness.md): a zero or non-finite twist_axis, a zero or non-finite q give NaN
-// swing and twist (all components) and a NaN twist_angle, classified by bits, so in every
-// floating-point mode (under -ffast-math, subnormal inputs may be flushed to zero first).
-//
-// Accuracy (tests/swing_twist_test.cpp, against the exact decomposition of the rounded inputs in
-// 113-bit arithmetic; rotation-angle errors in eps of T; n = |(w, p)| / |q| = cos(swing angle / 2) is
-// the conditioning: 1 for a pure twist, -> 0 towards the singular case):
-//                               bound    measured  float    double   long double
-//   twist, swing                4 / n              0.75/n   2.92/n   2.96/n     (worst error x n)
-//     with n >= 1/2 (swing <= 120 degrees)  6      0.76     3.33     2.81
-//   twist_angle (absolute)      4 / n              0.99/n   2.08/n   1.99/n
-//   |swing twist - q| / |q|     5                  0.66     3.23     3.12
-//   ||twist| - 1|               2                  0.39     1.37     1.33
-//   ||swing| - |q|| / |q|       3                  0.38     2.03     2.01
-//   |swing . a| / |q|           2                  0.33     1.55     1.55       (the swing's part about a)
-//   |twist x a|                 2                  0.35     0.72     0.72       (the twist's part off a)
-//   |R(swing) a - R(q) a|       8                  0.72     2.05     1.99       (the swing carries a as q)
-// float computes in double, so its errors are its final rounding's at every n above ~1e-8. A priori
-// (derived and asserted by fuzz/fuzz_animation.cpp): twist <= 2 + 7 / n, swing <= 4 + 7 / n,
-// |swing . a| <= 6 eps |q| (n cancels there), the rest as above. The errors are measured at random
-// rotations and axes, at axes along, perpendicular and 1e-8 from perpendicular to q's axis, at axis
-// and q lengths from subnormal to max / 8, at swings up to pi - 1e-10 and at projections down to
-// subnormal ones. -ffast-math (g++ -O2, clang++ -O3 -march=native): within the 4x of
-// docs/robustness.md (measured 3.28 / n in double).
+/// \file
+/// orient: swing-twist decomposition of a rotation about an axis (animation: twist bones, joint limits).
+///
+///       swing_twist(q, twist_axis)   {swing, twist} with q == swing * twist: twist a rotation about
+///                                    twist_axis, swing a rotation about an axis perpendicular to it
+///       twist_angle(q, twist_axis)   the signed angle of that twist, in (-pi, pi]
+///
+/// Convention (docs/conventions.md): Hamilton product, q * p = "apply p, then q", so q == swing * twist
+/// means "apply the twist about twist_axis first (a bone about its own length axis in its rest pose),
+/// then the swing", which carries the axis where q does: rotate(swing, a) == rotate(q, a). The twist
+/// axis need not be unit: any non-zero finite length is normalised internally (with scaling, so 1e-30
+/// or 1e30 give the result of the unit axis); only its direction matters.
+///
+/// Formula, a = twist_axis / |twist_axis|, q = (w, v), p = v . a:
+///
+///       twist = (s w, s p a) / |(w, p)|        the projection of q onto the rotations about a, normalised
+///       swing = q * conjugate(twist)           (= (s |(w, p)|, s (w (v - p a) - p (v x a)) / |(w, p)|))
+///
+/// with s = sign(w), or sign(p) when w == 0. The swing's vector part w (v - p a) - p (v x a) is
+/// perpendicular to a; the twist's is parallel to it.
+/// Signs: s makes twist.w >= 0, so twist is the canonical representative of the twist, the same for q
+/// and -q (bit for bit), and swing = q * conjugate(twist) carries q's sign: swing_twist(-q) gives the
+/// same twist and exactly -swing. For w == 0 (a 180-degree twist) s = sign(p) makes the twist (0, |p| a)
+/// / |p|, +180 degrees about a. Reversing the axis (-a) gives the same twist and swing (for w != 0).
+/// twist_angle is 2 atan2(s p, |w|) (orient::kernels::atan2, never acos), counter-clockwise about a
+/// (right-hand rule) positive, the same for q and -q; -pi_v<T> is returned as pi_v<T>, so the range
+/// is (-pi_v<T>, pi_v<T>]. It is the angle of swing_twist's twist: twist == (cos(angle / 2), sin(angle
+/// / 2) a) to rounding.
+///
+/// The singular case: when the projection (w, p) is exactly zero (w == 0 and p == 0: q is a rotation
+/// by exactly 180 degrees about an axis perpendicular to a, a pure swing of 180 degrees) the twist is
+/// undefined: every twist about a completes some swing. orient returns the identity twist and
+/// swing == q (as given), twist_angle 0. Near it the split is ill-conditioned, as the problem itself
+/// is: a change of q by d moves the exact twist by up to |d| / |(w, p)| (rotation angle 2 |d| / |(w,
+/// p)|), and along a ray (w, p) = r (c, s) the twist is the constant 2 atan2(s, c) for every r > 0,
+/// tiny or subnormal, then the identity at r = 0. |(w, p)| / |q| = cos(swing angle / 2).
+/// Every result is valid there too: unit twist, swing perpendicular to a, q == swing * twist to
+/// rounding, no NaN, whatever the size of the projection.
+///
+/// Domain: q any finite non-zero quaternion (a unit quaternion for a rotation): twist is unit, swing
+/// has q's length (both unit for unit q), swing * twist == q. Computed in working_t<T> (double for
+/// float, so the float results are rounded once), with q scaled by a power of two when |q|^2 over- or
+/// underflows (a rarely taken branch; swing keeps q's scale).
+/// Bad input (docs/robustness.md): a zero or non-finite twist_axis, a zero or non-finite q give NaN
+/// swing and twist (all components) and a NaN twist_angle, classified by bits, so in every
+/// floating-point mode (under -ffast-math, subnormal inputs may be flushed to zero first).
+///
+/// Accuracy (tests/swing_twist_test.cpp, against the exact decomposition of the rounded inputs in
+/// 113-bit arithmetic; rotation-angle errors in eps of T; n = |(w, p)| / |q| = cos(swing angle / 2) is
+/// the conditioning: 1 for a pure twist, -> 0 towards the singular case):
+///
+///                                   bound    measured  float    double   long double
+///       twist, swing                4 / n              0.75/n   2.92/n   2.96/n     (worst error x n)
+///         with n >= 1/2 (swing <= 120 degrees)  6      0.76     3.33     2.81
+///       twist_angle (absolute)      4 / n              0.99/n   2.08/n   1.99/n
+///       |swing twist - q| / |q|     5                  0.66     3.23     3.12
+///       ||twist| - 1|               2                  0.39     1.37     1.33
+///       ||swing| - |q|| / |q|       3                  0.38     2.03     2.01
+///       |swing . a| / |q|           2                  0.33     1.55     1.55       (the swing's part about a)
+///       |twist x a|                 2                  0.35     0.72     0.72       (the twist's part off a)
+///       |R(swing) a - R(q) a|       8                  0.72     2.05     1.99       (the swing carries a as q)
+///
+/// float computes in double, so its errors are its final rounding's at every n above ~1e-8. A priori
+/// (derived and asserted by fuzz/fuzz_animation.cpp): twist <= 2 + 7 / n, swing <= 4 + 7 / n,
+/// |swing . a| <= 6 eps |q| (n cancels there), the rest as above. The errors are measured at random
+/// rotations and axes, at axes along, perpendicular and 1e-8 from perpendicular to q's axis, at axis
+/// and q lengths from subnormal to max / 8, at swings up to pi - 1e-10 and at projections down to
+/// subnormal ones. -ffast-math (g++ -O2, clang++ -O3 -march=native): within the 4x of
+/// docs/robustness.md (measured 3.28 / n in double).
 #pragma once
 
 #include <cmath>

@@ -1,88 +1,90 @@
-// orient: the Euler conventions of the tools people export from, by the tool's own names, in
-// namespace orient::tools (tools::maya::xyz, tools::unity::order, ...).
-//
-//   maya::xyz ... maya::zyx            Maya rotateOrder                     extrinsic, same letters
-//   blender::XYZ ... blender::ZYX      Blender rotation_mode 'XYZ' ...      extrinsic, same letters
-//   fbx::eOrderXYZ ... fbx::eOrderZYX  FBX SDK FbxEuler::EOrder             extrinsic, same letters
-//   max3ds::XYZ ... max3ds::ZYX        3ds Max Euler XYZ controller axisOrder 1-6  extrinsic
-//   houdini::xyz ... houdini::zyx      Houdini Rotate Order (rOrd)          extrinsic, same letters
-//   threejs::XYZ ... threejs::ZYX      three.js Euler.order                 INTRINSIC, same letters
-//   unity::order                       Quaternion.Euler, Transform.eulerAngles: extrinsic zxy
-//   unreal::order, from_rotator, to_rotator   FRotator: intrinsic ZYX of (Yaw, -Pitch, -Roll)
-//   ros::rpy                           tf2 setRPY / getRPY, REP 103 "fixed axis roll, pitch, yaw": extrinsic xyz
-//   BVH CHANNELS "Zrotation Xrotation Yrotation": parse_euler_order("ZXY"), intrinsic, the channel letters
-//   from_per_axis(v, order), to_per_axis(e, order)   a tool's (rotateX, rotateY, rotateZ) <-> orient's triple
-//
-// THE TRAP. Maya, Blender, FBX, 3ds Max and Houdini all write "XYZ" for the order in which the
-// rotations are APPLIED about the parent's (fixed) axes: R = R_z R_y R_x (column vectors), orient's
-// extrinsic::xyz, parse_euler_order("xyz") in LOWER case. three.js and orient's upper case "XYZ" mean
-// the product in the order written, R = R_x R_y R_z (intrinsic). The two readings of one key differ
-// by a large rotation: Maya rotateOrder xyz with rotate (55, -40, 115) degrees read as
-// parse_euler_order("XYZ") is 113.08 degrees from the pose Maya shows (tests/tool_conventions_test.cpp,
-// MayaKeyReadAsIntrinsicIsOff113Degrees). A tool's letters say which axes, never which frame: take
-// the order from the constants below, not from the letters.
-//
-// Angles. orient's triple e = {a0, a1, a2} holds the angle about order.axis(i) in e[i] (the sequence
-// order), in radians. Tools store one angle per axis (rotateX, rotateY, rotateZ; Vector3 x, y, z)
-// and the order separately: from_per_axis(v, order) gives e[i] = v[order.axis(i)], to_per_axis the
-// inverse. Unity's Quaternion.Euler(x, y, z) is therefore from_euler(from_per_axis({x, y, z},
-// unity::order), unity::order) = from_euler({z, x, y}, extrinsic::zxy). Tools show degrees (Maya,
-// Blender's UI, FBX files, 3ds Max's UI, Houdini, Unity, Unreal, BVH): deg_to_rad first. Blender's
-// Python API, three.js and ROS use radians.
-//
-// Handedness. orient's formulas are coordinate algebra (handedness.hpp): from_euler computes the
-// product of the coordinate matrices R_x, R_y, R_z of transform.hpp in whatever system the numbers
-// are in. Every tool here except Unity and Unreal is right-handed with counter-clockwise positive
-// angles, so its numbers go in unchanged. Unity is left-handed with clockwise positive angles (looking
-// along the axis towards the origin), which gives the same coordinate matrices: the triple above is
-// Unity's rotation in Unity's axes; convert(unity_to_gltf, e, order) re-expresses it in glTF's
-// right-handed axes (extrinsic zxy with (-z, x, -y)). Unreal is left-handed with yaw clockwise seen from
-// above but pitch ("nose up") and roll ("clockwise looking along +X") the other way round in
-// coordinates, so tools::from_rotator negates them: {Yaw, -Pitch, -Roll} with intrinsic::zyx in
-// Unreal's axes; convert(unreal_to_ros, e, order) gives the right-handed ROS body frame (x forward,
-// y left, z up): intrinsic zyx with (-Yaw, -Pitch, Roll).
-//
-// Sources (each tool's own documentation; docs/euler.md has the table with addresses):
-//   Maya: Maya Node Reference, "transform": matrices post-multiplied (p' = p M), R = RX * RY * RZ with
-//     the order given by rotateOrder, RX = [1 0 0; 0 cx sx; 0 -sx cx] ... (row-vector form of the
-//     right-handed rotations): the first letter acts first, about the parent's axes.
-//   Blender: Blender Manual, "Rotation Modes": modes are named from the axis at the bottom of the gimbal
-//     hierarchy to the one on top (so the first letter acts first, the last is fixed to the parent);
-//     positive angles counter-clockwise.
-//   FBX: FBX SDK Developer Help, "Computing Transformation Matrices": V' = M V, and for rotation
-//     order XYZ, R = Rz * Ry * Rx. (eOrderSphericXYZ is not an Euler order and has no constant.)
-//   3ds Max: 3ds Max SDK, "Euler Angles": for XYZ the first rotation is about X, then Y, then Z;
-//     internally static (world) frames. axisOrder 7-9 (XYX, YZY, ZXZ) have no constant: the pages do
-//     not say which track feeds the repeated axis.
-//   Houdini: Houdini help, Object node "Transform Order": the right menu chooses the order in which to
-//     rotate about X, Y and Z. The frame is not stated there; the constants take the parent's (fixed)
-//     axes, as Maya and FBX do (an assumption, marked in docs/euler.md).
-//   three.js: Euler.order: intrinsic Tait-Bryan angles, for 'XYZ' first about local X, then local Y,
-//     then local Z.
-//   Unity: Scripting API Quaternion.Euler: z degrees about z, x about x, y about y, "applied in that
-//     order"; Unity.Mathematics math.RotationOrder.Default: extrinsic z, then x, then y; angles
-//     clockwise looking along the rotation axis towards the origin (RigidTransform.EulerZXY).
-//   Unreal: API reference, TRotator: intrinsic yaw, then pitch, then roll; yaw about up, clockwise from
-//     above; pitch about the new right axis, positive nose up; roll about the final forward axis,
-//     clockwise looking along +X; "Rotator treats yaw as left-handed but pitch and roll as
-//     right-handed". FRotator(Pitch, Yaw, Roll), degrees.
-//   ROS: REP 103, rotation representation 3: "fixed axis roll, pitch, yaw about X, Y, Z axes
-//     respectively"; tf2::Quaternion::setRPY "fixed axis RPY". Radians.
-//   BVH: Biovision's own specification is not available. The format notes of the University of
-//     Wisconsin CS 838 course (1999, research.cs.wisc.edu/graphics/Courses/cs-838-1999/Jeff/BVH.html),
-//     as quoted by users converting BVH, compose the rotation channels in the order listed: for
-//     Zrotation Xrotation Yrotation, v' = v Y X Z with row vectors, i.e. R = R_z R_x R_y with column
-//     vectors: intrinsic ZXY, the channel letters in upper case. Degrees.
-//
-// Exactness. The constants are values; from_per_axis / to_per_axis and from_rotator / to_rotator only move and negate components: exact for every input (NaN moves with its component).
-// The rotation then has from_euler's accuracy (<= 4 eps, docs/euler.md): measured against each
-// tool's matrix built from its documentation in 113-bit arithmetic (every row, 425 angle triples
-// each), worst 1.97 eps (float), 2.25 (double), 2.03 (long double) of rotation angle, bound 4; the
-// round trip tool angles -> quaternion -> to_euler -> tool angles reproduces the rotation to 2.97 /
-// 3.09 / 3.14 eps, bound 8 (tests/tool_conventions_test.cpp).
-//
-// Bad input. An invalid order, and a proper-Euler order (its axis repeats, so one angle per axis is not
-// a triple), give NaN in every component of from_per_axis / to_per_axis.
+/// \file
+/// orient: the Euler conventions of the tools people export from, by the tool's own names, in
+/// namespace orient::tools (tools::maya::xyz, tools::unity::order, ...).
+///
+///       maya::xyz ... maya::zyx            Maya rotateOrder                     extrinsic, same letters
+///       blender::XYZ ... blender::ZYX      Blender rotation_mode 'XYZ' ...      extrinsic, same letters
+///       fbx::eOrderXYZ ... fbx::eOrderZYX  FBX SDK FbxEuler::EOrder             extrinsic, same letters
+///       max3ds::XYZ ... max3ds::ZYX        3ds Max Euler XYZ controller axisOrder 1-6  extrinsic
+///       houdini::xyz ... houdini::zyx      Houdini Rotate Order (rOrd)          extrinsic, same letters
+///       threejs::XYZ ... threejs::ZYX      three.js Euler.order                 INTRINSIC, same letters
+///       unity::order                       Quaternion.Euler, Transform.eulerAngles: extrinsic zxy
+///       unreal::order, from_rotator, to_rotator   FRotator: intrinsic ZYX of (Yaw, -Pitch, -Roll)
+///       ros::rpy                           tf2 setRPY / getRPY, REP 103 "fixed axis roll, pitch, yaw": extrinsic xyz
+///       BVH CHANNELS "Zrotation Xrotation Yrotation": parse_euler_order("ZXY"), intrinsic, the channel letters
+///       from_per_axis(v, order), to_per_axis(e, order)   a tool's (rotateX, rotateY, rotateZ) <-> orient's triple
+///
+/// THE TRAP. Maya, Blender, FBX, 3ds Max and Houdini all write "XYZ" for the order in which the
+/// rotations are APPLIED about the parent's (fixed) axes: R = R_z R_y R_x (column vectors), orient's
+/// extrinsic::xyz, parse_euler_order("xyz") in LOWER case. three.js and orient's upper case "XYZ" mean
+/// the product in the order written, R = R_x R_y R_z (intrinsic). The two readings of one key differ
+/// by a large rotation: Maya rotateOrder xyz with rotate (55, -40, 115) degrees read as
+/// parse_euler_order("XYZ") is 113.08 degrees from the pose Maya shows (tests/tool_conventions_test.cpp,
+/// MayaKeyReadAsIntrinsicIsOff113Degrees). A tool's letters say which axes, never which frame: take
+/// the order from the constants below, not from the letters.
+///
+/// Angles. orient's triple e = {a0, a1, a2} holds the angle about order.axis(i) in e[i] (the sequence
+/// order), in radians. Tools store one angle per axis (rotateX, rotateY, rotateZ; Vector3 x, y, z)
+/// and the order separately: from_per_axis(v, order) gives e[i] = v[order.axis(i)], to_per_axis the
+/// inverse. Unity's Quaternion.Euler(x, y, z) is therefore from_euler(from_per_axis({x, y, z},
+/// unity::order), unity::order) = from_euler({z, x, y}, extrinsic::zxy). Tools show degrees (Maya,
+/// Blender's UI, FBX files, 3ds Max's UI, Houdini, Unity, Unreal, BVH): deg_to_rad first. Blender's
+/// Python API, three.js and ROS use radians.
+///
+/// Handedness. orient's formulas are coordinate algebra (handedness.hpp): from_euler computes the
+/// product of the coordinate matrices R_x, R_y, R_z of transform.hpp in whatever system the numbers
+/// are in. Every tool here except Unity and Unreal is right-handed with counter-clockwise positive
+/// angles, so its numbers go in unchanged. Unity is left-handed with clockwise positive angles (looking
+/// along the axis towards the origin), which gives the same coordinate matrices: the triple above is
+/// Unity's rotation in Unity's axes; convert(unity_to_gltf, e, order) re-expresses it in glTF's
+/// right-handed axes (extrinsic zxy with (-z, x, -y)). Unreal is left-handed with yaw clockwise seen from
+/// above but pitch ("nose up") and roll ("clockwise looking along +X") the other way round in
+/// coordinates, so tools::from_rotator negates them: {Yaw, -Pitch, -Roll} with intrinsic::zyx in
+/// Unreal's axes; convert(unreal_to_ros, e, order) gives the right-handed ROS body frame (x forward,
+/// y left, z up): intrinsic zyx with (-Yaw, -Pitch, Roll).
+///
+/// Sources (each tool's own documentation; docs/euler.md has the table with addresses):
+///
+///       Maya: Maya Node Reference, "transform": matrices post-multiplied (p' = p M), R = RX * RY * RZ with
+///         the order given by rotateOrder, RX = [1 0 0; 0 cx sx; 0 -sx cx] ... (row-vector form of the
+///         right-handed rotations): the first letter acts first, about the parent's axes.
+///       Blender: Blender Manual, "Rotation Modes": modes are named from the axis at the bottom of the gimbal
+///         hierarchy to the one on top (so the first letter acts first, the last is fixed to the parent);
+///         positive angles counter-clockwise.
+///       FBX: FBX SDK Developer Help, "Computing Transformation Matrices": V' = M V, and for rotation
+///         order XYZ, R = Rz * Ry * Rx. (eOrderSphericXYZ is not an Euler order and has no constant.)
+///       3ds Max: 3ds Max SDK, "Euler Angles": for XYZ the first rotation is about X, then Y, then Z;
+///         internally static (world) frames. axisOrder 7-9 (XYX, YZY, ZXZ) have no constant: the pages do
+///         not say which track feeds the repeated axis.
+///       Houdini: Houdini help, Object node "Transform Order": the right menu chooses the order in which to
+///         rotate about X, Y and Z. The frame is not stated there; the constants take the parent's (fixed)
+///         axes, as Maya and FBX do (an assumption, marked in docs/euler.md).
+///       three.js: Euler.order: intrinsic Tait-Bryan angles, for 'XYZ' first about local X, then local Y,
+///         then local Z.
+///       Unity: Scripting API Quaternion.Euler: z degrees about z, x about x, y about y, "applied in that
+///         order"; Unity.Mathematics math.RotationOrder.Default: extrinsic z, then x, then y; angles
+///         clockwise looking along the rotation axis towards the origin (RigidTransform.EulerZXY).
+///       Unreal: API reference, TRotator: intrinsic yaw, then pitch, then roll; yaw about up, clockwise from
+///         above; pitch about the new right axis, positive nose up; roll about the final forward axis,
+///         clockwise looking along +X; "Rotator treats yaw as left-handed but pitch and roll as
+///         right-handed". FRotator(Pitch, Yaw, Roll), degrees.
+///       ROS: REP 103, rotation representation 3: "fixed axis roll, pitch, yaw about X, Y, Z axes
+///         respectively"; tf2::Quaternion::setRPY "fixed axis RPY". Radians.
+///       BVH: Biovision's own specification is not available. The format notes of the University of
+///         Wisconsin CS 838 course (1999, research.cs.wisc.edu/graphics/Courses/cs-838-1999/Jeff/BVH.html),
+///         as quoted by users converting BVH, compose the rotation channels in the order listed: for
+///         Zrotation Xrotation Yrotation, v' = v Y X Z with row vectors, i.e. R = R_z R_x R_y with column
+///         vectors: intrinsic ZXY, the channel letters in upper case. Degrees.
+///
+/// Exactness. The constants are values; from_per_axis / to_per_axis and from_rotator / to_rotator only move and negate components: exact for every input (NaN moves with its component).
+/// The rotation then has from_euler's accuracy (<= 4 eps, docs/euler.md): measured against each
+/// tool's matrix built from its documentation in 113-bit arithmetic (every row, 425 angle triples
+/// each), worst 1.97 eps (float), 2.25 (double), 2.03 (long double) of rotation angle, bound 4; the
+/// round trip tool angles -> quaternion -> to_euler -> tool angles reproduces the rotation to 2.97 /
+/// 3.09 / 3.14 eps, bound 8 (tests/tool_conventions_test.cpp).
+///
+/// Bad input. An invalid order, and a proper-Euler order (its axis repeats, so one angle per axis is not
+/// a triple), give NaN in every component of from_per_axis / to_per_axis.
 #pragma once
 
 #include <limits>

@@ -1,15 +1,18 @@
-// orient: homogeneous 4x4 transforms: translation, scaling, rotations about the coordinate axes,
-// applying a transform to points and vectors, rigid inverse, and translation-rotation-scale (TRS)
-// composition and decomposition.
-//
-// All matrices act on column vectors (p' = M p) with the translation in the last column:
-//   translation(t) = [[1,0,0,tx],[0,1,0,ty],[0,0,1,tz],[0,0,0,1]]
-//   scaling(s)     = diag(sx, sy, sz, 1)
-//   rotation_x(a)  = [[1,0,0,0],[0,c,-s,0],[0,s,c,0],[0,0,0,1]]  (c = cos a, s = sin a; right-handed,
-//   rotation_y(a)  = [[c,0,s,0],[0,1,0,0],[-s,0,c,0],[0,0,0,1]]   counter-clockwise looking down
-//   rotation_z(a)  = [[c,-s,0,0],[s,c,0,0],[0,0,1,0],[0,0,0,1]]   the axis towards the origin)
-// Bad input (docs/robustness.md): NaN propagates; project_point with w = 0 gives inf / NaN;
-// checked_decompose_trs reports not_finite, not_affine, singular and reflection.
+/// \file
+/// orient: homogeneous 4x4 transforms: translation, scaling, rotations about the coordinate axes,
+/// applying a transform to points and vectors, rigid inverse, and translation-rotation-scale (TRS)
+/// composition and decomposition.
+///
+/// All matrices act on column vectors (p' = M p) with the translation in the last column:
+///
+///       translation(t) = [[1,0,0,tx],[0,1,0,ty],[0,0,1,tz],[0,0,0,1]]
+///       scaling(s)     = diag(sx, sy, sz, 1)
+///       rotation_x(a)  = [[1,0,0,0],[0,c,-s,0],[0,s,c,0],[0,0,0,1]]  (c = cos a, s = sin a; right-handed,
+///       rotation_y(a)  = [[c,0,s,0],[0,1,0,0],[-s,0,c,0],[0,0,0,1]]   counter-clockwise looking down
+///       rotation_z(a)  = [[c,-s,0,0],[s,c,0,0],[0,0,1,0],[0,0,0,1]]   the axis towards the origin)
+///
+/// Bad input (docs/robustness.md): NaN propagates; project_point with w = 0 gives inf / NaN;
+/// checked_decompose_trs reports not_finite, not_affine, singular and reflection.
 #pragma once
 
 #include <cmath>

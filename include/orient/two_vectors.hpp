@@ -1,5 +1,6 @@
-// orient: the shortest-arc rotation between two directions, and orthonormal bases.
-// Bad input: docs/robustness.md (zero / NaN / infinite vectors give NaN; checked_from_two_vectors).
+/// \file
+/// orient: the shortest-arc rotation between two directions, and orthonormal bases.
+/// Bad input: docs/robustness.md (zero / NaN / infinite vectors give NaN; checked_from_two_vectors).
 #pragma once
 
 #include <cmath>

@@ -1,58 +1,63 @@
-// orient: camera orientation and projection matrices.
-//
-//   look_rotation(forward, up)      the rotation taking -z to forward, +y towards up (right-handed,
-//                                   the OpenGL camera; GLM quatLookAtRH)
-//   look_rotation_lh(forward, up)   the rotation taking +z to forward, +y towards up (left-handed
-//                                   tools: Unity's Quaternion.LookRotation, DirectX; GLM quatLookAtLH)
-//   look_at(eye, target, up)        the view matrix, world to camera (gluLookAt, glm::lookAtRH)
-//   look_at_lh(eye, target, up)     its left-handed form (glm::lookAtLH, XMMatrixLookAtLH)
-//   perspective(fovy, aspect, z_near, z_far[, clip])     perspective projection
-//   perspective_infinite(fovy, aspect, z_near[, clip])   the same with the far plane at infinity
-//   perspective_reversed_z(...), perspective_reversed_z_infinite(...)   depth 1 at the near plane
-//   orthographic(left, right, bottom, top, z_near, z_far[, clip]), frustum(...[, clip])
-//   checked_perspective(...), checked_orthographic(...), checked_frustum(...)   with a status
-//
-// Conventions. Matrices act on column vectors (clip = P V p, p a point with w = 1), element (row, col)
-// as everywhere in orient, column-major in memory (glUniformMatrix4fv with transpose = GL_FALSE).
-// The camera looks along its -z axis (right-handed view space, OpenGL, GLM's default) or, with the
-// _lh functions and the left-handed clip spaces, along +z (DirectX, Unity). Distances z_near and
-// z_far are positive, measured along the viewing direction. The clip space is a clip_space value:
-//   clip_opengl     right-handed view, depth -1 at the near plane, +1 at the far plane (default;
-//                   glm::perspectiveRH_NO, OpenGL's glFrustum / gluPerspective)
-//   clip_vulkan     right-handed view, depth 0 .. 1 (glm::perspectiveRH_ZO; Vulkan, Metal, WebGPU,
-//                   Direct3D with a right-handed view). Vulkan's clip-space y points down, the
-//                   opposite of OpenGL's: negate element (1, 1) of the projection (or use a viewport
-//                   of negative height) to keep +y up on screen
-//   clip_directx    left-handed view, depth 0 .. 1 (glm::perspectiveLH_ZO, XMMatrixPerspectiveFovLH)
-//   clip_opengl_lh  left-handed view, depth -1 .. 1 (glm::perspectiveLH_NO)
-// Reversed Z maps the near plane to depth 1 and the far plane (or infinity) to 0, which spreads
-// floating-point depth resolution evenly over distance with a [0, 1] depth buffer; it is the
-// standard projection with z_near and z_far exchanged, so it takes the same clip spaces.
-//
-// Accuracy (tests/view_test.cpp, against the 113-bit reference of the rounded inputs):
-//   look_rotation, look_rotation_lh   <= 3 eps (rotation angle) for up 0.3 .. 2.8 rad from forward
-//                                     (measured 1.90 float, 2.02 double, 1.67 long double). Nearer
-//                                     to (anti)parallel the roll is ill-conditioned (up's
-//                                     perpendicular part is what determines it): <= 3 eps /
-//                                     sin(angle) (measured 1.72 / sin); the frame stays orthonormal
-//                                     and the viewing axis exact to a few eps at every angle.
-//   look_at, look_at_lh               elements <= 5 eps (translation relative to 1 + |eye|;
-//                                     measured 2.05)
-//   projections                       the corners of the view volume land on the clip cube's
-//                                     faces to <= 4 eps (measured 1.94); depth relative to its
-//                                     condition number c = (f + n) / (f - n) (depth [-1, 1]) or
-//                                     f / (f - n) ([0, 1]), which is that of the matrix form itself
-// Against GLM 0.9.9.8: within 5.5 eps of its perspective, infinitePerspective, frustum, ortho,
-// lookAt and quatLookAt in every clip space, except glm::frustumLH_* of an asymmetric frustum,
-// where GLM uses the right-handed sign of the off-centre terms (tests: GlmDefectLeftHandedOffCentreFrustum).
-//
-// Bad input (docs/robustness.md): a zero or non-finite forward (target == eye) gives NaN; up zero,
-// parallel or antiparallel to forward gives a valid rotation whose right axis is
-// any_perpendicular(forward) (two_vectors.hpp) -- no roll is better than another there, and the
-// result is never NaN for finite non-zero forward; non-finite up gives NaN. Projections outside
-// their domain (fovy not in (0, pi), aspect <= 0, z_near <= 0 or z_near == z_far for perspective
-// and frustum, an empty box for orthographic and frustum, any non-finite argument) give a matrix of
-// NaN; the checked_ forms say why (status::out_of_domain, status::not_finite).
+/// \file
+/// orient: camera orientation and projection matrices.
+///
+///       look_rotation(forward, up)      the rotation taking -z to forward, +y towards up (right-handed,
+///                                       the OpenGL camera; GLM quatLookAtRH)
+///       look_rotation_lh(forward, up)   the rotation taking +z to forward, +y towards up (left-handed
+///                                       tools: Unity's Quaternion.LookRotation, DirectX; GLM quatLookAtLH)
+///       look_at(eye, target, up)        the view matrix, world to camera (gluLookAt, glm::lookAtRH)
+///       look_at_lh(eye, target, up)     its left-handed form (glm::lookAtLH, XMMatrixLookAtLH)
+///       perspective(fovy, aspect, z_near, z_far[, clip])     perspective projection
+///       perspective_infinite(fovy, aspect, z_near[, clip])   the same with the far plane at infinity
+///       perspective_reversed_z(...), perspective_reversed_z_infinite(...)   depth 1 at the near plane
+///       orthographic(left, right, bottom, top, z_near, z_far[, clip]), frustum(...[, clip])
+///       checked_perspective(...), checked_orthographic(...), checked_frustum(...)   with a status
+///
+/// Conventions. Matrices act on column vectors (clip = P V p, p a point with w = 1), element (row, col)
+/// as everywhere in orient, column-major in memory (glUniformMatrix4fv with transpose = GL_FALSE).
+/// The camera looks along its -z axis (right-handed view space, OpenGL, GLM's default) or, with the
+/// _lh functions and the left-handed clip spaces, along +z (DirectX, Unity). Distances z_near and
+/// z_far are positive, measured along the viewing direction. The clip space is a clip_space value:
+///
+///       clip_opengl     right-handed view, depth -1 at the near plane, +1 at the far plane (default;
+///                       glm::perspectiveRH_NO, OpenGL's glFrustum / gluPerspective)
+///       clip_vulkan     right-handed view, depth 0 .. 1 (glm::perspectiveRH_ZO; Vulkan, Metal, WebGPU,
+///                       Direct3D with a right-handed view). Vulkan's clip-space y points down, the
+///                       opposite of OpenGL's: negate element (1, 1) of the projection (or use a viewport
+///                       of negative height) to keep +y up on screen
+///       clip_directx    left-handed view, depth 0 .. 1 (glm::perspectiveLH_ZO, XMMatrixPerspectiveFovLH)
+///       clip_opengl_lh  left-handed view, depth -1 .. 1 (glm::perspectiveLH_NO)
+///
+/// Reversed Z maps the near plane to depth 1 and the far plane (or infinity) to 0, which spreads
+/// floating-point depth resolution evenly over distance with a [0, 1] depth buffer; it is the
+/// standard projection with z_near and z_far exchanged, so it takes the same clip spaces.
+///
+/// Accuracy (tests/view_test.cpp, against the 113-bit reference of the rounded inputs):
+///
+///       look_rotation, look_rotation_lh   <= 3 eps (rotation angle) for up 0.3 .. 2.8 rad from forward
+///                                         (measured 1.90 float, 2.02 double, 1.67 long double). Nearer
+///                                         to (anti)parallel the roll is ill-conditioned (up's
+///                                         perpendicular part is what determines it): <= 3 eps /
+///                                         sin(angle) (measured 1.72 / sin); the frame stays orthonormal
+///                                         and the viewing axis exact to a few eps at every angle.
+///       look_at, look_at_lh               elements <= 5 eps (translation relative to 1 + |eye|;
+///                                         measured 2.05)
+///       projections                       the corners of the view volume land on the clip cube's
+///                                         faces to <= 4 eps (measured 1.94); depth relative to its
+///                                         condition number c = (f + n) / (f - n) (depth [-1, 1]) or
+///                                         f / (f - n) ([0, 1]), which is that of the matrix form itself
+///
+/// Against GLM 0.9.9.8: within 5.5 eps of its perspective, infinitePerspective, frustum, ortho,
+/// lookAt and quatLookAt in every clip space, except glm::frustumLH_* of an asymmetric frustum,
+/// where GLM uses the right-handed sign of the off-centre terms (tests: GlmDefectLeftHandedOffCentreFrustum).
+///
+/// Bad input (docs/robustness.md): a zero or non-finite forward (target == eye) gives NaN; up zero,
+/// parallel or antiparallel to forward gives a valid rotation whose right axis is
+/// any_perpendicular(forward) (two_vectors.hpp) -- no roll is better than another there, and the
+/// result is never NaN for finite non-zero forward; non-finite up gives NaN. Projections outside
+/// their domain (fovy not in (0, pi), aspect <= 0, z_near <= 0 or z_near == z_far for perspective
+/// and frustum, an empty box for orthographic and frustum, any non-finite argument) give a matrix of
+/// NaN; the checked_ forms say why (status::out_of_domain, status::not_finite).
 #pragma once
 
 #include <algorithm>

@@ -4,7 +4,8 @@ an external URL must name an existing file, and its #fragment an element id (or 
 that file. Links in the tree view's JavaScript data (navtreedata.js, <file>_8hpp.js ...) are checked
 the same way, except that Doxygen's tree sends a file's members to that file's page, which lists
 them (a summary row, <tr class="memitem:ANCHOR">) while their documentation is on the namespace
-page: such a row counts as the anchor for the tree's links. usage: doc_links.py HTML_DIR   (exit 1 and a list of the broken links if any)."""
+page: such a row counts as the anchor for the tree's links, and an enum's row for the links to its
+enumerators (Doxygen's enumerator anchors are the enum's anchor followed by the enumerator's). usage: doc_links.py HTML_DIR   (exit 1 and a list of the broken links if any)."""
 import html.parser
 import pathlib
 import re
@@ -65,7 +66,8 @@ def main():
             if target not in pages:
                 broken.append(f"{page.relative_to(root)}:{line}: {url}: outside the site")
             elif parts.fragment not in pages[target].anchors and not (
-                    line == -1 and parts.fragment in pages[target].summary_rows):
+                    line == -1 and (parts.fragment in pages[target].summary_rows
+                                    or parts.fragment[:33] in pages[target].summary_rows)):
                 broken.append(f"{page.relative_to(root)}:{line}: {url}: no anchor #{parts.fragment}")
     for b in sorted(set(broken)):
         print(b)

@@ -1,9 +1,10 @@
-// orient/batch/elements.hpp (internal to the batch layer, namespace orient::batch::detail): the
-// element bodies of the batch operations -- the scalar formulas written branch-free (mask selects,
-// orient's Newton sqrt and reciprocal sqrt, the *_bounded kernels, no libm call) so that the loops
-// of orient/batch/ops.hpp vectorise -- and the choice, per operation, between these bodies and the
-// scalar API's function (ORIENT_BATCH_VECTOR_ELEMENTS, below). docs/batch.md has which loops
-// vectorise with which compiler and flags, and the speed.
+/// \file
+/// orient/batch/elements.hpp (internal to the batch layer, namespace orient::batch::detail): the
+/// element bodies of the batch operations -- the scalar formulas written branch-free (mask selects,
+/// orient's Newton sqrt and reciprocal sqrt, the *_bounded kernels, no libm call) so that the loops
+/// of orient/batch/ops.hpp vectorise -- and the choice, per operation, between these bodies and the
+/// scalar API's function (ORIENT_BATCH_VECTOR_ELEMENTS, below). docs/batch.md has which loops
+/// vectorise with which compiler and flags, and the speed.
 #pragma once
 
 #include <cmath>
@@ -21,9 +22,6 @@
 #include "../slerp.hpp"
 #include "views.hpp"
 
-/// orient: header-only C++17 rotation math with measured error bounds (conventions:
-/// docs/conventions.md). Every function is declared in a per-configuration inline namespace, left out
-/// of the names here.
 namespace orient {
 inline namespace ORIENT_ISA_NAMESPACE {
 namespace batch {

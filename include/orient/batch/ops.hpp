@@ -1,36 +1,38 @@
-// orient/batch/ops.hpp: the batch operations (namespace orient::batch), each one loop over the
-// views of orient/batch/views.hpp; element i of the output is the scalar operation on element i of
-// the inputs. Free functions, noexcept, `out` last:
-//   multiply(a, b, out)              out[i] = a[i] * b[i]            (Hamilton product)
-//   rotate(q, v, out)                out[i] = rotate(q, v[i])        one quat<T> q for all vectors
-//   rotate(qs, v, out)               out[i] = rotate(qs[i], v[i])    one quaternion per vector
-//   to_mat3(q, out)                  quat -> mat3, out a mat3_view or span<mat3<T>>
-//   to_quat(m, out)                  mat3 -> quat (w >= 0)
-//   normalize(q, out)
-//   slerp(a, b, t, out)              t a span<const T>, per element (shortest arc, as orient::slerp)
-//   nlerp(a, b, t, out)
-//   from_euler(e, order, out)        any of the 24 conventions; `order` is a runtime argument, the
-//   to_euler(q, order, out)          dispatch is done once, outside the loop (24 loop instances)
-//
-// Values: as the scalar ops (unit quaternions, rotation matrices, finite t in [0, 1] for the
-// accuracy statements). NaN elements give NaN in their own output element only. Argument ranges
-// of the bounded kernels: Euler angles |a| <= 2^21 (float) / 2^15 (double); slerp |t| <= 2^18
-// (float) / 2^12 (double); beyond, results are unspecified (not UB). An invalid euler_order gives
-// NaN everywhere, as the scalar functions do.
-//
-// Accuracy (tests/batch_test.cpp compares every element with the scalar API, float and double,
-// random and adversarial batches): multiply, to_mat3, rotate (per quaternion) use the scalar
-// formulas -- they differ from the scalar API only by FMA contraction (<= 2 eps per component).
-// normalize / nlerp use a Newton reciprocal square root (<= 2 eps from the scalar result; huge,
-// tiny and subnormal quaternions, which the scalar normalize rescales, are finished by that scalar
-// normalize in a second pass, see detail::normalize_map); to_quat (2 eps), from_euler (4 eps) and
-// slerp (5 eps; the scalar branch-free formula, float evaluated in float, see slerp_lanes) use
-// orient's sqrt and kernels instead of libm; to_euler's
-// angles describe rotations within 12 eps of the scalar's (near gimbal lock the angles themselves
-// are ill-conditioned, so the test compares rotations; at lock the middle angle is the same exact
-// lock value). rotate with one quaternion applies its matrix (<= 8 eps |v| from the scalar rotate,
-// both being within 5 eps of the exact rotation).
-// Speed (bench/batch_bench.cpp): docs/batch.md.
+/// \file
+/// orient/batch/ops.hpp: the batch operations (namespace orient::batch), each one loop over the
+/// views of orient/batch/views.hpp; element i of the output is the scalar operation on element i of
+/// the inputs. Free functions, noexcept, `out` last:
+///
+///       multiply(a, b, out)              out[i] = a[i] * b[i]            (Hamilton product)
+///       rotate(q, v, out)                out[i] = rotate(q, v[i])        one quat<T> q for all vectors
+///       rotate(qs, v, out)               out[i] = rotate(qs[i], v[i])    one quaternion per vector
+///       to_mat3(q, out)                  quat -> mat3, out a mat3_view or span<mat3<T>>
+///       to_quat(m, out)                  mat3 -> quat (w >= 0)
+///       normalize(q, out)
+///       slerp(a, b, t, out)              t a span<const T>, per element (shortest arc, as orient::slerp)
+///       nlerp(a, b, t, out)
+///       from_euler(e, order, out)        any of the 24 conventions; `order` is a runtime argument, the
+///       to_euler(q, order, out)          dispatch is done once, outside the loop (24 loop instances)
+///
+/// Values: as the scalar ops (unit quaternions, rotation matrices, finite t in [0, 1] for the
+/// accuracy statements). NaN elements give NaN in their own output element only. Argument ranges
+/// of the bounded kernels: Euler angles |a| <= 2^21 (float) / 2^15 (double); slerp |t| <= 2^18
+/// (float) / 2^12 (double); beyond, results are unspecified (not UB). An invalid euler_order gives
+/// NaN everywhere, as the scalar functions do.
+///
+/// Accuracy (tests/batch_test.cpp compares every element with the scalar API, float and double,
+/// random and adversarial batches): multiply, to_mat3, rotate (per quaternion) use the scalar
+/// formulas -- they differ from the scalar API only by FMA contraction (<= 2 eps per component).
+/// normalize / nlerp use a Newton reciprocal square root (<= 2 eps from the scalar result; huge,
+/// tiny and subnormal quaternions, which the scalar normalize rescales, are finished by that scalar
+/// normalize in a second pass, see detail::normalize_map); to_quat (2 eps), from_euler (4 eps) and
+/// slerp (5 eps; the scalar branch-free formula, float evaluated in float, see slerp_lanes) use
+/// orient's sqrt and kernels instead of libm; to_euler's
+/// angles describe rotations within 12 eps of the scalar's (near gimbal lock the angles themselves
+/// are ill-conditioned, so the test compares rotations; at lock the middle angle is the same exact
+/// lock value). rotate with one quaternion applies its matrix (<= 8 eps |v| from the scalar rotate,
+/// both being within 5 eps of the exact rotation).
+/// Speed (bench/batch_bench.cpp): docs/batch.md.
 #pragma once
 
 #include <cstddef>

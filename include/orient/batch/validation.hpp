@@ -1,6 +1,7 @@
-// orient/batch/validation.hpp: validate(out, inputs...), the check of one batch call's views
-// (sizes and overlaps, orient/batch/views.hpp's preconditions) in every build, for views that come
-// from untrusted code; the batch operations themselves do not check (debug builds assert sizes).
+/// \file
+/// orient/batch/validation.hpp: validate(out, inputs...), the check of one batch call's views
+/// (sizes and overlaps, orient/batch/views.hpp's preconditions) in every build, for views that come
+/// from untrusted code; the batch operations themselves do not check (debug builds assert sizes).
 #pragma once
 
 #include <cstddef>

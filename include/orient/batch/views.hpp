@@ -1,27 +1,31 @@
-// orient/batch/views.hpp: the views the batch layer (orient/batch.hpp) reads and writes, and how
-// one element is loaded from and stored into each (namespace orient::batch).
-//
-// Views (aggregates, pointer(s) + element count; T is float or double, const T for inputs):
-//   span<E>          E* data, size          E = T, quat<T>, vec3<T>, mat3<T>, euler<T> (arrays of structs)
-//   quat_view<T>     T *w, *x, *y, *z, size (structure of arrays)
-//   vec3_view<T>     T *x, *y, *z, size
-//   euler_view<T>    T *a0, *a1, *a2, size
-//   mat3_view<T>     T* m[9], size          m[col * 3 + row], the column-major order of mat3::elements
-//   xyzw_view<T>     T* data, size          quaternions interleaved x, y, z, w (glTF, GPU buffers, the
-//                                           memory order of GLM's, Eigen's, DirectXMath's, Unity's and
-//                                           Unreal's quaternions); span<quat<T>> is interleaved w, x, y, z
-// A mutable view converts to its const view. Every batch function takes any mix of the matching
-// views: e.g. multiply(quat_view<const float>, span<const quat<float>>, quat_view<float>).
-//
-// Preconditions of every batch call (orient/batch/validation.hpp checks them on request):
-//   - Sizes: every view of one call must have the same size. Checked by ORIENT_ASSERT (debug
-//     builds); in every build the loop runs over the smallest size, so a mismatch never reads or
-//     writes out of bounds.
-//   - Aliasing: an output array may be exactly an input array (same pointer; in-place, e.g.
-//     normalize(q, q), or to_euler writing a0..a2 over q's x, y, z), because every element is read
-//     completely before it is written; any other overlap of an output with an input, or of two
-//     outputs, is undefined (the loops are marked free of loop-carried dependences:
-//     ORIENT_BATCH_LOOP). validate() reports it as view_error::overlap.
+/// \file
+/// orient/batch/views.hpp: the views the batch layer (orient/batch.hpp) reads and writes, and how
+/// one element is loaded from and stored into each (namespace orient::batch).
+///
+/// Views (aggregates, pointer(s) + element count; T is float or double, const T for inputs):
+///
+///       span<E>          E* data, size          E = T, quat<T>, vec3<T>, mat3<T>, euler<T> (arrays of structs)
+///       quat_view<T>     T *w, *x, *y, *z, size (structure of arrays)
+///       vec3_view<T>     T *x, *y, *z, size
+///       euler_view<T>    T *a0, *a1, *a2, size
+///       mat3_view<T>     T* m[9], size          m[col * 3 + row], the column-major order of mat3::elements
+///       xyzw_view<T>     T* data, size          quaternions interleaved x, y, z, w (glTF, GPU buffers, the
+///                                               memory order of GLM's, Eigen's, DirectXMath's, Unity's and
+///                                               Unreal's quaternions); span<quat<T>> is interleaved w, x, y, z
+///
+/// A mutable view converts to its const view. Every batch function takes any mix of the matching
+/// views: e.g. multiply(quat_view<const float>, span<const quat<float>>, quat_view<float>).
+///
+/// Preconditions of every batch call (orient/batch/validation.hpp checks them on request):
+///
+///   - Sizes: every view of one call must have the same size. Checked by ORIENT_ASSERT (debug
+///     builds); in every build the loop runs over the smallest size, so a mismatch never reads or
+///     writes out of bounds.
+///   - Aliasing: an output array may be exactly an input array (same pointer; in-place, e.g.
+///     normalize(q, q), or to_euler writing a0..a2 over q's x, y, z), because every element is read
+///     completely before it is written; any other overlap of an output with an input, or of two
+///     outputs, is undefined (the loops are marked free of loop-carried dependences:
+///     ORIENT_BATCH_LOOP). validate() reports it as view_error::overlap.
 #pragma once
 
 #include <cstddef>
@@ -44,6 +48,8 @@
 /// (platform.hpp's ORIENT_VECTOR_LOOP.)
 #define ORIENT_BATCH_LOOP ORIENT_VECTOR_LOOP
 
+/// The batch layer's element functions are forced inline into the loops that call them, so that
+/// each loop body is one straight-line block the vectoriser can widen.
 #define ORIENT_BATCH_INLINE ORIENT_FORCE_INLINE
 /// On the element lambdas: clang 14 otherwise keeps the larger ones (slerp, to_quat) out of line,
 /// and a loop with a call does not vectorise.
