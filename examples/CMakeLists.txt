@@ -8,6 +8,19 @@ if(ORIENT_BUILD_TESTS)
     PASS_REGULAR_EXPRESSION "rotate\\(q, x\\) = \\(0.000, 1.000, 0.000\\).*maps z to \\(0.000, 0.000, -1.000\\).*reflection")
 endif()
 
+add_executable(tour tour.cpp)
+target_link_libraries(tour PRIVATE orient::orient orient_warnings)
+if(ORIENT_BUILD_TESTS)
+  add_test(NAME example.tour COMMAND tour)
+  set_tests_properties(example.tour PROPERTIES PASS_REGULAR_EXPRESSION "tour: ok")
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    add_test(NAME example.tour_in_readme
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/readme_excerpt.py
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tour.cpp ${PROJECT_SOURCE_DIR}/README.md)
+  endif()
+endif()
+
 # ---- gimbal_demo: the GLFW + OpenGL 3.3 + Dear ImGui viewer (examples/gimbal_demo/) -------------
 # Built only when its dependencies are present (Debian: libglfw3-dev libimgui-dev libepoxy-dev
 # libstb-dev); its gui tests need xvfb, xauth and xdotool at test time.
