@@ -43,7 +43,7 @@ def main():
     perf_path = os.path.join(ROOT, "docs", "performance.md")
     if os.path.exists(perf_path) and "<!-- performance-table:begin -->" in readme:
         perf = open(perf_path).read()
-        readme = replace_block(readme, "performance-table", first_table_after(perf, "## -O3 -march=native"))
+        readme = replace_block(readme, "performance-table", first_table_after(perf, "## All settings"))
     open(readme_path, "w").write(readme)
     print("README.md tables updated")
 
