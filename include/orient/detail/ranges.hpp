@@ -5,7 +5,7 @@
 #pragma once
 
 #include <cstddef>
-#include <iterator>
+#include <string_view>  // std::data, std::size (also declared there; <iterator> would bring in the stream iterators)
 #include <type_traits>
 
 #include "platform.hpp"
