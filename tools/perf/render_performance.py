@@ -418,6 +418,12 @@ def main():
     for flags, results in results_by_flags.items():
         lines += [f"## {flags}", "", table(without_batch(results)), ""]
     lines += batch_section(results_by_flags)
+    include_cost = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "perf", "include_cost.py")],
+                                  check=True, capture_output=True, text=True).stdout.strip()
+    lines += ["## Include cost", "",
+              "Compile time of one translation unit that includes orient/orient.hpp and calls slerp and a product, against",
+              "the same with GLM's quaternion headers (tools/perf/include_cost.py, medians of 7 interleaved runs):", "",
+              include_cost, ""]
     lines += [GAPS_TEXT, HISTORY_TEXT]
     with open(os.path.join(ROOT, "docs", "performance.md"), "w") as f:
         f.write("\n".join(lines))
