@@ -213,6 +213,12 @@ template <class T> class bezier_spline : public detail::key_spline_evaluation<be
       out_[0] = bisect(keys_[0], in_[0]);
       in_[n - 1] = bisect(keys_[n], out_[n - 1]);
     }
+    arcs_.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      arcs_[3 * i] = detail::fixed_arc<T>::make(keys_[i], out_[i]);
+      arcs_[3 * i + 1] = detail::fixed_arc<T>::make(out_[i], in_[i]);
+      arcs_[3 * i + 2] = detail::fixed_arc<T>::make(in_[i], keys_[i + 1]);
+    }
     valid_ = true;
   }
 
@@ -242,7 +248,10 @@ template <class T> class bezier_spline : public detail::key_spline_evaluation<be
   /// \param t the time (not clamped to the segment's [t_i, t_{i+1}]).
   /// \return the unit quaternion segment(i) gives at t.
   quat<T> evaluate_in(std::size_t i, T t) const noexcept {
-    return segment(i).evaluate(detail::segment_fraction(t, times_[i], times_[i + 1]));
+    const T u = detail::segment_fraction(t, times_[i], times_[i + 1]);
+    const detail::fixed_arc<T>* a = &arcs_[3 * i];
+    const quat<T> p01 = a[0].at(u), p12 = a[1].at(u), p23 = a[2].at(u);
+    return detail::renormalize(slerp(slerp(p01, p12, u), slerp(p12, p23, u), u));
   }
 
  private:
@@ -255,6 +264,7 @@ template <class T> class bezier_spline : public detail::key_spline_evaluation<be
 
   std::vector<T> times_;
   std::vector<quat<T>> keys_, out_, in_;
+  std::vector<detail::fixed_arc<T>> arcs_;  // per segment: q_i-out_i, out_i-in_i, in_i-q_{i+1}
   bool valid_ = false;
 };
 

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "config.hpp"
@@ -222,6 +223,82 @@ inline rotation_rate<T> slerp_with_rate(const rotation_rate<T>& p, const rotatio
   const quat<T> e = from_rotation_vector(v);
   return {slerp(p.q, q.q, w), rotate(conjugate(e), p.omega) + right_jacobian_apply(v, v_dot)};
 }
+
+/// The wider precision of fixed_arc's construction: double for float, long double for double and
+/// long double (on targets where long double is double, the same precision: A and u are then
+/// rounded twice, still within an ulp).
+template <class T> using arc_wide_t = std::conditional_t<std::is_same<T, float>::value, double, long double>;
+
+/// A shortest-arc slerp with fixed end points, precomputed: slerp(p, r, t) = cos(t A) p + sin(t A) u
+/// with r' = same_hemisphere(p, r) (the end slerp(p, r, 1) returns), A the 4D angle from p to r' (at
+/// most pi/2) and u the unit vector orthogonal to p in the plane of p and r' (towards r').
+/// Evaluation is one sincos (detail::slerp_sincos, in working_t<T>) and a combination: no atan, sqrt
+/// or division. Construction in arc_wide_t<T>: d = r' - p (no cancellation for close points),
+/// A = 2 atan2(|d|, |p + r'|), u = normalize(d - (p . d) p) (Gram-Schmidt of the nearly orthogonal
+/// d: accurate also for tiny arcs, 1e-8 rad and below). p == r' (d = 0) gives A = 0, u = 0: p for
+/// every finite t, as slerp(p, p, t). Endpoints: t = 0 gives p bit for bit (sincos(0) = {0, 1});
+/// t = 1 gives r' bit for bit (a select), as slerp. NaN: a NaN or infinite p or r (classified by bits) makes
+/// A, u and r' NaN, so every t gives NaN as slerp does; NaN t gives NaN; |t A| beyond
+/// slerp_argument_limit gives NaN (slerp's extrapolation rule). Size: three quaternions and one
+/// working_t<T> (float 56 bytes, double 104).
+template <class T> struct fixed_arc {
+  /// The start point p (the value at t = 0).
+  quat<T> p;
+  /// The unit partner u, orthogonal to p towards r'.
+  quat<T> u;
+  /// The end point r' = same_hemisphere(p, r) (the value at t = 1).
+  quat<T> r;
+  /// The 4D angle A from p to r', in [0, pi/2] (NaN for a non-finite p or r).
+  working_t<T> angle;
+
+  /// Precomputes the arc from p to r.
+  /// \param from the start point p, a unit quaternion.
+  /// \param to the end point, a unit quaternion (either sign: r' = same_hemisphere(p, to)).
+  /// \return the precomputed arc.
+  static fixed_arc make(const quat<T>& from, const quat<T>& to) noexcept {
+    using Wd = arc_wide_t<T>;
+    const quat<T> to_s = same_hemisphere(from, to);
+    const Wd pw = static_cast<Wd>(from.w), px = static_cast<Wd>(from.x), py = static_cast<Wd>(from.y),
+             pz = static_cast<Wd>(from.z);
+    const Wd rw = static_cast<Wd>(to_s.w), rx = static_cast<Wd>(to_s.x), ry = static_cast<Wd>(to_s.y),
+             rz = static_cast<Wd>(to_s.z);
+    const Wd dw = rw - pw, dx = rx - px, dy = ry - py, dz = rz - pz;
+    const Wd sw = rw + pw, sx = rx + px, sy = ry + py, sz = rz + pz;
+    const Wd nd = std::sqrt((dw * dw + dx * dx) + (dy * dy + dz * dz));
+    const Wd ns = std::sqrt((sw * sw + sx * sx) + (sy * sy + sz * sz));
+    const Wd a = Wd(2) * std::atan2(nd, ns);
+    const Wd pd = (pw * dw + px * dx) + (py * dy + pz * dz);
+    const Wd uw = dw - pd * pw, ux = dx - pd * px, uy = dy - pd * py, uz = dz - pd * pz;
+    const Wd nu = std::sqrt((uw * uw + ux * ux) + (uy * uy + uz * uz));
+    fixed_arc arc;
+    arc.p = from;
+    arc.r = to_s;
+    arc.angle = static_cast<working_t<T>>(a);
+    if (nu > Wd(0)) {
+      arc.u = {static_cast<T>(uw / nu), static_cast<T>(ux / nu), static_cast<T>(uy / nu), static_cast<T>(uz / nu)};
+    } else {
+      arc.u = {T(0), T(0), T(0), T(0)};  // p == r' (or d parallel to p: not for unit keys)
+    }
+    if (!(all_finite(from) && all_finite(to))) {  // by bits: also under -ffinite-math-only
+      arc.angle = std::numeric_limits<working_t<T>>::quiet_NaN();
+      arc.r = nan_quat<T>();
+      arc.u = nan_quat<T>();
+    }
+    return arc;
+  }
+
+  /// The point at t: slerp(p, r, t) (for t in [0, 1] and beyond it, as slerp extrapolates).
+  /// \param t the parameter (0 at p, 1 at r').
+  /// \return cos(t A) p + sin(t A) u, rounded once to T; r' at t = 1.
+  ORIENT_KERNELS_INLINE quat<T> at(T t) const noexcept {
+    using W = working_t<T>;
+    const kernels::sincos_result<W> sc = slerp_sincos<T>(static_cast<W>(t) * angle);
+    const auto f = [&](T pi, T ui) { return static_cast<T>(sc.cos * static_cast<W>(pi) + sc.sin * static_cast<W>(ui)); };
+    const quat<T> q{f(p.w, u.w), f(p.x, u.x), f(p.y, u.y), f(p.z, u.z)};
+    const bool end = t == T(1);
+    return {pick(end, r.w, q.w), pick(end, r.x, q.x), pick(end, r.y, q.y), pick(end, r.z, q.z)};
+  }
+};
 
 /// The renormalisation of the curves' de Casteljau / squad chains: orient::renormalize (quaternion.hpp).
 using ::orient::renormalize;

@@ -141,6 +141,11 @@ template <class T> class squad_spline : public detail::key_spline_evaluation<squ
       s_out_[i] = keys_[i] * from_rotation_vector(T(0.5) * (dpv - rp));
       s_in_[i] = keys_[i] * from_rotation_vector(T(-0.5) * (dmv + rm));
     }
+    arcs_.resize(2 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      arcs_[2 * i] = detail::fixed_arc<T>::make(keys_[i], keys_[i + 1]);
+      arcs_[2 * i + 1] = detail::fixed_arc<T>::make(s_out_[i], s_in_[i + 1]);
+    }
     valid_ = true;
   }
 
@@ -175,7 +180,8 @@ template <class T> class squad_spline : public detail::key_spline_evaluation<squ
   /// \return the unit quaternion segment i's squad gives at t.
   quat<T> evaluate_in(std::size_t i, T t) const noexcept {
     const T h = detail::segment_fraction(t, times_[i], times_[i + 1]);
-    return squad(keys_[i], keys_[i + 1], s_out_[i], s_in_[i + 1], h);
+    const detail::fixed_arc<T>* a = &arcs_[2 * i];
+    return detail::renormalize(slerp(a[0].at(h), a[1].at(h), T(2) * h * (T(1) - h)));
   }
 
  private:
@@ -201,6 +207,7 @@ template <class T> class squad_spline : public detail::key_spline_evaluation<squ
 
   std::vector<T> times_;
   std::vector<quat<T>> keys_, s_out_, s_in_;
+  std::vector<detail::fixed_arc<T>> arcs_;  // per segment: q_i-q_{i+1}, s_i^+-s_{i+1}^-
   bool valid_ = false;
 };
 
