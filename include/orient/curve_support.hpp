@@ -240,7 +240,7 @@ template <class T> using arc_wide_t = std::conditional_t<std::is_same<T, float>:
 /// t = 1 gives r' bit for bit (a select), as slerp. NaN: a NaN or infinite p or r (classified by bits) makes
 /// A, u and r' NaN, so every t gives NaN as slerp does; NaN t gives NaN; |t A| beyond
 /// slerp_argument_limit gives NaN (slerp's extrapolation rule). Size: three quaternions and one
-/// working_t<T> (float 56 bytes, double 104).
+/// working_t<T> (float 56 bytes, double 104, x87 long double 208).
 template <class T> struct fixed_arc {
   /// The start point p (the value at t = 0).
   quat<T> p;
