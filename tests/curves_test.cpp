@@ -749,7 +749,8 @@ TYPED_TEST(Curves, PrecomputedEvaluationMatchesTheFullChain) {
   for (const char* name : {"bezier_spline", "squad_spline"}) {
     // The 113-bit chain of the same control points: the full chain measured 1.67 / 2.01 / 2.30 eps
     // (Bezier, float / double / long double) and 1.33 / 2.92 / 2.10 (squad), the precomputed one
-    // 1.62 / 2.19 / 2.34 and 2.00 / 3.19 / 2.97: one bound for both, 4 eps (x4 under fast-math).
+    // 1.67 / 2.19 / 2.34 and 1.33 / 2.92 / 2.97 (-ffast-math: 2.97 / 3.22 / 2.91, 2.13 / 3.24 / 2.94):
+    // one bound for both, 4 eps (x4 under fast-math).
     // Between the two: the sum, 8 eps.
     EXPECT_LE(vs_ref_new[name].error, 4.0 * orient_test::bound_scale) << name << ": " << vs_ref_new[name];
     EXPECT_LE(vs_ref_old[name].error, 4.0 * orient_test::bound_scale) << name << ": " << vs_ref_old[name];

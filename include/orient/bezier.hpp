@@ -18,8 +18,8 @@
 /// keys and control points (the only heap allocation, at construction); evaluation allocates nothing and
 /// throws nothing. bezier_spline::evaluate precomputes the first de Casteljau level: its three slerps
 /// have fixed end points, so each is stored as angle and orthonormal partner (detail::fixed_arc) and
-/// costs one sincos; levels 2 and 3 are full slerps. That adds three fixed_arc per segment: float
-/// 168 bytes, double 312, long double (x87) 624, besides the 3 quaternions per segment of keys and
+/// costs two sinc polynomials; levels 2 and 3 are full slerps. That adds three fixed_arc per segment: float
+/// 192 bytes, double 336, long double (x87) 672, besides the 3 quaternions per segment of keys and
 /// control points. evaluate_with_rate (the angular velocities) runs the full chain.
 /// Bad input (docs/robustness.md): bad key times give valid() == false and NaN (non-finite times are
 /// classified by bits, so refused under -ffinite-math-only too); any finite increasing times work,
@@ -174,8 +174,8 @@ inline shoemake_controls<T> shoemake_control_points(const quat<T>& prev, const q
 /// value at the end). Invalid input (fewer than two keys, sizes differ, times not finite and strictly
 /// increasing) gives valid() == false and NaN results.
 /// Measured (tests/curves_test.cpp): keys exact; unit to 2 eps; great circles reproduced at constant speed.
-/// Evaluation: three precomputed slerps (one sincos each, detail::fixed_arc; per segment float
-/// 168 bytes, double 312, long double 624 more than the control points) and three full slerps; against
+/// Evaluation: three precomputed slerps (two sinc polynomials each, detail::fixed_arc; per segment float
+/// 192 bytes, double 336, long double 672 more than the control points) and three full slerps; against
 /// bezier_point of segment(i), the full chain, within 4 eps of the 113-bit chain like it (tests,
 /// PrecomputedEvaluationMatchesTheFullChain: random and adversarial keys).
 ///

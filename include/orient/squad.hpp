@@ -90,9 +90,9 @@ template <class T> inline quat<T> squad_intermediate(const quat<T>& prev, const 
 /// Keys are made hemisphere-consistent first. Evaluation outside [t_0, t_n] is clamped. Invalid input
 /// gives valid() == false and NaN results. Owns std::vectors (allocated at construction only).
 /// Evaluation precomputes the two slerps with fixed end points, q_i to q_{i+1} and s_i^+ to s_{i+1}^-,
-/// as angle and orthonormal partner (detail::fixed_arc: one sincos each, no atan, sqrt or division);
+/// as angle and orthonormal partner (detail::fixed_arc: two sinc polynomials each, no atan, sqrt or division);
 /// the outer slerp, whose ends move with h, is a full slerp. That adds two fixed_arc per segment:
-/// float 112 bytes, double 208, long double (x87) 416. The value is within 4 eps of the 113-bit
+/// float 128 bytes, double 224, long double (x87) 448. The value is within 4 eps of the 113-bit
 /// chain, as squad()'s (tests, PrecomputedEvaluationMatchesTheFullChain); the angular velocities
 /// run the full chain.
 ///
