@@ -759,6 +759,46 @@ TYPED_TEST(Curves, PrecomputedEvaluationMatchesTheFullChain) {
   }
 }
 
+// evaluate_in outside the segment (u < 0, u > 1) extrapolates: the precomputed arcs take their
+// sincos form there, the full chain slerp's extrapolation; both against the 113-bit chain.
+TYPED_TEST(Curves, PrecomputedEvaluationExtrapolatesLikeTheFullChain) {
+  using T = TypeParam;
+  ref::rng r(233);
+  ft::worst_case b_new, b_old, q_new, q_old;
+  for (int trial = 0; trial < 6; ++trial) {
+    const key_set<T> k = random_keys<T>(r, 6, trial % 2 == 0);
+    const orient::bezier_spline<T> bz(k.times, k.keys);
+    const orient::squad_spline<T> sq(k.times, k.keys);
+    const std::vector<orient::quat<T>>& kk = sq.keys();
+    for (std::size_t i = 0; i + 1 < kk.size(); ++i)
+      for (const T u : {T(-0.5), T(-0.125), T(1.125), T(1.5), T(2)}) {
+        const T t = k.times[i] + u * (k.times[i + 1] - k.times[i]);
+        const T uu = orient::detail::segment_fraction(t, k.times[i], k.times[i + 1]);
+        const ref::real ur(uu);
+        const auto input = [&] { return ft::describe("trial", trial, "segment", i, "u", uu); };
+        const orient::bezier_segment<T> s = bz.segment(i);
+        const ref::quat b01 = ref_fixed_slerp(s.p0, s.p1, ur), b12 = ref_fixed_slerp(s.p1, s.p2, ur),
+                        b23 = ref_fixed_slerp(s.p2, s.p3, ur);
+        const ref::quat b_ref = ref::slerp(ref::slerp(b01, b12, ur), ref::slerp(b12, b23, ur), ur);
+        const orient::quat<T> c1 = sq.control_after(i), c2 = sq.control_before(i + 1);
+        const ref::quat q_ref = ref::slerp(ref_fixed_slerp(kk[i], kk[i + 1], ur), ref_fixed_slerp(c1, c2, ur), 2 * ur * (1 - ur));
+        // Per unit of slerp's extrapolation bound (4 + 8 |u|) eps.
+        const double scale = 4.0 + 8.0 * std::abs(to_d(uu));
+        b_new.add(ref::in_eps<T>(ref::rotation_angle(ref::from(bz.evaluate_in(i, t)), b_ref)) / scale, input);
+        b_old.add(ref::in_eps<T>(ref::rotation_angle(ref::from(s.evaluate(uu)), b_ref)) / scale, input);
+        q_new.add(ref::in_eps<T>(ref::rotation_angle(ref::from(sq.evaluate_in(i, t)), q_ref)) / scale, input);
+        q_old.add(ref::in_eps<T>(ref::rotation_angle(ref::from(orient::squad(kk[i], kk[i + 1], c1, c2, uu)), q_ref)) / scale,
+                  input);
+      }
+  }
+  std::printf("[%s] extrapolation, in units of (4 + 8|u|) eps: bezier precomputed %.3f, full chain %.3f; squad %.3f, %.3f\n",
+              ft::type_name<T>(), b_new.error, b_old.error, q_new.error, q_old.error);
+  // Measured: precomputed 0.38 / 0.50 / 0.48 (Bezier, float / double / long double) and 0.26 / 0.51 /
+  // 0.82 (squad); full chain 0.58 / 1.44 / 1.04 and 0.24 / 0.92 / 1.03 (a chain of slerps, each within
+  // one unit): one bound for both, 2 units (x4 under fast-math).
+  for (const ft::worst_case* w : {&b_new, &b_old, &q_new, &q_old}) EXPECT_LE(w->error, 2.0 * orient_test::bound_scale) << *w;
+}
+
 // A NaN key: the segments next to it are NaN at every t (as the full chain), also at their ends.
 TYPED_TEST(Curves, PrecomputedEvaluationOfNaNKeysIsNaN) {
   using T = TypeParam;
