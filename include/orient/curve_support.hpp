@@ -315,10 +315,10 @@ template <class T> struct fixed_arc {
         const bool start = (t == T(0)) | (angle == 0.0);  // p == r': p for every t, as slerp
         q = {pick(start, p.w, q.w), pick(start, p.x, q.x), pick(start, p.y, q.y), pick(start, p.z, q.z)};
       } else {
-        q = extrapolated(t);
+        q = far(t);
       }
     } else {
-      q = extrapolated(t);
+      q = far(t);
     }
     const bool end = t == T(1);
     return {pick(end, r.w, q.w), pick(end, r.x, q.x), pick(end, r.y, q.y), pick(end, r.z, q.z)};
@@ -326,7 +326,7 @@ template <class T> struct fixed_arc {
 
  private:
   /// cos(t A) p + sin(t A) u by slerp_sincos: any t (NaN beyond slerp_argument_limit, NaN t NaN).
-  ORIENT_KERNELS_INLINE quat<T> extrapolated(T t) const noexcept {
+  ORIENT_KERNELS_INLINE quat<T> far(T t) const noexcept {
     using W = working_t<T>;
     const kernels::sincos_result<W> sc = slerp_sincos<T>(static_cast<W>(t) * angle);
     const auto f = [&](T pi, T ui) { return static_cast<T>(sc.cos * static_cast<W>(pi) + sc.sin * static_cast<W>(ui)); };
