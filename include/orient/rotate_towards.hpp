@@ -33,8 +33,9 @@
 /// Domain: unit from and to (debug-asserted, as slerp: ||q|^2 - 1| <= 2^-10); any max_angle, +inf
 /// meaning "arrive" and -inf "stay". A step far below the resolution of T (max_angle of a few eps,
 /// float ~1e-7 rad) may round to `from` itself: it does not accumulate.
-/// Bad input (docs/robustness.md): NaN or infinity in from, to or max_angle, or a zero quaternion,
-/// gives NaN (all components), classified by bits, so in every floating-point mode.
+/// Bad input (docs/robustness.md): NaN or infinity in from or to, a NaN max_angle, or a zero quaternion,
+/// gives NaN (all components), classified by bits, so in every floating-point mode (an infinite
+/// max_angle is not bad input: see Domain).
 ///
 /// Accuracy (tests/rotate_towards_test.cpp, against the 113-bit slerp of the rounded inputs at the
 /// exact t = max_angle / angle; rotation-angle errors in eps of T):
@@ -63,7 +64,7 @@ inline namespace ORIENT_ISA_NAMESPACE {
 /// from turned towards to along the shortest arc by at most max_angle radians of rotation angle:
 /// to itself (as given) when angle_between(from, to) <= max_angle, from itself when max_angle <= 0,
 /// else slerp(from, to, max_angle / angle_between(from, to)). Never overshoots. NaN for NaN or
-/// infinite input or a zero quaternion. See the file comment of rotate_towards.hpp for 180 degrees and
+/// infinite from or to, a NaN max_angle, or a zero quaternion (+-inf max_angle: arrive / stay). See the file comment of rotate_towards.hpp for 180 degrees and
 /// the measured error.
 /// \param from the rotation to turn, a unit quaternion.
 /// \param to the rotation to turn towards, a unit quaternion.
