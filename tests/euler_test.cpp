@@ -13,6 +13,8 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "matchers.hpp"
@@ -588,3 +590,30 @@ TYPED_TEST(EulerConstantConvention, ConstantConventionEqualsRunTimeConvention) {
   EXPECT_EQ(mismatches, 0);
 }
 }  // namespace
+
+// The order known only at run time (through a volatile, as when it is read from a file) takes the
+// same arithmetic as the constant order the compiler folds: every order-dependent choice is a
+// blend of operands (detail::axis_times, to_hopf, euler_core), so the results agree bit for bit.
+template <class T, std::size_t... I>
+void expect_runtime_order_matches_constant(const orient::euler<T>& e, std::index_sequence<I...>) {
+  static volatile std::size_t index = 0;
+  const auto one = [&](auto constant) {
+    constexpr std::size_t k = decltype(constant)::value;
+    index = k;
+    const orient::euler_order runtime = orient::euler_orders[index];
+    const orient::quat<T> q_const = orient::from_euler(e, orient::euler_orders[k]), q_run = orient::from_euler(e, runtime);
+    EXPECT_TRUE(ft::same_bits(q_const, q_run)) << runtime.name() << " from_euler " << e.a0 << " " << e.a1 << " " << e.a2;
+    const orient::euler<T> a_const = orient::to_euler(q_const, orient::euler_orders[k]),
+                           a_run = orient::to_euler(q_const, runtime);
+    EXPECT_TRUE(ft::same_bits(a_const, a_run)) << runtime.name() << " to_euler " << e.a0 << " " << e.a1 << " " << e.a2;
+  };
+  (one(std::integral_constant<std::size_t, I>{}), ...);
+}
+
+TYPED_TEST(Euler, RunTimeOrderGivesTheConstantOrdersBits) {
+  using T = TypeParam;
+  ref::rng r(900);
+  std::vector<orient::euler<T>> cases{{T(0), T(0), T(0)}, {T(0.3), orient::pi_v<T> / 2, T(0.2)}, {T(-1), T(0), T(2)}};
+  for (int i = 0; i < 200; ++i) cases.push_back({uniform<T>(r, -4, 4), uniform<T>(r, -4, 4), uniform<T>(r, -4, 4)});
+  for (const orient::euler<T>& e : cases) expect_runtime_order_matches_constant(e, std::make_index_sequence<24>{});
+}
