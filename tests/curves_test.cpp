@@ -634,4 +634,188 @@ TYPED_TEST(Curves, SquadSplineWithUniformTimesUsesShoemakesIntermediates) {
   }
 }
 
+// ---- precomputed fixed-end slerps (bezier_spline / squad_spline evaluation) ------------------------
+
+// Key sets for the precomputed evaluation: random walks, and adversarial sequences (identical
+// consecutive keys, keys negated and 1e-7 rad apart, 180-degree segments, 1e-8 rad segments).
+template <class T> std::vector<key_set<T>> precompute_key_sets(ref::rng& r) {
+  std::vector<key_set<T>> sets;
+  for (const bool uniform : {true, false})
+    for (int trial = 0; trial < 4; ++trial) sets.push_back(random_keys<T>(r, 3 + static_cast<std::size_t>(trial) * 3, uniform));
+  for (int trial = 0; trial < 8; ++trial) {
+    key_set<T> k;
+    ref::quat q = r.unit_quat();
+    T t = T(0);
+    for (int i = 0; i < 12; ++i) {
+      k.keys.push_back(ref::to<T>(q));
+      k.times.push_back(t);
+      t += trial % 2 == 0 ? T(1) : static_cast<T>(r.uniform(0.3, 3.0));
+      switch ((i + trial) % 6) {
+        case 0:
+          break;  // identical key
+        case 1:
+          q = -(q * ref::rotation_by(r, ref::real(1e-7)));
+          break;  // antipodal-ish
+        case 2:
+          q = q * ref::rotation_by(r, ref::real(3.14159265358979323846));
+          break;  // 180 degrees
+        case 3:
+          q = q * ref::rotation_by(r, ref::real(1e-8));
+          break;  // tiny
+        case 4:
+          q = q * ref::rotation_by(r, ref::real(r.uniform(2.0, 3.1)));
+          break;  // long
+        default:
+          q = q * ref::rotation_by(r, ref::real(r.uniform(0.1, 1.0)));
+          break;
+      }
+    }
+    sets.push_back(k);
+  }
+  return sets;
+}
+
+// The 113-bit value of a slerp chain link: the fixed-end slerps take the end's sign as orient does
+// (same_hemisphere in T: at 180 degrees both arcs are shortest, and the curve takes that one).
+template <class T> ref::quat ref_fixed_slerp(const orient::quat<T>& a, const orient::quat<T>& b, const ref::real& u) {
+  return ref::slerp_as_given(ref::from(a), ref::from(orient::same_hemisphere(a, b)), u);
+}
+
+// evaluate() (precomputed level-1 slerps) against the previous evaluation (bezier_point / squad of
+// the same control points, six / three full slerps) and against the 113-bit chain of the same
+// control points, at segment ends and inside; and the endpoint and NaN rules.
+TYPED_TEST(Curves, PrecomputedEvaluationMatchesTheFullChain) {
+  using T = TypeParam;
+  ref::rng r(231);
+  std::map<std::string, ft::worst_case> vs_old, vs_ref_new, vs_ref_old, unit;
+  for (const key_set<T>& k : precompute_key_sets<T>(r)) {
+    const orient::bezier_spline<T> bz(k.times, k.keys);
+    const orient::squad_spline<T> sq(k.times, k.keys);
+    ASSERT_TRUE(bz.valid() && sq.valid());
+    // The aligned keys (at exactly 180 degrees, dot == 0, the sign of the start decides the arc).
+    const std::vector<orient::quat<T>>& kk = sq.keys();
+    for (std::size_t i = 0; i + 1 < k.times.size(); ++i) {
+      const T t0 = k.times[i], t1 = k.times[i + 1];
+      std::vector<T> ts{t0, t1};
+      for (int j = 0; j < 24; ++j) ts.push_back(t0 + (t1 - t0) * static_cast<T>(r.uniform()));
+      for (const T t : ts) {
+        const T u = orient::detail::segment_fraction(t, t0, t1);
+        const auto input = [&] { return ft::describe("segment", i, "of", k.keys.size() - 1, "u", u, "keys", kk[i], kk[i + 1]); };
+        const orient::bezier_segment<T> s = bz.segment(i);
+        const orient::quat<T> b_new = bz.evaluate_in(i, t), b_old = s.evaluate(u);
+        const ref::real ur(u);
+        const ref::quat b01 = ref_fixed_slerp(s.p0, s.p1, ur), b12 = ref_fixed_slerp(s.p1, s.p2, ur),
+                        b23 = ref_fixed_slerp(s.p2, s.p3, ur);
+        const ref::quat b_ref = ref::slerp(ref::slerp(b01, b12, ur), ref::slerp(b12, b23, ur), ur);
+        const orient::quat<T> c1 = sq.control_after(i), c2 = sq.control_before(i + 1);
+        const orient::quat<T> q_new = sq.evaluate_in(i, t), q_old = orient::squad(kk[i], kk[i + 1], c1, c2, u);
+        const ref::quat q_ref = ref::slerp(ref_fixed_slerp(kk[i], kk[i + 1], ur), ref_fixed_slerp(c1, c2, ur), 2 * ur * (1 - ur));
+        vs_old["bezier_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(b_new), ref::from(b_old))), input);
+        vs_old["squad_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(q_new), ref::from(q_old))), input);
+        vs_ref_new["bezier_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(b_new), b_ref)), input);
+        vs_ref_new["squad_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(q_new), q_ref)), input);
+        vs_ref_old["bezier_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(b_old), b_ref)), input);
+        vs_ref_old["squad_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(q_old), q_ref)), input);
+        unit["bezier_spline"].add(ref::in_eps<T>(ref::unit_defect(ref::from(b_new))), input);
+        unit["squad_spline"].add(ref::in_eps<T>(ref::unit_defect(ref::from(q_new))), input);
+        // The segment's ends, bit for bit as the full chain: its first key at u = 0, its last (up to
+        // sign) at u = 1.
+        if (u == T(0)) {
+          EXPECT_TRUE(same_or_fast_math_close(b_new, b_old)) << input();
+          EXPECT_TRUE(same_or_fast_math_close(q_new, q_old)) << input();
+          EXPECT_TRUE(same_or_fast_math_close(b_new, kk[i])) << input();
+        }
+        if (u == T(1)) {
+          EXPECT_TRUE(same_up_to_sign(b_new, b_old)) << input();
+          EXPECT_TRUE(same_up_to_sign(q_new, q_old)) << input();
+          EXPECT_TRUE(same_up_to_sign(b_new, k.keys[i + 1])) << input();
+        }
+      }
+    }
+    // Through evaluate(): the keys themselves at the key times (segment boundaries).
+    for (std::size_t i = 0; i < k.keys.size(); ++i) {
+      EXPECT_TRUE(same_up_to_sign(bz.evaluate(k.times[i]), k.keys[i])) << i;
+      EXPECT_TRUE(same_up_to_sign(sq.evaluate(k.times[i]), k.keys[i])) << i;
+    }
+    if (!orient_test::finite_math_only) {
+      EXPECT_TRUE(orient::detail::is_nan(bz.evaluate(std::numeric_limits<T>::quiet_NaN()).w));
+      EXPECT_TRUE(orient::detail::is_nan(sq.evaluate(std::numeric_limits<T>::quiet_NaN()).w));
+    }
+  }
+  for (const char* name : {"bezier_spline", "squad_spline"})
+    std::printf(
+        "[%s %s] precomputed vs full chain %.2f eps; vs 113-bit chain: precomputed %.2f, full chain %.2f eps; unit %.2f eps\n",
+        name, ft::type_name<T>(), vs_old[name].error, vs_ref_new[name].error, vs_ref_old[name].error, unit[name].error);
+  for (const char* name : {"bezier_spline", "squad_spline"}) {
+    // The 113-bit chain of the same control points: the full chain measured 1.67 / 2.01 / 2.30 eps
+    // (Bezier, float / double / long double) and 1.33 / 2.92 / 2.10 (squad), the precomputed one
+    // 1.67 / 2.19 / 2.34 and 1.33 / 2.92 / 2.97 (-ffast-math: 2.97 / 3.22 / 2.91, 2.13 / 3.24 / 2.94):
+    // one bound for both, 4 eps (x4 under fast-math).
+    // Between the two: the sum, 8 eps.
+    EXPECT_LE(vs_ref_new[name].error, 4.0 * orient_test::bound_scale) << name << ": " << vs_ref_new[name];
+    EXPECT_LE(vs_ref_old[name].error, 4.0 * orient_test::bound_scale) << name << ": " << vs_ref_old[name];
+    EXPECT_LE(vs_old[name].error, 8.0 * orient_test::bound_scale) << name << ": " << vs_old[name];
+    EXPECT_LE(unit[name].error, 2.0) << name << ": " << unit[name];
+  }
+}
+
+// evaluate_in outside the segment (u < 0, u > 1) extrapolates: the precomputed arcs take their
+// sincos form there, the full chain slerp's extrapolation; both against the 113-bit chain.
+TYPED_TEST(Curves, PrecomputedEvaluationExtrapolatesLikeTheFullChain) {
+  using T = TypeParam;
+  ref::rng r(233);
+  ft::worst_case b_new, b_old, q_new, q_old;
+  for (int trial = 0; trial < 6; ++trial) {
+    const key_set<T> k = random_keys<T>(r, 6, trial % 2 == 0);
+    const orient::bezier_spline<T> bz(k.times, k.keys);
+    const orient::squad_spline<T> sq(k.times, k.keys);
+    const std::vector<orient::quat<T>>& kk = sq.keys();
+    for (std::size_t i = 0; i + 1 < kk.size(); ++i)
+      for (const T u : {T(-0.5), T(-0.125), T(1.125), T(1.5), T(2)}) {
+        const T t = k.times[i] + u * (k.times[i + 1] - k.times[i]);
+        const T uu = orient::detail::segment_fraction(t, k.times[i], k.times[i + 1]);
+        const ref::real ur(uu);
+        const auto input = [&] { return ft::describe("trial", trial, "segment", i, "u", uu); };
+        const orient::bezier_segment<T> s = bz.segment(i);
+        const ref::quat b01 = ref_fixed_slerp(s.p0, s.p1, ur), b12 = ref_fixed_slerp(s.p1, s.p2, ur),
+                        b23 = ref_fixed_slerp(s.p2, s.p3, ur);
+        const ref::quat b_ref = ref::slerp(ref::slerp(b01, b12, ur), ref::slerp(b12, b23, ur), ur);
+        const orient::quat<T> c1 = sq.control_after(i), c2 = sq.control_before(i + 1);
+        const ref::quat q_ref = ref::slerp(ref_fixed_slerp(kk[i], kk[i + 1], ur), ref_fixed_slerp(c1, c2, ur), 2 * ur * (1 - ur));
+        // Per unit of slerp's extrapolation bound (4 + 8 |u|) eps.
+        const double scale = 4.0 + 8.0 * std::abs(to_d(uu));
+        b_new.add(ref::in_eps<T>(ref::rotation_angle(ref::from(bz.evaluate_in(i, t)), b_ref)) / scale, input);
+        b_old.add(ref::in_eps<T>(ref::rotation_angle(ref::from(s.evaluate(uu)), b_ref)) / scale, input);
+        q_new.add(ref::in_eps<T>(ref::rotation_angle(ref::from(sq.evaluate_in(i, t)), q_ref)) / scale, input);
+        q_old.add(ref::in_eps<T>(ref::rotation_angle(ref::from(orient::squad(kk[i], kk[i + 1], c1, c2, uu)), q_ref)) / scale,
+                  input);
+      }
+  }
+  std::printf("[%s] extrapolation, in units of (4 + 8|u|) eps: bezier precomputed %.3f, full chain %.3f; squad %.3f, %.3f\n",
+              ft::type_name<T>(), b_new.error, b_old.error, q_new.error, q_old.error);
+  // Measured: precomputed 0.38 / 0.50 / 0.48 (Bezier, float / double / long double) and 0.26 / 0.51 /
+  // 0.82 (squad); full chain 0.58 / 1.44 / 1.04 and 0.24 / 0.92 / 1.03 (a chain of slerps, each within
+  // one unit): one bound for both, 2 units (x4 under fast-math).
+  for (const ft::worst_case* w : {&b_new, &b_old, &q_new, &q_old}) EXPECT_LE(w->error, 2.0 * orient_test::bound_scale) << *w;
+}
+
+// A NaN key: the segments next to it are NaN at every t (as the full chain), also at their ends.
+TYPED_TEST(Curves, PrecomputedEvaluationOfNaNKeysIsNaN) {
+  using T = TypeParam;
+  if (orient_test::finite_math_only) GTEST_SKIP() << "NaN input is unspecified under -ffinite-math-only";
+  ref::rng r(232);
+  key_set<T> k = random_keys<T>(r, 5, false);
+  k.keys[2].y = std::numeric_limits<T>::quiet_NaN();
+  const orient::bezier_spline<T> bz(k.times, k.keys);
+  const orient::squad_spline<T> sq(k.times, k.keys);
+  for (std::size_t i = 1; i < 3; ++i)
+    for (const T u : {T(0), T(0.25), T(1)}) {
+      const T t = k.times[i] + u * (k.times[i + 1] - k.times[i]);
+      const bool old_nan = orient::detail::is_nan(bz.segment(i).evaluate(u).w);
+      EXPECT_EQ(orient::detail::is_nan(bz.evaluate_in(i, t).w), old_nan) << i << " " << u;
+      EXPECT_TRUE(orient::detail::is_nan(sq.evaluate_in(i, t).w) || orient::detail::is_nan(sq.evaluate_in(i, t).x))
+          << i << " " << u;
+    }
+}
+
 }  // namespace

@@ -16,7 +16,11 @@
 /// 5-100 eps relative, rounding); the angular acceleration jumps at keys. Keys are interpolated exactly (the de Casteljau
 /// chain returns its end points bit-for-bit). Storage: bezier_spline owns std::vectors of its times,
 /// keys and control points (the only heap allocation, at construction); evaluation allocates nothing and
-/// throws nothing.
+/// throws nothing. bezier_spline::evaluate precomputes the first de Casteljau level: its three slerps
+/// have fixed end points, so each is stored as angle and orthonormal partner (detail::fixed_arc) and
+/// costs two sinc polynomials; levels 2 and 3 are full slerps. That adds three fixed_arc per segment: float
+/// 192 bytes, double 336, long double (x87) 672, besides the 3 quaternions per segment of keys and
+/// control points. evaluate_with_rate (the angular velocities) runs the full chain.
 /// Bad input (docs/robustness.md): bad key times give valid() == false and NaN (non-finite times are
 /// classified by bits, so refused under -ffinite-math-only too); any finite increasing times work,
 /// also gaps that overflow (-max, max); keys are not validated (a NaN key gives NaN near it): check
@@ -170,6 +174,10 @@ inline shoemake_controls<T> shoemake_control_points(const quat<T>& prev, const q
 /// value at the end). Invalid input (fewer than two keys, sizes differ, times not finite and strictly
 /// increasing) gives valid() == false and NaN results.
 /// Measured (tests/curves_test.cpp): keys exact; unit to 2 eps; great circles reproduced at constant speed.
+/// Evaluation: three precomputed slerps (two sinc polynomials each, detail::fixed_arc; per segment float
+/// 192 bytes, double 336, long double 672 more than the control points) and three full slerps; against
+/// bezier_point of segment(i), the full chain, within 4 eps of the 113-bit chain like it (tests,
+/// PrecomputedEvaluationMatchesTheFullChain: random and adversarial keys).
 ///
 /// Evaluation, from the base detail::key_spline_evaluation: evaluate(t), the rotation at time t;
 /// body_angular_velocity(t), 2 vec(q* dq/dt) in rad per unit time; angular_velocity(t), the world one,
@@ -213,6 +221,12 @@ template <class T> class bezier_spline : public detail::key_spline_evaluation<be
       out_[0] = bisect(keys_[0], in_[0]);
       in_[n - 1] = bisect(keys_[n], out_[n - 1]);
     }
+    arcs_.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      arcs_[3 * i] = detail::fixed_arc<T>::make(keys_[i], out_[i]);
+      arcs_[3 * i + 1] = detail::fixed_arc<T>::make(out_[i], in_[i]);
+      arcs_[3 * i + 2] = detail::fixed_arc<T>::make(in_[i], keys_[i + 1]);
+    }
     valid_ = true;
   }
 
@@ -242,7 +256,10 @@ template <class T> class bezier_spline : public detail::key_spline_evaluation<be
   /// \param t the time (not clamped to the segment's [t_i, t_{i+1}]).
   /// \return the unit quaternion segment(i) gives at t.
   quat<T> evaluate_in(std::size_t i, T t) const noexcept {
-    return segment(i).evaluate(detail::segment_fraction(t, times_[i], times_[i + 1]));
+    const T u = detail::segment_fraction(t, times_[i], times_[i + 1]);
+    const detail::fixed_arc<T>* a = &arcs_[3 * i];
+    const quat<T> p01 = a[0].at(u), p12 = a[1].at(u), p23 = a[2].at(u);
+    return detail::renormalize(slerp(slerp(p01, p12, u), slerp(p12, p23, u), u));
   }
 
  private:
@@ -255,6 +272,7 @@ template <class T> class bezier_spline : public detail::key_spline_evaluation<be
 
   std::vector<T> times_;
   std::vector<quat<T>> keys_, out_, in_;
+  std::vector<detail::fixed_arc<T>> arcs_;  // per segment: q_i-out_i, out_i-in_i, in_i-q_{i+1}
   bool valid_ = false;
 };
 

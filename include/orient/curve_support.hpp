@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "config.hpp"
@@ -222,6 +223,116 @@ inline rotation_rate<T> slerp_with_rate(const rotation_rate<T>& p, const rotatio
   const quat<T> e = from_rotation_vector(v);
   return {slerp(p.q, q.q, w), rotate(conjugate(e), p.omega) + right_jacobian_apply(v, v_dot)};
 }
+
+/// The wider precision of fixed_arc's construction: double for float, long double for double and
+/// long double (on targets where long double is double, the same precision: A and u are then
+/// rounded twice, still within an ulp).
+template <class T> using arc_wide_t = std::conditional_t<std::is_same<T, float>::value, double, long double>;
+
+/// A shortest-arc slerp with fixed end points, precomputed: r' = same_hemisphere(p, r) (the end
+/// slerp(p, r, 1) returns), A the 4D angle from p to r' (at most pi/2), A / sin A, and u the unit
+/// vector orthogonal to p in the plane of p and r' (towards r'). For t in [0, 1] (float, double) the
+/// point is (1 - t) (A / sin A) sinc((1 - t) A) p + t (A / sin A) sinc(t A) r' in double, by two
+/// independent sinc polynomials without range reduction (kernels::detail::sinc_taylor) and no atan,
+/// sqrt or division, rounded once to T; otherwise (long double, t outside [0, 1], NaN t)
+/// cos(t A) p + sin(t A) u by slerp_sincos, which extrapolates as slerp does. Construction in
+/// arc_wide_t<T>: d = r' - p (no cancellation for close points), A = 2 atan2(|d|, |p + r'|),
+/// u = normalize(d - (p . d) p) (Gram-Schmidt of the nearly orthogonal d: accurate also for tiny
+/// arcs, 1e-8 rad and below). p == r' (A = 0) gives p for every finite t, as slerp(p, p, t).
+/// Endpoints: p bit for bit at t = 0 and r' at t = 1 (selects), as slerp. NaN: a NaN or infinite p
+/// or r (classified by bits) makes p, u, r', A and A / sin A NaN, so every t gives NaN as slerp does;
+/// NaN t gives NaN; |t A| beyond slerp_argument_limit gives NaN (slerp's extrapolation rule).
+/// Size: three quaternions and two working_t<T> (float 64 bytes, double 112, x87 long double 224).
+template <class T> struct fixed_arc {
+  /// The start point p (the value at t = 0).
+  quat<T> p;
+  /// The unit partner u, orthogonal to p towards r'.
+  quat<T> u;
+  /// The end point r' = same_hemisphere(p, r) (the value at t = 1).
+  quat<T> r;
+  /// The 4D angle A from p to r', in [0, pi/2] (NaN for a non-finite p or r).
+  working_t<T> angle;
+  /// A / sin A (1 for A = 0; NaN for a non-finite p or r).
+  working_t<T> angle_over_sin;
+
+  /// Precomputes the arc from p to r.
+  /// \param from the start point p, a unit quaternion.
+  /// \param to the end point, a unit quaternion (either sign: r' = same_hemisphere(p, to)).
+  /// \return the precomputed arc.
+  static fixed_arc make(const quat<T>& from, const quat<T>& to) noexcept {
+    using Wd = arc_wide_t<T>;
+    const quat<T> to_s = same_hemisphere(from, to);
+    const Wd pw = static_cast<Wd>(from.w), px = static_cast<Wd>(from.x), py = static_cast<Wd>(from.y),
+             pz = static_cast<Wd>(from.z);
+    const Wd rw = static_cast<Wd>(to_s.w), rx = static_cast<Wd>(to_s.x), ry = static_cast<Wd>(to_s.y),
+             rz = static_cast<Wd>(to_s.z);
+    const Wd dw = rw - pw, dx = rx - px, dy = ry - py, dz = rz - pz;
+    const Wd sw = rw + pw, sx = rx + px, sy = ry + py, sz = rz + pz;
+    const Wd nd = std::sqrt((dw * dw + dx * dx) + (dy * dy + dz * dz));
+    const Wd ns = std::sqrt((sw * sw + sx * sx) + (sy * sy + sz * sz));
+    const Wd a = Wd(2) * std::atan2(nd, ns);
+    const Wd pd = (pw * dw + px * dx) + (py * dy + pz * dz);
+    const Wd uw = dw - pd * pw, ux = dx - pd * px, uy = dy - pd * py, uz = dz - pd * pz;
+    const Wd nu = std::sqrt((uw * uw + ux * ux) + (uy * uy + uz * uz));
+    fixed_arc arc;
+    arc.p = from;
+    arc.r = to_s;
+    arc.angle = static_cast<working_t<T>>(a);
+    arc.angle_over_sin = a > Wd(0) ? static_cast<working_t<T>>(a / std::sin(a)) : working_t<T>(1);
+    if (nu > Wd(0)) {
+      arc.u = {static_cast<T>(uw / nu), static_cast<T>(ux / nu), static_cast<T>(uy / nu), static_cast<T>(uz / nu)};
+    } else {
+      arc.u = {T(0), T(0), T(0), T(0)};  // p == r' (or d parallel to p: not for unit keys)
+    }
+    if (!(all_finite(from) && all_finite(to))) {  // by bits: also under -ffinite-math-only
+      arc.angle = std::numeric_limits<working_t<T>>::quiet_NaN();
+      arc.angle_over_sin = arc.angle;
+      arc.p = nan_quat<T>();
+      arc.r = nan_quat<T>();
+      arc.u = nan_quat<T>();
+    }
+    return arc;
+  }
+
+  /// The point at t: slerp(p, r, t). For t in [0, 1] (the curves' segments), for float and double,
+  /// (sin((1 - t) A) p + sin(t A) r') / sin A by two sinc polynomials (kernels::detail::sinc_taylor,
+  /// no range reduction: t A <= A <= pi/2) and the precomputed A / sin A, in double, rounded once to T;
+  /// otherwise (long double, t outside [0, 1] or NaN) cos(t A) p + sin(t A) u by slerp_sincos, which
+  /// extrapolates as slerp does (NaN beyond slerp_argument_limit).
+  /// \param t the parameter (0 at p, 1 at r').
+  /// \return the point on the arc; p exactly at t = 0, r' exactly at t = 1.
+  ORIENT_KERNELS_INLINE quat<T> at(T t) const noexcept {
+    quat<T> q;
+    if constexpr (!std::is_same<T, long double>::value) {
+      if ((t >= T(0)) & (t <= T(1))) {
+        using kernels::detail::sinc_taylor;
+        constexpr bool is_float = std::is_same<T, float>::value;
+        const double td = static_cast<double>(t), ud = 1.0 - td;
+        const double s0 = (ud * angle_over_sin) * sinc_taylor<is_float>(ud * angle);
+        const double s1 = (td * angle_over_sin) * sinc_taylor<is_float>(td * angle);
+        const auto f = [&](T pi, T ri) { return static_cast<T>(s0 * static_cast<double>(pi) + s1 * static_cast<double>(ri)); };
+        q = {f(p.w, r.w), f(p.x, r.x), f(p.y, r.y), f(p.z, r.z)};
+        const bool start = (t == T(0)) | (angle == 0.0);  // p == r': p for every t, as slerp
+        q = {pick(start, p.w, q.w), pick(start, p.x, q.x), pick(start, p.y, q.y), pick(start, p.z, q.z)};
+      } else {
+        q = extrapolated(t);
+      }
+    } else {
+      q = extrapolated(t);
+    }
+    const bool end = t == T(1);
+    return {pick(end, r.w, q.w), pick(end, r.x, q.x), pick(end, r.y, q.y), pick(end, r.z, q.z)};
+  }
+
+ private:
+  /// cos(t A) p + sin(t A) u by slerp_sincos: any t (NaN beyond slerp_argument_limit, NaN t NaN).
+  ORIENT_KERNELS_INLINE quat<T> extrapolated(T t) const noexcept {
+    using W = working_t<T>;
+    const kernels::sincos_result<W> sc = slerp_sincos<T>(static_cast<W>(t) * angle);
+    const auto f = [&](T pi, T ui) { return static_cast<T>(sc.cos * static_cast<W>(pi) + sc.sin * static_cast<W>(ui)); };
+    return {f(p.w, u.w), f(p.x, u.x), f(p.y, u.y), f(p.z, u.z)};
+  }
+};
 
 /// The renormalisation of the curves' de Casteljau / squad chains: orient::renormalize (quaternion.hpp).
 using ::orient::renormalize;

@@ -89,6 +89,12 @@ template <class T> inline quat<T> squad_intermediate(const quat<T>& prev, const 
 /// point, for equal gaps). End conditions: s_0^+ = q_0 and s_n^- = q_n (end velocity = the end chord's).
 /// Keys are made hemisphere-consistent first. Evaluation outside [t_0, t_n] is clamped. Invalid input
 /// gives valid() == false and NaN results. Owns std::vectors (allocated at construction only).
+/// Evaluation precomputes the two slerps with fixed end points, q_i to q_{i+1} and s_i^+ to s_{i+1}^-,
+/// as angle and orthonormal partner (detail::fixed_arc: two sinc polynomials each, no atan, sqrt or division);
+/// the outer slerp, whose ends move with h, is a full slerp. That adds two fixed_arc per segment:
+/// float 128 bytes, double 224, long double (x87) 448. The value is within 4 eps of the 113-bit
+/// chain, as squad()'s (tests, PrecomputedEvaluationMatchesTheFullChain); the angular velocities
+/// run the full chain.
 ///
 /// Evaluation, from the base detail::key_spline_evaluation: evaluate(t), the rotation at time t;
 /// body_angular_velocity(t), 2 vec(q* dq/dt) in rad per unit time; angular_velocity(t), the world one,
@@ -141,6 +147,11 @@ template <class T> class squad_spline : public detail::key_spline_evaluation<squ
       s_out_[i] = keys_[i] * from_rotation_vector(T(0.5) * (dpv - rp));
       s_in_[i] = keys_[i] * from_rotation_vector(T(-0.5) * (dmv + rm));
     }
+    arcs_.resize(2 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      arcs_[2 * i] = detail::fixed_arc<T>::make(keys_[i], keys_[i + 1]);
+      arcs_[2 * i + 1] = detail::fixed_arc<T>::make(s_out_[i], s_in_[i + 1]);
+    }
     valid_ = true;
   }
 
@@ -175,7 +186,8 @@ template <class T> class squad_spline : public detail::key_spline_evaluation<squ
   /// \return the unit quaternion segment i's squad gives at t.
   quat<T> evaluate_in(std::size_t i, T t) const noexcept {
     const T h = detail::segment_fraction(t, times_[i], times_[i + 1]);
-    return squad(keys_[i], keys_[i + 1], s_out_[i], s_in_[i + 1], h);
+    const detail::fixed_arc<T>* a = &arcs_[2 * i];
+    return detail::renormalize(slerp(a[0].at(h), a[1].at(h), T(2) * h * (T(1) - h)));
   }
 
  private:
@@ -201,6 +213,7 @@ template <class T> class squad_spline : public detail::key_spline_evaluation<squ
 
   std::vector<T> times_;
   std::vector<quat<T>> keys_, s_out_, s_in_;
+  std::vector<detail::fixed_arc<T>> arcs_;  // per segment: q_i-q_{i+1}, s_i^+-s_{i+1}^-
   bool valid_ = false;
 };
 
