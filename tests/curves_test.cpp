@@ -688,6 +688,11 @@ TYPED_TEST(Curves, PrecomputedEvaluationMatchesTheFullChain) {
   using T = TypeParam;
   ref::rng r(231);
   std::map<std::string, ft::worst_case> vs_old, vs_ref_new, vs_ref_old, unit;
+  // Whether a and b are within rounding of 180 degrees apart (|a . b| <= 8 eps).
+  const auto at_tie = [](const orient::quat<T>& a, const orient::quat<T>& b) {
+    return std::fabs(orient::dot(a, b)) <= T(8) * std::numeric_limits<T>::epsilon();
+  };
+  int ties_skipped = 0;
   for (const key_set<T>& k : precompute_key_sets<T>(r)) {
     const orient::bezier_spline<T> bz(k.times, k.keys);
     const orient::squad_spline<T> sq(k.times, k.keys);
@@ -710,12 +715,22 @@ TYPED_TEST(Curves, PrecomputedEvaluationMatchesTheFullChain) {
         const orient::quat<T> c1 = sq.control_after(i), c2 = sq.control_before(i + 1);
         const orient::quat<T> q_new = sq.evaluate_in(i, t), q_old = orient::squad(kk[i], kk[i + 1], c1, c2, u);
         const ref::quat q_ref = ref::slerp(ref_fixed_slerp(kk[i], kk[i + 1], ur), ref_fixed_slerp(c1, c2, ur), 2 * ur * (1 - ur));
-        vs_old["bezier_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(b_new), ref::from(b_old))), input);
-        vs_old["squad_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(q_new), ref::from(q_old))), input);
         vs_ref_new["bezier_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(b_new), b_ref)), input);
         vs_ref_new["squad_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(q_new), q_ref)), input);
+        vs_old["bezier_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(b_new), ref::from(b_old))), input);
         vs_ref_old["bezier_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(b_old), b_ref)), input);
-        vs_ref_old["squad_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(q_old), q_ref)), input);
+        // The full squad chain at a 180-degree segment (keys or inner controls with a . b == 0, both
+        // arcs equally short): its slerps pick the arc by the sign of a dot product that rounds to
+        // zero, which -ffast-math may evaluate with another rounding or sign of zero (clang -O3
+        // -march=native -ffast-math, double: the other arc, ~1.7 rad away, on one such segment).
+        // There it is not compared under fast-math; the precomputed path, which fixes the arc at
+        // construction in wider precision, is compared with the 113-bit chain everywhere.
+        if (!(orient_test::fast_math && (at_tie(kk[i], kk[i + 1]) || at_tie(c1, c2)))) {
+          vs_old["squad_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(q_new), ref::from(q_old))), input);
+          vs_ref_old["squad_spline"].add(ref::in_eps<T>(ref::rotation_angle(ref::from(q_old), q_ref)), input);
+        } else {
+          ++ties_skipped;
+        }
         unit["bezier_spline"].add(ref::in_eps<T>(ref::unit_defect(ref::from(b_new))), input);
         unit["squad_spline"].add(ref::in_eps<T>(ref::unit_defect(ref::from(q_new))), input);
         // The segment's ends, bit for bit as the full chain: its first key at u = 0, its last (up to
@@ -746,6 +761,8 @@ TYPED_TEST(Curves, PrecomputedEvaluationMatchesTheFullChain) {
     std::printf(
         "[%s %s] precomputed vs full chain %.2f eps; vs 113-bit chain: precomputed %.2f, full chain %.2f eps; unit %.2f eps\n",
         name, ft::type_name<T>(), vs_old[name].error, vs_ref_new[name].error, vs_ref_old[name].error, unit[name].error);
+  if (orient_test::fast_math)
+    std::printf("[%s] full squad chain not compared at %d samples of 180-degree segments\n", ft::type_name<T>(), ties_skipped);
   for (const char* name : {"bezier_spline", "squad_spline"}) {
     // The 113-bit chain of the same control points: the full chain measured 1.67 / 2.01 / 2.30 eps
     // (Bezier, float / double / long double) and 1.33 / 2.92 / 2.10 (squad), the precomputed one
