@@ -437,6 +437,84 @@ TYPED_TEST(Curves, UniformBsplineMatchesKimKimShinClosedForm) {
   for (const T t : {T(0), T(0.7), T(1.5), T(2.99)}) EXPECT_TRUE(same_up_to_sign(c.evaluate(t), cf.evaluate(t)));
 }
 
+// evaluate() takes the cumulative basis from per-span cubics where they are as accurate as Cox-de
+// Boor's recursion, which evaluate_state() still runs: both against the 113-bit value of the same
+// formula, p_{k-3} Exp(B~_{k-2} d_{k-2}) Exp(B~_{k-1} d_{k-1}) Exp(B~_k d_k) with the basis by the
+// recursion in 113 bits and the d_j from the stored control points, on uniform knots, random
+// non-uniform knots, knots with gap ratios of 1e5 and interpolate()'s clamped knots.
+TYPED_TEST(Curves, BsplineValueMatchesThe113BitFormula) {
+  using T = TypeParam;
+  ref::rng r(241);
+  std::map<std::string, std::pair<ft::worst_case, ft::worst_case>> worst;  // value path, state path
+  const auto check = [&](const orient::cumulative_bspline<T>& c, const std::string& kind) {
+    ASSERT_TRUE(c.valid()) << kind;
+    const std::vector<T>& u = c.knots();
+    const std::vector<orient::quat<T>>& p = c.control_points();
+    std::vector<ref::vec3> d(p.size(), ref::vec3{ref::real(0), ref::real(0), ref::real(0)});
+    for (std::size_t j = 1; j < p.size(); ++j) {  // the principal (not canonicalised) arc vector, as stored
+      const ref::quat g = ref::normalize(ref::conjugate(ref::from(p[j - 1])) * ref::from(p[j]));
+      const ref::vec3 v{g.x, g.y, g.z};
+      const ref::real vn = ref::norm(v);
+      if (vn > 0) d[j] = (2 * atan2(vn, g.w) / vn) * v;  // ref's atan2, by argument-dependent lookup
+    }
+    const auto exp_of = [](const ref::vec3& v) {  // Exp of a rotation vector, exactly
+      const ref::real a = ref::norm(v);
+      if (a == 0) return ref::quat{ref::real(1), ref::real(0), ref::real(0), ref::real(0)};
+      const ref::real f = sin(a / 2) / a;
+      return ref::quat{cos(a / 2), f * v.x, f * v.y, f * v.z};
+    };
+    const std::vector<T>& times = c.times();
+    for (std::size_t i = 0; i + 1 < times.size(); ++i) {
+      std::size_t k = 3;
+      while (!(u[k] == times[i] && u[k + 1] > u[k])) ++k;
+      std::vector<T> ts{times[i], times[i] + (times[i + 1] - times[i]) / T(2)};
+      for (int n = 0; n < 12; ++n) ts.push_back(times[i] + (times[i + 1] - times[i]) * static_cast<T>(r.uniform()));
+      for (const T t : ts) {
+        const auto ur = [&](std::size_t m) { return ref::real(u[m]); };
+        const ref::real tr(t);
+        ref::real nb[4][5];
+        for (auto& row : nb)
+          for (ref::real& v : row) v = ref::real(0);
+        nb[0][3] = ref::real(1);
+        for (std::size_t deg = 1; deg <= 3; ++deg)
+          for (std::size_t m = k - deg; m <= k; ++m) {
+            const std::size_t x = m + 3 - k;
+            const ref::real den1 = ur(m + deg) - ur(m), den2 = ur(m + deg + 1) - ur(m + 1);
+            nb[deg][x] = (den1 > 0 ? (tr - ur(m)) / den1 * nb[deg - 1][x] : ref::real(0)) +
+                         (den2 > 0 ? (ur(m + deg + 1) - tr) / den2 * nb[deg - 1][x + 1] : ref::real(0));
+          }
+        const ref::real c3 = nb[3][3], c2 = c3 + nb[3][2], c1 = c2 + nb[3][1];
+        const ref::quat want = ref::from(p[k - 3]) * exp_of(c1 * d[k - 2]) * exp_of(c2 * d[k - 1]) * exp_of(c3 * d[k]);
+        const auto input = [&] { return ft::describe(kind, "segment", i, "t", t); };
+        worst[kind].first.add(ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate_in(i, t)), want)), input);
+        worst[kind].second.add(ref::in_eps<T>(ref::rotation_angle(ref::from(c.state_in(i, t).q), want)), input);
+      }
+    }
+  };
+  for (int trial = 0; trial < 4; ++trial) {
+    std::vector<orient::quat<T>> ctrl;
+    for (int n = 0; n < 9; ++n) ctrl.push_back(r.unit_quat_of<T>());
+    check(orient::cumulative_bspline<T>::uniform(ctrl, T(-2), T(0.75)), "uniform knots");
+    std::vector<T> knots{T(0)};
+    for (std::size_t n = 1; n < ctrl.size() + 4; ++n) knots.push_back(knots.back() + static_cast<T>(r.uniform(0.3, 3.0)));
+    check(orient::cumulative_bspline<T>::from_knots(knots, ctrl), "non-uniform knots");
+    std::vector<T> wide{T(0)};
+    for (std::size_t n = 1; n < ctrl.size() + 4; ++n) wide.push_back(wide.back() + (n % 2 == 0 ? T(1) : T(1e-5)));
+    check(orient::cumulative_bspline<T>::from_knots(wide, ctrl), "gap ratios 1e5");
+    const key_set<T> k = random_keys<T>(r, 8, trial % 2 == 0);
+    check(orient::cumulative_bspline<T>::interpolate(k.times, k.keys), "interpolate (clamped knots)");
+  }
+  for (auto& [kind, w] : worst) {
+    std::printf("[cumulative_bspline %s] %s: evaluate %.2f eps, evaluate_state %.2f eps from the 113-bit formula\n",
+                ft::type_name<T>(), kind.c_str(), w.first.error, w.second.error);
+    // Measured, evaluate / evaluate_state, worst over the four kinds (float, double, long double):
+    // 4.65 / 6.33, 5.08 / 6.14, 5.89 / 5.93 eps: the product of three Exp factors, each within an eps
+    // or two, and the basis' rounding. Bound 8 eps (x4 under fast-math) for both.
+    EXPECT_LE(w.first.error, 8.0 * orient_test::bound_scale) << kind << ": " << w.first;
+    EXPECT_LE(w.second.error, 8.0 * orient_test::bound_scale) << kind << ": " << w.second;
+  }
+}
+
 // ---- evaluation outside the range, invalid input ---------------------------------------------------------
 
 TYPED_TEST(Curves, OutsideTheKeyRangeEvaluationIsClampedAndBadInputIsReported) {

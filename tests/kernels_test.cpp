@@ -716,6 +716,50 @@ TEST(KernelsDetail, SinCosInFloatOverDomain) {
   EXPECT_LE(scaled.err, 0.25 * bound_scale) << scaled;     // documented 0.2 eps |x|: the reduction's n (6.1e-11 + 2^-31)
 }
 
+// sincos_short_d / _f over their range [-pi/4, 3pi/4]: random arguments, every float of [1/2, 2.356],
+// the doubles and floats next to pi/4 (where the reduction switches on) and next to pi/2 (where
+// cos x is small and the reduction's absolute error shows). Errors absolute, in eps of the type
+// (the B-spline's factors need the rotation to an absolute eps), against long double libm (double)
+// and double libm (float); and the same values as sincos to within those errors.
+TEST(KernelsDetail, SincosShortMatchesTheReference) {
+  namespace kd = k::detail;
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> range(kd::sincos_short_min, kd::sincos_short_max);
+  worst wd, wf;
+  const auto check_d = [&](double x) {
+    const auto sc = kd::sincos_short_d(x);
+    const long double xl = static_cast<long double>(x);
+    const long double es = std::fabs(static_cast<long double>(sc.sin) - libm_sin(xl)),
+                      ec = std::fabs(static_cast<long double>(sc.cos) - libm_cos(xl));
+    wd.add(static_cast<double>(std::max(es, ec)) / std::numeric_limits<double>::epsilon(), x);
+  };
+  const auto check_f = [&](float x) {
+    const auto sc = kd::sincos_short_f(x);
+    const double xd = static_cast<double>(x);
+    const double es = std::fabs(static_cast<double>(sc.sin) - std::sin(xd)),
+                 ec = std::fabs(static_cast<double>(sc.cos) - std::cos(xd));
+    wf.add(std::max(es, ec) / static_cast<double>(std::numeric_limits<float>::epsilon()), xd);
+  };
+  for (int i = 0; i < 1000000; ++i) check_d(range(rng));
+  for (int i = 0; i < 200000; ++i) check_f(static_cast<float>(range(rng)));
+  for (float x = 0.5f; x <= 2.356f; x = std::nextafter(x, 10.0f)) check_f(x);
+  for (const double edge : {0.78539816339744828, 1.5707963267948966, kd::sincos_short_min, kd::sincos_short_max, 0.0}) {
+    double x = edge, y = edge;
+    for (int i = 0; i < 64; ++i, x = std::nextafter(x, 10.0), y = std::nextafter(y, -10.0)) {
+      check_d(x);
+      check_d(y);
+    }
+    float xf = static_cast<float>(edge), yf = xf;
+    for (int i = 0; i < 64; ++i, xf = std::nextafter(xf, 10.0f), yf = std::nextafter(yf, -10.0f)) {
+      check_f(xf);
+      check_f(yf);
+    }
+  }
+  std::printf("[sincos_short] double %.3f eps, float %.3f eps absolute\n", wd.err, wf.err);
+  EXPECT_LE(wd.err, 1.0 * bound_scale) << wd;  // measured 0.54 eps: a rounding of values up to 1 plus the polynomial's
+  EXPECT_LE(wf.err, 1.0 * bound_scale) << wf;  // measured 0.25 eps: rounded once from double
+}
+
 TEST(KernelsDetail, SinCosInFloatNonFinite) {
   ORIENT_TEST_NEEDS_IEEE_SPECIALS();
   namespace kd = k::detail;

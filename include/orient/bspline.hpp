@@ -56,6 +56,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -239,10 +240,15 @@ template <class T> class cumulative_bspline {
     }
     return s;
   }
-  /// The value alone (evaluate_state(t).q, without the derivatives): the basis values by Cox-de Boor
-  /// and three elementary rotations (cos(c |d_j| / 2), sin(c |d_j| / 2) d_j / |d_j|) from the axes
-  /// and half angles of the d_j, kept beside them since construction: one sincos each, no square
-  /// root, no division but the basis' own. The same rotation as evaluate_state(t).q up to rounding.
+  /// The value alone (evaluate_state(t).q, without the derivatives): the cumulative basis from
+  /// three cubics per segment, derived from the knots at construction (Cox-de Boor's recursion on
+  /// polynomials, in wider precision; long double runs the recursion itself), and three elementary rotations (cos(c |d_j| / 2), sin(c |d_j| / 2) d_j / |d_j|) from
+  /// the axes and half angles of the d_j, kept beside them since construction: one sincos each (with
+  /// one fixed reduction step where every half angle is within [-pi/4, 3pi/4], i.e. inside the
+  /// segment for rotations up to 270 degrees between control points), no square root, no division.
+  /// The same rotation as evaluate_state(t).q up to rounding (both within 6 eps of the 113-bit
+  /// formula, measured). Cost: 42 ns (g++ -O2, double, 64 random control points; 88 ns with the
+  /// recursion and the general sincos), 32 ns at -O2 -mavx2 -mfma.
   /// \param t the time, clamped to the domain.
   /// \return the rotation at t, a unit quaternion; NaN for an invalid curve.
   quat<T> evaluate(T t) const noexcept {
@@ -457,6 +463,81 @@ template <class T> class cumulative_bspline {
     T n[4], d1[4], d2[4];  // B_{k-3+i}(t) and its first two derivatives, i = 0..3
   };
 
+  // The cumulative basis B~_{k-2}, B~_{k-1}, B~_k on span k as cubics in s = (t - u_k) / (u_{k+1} - u_k):
+  // coefficient[x][d] multiplies s^d. Derived once per span by running Cox-de Boor's recursion on
+  // polynomials in s, in arc_wide_t<T> (double for float, long double for double), so that evaluate()
+  // needs three Horner cubics instead of the recursion's ten divisions (~300 instructions of the
+  // ~1000 of an evaluation, g++ -O2 double). Used where the wide type has more digits than T (not for
+  // long double) and the coefficients are finite, and, as a guard, where every cubic's
+  // coefficients sum to at most 8 in magnitude, which bounds Horner's error on s in [0, 1]: the
+  // cumulative basis functions rise monotonically from 0 to 1 on the span, and their coefficient
+  // sums measured at most 7 (clamped ends, 3s - 3s^2 + s^3) over 157548 spans of random knots with
+  // gap ratios up to 1e8 and repeated knots. Elsewhere the recursion. Measured against the 113-bit
+  // formula: as accurate as evaluate_state's recursion (tests/curves_test.cpp,
+  // BsplineValueMatchesThe113BitFormula).
+  struct span_polynomial {
+    T coefficient[3][4];
+    detail::working_t<T> offset_scale;    // 1, or 2^600 / 2^-600 where 1 / (u_{k+1} - u_k) is not normal
+    detail::working_t<T> inverse_length;  // 1 / (offset_scale (u_{k+1} - u_k))
+    bool usable;
+  };
+
+  // span_polynomial for span k (u_k < u_{k+1}).
+  span_polynomial polynomial_of_span(std::size_t k) const noexcept {
+    using Wd = detail::arc_wide_t<T>;
+    span_polynomial out{};
+    out.usable = false;
+    if (std::numeric_limits<Wd>::digits <= std::numeric_limits<T>::digits) return out;
+    const auto u = [&](std::size_t i) { return static_cast<Wd>(knots_[i]); };
+    const Wd uk = u(k), h = u(k + 1) - uk;
+    // P[p][x][d]: the degree-p basis function i = x + k - 3 as a polynomial in s (t = u_k + h s).
+    Wd P[4][5][4] = {};
+    P[0][3][0] = Wd(1);
+    for (std::size_t p = 1; p <= 3; ++p)
+      for (std::size_t i = k - p; i <= k; ++i) {
+        const std::size_t x = i + 3 - k;
+        const Wd den1 = u(i + p) - u(i), den2 = u(i + p + 1) - u(i + 1);
+        // (t - u_i) / den1 = ((u_k - u_i) + h s) / den1;  (u_{i+p+1} - t) / den2 = ((u_{i+p+1} - u_k) - h s) / den2.
+        const Wd a0 = den1 > Wd(0) ? (uk - u(i)) / den1 : Wd(0), a1 = den1 > Wd(0) ? h / den1 : Wd(0);
+        const Wd b0 = den2 > Wd(0) ? (u(i + p + 1) - uk) / den2 : Wd(0), b1 = den2 > Wd(0) ? -h / den2 : Wd(0);
+        for (std::size_t d = 0; d <= p; ++d) {
+          const Wd lower = d > 0 ? P[p - 1][x][d - 1] : Wd(0), lower_next = d > 0 ? P[p - 1][x + 1][d - 1] : Wd(0);
+          const Wd same = d < 3 ? P[p - 1][x][d] : Wd(0), same_next = d < 3 ? P[p - 1][x + 1][d] : Wd(0);
+          P[p][x][d] = a0 * same + a1 * lower + b0 * same_next + b1 * lower_next;
+        }
+      }
+    Wd sum = Wd(0);
+    for (std::size_t d = 0; d < 4; ++d) {
+      Wd cumulative = Wd(0);
+      for (std::size_t x = 3; x >= 1; --x) {
+        cumulative += P[3][x][d];
+        out.coefficient[x - 1][d] = static_cast<T>(cumulative);
+      }
+    }
+    for (std::size_t x = 0; x < 3; ++x) {
+      Wd row = Wd(0);
+      for (std::size_t d = 0; d < 4; ++d) row += std::fabs(static_cast<Wd>(out.coefficient[x][d]));
+      sum = row > sum ? row : sum;
+    }
+    // s = (t - u_k) / h as (t - u_k) times a rounded 1 / h: the same bits for knots scaled by any power
+    // of two (a curve at other time units), as the recursion's are. Where 1 / h would overflow
+    // (subnormal gaps, double) or be subnormal (gaps beyond 2^1022) both are scaled by 2^600 or
+    // 2^-600 first: exact, as t - u_k lies between 0 and h.
+    using Wk = detail::working_t<T>;
+    const Wk hk = static_cast<Wk>(knots_[k + 1]) - static_cast<Wk>(knots_[k]);
+    const Wk normal_edge = Wk(4) / std::numeric_limits<Wk>::max();  // 1 / h normal for h in [edge, 1 / min]
+    out.offset_scale = hk < normal_edge ? Wk(0x1p600) : (hk > Wk(1) / normal_edge ? Wk(0x1p-600) : Wk(1));
+    out.inverse_length = Wk(1) / (hk * out.offset_scale);
+    // Knots near -max and max (halved_): the wide type's range holds their differences (x87 long double,
+    // double for float); where it does not, the coefficients are not finite and the recursion stays.
+    // A gap that itself overflows (knots -0.75 max and 0.75 max) keeps the recursion on halved knots.
+    bool finite = detail::is_finite(hk) && detail::is_finite(out.inverse_length);
+    for (std::size_t x = 0; x < 3; ++x)
+      for (std::size_t d = 0; d < 4; ++d) finite = finite && detail::is_finite(out.coefficient[x][d]);
+    out.usable = finite && sum <= Wd(8);
+    return out;
+  }
+
   void init(std::vector<T> knots, std::vector<quat<T>> control) {
     valid_ = false;
     error_ = status::bad_times;
@@ -494,6 +575,8 @@ template <class T> class cumulative_bspline {
     }
     // Knot differences (and t - knot inside the domain) overflow only when the whole range does.
     halved_ = detail::span_may_overflow(knots_.front(), knots_.back());
+    poly_.assign(last - 3, span_polynomial{});
+    for (const std::size_t k : span_) poly_[k - 3] = polynomial_of_span(k);
     return true;
   }
 
@@ -620,28 +703,66 @@ template <class T> class cumulative_bspline {
   // q(t) on span k, the value only (evaluate): p_{k-3} prod_{j=k-2..k} Exp(B~_j d_j), each factor from
   // d_j's axis and half angle. The basis values are those of basis_at (halved knots included).
   quat<T> value_in_span(std::size_t k, T t) const noexcept {
-    T nb[4][5] = {};
-    if (halved_)
-      cox_de_boor(
-          k, detail::halve(t), [&](std::size_t i) { return detail::halve(knots_[i]); }, nb);
-    else
-      cox_de_boor(
-          k, t, [&](std::size_t i) { return knots_[i]; }, nb);
-    const T c3 = nb[3][3], c2 = c3 + nb[3][2], c1 = c2 + nb[3][1];  // cumulative basis B~_{k-2..k}
-    const T c[3] = {c1, c2, c3};
-    quat<T> q = control_[k - 3];
-    for (std::size_t x = 0; x < 3; ++x) {
-      const std::size_t j = k - 2 + x;
-      const kernels::sincos_result<T> sc = kernels::sincos(c[x] * half_[j]);
-      q = q * make_quat(sc.cos, sc.sin * axis_[j]);
+    T c[3];  // the cumulative basis B~_{k-2..k}
+    const span_polynomial& poly = poly_[k - 3];
+    if (poly.usable) {
+      // Horner in the working precision (float: double, rounded once), s = (t - u_k) / (u_{k+1} - u_k).
+      using Wk = detail::working_t<T>;
+      // (exact power-of-two scaling, see span_polynomial)
+      const Wk sp = ((static_cast<Wk>(t) - static_cast<Wk>(knots_[k])) * poly.offset_scale) * poly.inverse_length;
+      for (std::size_t x = 0; x < 3; ++x) {
+        const T(&a)[4] = poly.coefficient[x];
+        c[x] = static_cast<T>(((static_cast<Wk>(a[3]) * sp + static_cast<Wk>(a[2])) * sp + static_cast<Wk>(a[1])) * sp +
+                              static_cast<Wk>(a[0]));
+      }
+    } else {
+      T nb[4][5] = {};
+      if (halved_)
+        cox_de_boor(
+            k, detail::halve(t), [&](std::size_t i) { return detail::halve(knots_[i]); }, nb);
+      else
+        cox_de_boor(
+            k, t, [&](std::size_t i) { return knots_[i]; }, nb);
+      c[2] = nb[3][3];
+      c[1] = c[2] + nb[3][2];
+      c[0] = c[1] + nb[3][1];
     }
+    // The three factors' sincos, written out (arrays and loops here cost g++ -O2 -mavx2 -mfma 40 %).
+    const T a0 = c[0] * half_[k - 2], a1 = c[1] * half_[k - 1], a2 = c[2] * half_[k];
+    const auto inside = [](T a) {
+      return (a >= T(kernels::detail::sincos_short_min)) & (a <= T(kernels::detail::sincos_short_max));
+    };
+    kernels::sincos_result<T> s0, s1, s2;
+    if (!std::is_same<T, long double>::value && (inside(a0) & inside(a1) & inside(a2))) {
+      // Inside the segment with rotations between control points up to 270 degrees: the short kernel.
+      s0 = short_sincos(a0);
+      s1 = short_sincos(a1);
+      s2 = short_sincos(a2);
+    } else {  // longer arcs, extrapolation (evaluate_in outside the segment), NaN; long double
+      s0 = kernels::sincos(a0);
+      s1 = kernels::sincos(a1);
+      s2 = kernels::sincos(a2);
+    }
+    const quat<T> q = ((control_[k - 3] * make_quat(s0.cos, s0.sin * axis_[k - 2])) * make_quat(s1.cos, s1.sin * axis_[k - 1])) *
+                      make_quat(s2.cos, s2.sin * axis_[k]);
     return detail::renormalize(q);
+  }
+
+  // kernels::detail::sincos_short_d / _f for float and double (value_in_span checks the range).
+  static kernels::sincos_result<T> short_sincos(T a) noexcept {
+    if constexpr (std::is_same<T, float>::value)
+      return kernels::detail::sincos_short_f(a);
+    else if constexpr (std::is_same<T, double>::value)
+      return kernels::detail::sincos_short_d(a);
+    else
+      return kernels::sincos(a);
   }
 
   static state nan_state() noexcept { return {detail::nan_quat<T>(), detail::nan_vec3<T>(), detail::nan_vec3<T>()}; }
 
   std::vector<T> knots_, breaks_;
   std::vector<std::size_t> span_;
+  std::vector<span_polynomial> poly_;  // poly_[k - 3]: span k's cumulative basis (set_knots)
   std::vector<quat<T>> control_;
   std::vector<quat<T>> keys_;  // interpolate(): the aligned keys, returned at exactly the key times
   std::vector<vec3<T>> d_;

@@ -516,6 +516,39 @@ ORIENT_KERNELS_INLINE sincos_result<double> sincos_d_lanes32(double x) noexcept 
   return quadrant<double>(static_cast<std::uint32_t>(n), r.sin, r.cos);
 }
 
+/// The argument range of sincos_short: [-pi/4, 3pi/4] (a little inside both ends).
+inline constexpr double sincos_short_min = -0.785, sincos_short_max = 2.356;
+/// sin and cos of x in [sincos_short_min, sincos_short_max] (the half angles of rotations up to 270
+/// degrees, e.g. the B-spline's factors cos(c |d| / 2), sin(c |d| / 2) with |d| <= pi), with one
+/// fixed reduction step instead of the general one: r = x for x <= pi/4, else r = (x - c1) - c2 =
+/// x - pi/2 (x - c1 exact by Sterbenz's lemma, c1 + c2 = pi/2 to 2^-92), and sin x = cos r,
+/// cos x = -sin r there; the polynomials and the cos head-tail sum of sincos_reduced_d (double) or
+/// sincos_f (float, in double), selected by bit masks: no rounding to an index, no quadrant
+/// arithmetic, about half the instructions of sincos. Error: the reduction's, absolute (2^-92
+/// near x = pi/2, where cos x = -sin r is small), then the polynomials' (tests/kernels_test.cpp,
+/// SincosShortMatchesTheReference). Outside the range: not meaningful (callers check the range).
+ORIENT_KERNELS_INLINE sincos_result<double> sincos_short_d(double x) noexcept {
+  ORIENT_EXACT_ARITHMETIC
+  const bool turned = x > 0.78539816339744828;  // pi/4 rounded down: either branch is accurate there
+  const double r = pick(turned, (x - 0x1.921fb5444p+0) - 0x1.68c234c4c6629p-39, x);
+  const double u = r * r;
+  const double s = r + r * u * sin_s_d(u);
+  const double h = 0.5 * u;
+  const double w = 1.0 - h;
+  const double c = w + (((1.0 - w) - h) + u * u * cos_c_d(u));
+  return {pick(turned, c, s), pick(turned, -s, c)};
+}
+/// sincos_short_d for float: the float polynomials of sincos_f, in double, rounded once.
+ORIENT_KERNELS_INLINE sincos_result<float> sincos_short_f(float xf) noexcept {
+  ORIENT_EXACT_ARITHMETIC
+  const double x = static_cast<double>(xf);
+  const bool turned = x > 0.78539816339744828;
+  const double r = pick(turned, (x - 0x1.921fb544p+0) - 0x1.0b4611a626331p-34, x);
+  const double u = r * r;
+  const double s = sin_poly_f(r, u), c = cos_poly_f(u);
+  return {static_cast<float>(pick(turned, c, s)), static_cast<float>(pick(turned, -s, c))};
+}
+
 // ---- atan2 ---------------------------------------------------------------------------------------
 
 /// A(u) for double: atan t = t + t^3 A(t^2), relative error 2^-57.0 on |t| <= tan(pi/8) (1 + 1/64).
