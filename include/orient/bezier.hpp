@@ -259,7 +259,7 @@ template <class T> class bezier_spline : public detail::key_spline_evaluation<be
     const T u = detail::segment_fraction(t, times_[i], times_[i + 1]);
     const detail::fixed_arc<T>* a = &arcs_[3 * i];
     const quat<T> p01 = a[0].at(u), p12 = a[1].at(u), p23 = a[2].at(u);
-    return detail::renormalize(slerp(slerp(p01, p12, u), slerp(p12, p23, u), u));
+    return detail::renormalize(detail::slerp_single(detail::slerp_single(p01, p12, u), detail::slerp_single(p12, p23, u), u));
   }
 
  private:

@@ -602,6 +602,15 @@ inline constexpr bool slerp_uses_branch_free =
     false;
 #endif
 
+/// slerp(a, b, t) for a call that no loop vectorises (the curves' t-dependent de Casteljau and squad
+/// levels, each evaluation behind its own segment search): the scalar body whatever the ISA.
+/// slerp() itself takes the branch-free body with AVX, which is right for loops over slerp, but
+/// costs every branch's work in a single call (bezier_spline g++ -O2 -mavx2 -mfma: 251 ns with it,
+/// 204 without AVX). The same result within slerp's bound (the two bodies differ by rounding).
+template <class T> ORIENT_KERNELS_INLINE quat<T> slerp_single(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  return slerp_shortest_scalar(a, b, t);
+}
+
 // ---- fast slerp: Eberly's polynomial with the half-angle split -------------------------------------
 
 /// 1 + mu_N for the truncated series of sin(tA)/sin(A) in y = 1 - cos A (Eberly 2011, "A Fast and

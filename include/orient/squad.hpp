@@ -187,7 +187,7 @@ template <class T> class squad_spline : public detail::key_spline_evaluation<squ
   quat<T> evaluate_in(std::size_t i, T t) const noexcept {
     const T h = detail::segment_fraction(t, times_[i], times_[i + 1]);
     const detail::fixed_arc<T>* a = &arcs_[2 * i];
-    return detail::renormalize(slerp(a[0].at(h), a[1].at(h), T(2) * h * (T(1) - h)));
+    return detail::renormalize(detail::slerp_single(a[0].at(h), a[1].at(h), T(2) * h * (T(1) - h)));
   }
 
  private:
