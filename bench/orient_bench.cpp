@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -347,6 +348,34 @@ template <class T> void register_all() {
   add("cumulative_bspline", ty, "orient", [&](benchmark::State& s) {
     std::vector<orient::quat<T>> o(count);
     run(s, o, [&](std::size_t i) { return bspline.evaluate(curve_t[i]); });
+  });
+
+  // ---- curve construction: a 2000-key motion-capture style clip (120 Hz, bench_inputs.hpp), one fit per
+  // iteration. iterations = Newton iterations of the B-spline fit, residual_eps = its max key error / eps.
+  static const mocap_clip<T> clip = make_mocap_clip<T>(2000);
+  add("bspline_interpolate", ty, "orient", [&](benchmark::State& s) {
+    int newton = 0;
+    T residual = T(0);
+    for (auto _ : s) {
+      const auto c = orient::cumulative_bspline<T>::interpolate(clip.times, clip.keys);
+      newton = c.iterations();
+      residual = c.residual();
+      benchmark::DoNotOptimize(c.control_points().data());
+    }
+    s.counters["iterations"] = newton;
+    s.counters["residual_eps"] = static_cast<double>(residual / std::numeric_limits<T>::epsilon());
+  });
+  add("bezier_interpolate", ty, "orient", [&](benchmark::State& s) {
+    for (auto _ : s) {
+      const orient::bezier_spline<T> c(clip.times, clip.keys);
+      benchmark::DoNotOptimize(c.valid());
+    }
+  });
+  add("squad_interpolate", ty, "orient", [&](benchmark::State& s) {
+    for (auto _ : s) {
+      const orient::squad_spline<T> c(clip.times, clip.keys);
+      benchmark::DoNotOptimize(c.valid());
+    }
   });
 }
 
