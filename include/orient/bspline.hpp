@@ -64,6 +64,7 @@
 #include "exp_log.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
+#include "rotation_matrix.hpp"
 #include "slerp.hpp"
 
 namespace orient {
@@ -322,136 +323,8 @@ template <class T> class cumulative_bspline {
   }
 
   // The Newton fit of interpolate() on valid times and aligned keys q: control points and
-  // iterations (residual, keys and convergence are interpolate()'s).
-  static cumulative_bspline fit(const std::vector<T>& times, const std::vector<quat<T>>& q, int max_iterations) {
-    cumulative_bspline c;
-    const std::size_t n = q.size() - 1;  // number of intervals
-    const std::vector<T> knot_times = clamped_knots(times);
-    // Initial control points: the keys' piecewise slerp at the Greville abscissae.
-    std::vector<quat<T>> p(n + 3);
-    for (std::size_t j = 0; j < p.size(); ++j) {
-      const T xi = (knot_times[j + 1] + knot_times[j + 2] + knot_times[j + 3]) / T(3);
-      const std::size_t s = detail::find_segment(times, xi);
-      p[j] = slerp(q[s], q[s + 1], (xi - times[s]) / (times[s + 1] - times[s]));
-    }
-    p.front() = q.front();
-    p.back() = q.back();
-    c.init(knot_times, p);
-    if (!c.valid_) return c;
-
-    // Unknowns: world-frame corrections x_c of the control points p_{c+1}, c = 0..n (p_0 = q_0 and
-    // p_{n+2} = q_n are fixed by the clamped knots). Equations: row 0 alpha(t_0) = 0, rows 1..n-1
-    // q(t_i) = q_i, row n alpha(t_n) = 0. Row r involves only p_r, p_{r+1}, p_{r+2}: block-tridiagonal
-    // with 3x3 blocks. Newton's method with the blocks by central differences (error ~eps^(2/3), so the
-    // convergence is linear with that rate: 2-4 iterations from the Greville start for keys up to
-    // 1.2 rad apart), block Thomas elimination, best iterate kept.
-    const std::size_t m = n + 1;
-    const T alpha_scale0 = (times[1] - times[0]) * (times[1] - times[0]);
-    const T alpha_scale1 = (times[n] - times[n - 1]) * (times[n] - times[n - 1]);
-    // Row r's quantity: world rotation vector from `base` (key rows), or world angular acceleration.
-    const auto row_value = [&](const cumulative_bspline& cc, std::size_t r, const quat<T>& base) -> vec3<T> {
-      if (r == 0) {
-        const state s = cc.state_in_span(3, times.front());
-        return rotate(s.q, s.alpha);
-      }
-      if (r == n) {
-        const state s = cc.state_in_span(cc.control_.size() - 1, times.back());
-        return rotate(s.q, s.alpha);
-      }
-      return to_rotation_vector(cc.state_in_span(r + 3, times[r]).q * conjugate(base));
-    };
-    // Merit for the line search: the sum of squared residuals, acceleration rows scaled by gap^2 to
-    // radians.
-    const auto residuals = [&](const cumulative_bspline& cc, std::vector<vec3<T>>& b) -> T {
-      T merit = T(0);
-      for (std::size_t r = 0; r <= n; ++r) {
-        if (r == 0 || r == n) {
-          b[r] = -row_value(cc, r, q[r]);
-          const T w = r == 0 ? alpha_scale0 : alpha_scale1;
-          merit += w * w * dot(b[r], b[r]);
-        } else {
-          b[r] = to_rotation_vector(q[r] * conjugate(cc.state_in_span(r + 3, times[r]).q));
-          merit += dot(b[r], b[r]);
-        }
-      }
-      return merit;
-    };
-    std::vector<vec3<T>> b(m), y(m), x(m), b_trial(m);
-    std::vector<mat3<T>> lo(m), di(m), up(m), dp(m);
-    std::vector<quat<T>> current(m);
-    T merit = residuals(c, b);
-    std::vector<quat<T>> base;
-    const T h = std::cbrt(eps_v<T>);
-    for (int it = 1; it <= max_iterations && merit > T(0); ++it) {
-      for (std::size_t r = 0; r <= n; ++r)
-        current[r] = r == 0 || r == n ? quat<T>::identity() : c.state_in_span(r + 3, times[r]).q;
-      for (std::size_t r = 0; r <= n; ++r) lo[r] = di[r] = up[r] = mat3<T>{};
-      for (std::size_t col = 0; col < m; ++col) {
-        const std::size_t j = col + 1;
-        const quat<T> saved = c.control_[j];
-        for (std::size_t a = 0; a < 3; ++a) {
-          vec3<T> e{T(0), T(0), T(0)};
-          e[a] = h;
-          vec3<T> plus[3] = {}, minus[3] = {};
-          for (int sgn = 0; sgn < 2; ++sgn) {
-            c.control_[j] = from_rotation_vector(sgn == 0 ? e : -e) * saved;
-            c.update_log(j);
-            for (std::size_t rr = 0; rr < 3; ++rr) {
-              const std::size_t r = col + rr;  // rows col-1, col, col+1 -> index rr = r - col + 1
-              if (r == 0 || r > n + 1) continue;
-              const vec3<T> v = row_value(c, r - 1, current[r - 1]);
-              (sgn == 0 ? plus : minus)[rr] = v;
-            }
-          }
-          c.control_[j] = saved;
-          c.update_log(j);
-          for (std::size_t rr = 0; rr < 3; ++rr) {
-            const std::size_t r = col + rr;
-            if (r == 0 || r > n + 1) continue;
-            const vec3<T> dcol = (plus[rr] - minus[rr]) / (T(2) * h);
-            // cppcheck-suppress constVariable ; blk is written through blk(row, col) below
-            mat3<T>& blk = rr == 0 ? up[r - 1] : (rr == 1 ? di[r - 1] : lo[r - 1]);
-            blk(0, a) = dcol.x;
-            blk(1, a) = dcol.y;
-            blk(2, a) = dcol.z;
-          }
-        }
-      }
-      // Block Thomas elimination: dp_r = di_r - lo_r dp_{r-1}^-1 up_{r-1}.
-      dp[0] = di[0];
-      y[0] = b[0];
-      for (std::size_t r = 1; r < m; ++r) {
-        const mat3<T> f = lo[r] * inverse(dp[r - 1]);
-        dp[r] = di[r] - f * up[r - 1];
-        y[r] = b[r] - f * y[r - 1];
-      }
-      x[m - 1] = inverse(dp[m - 1]) * y[m - 1];
-      for (std::size_t r = m - 1; r-- > 0;) x[r] = inverse(dp[r]) * (y[r] - up[r] * x[r + 1]);
-      // Backtracking line search on the merit: full Newton steps overshoot when keys are far apart or
-      // the gaps very unequal; a step that no fraction of improves means rounding level is reached.
-      base = c.control_;
-      bool accepted = false;
-      T lambda = T(1);
-      for (int halving = 0; halving < 12 && !accepted; ++halving, lambda /= T(2)) {
-        for (std::size_t col = 0; col < m; ++col)
-          c.control_[col + 1] = normalize(from_rotation_vector(lambda * x[col]) * base[col + 1]);
-        c.update_logs();
-        const T trial = residuals(c, b_trial);
-        if (trial < merit) {
-          merit = trial;
-          b.swap(b_trial);
-          accepted = true;
-        }
-      }
-      if (!accepted) {
-        c.control_ = base;
-        c.update_logs();
-        break;
-      }
-      c.iterations_ = it;
-    }
-    return c;
-  }
+  // iterations (residual, keys and convergence are interpolate()'s). Defined after the detail block.
+  static cumulative_bspline fit(const std::vector<T>& times, const std::vector<quat<T>>& q, int max_iterations);
 
   struct basis {
     T n[4], d1[4], d2[4];  // B_{k-3+i}(t) and its first two derivatives, i = 0..3
@@ -528,11 +401,6 @@ template <class T> class cumulative_bspline {
     d_[j] = d;
     half_[j] = angle / T(2);
     axis_[j] = angle > T(0) ? d / angle : vec3<T>{T(0), T(0), T(0)};
-  }
-
-  void update_log(std::size_t j) {
-    if (j >= 1) set_log(j);
-    if (j + 1 < control_.size()) set_log(j + 1);
   }
 
   void update_logs() {
@@ -654,6 +522,338 @@ template <class T> class cumulative_bspline {
   bool halved_ = false;  // the knot range overflows: basis_at works on halved knots
   bool valid_ = false;
 };
+
+namespace detail {
+
+/// Derivatives of one knot span of a cumulative cubic B-spline, q(t) = p_0 Exp(c_0 d_0) Exp(c_1 d_1)
+/// Exp(c_2 d_2) with d_x = Log(p_x* p_{x+1}), with respect to world-frame corrections p_i <- Exp(delta_i) p_i
+/// of its four control points (p_0 .. p_3 are the span's p_{k-3} .. p_k): the Jacobian blocks of
+/// cumulative_bspline::interpolate()'s Newton system.
+template <class T> struct bspline_span_jacobian {
+  /// value[i]: the world rotation vector of q's change per unit delta_i (dq q* = value[i] delta_i, to first order).
+  mat3<T> value[4];
+  /// accel[i]: the change of the world angular acceleration rotate(q, alpha) per unit delta_i (zero
+  /// unless requested).
+  mat3<T> accel[4];
+  /// The world angular acceleration rotate(q, alpha) itself (zero unless requested).
+  vec3<T> alpha;
+};
+
+/// The three blocks of an interior key row of interpolate()'s Newton system: q(t_r) = p_0 Exp(c_0 d_0)
+/// Exp(c_1 d_1) (the span's third factor is the identity at its first knot) depends on the control
+/// points p_0, p_1, p_2 (p_r, p_{r+1}, p_{r+2}); lo, di and up are its derivatives with respect to their
+/// world-frame corrections (as bspline_span_jacobian::value[0..2]).
+template <class T> struct bspline_key_blocks {
+  mat3<T> lo;  ///< d q / d delta_0
+  mat3<T> di;  ///< d q / d delta_1
+  mat3<T> up;  ///< d q / d delta_2
+};
+
+/// The matrix a I + b [u]x + c [u]x^2 for a unit (or zero) vector u, with [u]x^2 = u u^T - I: a function
+/// of the rotation generator [u]x, as the SO(3) Jacobians are.
+/// \param u the unit axis (or zero, giving (a - c) I).
+/// \param a the coefficient of I.
+/// \param b the coefficient of [u]x.
+/// \param c the coefficient of [u]x^2.
+/// \return a I + b [u]x + c (u u^T - I).
+template <class T> inline mat3<T> axis_polynomial(const vec3<T>& u, T a, T b, T c) noexcept {
+  const T d = a - c;
+  return mat3<T>::from_rows(d + c * u.x * u.x, c * u.x * u.y - b * u.z, c * u.x * u.z + b * u.y,  //
+                            c * u.y * u.x + b * u.z, d + c * u.y * u.y, c * u.y * u.z - b * u.x,  //
+                            c * u.z * u.x - b * u.y, c * u.z * u.y + b * u.x, d + c * u.z * u.z);
+}
+
+/// The cross-product matrix [v]x (so that [v]x w = v x w).
+/// \param v the vector.
+/// \return [v]x.
+template <class T> inline mat3<T> cross_matrix(const vec3<T>& v) noexcept {
+  return mat3<T>::from_rows(T(0), -v.z, v.y, v.z, T(0), -v.x, -v.y, v.x, T(0));
+}
+
+/// The left Jacobian of SO(3) and its inverse (Sola, Deray & Atchuthan, "A micro Lie theory for state
+/// estimation in robotics", 2018, the SO(3) appendix), with t = |phi| and u = phi / t:
+///
+///     Jl(phi) = I + (1 - cos t) / t^2 [phi]x + (t - sin t) / t^3 [phi]x^2,
+///     Jl(phi)^-1 = I - [phi]x / 2 + (1 / t^2 - (1 + cos t) / (2 t sin t)) [phi]x^2,
+///
+/// both polynomials in [u]x; so is Jl(c phi) Jl(phi)^-1 = I + g1 [u]x + g2 [u]x^2 ([u]x^3 = -[u]x), which
+/// moves a B-spline factor Exp(c d) when d moves. Coefficients of [u]x and [u]x^2.
+template <class T> struct jl_coefficients {
+  T g1, g2;  ///< Jl(c phi) Jl(phi)^-1 = I + g1 [u]x + g2 [u]x^2
+  T b1, b2;  ///< Jl(phi)^-1 = I + b1 [u]x + b2 [u]x^2
+};
+
+/// jl_coefficients for phi of angle 2 half and the factor c, given f = sincos(c half) and h = sincos(half).
+/// Absolute errors of a few eps (1 - sin x / x loses relative accuracy for small x, not absolute).
+/// \param c the cumulative basis value of the factor.
+/// \param half half the arc's angle, |phi| / 2 (at most pi: 2 pi arcs have no inverse Jacobian).
+/// \param f sincos(c half).
+/// \param h sincos(half).
+/// \return the coefficients.
+template <class T>
+inline jl_coefficients<T> jl_ratio(T c, T half, const kernels::sincos_result<T>& f, const kernels::sincos_result<T>& h) noexcept {
+  const T psi = T(2) * c * half;
+  // Jl(c phi) = I + a1 [u]x + a2 [u]x^2.
+  const T a1 = psi > T(0) ? T(2) * f.sin * f.sin / psi : T(0);
+  const T a2 = psi > T(0) ? T(1) - T(2) * f.sin * f.cos / psi : T(0);
+  const T b1 = -half;
+  const T b2 = half > T(0) ? T(1) - half * h.cos / h.sin : T(0);
+  return {a1 + b1 - a1 * b2 - a2 * b1, a2 + b2 + a1 * b1 - a2 * b2, b1, b2};
+}
+
+/// The span's derivatives (see bspline_span_jacobian), in closed form. With P_x = p_0 Exp(c_0 d_0) ...
+/// Exp(c_{x-1} d_{x-1}) and Jl as in jl_coefficients: d_x moves by Jl(d_x)^-1 R(p_x)^T (delta_{x+1} -
+/// delta_x), factor x then moves q (on the left, in the world frame) by M_x = c_x R(P_x) Jl(c_x d_x)
+/// Jl(d_x)^-1 R(p_x)^T times that difference, so value = [I - M_0, M_0 - M_1, M_1 - M_2, M_2]. The
+/// acceleration is rotate(q, alpha) = sum_x c''_x v_x + c'_x w_x x v_x with v_x = R(P_x) d_x and w_x =
+/// sum_{y<x} c'_y v_y (Sommer et al.'s recursion in the world frame); its derivative follows from
+/// dv_x = -[v_x]x dP_x + R(P_x) Jl(d_x)^-1 R(p_x)^T (delta_{x+1} - delta_x). Arcs of 2 pi (where Jl^-1 is
+/// singular) give infinite or NaN blocks.
+/// \param p the span's control points p_{k-3} .. p_k (unit quaternions, as stored).
+/// \param d the arcs d_{k-2} .. d_k, d_x = Log(p_x* p_{x+1}) as the curve stores it (full-angle rotation vectors).
+/// \param c the cumulative basis B~_{k-2..k}(t).
+/// \param c1 its first derivatives at t.
+/// \param c2 its second derivatives at t.
+/// \param with_acceleration whether to compute alpha and accel (else they are zero).
+/// \return the Jacobian blocks.
+template <class T>
+bspline_span_jacobian<T> bspline_span_derivatives(const quat<T> (&p)[4], const vec3<T> (&d)[3], const T (&c)[3], const T (&c1)[3],
+                                                  const T (&c2)[3], bool with_acceleration) noexcept {
+  bspline_span_jacobian<T> out{};
+  const mat3<T> zero{};
+  mat3<T> dp[4] = {mat3<T>::identity(), zero, zero, zero};  // world change of P_x per delta_i
+  mat3<T> dv[3][4] = {};                                    // world change of v_x per delta_i
+  vec3<T> v[3] = {};
+  quat<T> prefix = p[0];  // P_x
+  for (std::size_t x = 0; x < 3; ++x) {
+    if (c[x] == T(0) && !with_acceleration) continue;  // factor x is the identity: M_x = 0
+    const T theta = norm(d[x]);
+    const T half = theta / T(2);
+    const vec3<T> u = theta > T(0) ? d[x] / theta : vec3<T>{T(0), T(0), T(0)};
+    const vec3<T> uw = rotate(p[x], u);  // the arc's axis in the world frame
+    const kernels::sincos_result<T> f = kernels::sincos(c[x] * half);
+    const jl_coefficients<T> g = jl_ratio(c[x], half, f, kernels::sincos(half));
+    // R(P_x) G R(p_x)^T = R(P_x p_x*) G_world, G_world the same polynomial in the world axis.
+    const mat3<T> to_prefix = x == 0 ? mat3<T>::identity() : to_mat3(prefix * conjugate(p[x]));
+    const mat3<T> mx = c[x] * (to_prefix * axis_polynomial(uw, T(1), g.g1, g.g2));
+    if (with_acceleration) {
+      v[x] = rotate(prefix, d[x]);
+      const mat3<T> nx = to_prefix * axis_polynomial(uw, T(1), g.b1, g.b2);
+      const mat3<T> vx = cross_matrix(v[x]);
+      for (std::size_t i = 0; i <= x; ++i) dv[x][i] = T(-1) * (vx * dp[i]);
+      dv[x][x] = dv[x][x] - nx;
+      dv[x][x + 1] = nx;
+    }
+    dp[x] = dp[x] - mx;
+    dp[x + 1] = dp[x + 1] + mx;
+    prefix = prefix * make_quat(f.cos, f.sin * u);
+  }
+  for (std::size_t i = 0; i < 4; ++i) out.value[i] = dp[i];
+  if (with_acceleration) {
+    vec3<T> omega{T(0), T(0), T(0)};
+    for (std::size_t x = 0; x < 3; ++x) omega = omega + c1[x] * v[x];
+    vec3<T> before{T(0), T(0), T(0)};  // w_x
+    for (std::size_t x = 0; x < 3; ++x) {
+      out.alpha = out.alpha + c2[x] * v[x] + c1[x] * cross(before, v[x]);
+      // d alpha / d v_x = c''_x I + c'_x [2 w_x + c'_x v_x - omega]x
+      const mat3<T> weight = c2[x] * mat3<T>::identity() + c1[x] * cross_matrix(T(2) * before + c1[x] * v[x] - omega);
+      for (std::size_t i = 0; i <= x + 1; ++i) out.accel[i] = out.accel[i] + weight * dv[x][i];
+      before = before + c1[x] * v[x];
+    }
+  }
+  return out;
+}
+
+/// bspline_span_derivatives' value blocks for an interior key row (the third factor the identity),
+/// from the arcs as the curve stores them (unit body axis and half angle): the fit's inner loop. The
+/// prefix rotation R(P_1 p_1*) is the rotation by 2 (c_0 - 1) half0 about d_0's world axis.
+/// \param p0 the control point p_r.
+/// \param p1 the control point p_{r+1}.
+/// \param axis0 d_0 / |d_0| (in p0's frame; zero for d_0 = 0).
+/// \param half0 |d_0| / 2.
+/// \param axis1 d_1 / |d_1| (in p1's frame).
+/// \param half1 |d_1| / 2.
+/// \param c0 the cumulative basis of factor 0 at the key time.
+/// \param c1 the cumulative basis of factor 1 at the key time.
+/// \return the blocks lo, di, up.
+template <class T>
+inline bspline_key_blocks<T> bspline_key_row(const quat<T>& p0, const quat<T>& p1, const vec3<T>& axis0, T half0,
+                                             const vec3<T>& axis1, T half1, T c0, T c1) noexcept {
+  const kernels::sincos_result<T> f0 = kernels::sincos(c0 * half0), h0 = kernels::sincos(half0);
+  const kernels::sincos_result<T> f1 = kernels::sincos(c1 * half1), h1 = kernels::sincos(half1);
+  const jl_coefficients<T> g0 = jl_ratio(c0, half0, f0, h0), g1 = jl_ratio(c1, half1, f1, h1);
+  const vec3<T> uw0 = rotate(p0, axis0), uw1 = rotate(p1, axis1);
+  const mat3<T> m0 = c0 * axis_polynomial(uw0, T(1), g0.g1, g0.g2);
+  // (cos, sin) of (c0 - 1) half0 by the difference formulas.
+  const quat<T> back = make_quat(f0.cos * h0.cos + f0.sin * h0.sin, (f0.sin * h0.cos - f0.cos * h0.sin) * uw0);
+  const mat3<T> m1 = c1 * (to_mat3(back) * axis_polynomial(uw1, T(1), g1.g1, g1.g2));
+  return {mat3<T>::identity() - m0, m0 - m1, m1};
+}
+
+}  // namespace detail
+
+// Definitions of the functions declared above.
+
+template <class T>
+cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, const std::vector<quat<T>>& q, int max_iterations) {
+  cumulative_bspline c;
+  const std::size_t n = q.size() - 1;  // number of intervals
+  const std::vector<T> knot_times = clamped_knots(times);
+  // Initial control points: the keys' piecewise slerp at the Greville abscissae.
+  std::vector<quat<T>> p(n + 3);
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    const T xi = (knot_times[j + 1] + knot_times[j + 2] + knot_times[j + 3]) / T(3);
+    const std::size_t s = detail::find_segment(times, xi);
+    p[j] = slerp(q[s], q[s + 1], (xi - times[s]) / (times[s + 1] - times[s]));
+  }
+  p.front() = q.front();
+  p.back() = q.back();
+  c.init(knot_times, std::move(p));
+  if (!c.valid_) return c;
+
+  // Unknowns: world-frame corrections x_c of the control points p_{c+1}, c = 0..n (p_0 = q_0 and
+  // p_{n+2} = q_n are fixed by the clamped knots). Equations: row 0 alpha(t_0) = 0, rows 1..n-1
+  // q(t_i) = q_i, row n alpha(t_n) = 0. Row r involves only p_r, p_{r+1}, p_{r+2}: block-tridiagonal
+  // with 3x3 blocks in closed form (detail::bspline_key_row, detail::bspline_span_derivatives at the
+  // ends), solved by block Thomas elimination.
+  const std::size_t m = n + 1;
+  // The end rows' spans and cumulative bases with derivatives; the key rows' cumulative bases
+  // B~_{r+1}(t_r), B~_{r+2}(t_r) (the knots do not move: computed once).
+  struct end_basis {
+    std::size_t k;
+    T c[3], c1[3], c2[3];
+  };
+  end_basis ends[2];
+  std::vector<T> kc(2 * m);
+  for (std::size_t r = 0; r <= n; ++r) {
+    const std::size_t k = r == n ? n + 2 : r + 3;
+    const basis b = c.basis_at(k, times[r]);
+    // As in state_in_span: B~_j = sum_{l >= j} B_l for j = k-2 .. k.
+    end_basis e{k, {}, {}, {}};
+    e.c[2] = b.n[3];
+    e.c1[2] = b.d1[3];
+    e.c2[2] = b.d2[3];
+    for (std::size_t x = 2; x-- > 0;) {
+      e.c[x] = e.c[x + 1] + b.n[x + 1];
+      e.c1[x] = e.c1[x + 1] + b.d1[x + 1];
+      e.c2[x] = e.c2[x + 1] + b.d2[x + 1];
+    }
+    if (r == 0 || r == n) ends[r == 0 ? 0 : 1] = e;
+    kc[2 * r] = e.c[0];
+    kc[2 * r + 1] = e.c[1];
+  }
+  const T alpha_scale0 = (times[1] - times[0]) * (times[1] - times[0]);
+  const T alpha_scale1 = (times[n] - times[n - 1]) * (times[n] - times[n - 1]);
+  // Residuals b (the right-hand side: the key error as a world rotation vector, minus the world
+  // acceleration at the ends), their merit (sum of squares, acceleration rows scaled by gap^2 to
+  // radians) and the largest scaled row error. The key rows' formula is value_in_span's (the same
+  // operations, without the third factor, which is the identity at the span's first knot).
+  struct merit_t {
+    T sum, worst;
+  };
+  const auto residuals = [&](const cumulative_bspline& cc, std::vector<vec3<T>>& b) -> merit_t {
+    merit_t mt{T(0), T(0)};
+    T worst2 = T(0);
+    for (std::size_t e = 0; e < 2; ++e) {
+      const std::size_t r = e == 0 ? 0 : n;
+      const state s = cc.state_in_span(ends[e].k, times[r]);
+      b[r] = -rotate(s.q, s.alpha);
+      const T w = e == 0 ? alpha_scale0 : alpha_scale1;
+      const T e2 = w * w * dot(b[r], b[r]);
+      mt.sum += e2;
+      worst2 = std::fmax(worst2, e2);
+    }
+    for (std::size_t r = 1; r < n; ++r) {
+      const std::size_t j = r + 1;  // the factors' arcs d_j and d_{j+1}
+      const kernels::sincos_result<T> s0 = kernels::sincos(kc[2 * r] * cc.half_[j]);
+      const kernels::sincos_result<T> s1 = kernels::sincos(kc[2 * r + 1] * cc.half_[j + 1]);
+      const quat<T> value = detail::renormalize(cc.control_[r] * make_quat(s0.cos, s0.sin * cc.axis_[j]) *
+                                                make_quat(s1.cos, s1.sin * cc.axis_[j + 1]));
+      b[r] = to_rotation_vector(q[r] * conjugate(value));
+      const T e2 = dot(b[r], b[r]);
+      mt.sum += e2;
+      worst2 = std::fmax(worst2, e2);
+    }
+    mt.worst = std::sqrt(worst2);
+    return mt;
+  };
+  // b: the residuals; u: the eliminated upper blocks dp_r^-1 up_r; x: dp_r^-1 (b_r - lo_r x_{r-1}) in the
+  // forward sweep, then the step.
+  std::vector<vec3<T>> b(m), x(m), b_trial(m);
+  std::vector<mat3<T>> u(m);
+  std::vector<quat<T>> base;
+  merit_t merit = residuals(c, b);
+  for (int it = 1; it <= max_iterations && merit.sum > T(0); ++it) {
+    // Block Thomas elimination, row by row as the blocks are formed: dp_r = di_r - lo_r u_{r-1}.
+    for (std::size_t r = 0; r <= n; ++r) {
+      mat3<T> lo{}, di, up{};
+      if (r == 0 || r == n) {
+        const end_basis& e = ends[r == 0 ? 0 : 1];
+        const std::size_t k = e.k;
+        const quat<T> pp[4] = {c.control_[k - 3], c.control_[k - 2], c.control_[k - 1], c.control_[k]};
+        const vec3<T> dd[3] = {c.d_[k - 2], c.d_[k - 1], c.d_[k]};
+        const detail::bspline_span_jacobian<T> jac = detail::bspline_span_derivatives(pp, dd, e.c, e.c1, e.c2, true);
+        // Row 0: p_1, p_2 are the span's control points 1, 2; row n: p_n, p_{n+1} likewise (the
+        // others are fixed or, at t_n, do not enter).
+        if (r == 0) {
+          di = jac.accel[1];
+          up = jac.accel[2];
+        } else {
+          lo = jac.accel[1];
+          di = jac.accel[2];
+        }
+      } else {
+        const std::size_t j = r + 1;
+        const detail::bspline_key_blocks<T> blk = detail::bspline_key_row(
+            c.control_[r], c.control_[j], c.axis_[j], c.half_[j], c.axis_[j + 1], c.half_[j + 1], kc[2 * r], kc[2 * r + 1]);
+        lo = blk.lo;
+        di = blk.di;
+        up = blk.up;
+      }
+      vec3<T> rhs = b[r];
+      if (r > 0) {
+        di = di - lo * u[r - 1];
+        rhs = rhs - lo * x[r - 1];
+      }
+      const mat3<T> dinv = inverse(di);
+      u[r] = dinv * up;
+      x[r] = dinv * rhs;
+    }
+    for (std::size_t r = m - 1; r-- > 0;) x[r] = x[r] - u[r] * x[r + 1];
+    // Backtracking line search on the merit: full Newton steps overshoot when keys are far apart or
+    // the gaps very unequal; a step that no fraction of improves means rounding level is reached.
+    // At rounding level (every row within 16 eps) only the full step is tried: a smaller one would
+    // only reshuffle the rounding.
+    base = c.control_;
+    bool accepted = false;
+    T lambda = T(1);
+    merit_t trial{};
+    const bool at_floor = merit.worst <= T(16) * eps_v<T>;
+    const int halvings = at_floor ? 1 : 12;
+    for (int halving = 0; halving < halvings && !accepted; ++halving, lambda /= T(2)) {
+      for (std::size_t col = 0; col < m; ++col)
+        c.control_[col + 1] = normalize(from_rotation_vector(lambda * x[col]) * base[col + 1]);
+      c.update_logs();
+      trial = residuals(c, b_trial);
+      if (trial.sum < merit.sum) {
+        accepted = true;
+        b.swap(b_trial);
+      }
+    }
+    if (!accepted) {
+      c.control_ = base;
+      c.update_logs();
+      break;
+    }
+    const merit_t before = merit;
+    merit = trial;
+    c.iterations_ = it;
+    // Stop at rounding level: once every row is within 2 eps, or once a step from within 16 eps
+    // no longer gains a factor 4 in the merit (quadratic convergence is over).
+    if (merit.worst <= T(2) * eps_v<T> || (at_floor && merit.sum > before.sum / T(4))) break;
+  }
+  return c;
+}
 
 }  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient
