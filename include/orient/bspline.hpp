@@ -161,7 +161,7 @@ template <class T> class cumulative_bspline {
         return c;
       }
     }
-    const std::vector<quat<T>> q = detail::align_hemispheres(keys);
+    std::vector<quat<T>> q = detail::align_hemispheres(keys);
     const int e = fit_time_exponent(times);
     if (e != 0) {
       std::vector<T> scaled(times.size());
@@ -182,7 +182,7 @@ template <class T> class cumulative_bspline {
       return c;
     }
     c.residual_ = c.key_residual(times, q);  // of the formula: keys_ is still empty here
-    c.keys_ = q;
+    c.keys_ = std::move(q);
     // NaN residual (never for finite keys; kept as a guard): not converged, in every build.
     c.converged_ = !detail::is_nan(c.residual_) && c.residual_ <= T(64) * eps_v<T>;
     return c;
@@ -334,7 +334,8 @@ template <class T> class cumulative_bspline {
     valid_ = false;
     error_ = status::bad_times;
     if (control.size() < 4 || knots.size() != control.size() + 4) return;
-    control_ = detail::align_hemispheres(control);
+    align_hemispheres(control.data(), control.data() + control.size());  // in place: no copy
+    control_ = std::move(control);
     if (!set_knots(std::move(knots))) return;
     update_logs();
     valid_ = true;
@@ -354,6 +355,8 @@ template <class T> class cumulative_bspline {
       if (i > 0 && knots[i] < knots[i - 1]) return false;
     }
     knots_ = std::move(knots);
+    breaks_.reserve(last - 2);
+    span_.reserve(last - 3);
     for (std::size_t k = 3; k < last; ++k) {
       if (knots_[k + 1] > knots_[k]) {
         if (breaks_.empty()) breaks_.push_back(knots_[k]);
@@ -372,9 +375,13 @@ template <class T> class cumulative_bspline {
 
   T key_residual(const std::vector<T>& times, const std::vector<quat<T>>& q) const noexcept {
     T res = T(0);
+    // The key times are the breaks (clamped knots at strictly increasing times): key i is in
+    // segment i (the last key at the end of the last segment), no search needed.
+    const bool at_breaks = breaks_.size() == q.size();
     for (std::size_t i = 0; i < q.size(); ++i) {
       const T tc = detail::clamp_time(breaks_, times[i]);
-      const T a = angle_between(state_in(detail::find_segment(breaks_, tc), tc).q, q[i]);
+      const std::size_t seg = at_breaks ? (i + 1 < q.size() ? i : i - 1) : detail::find_segment(breaks_, tc);
+      const T a = angle_between(value_in_span(span_[seg], tc), q[i]);
       if (detail::is_nan(a)) return a;  // std::fmax would drop it and report the other keys' error
       res = std::fmax(res, a);
     }
@@ -542,12 +549,30 @@ template <class T> struct bspline_span_jacobian {
 /// The three blocks of an interior key row of interpolate()'s Newton system: q(t_r) = p_0 Exp(c_0 d_0)
 /// Exp(c_1 d_1) (the span's third factor is the identity at its first knot) depends on the control
 /// points p_0, p_1, p_2 (p_r, p_{r+1}, p_{r+2}); lo, di and up are its derivatives with respect to their
-/// world-frame corrections (as bspline_span_jacobian::value[0..2]).
+/// world-frame corrections (bspline_span_jacobian::value[0..2]).
 template <class T> struct bspline_key_blocks {
   mat3<T> lo;  ///< d q / d delta_0
   mat3<T> di;  ///< d q / d delta_1
   mat3<T> up;  ///< d q / d delta_2
 };
+
+/// One arc d = Log(p* p') between neighbouring control points as the Jacobian blocks use it.
+template <class T> struct bspline_arc {
+  vec3<T> axis;                 ///< the unit axis in the world frame, rotate(p, d / |d|) (zero for d = 0)
+  T half;                       ///< |d| / 2
+  kernels::sincos_result<T> h;  ///< sincos(half)
+  T b2;                         ///< Jl(d)^-1's coefficient of [axis]x^2, 1 - half cot(half) (0 for d = 0)
+};
+
+/// The arc from p to the next control point, given d's body axis (in p's frame) and half angle.
+/// \param p the first control point of the arc.
+/// \param axis d / |d| (zero for d = 0).
+/// \param half |d| / 2 (at most pi; pi has no inverse Jacobian and gives infinite blocks).
+/// \return the arc's world axis, half angle, its sincos and Jl(d)^-1's second coefficient.
+template <class T> inline bspline_arc<T> make_bspline_arc(const quat<T>& p, const vec3<T>& axis, T half) noexcept {
+  const kernels::sincos_result<T> h = kernels::sincos(half);
+  return {rotate(p, axis), half, h, half > T(0) ? T(1) - half * h.cos / h.sin : T(0)};
+}
 
 /// The matrix a I + b [u]x + c [u]x^2 for a unit (or zero) vector u, with [u]x^2 = u u^T - I: a function
 /// of the rotation generator [u]x, as the SO(3) Jacobians are.
@@ -576,39 +601,57 @@ template <class T> inline mat3<T> cross_matrix(const vec3<T>& v) noexcept {
 ///     Jl(phi) = I + (1 - cos t) / t^2 [phi]x + (t - sin t) / t^3 [phi]x^2,
 ///     Jl(phi)^-1 = I - [phi]x / 2 + (1 / t^2 - (1 + cos t) / (2 t sin t)) [phi]x^2,
 ///
-/// both polynomials in [u]x; so is Jl(c phi) Jl(phi)^-1 = I + g1 [u]x + g2 [u]x^2 ([u]x^3 = -[u]x), which
-/// moves a B-spline factor Exp(c d) when d moves. Coefficients of [u]x and [u]x^2.
-template <class T> struct jl_coefficients {
-  T g1, g2;  ///< Jl(c phi) Jl(phi)^-1 = I + g1 [u]x + g2 [u]x^2
-  T b1, b2;  ///< Jl(phi)^-1 = I + b1 [u]x + b2 [u]x^2
-};
-
-/// jl_coefficients for phi of angle 2 half and the factor c, given f = sincos(c half) and h = sincos(half).
-/// Absolute errors of a few eps (1 - sin x / x loses relative accuracy for small x, not absolute).
+/// both polynomials in [u]x; so is G = Jl(c phi) Jl(phi)^-1 = I + g1 [u]x + g2 [u]x^2 (with [u]x^3 = -[u]x
+/// and [u]x^4 = -[u]x^2), which moves a B-spline factor Exp(c d) when d moves: the coefficients g1, g2
+/// of G for the arc and factor c, given f = sincos(c half). Absolute errors of a few eps (1 - sin x / x
+/// loses relative accuracy for small x, not absolute).
 /// \param c the cumulative basis value of the factor.
-/// \param half half the arc's angle, |phi| / 2 (at most pi: 2 pi arcs have no inverse Jacobian).
-/// \param f sincos(c half).
-/// \param h sincos(half).
-/// \return the coefficients.
+/// \param arc the arc (half angle and Jl^-1's coefficient b2).
+/// \param f sincos(c arc.half).
+/// \param g1 set to G's coefficient of [u]x.
+/// \param g2 set to G's coefficient of [u]x^2.
 template <class T>
-inline jl_coefficients<T> jl_ratio(T c, T half, const kernels::sincos_result<T>& f, const kernels::sincos_result<T>& h) noexcept {
-  const T psi = T(2) * c * half;
-  // Jl(c phi) = I + a1 [u]x + a2 [u]x^2.
-  const T a1 = psi > T(0) ? T(2) * f.sin * f.sin / psi : T(0);
-  const T a2 = psi > T(0) ? T(1) - T(2) * f.sin * f.cos / psi : T(0);
-  const T b1 = -half;
-  const T b2 = half > T(0) ? T(1) - half * h.cos / h.sin : T(0);
-  return {a1 + b1 - a1 * b2 - a2 * b1, a2 + b2 + a1 * b1 - a2 * b2, b1, b2};
+inline void jl_ratio(T c, const bspline_arc<T>& arc, const kernels::sincos_result<T>& f, T& g1, T& g2) noexcept {
+  const T psi = T(2) * c * arc.half;
+  const T inv = psi > T(0) ? T(1) / psi : T(0);
+  // Jl(c phi) = I + a1 [u]x + a2 [u]x^2; Jl(phi)^-1 = I + b1 [u]x + b2 [u]x^2.
+  const T a1 = T(2) * f.sin * f.sin * inv;
+  const T a2 = psi > T(0) ? T(1) - T(2) * f.sin * f.cos * inv : T(0);
+  const T b1 = -arc.half, b2 = arc.b2;
+  g1 = a1 + b1 - a1 * b2 - a2 * b1;
+  g2 = a2 + b2 + a1 * b1 - a2 * b2;
 }
 
-/// The span's derivatives (see bspline_span_jacobian), in closed form. With P_x = p_0 Exp(c_0 d_0) ...
-/// Exp(c_{x-1} d_{x-1}) and Jl as in jl_coefficients: d_x moves by Jl(d_x)^-1 R(p_x)^T (delta_{x+1} -
-/// delta_x), factor x then moves q (on the left, in the world frame) by M_x = c_x R(P_x) Jl(c_x d_x)
-/// Jl(d_x)^-1 R(p_x)^T times that difference, so value = [I - M_0, M_0 - M_1, M_1 - M_2, M_2]. The
-/// acceleration is rotate(q, alpha) = sum_x c''_x v_x + c'_x w_x x v_x with v_x = R(P_x) d_x and w_x =
-/// sum_{y<x} c'_y v_y (Sommer et al.'s recursion in the world frame); its derivative follows from
-/// dv_x = -[v_x]x dP_x + R(P_x) Jl(d_x)^-1 R(p_x)^T (delta_{x+1} - delta_x). Arcs of 2 pi (where Jl^-1 is
-/// singular) give infinite or NaN blocks.
+/// bspline_span_derivatives' value blocks for an interior key row, q(t_r) = p_r Exp(c_0 d_0) Exp(c_1 d_1)
+/// (the third factor is the identity at the span's first knot): with M_x = c_x R(P_x) Jl(c_x d_x)
+/// Jl(d_x)^-1 R(p_x)^T as there, lo = I - M_0, di = M_0 - M_1, up = M_1, where R(P_0 p_0*) = I and
+/// R(P_1 p_1*) is the rotation by 2 (c_0 - 1) |d_0| / 2 about d_0's world axis. The fit's inner loop.
+/// \param arc0 the arc d_0 from p_r to p_{r+1} (make_bspline_arc).
+/// \param arc1 the arc d_1 from p_{r+1} to p_{r+2}.
+/// \param c0 the cumulative basis of factor 0 at the key time.
+/// \param c1 the cumulative basis of factor 1 at the key time.
+/// \return the blocks lo, di, up.
+template <class T>
+inline bspline_key_blocks<T> bspline_key_row(const bspline_arc<T>& arc0, const bspline_arc<T>& arc1, T c0, T c1) noexcept {
+  const kernels::sincos_result<T> f0 = kernels::sincos(c0 * arc0.half), f1 = kernels::sincos(c1 * arc1.half);
+  T g01, g02, g11, g12;
+  jl_ratio(c0, arc0, f0, g01, g02);
+  jl_ratio(c1, arc1, f1, g11, g12);
+  const mat3<T> m0 = c0 * axis_polynomial(arc0.axis, T(1), g01, g02);
+  // (cos, sin) of (c0 - 1) half0 by the difference formulas.
+  const kernels::sincos_result<T>& h0 = arc0.h;
+  const quat<T> back = make_quat(f0.cos * h0.cos + f0.sin * h0.sin, (f0.sin * h0.cos - f0.cos * h0.sin) * arc0.axis);
+  const mat3<T> m1 = c1 * (to_mat3(back) * axis_polynomial(arc1.axis, T(1), g11, g12));
+  return {mat3<T>::identity() - m0, m0 - m1, m1};
+}
+
+/// The span's derivatives (see bspline_span_jacobian), in closed form: with P_x = p_0 Exp(c_0 d_0) ...
+/// Exp(c_{x-1} d_{x-1}), d_x moves by Jl(d_x)^-1 R(p_x)^T (delta_{x+1} - delta_x) (jl_ratio's Jl), factor x
+/// then moves q (on the left, in the world frame) by M_x = c_x R(P_x) Jl(c_x d_x) Jl(d_x)^-1 R(p_x)^T times
+/// that difference, so value = [I - M_0, M_0 - M_1, M_1 - M_2, M_2]. The acceleration is rotate(q, alpha)
+/// = sum_x c''_x v_x + c'_x w_x x v_x with v_x = R(P_x) d_x and w_x = sum_{y<x} c'_y v_y (Sommer et al.'s
+/// recursion in the world frame); its derivative follows from dv_x = -[v_x]x dP_x + R(P_x) Jl(d_x)^-1
+/// R(p_x)^T (delta_{x+1} - delta_x). Arcs of 2 pi (where Jl^-1 is singular) give infinite or NaN blocks.
 /// \param p the span's control points p_{k-3} .. p_k (unit quaternions, as stored).
 /// \param d the arcs d_{k-2} .. d_k, d_x = Log(p_x* p_{x+1}) as the curve stores it (full-angle rotation vectors).
 /// \param c the cumulative basis B~_{k-2..k}(t).
@@ -628,17 +671,17 @@ bspline_span_jacobian<T> bspline_span_derivatives(const quat<T> (&p)[4], const v
   for (std::size_t x = 0; x < 3; ++x) {
     if (c[x] == T(0) && !with_acceleration) continue;  // factor x is the identity: M_x = 0
     const T theta = norm(d[x]);
-    const T half = theta / T(2);
     const vec3<T> u = theta > T(0) ? d[x] / theta : vec3<T>{T(0), T(0), T(0)};
-    const vec3<T> uw = rotate(p[x], u);  // the arc's axis in the world frame
-    const kernels::sincos_result<T> f = kernels::sincos(c[x] * half);
-    const jl_coefficients<T> g = jl_ratio(c[x], half, f, kernels::sincos(half));
+    const bspline_arc<T> arc = make_bspline_arc(p[x], u, theta / T(2));
+    const kernels::sincos_result<T> f = kernels::sincos(c[x] * arc.half);
+    T g1, g2;
+    jl_ratio(c[x], arc, f, g1, g2);
     // R(P_x) G R(p_x)^T = R(P_x p_x*) G_world, G_world the same polynomial in the world axis.
     const mat3<T> to_prefix = x == 0 ? mat3<T>::identity() : to_mat3(prefix * conjugate(p[x]));
-    const mat3<T> mx = c[x] * (to_prefix * axis_polynomial(uw, T(1), g.g1, g.g2));
+    const mat3<T> mx = c[x] * (to_prefix * axis_polynomial(arc.axis, T(1), g1, g2));
     if (with_acceleration) {
       v[x] = rotate(prefix, d[x]);
-      const mat3<T> nx = to_prefix * axis_polynomial(uw, T(1), g.b1, g.b2);
+      const mat3<T> nx = to_prefix * axis_polynomial(arc.axis, T(1), -arc.half, arc.b2);
       const mat3<T> vx = cross_matrix(v[x]);
       for (std::size_t i = 0; i <= x; ++i) dv[x][i] = T(-1) * (vx * dp[i]);
       dv[x][x] = dv[x][x] - nx;
@@ -664,32 +707,6 @@ bspline_span_jacobian<T> bspline_span_derivatives(const quat<T> (&p)[4], const v
   return out;
 }
 
-/// bspline_span_derivatives' value blocks for an interior key row (the third factor the identity),
-/// from the arcs as the curve stores them (unit body axis and half angle): the fit's inner loop. The
-/// prefix rotation R(P_1 p_1*) is the rotation by 2 (c_0 - 1) half0 about d_0's world axis.
-/// \param p0 the control point p_r.
-/// \param p1 the control point p_{r+1}.
-/// \param axis0 d_0 / |d_0| (in p0's frame; zero for d_0 = 0).
-/// \param half0 |d_0| / 2.
-/// \param axis1 d_1 / |d_1| (in p1's frame).
-/// \param half1 |d_1| / 2.
-/// \param c0 the cumulative basis of factor 0 at the key time.
-/// \param c1 the cumulative basis of factor 1 at the key time.
-/// \return the blocks lo, di, up.
-template <class T>
-inline bspline_key_blocks<T> bspline_key_row(const quat<T>& p0, const quat<T>& p1, const vec3<T>& axis0, T half0,
-                                             const vec3<T>& axis1, T half1, T c0, T c1) noexcept {
-  const kernels::sincos_result<T> f0 = kernels::sincos(c0 * half0), h0 = kernels::sincos(half0);
-  const kernels::sincos_result<T> f1 = kernels::sincos(c1 * half1), h1 = kernels::sincos(half1);
-  const jl_coefficients<T> g0 = jl_ratio(c0, half0, f0, h0), g1 = jl_ratio(c1, half1, f1, h1);
-  const vec3<T> uw0 = rotate(p0, axis0), uw1 = rotate(p1, axis1);
-  const mat3<T> m0 = c0 * axis_polynomial(uw0, T(1), g0.g1, g0.g2);
-  // (cos, sin) of (c0 - 1) half0 by the difference formulas.
-  const quat<T> back = make_quat(f0.cos * h0.cos + f0.sin * h0.sin, (f0.sin * h0.cos - f0.cos * h0.sin) * uw0);
-  const mat3<T> m1 = c1 * (to_mat3(back) * axis_polynomial(uw1, T(1), g1.g1, g1.g2));
-  return {mat3<T>::identity() - m0, m0 - m1, m1};
-}
-
 }  // namespace detail
 
 // Definitions of the functions declared above.
@@ -698,17 +715,18 @@ template <class T>
 cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, const std::vector<quat<T>>& q, int max_iterations) {
   cumulative_bspline c;
   const std::size_t n = q.size() - 1;  // number of intervals
-  const std::vector<T> knot_times = clamped_knots(times);
-  // Initial control points: the keys' piecewise slerp at the Greville abscissae.
+  std::vector<T> knot_times = clamped_knots(times);
+  // Initial control points: the keys' piecewise slerp at the Greville abscissae (increasing: the
+  // segment search walks forward; a Greville abscissa at a key time, as for uniform times, is the key).
   std::vector<quat<T>> p(n + 3);
-  for (std::size_t j = 0; j < p.size(); ++j) {
+  for (std::size_t j = 0, s = 0; j < p.size(); ++j) {
     const T xi = (knot_times[j + 1] + knot_times[j + 2] + knot_times[j + 3]) / T(3);
-    const std::size_t s = detail::find_segment(times, xi);
-    p[j] = slerp(q[s], q[s + 1], (xi - times[s]) / (times[s + 1] - times[s]));
+    while (s + 2 < times.size() && times[s + 1] <= xi) ++s;
+    p[j] = xi == times[s] ? q[s] : slerp(q[s], q[s + 1], (xi - times[s]) / (times[s + 1] - times[s]));
   }
   p.front() = q.front();
   p.back() = q.back();
-  c.init(knot_times, std::move(p));
+  c.init(std::move(knot_times), std::move(p));
   if (!c.valid_) return c;
 
   // Unknowns: world-frame corrections x_c of the control points p_{c+1}, c = 0..n (p_0 = q_0 and
@@ -724,23 +742,34 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
     T c[3], c1[3], c2[3];
   };
   end_basis ends[2];
-  std::vector<T> kc(2 * m);
-  for (std::size_t r = 0; r <= n; ++r) {
-    const std::size_t k = r == n ? n + 2 : r + 3;
-    const basis b = c.basis_at(k, times[r]);
+  for (std::size_t e = 0; e < 2; ++e) {
+    const std::size_t k = e == 0 ? 3 : n + 2;
+    const basis b = c.basis_at(k, e == 0 ? times[0] : times[n]);
     // As in state_in_span: B~_j = sum_{l >= j} B_l for j = k-2 .. k.
-    end_basis e{k, {}, {}, {}};
-    e.c[2] = b.n[3];
-    e.c1[2] = b.d1[3];
-    e.c2[2] = b.d2[3];
+    end_basis& eb = ends[e];
+    eb.k = k;
+    eb.c[2] = b.n[3];
+    eb.c1[2] = b.d1[3];
+    eb.c2[2] = b.d2[3];
     for (std::size_t x = 2; x-- > 0;) {
-      e.c[x] = e.c[x + 1] + b.n[x + 1];
-      e.c1[x] = e.c1[x + 1] + b.d1[x + 1];
-      e.c2[x] = e.c2[x + 1] + b.d2[x + 1];
+      eb.c[x] = eb.c[x + 1] + b.n[x + 1];
+      eb.c1[x] = eb.c1[x + 1] + b.d1[x + 1];
+      eb.c2[x] = eb.c2[x + 1] + b.d2[x + 1];
     }
-    if (r == 0 || r == n) ends[r == 0 ? 0 : 1] = e;
-    kc[2 * r] = e.c[0];
-    kc[2 * r + 1] = e.c[1];
+  }
+  std::vector<T> kc(2 * m);
+  for (std::size_t r = 1; r < n; ++r) {
+    // As value_in_span: the cumulative basis of the span's first two factors at its first knot.
+    T nb[4][5] = {};
+    if (c.halved_)
+      cox_de_boor(
+          r + 3, detail::halve(times[r]), [&](std::size_t i) { return detail::halve(c.knots_[i]); }, nb);
+    else
+      cox_de_boor(
+          r + 3, times[r], [&](std::size_t i) { return c.knots_[i]; }, nb);
+    const T c3 = nb[3][3], c2 = c3 + nb[3][2], c1 = c2 + nb[3][1];
+    kc[2 * r] = c1;
+    kc[2 * r + 1] = c2;
   }
   const T alpha_scale0 = (times[1] - times[0]) * (times[1] - times[0]);
   const T alpha_scale1 = (times[n] - times[n - 1]) * (times[n] - times[n - 1]);
@@ -752,16 +781,15 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
     T sum, worst;
   };
   const auto residuals = [&](const cumulative_bspline& cc, std::vector<vec3<T>>& b) -> merit_t {
-    merit_t mt{T(0), T(0)};
-    T worst2 = T(0);
+    T sum = T(0), worst2 = T(0);
     for (std::size_t e = 0; e < 2; ++e) {
       const std::size_t r = e == 0 ? 0 : n;
       const state s = cc.state_in_span(ends[e].k, times[r]);
       b[r] = -rotate(s.q, s.alpha);
       const T w = e == 0 ? alpha_scale0 : alpha_scale1;
       const T e2 = w * w * dot(b[r], b[r]);
-      mt.sum += e2;
-      worst2 = std::fmax(worst2, e2);
+      sum += e2;
+      worst2 = e2 > worst2 ? e2 : worst2;
     }
     for (std::size_t r = 1; r < n; ++r) {
       const std::size_t j = r + 1;  // the factors' arcs d_j and d_{j+1}
@@ -771,20 +799,29 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
                                                 make_quat(s1.cos, s1.sin * cc.axis_[j + 1]));
       b[r] = to_rotation_vector(q[r] * conjugate(value));
       const T e2 = dot(b[r], b[r]);
-      mt.sum += e2;
-      worst2 = std::fmax(worst2, e2);
+      sum += e2;
+      worst2 = e2 > worst2 ? e2 : worst2;
     }
-    mt.worst = std::sqrt(worst2);
-    return mt;
+    // NaN (never for finite keys) compares false above: make it the merit's, which then never improves.
+    return {sum, std::sqrt(worst2) + (sum - sum)};
   };
   // b: the residuals; u: the eliminated upper blocks dp_r^-1 up_r; x: dp_r^-1 (b_r - lo_r x_{r-1}) in the
   // forward sweep, then the step.
-  std::vector<vec3<T>> b(m), x(m), b_trial(m);
+  std::vector<vec3<T>> b(m), x(m);
   std::vector<mat3<T>> u(m);
   std::vector<quat<T>> base;
   merit_t merit = residuals(c, b);
+  // Applies the step lambda x to the control points kept in base and evaluates the residuals.
+  const auto try_step = [&](T lambda) -> merit_t {
+    for (std::size_t col = 0; col < m; ++col)
+      c.control_[col + 1] = normalize(from_rotation_vector(lambda * x[col]) * base[col + 1]);
+    c.update_logs();
+    return residuals(c, b);
+  };
   for (int it = 1; it <= max_iterations && merit.sum > T(0); ++it) {
     // Block Thomas elimination, row by row as the blocks are formed: dp_r = di_r - lo_r u_{r-1}.
+    detail::bspline_arc<T> arc0{}, arc1{};  // the key row's arcs d_{r+1}, d_{r+2}
+    if (n >= 2) arc1 = detail::make_bspline_arc(c.control_[1], c.axis_[2], c.half_[2]);
     for (std::size_t r = 0; r <= n; ++r) {
       mat3<T> lo{}, di, up{};
       if (r == 0 || r == n) {
@@ -804,8 +841,9 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
         }
       } else {
         const std::size_t j = r + 1;
-        const detail::bspline_key_blocks<T> blk = detail::bspline_key_row(
-            c.control_[r], c.control_[j], c.axis_[j], c.half_[j], c.axis_[j + 1], c.half_[j + 1], kc[2 * r], kc[2 * r + 1]);
+        arc0 = arc1;
+        arc1 = detail::make_bspline_arc(c.control_[j], c.axis_[j + 1], c.half_[j + 1]);
+        const detail::bspline_key_blocks<T> blk = detail::bspline_key_row(arc0, arc1, kc[2 * r], kc[2 * r + 1]);
         lo = blk.lo;
         di = blk.di;
         up = blk.up;
@@ -825,19 +863,16 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
     // At rounding level (every row within 16 eps) only the full step is tried: a smaller one would
     // only reshuffle the rounding.
     base = c.control_;
+    const bool at_floor = merit.worst <= T(16) * eps_v<T>;
+    const int halvings = at_floor ? 1 : 12;
     bool accepted = false;
     T lambda = T(1);
     merit_t trial{};
-    const bool at_floor = merit.worst <= T(16) * eps_v<T>;
-    const int halvings = at_floor ? 1 : 12;
-    for (int halving = 0; halving < halvings && !accepted; ++halving, lambda /= T(2)) {
-      for (std::size_t col = 0; col < m; ++col)
-        c.control_[col + 1] = normalize(from_rotation_vector(lambda * x[col]) * base[col + 1]);
-      c.update_logs();
-      trial = residuals(c, b_trial);
+    for (int halving = 0; halving < halvings; ++halving, lambda /= T(2)) {
+      trial = try_step(lambda);
       if (trial.sum < merit.sum) {
         accepted = true;
-        b.swap(b_trial);
+        break;
       }
     }
     if (!accepted) {
@@ -849,7 +884,9 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
     merit = trial;
     c.iterations_ = it;
     // Stop at rounding level: once every row is within 2 eps, or once a step from within 16 eps
-    // no longer gains a factor 4 in the merit (quadratic convergence is over).
+    // no longer gains a factor 4 in the merit. Measured: the step that reaches rounding level
+    // leaves up to ~14 eps (the new control points' own rounding), the one after it (from the
+    // floor, a full step only) about a third of that, and further ones next to nothing.
     if (merit.worst <= T(2) * eps_v<T> || (at_floor && merit.sum > before.sum / T(4))) break;
   }
   return c;
