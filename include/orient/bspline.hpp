@@ -171,6 +171,8 @@ template <class T> class cumulative_bspline {
       if (detail::valid_key_times(scaled, q.size())) {
         c = fit(scaled, q, max_iterations);
         if (c.valid_ && !c.set_knots(clamped_knots(times))) c.valid_ = false;
+        // The fit measured its residual at the scaled times: measure it again at the given ones.
+        if (c.valid_) c.residual_ = c.key_residual(times, q);
       } else {
         c = fit(times, q, max_iterations);
       }
@@ -181,8 +183,7 @@ template <class T> class cumulative_bspline {
       c.error_ = status::bad_times;
       return c;
     }
-    c.residual_ = c.key_residual(times, q);  // of the formula: keys_ is still empty here
-    c.keys_ = std::move(q);
+    c.keys_ = std::move(q);  // residual(): set by the fit (the formula at the keys)
     // NaN residual (never for finite keys; kept as a guard): not converged, in every build.
     c.converged_ = !detail::is_nan(c.residual_) && c.residual_ <= T(64) * eps_v<T>;
     return c;
@@ -778,10 +779,10 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
   // radians) and the largest scaled row error. The key rows' formula is value_in_span's (the same
   // operations, without the third factor, which is the identity at the span's first knot).
   struct merit_t {
-    T sum, worst;
+    T sum, worst, keys;  // keys: the largest key row error, rad
   };
   const auto residuals = [&](const cumulative_bspline& cc, std::vector<vec3<T>>& b) -> merit_t {
-    T sum = T(0), worst2 = T(0);
+    T sum = T(0), worst2 = T(0), keys2 = T(0);
     for (std::size_t e = 0; e < 2; ++e) {
       const std::size_t r = e == 0 ? 0 : n;
       const state s = cc.state_in_span(ends[e].k, times[r]);
@@ -800,10 +801,11 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
       b[r] = to_rotation_vector(q[r] * conjugate(value));
       const T e2 = dot(b[r], b[r]);
       sum += e2;
-      worst2 = e2 > worst2 ? e2 : worst2;
+      keys2 = e2 > keys2 ? e2 : keys2;
     }
+    worst2 = keys2 > worst2 ? keys2 : worst2;
     // NaN (never for finite keys) compares false above: make it the merit's, which then never improves.
-    return {sum, std::sqrt(worst2) + (sum - sum)};
+    return {sum, std::sqrt(worst2) + (sum - sum), std::sqrt(keys2) + (sum - sum)};
   };
   // b: the residuals; u: the eliminated upper blocks dp_r^-1 up_r; x: dp_r^-1 (b_r - lo_r x_{r-1}) in the
   // forward sweep, then the step.
@@ -818,6 +820,46 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
     c.update_logs();
     return residuals(c, b);
   };
+  // The better start: one step of the same system with the arcs neglected, each block its scalar
+  // collocation weight (B_l(t_r) in the key rows, B_l''(t) in the acceleration rows) times I: a linear
+  // solve in the control points' tangent spaces, by Thomas elimination on scalars. It removes most of
+  // the Greville start's error (on the motion-capture clip 2.7e-3 rad, the keys' noise amplified in the
+  // control points, to 8e-5), at the cost of one residual evaluation; kept only if it improves.
+  T worst_before_last = std::numeric_limits<T>::quiet_NaN();  // the row error before the previous step
+  if (merit.sum > T(0)) {
+    for (std::size_t r = 0; r <= n; ++r) {
+      T lo, di, up;
+      if (r == 0 || r == n) {  // alpha ~ sum_x c''_x (delta_{x+1} - delta_x): the span's points 1, 2
+        const end_basis& e = ends[r == 0 ? 0 : 1];
+        const T w1 = e.c2[0] - e.c2[1], w2 = e.c2[1] - e.c2[2];
+        lo = r == 0 ? T(0) : w1;
+        di = r == 0 ? w1 : w2;
+        up = r == 0 ? w2 : T(0);
+      } else {
+        lo = T(1) - kc[2 * r];
+        di = kc[2 * r] - kc[2 * r + 1];
+        up = kc[2 * r + 1];
+      }
+      vec3<T> rhs = b[r];
+      if (r > 0) {  // the eliminated upper weight of row r - 1 is kept in u[r - 1]'s first element
+        di -= lo * u[r - 1].elements[0];
+        rhs = rhs - lo * x[r - 1];
+      }
+      u[r].elements[0] = up / di;
+      x[r] = rhs / di;
+    }
+    for (std::size_t r = m - 1; r-- > 0;) x[r] = x[r] - u[r].elements[0] * x[r + 1];
+    base = c.control_;
+    const merit_t trial = try_step(T(1));
+    if (trial.sum < merit.sum) {
+      worst_before_last = merit.worst;
+      merit = trial;
+    } else {
+      c.control_ = base;
+      c.update_logs();
+      merit = residuals(c, b);
+    }
+  }
   for (int it = 1; it <= max_iterations && merit.sum > T(0); ++it) {
     // Block Thomas elimination, row by row as the blocks are formed: dp_r = di_r - lo_r u_{r-1}.
     detail::bspline_arc<T> arc0{}, arc1{};  // the key row's arcs d_{r+1}, d_{r+2}
@@ -883,12 +925,23 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
     const merit_t before = merit;
     merit = trial;
     c.iterations_ = it;
-    // Stop at rounding level: once every row is within 2 eps, or once a step from within 16 eps
-    // no longer gains a factor 4 in the merit. Measured: the step that reaches rounding level
-    // leaves up to ~14 eps (the new control points' own rounding), the one after it (from the
-    // floor, a full step only) about a third of that, and further ones next to nothing.
-    if (merit.worst <= T(2) * eps_v<T> || (at_floor && merit.sum > before.sum / T(4))) break;
+    // Stop at rounding level: once every row is within 2 eps; once a step from within 16 eps no
+    // longer gains a factor 4 in the merit; or when this full step brought every row within 8 eps and
+    // its quadratic remainder K e^2 (e the row error before it, K estimated from the previous step as
+    // e / e_before^2, an overestimate when that step was the linear pre-solve or damped) is below eps,
+    // so that a further step would find only rounding. Measured: the step that reaches rounding level
+    // leaves 2-14 eps; the settled test lets the motion-capture clip stop there (double) and makes
+    // the others take one more step from the floor, which leaves about a third of it.
+    const T e = before.worst;
+    const bool settled =
+        lambda == T(1) && merit.worst <= T(8) * eps_v<T> && e * e * e <= eps_v<T> * worst_before_last * worst_before_last;
+    if (merit.worst <= T(2) * eps_v<T> || (at_floor && merit.sum > before.sum / T(4)) || settled) break;
+    worst_before_last = e;
   }
+  // The largest key error of the final control points: the key rows' (as residuals computed them),
+  // and the two end keys' (p_0 = q_0 is kept; at t_n the formula's three factors meet q_n).
+  const T last = angle_between(c.value_in_span(n + 2, times[n]), q[n]);
+  c.residual_ = merit.keys > last || detail::is_nan(merit.keys) ? merit.keys : last;
   return c;
 }
 
