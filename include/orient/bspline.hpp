@@ -533,6 +533,22 @@ template <class T> class cumulative_bspline {
 
 namespace detail {
 
+/// to_rotation_vector(g) for the fit's residuals, which are mostly small rotations: for |v| <= 2^-7 |w|
+/// (angles below 0.016 rad) by the series 2 atan(x) / x = 2 (1 - x^2/3 + x^4/5 - x^6/7 + x^8/9) with
+/// x = |v| / |w| (truncation below 2^-70 relative), no square root and no arctangent; else
+/// to_rotation_vector itself. Within an ulp or two of it.
+/// \param g a unit quaternion.
+/// \return the rotation vector of g, angle in [0, pi].
+template <class T> inline vec3<T> small_rotation_vector(const quat<T>& g) noexcept {
+  const T w = g.w < T(0) ? -g.w : g.w;
+  const vec3<T> v = g.w < T(0) ? -g.vec() : g.vec();
+  const T v2 = dot(v, v);
+  if (!(v2 <= T(0x1p-14) * w * w)) return to_rotation_vector(g);  // also NaN
+  const T inv = T(1) / w, x2 = v2 * inv * inv;
+  const T series = T(1) - x2 * (T(1) / T(3) - x2 * (T(1) / T(5) - x2 * (T(1) / T(7) - x2 * (T(1) / T(9)))));
+  return (T(2) * inv * series) * v;
+}
+
 /// Derivatives of one knot span of a cumulative cubic B-spline, q(t) = p_0 Exp(c_0 d_0) Exp(c_1 d_1)
 /// Exp(c_2 d_2) with d_x = Log(p_x* p_{x+1}), with respect to world-frame corrections p_i <- Exp(delta_i) p_i
 /// of its four control points (p_0 .. p_3 are the span's p_{k-3} .. p_k): the Jacobian blocks of
@@ -798,7 +814,7 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
       const kernels::sincos_result<T> s1 = kernels::sincos(kc[2 * r + 1] * cc.half_[j + 1]);
       const quat<T> value = detail::renormalize(cc.control_[r] * make_quat(s0.cos, s0.sin * cc.axis_[j]) *
                                                 make_quat(s1.cos, s1.sin * cc.axis_[j + 1]));
-      b[r] = to_rotation_vector(q[r] * conjugate(value));
+      b[r] = detail::small_rotation_vector(q[r] * conjugate(value));
       const T e2 = dot(b[r], b[r]);
       sum += e2;
       keys2 = e2 > keys2 ? e2 : keys2;
