@@ -31,11 +31,21 @@
 ///       cumulative_bspline::interpolate(times, keys)   interpolating: knots at the key times (clamped at the
 ///           ends), control points solved for so that q(t_i) = q_i, with natural end conditions (angular
 ///           acceleration 0 at t_0 and t_n). The system is nonlinear and block-tridiagonal (3x3 blocks); it is
-///           solved by Newton's method on world-frame corrections p_j <- Exp(delta_j) p_j, Jacobian blocks by
-///           central differences, block Thomas elimination and a backtracking line search, from the keys'
-///           slerp at the Greville abscissae. Measured: 2-15 iterations; 297 of 300 random key sets (2-16 keys
-///           0.05-1.5 rad apart, gap ratios up to 10) converge to rounding level, the 3 others (gap ratios
-///           5.7-8.5 with 1.5 rad steps) stop at a residual of 0.02-0.09 rad with converged() == false.
+///           solved by Newton's method on world-frame corrections p_j <- Exp(delta_j) p_j, with the blocks in
+///           closed form (products of SO(3) left Jacobians, Jl(c d) Jl(d)^-1, Sola, Deray & Atchuthan 2018:
+///           detail::bspline_key_row, detail::bspline_span_derivatives), block Thomas elimination (O(n)) and a
+///           backtracking line search, from the keys' slerp at the Greville abscissae improved by one linear
+///           pre-solve (the same system with the arcs neglected: scalar collocation weights). It stops at
+///           rounding level: every row within 2 eps, a step from within 16 eps gaining less than 4x, or a full
+///           step reaching 8 eps whose quadratic remainder (K estimated from the step before) is below eps.
+///           Measured (g++ 12 -O2, 2026-12-25, orient_bench's bspline_interpolate, CPU time): on a 2000-key
+///           motion-capture clip (120 Hz, keys 0.3-4.6 degrees apart, 1e-3 rad noise) 1 (float) / 2 (double)
+///           Newton iterations, 1.1 / 2.1 ms, 157x / 105x less than the central-difference fit it replaces
+///           (168 / 224 ms, 12 / 16 iterations) and 5-9x a bezier_spline or squad_spline construction; a
+///           1000-key clip converges within 5 iterations in every type (bspline_fit_test). Random key sets
+///           (2-16 keys 0.05-1.5 rad apart, gap ratios up to 10, 300 sets): 0-12 iterations, mostly 2-5; 296
+///           converge to rounding level (the central-difference fit: the same 296), the 4 others stop at a
+///           residual of 0.01-0.08 rad with converged() == false. Time and memory O(n).
 ///           At exactly the key times evaluate() returns the keys (see evaluate_state).
 ///
 /// Why this C2 scheme: it has closed-form value, angular velocity and acceleration (cheap, O(1) per
@@ -203,7 +213,8 @@ template <class T> class cumulative_bspline {
   /// NaN for a curve that was not fitted (refused input, uniform(), the knot constructor).
   /// \return the largest key error of the fit, rad.
   T residual() const noexcept { return residual_; }
-  /// For interpolate(): the number of Newton iterations the fit took.
+  /// For interpolate(): the number of Newton iterations the fit took (the linear pre-solve of its start
+  /// not counted).
   /// \return the iteration count (0 for a curve that was not fitted).
   int iterations() const noexcept { return iterations_; }
 
@@ -222,9 +233,10 @@ template <class T> class cumulative_bspline {
 
   /// Value, body angular velocity and acceleration at t (clamped to the domain).
   /// For interpolate() curves, evaluation exactly at a key time returns the (hemisphere-aligned) key
-  /// itself; the fitted formula there (state_in) differs from it by the fit's residual, rounding level
-  /// for converged fits (measured <= 7.5 eps float, 5 eps double over 2658 random keys), and the angular
-  /// velocity and acceleration are the formula's.
+  /// itself; the fitted formula there (evaluate_in, and state_in to rounding) differs from it by the
+  /// fit's residual, rounding level for converged fits (measured <= 3.8 eps on curves_test's key sets,
+  /// <= 7.1 eps on its harder ones with gap ratios up to 10), and the angular velocity and acceleration
+  /// are the formula's.
   /// \param t the time, clamped to the domain.
   /// \return the rotation q, the body angular velocity omega (rad / time) and the body angular
   ///   acceleration alpha (rad / time^2) at t; NaN for an invalid curve.
@@ -946,7 +958,7 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
     // its quadratic remainder K e^2 (e the row error before it, K estimated from the previous step as
     // e / e_before^2, an overestimate when that step was the linear pre-solve or damped) is below eps,
     // so that a further step would find only rounding. Measured: the step that reaches rounding level
-    // leaves 2-14 eps; the settled test lets the motion-capture clip stop there (double) and makes
+    // leaves 2-14 eps; the settled test lets the motion-capture clip stop there and makes
     // the others take one more step from the floor, which leaves about a third of it.
     const T e = before.worst;
     const bool settled =
