@@ -40,8 +40,8 @@
 ///           step reaching 8 eps whose quadratic remainder (K estimated from the step before) is below eps.
 ///           Measured (g++ 12 -O2, 2026-12-25, orient_bench's bspline_interpolate, CPU time): on a 2000-key
 ///           motion-capture clip (120 Hz, keys 0.3-4.6 degrees apart, 1e-3 rad noise) 1 (float) / 2 (double)
-///           Newton iterations, 1.1 / 2.1 ms, 157x / 105x less than the central-difference fit it replaces
-///           (168 / 224 ms, 12 / 16 iterations) and 5-9x a bezier_spline or squad_spline construction; a
+///           Newton iterations, 1.0 / 2.1 ms, 163x / 105-108x less than the central-difference fit it replaces
+///           (167-170 / 224-226 ms, 12 / 16 iterations), 4.6-8.5x a bezier_spline or squad_spline construction; a
 ///           1000-key clip converges within 5 iterations in every type (bspline_fit_test). Random key sets
 ///           (2-16 keys 0.05-1.5 rad apart, gap ratios up to 10, 300 sets): 0-12 iterations, mostly 2-5; 296
 ///           converge to rounding level (the central-difference fit: the same 296), the 4 others stop at a
