@@ -31,11 +31,21 @@
 ///       cumulative_bspline::interpolate(times, keys)   interpolating: knots at the key times (clamped at the
 ///           ends), control points solved for so that q(t_i) = q_i, with natural end conditions (angular
 ///           acceleration 0 at t_0 and t_n). The system is nonlinear and block-tridiagonal (3x3 blocks); it is
-///           solved by Newton's method on world-frame corrections p_j <- Exp(delta_j) p_j, Jacobian blocks by
-///           central differences, block Thomas elimination and a backtracking line search, from the keys'
-///           slerp at the Greville abscissae. Measured: 2-15 iterations; 297 of 300 random key sets (2-16 keys
-///           0.05-1.5 rad apart, gap ratios up to 10) converge to rounding level, the 3 others (gap ratios
-///           5.7-8.5 with 1.5 rad steps) stop at a residual of 0.02-0.09 rad with converged() == false.
+///           solved by Newton's method on world-frame corrections p_j <- Exp(delta_j) p_j, with the blocks in
+///           closed form (products of SO(3) left Jacobians, Jl(c d) Jl(d)^-1, Sola, Deray & Atchuthan 2018:
+///           detail::bspline_key_row, detail::bspline_span_derivatives), block Thomas elimination (O(n)) and a
+///           backtracking line search, from the keys' slerp at the Greville abscissae improved by one linear
+///           pre-solve (the same system with the arcs neglected: scalar collocation weights). It stops at
+///           rounding level: every row within 2 eps, a step from within 16 eps gaining less than 4x, or a full
+///           step reaching 8 eps whose quadratic remainder (K estimated from the step before) is below eps.
+///           Measured (g++ 12 -O2, 2026-12-25, orient_bench's bspline_interpolate, CPU time): on a 2000-key
+///           motion-capture clip (120 Hz, keys 0.3-4.6 degrees apart, 1e-3 rad noise) 1 (float) / 2 (double)
+///           Newton iterations, 1.0 / 2.1 ms, 163x / 105-108x less than the central-difference fit it replaces
+///           (167-170 / 224-226 ms, 12 / 16 iterations), 4.6-8.5x a bezier_spline or squad_spline construction; a
+///           1000-key clip converges within 5 iterations in every type (bspline_fit_test). Random key sets
+///           (2-16 keys 0.05-1.5 rad apart, gap ratios up to 10, 300 sets): 0-12 iterations, mostly 2-5; 296
+///           converge to rounding level (the central-difference fit: the same 296), the 4 others stop at a
+///           residual of 0.01-0.08 rad with converged() == false. Time and memory O(n).
 ///           At exactly the key times evaluate() returns the keys (see evaluate_state).
 ///
 /// Why this C2 scheme: it has closed-form value, angular velocity and acceleration (cheap, O(1) per
@@ -65,6 +75,7 @@
 #include "exp_log.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
+#include "rotation_matrix.hpp"
 #include "slerp.hpp"
 
 namespace orient {
@@ -161,7 +172,7 @@ template <class T> class cumulative_bspline {
         return c;
       }
     }
-    const std::vector<quat<T>> q = detail::align_hemispheres(keys);
+    std::vector<quat<T>> q = detail::align_hemispheres(keys);
     const int e = fit_time_exponent(times);
     if (e != 0) {
       std::vector<T> scaled(times.size());
@@ -171,6 +182,8 @@ template <class T> class cumulative_bspline {
       if (detail::valid_key_times(scaled, q.size())) {
         c = fit(scaled, q, max_iterations);
         if (c.valid_ && !c.set_knots(clamped_knots(times))) c.valid_ = false;
+        // The fit measured its residual at the scaled times: measure it again at the given ones.
+        if (c.valid_) c.residual_ = c.key_residual(times, q);
       } else {
         c = fit(times, q, max_iterations);
       }
@@ -181,8 +194,7 @@ template <class T> class cumulative_bspline {
       c.error_ = status::bad_times;
       return c;
     }
-    c.residual_ = c.key_residual(times, q);  // of the formula: keys_ is still empty here
-    c.keys_ = q;
+    c.keys_ = std::move(q);  // residual(): set by the fit (the formula at the keys)
     // NaN residual (never for finite keys; kept as a guard): not converged, in every build.
     c.converged_ = !detail::is_nan(c.residual_) && c.residual_ <= T(64) * eps_v<T>;
     return c;
@@ -202,7 +214,8 @@ template <class T> class cumulative_bspline {
   /// NaN for a curve that was not fitted (refused input, uniform(), the knot constructor).
   /// \return the largest key error of the fit, rad.
   T residual() const noexcept { return residual_; }
-  /// For interpolate(): the number of Newton iterations the fit took.
+  /// For interpolate(): the number of Newton iterations the fit took (the linear pre-solve of its start
+  /// not counted).
   /// \return the iteration count (0 for a curve that was not fitted).
   int iterations() const noexcept { return iterations_; }
 
@@ -221,9 +234,10 @@ template <class T> class cumulative_bspline {
 
   /// Value, body angular velocity and acceleration at t (clamped to the domain).
   /// For interpolate() curves, evaluation exactly at a key time returns the (hemisphere-aligned) key
-  /// itself; the fitted formula there (state_in) differs from it by the fit's residual, rounding level
-  /// for converged fits (measured <= 7.5 eps float, 5 eps double over 2658 random keys), and the angular
-  /// velocity and acceleration are the formula's.
+  /// itself; the fitted formula there (evaluate_in, and state_in to rounding) differs from it by the
+  /// fit's residual, rounding level for converged fits (measured <= 3.8 eps on curves_test's key sets,
+  /// <= 7.1 eps on its harder ones with gap ratios up to 10), and the angular velocity and acceleration
+  /// are the formula's.
   /// \param t the time, clamped to the domain.
   /// \return the rotation q, the body angular velocity omega (rad / time) and the body angular
   ///   acceleration alpha (rad / time^2) at t; NaN for an invalid curve.
@@ -328,136 +342,8 @@ template <class T> class cumulative_bspline {
   }
 
   // The Newton fit of interpolate() on valid times and aligned keys q: control points and
-  // iterations (residual, keys and convergence are interpolate()'s).
-  static cumulative_bspline fit(const std::vector<T>& times, const std::vector<quat<T>>& q, int max_iterations) {
-    cumulative_bspline c;
-    const std::size_t n = q.size() - 1;  // number of intervals
-    const std::vector<T> knot_times = clamped_knots(times);
-    // Initial control points: the keys' piecewise slerp at the Greville abscissae.
-    std::vector<quat<T>> p(n + 3);
-    for (std::size_t j = 0; j < p.size(); ++j) {
-      const T xi = (knot_times[j + 1] + knot_times[j + 2] + knot_times[j + 3]) / T(3);
-      const std::size_t s = detail::find_segment(times, xi);
-      p[j] = slerp(q[s], q[s + 1], (xi - times[s]) / (times[s + 1] - times[s]));
-    }
-    p.front() = q.front();
-    p.back() = q.back();
-    c.init(knot_times, p);
-    if (!c.valid_) return c;
-
-    // Unknowns: world-frame corrections x_c of the control points p_{c+1}, c = 0..n (p_0 = q_0 and
-    // p_{n+2} = q_n are fixed by the clamped knots). Equations: row 0 alpha(t_0) = 0, rows 1..n-1
-    // q(t_i) = q_i, row n alpha(t_n) = 0. Row r involves only p_r, p_{r+1}, p_{r+2}: block-tridiagonal
-    // with 3x3 blocks. Newton's method with the blocks by central differences (error ~eps^(2/3), so the
-    // convergence is linear with that rate: 2-4 iterations from the Greville start for keys up to
-    // 1.2 rad apart), block Thomas elimination, best iterate kept.
-    const std::size_t m = n + 1;
-    const T alpha_scale0 = (times[1] - times[0]) * (times[1] - times[0]);
-    const T alpha_scale1 = (times[n] - times[n - 1]) * (times[n] - times[n - 1]);
-    // Row r's quantity: world rotation vector from `base` (key rows), or world angular acceleration.
-    const auto row_value = [&](const cumulative_bspline& cc, std::size_t r, const quat<T>& base) -> vec3<T> {
-      if (r == 0) {
-        const state s = cc.state_in_span(3, times.front());
-        return rotate(s.q, s.alpha);
-      }
-      if (r == n) {
-        const state s = cc.state_in_span(cc.control_.size() - 1, times.back());
-        return rotate(s.q, s.alpha);
-      }
-      return to_rotation_vector(cc.state_in_span(r + 3, times[r]).q * conjugate(base));
-    };
-    // Merit for the line search: the sum of squared residuals, acceleration rows scaled by gap^2 to
-    // radians.
-    const auto residuals = [&](const cumulative_bspline& cc, std::vector<vec3<T>>& b) -> T {
-      T merit = T(0);
-      for (std::size_t r = 0; r <= n; ++r) {
-        if (r == 0 || r == n) {
-          b[r] = -row_value(cc, r, q[r]);
-          const T w = r == 0 ? alpha_scale0 : alpha_scale1;
-          merit += w * w * dot(b[r], b[r]);
-        } else {
-          b[r] = to_rotation_vector(q[r] * conjugate(cc.state_in_span(r + 3, times[r]).q));
-          merit += dot(b[r], b[r]);
-        }
-      }
-      return merit;
-    };
-    std::vector<vec3<T>> b(m), y(m), x(m), b_trial(m);
-    std::vector<mat3<T>> lo(m), di(m), up(m), dp(m);
-    std::vector<quat<T>> current(m);
-    T merit = residuals(c, b);
-    std::vector<quat<T>> base;
-    const T h = std::cbrt(eps_v<T>);
-    for (int it = 1; it <= max_iterations && merit > T(0); ++it) {
-      for (std::size_t r = 0; r <= n; ++r)
-        current[r] = r == 0 || r == n ? quat<T>::identity() : c.state_in_span(r + 3, times[r]).q;
-      for (std::size_t r = 0; r <= n; ++r) lo[r] = di[r] = up[r] = mat3<T>{};
-      for (std::size_t col = 0; col < m; ++col) {
-        const std::size_t j = col + 1;
-        const quat<T> saved = c.control_[j];
-        for (std::size_t a = 0; a < 3; ++a) {
-          vec3<T> e{T(0), T(0), T(0)};
-          e[a] = h;
-          vec3<T> plus[3] = {}, minus[3] = {};
-          for (int sgn = 0; sgn < 2; ++sgn) {
-            c.control_[j] = from_rotation_vector(sgn == 0 ? e : -e) * saved;
-            c.update_log(j);
-            for (std::size_t rr = 0; rr < 3; ++rr) {
-              const std::size_t r = col + rr;  // rows col-1, col, col+1 -> index rr = r - col + 1
-              if (r == 0 || r > n + 1) continue;
-              const vec3<T> v = row_value(c, r - 1, current[r - 1]);
-              (sgn == 0 ? plus : minus)[rr] = v;
-            }
-          }
-          c.control_[j] = saved;
-          c.update_log(j);
-          for (std::size_t rr = 0; rr < 3; ++rr) {
-            const std::size_t r = col + rr;
-            if (r == 0 || r > n + 1) continue;
-            const vec3<T> dcol = (plus[rr] - minus[rr]) / (T(2) * h);
-            // cppcheck-suppress constVariable ; blk is written through blk(row, col) below
-            mat3<T>& blk = rr == 0 ? up[r - 1] : (rr == 1 ? di[r - 1] : lo[r - 1]);
-            blk(0, a) = dcol.x;
-            blk(1, a) = dcol.y;
-            blk(2, a) = dcol.z;
-          }
-        }
-      }
-      // Block Thomas elimination: dp_r = di_r - lo_r dp_{r-1}^-1 up_{r-1}.
-      dp[0] = di[0];
-      y[0] = b[0];
-      for (std::size_t r = 1; r < m; ++r) {
-        const mat3<T> f = lo[r] * inverse(dp[r - 1]);
-        dp[r] = di[r] - f * up[r - 1];
-        y[r] = b[r] - f * y[r - 1];
-      }
-      x[m - 1] = inverse(dp[m - 1]) * y[m - 1];
-      for (std::size_t r = m - 1; r-- > 0;) x[r] = inverse(dp[r]) * (y[r] - up[r] * x[r + 1]);
-      // Backtracking line search on the merit: full Newton steps overshoot when keys are far apart or
-      // the gaps very unequal; a step that no fraction of improves means rounding level is reached.
-      base = c.control_;
-      bool accepted = false;
-      T lambda = T(1);
-      for (int halving = 0; halving < 12 && !accepted; ++halving, lambda /= T(2)) {
-        for (std::size_t col = 0; col < m; ++col)
-          c.control_[col + 1] = normalize(from_rotation_vector(lambda * x[col]) * base[col + 1]);
-        c.update_logs();
-        const T trial = residuals(c, b_trial);
-        if (trial < merit) {
-          merit = trial;
-          b.swap(b_trial);
-          accepted = true;
-        }
-      }
-      if (!accepted) {
-        c.control_ = base;
-        c.update_logs();
-        break;
-      }
-      c.iterations_ = it;
-    }
-    return c;
-  }
+  // iterations (residual, keys and convergence are interpolate()'s). Defined after the detail block.
+  static cumulative_bspline fit(const std::vector<T>& times, const std::vector<quat<T>>& q, int max_iterations);
 
   struct basis {
     T n[4], d1[4], d2[4];  // B_{k-3+i}(t) and its first two derivatives, i = 0..3
@@ -542,7 +428,8 @@ template <class T> class cumulative_bspline {
     valid_ = false;
     error_ = status::bad_times;
     if (control.size() < 4 || knots.size() != control.size() + 4) return;
-    control_ = detail::align_hemispheres(control);
+    align_hemispheres(control.data(), control.data() + control.size());  // in place: no copy
+    control_ = std::move(control);
     if (!set_knots(std::move(knots))) return;
     update_logs();
     valid_ = true;
@@ -562,6 +449,8 @@ template <class T> class cumulative_bspline {
       if (i > 0 && knots[i] < knots[i - 1]) return false;
     }
     knots_ = std::move(knots);
+    breaks_.reserve(last - 2);
+    span_.reserve(last - 3);
     for (std::size_t k = 3; k < last; ++k) {
       if (knots_[k + 1] > knots_[k]) {
         if (breaks_.empty()) breaks_.push_back(knots_[k]);
@@ -582,9 +471,13 @@ template <class T> class cumulative_bspline {
 
   T key_residual(const std::vector<T>& times, const std::vector<quat<T>>& q) const noexcept {
     T res = T(0);
+    // The key times are the breaks (clamped knots at strictly increasing times): key i is in
+    // segment i (the last key at the end of the last segment), no search needed.
+    const bool at_breaks = breaks_.size() == q.size();
     for (std::size_t i = 0; i < q.size(); ++i) {
       const T tc = detail::clamp_time(breaks_, times[i]);
-      const T a = angle_between(state_in(detail::find_segment(breaks_, tc), tc).q, q[i]);
+      const std::size_t seg = at_breaks ? (i + 1 < q.size() ? i : i - 1) : detail::find_segment(breaks_, tc);
+      const T a = angle_between(value_in_span(span_[seg], tc), q[i]);
       if (detail::is_nan(a)) return a;  // std::fmax would drop it and report the other keys' error
       res = std::fmax(res, a);
     }
@@ -611,11 +504,6 @@ template <class T> class cumulative_bspline {
     d_[j] = d;
     half_[j] = angle / T(2);
     axis_[j] = angle > T(0) ? d / angle : vec3<T>{T(0), T(0), T(0)};
-  }
-
-  void update_log(std::size_t j) {
-    if (j >= 1) set_log(j);
-    if (j + 1 < control_.size()) set_log(j + 1);
   }
 
   void update_logs() {
@@ -775,6 +663,436 @@ template <class T> class cumulative_bspline {
   bool halved_ = false;  // the knot range overflows: basis_at works on halved knots
   bool valid_ = false;
 };
+
+namespace detail {
+
+/// to_rotation_vector(g) for the fit's residuals, which are mostly small rotations: for |v| <= 2^-7 |w|
+/// (angles below 0.016 rad) by the series 2 atan(x) / x = 2 (1 - x^2/3 + x^4/5 - x^6/7 + x^8/9) with
+/// x = |v| / |w| (truncation below 2^-70 relative), no square root and no arctangent; else
+/// to_rotation_vector itself. Within an ulp or two of it.
+/// \param g a unit quaternion.
+/// \return the rotation vector of g, angle in [0, pi].
+template <class T> inline vec3<T> small_rotation_vector(const quat<T>& g) noexcept {
+  const T w = g.w < T(0) ? -g.w : g.w;
+  const vec3<T> v = g.w < T(0) ? -g.vec() : g.vec();
+  const T v2 = dot(v, v);
+  if (!(v2 <= T(0x1p-14) * w * w)) return to_rotation_vector(g);  // also NaN
+  const T inv = T(1) / w, x2 = v2 * inv * inv;
+  const T series = T(1) - x2 * (T(1) / T(3) - x2 * (T(1) / T(5) - x2 * (T(1) / T(7) - x2 * (T(1) / T(9)))));
+  return (T(2) * inv * series) * v;
+}
+
+/// Derivatives of one knot span of a cumulative cubic B-spline, q(t) = p_0 Exp(c_0 d_0) Exp(c_1 d_1)
+/// Exp(c_2 d_2) with d_x = Log(p_x* p_{x+1}), with respect to world-frame corrections p_i <- Exp(delta_i) p_i
+/// of its four control points (p_0 .. p_3 are the span's p_{k-3} .. p_k): the Jacobian blocks of
+/// cumulative_bspline::interpolate()'s Newton system.
+template <class T> struct bspline_span_jacobian {
+  /// value[i]: the world rotation vector of q's change per unit delta_i (dq q* = value[i] delta_i, to first order).
+  mat3<T> value[4];
+  /// accel[i]: the change of the world angular acceleration rotate(q, alpha) per unit delta_i (zero
+  /// unless requested).
+  mat3<T> accel[4];
+  /// The world angular acceleration rotate(q, alpha) itself (zero unless requested).
+  vec3<T> alpha;
+};
+
+/// The three blocks of an interior key row of interpolate()'s Newton system: q(t_r) = p_0 Exp(c_0 d_0)
+/// Exp(c_1 d_1) (the span's third factor is the identity at its first knot) depends on the control
+/// points p_0, p_1, p_2 (p_r, p_{r+1}, p_{r+2}); lo, di and up are its derivatives with respect to their
+/// world-frame corrections (bspline_span_jacobian::value[0..2]).
+template <class T> struct bspline_key_blocks {
+  mat3<T> lo;  ///< d q / d delta_0
+  mat3<T> di;  ///< d q / d delta_1
+  mat3<T> up;  ///< d q / d delta_2
+};
+
+/// One arc d = Log(p* p') between neighbouring control points as the Jacobian blocks use it.
+template <class T> struct bspline_arc {
+  vec3<T> axis;                 ///< the unit axis in the world frame, rotate(p, d / |d|) (zero for d = 0)
+  T half;                       ///< |d| / 2
+  kernels::sincos_result<T> h;  ///< sincos(half)
+  T b2;                         ///< Jl(d)^-1's coefficient of [axis]x^2, 1 - half cot(half) (0 for d = 0)
+};
+
+/// The arc from p to the next control point, given d's body axis (in p's frame) and half angle.
+/// \param p the first control point of the arc.
+/// \param axis d / |d| (zero for d = 0).
+/// \param half |d| / 2 (at most pi; pi has no inverse Jacobian and gives infinite blocks).
+/// \return the arc's world axis, half angle, its sincos and Jl(d)^-1's second coefficient.
+template <class T> inline bspline_arc<T> make_bspline_arc(const quat<T>& p, const vec3<T>& axis, T half) noexcept {
+  const kernels::sincos_result<T> h = kernels::sincos(half);
+  return {rotate(p, axis), half, h, half > T(0) ? T(1) - half * h.cos / h.sin : T(0)};
+}
+
+/// The matrix a I + b [u]x + c [u]x^2 for a unit (or zero) vector u, with [u]x^2 = u u^T - I: a function
+/// of the rotation generator [u]x, as the SO(3) Jacobians are.
+/// \param u the unit axis (or zero, giving (a - c) I).
+/// \param a the coefficient of I.
+/// \param b the coefficient of [u]x.
+/// \param c the coefficient of [u]x^2.
+/// \return a I + b [u]x + c (u u^T - I).
+template <class T> inline mat3<T> axis_polynomial(const vec3<T>& u, T a, T b, T c) noexcept {
+  const T d = a - c;
+  return mat3<T>::from_rows(d + c * u.x * u.x, c * u.x * u.y - b * u.z, c * u.x * u.z + b * u.y,  //
+                            c * u.y * u.x + b * u.z, d + c * u.y * u.y, c * u.y * u.z - b * u.x,  //
+                            c * u.z * u.x - b * u.y, c * u.z * u.y + b * u.x, d + c * u.z * u.z);
+}
+
+/// The cross-product matrix [v]x (so that [v]x w = v x w).
+/// \param v the vector.
+/// \return [v]x.
+template <class T> inline mat3<T> cross_matrix(const vec3<T>& v) noexcept {
+  return mat3<T>::from_rows(T(0), -v.z, v.y, v.z, T(0), -v.x, -v.y, v.x, T(0));
+}
+
+/// The left Jacobian of SO(3) and its inverse (Sola, Deray & Atchuthan, "A micro Lie theory for state
+/// estimation in robotics", 2018, the SO(3) appendix), with t = |phi| and u = phi / t:
+///
+///     Jl(phi) = I + (1 - cos t) / t^2 [phi]x + (t - sin t) / t^3 [phi]x^2,
+///     Jl(phi)^-1 = I - [phi]x / 2 + (1 / t^2 - (1 + cos t) / (2 t sin t)) [phi]x^2,
+///
+/// both polynomials in [u]x; so is G = Jl(c phi) Jl(phi)^-1 = I + g1 [u]x + g2 [u]x^2 (with [u]x^3 = -[u]x
+/// and [u]x^4 = -[u]x^2), which moves a B-spline factor Exp(c d) when d moves: the coefficients g1, g2
+/// of G for the arc and factor c, given f = sincos(c half). Absolute errors of a few eps (1 - sin x / x
+/// loses relative accuracy for small x, not absolute).
+/// \param c the cumulative basis value of the factor.
+/// \param arc the arc (half angle and Jl^-1's coefficient b2).
+/// \param f sincos(c arc.half).
+/// \param g1 set to G's coefficient of [u]x.
+/// \param g2 set to G's coefficient of [u]x^2.
+template <class T>
+inline void jl_ratio(T c, const bspline_arc<T>& arc, const kernels::sincos_result<T>& f, T& g1, T& g2) noexcept {
+  const T psi = T(2) * c * arc.half;
+  const T inv = psi > T(0) ? T(1) / psi : T(0);
+  // Jl(c phi) = I + a1 [u]x + a2 [u]x^2; Jl(phi)^-1 = I + b1 [u]x + b2 [u]x^2.
+  const T a1 = T(2) * f.sin * f.sin * inv;
+  const T a2 = psi > T(0) ? T(1) - T(2) * f.sin * f.cos * inv : T(0);
+  const T b1 = -arc.half, b2 = arc.b2;
+  g1 = a1 + b1 - a1 * b2 - a2 * b1;
+  g2 = a2 + b2 + a1 * b1 - a2 * b2;
+}
+
+/// bspline_span_derivatives' value blocks for an interior key row, q(t_r) = p_r Exp(c_0 d_0) Exp(c_1 d_1)
+/// (the third factor is the identity at the span's first knot): with M_x = c_x R(P_x) Jl(c_x d_x)
+/// Jl(d_x)^-1 R(p_x)^T as there, lo = I - M_0, di = M_0 - M_1, up = M_1, where R(P_0 p_0*) = I and
+/// R(P_1 p_1*) is the rotation by 2 (c_0 - 1) |d_0| / 2 about d_0's world axis. The fit's inner loop.
+/// \param arc0 the arc d_0 from p_r to p_{r+1} (make_bspline_arc).
+/// \param arc1 the arc d_1 from p_{r+1} to p_{r+2}.
+/// \param c0 the cumulative basis of factor 0 at the key time.
+/// \param c1 the cumulative basis of factor 1 at the key time.
+/// \return the blocks lo, di, up.
+template <class T>
+inline bspline_key_blocks<T> bspline_key_row(const bspline_arc<T>& arc0, const bspline_arc<T>& arc1, T c0, T c1) noexcept {
+  const kernels::sincos_result<T> f0 = kernels::sincos(c0 * arc0.half), f1 = kernels::sincos(c1 * arc1.half);
+  T g01, g02, g11, g12;
+  jl_ratio(c0, arc0, f0, g01, g02);
+  jl_ratio(c1, arc1, f1, g11, g12);
+  const mat3<T> m0 = c0 * axis_polynomial(arc0.axis, T(1), g01, g02);
+  // (cos, sin) of (c0 - 1) half0 by the difference formulas.
+  const kernels::sincos_result<T>& h0 = arc0.h;
+  const quat<T> back = make_quat(f0.cos * h0.cos + f0.sin * h0.sin, (f0.sin * h0.cos - f0.cos * h0.sin) * arc0.axis);
+  const mat3<T> m1 = c1 * (to_mat3(back) * axis_polynomial(arc1.axis, T(1), g11, g12));
+  return {mat3<T>::identity() - m0, m0 - m1, m1};
+}
+
+/// The span's derivatives (see bspline_span_jacobian), in closed form: with P_x = p_0 Exp(c_0 d_0) ...
+/// Exp(c_{x-1} d_{x-1}), d_x moves by Jl(d_x)^-1 R(p_x)^T (delta_{x+1} - delta_x) (jl_ratio's Jl), factor x
+/// then moves q (on the left, in the world frame) by M_x = c_x R(P_x) Jl(c_x d_x) Jl(d_x)^-1 R(p_x)^T times
+/// that difference, so value = [I - M_0, M_0 - M_1, M_1 - M_2, M_2]. The acceleration is rotate(q, alpha)
+/// = sum_x c''_x v_x + c'_x w_x x v_x with v_x = R(P_x) d_x and w_x = sum_{y<x} c'_y v_y (Sommer et al.'s
+/// recursion in the world frame); its derivative follows from dv_x = -[v_x]x dP_x + R(P_x) Jl(d_x)^-1
+/// R(p_x)^T (delta_{x+1} - delta_x). Arcs of 2 pi (where Jl^-1 is singular) give infinite or NaN blocks.
+/// \param p the span's control points p_{k-3} .. p_k (unit quaternions, as stored).
+/// \param d the arcs d_{k-2} .. d_k, d_x = Log(p_x* p_{x+1}) as the curve stores it (full-angle rotation vectors).
+/// \param c the cumulative basis B~_{k-2..k}(t).
+/// \param c1 its first derivatives at t.
+/// \param c2 its second derivatives at t.
+/// \param with_acceleration whether to compute alpha and accel (else they are zero).
+/// \return the Jacobian blocks.
+template <class T>
+bspline_span_jacobian<T> bspline_span_derivatives(const quat<T> (&p)[4], const vec3<T> (&d)[3], const T (&c)[3], const T (&c1)[3],
+                                                  const T (&c2)[3], bool with_acceleration) noexcept {
+  bspline_span_jacobian<T> out{};
+  const mat3<T> zero{};
+  mat3<T> dp[4] = {mat3<T>::identity(), zero, zero, zero};  // world change of P_x per delta_i
+  mat3<T> dv[3][4] = {};                                    // world change of v_x per delta_i
+  vec3<T> v[3] = {};
+  quat<T> prefix = p[0];  // P_x
+  for (std::size_t x = 0; x < 3; ++x) {
+    if (c[x] == T(0) && !with_acceleration) continue;  // factor x is the identity: M_x = 0
+    const T theta = norm(d[x]);
+    const vec3<T> u = theta > T(0) ? d[x] / theta : vec3<T>{T(0), T(0), T(0)};
+    const bspline_arc<T> arc = make_bspline_arc(p[x], u, theta / T(2));
+    const kernels::sincos_result<T> f = kernels::sincos(c[x] * arc.half);
+    T g1, g2;
+    jl_ratio(c[x], arc, f, g1, g2);
+    // R(P_x) G R(p_x)^T = R(P_x p_x*) G_world, G_world the same polynomial in the world axis.
+    const mat3<T> to_prefix = x == 0 ? mat3<T>::identity() : to_mat3(prefix * conjugate(p[x]));
+    const mat3<T> mx = c[x] * (to_prefix * axis_polynomial(arc.axis, T(1), g1, g2));
+    if (with_acceleration) {
+      v[x] = rotate(prefix, d[x]);
+      const mat3<T> nx = to_prefix * axis_polynomial(arc.axis, T(1), -arc.half, arc.b2);
+      const mat3<T> vx = cross_matrix(v[x]);
+      for (std::size_t i = 0; i <= x; ++i) dv[x][i] = T(-1) * (vx * dp[i]);
+      dv[x][x] = dv[x][x] - nx;
+      dv[x][x + 1] = nx;
+    }
+    dp[x] = dp[x] - mx;
+    dp[x + 1] = dp[x + 1] + mx;
+    prefix = prefix * make_quat(f.cos, f.sin * u);
+  }
+  for (std::size_t i = 0; i < 4; ++i) out.value[i] = dp[i];
+  if (with_acceleration) {
+    vec3<T> omega{T(0), T(0), T(0)};
+    for (std::size_t x = 0; x < 3; ++x) omega = omega + c1[x] * v[x];
+    vec3<T> before{T(0), T(0), T(0)};  // w_x
+    for (std::size_t x = 0; x < 3; ++x) {
+      out.alpha = out.alpha + c2[x] * v[x] + c1[x] * cross(before, v[x]);
+      // d alpha / d v_x = c''_x I + c'_x [2 w_x + c'_x v_x - omega]x
+      const mat3<T> weight = c2[x] * mat3<T>::identity() + c1[x] * cross_matrix(T(2) * before + c1[x] * v[x] - omega);
+      for (std::size_t i = 0; i <= x + 1; ++i) out.accel[i] = out.accel[i] + weight * dv[x][i];
+      before = before + c1[x] * v[x];
+    }
+  }
+  return out;
+}
+
+}  // namespace detail
+
+// Definitions of the functions declared above.
+
+template <class T>
+cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, const std::vector<quat<T>>& q, int max_iterations) {
+  cumulative_bspline c;
+  const std::size_t n = q.size() - 1;  // number of intervals
+  std::vector<T> knot_times = clamped_knots(times);
+  // Initial control points: the keys' piecewise slerp at the Greville abscissae (increasing: the
+  // segment search walks forward; a Greville abscissa at a key time, as for uniform times, is the key).
+  std::vector<quat<T>> p(n + 3);
+  for (std::size_t j = 0, s = 0; j < p.size(); ++j) {
+    const T xi = (knot_times[j + 1] + knot_times[j + 2] + knot_times[j + 3]) / T(3);
+    while (s + 2 < times.size() && times[s + 1] <= xi) ++s;
+    p[j] = xi == times[s] ? q[s] : slerp(q[s], q[s + 1], (xi - times[s]) / (times[s + 1] - times[s]));
+  }
+  p.front() = q.front();
+  p.back() = q.back();
+  c.init(std::move(knot_times), std::move(p));
+  if (!c.valid_) return c;
+
+  // Unknowns: world-frame corrections x_c of the control points p_{c+1}, c = 0..n (p_0 = q_0 and
+  // p_{n+2} = q_n are fixed by the clamped knots). Equations: row 0 alpha(t_0) = 0, rows 1..n-1
+  // q(t_i) = q_i, row n alpha(t_n) = 0. Row r involves only p_r, p_{r+1}, p_{r+2}: block-tridiagonal
+  // with 3x3 blocks in closed form (detail::bspline_key_row, detail::bspline_span_derivatives at the
+  // ends), solved by block Thomas elimination.
+  const std::size_t m = n + 1;
+  // The end rows' spans and cumulative bases with derivatives; the key rows' cumulative bases
+  // B~_{r+1}(t_r), B~_{r+2}(t_r) (the knots do not move: computed once).
+  struct end_basis {
+    std::size_t k;
+    T c[3], c1[3], c2[3];
+  };
+  end_basis ends[2];
+  for (std::size_t e = 0; e < 2; ++e) {
+    const std::size_t k = e == 0 ? 3 : n + 2;
+    const basis b = c.basis_at(k, e == 0 ? times[0] : times[n]);
+    // As in state_in_span: B~_j = sum_{l >= j} B_l for j = k-2 .. k.
+    end_basis& eb = ends[e];
+    eb.k = k;
+    eb.c[2] = b.n[3];
+    eb.c1[2] = b.d1[3];
+    eb.c2[2] = b.d2[3];
+    for (std::size_t x = 2; x-- > 0;) {
+      eb.c[x] = eb.c[x + 1] + b.n[x + 1];
+      eb.c1[x] = eb.c1[x + 1] + b.d1[x + 1];
+      eb.c2[x] = eb.c2[x + 1] + b.d2[x + 1];
+    }
+  }
+  std::vector<T> kc(2 * m);
+  for (std::size_t r = 1; r < n; ++r) {
+    // As value_in_span: the cumulative basis of the span's first two factors at its first knot.
+    T nb[4][5] = {};
+    if (c.halved_)
+      cox_de_boor(
+          r + 3, detail::halve(times[r]), [&](std::size_t i) { return detail::halve(c.knots_[i]); }, nb);
+    else
+      cox_de_boor(
+          r + 3, times[r], [&](std::size_t i) { return c.knots_[i]; }, nb);
+    const T c3 = nb[3][3], c2 = c3 + nb[3][2], c1 = c2 + nb[3][1];
+    kc[2 * r] = c1;
+    kc[2 * r + 1] = c2;
+  }
+  const T alpha_scale0 = (times[1] - times[0]) * (times[1] - times[0]);
+  const T alpha_scale1 = (times[n] - times[n - 1]) * (times[n] - times[n - 1]);
+  // Residuals b (the right-hand side: the key error as a world rotation vector, minus the world
+  // acceleration at the ends), their merit (sum of squares, acceleration rows scaled by gap^2 to
+  // radians) and the largest scaled row error. The key rows' formula is value_in_span's (the same
+  // operations, without the third factor, which is the identity at the span's first knot).
+  struct merit_t {
+    T sum, worst, keys;  // keys: the largest key row error, rad
+  };
+  const auto residuals = [&](const cumulative_bspline& cc, std::vector<vec3<T>>& b) -> merit_t {
+    T sum = T(0), worst2 = T(0), keys2 = T(0);
+    for (std::size_t e = 0; e < 2; ++e) {
+      const std::size_t r = e == 0 ? 0 : n;
+      const state s = cc.state_in_span(ends[e].k, times[r]);
+      b[r] = -rotate(s.q, s.alpha);
+      const T w = e == 0 ? alpha_scale0 : alpha_scale1;
+      const T e2 = w * w * dot(b[r], b[r]);
+      sum += e2;
+      worst2 = e2 > worst2 ? e2 : worst2;
+    }
+    for (std::size_t r = 1; r < n; ++r) {
+      const std::size_t j = r + 1;  // the factors' arcs d_j and d_{j+1}
+      const kernels::sincos_result<T> s0 = kernels::sincos(kc[2 * r] * cc.half_[j]);
+      const kernels::sincos_result<T> s1 = kernels::sincos(kc[2 * r + 1] * cc.half_[j + 1]);
+      const quat<T> value = detail::renormalize(cc.control_[r] * make_quat(s0.cos, s0.sin * cc.axis_[j]) *
+                                                make_quat(s1.cos, s1.sin * cc.axis_[j + 1]));
+      b[r] = detail::small_rotation_vector(q[r] * conjugate(value));
+      const T e2 = dot(b[r], b[r]);
+      sum += e2;
+      keys2 = e2 > keys2 ? e2 : keys2;
+    }
+    worst2 = keys2 > worst2 ? keys2 : worst2;
+    // NaN (never for finite keys) compares false above: make it the merit's, which then never improves.
+    return {sum, std::sqrt(worst2) + (sum - sum), std::sqrt(keys2) + (sum - sum)};
+  };
+  // b: the residuals; u: the eliminated upper blocks dp_r^-1 up_r; x: dp_r^-1 (b_r - lo_r x_{r-1}) in the
+  // forward sweep, then the step.
+  std::vector<vec3<T>> b(m), x(m);
+  std::vector<mat3<T>> u(m);
+  std::vector<quat<T>> base;
+  merit_t merit = residuals(c, b);
+  // Applies the step lambda x to the control points kept in base and evaluates the residuals.
+  const auto try_step = [&](T lambda) -> merit_t {
+    for (std::size_t col = 0; col < m; ++col)
+      c.control_[col + 1] = normalize(from_rotation_vector(lambda * x[col]) * base[col + 1]);
+    c.update_logs();
+    return residuals(c, b);
+  };
+  // The better start: one step of the same system with the arcs neglected, each block its scalar
+  // collocation weight (B_l(t_r) in the key rows, B_l''(t) in the acceleration rows) times I: a linear
+  // solve in the control points' tangent spaces, by Thomas elimination on scalars. It removes most of
+  // the Greville start's error (on the motion-capture clip 2.7e-3 rad, the keys' noise amplified in the
+  // control points, to 8e-5), at the cost of one residual evaluation; kept only if it improves.
+  T worst_before_last = std::numeric_limits<T>::quiet_NaN();  // the row error before the previous step
+  if (merit.sum > T(0)) {
+    for (std::size_t r = 0; r <= n; ++r) {
+      T lo, di, up;
+      if (r == 0 || r == n) {  // alpha ~ sum_x c''_x (delta_{x+1} - delta_x): the span's points 1, 2
+        const end_basis& e = ends[r == 0 ? 0 : 1];
+        const T w1 = e.c2[0] - e.c2[1], w2 = e.c2[1] - e.c2[2];
+        lo = r == 0 ? T(0) : w1;
+        di = r == 0 ? w1 : w2;
+        up = r == 0 ? w2 : T(0);
+      } else {
+        lo = T(1) - kc[2 * r];
+        di = kc[2 * r] - kc[2 * r + 1];
+        up = kc[2 * r + 1];
+      }
+      vec3<T> rhs = b[r];
+      if (r > 0) {  // the eliminated upper weight of row r - 1 is kept in u[r - 1]'s first element
+        di -= lo * u[r - 1].elements[0];
+        rhs = rhs - lo * x[r - 1];
+      }
+      u[r].elements[0] = up / di;
+      x[r] = rhs / di;
+    }
+    for (std::size_t r = m - 1; r-- > 0;) x[r] = x[r] - u[r].elements[0] * x[r + 1];
+    base = c.control_;
+    const merit_t trial = try_step(T(1));
+    if (trial.sum < merit.sum) {
+      worst_before_last = merit.worst;
+      merit = trial;
+    } else {
+      c.control_ = base;
+      c.update_logs();
+      merit = residuals(c, b);
+    }
+  }
+  for (int it = 1; it <= max_iterations && merit.sum > T(0); ++it) {
+    // Block Thomas elimination, row by row as the blocks are formed: dp_r = di_r - lo_r u_{r-1}.
+    detail::bspline_arc<T> arc0{}, arc1{};  // the key row's arcs d_{r+1}, d_{r+2}
+    if (n >= 2) arc1 = detail::make_bspline_arc(c.control_[1], c.axis_[2], c.half_[2]);
+    for (std::size_t r = 0; r <= n; ++r) {
+      mat3<T> lo{}, di, up{};
+      if (r == 0 || r == n) {
+        const end_basis& e = ends[r == 0 ? 0 : 1];
+        const std::size_t k = e.k;
+        const quat<T> pp[4] = {c.control_[k - 3], c.control_[k - 2], c.control_[k - 1], c.control_[k]};
+        const vec3<T> dd[3] = {c.d_[k - 2], c.d_[k - 1], c.d_[k]};
+        const detail::bspline_span_jacobian<T> jac = detail::bspline_span_derivatives(pp, dd, e.c, e.c1, e.c2, true);
+        // Row 0: p_1, p_2 are the span's control points 1, 2; row n: p_n, p_{n+1} likewise (the
+        // others are fixed or, at t_n, do not enter).
+        if (r == 0) {
+          di = jac.accel[1];
+          up = jac.accel[2];
+        } else {
+          lo = jac.accel[1];
+          di = jac.accel[2];
+        }
+      } else {
+        const std::size_t j = r + 1;
+        arc0 = arc1;
+        arc1 = detail::make_bspline_arc(c.control_[j], c.axis_[j + 1], c.half_[j + 1]);
+        const detail::bspline_key_blocks<T> blk = detail::bspline_key_row(arc0, arc1, kc[2 * r], kc[2 * r + 1]);
+        lo = blk.lo;
+        di = blk.di;
+        up = blk.up;
+      }
+      vec3<T> rhs = b[r];
+      if (r > 0) {
+        di = di - lo * u[r - 1];
+        rhs = rhs - lo * x[r - 1];
+      }
+      const mat3<T> dinv = inverse(di);
+      u[r] = dinv * up;
+      x[r] = dinv * rhs;
+    }
+    for (std::size_t r = m - 1; r-- > 0;) x[r] = x[r] - u[r] * x[r + 1];
+    // Backtracking line search on the merit: full Newton steps overshoot when keys are far apart or
+    // the gaps very unequal; a step that no fraction of improves means rounding level is reached.
+    // At rounding level (every row within 16 eps) only the full step is tried: a smaller one would
+    // only reshuffle the rounding.
+    base = c.control_;
+    const bool at_floor = merit.worst <= T(16) * eps_v<T>;
+    const int halvings = at_floor ? 1 : 12;
+    bool accepted = false;
+    T lambda = T(1);
+    merit_t trial{};
+    for (int halving = 0; halving < halvings; ++halving, lambda /= T(2)) {
+      trial = try_step(lambda);
+      if (trial.sum < merit.sum) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) {
+      c.control_ = base;
+      c.update_logs();
+      break;
+    }
+    const merit_t before = merit;
+    merit = trial;
+    c.iterations_ = it;
+    // Stop at rounding level: once every row is within 2 eps; once a step from within 16 eps no
+    // longer gains a factor 4 in the merit; or when this full step brought every row within 8 eps and
+    // its quadratic remainder K e^2 (e the row error before it, K estimated from the previous step as
+    // e / e_before^2, an overestimate when that step was the linear pre-solve or damped) is below eps,
+    // so that a further step would find only rounding. Measured: the step that reaches rounding level
+    // leaves 2-14 eps; the settled test lets the motion-capture clip stop there and makes
+    // the others take one more step from the floor, which leaves about a third of it.
+    const T e = before.worst;
+    const bool settled =
+        lambda == T(1) && merit.worst <= T(8) * eps_v<T> && e * e * e <= eps_v<T> * worst_before_last * worst_before_last;
+    if (merit.worst <= T(2) * eps_v<T> || (at_floor && merit.sum > before.sum / T(4)) || settled) break;
+    worst_before_last = e;
+  }
+  // The largest key error of the final control points: the key rows' (as residuals computed them),
+  // and the two end keys' (p_0 = q_0 is kept; at t_n the formula's three factors meet q_n).
+  const T last = angle_between(c.value_in_span(n + 2, times[n]), q[n]);
+  c.residual_ = merit.keys > last || detail::is_nan(merit.keys) ? merit.keys : last;
+  return c;
+}
 
 }  // namespace ORIENT_ISA_NAMESPACE
 }  // namespace orient
