@@ -617,11 +617,9 @@ template <class T> class cumulative_bspline {
     }
     // The three factors' sincos, written out (arrays and loops here cost g++ -O2 -mavx2 -mfma 40 %).
     const T a0 = c[0] * half_[k - 2], a1 = c[1] * half_[k - 1], a2 = c[2] * half_[k];
-    const auto inside = [](T a) {
-      return (a >= T(kernels::detail::sincos_short_min)) & (a <= T(kernels::detail::sincos_short_max));
-    };
     kernels::sincos_result<T> s0, s1, s2;
-    if (!std::is_same<T, long double>::value && (inside(a0) & inside(a1) & inside(a2))) {
+    if (!std::is_same<T, long double>::value &&
+        (short_sincos_applies(a0) & short_sincos_applies(a1) & short_sincos_applies(a2))) {
       // Inside the segment with rotations between control points up to 270 degrees: the short kernel.
       s0 = short_sincos(a0);
       s1 = short_sincos(a1);
@@ -636,6 +634,10 @@ template <class T> class cumulative_bspline {
     return detail::renormalize(q);
   }
 
+  // Whether a is inside short_sincos's range.
+  static bool short_sincos_applies(T a) noexcept {
+    return (a >= T(kernels::detail::sincos_short_min)) & (a <= T(kernels::detail::sincos_short_max));
+  }
   // kernels::detail::sincos_short_d / _f for float and double (value_in_span checks the range).
   static kernels::sincos_result<T> short_sincos(T a) noexcept {
     if constexpr (std::is_same<T, float>::value)
@@ -909,7 +911,14 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
   }
   std::vector<T> kc(2 * m);
   for (std::size_t r = 1; r < n; ++r) {
-    // As value_in_span: the cumulative basis of the span's first two factors at its first knot.
+    // As value_in_span: the cumulative basis of the span's first two factors at its first knot (the
+    // span's cubics at s = 0: their constant terms exactly; else the recursion).
+    const span_polynomial& poly = c.poly_[r];  // span k = r + 3
+    if (poly.usable) {
+      kc[2 * r] = poly.coefficient[0][0];
+      kc[2 * r + 1] = poly.coefficient[1][0];
+      continue;
+    }
     T nb[4][5] = {};
     if (c.halved_)
       cox_de_boor(
@@ -943,8 +952,12 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
     }
     for (std::size_t r = 1; r < n; ++r) {
       const std::size_t j = r + 1;  // the factors' arcs d_j and d_{j+1}
-      const kernels::sincos_result<T> s0 = kernels::sincos(kc[2 * r] * cc.half_[j]);
-      const kernels::sincos_result<T> s1 = kernels::sincos(kc[2 * r + 1] * cc.half_[j + 1]);
+      // value_in_span's kernels: the short one where both half angles are in its range (the third
+      // factor's, 0, always is), so that the key rows are exactly evaluate_in's formula at the key.
+      const T a0 = kc[2 * r] * cc.half_[j], a1 = kc[2 * r + 1] * cc.half_[j + 1];
+      const bool short_range = !std::is_same<T, long double>::value && (short_sincos_applies(a0) & short_sincos_applies(a1));
+      const kernels::sincos_result<T> s0 = short_range ? short_sincos(a0) : kernels::sincos(a0);
+      const kernels::sincos_result<T> s1 = short_range ? short_sincos(a1) : kernels::sincos(a1);
       const quat<T> value = detail::renormalize(cc.control_[r] * make_quat(s0.cos, s0.sin * cc.axis_[j]) *
                                                 make_quat(s1.cos, s1.sin * cc.axis_[j + 1]));
       b[r] = detail::small_rotation_vector(q[r] * conjugate(value));
