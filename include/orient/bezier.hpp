@@ -264,6 +264,7 @@ template <class T> class bezier_spline : public detail::key_spline_evaluation<be
 
  private:
   friend class detail::key_spline_evaluation<bezier_spline<T>, T>;
+  friend struct detail::curve_internals<bezier_spline<T>>;  // batch::evaluate (orient/batch/curves.hpp)
   detail::rotation_rate<T> rate_in(std::size_t i, T t) const noexcept {
     auto r = segment(i).evaluate_with_rate(detail::segment_fraction(t, times_[i], times_[i + 1]));
     r.omega = detail::per_unit_time(r.omega, times_[i], times_[i + 1]);

@@ -300,6 +300,7 @@ template <class T> class cumulative_bspline {
   vec3<T> body_angular_acceleration_in(std::size_t i, T t) const noexcept { return state_in(i, t).alpha; }
 
  private:
+  friend struct detail::curve_internals<cumulative_bspline<T>>;  // batch::evaluate (orient/batch/curves.hpp)
   // The knots of interpolate(): the times, the end ones repeated three more times (clamped).
   static std::vector<T> clamped_knots(const std::vector<T>& times) {
     std::vector<T> knot_times;

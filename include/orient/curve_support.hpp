@@ -229,6 +229,12 @@ inline rotation_rate<T> slerp_with_rate(const rotation_rate<T>& p, const rotatio
 /// rounded twice, still within an ulp).
 template <class T> using arc_wide_t = std::conditional_t<std::is_same<T, float>::value, double, long double>;
 
+/// (internal) Read access to a curve's precomputed evaluation data for the batch layer: the curve
+/// classes (bezier_spline, squad_spline, cumulative_bspline) make it a friend, and
+/// orient/batch/curves.hpp defines one specialisation per class (batch::evaluate gathers each
+/// curve's segment data through it). Declared only here; it changes nothing in the scalar code.
+template <class Curve> struct curve_internals;
+
 /// A shortest-arc slerp with fixed end points, precomputed: r' = same_hemisphere(p, r) (the end
 /// slerp(p, r, 1) returns), A the 4D angle from p to r' (at most pi/2), A / sin A, and u the unit
 /// vector orthogonal to p in the plane of p and r' (towards r'). For t in [0, 1] (float, double) the

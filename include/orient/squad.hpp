@@ -192,6 +192,7 @@ template <class T> class squad_spline : public detail::key_spline_evaluation<squ
 
  private:
   friend class detail::key_spline_evaluation<squad_spline<T>, T>;
+  friend struct detail::curve_internals<squad_spline<T>>;  // batch::evaluate (orient/batch/curves.hpp)
   // Value and body rate of the squad chain, differentiated with detail::slerp_with_rate.
   detail::rotation_rate<T> rate_in(std::size_t i, T t) const noexcept {
     using detail::at_rest;
