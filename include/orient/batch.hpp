@@ -14,11 +14,14 @@
 ///       orient/batch/validation.hpp   validate(out, inputs...): sizes and overlaps, in every build
 ///       orient/batch/ops.hpp          multiply, rotate, to_mat3, to_quat, normalize, slerp, nlerp,
 ///                                     from_euler, to_euler; their accuracy
+///       orient/batch/curves.hpp       evaluate(curves, t, out): many bezier_spline, squad_spline or
+///                                     cumulative_bspline curves at one time t (a skeleton's joints)
 ///       orient/batch/elements.hpp     (internal) the branch-free element bodies
 ///
 /// Which loops vectorise where, and the speed: docs/batch.md.
 #pragma once
 
+#include "batch/curves.hpp"
 #include "batch/ops.hpp"
 #include "batch/validation.hpp"
 #include "batch/views.hpp"
