@@ -178,7 +178,7 @@ template <class T> ref::quat fixed_slerp_ref(const quat<T>& a, const quat<T>& b,
 template <class T> bool at_tie(const ref::quat& a, const ref::quat& b) {
   return std::fabs(static_cast<double>(ref::dot(a, b))) <= 16.0 * static_cast<double>(std::numeric_limits<T>::epsilon());
 }
-template <class T> bool chain_ref(const orient::bezier_spline<T>& c, T t, ref::quat& out) {
+template <class T> bool chain_ref(const orient::bezier_spline<T>& c, T t, ref::quat& out, bool& tie) {
   const T tc = orient::detail::clamp_time(c.times(), t);
   const std::size_t i = orient::detail::find_segment(c.times(), tc);
   const ref::real u(orient::detail::segment_fraction(tc, c.times()[i], c.times()[i + 1]));
@@ -187,18 +187,23 @@ template <class T> bool chain_ref(const orient::bezier_spline<T>& c, T t, ref::q
                   b23 = fixed_slerp_ref(s.p2, s.p3, u);
   const ref::quat b012 = ref::slerp(b01, b12, u), b123 = ref::slerp(b12, b23, u);
   out = ref::slerp(b012, b123, u);
-  return !(at_tie<T>(b01, b12) || at_tie<T>(b12, b23) || at_tie<T>(b012, b123));
+  tie = at_tie<T>(b01, b12) || at_tie<T>(b12, b23) || at_tie<T>(b012, b123);
+  return !tie;
 }
-template <class T> bool chain_ref(const orient::squad_spline<T>& c, T t, ref::quat& out) {
+template <class T> bool chain_ref(const orient::squad_spline<T>& c, T t, ref::quat& out, bool& tie) {
   const T tc = orient::detail::clamp_time(c.times(), t);
   const std::size_t i = orient::detail::find_segment(c.times(), tc);
   const ref::real u(orient::detail::segment_fraction(tc, c.times()[i], c.times()[i + 1]));
   const std::vector<quat<T>>& k = c.keys();
   const ref::quat a = fixed_slerp_ref(k[i], k[i + 1], u), b = fixed_slerp_ref(c.control_after(i), c.control_before(i + 1), u);
   out = ref::slerp(a, b, 2 * u * (1 - u));
-  return !at_tie<T>(a, b);
+  tie = at_tie<T>(a, b);
+  return !tie;
 }
-template <class T> bool chain_ref(const orient::cumulative_bspline<T>&, T, ref::quat&) { return false; }
+template <class T> bool chain_ref(const orient::cumulative_bspline<T>&, T, ref::quat&, bool& tie) {
+  tie = false;
+  return false;
+}
 
 // Bounds, in eps of T (rotation angle):
 //  - the B-spline's lane code is the scalar evaluate's arithmetic: bit for bit where the compiler
@@ -245,7 +250,7 @@ template <class C> void check_against_scalar(std::size_t count, std::uint64_t se
   const std::vector<C> curves = make_curves<C>(batch_key_sets<T>(r, count));
   std::vector<T> ts = sample_times(curves, r);
   ft::worst_case vs_scalar, vs_ref;
-  long exact = 0, compared = 0;
+  long exact = 0, compared = 0, ties_skipped = 0;
   std::vector<T> w(count), x(count), y(count), z(count);
   std::vector<quat<T>> aos(count);
   for (const T t : ts) {
@@ -264,6 +269,18 @@ template <class C> void check_against_scalar(std::size_t count, std::uint64_t se
         EXPECT_TRUE(same_bits(soa, expected)) << input();
         continue;
       }
+      ref::quat chain;
+      bool tie = false;
+      const bool has_chain = chain_ref(curves[i], t, chain, tie);
+      // At a slerp within rounding of 180 degrees the batch and the scalar evaluate each pick one of
+      // the two equally short arcs by the sign of a dot product that rounds to zero; IEEE builds
+      // compute the same sign (compared), -ffast-math may not (fastmath-clang, squad float, the
+      // middle of a 180-degree segment: the other arc). Compared modulo the tie there, as
+      // tests/curves_test.cpp does.
+      if (orient_test::fast_math && tie) {
+        ++ties_skipped;
+        continue;
+      }
       ++compared;
       if (same_bits(soa, expected)) {
         ++exact;
@@ -271,12 +288,13 @@ template <class C> void check_against_scalar(std::size_t count, std::uint64_t se
       }
       EXPECT_FALSE(bounds<C>::exact) << "not bit for bit: " << input();
       vs_scalar.add(ref::in_eps<T>(ref::rotation_angle(ref::from(soa), ref::from(expected))), input);
-      ref::quat chain;
-      if (chain_ref(curves[i], t, chain)) vs_ref.add(ref::in_eps<T>(ref::rotation_angle(ref::from(soa), chain)), input);
+      if (has_chain) vs_ref.add(ref::in_eps<T>(ref::rotation_angle(ref::from(soa), chain)), input);
     }
   }
-  std::printf("[%s %s, %zu curves] batch vs scalar evaluate: %ld of %ld bit for bit, worst %.2f eps; vs 113-bit chain %.2f eps\n",
-              curve_name<C>(), ft::type_name<T>(), count, exact, compared, vs_scalar.error, vs_ref.error);
+  std::printf(
+      "[%s %s, %zu curves] batch vs scalar evaluate: %ld of %ld bit for bit, worst %.2f eps; vs 113-bit chain %.2f eps"
+      " (%ld samples at 180-degree ties not compared)\n",
+      curve_name<C>(), ft::type_name<T>(), count, exact, compared, vs_scalar.error, vs_ref.error, ties_skipped);
   EXPECT_LE(vs_scalar.error, bounds<C>::vs_scalar * orient_test::bound_scale) << vs_scalar;
   if (bounds<C>::vs_ref > 0) {
     EXPECT_LE(vs_ref.error, bounds<C>::vs_ref * orient_test::bound_scale) << vs_ref;
