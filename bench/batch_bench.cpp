@@ -5,7 +5,10 @@
 //   orient_scalar   a plain loop over the scalar API on arrays of structs
 //   glm, eigen      a plain loop over the peer's scalar API on its own types
 // plus batch_copy/<f32|f64>/memory, a copy of 8 arrays into 8 others (bytes_per_second counts
-// bytes read + written), the memory floor tools/perf/render_performance.py divides by.
+// bytes read + written), the memory floor tools/perf/render_performance.py divides by; and
+// batch_curves_<bezier|squad|bspline>/<f32|f64>/<orient|orient_scalar>: 64 curves (a skeleton) of
+// 64 keys each at one time t per iteration (a frame time moving through the domain), ns per curve:
+// batch::evaluate against the plain loop out[i] = curves[i].evaluate(t) (docs/batch.md, "Curves").
 // main() is orient_bench.cpp's.
 #include <benchmark/benchmark.h>
 
@@ -23,8 +26,12 @@
 
 #include "bench_inputs.hpp"
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -285,9 +292,82 @@ template <class T> void register_batch() {
   });
 }
 
+/// The skeleton of the curve benchmarks: 64 joints, each a random walk of 64 keys 0.2 .. 1.2 rad
+/// apart at times 0, 1, ..., 63 (keys sampled per frame, as exported animation is).
+constexpr std::size_t joints = 64, joint_keys = 64;
+template <class T> const std::vector<std::vector<orient::quat<T>>>& skeleton_keys() {
+  static const std::vector<std::vector<orient::quat<T>>> keys = [] {
+    std::mt19937_64 engine(2026);
+    const auto uniform = [&] { return static_cast<double>(engine() >> 11) * 0x1.0p-53; };
+    const auto unit_vec = [&] {
+      const double z = 2 * uniform() - 1, a = 6.283185307179586 * uniform(), r = std::sqrt(1 - z * z);
+      return orient::vec3<T>{static_cast<T>(r * std::cos(a)), static_cast<T>(r * std::sin(a)), static_cast<T>(z)};
+    };
+    std::vector<std::vector<orient::quat<T>>> all(joints);
+    for (auto& k : all) {
+      orient::quat<T> q = orient::from_axis_angle(unit_vec(), static_cast<T>(3 * uniform()));
+      for (std::size_t i = 0; i < joint_keys; ++i) {
+        k.push_back(q);
+        q = orient::normalize(q * orient::from_axis_angle(unit_vec(), static_cast<T>(0.2 + uniform())));
+      }
+    }
+    return all;
+  }();
+  return keys;
+}
+
+/// batch_curves_<name>: batch::evaluate of the 64 curves at one t per iteration against the scalar
+/// loop; t advances by a frame (1/30) per iteration and wraps at the domain's end.
+template <class C> void register_curves(const char* name, const char* ty, std::vector<C> curves) {
+  using T = typename C::value_type;
+  static std::vector<orient::quat<T>> out(joints);
+  static std::vector<C> storage;  // one call per C: lives as long as the benchmarks
+  storage = std::move(curves);
+  const std::vector<C>* cs = &storage;
+  const T end = cs->front().times().back(), step = T(1) / T(30);
+  const std::string op = std::string("batch_curves_") + name;
+  add(op, ty, "orient", [=](benchmark::State& st) {
+    T t = T(0);
+    for (auto _ : st) {
+      batch::evaluate(*cs, t, batch::span<orient::quat<T>>{out.data(), out.size()});
+      benchmark::DoNotOptimize(out.data());
+      benchmark::ClobberMemory();
+      t = t + step < end ? t + step : T(0);
+    }
+    st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(joints));
+  });
+  add(op, ty, "orient_scalar", [=](benchmark::State& st) {
+    T t = T(0);
+    for (auto _ : st) {
+      for (std::size_t i = 0; i < cs->size(); ++i) out[i] = (*cs)[i].evaluate(t);
+      benchmark::DoNotOptimize(out.data());
+      benchmark::ClobberMemory();
+      t = t + step < end ? t + step : T(0);
+    }
+    st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations()) * static_cast<std::int64_t>(joints));
+  });
+}
+
+template <class T> void register_curve_benchmarks() {
+  const char* ty = type_name<T>();
+  std::vector<orient::bezier_spline<T>> bz;
+  std::vector<orient::squad_spline<T>> sq;
+  std::vector<orient::cumulative_bspline<T>> bs;
+  for (const auto& k : skeleton_keys<T>()) {
+    bz.emplace_back(k);
+    sq.emplace_back(k);
+    bs.push_back(orient::cumulative_bspline<T>::interpolate(orient::detail::uniform_key_times<T>(k.size()), k));
+  }
+  register_curves("bezier", ty, std::move(bz));
+  register_curves("squad", ty, std::move(sq));
+  register_curves("bspline", ty, std::move(bs));
+}
+
 const bool registered = [] {
   register_batch<float>();
   register_batch<double>();
+  register_curve_benchmarks<float>();
+  register_curve_benchmarks<double>();
   return true;
 }();
 

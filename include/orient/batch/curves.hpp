@@ -181,35 +181,39 @@ template <class T> struct quat_lanes {
   }
 };
 
-/// One precomputed arc (orient::detail::fixed_arc) per lane: its ends p, r', A and A / sin A.
+/// One precomputed arc (orient::detail::fixed_arc) per lane: its ends p, r', A and A / sin A, each
+/// end a quaternion and the two angles a pair (arrays of small structs: one or two vector stores per
+/// field when gathered, which is what the gather's time is, and loads of groups of 4 and 2 that the
+/// vectoriser de-interleaves).
 template <class T> struct arc_lanes {
-  quat_lanes<T> p, r;
-  working_t<T> angle[curve_block], angle_over_sin[curve_block];
-  void set(std::size_t l, const orient::detail::fixed_arc<T>& a) noexcept {
-    p.set(l, a.p);
-    r.set(l, a.r);
-    angle[l] = a.angle;
-    angle_over_sin[l] = a.angle_over_sin;
+  struct angles {
+    working_t<T> angle, angle_over_sin;
+  };
+  quat<T> p[curve_block], r[curve_block];
+  angles a[curve_block];
+  void set(std::size_t l, const orient::detail::fixed_arc<T>& arc) noexcept {
+    p[l] = arc.p;
+    r[l] = arc.r;
+    a[l] = {arc.angle, arc.angle_over_sin};
   }
   /// A lane that is computed but not used (an invalid curve, the block's tail): the identity.
   void set_idle(std::size_t l) noexcept {
-    p.set(l, quat<T>::identity());
-    r.set(l, quat<T>::identity());
-    angle[l] = working_t<T>(0);
-    angle_over_sin[l] = working_t<T>(1);
+    p[l] = quat<T>::identity();
+    r[l] = quat<T>::identity();
+    a[l] = {working_t<T>(0), working_t<T>(1)};
   }
   /// fixed_arc::at(t) of lane l for t in [0, 1] (float, double): the same arithmetic, as lane code.
   ORIENT_BATCH_INLINE quat<T> at(std::size_t l, T t) const noexcept {
     using orient::kernels::detail::sinc_taylor;
     constexpr bool is_float = std::is_same<T, float>::value;
     const double td = static_cast<double>(t), ud = 1.0 - td;
-    const double a = angle[l], q = angle_over_sin[l];
-    const double s0 = (ud * q) * sinc_taylor<is_float>(ud * a);
-    const double s1 = (td * q) * sinc_taylor<is_float>(td * a);
-    const quat<T> pl = p.get(l), rl = r.get(l);
+    const double an = a[l].angle, q = a[l].angle_over_sin;
+    const double s0 = (ud * q) * sinc_taylor<is_float>(ud * an);
+    const double s1 = (td * q) * sinc_taylor<is_float>(td * an);
+    const quat<T> pl{p[l].w, p[l].x, p[l].y, p[l].z}, rl{r[l].w, r[l].x, r[l].y, r[l].z};
     const auto f = [&](T pi, T ri) { return static_cast<T>(s0 * static_cast<double>(pi) + s1 * static_cast<double>(ri)); };
     const quat<T> v{f(pl.w, rl.w), f(pl.x, rl.x), f(pl.y, rl.y), f(pl.z, rl.z)};
-    const bool start = (t == T(0)) | (a == 0.0);
+    const bool start = (t == T(0)) | (an == 0.0);
     const bool end = t == T(1);
     const quat<T> s{pick(start, pl.w, v.w), pick(start, pl.x, v.x), pick(start, pl.y, v.y), pick(start, pl.z, v.z)};
     return {pick(end, rl.w, s.w), pick(end, rl.x, s.x), pick(end, rl.y, s.y), pick(end, rl.z, s.z)};
@@ -387,8 +391,12 @@ template <class T, class Out>
 inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std::size_t first, std::size_t m, T t,
                            const Out& out) noexcept {
   using internals = orient::detail::curve_internals<cumulative_bspline<T>>;
-  T knot[8][curve_block], half[3][curve_block], ax[3][curve_block], ay[3][curve_block], az[3][curve_block], tl[curve_block];
-  quat_lanes<T> base;
+  // Knots u(k - 2) .. u(k + 3) (the ones the basis reads) as six arrays; the control point and the
+  // three axes as arrays of quat / vec3 (one or two vector stores each when gathered; the gather's
+  // stores are most of its time), the half angles as three arrays.
+  T knot[6][curve_block], half[3][curve_block], tl[curve_block];
+  vec3<T> axis[3][curve_block];
+  quat<T> base[curve_block];
   scalar_lanes rest;
   curve_segments<T> seg;
   seg.find(curves, first, m, t);
@@ -402,31 +410,32 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
       lane = !internals::halved(c) && !(internals::returns_keys(c) && (tc == breaks[i] || tc == breaks[i + 1]));
       if (lane) {
         const std::size_t k = internals::span_of(c, i);
-        const T* kn = internals::knots(c).data() + (k - 3);
-        for (std::size_t j = 0; j < 8; ++j) knot[j][l] = kn[j];
+        const T* kn = internals::knots(c).data() + (k - 2);
+        for (std::size_t j = 0; j < 6; ++j) knot[j][l] = kn[j];
         for (std::size_t x = 0; x < 3; ++x) {
           half[x][l] = internals::half(c, k - 2 + x);
-          const vec3<T>& a = internals::axis(c, k - 2 + x);
-          ax[x][l] = a.x;
-          ay[x][l] = a.y;
-          az[x][l] = a.z;
+          axis[x][l] = internals::axis(c, k - 2 + x);
         }
-        base.set(l, internals::control(c, k - 3));
+        base[l] = internals::control(c, k - 3);
         tl[l] = tc;
       }
     }
     if (!lane) {
       if (l < m) rest.add(l);
-      for (std::size_t j = 0; j < 8; ++j) knot[j][l] = static_cast<T>(j) - T(3);
-      for (std::size_t x = 0; x < 3; ++x) half[x][l] = ax[x][l] = ay[x][l] = az[x][l] = T(0);
-      base.set(l, quat<T>::identity());
+      for (std::size_t j = 0; j < 6; ++j) knot[j][l] = static_cast<T>(j) - T(2);
+      for (std::size_t x = 0; x < 3; ++x) {
+        half[x][l] = T(0);
+        axis[x][l] = {T(0), T(0), T(0)};
+      }
+      base[l] = quat<T>::identity();
       tl[l] = T(0);
     }
   }
   quat_lanes<T> res;
   ORIENT_BATCH_LOOP
   for (std::size_t l = 0; l < curve_block; ++l) {
-    const T kk[8] = {knot[0][l], knot[1][l], knot[2][l], knot[3][l], knot[4][l], knot[5][l], knot[6][l], knot[7][l]};
+    // k[j] = u(k - 3 + j); u(k - 3) and u(k + 4) are not read by the entries below.
+    const T kk[8] = {T(0), knot[0][l], knot[1][l], knot[2][l], knot[3][l], knot[4][l], knot[5][l], T(0)};
     const T tt = tl[l];
     // The entries of cumulative_bspline::cox_de_boor's table that reach the basis, with its terms
     // on the table's untouched zeros (nb[0][2], nb[0][4], nb[1][1], nb[1][4], nb[2][4]) and its
@@ -445,10 +454,10 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
     const kernels::sincos_result<T> s1 = kernels::sincos_bounded(c1 * half[0][l]);
     const kernels::sincos_result<T> s2 = kernels::sincos_bounded(c2 * half[1][l]);
     const kernels::sincos_result<T> s3 = kernels::sincos_bounded(c3 * half[2][l]);
-    quat<T> q = base.get(l);
-    q = q * quat<T>{s1.cos, s1.sin * ax[0][l], s1.sin * ay[0][l], s1.sin * az[0][l]};
-    q = q * quat<T>{s2.cos, s2.sin * ax[1][l], s2.sin * ay[1][l], s2.sin * az[1][l]};
-    q = q * quat<T>{s3.cos, s3.sin * ax[2][l], s3.sin * ay[2][l], s3.sin * az[2][l]};
+    quat<T> q{base[l].w, base[l].x, base[l].y, base[l].z};
+    q = q * quat<T>{s1.cos, s1.sin * axis[0][l].x, s1.sin * axis[0][l].y, s1.sin * axis[0][l].z};
+    q = q * quat<T>{s2.cos, s2.sin * axis[1][l].x, s2.sin * axis[1][l].y, s2.sin * axis[1][l].z};
+    q = q * quat<T>{s3.cos, s3.sin * axis[2][l].x, s3.sin * axis[2][l].y, s3.sin * axis[2][l].z};
     res.set(l, renormalize_lanes(q));
   }
   store_block(res, first, m, out);
