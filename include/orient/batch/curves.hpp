@@ -9,16 +9,17 @@
 /// with its own keys, key count and times (nothing is assumed shared); out: a quaternion view
 /// (quat_view<T>, span<quat<T>>, xyzw_view<T>) of the same size (sizes and aliasing as every batch
 /// call, views.hpp). noexcept, no allocation: the curves' precomputed segment data are gathered into
-/// blocks of 32 curves on the stack (structure of arrays), and the per-curve arithmetic runs in loops
-/// over a block that vectorise.
+/// blocks of 32 curves on the stack (arrays per field, quaternions as small structs), and the
+/// per-curve arithmetic runs in loops over a block that vectorise.
 ///
 /// Semantics: those of curves[i].evaluate(t), curve by curve: t clamped to the curve's domain, NaN
 /// for an invalid (e.g. default-constructed) curve, NaN for NaN t, the keys themselves at the key
 /// times of a converged cumulative_bspline::interpolate() curve (all of these, and the rare paths
 /// -- a curve whose knot range overflows, a segment parameter outside [0, 1] -- by the scalar
 /// evaluate itself, so bit for bit). The common path:
-///   - segment and local parameter per curve as the scalar evaluate finds them (clamp_time, the
-///     same segment as find_segment by a branch-free binary search, segment_fraction: the same u);
+///   - segment and local parameter per curve as the scalar evaluate finds them (clamp_time; the
+///     segment find_segment returns, from an evenly-spaced guess confirmed by comparisons, else a
+///     binary search whose steps are selects; segment_fraction: the same u);
 ///   - bezier_spline: its three precomputed arcs (detail::fixed_arc::at's formula, as lane code: the
 ///     same arithmetic), then levels 2 and 3 of de Casteljau's chain and the renormalisation;
 ///     squad_spline: its two precomputed arcs, then the outer slerp at 2 h (1 - h) and the
@@ -29,9 +30,11 @@
 ///     the zero-denominator selects give the scalar's 0), so bit for bit up to FMA contraction.
 /// Accuracy (tests/batch_curves_test.cpp, against the scalar evaluate and the 113-bit chain):
 /// cumulative_bspline bit for bit where both compilations contract alike (asserted without FMA;
-/// with FMA contraction or -ffast-math within 8 eps, measured 4.4); bezier_spline and squad_spline
-/// within 8 eps of the scalar evaluate (measured 3.2) and within 6 eps of the 113-bit chain of the
-/// same control points (measured 3.1; the scalar evaluate's bound there is 4), x4 under fast-math.
+/// else within 8 eps: measured 4.4 with FMA contraction, 9.8 under clang -ffast-math, whose bound
+/// is 32); bezier_spline and squad_spline within 8 eps of the scalar evaluate (measured 3.2) and
+/// within 6 eps of the 113-bit chain of the same control points (measured 3.1; the scalar
+/// evaluate's bound there is 4), x4 under fast-math, where a slerp within rounding of 180 degrees
+/// may take the other of its two equally short arcs than the scalar evaluate does.
 /// Long double, and builds without the vector element bodies (ORIENT_BATCH_VECTOR_ELEMENTS == 0,
 /// batch/elements.hpp: no AVX), call the scalar evaluate per curve (the same results, never slower
 /// than that loop).
@@ -122,7 +125,7 @@ template <class T> struct detail::curve_internals<cumulative_bspline<T>> {
 namespace batch {
 namespace detail {
 
-/// Curves per block: the scratch arrays hold this many lanes (double Bezier: about 13 KiB of stack).
+/// Curves per block: the scratch arrays hold this many lanes (double Bezier: about 15 KiB of stack).
 inline constexpr std::size_t curve_block = 32;
 
 /// The segment of times[0..n) (n >= 2, increasing) that holds tc, times[0] <= tc <= times[n-1]:
