@@ -394,12 +394,12 @@ template <class T, class Out>
 inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std::size_t first, std::size_t m, T t,
                            const Out& out) noexcept {
   using internals = orient::detail::curve_internals<cumulative_bspline<T>>;
-  // Knots u(k - 2) .. u(k + 3) (the ones the basis reads) as six arrays; the control point and the
-  // three axes as arrays of quat / vec3 (one or two vector stores each when gathered; the gather's
-  // stores are most of its time), the half angles as three arrays.
-  T knot[6][curve_block], half[3][curve_block], tl[curve_block];
-  vec3<T> axis[3][curve_block];
-  quat<T> base[curve_block];
+  // Gathered per lane, in groups of four where the data allow (one vector store each; the gather's
+  // stores are most of its time): the knots u(k - 2) .. u(k + 1) as one group and u(k + 2),
+  // u(k + 3) as two arrays (the basis reads these six), each factor's half angle and axis as one
+  // group (h, x, y, z), the control point p_{k-3}.
+  quat<T> knots_lo[curve_block], factor[3][curve_block], base[curve_block];
+  T knot4[curve_block], knot5[curve_block], tl[curve_block];
   scalar_lanes rest;
   curve_segments<T> seg;
   seg.find(curves, first, m, t);
@@ -414,10 +414,12 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
       if (lane) {
         const std::size_t k = internals::span_of(c, i);
         const T* kn = internals::knots(c).data() + (k - 2);
-        for (std::size_t j = 0; j < 6; ++j) knot[j][l] = kn[j];
+        knots_lo[l] = {kn[0], kn[1], kn[2], kn[3]};
+        knot4[l] = kn[4];
+        knot5[l] = kn[5];
         for (std::size_t x = 0; x < 3; ++x) {
-          half[x][l] = internals::half(c, k - 2 + x);
-          axis[x][l] = internals::axis(c, k - 2 + x);
+          const vec3<T>& a = internals::axis(c, k - 2 + x);
+          factor[x][l] = {internals::half(c, k - 2 + x), a.x, a.y, a.z};
         }
         base[l] = internals::control(c, k - 3);
         tl[l] = tc;
@@ -425,11 +427,10 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
     }
     if (!lane) {
       if (l < m) rest.add(l);
-      for (std::size_t j = 0; j < 6; ++j) knot[j][l] = static_cast<T>(j) - T(2);
-      for (std::size_t x = 0; x < 3; ++x) {
-        half[x][l] = T(0);
-        axis[x][l] = {T(0), T(0), T(0)};
-      }
+      knots_lo[l] = {T(-2), T(-1), T(0), T(1)};
+      knot4[l] = T(2);
+      knot5[l] = T(3);
+      for (std::size_t x = 0; x < 3; ++x) factor[x][l] = {T(0), T(0), T(0), T(0)};
       base[l] = quat<T>::identity();
       tl[l] = T(0);
     }
@@ -438,7 +439,7 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
   ORIENT_BATCH_LOOP
   for (std::size_t l = 0; l < curve_block; ++l) {
     // k[j] = u(k - 3 + j); u(k - 3) and u(k + 4) are not read by the entries below.
-    const T kk[8] = {T(0), knot[0][l], knot[1][l], knot[2][l], knot[3][l], knot[4][l], knot[5][l], T(0)};
+    const T kk[8] = {T(0), knots_lo[l].w, knots_lo[l].x, knots_lo[l].y, knots_lo[l].z, knot4[l], knot5[l], T(0)};
     const T tt = tl[l];
     // The entries of cumulative_bspline::cox_de_boor's table that reach the basis, with its terms
     // on the table's untouched zeros (nb[0][2], nb[0][4], nb[1][1], nb[1][4], nb[2][4]) and its
@@ -454,13 +455,14 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
     const T n3_3 = cox_de_boor_left<3, 3>(kk, tt) * n2_3;
     const T c3 = n3_3, c2 = c3 + n3_2, c1 = c2 + n3_1;  // cumulative basis B~_{k-2..k}
     // The three factors written out (a loop over them stays a loop GCC 12 does not vectorise).
-    const kernels::sincos_result<T> s1 = kernels::sincos_bounded(c1 * half[0][l]);
-    const kernels::sincos_result<T> s2 = kernels::sincos_bounded(c2 * half[1][l]);
-    const kernels::sincos_result<T> s3 = kernels::sincos_bounded(c3 * half[2][l]);
+    const quat<T> f1 = factor[0][l], f2 = factor[1][l], f3 = factor[2][l];
+    const kernels::sincos_result<T> s1 = kernels::sincos_bounded(c1 * f1.w);
+    const kernels::sincos_result<T> s2 = kernels::sincos_bounded(c2 * f2.w);
+    const kernels::sincos_result<T> s3 = kernels::sincos_bounded(c3 * f3.w);
     quat<T> q{base[l].w, base[l].x, base[l].y, base[l].z};
-    q = q * quat<T>{s1.cos, s1.sin * axis[0][l].x, s1.sin * axis[0][l].y, s1.sin * axis[0][l].z};
-    q = q * quat<T>{s2.cos, s2.sin * axis[1][l].x, s2.sin * axis[1][l].y, s2.sin * axis[1][l].z};
-    q = q * quat<T>{s3.cos, s3.sin * axis[2][l].x, s3.sin * axis[2][l].y, s3.sin * axis[2][l].z};
+    q = q * quat<T>{s1.cos, s1.sin * f1.x, s1.sin * f1.y, s1.sin * f1.z};
+    q = q * quat<T>{s2.cos, s2.sin * f2.x, s2.sin * f2.y, s2.sin * f2.z};
+    q = q * quat<T>{s3.cos, s3.sin * f3.x, s3.sin * f3.y, s3.sin * f3.z};
     res.set(l, renormalize_lanes(q));
   }
   store_block(res, first, m, out);
