@@ -208,12 +208,13 @@ template <class T> bool chain_ref(const orient::cumulative_bspline<T>&, T, ref::
 // Bounds, in eps of T (rotation angle):
 //  - the B-spline's lane code is the scalar evaluate's arithmetic: bit for bit where the compiler
 //    contracts alike (IEEE, no FMA: asserted); with FMA contraction or -ffast-math the two
-//    compilations round differently, measured <= 4.4 eps (the basis is a sum of products that
-//    contraction rounds once less): 8, scaled by 4 under fast-math;
+//    compilations round differently (the basis is a sum of products that contraction rounds once
+//    less, and fast-math reassociates), measured 4.4 eps with g++ -mfma, 9.8 with clang -O3
+//    -march=native -ffast-math, 11.4 with g++ -O2 -ffast-math: 8, scaled by 4 under fast-math;
 //  - Bezier / squad: the arcs are the scalar's arithmetic; the t-dependent slerps are the batch
-//    slerp (5 eps from the scalar slerp each, batch/ops.hpp), measured <= 3.5 eps from the scalar
-//    evaluate: 8; against the 113-bit chain the scalar evaluate is within 4 eps (curves_test.cpp),
-//    the batch measured within 4.6 (float: the slerps evaluated in float): 6; x4 under fast-math.
+//    slerp (5 eps from the scalar slerp each, batch/ops.hpp), measured <= 3.2 eps from the scalar
+//    evaluate (fast-math 3.0): 8; against the 113-bit chain the scalar evaluate is within 4 eps
+//    (curves_test.cpp), the batch measured within 3.1 (fast-math 3.6): 6; x4 under fast-math.
 template <class C> struct bounds;
 template <class T> struct bounds<orient::bezier_spline<T>> {
   static constexpr double vs_scalar = 8, vs_ref = 6;

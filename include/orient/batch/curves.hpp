@@ -30,8 +30,8 @@
 ///     the zero-denominator selects give the scalar's 0), so bit for bit up to FMA contraction.
 /// Accuracy (tests/batch_curves_test.cpp, against the scalar evaluate and the 113-bit chain):
 /// cumulative_bspline bit for bit where both compilations contract alike (asserted without FMA;
-/// else within 8 eps: measured 4.4 with FMA contraction, 9.8 under clang -ffast-math, whose bound
-/// is 32); bezier_spline and squad_spline within 8 eps of the scalar evaluate (measured 3.2) and
+/// else within 8 eps: measured 4.4 with FMA contraction; 9.8 and 11.4 under clang and g++
+/// -ffast-math, whose bound is 32); bezier_spline and squad_spline within 8 eps of the scalar evaluate (measured 3.2) and
 /// within 6 eps of the 113-bit chain of the same control points (measured 3.1; the scalar
 /// evaluate's bound there is 4), x4 under fast-math, where a slerp within rounding of 180 degrees
 /// may take the other of its two equally short arcs than the scalar evaluate does.
