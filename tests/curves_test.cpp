@@ -469,6 +469,9 @@ TYPED_TEST(Curves, BsplineValueMatchesThe113BitFormula) {
       while (!(u[k] == times[i] && u[k + 1] > u[k])) ++k;
       std::vector<T> ts{times[i], times[i] + (times[i + 1] - times[i]) / T(2)};
       for (int n = 0; n < 12; ++n) ts.push_back(times[i] + (times[i + 1] - times[i]) * static_cast<T>(r.uniform()));
+      // Outside the segment (evaluate_in extrapolates its polynomial basis): half angles beyond the
+      // short sincos's range take the general one.
+      for (const T w : {T(-1.5), T(-0.25), T(1.25), T(2.5)}) ts.push_back(times[i] + (times[i + 1] - times[i]) * w);
       for (const T t : ts) {
         const auto ur = [&](std::size_t m) { return ref::real(u[m]); };
         const ref::real tr(t);
@@ -486,8 +489,19 @@ TYPED_TEST(Curves, BsplineValueMatchesThe113BitFormula) {
         const ref::real c3 = nb[3][3], c2 = c3 + nb[3][2], c1 = c2 + nb[3][1];
         const ref::quat want = ref::from(p[k - 3]) * exp_of(c1 * d[k - 2]) * exp_of(c2 * d[k - 1]) * exp_of(c3 * d[k]);
         const auto input = [&] { return ft::describe(kind, "segment", i, "t", t); };
-        worst[kind].first.add(ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate_in(i, t)), want)), input);
-        worst[kind].second.add(ref::in_eps<T>(ref::rotation_angle(ref::from(c.state_in(i, t).q), want)), input);
+        const double e_value = ref::in_eps<T>(ref::rotation_angle(ref::from(c.evaluate_in(i, t)), want));
+        const double e_state = ref::in_eps<T>(ref::rotation_angle(ref::from(c.state_in(i, t).q), want));
+        if (t >= times[i] && t <= times[i + 1]) {
+          worst[kind].first.add(e_value, input);
+          worst[kind].second.add(e_state, input);
+        } else {
+          // Extrapolated, the basis values grow (|B~| up to ~30 at u = 2.5), and so do the factors'
+          // angles and their rounding: in units of eps (1 + sum |B~_j| |d_j|).
+          const double size = 1.0 + static_cast<double>(abs(c1) * ref::norm(d[k - 2]) + abs(c2) * ref::norm(d[k - 1]) +
+                                                        abs(c3) * ref::norm(d[k]));
+          worst["extrapolated"].first.add(e_value / size, input);
+          worst["extrapolated"].second.add(e_state / size, input);
+        }
       }
     }
   };
@@ -508,8 +522,9 @@ TYPED_TEST(Curves, BsplineValueMatchesThe113BitFormula) {
     std::printf("[cumulative_bspline %s] %s: evaluate %.2f eps, evaluate_state %.2f eps from the 113-bit formula\n",
                 ft::type_name<T>(), kind.c_str(), w.first.error, w.second.error);
     // Measured, evaluate / evaluate_state, worst over the four kinds (float, double, long double):
-    // 4.65 / 6.33, 5.08 / 6.14, 5.89 / 5.93 eps: the product of three Exp factors, each within an eps
-    // or two, and the basis' rounding. Bound 8 eps (x4 under fast-math) for both.
+    // 4.65 / 6.33, 6.09 / 6.14, 5.89 / 5.93 eps: the product of three Exp factors, each within an eps
+    // or two, and the basis' rounding; extrapolated, in units of eps (1 + sum |B~_j| |d_j|): 1.86 /
+    // 1.93, 3.20 / 2.35, 2.00 / 1.98. Bound 8 (x4 under fast-math) for all.
     EXPECT_LE(w.first.error, 8.0 * orient_test::bound_scale) << kind << ": " << w.first;
     EXPECT_LE(w.second.error, 8.0 * orient_test::bound_scale) << kind << ": " << w.second;
   }

@@ -260,7 +260,7 @@ template <class T> class cumulative_bspline {
   /// the axes and half angles of the d_j, kept beside them since construction: one sincos each (with
   /// one fixed reduction step where every half angle is within [-pi/4, 3pi/4], i.e. inside the
   /// segment for rotations up to 270 degrees between control points), no square root, no division.
-  /// The same rotation as evaluate_state(t).q up to rounding (both within 6 eps of the 113-bit
+  /// The same rotation as evaluate_state(t).q up to rounding (both within 6.5 eps of the 113-bit
   /// formula, measured). Cost: 42 ns (g++ -O2, double, 64 random control points; 88 ns with the
   /// recursion and the general sincos), 32 ns at -O2 -mavx2 -mfma.
   /// \param t the time, clamped to the domain.

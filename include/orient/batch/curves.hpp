@@ -25,9 +25,11 @@
 ///     squad_spline: its two precomputed arcs, then the outer slerp at 2 h (1 - h) and the
 ///     renormalisation; the t-dependent slerps by the batch slerp (detail::slerp_lanes: one sincos,
 ///     float evaluated in float, within 5 eps of the scalar slerp, batch/ops.hpp);
-///   - cumulative_bspline: the Cox-de Boor basis, the three elementary rotations and their product
-///     with the scalar evaluate's arithmetic (sincos_bounded is sincos's kernel inside its domain;
-///     the zero-denominator selects give the scalar's 0), so bit for bit up to FMA contraction.
+///   - cumulative_bspline: the basis from the span's three cubics, the three elementary rotations
+///     and their product with the scalar evaluate's arithmetic (the short sincos), so bit for bit up
+///     to FMA contraction; spans whose evaluate runs the recursion (knot ranges beyond the largest
+///     T) and half angles beyond the short sincos's range (arcs beyond 270 degrees) go to the
+///     scalar evaluate.
 /// Accuracy (tests/batch_curves_test.cpp, against the scalar evaluate and the 113-bit chain):
 /// cumulative_bspline bit for bit where both compilations contract alike (asserted without FMA;
 /// else within 8 eps: measured 4.4 with FMA contraction; 9.8 and 11.4 under clang and g++
@@ -118,8 +120,13 @@ template <class T> struct detail::curve_internals<cumulative_bspline<T>> {
   static const vec3<T>& axis(const curve& c, std::size_t j) noexcept { return c.axis_[j]; }
   /// Whether evaluate() returns keys at the key times (a converged interpolate() curve).
   static bool returns_keys(const curve& c) noexcept { return !c.keys_.empty() && c.converged_; }
-  /// Whether the basis works on halved knots (knot range beyond the largest T).
-  static bool halved(const curve& c) noexcept { return c.halved_; }
+  /// Whether span k's cumulative basis comes from its cubics (else evaluate() runs the recursion).
+  static bool cubic_basis(const curve& c, std::size_t k) noexcept { return c.poly_[k - 3].usable; }
+  /// Span k's cubics: coefficient[x][d] multiplies s^d in B~_{k-2+x}.
+  static const T (&cubic(const curve& c, std::size_t k) noexcept)[3][4] { return c.poly_[k - 3].coefficient; }
+  /// Span k's parameter s = ((t - u_k) offset_scale) inverse_length: the two factors.
+  static working_t<T> offset_scale(const curve& c, std::size_t k) noexcept { return c.poly_[k - 3].offset_scale; }
+  static working_t<T> inverse_length(const curve& c, std::size_t k) noexcept { return c.poly_[k - 3].inverse_length; }
 };
 
 namespace batch {
@@ -372,34 +379,19 @@ inline void evaluate_block(const span<const squad_spline<T>>& curves, std::size_
   finish_scalar(curves, first, rest, t, out);
 }
 
-/// basis_ratio of cumulative_bspline (num / den for den > 0, else 0) with the choice as selects.
-template <class T> ORIENT_BATCH_INLINE T basis_ratio_lanes(T num, T den) noexcept {
-  const bool positive = den > T(0);
-  return pick(positive, num / pick(positive, den, T(1)), T(0));
-}
-
-/// The two ratios of an entry nb[p][x] of cumulative_bspline::cox_de_boor's table,
-/// nb[p][x] = left * nb[p - 1][x] + right * nb[p - 1][x + 1], with the knots k[0..7] = u(k - 3) ..
-/// u(k + 4) of span k: left = (t - u(i)) / (u(i + p) - u(i)), right = (u(i + p + 1) - t) /
-/// (u(i + p + 1) - u(i + 1)), i = x + k - 3.
-template <std::size_t P, std::size_t X, class T> ORIENT_BATCH_INLINE T cox_de_boor_left(const T (&k)[8], T t) noexcept {
-  return basis_ratio_lanes(t - k[X], k[X + P] - k[X]);
-}
-template <std::size_t P, std::size_t X, class T> ORIENT_BATCH_INLINE T cox_de_boor_right(const T (&k)[8], T t) noexcept {
-  return basis_ratio_lanes(k[X + P + 1] - t, k[X + P + 1] - k[X + 1]);
-}
-
 /// Curves [first, first + m) of a cumulative_bspline batch, m <= curve_block.
 template <class T, class Out>
 inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std::size_t first, std::size_t m, T t,
                            const Out& out) noexcept {
   using internals = orient::detail::curve_internals<cumulative_bspline<T>>;
+  using W = working_t<T>;
   // Gathered per lane, in groups of four where the data allow (one vector store each; the gather's
-  // stores are most of its time): the knots u(k - 2) .. u(k + 1) as one group and u(k + 2),
-  // u(k + 3) as two arrays (the basis reads these six), each factor's half angle and axis as one
-  // group (h, x, y, z), the control point p_{k-3}.
-  quat<T> knots_lo[curve_block], factor[3][curve_block], base[curve_block];
-  T knot4[curve_block], knot5[curve_block], tl[curve_block];
+  // stores are most of its time): the span's three cubics (coefficients of s^0 .. s^3 as one group
+  // each), its first knot and parameter scale, each factor's half angle and axis as one group
+  // (h, x, y, z), the control point p_{k-3}.
+  quat<T> cubic[3][curve_block], factor[3][curve_block], base[curve_block];
+  T knot[curve_block], tl[curve_block];
+  W scale[curve_block], inverse[curve_block];
   scalar_lanes rest;
   curve_segments<T> seg;
   seg.find(curves, first, m, t);
@@ -410,16 +402,17 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
       const std::vector<T>& breaks = c.times();
       const std::size_t i = seg.i[l];
       const T tc = seg.tc[l];
-      lane = !internals::halved(c) && !(internals::returns_keys(c) && (tc == breaks[i] || tc == breaks[i + 1]));
+      const std::size_t k = internals::span_of(c, i);
+      lane = internals::cubic_basis(c, k) && !(internals::returns_keys(c) && (tc == breaks[i] || tc == breaks[i + 1]));
       if (lane) {
-        const std::size_t k = internals::span_of(c, i);
-        const T* kn = internals::knots(c).data() + (k - 2);
-        knots_lo[l] = {kn[0], kn[1], kn[2], kn[3]};
-        knot4[l] = kn[4];
-        knot5[l] = kn[5];
+        const T(&a)[3][4] = internals::cubic(c, k);
+        for (std::size_t x = 0; x < 3; ++x) cubic[x][l] = {a[x][0], a[x][1], a[x][2], a[x][3]};
+        knot[l] = internals::knots(c)[k];
+        scale[l] = internals::offset_scale(c, k);
+        inverse[l] = internals::inverse_length(c, k);
         for (std::size_t x = 0; x < 3; ++x) {
-          const vec3<T>& a = internals::axis(c, k - 2 + x);
-          factor[x][l] = {internals::half(c, k - 2 + x), a.x, a.y, a.z};
+          const vec3<T>& v = internals::axis(c, k - 2 + x);
+          factor[x][l] = {internals::half(c, k - 2 + x), v.x, v.y, v.z};
         }
         base[l] = internals::control(c, k - 3);
         tl[l] = tc;
@@ -427,42 +420,62 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
     }
     if (!lane) {
       if (l < m) rest.add(l);
-      knots_lo[l] = {T(-2), T(-1), T(0), T(1)};
-      knot4[l] = T(2);
-      knot5[l] = T(3);
-      for (std::size_t x = 0; x < 3; ++x) factor[x][l] = {T(0), T(0), T(0), T(0)};
+      for (std::size_t x = 0; x < 3; ++x) {
+        cubic[x][l] = {T(0), T(0), T(0), T(0)};
+        factor[x][l] = {T(0), T(0), T(0), T(0)};
+      }
+      knot[l] = T(0);
+      scale[l] = W(1);
+      inverse[l] = W(1);
       base[l] = quat<T>::identity();
       tl[l] = T(0);
     }
   }
+  // The three factors' half angles, from the cubics as cumulative_bspline::evaluate computes them,
+  // and whether every one is inside the short sincos's range (evaluate's choice per curve).
+  T angle[3][curve_block];
+  unsigned outside = 0;
+  ORIENT_BATCH_LOOP
+  for (std::size_t l = 0; l < curve_block; ++l) {
+    const W sp = ((static_cast<W>(tl[l]) - static_cast<W>(knot[l])) * scale[l]) * inverse[l];
+    const quat<T> a0 = cubic[0][l], a1 = cubic[1][l], a2 = cubic[2][l];
+    const auto horner = [sp](const quat<T>& a) ORIENT_BATCH_LAMBDA {
+      return static_cast<T>(((static_cast<W>(a.z) * sp + static_cast<W>(a.y)) * sp + static_cast<W>(a.x)) * sp +
+                            static_cast<W>(a.w));
+    };
+    const T h0 = horner(a0) * factor[0][l].w, h1 = horner(a1) * factor[1][l].w, h2 = horner(a2) * factor[2][l].w;
+    angle[0][l] = h0;
+    angle[1][l] = h1;
+    angle[2][l] = h2;
+    const auto in = [](T h) ORIENT_BATCH_LAMBDA {
+      return (h >= T(kernels::detail::sincos_short_min)) & (h <= T(kernels::detail::sincos_short_max));
+    };
+    outside |= static_cast<unsigned>(!(in(h0)&in(h1)&in(h2)));
+  }
+  // Curves with a half angle beyond the short kernel's range (arcs beyond 270 degrees between
+  // control points, which only an interpolating fit with very unequal gaps makes) take the scalar
+  // evaluate, whose general sincos they need; lanes already there have zero angles.
+  if (outside != 0) {
+    const auto in = [](T h) { return h >= T(kernels::detail::sincos_short_min) && h <= T(kernels::detail::sincos_short_max); };
+    for (std::size_t l = 0; l < m; ++l)
+      if (!(in(angle[0][l]) && in(angle[1][l]) && in(angle[2][l]))) rest.add(l);
+  }
+  const auto short_kernel = [](T h) ORIENT_BATCH_LAMBDA {
+    if constexpr (std::is_same<T, float>::value)
+      return kernels::detail::sincos_short_f(h);
+    else
+      return kernels::detail::sincos_short_d(h);
+  };
   quat_lanes<T> res;
   ORIENT_BATCH_LOOP
   for (std::size_t l = 0; l < curve_block; ++l) {
-    // k[j] = u(k - 3 + j); u(k - 3) and u(k + 4) are not read by the entries below.
-    const T kk[8] = {T(0), knots_lo[l].w, knots_lo[l].x, knots_lo[l].y, knots_lo[l].z, knot4[l], knot5[l], T(0)};
-    const T tt = tl[l];
-    // The entries of cumulative_bspline::cox_de_boor's table that reach the basis, with its terms
-    // on the table's untouched zeros (nb[0][2], nb[0][4], nb[1][1], nb[1][4], nb[2][4]) and its
-    // products by nb[0][3] = 1 left out: for t in the span, u(k) <= t <= u(k + 1), every ratio is
-    // >= 0 and finite, so such a term is +0 (or the ratio itself) and adding it changes no bit of a
-    // sum of non-negative products. The same bits as the table with 11 divisions instead of 18.
-    const T n1_2 = cox_de_boor_right<1, 2>(kk, tt), n1_3 = cox_de_boor_left<1, 3>(kk, tt);
-    const T n2_1 = cox_de_boor_right<2, 1>(kk, tt) * n1_2;
-    const T n2_2 = cox_de_boor_left<2, 2>(kk, tt) * n1_2 + cox_de_boor_right<2, 2>(kk, tt) * n1_3;
-    const T n2_3 = cox_de_boor_left<2, 3>(kk, tt) * n1_3;
-    const T n3_1 = cox_de_boor_left<3, 1>(kk, tt) * n2_1 + cox_de_boor_right<3, 1>(kk, tt) * n2_2;
-    const T n3_2 = cox_de_boor_left<3, 2>(kk, tt) * n2_2 + cox_de_boor_right<3, 2>(kk, tt) * n2_3;
-    const T n3_3 = cox_de_boor_left<3, 3>(kk, tt) * n2_3;
-    const T c3 = n3_3, c2 = c3 + n3_2, c1 = c2 + n3_1;  // cumulative basis B~_{k-2..k}
-    // The three factors written out (a loop over them stays a loop GCC 12 does not vectorise).
-    const quat<T> f1 = factor[0][l], f2 = factor[1][l], f3 = factor[2][l];
-    const kernels::sincos_result<T> s1 = kernels::sincos_bounded(c1 * f1.w);
-    const kernels::sincos_result<T> s2 = kernels::sincos_bounded(c2 * f2.w);
-    const kernels::sincos_result<T> s3 = kernels::sincos_bounded(c3 * f3.w);
-    quat<T> q{base[l].w, base[l].x, base[l].y, base[l].z};
+    const kernels::sincos_result<T> s0 = short_kernel(angle[0][l]), s1 = short_kernel(angle[1][l]),
+                                    s2 = short_kernel(angle[2][l]);
+    const quat<T> f0 = factor[0][l], f1 = factor[1][l], f2 = factor[2][l];
+    quat<T> q = base[l];
+    q = q * quat<T>{s0.cos, s0.sin * f0.x, s0.sin * f0.y, s0.sin * f0.z};
     q = q * quat<T>{s1.cos, s1.sin * f1.x, s1.sin * f1.y, s1.sin * f1.z};
     q = q * quat<T>{s2.cos, s2.sin * f2.x, s2.sin * f2.y, s2.sin * f2.z};
-    q = q * quat<T>{s3.cos, s3.sin * f3.x, s3.sin * f3.y, s3.sin * f3.z};
     res.set(l, renormalize_lanes(q));
   }
   store_block(res, first, m, out);
