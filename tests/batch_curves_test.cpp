@@ -396,9 +396,10 @@ TYPED_TEST(BatchCurves, EmptyAndMismatchedSizes) {
 
 TYPED_TEST(BatchCurves, KnotRangeBeyondTheLargestTIsTheScalarPath) {
   using T = TypeParam;
-  // Times near -max and max: the B-spline's basis works on halved knots and the key splines'
-  // segment fraction on halved times; the batch hands the B-spline to the scalar evaluate and
-  // computes the key splines' u by the same segment_fraction.
+  // Times near -max and max: the key splines' segment fraction works on halved times, and the batch
+  // computes their u by the same segment_fraction; the B-spline's span cubics (from the knots in a
+  // wider type, with the offsets scaled by a power of two) stay finite, so the batch evaluates it
+  // in lanes as evaluate does: bit for bit where bounds<>::exact, else within its bound.
   const T big = std::numeric_limits<T>::max() / T(2);
   const std::vector<T> times{-big, -big / T(2), T(0), big / T(2), big};
   ref::rng r(8);
@@ -416,7 +417,14 @@ TYPED_TEST(BatchCurves, KnotRangeBeyondTheLargestTIsTheScalarPath) {
         << t;
     EXPECT_LE(ref::in_eps<T>(ref::rotation_angle(ref::from(b), ref::from(sq[0].evaluate(t)))), 8.0 * orient_test::bound_scale)
         << t;
-    EXPECT_TRUE(same_bits(c, bs[0].evaluate(t))) << t;
+    using B = bounds<orient::cumulative_bspline<T>>;
+    if (B::exact) {
+      EXPECT_TRUE(same_bits(c, bs[0].evaluate(t))) << t;
+    } else {
+      EXPECT_LE(ref::in_eps<T>(ref::rotation_angle(ref::from(c), ref::from(bs[0].evaluate(t)))),
+                B::vs_scalar * orient_test::bound_scale)
+          << t;
+    }
   }
 }
 

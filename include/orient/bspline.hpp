@@ -619,8 +619,7 @@ template <class T> class cumulative_bspline {
     // The three factors' sincos, written out (arrays and loops here cost g++ -O2 -mavx2 -mfma 40 %).
     const T a0 = c[0] * half_[k - 2], a1 = c[1] * half_[k - 1], a2 = c[2] * half_[k];
     kernels::sincos_result<T> s0, s1, s2;
-    if (!std::is_same<T, long double>::value &&
-        (short_sincos_applies(a0) & short_sincos_applies(a1) & short_sincos_applies(a2))) {
+    if (!std::is_same<T, long double>::value && short_sincos_applies(a0, a1, a2)) {
       // Inside the segment with rotations between control points up to 270 degrees: the short kernel.
       s0 = short_sincos(a0);
       s1 = short_sincos(a1);
@@ -635,9 +634,10 @@ template <class T> class cumulative_bspline {
     return detail::renormalize(q);
   }
 
-  // Whether a is inside short_sincos's range.
-  static bool short_sincos_applies(T a) noexcept {
-    return (a >= T(kernels::detail::sincos_short_min)) & (a <= T(kernels::detail::sincos_short_max));
+  // Whether a, b and c are all inside short_sincos's range (one branch for the three).
+  static bool short_sincos_applies(T a, T b, T c) noexcept {
+    constexpr T lo = T(kernels::detail::sincos_short_min), hi = T(kernels::detail::sincos_short_max);
+    return (a >= lo) & (a <= hi) & (b >= lo) & (b <= hi) & (c >= lo) & (c <= hi);
   }
   // kernels::detail::sincos_short_d / _f for float and double (value_in_span checks the range).
   static kernels::sincos_result<T> short_sincos(T a) noexcept {
@@ -956,7 +956,7 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
       // value_in_span's kernels: the short one where both half angles are in its range (the third
       // factor's, 0, always is), so that the key rows are exactly evaluate_in's formula at the key.
       const T a0 = kc[2 * r] * cc.half_[j], a1 = kc[2 * r + 1] * cc.half_[j + 1];
-      const bool short_range = !std::is_same<T, long double>::value && (short_sincos_applies(a0) & short_sincos_applies(a1));
+      const bool short_range = !std::is_same<T, long double>::value && short_sincos_applies(a0, a1, T(0));
       const kernels::sincos_result<T> s0 = short_range ? short_sincos(a0) : kernels::sincos(a0);
       const kernels::sincos_result<T> s1 = short_range ? short_sincos(a1) : kernels::sincos(a1);
       const quat<T> value = detail::renormalize(cc.control_[r] * make_quat(s0.cos, s0.sin * cc.axis_[j]) *

@@ -432,25 +432,38 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
     }
   }
   // The three factors' half angles, from the cubics as cumulative_bspline::evaluate computes them,
-  // and whether every one is inside the short sincos's range (evaluate's choice per curve).
-  T angle[3][curve_block];
+  // their sin and cos by the short kernel, and whether every angle is inside that kernel's range
+  // (evaluate's choice per curve).
+  const auto short_kernel = [](T h) ORIENT_BATCH_LAMBDA {
+    if constexpr (std::is_same<T, float>::value)
+      return kernels::detail::sincos_short_f(h);
+    else
+      return kernels::detail::sincos_short_d(h);
+  };
+  T angle[3][curve_block], sine[3][curve_block], cosine[3][curve_block];
   unsigned outside = 0;
   ORIENT_BATCH_LOOP
   for (std::size_t l = 0; l < curve_block; ++l) {
     const W sp = ((static_cast<W>(tl[l]) - static_cast<W>(knot[l])) * scale[l]) * inverse[l];
-    const quat<T> a0 = cubic[0][l], a1 = cubic[1][l], a2 = cubic[2][l];
     const auto horner = [sp](const quat<T>& a) ORIENT_BATCH_LAMBDA {
       return static_cast<T>(((static_cast<W>(a.z) * sp + static_cast<W>(a.y)) * sp + static_cast<W>(a.x)) * sp +
                             static_cast<W>(a.w));
     };
-    const T h0 = horner(a0) * factor[0][l].w, h1 = horner(a1) * factor[1][l].w, h2 = horner(a2) * factor[2][l].w;
+    const T h0 = horner(cubic[0][l]) * factor[0][l].w, h1 = horner(cubic[1][l]) * factor[1][l].w,
+            h2 = horner(cubic[2][l]) * factor[2][l].w;
     angle[0][l] = h0;
     angle[1][l] = h1;
     angle[2][l] = h2;
-    const auto in = [](T h) ORIENT_BATCH_LAMBDA {
-      return (h >= T(kernels::detail::sincos_short_min)) & (h <= T(kernels::detail::sincos_short_max));
-    };
-    outside |= static_cast<unsigned>(!(in(h0)&in(h1)&in(h2)));
+    const kernels::sincos_result<T> s0 = short_kernel(h0), s1 = short_kernel(h1), s2 = short_kernel(h2);
+    sine[0][l] = s0.sin;
+    sine[1][l] = s1.sin;
+    sine[2][l] = s2.sin;
+    cosine[0][l] = s0.cos;
+    cosine[1][l] = s1.cos;
+    cosine[2][l] = s2.cos;
+    constexpr T lo = T(kernels::detail::sincos_short_min), hi = T(kernels::detail::sincos_short_max);
+    const bool all_in = (h0 >= lo) & (h0 <= hi) & (h1 >= lo) & (h1 <= hi) & (h2 >= lo) & (h2 <= hi);
+    outside |= static_cast<unsigned>(!all_in);
   }
   // Curves with a half angle beyond the short kernel's range (arcs beyond 270 degrees between
   // control points, which only an interpolating fit with very unequal gaps makes) take the scalar
@@ -460,22 +473,17 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
     for (std::size_t l = 0; l < m; ++l)
       if (!(in(angle[0][l]) && in(angle[1][l]) && in(angle[2][l]))) rest.add(l);
   }
-  const auto short_kernel = [](T h) ORIENT_BATCH_LAMBDA {
-    if constexpr (std::is_same<T, float>::value)
-      return kernels::detail::sincos_short_f(h);
-    else
-      return kernels::detail::sincos_short_d(h);
-  };
   quat_lanes<T> res;
   ORIENT_BATCH_LOOP
   for (std::size_t l = 0; l < curve_block; ++l) {
-    const kernels::sincos_result<T> s0 = short_kernel(angle[0][l]), s1 = short_kernel(angle[1][l]),
-                                    s2 = short_kernel(angle[2][l]);
     const quat<T> f0 = factor[0][l], f1 = factor[1][l], f2 = factor[2][l];
-    quat<T> q = base[l];
-    q = q * quat<T>{s0.cos, s0.sin * f0.x, s0.sin * f0.y, s0.sin * f0.z};
-    q = q * quat<T>{s1.cos, s1.sin * f1.x, s1.sin * f1.y, s1.sin * f1.z};
-    q = q * quat<T>{s2.cos, s2.sin * f2.x, s2.sin * f2.y, s2.sin * f2.z};
+    const T c0 = cosine[0][l], c1 = cosine[1][l], c2 = cosine[2][l], n0 = sine[0][l], n1 = sine[1][l], n2 = sine[2][l];
+    // Built from components, not copied: clang keeps a copied quat<float> as two <2 x float> and
+    // then leaves the loop scalar.
+    quat<T> q{base[l].w, base[l].x, base[l].y, base[l].z};
+    q = q * quat<T>{c0, n0 * f0.x, n0 * f0.y, n0 * f0.z};
+    q = q * quat<T>{c1, n1 * f1.x, n1 * f1.y, n1 * f1.z};
+    q = q * quat<T>{c2, n2 * f2.x, n2 * f2.y, n2 * f2.z};
     res.set(l, renormalize_lanes(q));
   }
   store_block(res, first, m, out);
