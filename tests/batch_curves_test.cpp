@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "curve_keys.hpp"
 #include "fp_mode.hpp"
 #include "matchers.hpp"
 #include "reference/mp.hpp"
@@ -35,58 +36,10 @@ template <class T> class BatchCurves : public ::testing::Test {};
 using Types = ::testing::Types<float, double, long double>;
 TYPED_TEST_SUITE(BatchCurves, Types, ft::ScalarNames);
 
-template <class T> struct key_set {
-  std::vector<T> times;
-  std::vector<quat<T>> keys;
-};
-
-// A random walk of keys 0.2 .. 1.2 rad apart with random signs, from time `start`, gaps uniform
-// (1) or in [0.4, 2.0].
-template <class T> key_set<T> random_keys(ref::rng& r, std::size_t n, bool uniform, T start) {
-  key_set<T> k;
-  ref::quat q = r.unit_quat();
-  T t = start;
-  for (std::size_t i = 0; i < n; ++i) {
-    k.keys.push_back(ref::to<T>(r.uniform() < 0.5 ? q : -q));
-    k.times.push_back(t);
-    q = q * ref::rotation_by(r, ref::real(r.uniform(0.2, 1.2)));
-    t += uniform ? T(1) : static_cast<T>(r.uniform(0.4, 2.0));
-  }
-  return k;
-}
-
-// The adversarial keys of tests/curves_test.cpp's precompute_key_sets: identical keys, nearly
-// antipodal, 180-degree, tiny (1e-8 rad) and long (2 .. 3.1 rad) steps, uniform or uneven gaps.
-template <class T> key_set<T> adversarial_keys(ref::rng& r, int trial) {
-  key_set<T> k;
-  ref::quat q = r.unit_quat();
-  T t = T(0);
-  for (int i = 0; i < 12; ++i) {
-    k.keys.push_back(ref::to<T>(q));
-    k.times.push_back(t);
-    t += trial % 2 == 0 ? T(1) : static_cast<T>(r.uniform(0.3, 3.0));
-    switch ((i + trial) % 6) {
-      case 0:
-        break;  // identical key
-      case 1:
-        q = -(q * ref::rotation_by(r, ref::real(1e-7)));
-        break;
-      case 2:
-        q = q * ref::rotation_by(r, ref::real(3.14159265358979323846));
-        break;
-      case 3:
-        q = q * ref::rotation_by(r, ref::real(1e-8));
-        break;
-      case 4:
-        q = q * ref::rotation_by(r, ref::real(r.uniform(2.0, 3.1)));
-        break;
-      default:
-        q = q * ref::rotation_by(r, ref::real(r.uniform(0.1, 1.0)));
-        break;
-    }
-  }
-  return k;
-}
+// Keys: random walks and the adversarial sequences of tests/curves_test.cpp (tests/curve_keys.hpp).
+using curve_keys::adversarial_keys;
+using curve_keys::key_set;
+using curve_keys::random_keys;
 
 // The key sets of one batch: 2 .. 64 keys, uniform and uneven gaps, different start times (so the
 // domains differ), the adversarial sets, and an empty slot (a default-constructed curve) every 7th.

@@ -23,6 +23,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "curve_keys.hpp"
 #include "fp_mode.hpp"
 #include "matchers.hpp"
 #include "reference/mp.hpp"
@@ -40,25 +41,10 @@ template <class T> constexpr double eps() { return static_cast<double>(std::nume
 template <class T> double to_d(T x) { return static_cast<double>(x); }
 template <class T> double vnorm(const orient::vec3<T>& v) { return to_d(orient::norm(v)); }
 
-// Keys: a random walk of rotations 0.2 .. 1.2 rad apart with random signs; times uniform (0, 1, ...)
-// or with gaps in [0.4, 2.0].
-template <class T> struct key_set {
-  std::vector<T> times;
-  std::vector<orient::quat<T>> keys;
-};
-
-template <class T> key_set<T> random_keys(ref::rng& r, std::size_t n, bool uniform_times) {
-  key_set<T> k;
-  ref::quat q = r.unit_quat();
-  T t = T(0);
-  for (std::size_t i = 0; i < n; ++i) {
-    k.keys.push_back(ref::to<T>(r.uniform() < 0.5 ? q : -q));
-    k.times.push_back(t);
-    q = q * ref::rotation_by(r, ref::real(r.uniform(0.2, 1.2)));
-    t += uniform_times ? T(1) : static_cast<T>(r.uniform(0.4, 2.0));
-  }
-  return k;
-}
+// Keys: random walks and adversarial sequences (tests/curve_keys.hpp).
+using curve_keys::adversarial_keys;
+using curve_keys::key_set;
+using curve_keys::random_keys;
 
 // Calls f(curve, name) for every C1/C2 curve built from the same keys.
 template <class T, class F> void for_each_curve(const key_set<T>& k, F&& f) {
@@ -735,36 +721,7 @@ template <class T> std::vector<key_set<T>> precompute_key_sets(ref::rng& r) {
   std::vector<key_set<T>> sets;
   for (const bool uniform : {true, false})
     for (int trial = 0; trial < 4; ++trial) sets.push_back(random_keys<T>(r, 3 + static_cast<std::size_t>(trial) * 3, uniform));
-  for (int trial = 0; trial < 8; ++trial) {
-    key_set<T> k;
-    ref::quat q = r.unit_quat();
-    T t = T(0);
-    for (int i = 0; i < 12; ++i) {
-      k.keys.push_back(ref::to<T>(q));
-      k.times.push_back(t);
-      t += trial % 2 == 0 ? T(1) : static_cast<T>(r.uniform(0.3, 3.0));
-      switch ((i + trial) % 6) {
-        case 0:
-          break;  // identical key
-        case 1:
-          q = -(q * ref::rotation_by(r, ref::real(1e-7)));
-          break;  // antipodal-ish
-        case 2:
-          q = q * ref::rotation_by(r, ref::real(3.14159265358979323846));
-          break;  // 180 degrees
-        case 3:
-          q = q * ref::rotation_by(r, ref::real(1e-8));
-          break;  // tiny
-        case 4:
-          q = q * ref::rotation_by(r, ref::real(r.uniform(2.0, 3.1)));
-          break;  // long
-        default:
-          q = q * ref::rotation_by(r, ref::real(r.uniform(0.1, 1.0)));
-          break;
-      }
-    }
-    sets.push_back(k);
-  }
+  for (int trial = 0; trial < 8; ++trial) sets.push_back(adversarial_keys<T>(r, trial));
   return sets;
 }
 
