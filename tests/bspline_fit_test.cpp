@@ -38,7 +38,7 @@ template <class T> constexpr double eps() { return static_cast<double>(std::nume
 template <class T>
 void cumulative_basis(const std::vector<long double>& u, std::size_t k, long double t, T (&c)[3], T (&c1)[3], T (&c2)[3]) {
   // nb[p][x]: degree-p basis function i = x + k - 3 at t; d1 and d2: derivatives of degrees 2 and 3.
-  long double nb[4][5] = {}, d2q[5] = {}, b[4], b1[4], b2[4];
+  long double nb[4][5] = {}, d2q[5] = {}, b[4] = {}, b1[4] = {}, b2[4] = {};
   const auto ratio = [](long double num, long double den) { return den > 0 ? num / den : 0.0L; };
   nb[0][3] = 1;
   for (std::size_t p = 1; p <= 3; ++p)
@@ -199,7 +199,7 @@ template <class T> clip<T> mocap_clip(std::size_t n) {
     const double t = static_cast<double>(i) / 120.0;
     vec3<double> v{0, 0, 0};
     for (std::size_t c = 0; c < 3; ++c)
-      for (const auto& term : terms[c]) v[c] += term[0] * std::sin(two_pi * term[1] * t + term[2]);
+      for (std::size_t j = 0; j < 2; ++j) v[c] += terms[c][j][0] * std::sin(two_pi * terms[c][j][1] * t + terms[c][j][2]);
     const vec3<double> noise{1e-3 * r.normal(), 1e-3 * r.normal(), 1e-3 * r.normal()};
     k.times.push_back(static_cast<T>(t));
     k.keys.push_back(orient::cast<T>(orient::normalize(orient::from_rotation_vector(noise) * orient::from_rotation_vector(v))));
@@ -271,7 +271,8 @@ TYPED_TEST(BsplineFit, FarApartKeysStillConverge) {
     }
     fit(times, keys);
   }
-  const int harder = converged;
+  const int harder = converged;  // of the first 100
+  converged = 0;
   for (int seed = 0; seed < 40; ++seed) {
     ref::rng r(5000 + static_cast<std::uint64_t>(seed));
     const std::size_t n = 3 + static_cast<std::size_t>(seed % 6);
@@ -286,9 +287,9 @@ TYPED_TEST(BsplineFit, FarApartKeysStillConverge) {
     fit(times, keys);
   }
   std::printf("[bspline_fit %s] far-apart keys: %d of 100 and %d of 40 converged, at most %d Newton iterations\n",
-              ft::type_name<T>(), harder, converged - harder, most_iterations);
+              ft::type_name<T>(), harder, converged, most_iterations);
   EXPECT_GE(harder, 97);  // curves_test allows 57 of 60 on its seeds; measured 99
-  EXPECT_GE(converged - harder, 38);
+  EXPECT_GE(converged, 38);
   EXPECT_LE(most_iterations, 30);  // within interpolate()'s default max_iterations
 }
 

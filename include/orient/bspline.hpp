@@ -412,7 +412,7 @@ template <class T> class cumulative_bspline {
     // 2^-600 first: exact, as t - u_k lies between 0 and h.
     using Wk = detail::working_t<T>;
     const Wk hk = static_cast<Wk>(knots_[k + 1]) - static_cast<Wk>(knots_[k]);
-    const Wk normal_edge = Wk(4) / std::numeric_limits<Wk>::max();  // 1 / h normal for h in [edge, 1 / min]
+    const Wk normal_edge = Wk(4) / (std::numeric_limits<Wk>::max)();  // 1 / h normal for h in [edge, 1 / min]
     out.offset_scale = hk < normal_edge ? Wk(0x1p600) : (hk > Wk(1) / normal_edge ? Wk(0x1p-600) : Wk(1));
     out.inverse_length = Wk(1) / (hk * out.offset_scale);
     // Knots near -max and max (halved_): the wide type's range holds their differences (x87 long double,
