@@ -351,7 +351,7 @@ template <class T> void register_all() {
   });
 
   // ---- curve construction: a 2000-key motion-capture style clip (120 Hz, bench_inputs.hpp), one fit per
-  // iteration. iterations = Newton iterations of the B-spline fit, residual_eps = its max key error / eps.
+  // iteration. newton_iterations = Newton iterations of the B-spline fit, residual_eps = its max key error / eps.
   static const mocap_clip<T> clip = make_mocap_clip<T>(2000);
   add("bspline_interpolate", ty, "orient", [&](benchmark::State& s) {
     int newton = 0;
@@ -362,7 +362,7 @@ template <class T> void register_all() {
       residual = c.residual();
       benchmark::DoNotOptimize(c.control_points().data());
     }
-    s.counters["iterations"] = newton;
+    s.counters["newton_iterations"] = newton;  // not "iterations": Google Benchmark's JSON has that key
     s.counters["residual_eps"] = static_cast<double>(residual / std::numeric_limits<T>::epsilon());
   });
   add("bezier_interpolate", ty, "orient", [&](benchmark::State& s) {

@@ -34,10 +34,14 @@ def run(binary, min_time, repetitions):
             continue
         name = b.get("run_name", b["name"])
         parts = name.split("/")
-        if len(parts) != 3 or "items_per_second" not in b:
+        if len(parts) != 3:
             continue
         op, ty, lib = parts
-        results[(op, ty, lib)] = 1e9 / b["items_per_second"]
+        if "items_per_second" in b:
+            results[(op, ty, lib)] = 1e9 / b["items_per_second"]
+        else:  # one construction per iteration (the curve fits): CPU time per iteration, and counters
+            scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
+            CONSTRUCTIONS[(op, ty, lib, id(results))] = dict(b, cpu_ns=b["cpu_time"] * scale)
     return data["context"], results
 
 
@@ -249,6 +253,52 @@ def batch_section(results_by_flags):
     return lines
 
 
+# The construction benchmarks (no items per second), keyed (op, type, lib, id of the run's results).
+CONSTRUCTIONS = {}
+# The issue's targets for one evaluation at -O2, double (ns).
+CURVE_TARGETS = {"bezier_spline": 100, "squad_spline": 60, "cumulative_bspline": 50}
+
+
+def curves_section(results_by_flags):
+    """Markdown lines for the curves: one evaluation (64 keys, random t), batch::evaluate of 64 curves
+    at one t against the scalar loop (per curve), and construction on a 2000-key clip."""
+    lines = ["## Curves", "",
+             "One evaluation (ns; `bezier_spline`, `squad_spline`, `cumulative_bspline` of 64 random keys at random t;",
+             "targets at -O2, double: 100, 60, 50). Batch: `batch::evaluate` of 64 curves of 64 keys at one frame time,",
+             "ns per curve, against the scalar loop over the same curves (`batch_curves_*`, bench/batch_bench.cpp).",
+             "Construction: ms per curve on a 2000-key motion-capture style clip (120 Hz; bench_inputs.hpp),",
+             "with the B-spline fit's Newton iterations.", "",
+             "| setting | type | bezier | squad | bspline | batch bezier (scalar, x) | batch squad | batch bspline "
+             "| fit bspline ms (iterations) | bezier ms | squad ms |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for flags, results in results_by_flags.items():
+        for ty in ("f32", "f64"):
+            def ev(op):
+                v = results.get((op, ty, "orient"))
+                if v is None:
+                    return "-"
+                target = CURVE_TARGETS.get(op)
+                text = f"{v:.1f}"
+                return f"**{text}**" if target and ty == "f64" and flags == "-O2" and v > target else text
+            def batch(name):
+                b, s_ = results.get((f"batch_curves_{name}", ty, "orient")), results.get((f"batch_curves_{name}", ty, "orient_scalar"))
+                return f"{b:.1f} ({s_:.1f}, {s_ / b:.1f}x)" if b and s_ else "-"
+            def fit(op, with_iterations=False):
+                c = CONSTRUCTIONS.get((op, ty, "orient", id(results)))
+                if c is None:
+                    return "-"
+                text = f"{c['cpu_ns'] / 1e6:.2f}"
+                if with_iterations and "newton_iterations" in c:
+                    text += f" ({c['newton_iterations']:.0f})"
+                return text
+            lines.append(f"| {flags} | {ty} | {ev('bezier_spline')} | {ev('squad_spline')} | {ev('cumulative_bspline')} | "
+                         f"{batch('bezier')} | {batch('squad')} | {batch('bspline')} | {fit('bspline_interpolate', True)} | "
+                         f"{fit('bezier_interpolate')} | {fit('squad_interpolate')} |")
+    lines += ["", "Bold: above the target. Construction before this round's fit (the same clip, central-difference",
+              "Jacobian): 167 / 221 ms and 12 / 16 iterations (f32 / f64, g++ -O2).", ""]
+    return lines
+
+
 def without_batch(results):
     """The scalar-op results only (the batch ops have their own section)."""
     return {k: v for k, v in results.items() if not k[0].startswith("batch_")}
@@ -332,6 +382,17 @@ Where orient is still slower than a peer, it does more arithmetic for a document
   (canonical(b), so that b and -b give the same result): 1.02-1.44 of the faster peer across the
   last two runs (normalize f32 1.08 and 1.44 with unchanged code: this machine's noise). A
   branch-free sign (copysign of a . b) in nlerp measured slower (f32 3.6 -> 4.0 ns).
+- Curves, one evaluation (targets at -O2, double: bezier_spline <= 100 ns, squad_spline <= 60,
+  cumulative_bspline <= 50; the Curves table above). The B-spline takes its basis from per-span cubics
+  and its three factors' sincos from a kernel with one fixed reduction step. The key splines store
+  their fixed-end slerps per segment (two sinc polynomials each instead of a slerp), but an
+  evaluation still has three (Bezier: de Casteljau's levels 2 and 3) or one (squad: the outer
+  slerp) slerps between points that move with t. One contract-accurate scalar slerp takes 40-45 ns
+  in double at -O2 (the slerp row; slerp_fast, the polynomial one, about the same), so three are
+  above the Bezier target before anything else is counted, and squad's one plus its two arcs are
+  at the squad target. What would change that: a scalar double slerp well under 25 ns (no formula
+  here reaches it at 2.5 eps), or evaluating the curves of a skeleton together, batch::evaluate,
+  which is the answer for that case (the batch columns of the Curves table).
 - clang: the same loops vectorise for double, but clang keeps quat<float> / vec3<float> values as
   pairs of <2 x float> (the x86-64 calling convention's split) after inlining, which its loop
   vectoriser does not widen; float loops stay scalar there. The worst case was the scalar float
@@ -418,6 +479,7 @@ def main():
     for flags, results in results_by_flags.items():
         lines += [f"## {flags}", "", table(without_batch(results)), ""]
     lines += batch_section(results_by_flags)
+    lines += curves_section(results_by_flags)
     include_cost = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "perf", "include_cost.py")],
                                   check=True, capture_output=True, text=True).stdout.strip()
     lines += ["## Include cost", "",
