@@ -80,6 +80,7 @@ template <class T> struct maker<orient::cumulative_bspline<T>> {
     if (c % 3 == 0 || n < 4) return B::interpolate(k.times, k.keys);
     if (c % 3 == 1) return B::uniform(k.keys, k.times.front(), T(0.75));
     std::vector<T> knots;
+    knots.reserve(n + 4);
     for (int i = 0; i < 3; ++i) knots.push_back(k.times.front());
     for (std::size_t i = 0; i + 2 < n; ++i) knots.push_back(k.times[i]);
     for (int i = 0; i < 3; ++i) knots.push_back(k.times[n - 3]);
@@ -162,8 +163,8 @@ template <class T> bool chain_ref(const orient::cumulative_bspline<T>&, T, ref::
 //  - the B-spline's lane code is the scalar evaluate's arithmetic: bit for bit where the compiler
 //    contracts alike (IEEE, no FMA: asserted); with FMA contraction or -ffast-math the two
 //    compilations round differently (the basis is a sum of products that contraction rounds once
-//    less, and fast-math reassociates), measured 4.4 eps with g++ -mfma, 9.8 with clang -O3
-//    -march=native -ffast-math, 11.4 with g++ -O2 -ffast-math: 8, scaled by 4 under fast-math;
+//    less, and fast-math reassociates), measured 2.8 eps in float with g++ -mavx2 -mfma (double bit
+//    for bit there): 8, scaled by 4 under fast-math;
 //  - Bezier / squad: the arcs are the scalar's arithmetic; the t-dependent slerps are the batch
 //    slerp (5 eps from the scalar slerp each, batch/ops.hpp), measured <= 3.2 eps from the scalar
 //    evaluate (fast-math 3.0): 8; against the 113-bit chain the scalar evaluate is within 4 eps
@@ -277,6 +278,7 @@ TYPED_TEST(BatchCurves, MatchesTheScalarEvaluateOnASkeleton) {
   // 64 curves of 64 evenly spaced keys (the benchmark's shape), at frame times through the domain.
   ref::rng r(77);
   std::vector<key_set<T>> sets;
+  sets.reserve(64);
   for (int c = 0; c < 64; ++c) sets.push_back(random_keys<T>(r, 64, true, T(0)));
   for_each_curve_type<T>([&](auto tag) {
     using C = decltype(tag);
@@ -357,6 +359,7 @@ TYPED_TEST(BatchCurves, KnotRangeBeyondTheLargestTIsTheScalarPath) {
   const std::vector<T> times{-big, -big / T(2), T(0), big / T(2), big};
   ref::rng r(8);
   std::vector<quat<T>> keys;
+  keys.reserve(5);
   for (int i = 0; i < 5; ++i) keys.push_back(r.unit_quat_of<T>());
   const std::vector<orient::bezier_spline<T>> bz{orient::bezier_spline<T>(times, keys)};
   const std::vector<orient::squad_spline<T>> sq{orient::squad_spline<T>(times, keys)};

@@ -493,6 +493,7 @@ TYPED_TEST(Curves, BsplineValueMatchesThe113BitFormula) {
   };
   for (int trial = 0; trial < 4; ++trial) {
     std::vector<orient::quat<T>> ctrl;
+    ctrl.reserve(9);
     for (int n = 0; n < 9; ++n) ctrl.push_back(r.unit_quat_of<T>());
     check(orient::cumulative_bspline<T>::uniform(ctrl, T(-2), T(0.75)), "uniform knots");
     std::vector<T> knots{T(0)};
