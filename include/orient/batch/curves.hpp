@@ -15,8 +15,9 @@
 /// Semantics: those of curves[i].evaluate(t), curve by curve: t clamped to the curve's domain, NaN
 /// for an invalid (e.g. default-constructed) curve, NaN for NaN t, the keys themselves at the key
 /// times of a converged cumulative_bspline::interpolate() curve (all of these, and the rare paths
-/// -- a curve whose knot range overflows, a segment parameter outside [0, 1] -- by the scalar
-/// evaluate itself, so bit for bit). The common path:
+/// -- a B-spline span whose cubics are not finite or whose half angles leave the short sincos's
+/// range, a segment parameter outside [0, 1] -- by the scalar evaluate itself, so bit for bit).
+/// The common path:
 ///   - segment and local parameter per curve as the scalar evaluate finds them (clamp_time; the
 ///     segment find_segment returns, from an evenly-spaced guess confirmed by comparisons, else a
 ///     binary search whose steps are selects; segment_fraction: the same u);
@@ -27,13 +28,13 @@
 ///     float evaluated in float, within 5 eps of the scalar slerp, batch/ops.hpp);
 ///   - cumulative_bspline: the basis from the span's three cubics, the three elementary rotations
 ///     and their product with the scalar evaluate's arithmetic (the short sincos), so bit for bit up
-///     to FMA contraction; spans whose evaluate runs the recursion (knot ranges beyond the largest
-///     T) and half angles beyond the short sincos's range (arcs beyond 270 degrees) go to the
-///     scalar evaluate.
+///     to FMA contraction; spans whose evaluate runs the recursion (cubics not finite: one gap
+///     beyond the largest T) and half angles beyond the short sincos's range (arcs beyond 270
+///     degrees) go to the scalar evaluate.
 /// Accuracy (tests/batch_curves_test.cpp, against the scalar evaluate and the 113-bit chain):
 /// cumulative_bspline bit for bit where both compilations contract alike (asserted without FMA;
-/// else within 8 eps: measured 4.4 with FMA contraction; 9.8 and 11.4 under clang and g++
-/// -ffast-math, whose bound is 32); bezier_spline and squad_spline within 8 eps of the scalar evaluate (measured 3.2) and
+/// else within 8 eps: measured 2.8 in float with g++ -mavx2 -mfma, double bit for bit there too;
+/// -ffast-math within its bound of 32); bezier_spline and squad_spline within 8 eps of the scalar evaluate (measured 3.2) and
 /// within 6 eps of the 113-bit chain of the same control points (measured 3.1; the scalar
 /// evaluate's bound there is 4), x4 under fast-math, where a slerp within rounding of 180 degrees
 /// may take the other of its two equally short arcs than the scalar evaluate does.
