@@ -41,7 +41,11 @@
 ///           Measured (g++ 12 -O2, 2026-12-25, orient_bench's bspline_interpolate, CPU time): on a 2000-key
 ///           motion-capture clip (120 Hz, keys 0.3-4.6 degrees apart, 1e-3 rad noise) 1 (float) / 2 (double)
 ///           Newton iterations, 1.0 / 2.1 ms, 163x / 105-108x less than the central-difference fit it replaces
-///           (167-170 / 224-226 ms, 12 / 16 iterations), 4.6-8.5x a bezier_spline or squad_spline construction; a
+///           (167-170 / 224-226 ms, 12 / 16 iterations); with evaluate()'s per-span cubics, which every
+///           construction now computes (in long double for double: 0.9 ms for 2000 spans; from_knots 0.22 ->
+///           1.12 ms), 0.91 / 3.11 ms at -O2, 0.84 / 1.71 at -O2 -mavx2 -mfma, 0.72 / 1.38 at -O3 -march=native
+///           (docs/performance.md, "Curves", one run), i.e. 72x in double at -O2; 2-8x a bezier_spline or
+///           squad_spline construction; a
 ///           1000-key clip converges within 5 iterations in every type (bspline_fit_test). Random key sets
 ///           (2-16 keys 0.05-1.5 rad apart, gap ratios up to 10, 300 sets): 0-12 iterations, mostly 2-5; 296
 ///           converge to rounding level (the central-difference fit: the same 296), the 4 others stop at a
