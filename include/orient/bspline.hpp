@@ -259,14 +259,15 @@ template <class T> class cumulative_bspline {
     return s;
   }
   /// The value alone (evaluate_state(t).q, without the derivatives): the cumulative basis from
-  /// three cubics per segment, derived from the knots at construction (Cox-de Boor's recursion on
-  /// polynomials, in wider precision; long double runs the recursion itself), and three elementary rotations (cos(c |d_j| / 2), sin(c |d_j| / 2) d_j / |d_j|) from
-  /// the axes and half angles of the d_j, kept beside them since construction: one sincos each (with
-  /// one fixed reduction step where every half angle is within [-pi/4, 3pi/4], i.e. inside the
-  /// segment for rotations up to 270 degrees between control points), no square root, no division.
-  /// The same rotation as evaluate_state(t).q up to rounding (both within 6.5 eps of the 113-bit
-  /// formula, measured). Cost: 42 ns (g++ -O2, double, 64 random control points; 88 ns with the
-  /// recursion and the general sincos), 32 ns at -O2 -mavx2 -mfma.
+  /// closed forms of Cox-de Boor's recursion per segment, derived from the knots at construction in
+  /// wider precision (seven numbers per segment; long double runs the recursion itself), and three
+  /// elementary rotations (cos(c |d_j| / 2), sin(c |d_j| / 2) d_j / |d_j|) from the axes and half
+  /// angles of the d_j, kept beside them since construction: one sincos each (with one fixed
+  /// reduction step where every half angle is within [-pi/4, 3pi/4], i.e. inside the segment for
+  /// rotations up to 270 degrees between control points), no square root, no division. The same
+  /// rotation as evaluate_state(t).q up to rounding (both within 7 eps of the 113-bit formula,
+  /// measured; the test asserts 8). Cost: 40 ns (g++ -O2, double, 64 random control points; 88 ns
+  /// with the recursion and the general sincos), 32 ns at -O2 -mavx2 -mfma.
   /// \param t the time, clamped to the domain.
   /// \return the rotation at t, a unit quaternion; NaN for an invalid curve.
   quat<T> evaluate(T t) const noexcept {
@@ -354,78 +355,80 @@ template <class T> class cumulative_bspline {
     T n[4], d1[4], d2[4];  // B_{k-3+i}(t) and its first two derivatives, i = 0..3
   };
 
-  // The cumulative basis B~_{k-2}, B~_{k-1}, B~_k on span k as cubics in s = (t - u_k) / (u_{k+1} - u_k):
-  // coefficient[x][d] multiplies s^d. Derived once per span by running Cox-de Boor's recursion on
-  // polynomials in s, in arc_wide_t<T> (double for float, long double for double), so that evaluate()
-  // needs three Horner cubics instead of the recursion's ten divisions (~300 instructions of the
-  // ~1000 of an evaluation, g++ -O2 double). Used where the wide type has more digits than T (not for
-  // long double) and the coefficients are finite, and, as a guard, where every cubic's
-  // coefficients sum to at most 8 in magnitude, which bounds Horner's error on s in [0, 1]: the
-  // cumulative basis functions rise monotonically from 0 to 1 on the span, and their coefficient
-  // sums measured at most 7 (clamped ends, 3s - 3s^2 + s^3) over 157548 spans of random knots with
-  // gap ratios up to 1e8 and repeated knots. Elsewhere the recursion. Measured against the 113-bit
-  // formula: as accurate as evaluate_state's recursion (tests/curves_test.cpp,
-  // BsplineValueMatchesThe113BitFormula).
+  // The cumulative basis B~_{k-2}, B~_{k-1}, B~_k on span k as cubics in s = (t - u_k) / (u_{k+1} - u_k),
+  // from closed forms of Cox-de Boor's recursion (polynomial_of_span) derived once per span in
+  // arc_wide_t<T> (double for float, long double for double), so that evaluate() needs a few
+  // multiply-adds instead of the recursion's ten divisions (~300 instructions of the ~1000 of an
+  // evaluation, g++ -O2 double). Seven numbers per span (72 bytes with the parameter's scale, double):
+  //   B~_{k-2} = ends[0] + ends[1] (1 - (1 - s)^3)   (ends[0] = 1 - A, ends[1] = A)
+  //   B~_{k-1} = middle[0] + middle[1] s + middle[2] s^2 + middle[3] s^3
+  //   B~_k     = ends[2] s^3
+  // (basis_of_parameter evaluates them). Used where the wide type has more digits than T (not for
+  // long double) and the numbers are finite; elsewhere the recursion. The coefficients are at most
+  // 1, 3 (middle's sum of magnitudes at most 3 + 2) and 1, which bounds the evaluation's error on s
+  // in [0, 1]. Measured against the 113-bit formula: as accurate as evaluate_state's recursion
+  // (tests/curves_test.cpp, BsplineValueMatchesThe113BitFormula).
   struct span_polynomial {
-    T coefficient[3][4];
+    T ends[3];
+    T middle[4];
     detail::working_t<T> offset_scale;    // 1, or 2^600 / 2^-600 where 1 / (u_{k+1} - u_k) is not normal
-    detail::working_t<T> inverse_length;  // 1 / (offset_scale (u_{k+1} - u_k))
-    bool usable;
+    detail::working_t<T> inverse_length;  // 1 / (offset_scale (u_{k+1} - u_k)); 0: unusable (the recursion instead)
+    bool usable() const noexcept { return inverse_length != detail::working_t<T>(0); }
   };
+  // The three cumulative basis values at parameter s (span_polynomial's formulas), each evaluated in
+  // W (the working precision: double for float) and rounded once; the one formula of evaluate() and
+  // batch::evaluate, which must agree bit for bit.
+  struct basis_values {
+    T first, middle, last;
+  };
+  template <class W>
+  ORIENT_FORCE_INLINE static basis_values basis_of_parameter(W e0, W e1, W e2, W m0, W m1, W m2, W m3, W s) noexcept {
+    const W rise = s * (W(3) + s * (s - W(3)));  // 1 - (1 - s)^3
+    return {static_cast<T>(e0 + e1 * rise), static_cast<T>(((m3 * s + m2) * s + m1) * s + m0),
+            static_cast<T>(e2 * ((s * s) * s))};
+  }
 
   // span_polynomial for span k (u_k < u_{k+1}).
   span_polynomial polynomial_of_span(std::size_t k) const noexcept {
     using Wd = detail::arc_wide_t<T>;
-    span_polynomial out{};
-    out.usable = false;
+    span_polynomial out{};  // inverse_length 0: unusable
     if (std::numeric_limits<Wd>::digits <= std::numeric_limits<T>::digits) return out;
+    // Closed forms of the recursion on span k, with the knots relative to u_k: a = u_k - u_{k-2},
+    // b = u_k - u_{k-1}, h = u_{k+1} - u_k > 0, c = u_{k+2} - u_k, d = u_{k+3} - u_k. Every
+    // denominator has h as a term, so repeated knots need no special case:
+    //   B~_{k-2} = 1 - A (1 - s)^3,                      A = h^2 / ((h + a)(h + b))
+    //   B~_{k-1} = (b^2 + 3hb s + 3h^2 s^2) / E - h^2 (h + b + c) / (E c) s^3,   E = (b + c)(h + b)
+    //   B~_k     = h^2 / (c d) s^3
+    // (B~_{k-2} = 1 - N_{k-3}; B~_{k-1} = N_{k-1} + N_k, in which the two N_k^2 terms sum to N_k^2).
+    // Differences and ratios only: knots scaled by a power of two give the same bits.
     const auto u = [&](std::size_t i) { return static_cast<Wd>(knots_[i]); };
-    const Wd uk = u(k), h = u(k + 1) - uk;
-    // P[p][x][d]: the degree-p basis function i = x + k - 3 as a polynomial in s (t = u_k + h s).
-    Wd P[4][5][4] = {};
-    P[0][3][0] = Wd(1);
-    for (std::size_t p = 1; p <= 3; ++p)
-      for (std::size_t i = k - p; i <= k; ++i) {
-        const std::size_t x = i + 3 - k;
-        const Wd den1 = u(i + p) - u(i), den2 = u(i + p + 1) - u(i + 1);
-        // (t - u_i) / den1 = ((u_k - u_i) + h s) / den1;  (u_{i+p+1} - t) / den2 = ((u_{i+p+1} - u_k) - h s) / den2.
-        const Wd a0 = den1 > Wd(0) ? (uk - u(i)) / den1 : Wd(0), a1 = den1 > Wd(0) ? h / den1 : Wd(0);
-        const Wd b0 = den2 > Wd(0) ? (u(i + p + 1) - uk) / den2 : Wd(0), b1 = den2 > Wd(0) ? -h / den2 : Wd(0);
-        for (std::size_t d = 0; d <= p; ++d) {
-          const Wd lower = d > 0 ? P[p - 1][x][d - 1] : Wd(0), lower_next = d > 0 ? P[p - 1][x + 1][d - 1] : Wd(0);
-          const Wd same = d < 3 ? P[p - 1][x][d] : Wd(0), same_next = d < 3 ? P[p - 1][x + 1][d] : Wd(0);
-          P[p][x][d] = a0 * same + a1 * lower + b0 * same_next + b1 * lower_next;
-        }
-      }
-    Wd sum = Wd(0);
-    for (std::size_t d = 0; d < 4; ++d) {
-      Wd cumulative = Wd(0);
-      for (std::size_t x = 3; x >= 1; --x) {
-        cumulative += P[3][x][d];
-        out.coefficient[x - 1][d] = static_cast<T>(cumulative);
-      }
-    }
-    for (std::size_t x = 0; x < 3; ++x) {
-      Wd row = Wd(0);
-      for (std::size_t d = 0; d < 4; ++d) row += std::fabs(static_cast<Wd>(out.coefficient[x][d]));
-      sum = row > sum ? row : sum;
-    }
+    const Wd uk = u(k), h = u(k + 1) - uk, a = uk - u(k - 2), b = uk - u(k - 1);
+    const Wd c = u(k + 2) - uk, d = u(k + 3) - uk, hh = h * h;
+    const Wd A = hh / ((h + a) * (h + b)), E = (b + c) * (h + b);
+    out.ends[0] = static_cast<T>(Wd(1) - A);
+    out.ends[1] = static_cast<T>(A);
+    out.ends[2] = static_cast<T>(hh / (c * d));
+    out.middle[0] = static_cast<T>(b * b / E);
+    out.middle[1] = static_cast<T>(Wd(3) * h * b / E);
+    out.middle[2] = static_cast<T>(Wd(3) * hh / E);
+    out.middle[3] = static_cast<T>(-(hh * (h + b + c)) / (E * c));
     // s = (t - u_k) / h as (t - u_k) times a rounded 1 / h: the same bits for knots scaled by any power
-    // of two (a curve at other time units), as the recursion's are. Where 1 / h would overflow
-    // (subnormal gaps, double) or be subnormal (gaps beyond 2^1022) both are scaled by 2^600 or
-    // 2^-600 first: exact, as t - u_k lies between 0 and h.
+    // of two (a curve at other time units), as the recursion's are (tests/robustness_interp_test.cpp
+    // asserts it). Where 1 / h would overflow (subnormal gaps, double) or be subnormal (gaps beyond
+    // 2^1022) both are scaled by 2^600 or 2^-600 first: exact, as t - u_k lies between 0 and h.
     using Wk = detail::working_t<T>;
     const Wk hk = static_cast<Wk>(knots_[k + 1]) - static_cast<Wk>(knots_[k]);
     const Wk normal_edge = Wk(4) / (std::numeric_limits<Wk>::max)();  // 1 / h normal for h in [edge, 1 / min]
-    out.offset_scale = hk < normal_edge ? Wk(0x1p600) : (hk > Wk(1) / normal_edge ? Wk(0x1p-600) : Wk(1));
-    out.inverse_length = Wk(1) / (hk * out.offset_scale);
+    const Wk scale = hk < normal_edge ? Wk(0x1p600) : (hk > Wk(1) / normal_edge ? Wk(0x1p-600) : Wk(1));
+    const Wk inverse = Wk(1) / (hk * scale);
     // Knots near -max and max (halved_): the wide type's range holds their differences (x87 long double,
-    // double for float); where it does not, the coefficients are not finite and the recursion stays.
+    // double for float); where it does not, the numbers are not finite and the recursion stays.
     // A gap that itself overflows (knots -0.75 max and 0.75 max) keeps the recursion on halved knots.
-    bool finite = detail::is_finite(hk) && detail::is_finite(out.inverse_length);
-    for (std::size_t x = 0; x < 3; ++x)
-      for (std::size_t d = 0; d < 4; ++d) finite = finite && detail::is_finite(out.coefficient[x][d]);
-    out.usable = finite && sum <= Wd(8);
+    bool finite = detail::is_finite(hk) && detail::is_finite(inverse);
+    for (std::size_t e = 0; e < 3; ++e) finite = finite && detail::is_finite(out.ends[e]);
+    for (std::size_t e = 0; e < 4; ++e) finite = finite && detail::is_finite(out.middle[e]);
+    out.offset_scale = scale;
+    out.inverse_length = finite ? inverse : Wk(0);
     return out;
   }
 
@@ -499,20 +502,22 @@ template <class T> class cumulative_bspline {
     const vec3<T> v = g.vec();
     const T vn = norm(v);
     if (vn == T(0)) return g.w < T(0) ? vec3<T>{T(2) * pi_v<T>, T(0), T(0)} : vec3<T>{T(0), T(0), T(0)};
+    // libm's atan2: here faster than kernels::atan2 and atan2_first_quadrant (update_logs of 2000
+    // arcs, g++ 12 -O2: 44 us against 55 us inlined and 121 us out of line; glibc picks an FMA body).
     return (T(2) * std::atan2(vn, g.w) / vn) * v;
   }
 
-  // d_j = the arc vector from p_{j-1} to p_j, with its unit axis and half angle (evaluate's factors).
+  // The arc vector d_j from p_{j-1} to p_j, as its unit axis and half angle (evaluate's factors).
   void set_log(std::size_t j) {
     const vec3<T> d = arc_vector(conjugate(control_[j - 1]) * control_[j]);
     const T angle = norm(d);
-    d_[j] = d;
     half_[j] = angle / T(2);
     axis_[j] = angle > T(0) ? d / angle : vec3<T>{T(0), T(0), T(0)};
   }
+  // d_j from its axis and half angle (within an ulp of arc_vector's: not stored, see key_basis in fit).
+  vec3<T> arc_of(std::size_t j) const noexcept { return (T(2) * half_[j]) * axis_[j]; }
 
   void update_logs() {
-    d_.assign(control_.size(), vec3<T>{T(0), T(0), T(0)});
     axis_.assign(control_.size(), vec3<T>{T(0), T(0), T(0)});
     half_.assign(control_.size(), T(0));
     for (std::size_t j = 1; j < control_.size(); ++j) set_log(j);
@@ -580,7 +585,7 @@ template <class T> class cumulative_bspline {
     }
     state s{control_[k - 3], {T(0), T(0), T(0)}, {T(0), T(0), T(0)}};
     for (std::size_t x = 1; x <= 3; ++x) {
-      const vec3<T>& d = d_[k - 3 + x];
+      const vec3<T> d = arc_of(k - 3 + x);
       const quat<T> a = from_rotation_vector(c[x] * d);
       const quat<T> ac = conjugate(a);
       const vec3<T> w = c1[x] * d;
@@ -598,16 +603,17 @@ template <class T> class cumulative_bspline {
   quat<T> value_in_span(std::size_t k, T t) const noexcept {
     T c[3];  // the cumulative basis B~_{k-2..k}
     const span_polynomial& poly = poly_[k - 3];
-    if (poly.usable) {
-      // Horner in the working precision (float: double, rounded once), s = (t - u_k) / (u_{k+1} - u_k).
+    if (poly.usable()) {
+      // In the working precision (float: double, rounded once), s = (t - u_k) / (u_{k+1} - u_k)
+      // (exact power-of-two scaling, see polynomial_of_span).
       using Wk = detail::working_t<T>;
-      // (exact power-of-two scaling, see span_polynomial)
       const Wk sp = ((static_cast<Wk>(t) - static_cast<Wk>(knots_[k])) * poly.offset_scale) * poly.inverse_length;
-      for (std::size_t x = 0; x < 3; ++x) {
-        const T(&a)[4] = poly.coefficient[x];
-        c[x] = static_cast<T>(((static_cast<Wk>(a[3]) * sp + static_cast<Wk>(a[2])) * sp + static_cast<Wk>(a[1])) * sp +
-                              static_cast<Wk>(a[0]));
-      }
+      const auto w = [](T x) { return static_cast<Wk>(x); };
+      const basis_values v = basis_of_parameter(w(poly.ends[0]), w(poly.ends[1]), w(poly.ends[2]), w(poly.middle[0]),
+                                                w(poly.middle[1]), w(poly.middle[2]), w(poly.middle[3]), sp);
+      c[0] = v.first;
+      c[1] = v.middle;
+      c[2] = v.last;
     } else {
       T nb[4][5] = {};
       if (halved_)
@@ -623,11 +629,11 @@ template <class T> class cumulative_bspline {
     // The three factors' sincos, written out (arrays and loops here cost g++ -O2 -mavx2 -mfma 40 %).
     const T a0 = c[0] * half_[k - 2], a1 = c[1] * half_[k - 1], a2 = c[2] * half_[k];
     kernels::sincos_result<T> s0, s1, s2;
-    if (!std::is_same<T, long double>::value && short_sincos_applies(a0, a1, a2)) {
+    if (kernels::detail::sincos_short_covers(a0, a1, a2)) {
       // Inside the segment with rotations between control points up to 270 degrees: the short kernel.
-      s0 = short_sincos(a0);
-      s1 = short_sincos(a1);
-      s2 = short_sincos(a2);
+      s0 = kernels::detail::sincos_short(a0);
+      s1 = kernels::detail::sincos_short(a1);
+      s2 = kernels::detail::sincos_short(a2);
     } else {  // longer arcs, extrapolation (evaluate_in outside the segment), NaN; long double
       s0 = kernels::sincos(a0);
       s1 = kernels::sincos(a1);
@@ -638,30 +644,14 @@ template <class T> class cumulative_bspline {
     return detail::renormalize(q);
   }
 
-  // Whether a, b and c are all inside short_sincos's range (one branch for the three).
-  static bool short_sincos_applies(T a, T b, T c) noexcept {
-    constexpr T lo = T(kernels::detail::sincos_short_min), hi = T(kernels::detail::sincos_short_max);
-    return (a >= lo) & (a <= hi) & (b >= lo) & (b <= hi) & (c >= lo) & (c <= hi);
-  }
-  // kernels::detail::sincos_short_d / _f for float and double (value_in_span checks the range).
-  static kernels::sincos_result<T> short_sincos(T a) noexcept {
-    if constexpr (std::is_same<T, float>::value)
-      return kernels::detail::sincos_short_f(a);
-    else if constexpr (std::is_same<T, double>::value)
-      return kernels::detail::sincos_short_d(a);
-    else
-      return kernels::sincos(a);
-  }
-
   static state nan_state() noexcept { return {detail::nan_quat<T>(), detail::nan_vec3<T>(), detail::nan_vec3<T>()}; }
 
   std::vector<T> knots_, breaks_;
   std::vector<std::size_t> span_;
   std::vector<span_polynomial> poly_;  // poly_[k - 3]: span k's cumulative basis (set_knots)
   std::vector<quat<T>> control_;
-  std::vector<quat<T>> keys_;  // interpolate(): the aligned keys, returned at exactly the key times
-  std::vector<vec3<T>> d_;
-  std::vector<vec3<T>> axis_;                         // d_j / |d_j| (0 for d_j = 0)
+  std::vector<quat<T>> keys_;                         // interpolate(): the aligned keys, returned at exactly the key times
+  std::vector<vec3<T>> axis_;                         // d_j / |d_j| (0 for d_j = 0): arc_of(j)
   std::vector<T> half_;                               // |d_j| / 2
   T residual_ = std::numeric_limits<T>::quiet_NaN();  // NaN unless interpolate() fitted
   int iterations_ = 0;
@@ -727,7 +717,9 @@ template <class T> struct bspline_arc {
 /// \param half |d| / 2 (at most pi; pi has no inverse Jacobian and gives infinite blocks).
 /// \return the arc's world axis, half angle, its sincos and Jl(d)^-1's second coefficient.
 template <class T> inline bspline_arc<T> make_bspline_arc(const quat<T>& p, const vec3<T>& axis, T half) noexcept {
-  const kernels::sincos_result<T> h = kernels::sincos(half);
+  // half <= pi / 2 for the stored arcs (shortest, at most pi): the short kernel's range.
+  const bool short_range = kernels::detail::sincos_short_covers(half, half, half);
+  const kernels::sincos_result<T> h = short_range ? kernels::detail::sincos_short(half) : kernels::sincos(half);
   return {rotate(p, axis), half, h, half > T(0) ? T(1) - half * h.cos / h.sin : T(0)};
 }
 
@@ -790,7 +782,10 @@ inline void jl_ratio(T c, const bspline_arc<T>& arc, const kernels::sincos_resul
 /// \return the blocks lo, di, up.
 template <class T>
 inline bspline_key_blocks<T> bspline_key_row(const bspline_arc<T>& arc0, const bspline_arc<T>& arc1, T c0, T c1) noexcept {
-  const kernels::sincos_result<T> f0 = kernels::sincos(c0 * arc0.half), f1 = kernels::sincos(c1 * arc1.half);
+  const T a0 = c0 * arc0.half, a1 = c1 * arc1.half;
+  const bool short_range = kernels::detail::sincos_short_covers(a0, a1, T(0));
+  const kernels::sincos_result<T> f0 = short_range ? kernels::detail::sincos_short(a0) : kernels::sincos(a0);
+  const kernels::sincos_result<T> f1 = short_range ? kernels::detail::sincos_short(a1) : kernels::sincos(a1);
   T g01, g02, g11, g12;
   jl_ratio(c0, arc0, f0, g01, g02);
   jl_ratio(c1, arc1, f1, g11, g12);
@@ -914,16 +909,15 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
       eb.c2[x] = eb.c2[x + 1] + b.d2[x + 1];
     }
   }
-  std::vector<T> kc(2 * m);
-  for (std::size_t r = 1; r < n; ++r) {
-    // As value_in_span: the cumulative basis of the span's first two factors at its first knot (the
-    // span's cubics at s = 0: their constant terms exactly; else the recursion).
+  // Key row r's cumulative bases B~_{r+1}(t_r), B~_{r+2}(t_r), as value_in_span computes them: span
+  // k = r + 3 at its first knot, so the cubics' constant terms exactly; else the recursion. Read
+  // where needed, not stored: every 4 KB page a fit touches afresh costs (docs/interpolation.md).
+  struct key_basis_t {
+    T first, second;
+  };
+  const auto key_basis = [&c, &times](std::size_t r) -> key_basis_t {
     const span_polynomial& poly = c.poly_[r];  // span k = r + 3
-    if (poly.usable) {
-      kc[2 * r] = poly.coefficient[0][0];
-      kc[2 * r + 1] = poly.coefficient[1][0];
-      continue;
-    }
+    if (poly.usable()) return {poly.ends[0], poly.middle[0]};
     T nb[4][5] = {};
     if (c.halved_)
       cox_de_boor(
@@ -932,9 +926,8 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
       cox_de_boor(
           r + 3, times[r], [&](std::size_t i) { return c.knots_[i]; }, nb);
     const T c3 = nb[3][3], c2 = c3 + nb[3][2], c1 = c2 + nb[3][1];
-    kc[2 * r] = c1;
-    kc[2 * r + 1] = c2;
-  }
+    return {c1, c2};
+  };
   const T alpha_scale0 = (times[1] - times[0]) * (times[1] - times[0]);
   const T alpha_scale1 = (times[n] - times[n - 1]) * (times[n] - times[n - 1]);
   // Residuals b (the right-hand side: the key error as a world rotation vector, minus the world
@@ -959,10 +952,11 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
       const std::size_t j = r + 1;  // the factors' arcs d_j and d_{j+1}
       // value_in_span's kernels: the short one where both half angles are in its range (the third
       // factor's, 0, always is), so that the key rows are exactly evaluate_in's formula at the key.
-      const T a0 = kc[2 * r] * cc.half_[j], a1 = kc[2 * r + 1] * cc.half_[j + 1];
-      const bool short_range = !std::is_same<T, long double>::value && short_sincos_applies(a0, a1, T(0));
-      const kernels::sincos_result<T> s0 = short_range ? short_sincos(a0) : kernels::sincos(a0);
-      const kernels::sincos_result<T> s1 = short_range ? short_sincos(a1) : kernels::sincos(a1);
+      const key_basis_t kb = key_basis(r);
+      const T a0 = kb.first * cc.half_[j], a1 = kb.second * cc.half_[j + 1];
+      const bool short_range = kernels::detail::sincos_short_covers(a0, a1, T(0));
+      const kernels::sincos_result<T> s0 = short_range ? kernels::detail::sincos_short(a0) : kernels::sincos(a0);
+      const kernels::sincos_result<T> s1 = short_range ? kernels::detail::sincos_short(a1) : kernels::sincos(a1);
       const quat<T> value = detail::renormalize(cc.control_[r] * make_quat(s0.cos, s0.sin * cc.axis_[j]) *
                                                 make_quat(s1.cos, s1.sin * cc.axis_[j + 1]));
       b[r] = detail::small_rotation_vector(q[r] * conjugate(value));
@@ -1003,9 +997,10 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
         di = r == 0 ? w1 : w2;
         up = r == 0 ? w2 : T(0);
       } else {
-        lo = T(1) - kc[2 * r];
-        di = kc[2 * r] - kc[2 * r + 1];
-        up = kc[2 * r + 1];
+        const key_basis_t kb = key_basis(r);
+        lo = T(1) - kb.first;
+        di = kb.first - kb.second;
+        up = kb.second;
       }
       vec3<T> rhs = b[r];
       if (r > 0) {  // the eliminated upper weight of row r - 1 is kept in u[r - 1]'s first element
@@ -1037,7 +1032,7 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
         const end_basis& e = ends[r == 0 ? 0 : 1];
         const std::size_t k = e.k;
         const quat<T> pp[4] = {c.control_[k - 3], c.control_[k - 2], c.control_[k - 1], c.control_[k]};
-        const vec3<T> dd[3] = {c.d_[k - 2], c.d_[k - 1], c.d_[k]};
+        const vec3<T> dd[3] = {c.arc_of(k - 2), c.arc_of(k - 1), c.arc_of(k)};
         const detail::bspline_span_jacobian<T> jac = detail::bspline_span_derivatives(pp, dd, e.c, e.c1, e.c2, true);
         // Row 0: p_1, p_2 are the span's control points 1, 2; row n: p_n, p_{n+1} likewise (the
         // others are fixed or, at t_n, do not enter).
@@ -1052,7 +1047,8 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
         const std::size_t j = r + 1;
         arc0 = arc1;
         arc1 = detail::make_bspline_arc(c.control_[j], c.axis_[j + 1], c.half_[j + 1]);
-        const detail::bspline_key_blocks<T> blk = detail::bspline_key_row(arc0, arc1, kc[2 * r], kc[2 * r + 1]);
+        const key_basis_t kb = key_basis(r);
+        const detail::bspline_key_blocks<T> blk = detail::bspline_key_row(arc0, arc1, kb.first, kb.second);
         lo = blk.lo;
         di = blk.di;
         up = blk.up;

@@ -548,6 +548,21 @@ ORIENT_KERNELS_INLINE sincos_result<float> sincos_short_f(float xf) noexcept {
   const double s = sin_poly_f(r, u), c = cos_poly_f(u);
   return {static_cast<float>(pick(turned, c, s)), static_cast<float>(pick(turned, -s, c))};
 }
+/// sincos_short_f / _d by argument type, for templates. long double has no short kernel: its
+/// overload is the general std:: sincos, and sincos_short_covers is false for it.
+ORIENT_KERNELS_INLINE sincos_result<float> sincos_short(float x) noexcept { return sincos_short_f(x); }
+ORIENT_KERNELS_INLINE sincos_result<double> sincos_short(double x) noexcept { return sincos_short_d(x); }
+ORIENT_KERNELS_INLINE sincos_result<long double> sincos_short(long double x) noexcept { return {std::sin(x), std::cos(x)}; }
+/// Whether a, b and c all lie in [sincos_short_min, sincos_short_max], as one branch for the three
+/// (NaN: false); always false for long double.
+template <class T> constexpr bool sincos_short_covers(T a, T b, T c) noexcept {
+  if constexpr (std::is_same<T, long double>::value) {
+    return false;
+  } else {
+    constexpr T lo = T(sincos_short_min), hi = T(sincos_short_max);
+    return (a >= lo) & (a <= hi) & (b >= lo) & (b <= hi) & (c >= lo) & (c <= hi);
+  }
+}
 
 // ---- atan2 ---------------------------------------------------------------------------------------
 

@@ -26,7 +26,8 @@
 ///     squad_spline: its two precomputed arcs, then the outer slerp at 2 h (1 - h) and the
 ///     renormalisation; the t-dependent slerps by the batch slerp (detail::slerp_lanes: one sincos,
 ///     float evaluated in float, within 5 eps of the scalar slerp, batch/ops.hpp);
-///   - cumulative_bspline: the basis from the span's three cubics, the three elementary rotations
+///   - cumulative_bspline: the basis from the span's cubics (cumulative_bspline's closed forms, by
+///     the same formula, basis_of_parameter), the three elementary rotations
 ///     and their product with the scalar evaluate's arithmetic (the short sincos), so bit for bit up
 ///     to FMA contraction; spans whose evaluate runs the recursion (cubics not finite: one gap
 ///     beyond the largest T) and half angles beyond the short sincos's range (arcs beyond 270
@@ -122,9 +123,16 @@ template <class T> struct detail::curve_internals<cumulative_bspline<T>> {
   /// Whether evaluate() returns keys at the key times (a converged interpolate() curve).
   static bool returns_keys(const curve& c) noexcept { return !c.keys_.empty() && c.converged_; }
   /// Whether span k's cumulative basis comes from its cubics (else evaluate() runs the recursion).
-  static bool cubic_basis(const curve& c, std::size_t k) noexcept { return c.poly_[k - 3].usable; }
-  /// Span k's cubics: coefficient[x][d] multiplies s^d in B~_{k-2+x}.
-  static const T (&cubic(const curve& c, std::size_t k) noexcept)[3][4] { return c.poly_[k - 3].coefficient; }
+  static bool cubic_basis(const curve& c, std::size_t k) noexcept { return c.poly_[k - 3].usable(); }
+  /// Span k's cubics (cumulative_bspline's span_polynomial): the outer two basis functions' numbers
+  /// and the middle one's coefficients of s^0 .. s^3.
+  static const T (&ends(const curve& c, std::size_t k) noexcept)[3] { return c.poly_[k - 3].ends; }
+  static const T (&middle(const curve& c, std::size_t k) noexcept)[4] { return c.poly_[k - 3].middle; }
+  /// evaluate()'s formula for the three basis values at parameter s from those numbers.
+  template <class W>
+  ORIENT_FORCE_INLINE static typename curve::basis_values basis(W e0, W e1, W e2, W m0, W m1, W m2, W m3, W s) noexcept {
+    return curve::basis_of_parameter(e0, e1, e2, m0, m1, m2, m3, s);
+  }
   /// Span k's parameter s = ((t - u_k) offset_scale) inverse_length: the two factors.
   static working_t<T> offset_scale(const curve& c, std::size_t k) noexcept { return c.poly_[k - 3].offset_scale; }
   static working_t<T> inverse_length(const curve& c, std::size_t k) noexcept { return c.poly_[k - 3].inverse_length; }
@@ -387,10 +395,10 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
   using internals = orient::detail::curve_internals<cumulative_bspline<T>>;
   using W = working_t<T>;
   // Gathered per lane, in groups of four where the data allow (one vector store each; the gather's
-  // stores are most of its time): the span's three cubics (coefficients of s^0 .. s^3 as one group
-  // each), its first knot and parameter scale, each factor's half angle and axis as one group
-  // (h, x, y, z), the control point p_{k-3}.
-  quat<T> cubic[3][curve_block], factor[3][curve_block], base[curve_block];
+  // stores are most of its time): the span's cubics (the outer basis functions' three numbers and a
+  // zero as one group, the middle one's coefficients as another), its first knot and parameter
+  // scale, each factor's half angle and axis as one group (h, x, y, z), the control point p_{k-3}.
+  quat<T> cubic[2][curve_block], factor[3][curve_block], base[curve_block];
   T knot[curve_block], tl[curve_block];
   W scale[curve_block], inverse[curve_block];
   scalar_lanes rest;
@@ -406,8 +414,10 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
       const std::size_t k = internals::span_of(c, i);
       lane = internals::cubic_basis(c, k) && !(internals::returns_keys(c) && (tc == breaks[i] || tc == breaks[i + 1]));
       if (lane) {
-        const T(&a)[3][4] = internals::cubic(c, k);
-        for (std::size_t x = 0; x < 3; ++x) cubic[x][l] = {a[x][0], a[x][1], a[x][2], a[x][3]};
+        const T(&e)[3] = internals::ends(c, k);
+        const T(&mc)[4] = internals::middle(c, k);
+        cubic[0][l] = {e[0], e[1], e[2], T(0)};
+        cubic[1][l] = {mc[0], mc[1], mc[2], mc[3]};
         knot[l] = internals::knots(c)[k];
         scale[l] = internals::offset_scale(c, k);
         inverse[l] = internals::inverse_length(c, k);
@@ -421,10 +431,9 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
     }
     if (!lane) {
       if (l < m) rest.add(l);
-      for (std::size_t x = 0; x < 3; ++x) {
-        cubic[x][l] = {T(0), T(0), T(0), T(0)};
-        factor[x][l] = {T(0), T(0), T(0), T(0)};
-      }
+      cubic[0][l] = {T(0), T(0), T(0), T(0)};
+      cubic[1][l] = {T(0), T(0), T(0), T(0)};
+      for (std::size_t x = 0; x < 3; ++x) factor[x][l] = {T(0), T(0), T(0), T(0)};
       knot[l] = T(0);
       scale[l] = W(1);
       inverse[l] = W(1);
@@ -435,44 +444,35 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
   // The three factors' half angles, from the cubics as cumulative_bspline::evaluate computes them,
   // their sin and cos by the short kernel, and whether every angle is inside that kernel's range
   // (evaluate's choice per curve).
-  const auto short_kernel = [](T h) ORIENT_BATCH_LAMBDA {
-    if constexpr (std::is_same<T, float>::value)
-      return kernels::detail::sincos_short_f(h);
-    else
-      return kernels::detail::sincos_short_d(h);
-  };
   T angle[3][curve_block], sine[3][curve_block], cosine[3][curve_block];
   unsigned outside = 0;
   ORIENT_BATCH_LOOP
   for (std::size_t l = 0; l < curve_block; ++l) {
     const W sp = ((static_cast<W>(tl[l]) - static_cast<W>(knot[l])) * scale[l]) * inverse[l];
-    const auto horner = [sp](const quat<T>& a) ORIENT_BATCH_LAMBDA {
-      return static_cast<T>(((static_cast<W>(a.z) * sp + static_cast<W>(a.y)) * sp + static_cast<W>(a.x)) * sp +
-                            static_cast<W>(a.w));
-    };
-    const T h0 = horner(cubic[0][l]) * factor[0][l].w, h1 = horner(cubic[1][l]) * factor[1][l].w,
-            h2 = horner(cubic[2][l]) * factor[2][l].w;
+    const quat<T>& e = cubic[0][l];
+    const quat<T>& mc = cubic[1][l];
+    const auto v = internals::basis(static_cast<W>(e.w), static_cast<W>(e.x), static_cast<W>(e.y), static_cast<W>(mc.w),
+                                    static_cast<W>(mc.x), static_cast<W>(mc.y), static_cast<W>(mc.z), sp);
+    const T h0 = v.first * factor[0][l].w, h1 = v.middle * factor[1][l].w, h2 = v.last * factor[2][l].w;
     angle[0][l] = h0;
     angle[1][l] = h1;
     angle[2][l] = h2;
-    const kernels::sincos_result<T> s0 = short_kernel(h0), s1 = short_kernel(h1), s2 = short_kernel(h2);
+    const kernels::sincos_result<T> s0 = kernels::detail::sincos_short(h0), s1 = kernels::detail::sincos_short(h1),
+                                    s2 = kernels::detail::sincos_short(h2);
     sine[0][l] = s0.sin;
     sine[1][l] = s1.sin;
     sine[2][l] = s2.sin;
     cosine[0][l] = s0.cos;
     cosine[1][l] = s1.cos;
     cosine[2][l] = s2.cos;
-    constexpr T lo = T(kernels::detail::sincos_short_min), hi = T(kernels::detail::sincos_short_max);
-    const bool all_in = (h0 >= lo) & (h0 <= hi) & (h1 >= lo) & (h1 <= hi) & (h2 >= lo) & (h2 <= hi);
-    outside |= static_cast<unsigned>(!all_in);
+    outside |= static_cast<unsigned>(!kernels::detail::sincos_short_covers(h0, h1, h2));
   }
   // Curves with a half angle beyond the short kernel's range (arcs beyond 270 degrees between
   // control points, which only an interpolating fit with very unequal gaps makes) take the scalar
   // evaluate, whose general sincos they need; lanes already there have zero angles.
   if (outside != 0) {
-    const auto in = [](T h) { return h >= T(kernels::detail::sincos_short_min) && h <= T(kernels::detail::sincos_short_max); };
     for (std::size_t l = 0; l < m; ++l)
-      if (!(in(angle[0][l]) && in(angle[1][l]) && in(angle[2][l]))) rest.add(l);
+      if (!kernels::detail::sincos_short_covers(angle[0][l], angle[1][l], angle[2][l])) rest.add(l);
   }
   quat_lanes<T> res;
   ORIENT_BATCH_LOOP
