@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "../tests/mocap_clip.hpp"
+
 namespace bench_support {
 
 inline constexpr std::size_t count = 4096;
@@ -60,36 +62,13 @@ template <class T> const inputs<T>& shared_inputs() {
   return in;
 }
 
-/// Motion-capture style keys for the curve-fitting benchmarks: n keys at 120 Hz (times i / 120 s), the
-/// rotation vector of a smooth joint motion, each component a sum of two sinusoids (amplitudes
-/// 0.3 .. 1.5 rad, frequencies 0.2 .. 2.9 Hz), times a small random rotation (1e-3 rad per axis,
-/// normal): consecutive keys 0.3 .. 4.6 degrees apart. Computed in double, deterministic.
-template <class T> struct mocap_clip {
-  std::vector<T> times;
-  std::vector<orient::quat<T>> keys;
-};
+/// Motion-capture style keys for the curve-fitting benchmarks (tests/mocap_clip.hpp, 1e-3 rad normal
+/// noise from a fixed seed): deterministic.
+template <class T> using mocap_clip = orient_clip::mocap_clip<T>;
 template <class T> mocap_clip<T> make_mocap_clip(std::size_t n) {
   std::mt19937_64 engine(20261225);
   std::normal_distribution<double> noise(0.0, 1e-3);
-  const double two_pi = 6.283185307179586;
-  // {amplitude rad, frequency Hz, phase rad} per term, two terms per component.
-  const double terms[3][2][3] = {
-      {{1.2, 0.3, 0.0}, {0.4, 1.7, 1.0}}, {{0.8, 0.5, 2.0}, {0.3, 2.9, 0.0}}, {{1.5, 0.2, 0.5}, {0.35, 1.1, 3.0}}};
-  mocap_clip<T> clip;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = static_cast<double>(i) / 120.0;
-    double r[3];
-    for (int c = 0; c < 3; ++c) {
-      r[c] = 0;
-      for (int k = 0; k < 2; ++k) r[c] += terms[c][k][0] * std::sin(two_pi * terms[c][k][1] * t + terms[c][k][2]);
-    }
-    const orient::quat<double> motion = orient::from_rotation_vector(orient::vec3<double>{r[0], r[1], r[2]});
-    const orient::quat<double> jitter =
-        orient::from_rotation_vector(orient::vec3<double>{noise(engine), noise(engine), noise(engine)});
-    clip.times.push_back(static_cast<T>(t));
-    clip.keys.push_back(orient::cast<T>(orient::normalize(jitter * motion)));
-  }
-  return clip;
+  return orient_clip::make_mocap_clip<T>(n, [&] { return noise(engine); });
 }
 
 template <class To, class From, class Convert> std::vector<To> convert_all(const std::vector<From>& from, Convert convert) {

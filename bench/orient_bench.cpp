@@ -22,8 +22,22 @@
 #include <random>
 #include <string>
 #include <vector>
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
+#endif
 
 namespace {
+/// Minor page faults of this process so far (getrusage), 0 where it is not available.
+long minor_page_faults() {
+#if defined(__unix__) || defined(__APPLE__)
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+#else
+  return 0;
+#endif
+}
+
 using namespace bench_support;
 
 // An intrinsic order by name, through a volatile read the optimiser cannot fold: the order is
@@ -356,6 +370,7 @@ template <class T> void register_all() {
   add("bspline_interpolate", ty, "orient", [&](benchmark::State& s) {
     int newton = 0;
     T residual = T(0);
+    const long faults_before = minor_page_faults();
     for (auto _ : s) {
       const auto c = orient::cumulative_bspline<T>::interpolate(clip.times, clip.keys);
       newton = c.iterations();
@@ -364,6 +379,9 @@ template <class T> void register_all() {
     }
     s.counters["newton_iterations"] = newton;  // not "iterations": Google Benchmark's JSON has that key
     s.counters["residual_eps"] = static_cast<double>(residual / std::numeric_limits<T>::epsilon());
+    // First touches of fresh heap pages per fit (the allocator returns the freed heap top to the
+    // system between iterations): on a virtual machine each costs microseconds (docs/interpolation.md).
+    s.counters["page_faults"] = static_cast<double>(minor_page_faults() - faults_before) / static_cast<double>(s.iterations());
   });
   add("bezier_interpolate", ty, "orient", [&](benchmark::State& s) {
     for (auto _ : s) {

@@ -16,6 +16,7 @@
 #include <limits>
 #include <vector>
 
+#include "mocap_clip.hpp"
 #include "reference/mp.hpp"
 #include "reference/random.hpp"
 #include "scalar_names.hpp"
@@ -182,34 +183,16 @@ TYPED_TEST(BsplineFit, JacobianBlocksMatchFiniteDifferences) {
 
 // ---- the motion-capture style curve ------------------------------------------------------------------
 
-// 1000 keys at 120 Hz of a smooth joint motion (each rotation-vector component a sum of two sinusoids,
-// 0.3 .. 1.5 rad at 0.2 .. 2.9 Hz) with 1e-3 rad of noise: consecutive keys 0.3 .. 4.6 degrees apart
-// (bench/bench_inputs.hpp's make_mocap_clip, here with the tests' generator; the benchmark fits 2000).
-template <class T> struct clip {
-  std::vector<T> times;
-  std::vector<quat<T>> keys;
-};
-template <class T> clip<T> mocap_clip(std::size_t n) {
+// 1000 keys at 120 Hz of a smooth joint motion with 1e-3 rad of noise, consecutive keys 0.3 .. 4.6
+// degrees apart (tests/mocap_clip.hpp, here with the tests' generator; the benchmark fits 2000).
+template <class T> orient_clip::mocap_clip<T> mocap_clip(std::size_t n) {
   ref::rng r(302);
-  const double two_pi = 6.283185307179586;
-  const double terms[3][2][3] = {
-      {{1.2, 0.3, 0.0}, {0.4, 1.7, 1.0}}, {{0.8, 0.5, 2.0}, {0.3, 2.9, 0.0}}, {{1.5, 0.2, 0.5}, {0.35, 1.1, 3.0}}};
-  clip<T> k;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = static_cast<double>(i) / 120.0;
-    vec3<double> v{0, 0, 0};
-    for (std::size_t c = 0; c < 3; ++c)
-      for (std::size_t j = 0; j < 2; ++j) v[c] += terms[c][j][0] * std::sin(two_pi * terms[c][j][1] * t + terms[c][j][2]);
-    const vec3<double> noise{1e-3 * r.normal(), 1e-3 * r.normal(), 1e-3 * r.normal()};
-    k.times.push_back(static_cast<T>(t));
-    k.keys.push_back(orient::cast<T>(orient::normalize(orient::from_rotation_vector(noise) * orient::from_rotation_vector(v))));
-  }
-  return k;
+  return orient_clip::make_mocap_clip<T>(n, [&] { return 1e-3 * r.normal(); });
 }
 
 TYPED_TEST(BsplineFit, MotionCaptureCurveConvergesWithinFiveIterations) {
   using T = TypeParam;
-  const clip<T> k = mocap_clip<T>(1000);
+  const orient_clip::mocap_clip<T> k = mocap_clip<T>(1000);
   const auto c = orient::cumulative_bspline<T>::interpolate(k.times, k.keys);
   ASSERT_TRUE(c.valid());
   EXPECT_TRUE(c.converged()) << c.residual();

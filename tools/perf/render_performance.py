@@ -267,9 +267,11 @@ def curves_section(results_by_flags):
              "targets at -O2, double: 100, 60, 50). Batch: `batch::evaluate` of 64 curves of 64 keys at one frame time,",
              "ns per curve, against the scalar loop over the same curves (`batch_curves_*`, bench/batch_bench.cpp).",
              "Construction: ms per curve on a 2000-key motion-capture style clip (120 Hz; bench_inputs.hpp),",
-             "with the B-spline fit's Newton iterations.", "",
+             "with the B-spline fit's Newton iterations and its page faults (pf: first touches of fresh heap pages",
+             "per fit, which glibc returns to the system between iterations; each costs ~8 us on this virtual",
+             "machine, docs/interpolation.md).", "",
              "| setting | type | bezier | squad | bspline | batch bezier (scalar, x) | batch squad | batch bspline "
-             "| fit bspline ms (iterations) | bezier ms | squad ms |",
+             "| fit bspline ms (iterations, pf) | bezier ms | squad ms |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for flags, results in results_by_flags.items():
         for ty in ("f32", "f64"):
@@ -289,7 +291,8 @@ def curves_section(results_by_flags):
                     return "-"
                 text = f"{c['cpu_ns'] / 1e6:.2f}"
                 if with_iterations and "newton_iterations" in c:
-                    text += f" ({c['newton_iterations']:.0f})"
+                    faults = f", {c['page_faults']:.0f} pf" if "page_faults" in c else ""
+                    text += f" ({c['newton_iterations']:.0f}{faults})"
                 return text
             lines.append(f"| {flags} | {ty} | {ev('bezier_spline')} | {ev('squad_spline')} | {ev('cumulative_bspline')} | "
                          f"{batch('bezier')} | {batch('squad')} | {batch('bspline')} | {fit('bspline_interpolate', True)} | "
