@@ -264,11 +264,20 @@ template <class T> struct curve_segments {
       tc[l] = T(0);
       u[l] = T(0);
     }
+    // The previous curve's segment is tried first: the joints of one clip share their key times, so
+    // it is usually this curve's too (two loads and compares instead of segment_of's division). It
+    // is accepted only where it is the segment segment_of returns, j = max{j <= n - 2 : times[j] <= tc}
+    // (times increasing: times[j] <= tc < times[j + 1], or j the last segment).
+    std::size_t guess = 0;
     for (std::size_t l = 0; l < m; ++l) {
       if (ok[l]) {
         const std::vector<T>& times = curves[first + l].times();
-        tc[l] = orient::detail::clamp_time(times, t);
-        i[l] = segment_of(times.data(), times.size(), tc[l]);
+        const T c = orient::detail::clamp_time(times, t);
+        const std::size_t last = times.size() - 2;
+        tc[l] = c;
+        const bool same = guess <= last && times[guess] <= c && (guess == last || c < times[guess + 1]);
+        guess = same ? guess : segment_of(times.data(), times.size(), c);
+        i[l] = guess;
       }
     }
   }
@@ -444,7 +453,8 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
   // The three factors' half angles, from the cubics as cumulative_bspline::evaluate computes them,
   // their sin and cos by the short kernel, and whether every angle is inside that kernel's range
   // (evaluate's choice per curve).
-  T angle[3][curve_block], sine[3][curve_block], cosine[3][curve_block];
+  T angle[3][curve_block];
+  quat<T> rotation[3][curve_block];  // the elementary rotations (cos h, sin h axis)
   unsigned outside = 0;
   ORIENT_BATCH_LOOP
   for (std::size_t l = 0; l < curve_block; ++l) {
@@ -459,12 +469,14 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
     angle[2][l] = h2;
     const kernels::sincos_result<T> s0 = kernels::detail::sincos_short(h0), s1 = kernels::detail::sincos_short(h1),
                                     s2 = kernels::detail::sincos_short(h2);
-    sine[0][l] = s0.sin;
-    sine[1][l] = s1.sin;
-    sine[2][l] = s2.sin;
-    cosine[0][l] = s0.cos;
-    cosine[1][l] = s1.cos;
-    cosine[2][l] = s2.cos;
+    // Every component of each factor group is read here (w above): GCC 12 at -O2 -mavx2 left the
+    // product loop scalar while it read only x, y, z of them there (a gap in the group).
+    const quat<T>& f0 = factor[0][l];
+    const quat<T>& f1 = factor[1][l];
+    const quat<T>& f2 = factor[2][l];
+    rotation[0][l] = {s0.cos, s0.sin * f0.x, s0.sin * f0.y, s0.sin * f0.z};
+    rotation[1][l] = {s1.cos, s1.sin * f1.x, s1.sin * f1.y, s1.sin * f1.z};
+    rotation[2][l] = {s2.cos, s2.sin * f2.x, s2.sin * f2.y, s2.sin * f2.z};
     outside |= static_cast<unsigned>(!kernels::detail::sincos_short_covers(h0, h1, h2));
   }
   // Curves with a half angle beyond the short kernel's range (arcs beyond 270 degrees between
@@ -477,14 +489,15 @@ inline void evaluate_block(const span<const cumulative_bspline<T>>& curves, std:
   quat_lanes<T> res;
   ORIENT_BATCH_LOOP
   for (std::size_t l = 0; l < curve_block; ++l) {
-    const quat<T> f0 = factor[0][l], f1 = factor[1][l], f2 = factor[2][l];
-    const T c0 = cosine[0][l], c1 = cosine[1][l], c2 = cosine[2][l], n0 = sine[0][l], n1 = sine[1][l], n2 = sine[2][l];
     // Built from components, not copied: clang keeps a copied quat<float> as two <2 x float> and
     // then leaves the loop scalar.
+    const quat<T>& r0 = rotation[0][l];
+    const quat<T>& r1 = rotation[1][l];
+    const quat<T>& r2 = rotation[2][l];
     quat<T> q{base[l].w, base[l].x, base[l].y, base[l].z};
-    q = q * quat<T>{c0, n0 * f0.x, n0 * f0.y, n0 * f0.z};
-    q = q * quat<T>{c1, n1 * f1.x, n1 * f1.y, n1 * f1.z};
-    q = q * quat<T>{c2, n2 * f2.x, n2 * f2.y, n2 * f2.z};
+    q = q * quat<T>{r0.w, r0.x, r0.y, r0.z};
+    q = q * quat<T>{r1.w, r1.x, r1.y, r1.z};
+    q = q * quat<T>{r2.w, r2.x, r2.y, r2.z};
     res.set(l, renormalize_lanes(q));
   }
   store_block(res, first, m, out);
