@@ -305,10 +305,14 @@ template <class T> const std::vector<std::vector<orient::quat<T>>>& skeleton_key
     };
     std::vector<std::vector<orient::quat<T>>> all(joints);
     for (auto& k : all) {
-      orient::quat<T> q = orient::from_axis_angle(unit_vec(), static_cast<T>(3 * uniform()));
+      // Each draw in a statement of its own: the order of a call's arguments is unspecified, and
+      // g++ and clang++ take them in opposite orders (the two builds would time other curves).
+      const orient::vec3<T> first_axis = unit_vec();
+      orient::quat<T> q = orient::from_axis_angle(first_axis, static_cast<T>(3 * uniform()));
       for (std::size_t i = 0; i < joint_keys; ++i) {
         k.push_back(q);
-        q = orient::normalize(q * orient::from_axis_angle(unit_vec(), static_cast<T>(0.2 + uniform())));
+        const orient::vec3<T> axis = unit_vec();
+        q = orient::normalize(q * orient::from_axis_angle(axis, static_cast<T>(0.2 + uniform())));
       }
     }
     return all;
