@@ -267,9 +267,9 @@ def curves_section(results_by_flags):
              "targets at -O2, double: 100, 60, 50). Batch: `batch::evaluate` of 64 curves of 64 keys at one frame time,",
              "ns per curve, against the scalar loop over the same curves (`batch_curves_*`, bench/batch_bench.cpp).",
              "Construction: ms per curve on a 2000-key motion-capture style clip (120 Hz; bench_inputs.hpp),",
-             "with the B-spline fit's Newton iterations and its page faults (pf: first touches of fresh heap pages",
-             "per fit, which glibc returns to the system between iterations; each costs ~8 us on this virtual",
-             "machine, docs/interpolation.md).", "",
+             "with the B-spline fit's Newton iterations and its page faults per fit (pf: first touches of fresh",
+             "heap pages; run alone, the fit gets its memory afresh each iteration and pays ~8 us a page on",
+             "this virtual machine, docs/interpolation.md).", "",
              "| setting | type | bezier | squad | bspline | batch bezier (scalar, x) | batch squad | batch bspline "
              "| fit bspline ms (iterations, pf) | bezier ms | squad ms |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -386,8 +386,8 @@ Where orient is still slower than a peer, it does more arithmetic for a document
   last two runs (normalize f32 1.08 and 1.44 with unchanged code: this machine's noise). A
   branch-free sign (copysign of a . b) in nlerp measured slower (f32 3.6 -> 4.0 ns).
 - Curves, one evaluation (targets at -O2, double: bezier_spline <= 100 ns, squad_spline <= 60,
-  cumulative_bspline <= 50; the Curves table above). The B-spline takes its basis from per-span cubics
-  and its three factors' sincos from a kernel with one fixed reduction step. The key splines store
+  cumulative_bspline <= 50; the Curves table above). The B-spline takes its basis from closed forms of
+  the recursion per span and its three factors' sincos from a kernel with one fixed reduction step. The key splines store
   their fixed-end slerps per segment (two sinc polynomials each instead of a slerp), but an
   evaluation still has three (Bezier: de Casteljau's levels 2 and 3) or one (squad: the outer
   slerp) slerps between points that move with t. One contract-accurate scalar slerp takes 40-45 ns
@@ -395,7 +395,13 @@ Where orient is still slower than a peer, it does more arithmetic for a document
   above the Bezier target before anything else is counted, and squad's one plus its two arcs are
   at the squad target. What would change that: a scalar double slerp well under 25 ns (no formula
   here reaches it at 2.5 eps), or evaluating the curves of a skeleton together, batch::evaluate,
-  which is the answer for that case (the batch columns of the Curves table).
+  which is the answer for that case (the batch columns of the Curves table). That is >= 4x the scalar
+  loop with -O3 -march=native for the key splines, but at -O2 -mavx2 -mfma only Bezier float reaches
+  it (Bezier double 3.5-3.8x, squad 3.1-3.8x), and the B-spline, whose scalar evaluate is already
+  ~330 instructions, stays at 1.4-2.4x: gathering each curve's span data into lanes costs about as
+  much as evaluating it. What would change that: curves stored together in a layout made for the
+  batch (span data per segment, curve after curve), so that the joints of a clip, which share their
+  key times, load contiguous lanes without a per-curve gather.
 - clang: the same loops vectorise for double, but clang keeps quat<float> / vec3<float> values as
   pairs of <2 x float> (the x86-64 calling convention's split) after inlining, which its loop
   vectoriser does not widen; float loops stay scalar there. The worst case was the scalar float
