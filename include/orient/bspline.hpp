@@ -38,14 +38,14 @@
 ///           pre-solve (the same system with the arcs neglected: scalar collocation weights). It stops at
 ///           rounding level: every row within 2 eps, a step from within 16 eps gaining less than 4x, or a full
 ///           step reaching 8 eps whose quadratic remainder (K estimated from the step before) is below eps.
-///           Measured (g++ 12 -O2, 2026-12-25, orient_bench's bspline_interpolate, CPU time): on a 2000-key
-///           motion-capture clip (120 Hz, keys 0.3-4.6 degrees apart, 1e-3 rad noise) 1 (float) / 2 (double)
-///           Newton iterations, 1.0 / 2.1 ms, 163x / 105-108x less than the central-difference fit it replaces
-///           (167-170 / 224-226 ms, 12 / 16 iterations); with evaluate()'s per-span cubics, which every
-///           construction now computes (in long double for double: 0.9 ms for 2000 spans; from_knots 0.22 ->
-///           1.12 ms), 0.91 / 3.11 ms at -O2, 0.84 / 1.71 at -O2 -mavx2 -mfma, 0.72 / 1.38 at -O3 -march=native
-///           (docs/performance.md, "Curves", one run), i.e. 72x in double at -O2; 2-8x a bezier_spline or
-///           squad_spline construction; a
+///           Measured (docs/performance.md, "Curves", one run per setting, 2026-12-25 14:14 UTC,
+///           orient_bench's bspline_interpolate, CPU time): on a 2000-key motion-capture clip (120 Hz,
+///           keys 0.3-4.6 degrees apart, 1e-3 rad noise) 1 (float) / 2-3 (double) Newton iterations,
+///           0.76 / 1.17 ms at g++ -O2, 0.70 / 1.08 at -O2 -mavx2 -mfma, 0.59 / 0.95 at -O3 -march=native
+///           (clang++ 0.57-0.65 / 1.07-1.33), against 167 / 221 ms for the central-difference fit it
+///           replaces (12 / 16 iterations): 166-233x in double. Run alone in a process, on this VM, a fit
+///           also pays for the fresh memory pages it touches (1.9-2.4 ms in double, docs/interpolation.md).
+///           0.75-2.3x the time of a bezier_spline or squad_spline construction on the same keys. A
 ///           1000-key clip converges within 5 iterations in every type (bspline_fit_test). Random key sets
 ///           (2-16 keys 0.05-1.5 rad apart, gap ratios up to 10, 300 sets): 0-12 iterations, mostly 2-5; 296
 ///           converge to rounding level (the central-difference fit: the same 296), the 4 others stop at a
@@ -56,9 +56,10 @@
 /// evaluation), is C2 by construction for any knot spacing, and is local; scipy's RotationSpline (also C2)
 /// needs a global solve with Jacobian corrections and has no closed form for the acceleration's continuity.
 ///
-/// Storage: owns std::vectors (knots, control points, d_j), allocated at construction; evaluation
-/// allocates nothing and throws nothing. Invalid input gives valid() == false and NaN results.
-/// Bad input (docs/robustness.md): bad times / knots (not finite, by bits, so also under
+/// Storage: owns std::vectors (knots, control points, the d_j as axes and half angles, seven numbers
+/// of the basis per knot span; 192 bytes per key in double for interpolate()), allocated at
+/// construction; evaluation allocates nothing and throws nothing. Invalid input gives valid() == false
+/// and NaN results. Bad input (docs/robustness.md): bad times / knots (not finite, by bits, so also under
 /// -ffinite-math-only) or fewer than 4 control points give valid() == false, error() == bad_times and
 /// NaN; interpolate() also refuses NaN, infinite and zero keys (error() not_finite / zero_norm, see
 /// there); non-unit keys are not refused: check untrusted keys with checked_keys (curve_support.hpp).
