@@ -163,7 +163,7 @@ template <class T> bool chain_ref(const orient::cumulative_bspline<T>&, T, ref::
 //  - the B-spline's lane code is the scalar evaluate's arithmetic: bit for bit where the compiler
 //    contracts alike (IEEE, no FMA: asserted); with FMA contraction or -ffast-math the two
 //    compilations round differently (the basis is a sum of products that contraction rounds once
-//    less, and fast-math reassociates), measured 2.8 eps in float with g++ -mavx2 -mfma (double bit
+//    less, and fast-math reassociates), measured 2.3 eps in float with g++ -mavx2 -mfma (double bit
 //    for bit there): 8, scaled by 4 under fast-math;
 //  - Bezier / squad: the arcs are the scalar's arithmetic; the t-dependent slerps are the batch
 //    slerp (5 eps from the scalar slerp each, batch/ops.hpp), measured <= 3.2 eps from the scalar

@@ -599,10 +599,9 @@ template <class T> class cumulative_bspline {
     return s;
   }
 
-  // q(t) on span k, the value only (evaluate): p_{k-3} prod_{j=k-2..k} Exp(B~_j d_j), each factor from
-  // d_j's axis and half angle. The basis values are those of basis_at (halved knots included).
-  quat<T> value_in_span(std::size_t k, T t) const noexcept {
-    T c[3];  // the cumulative basis B~_{k-2..k}
+  // The cumulative basis B~_{k-2..k} on span k at t, as value_in_span uses it: from the span's closed
+  // forms (span_polynomial) where usable, else by the recursion (halved knots included).
+  void cumulative_basis(std::size_t k, T t, T (&c)[3]) const noexcept {
     const span_polynomial& poly = poly_[k - 3];
     if (poly.usable()) {
       // In the working precision (float: double, rounded once), s = (t - u_k) / (u_{k+1} - u_k)
@@ -627,6 +626,13 @@ template <class T> class cumulative_bspline {
       c[1] = c[2] + nb[3][2];
       c[0] = c[1] + nb[3][1];
     }
+  }
+
+  // q(t) on span k, the value only (evaluate): p_{k-3} prod_{j=k-2..k} Exp(B~_j d_j), each factor from
+  // d_j's axis and half angle. The basis values are those of basis_at (halved knots included).
+  quat<T> value_in_span(std::size_t k, T t) const noexcept {
+    T c[3];
+    cumulative_basis(k, t, c);
     // The three factors' sincos, written out (arrays and loops here cost g++ -O2 -mavx2 -mfma 40 %).
     const T a0 = c[0] * half_[k - 2], a1 = c[1] * half_[k - 1], a2 = c[2] * half_[k];
     kernels::sincos_result<T> s0, s1, s2;
@@ -719,7 +725,7 @@ template <class T> struct bspline_arc {
 /// \return the arc's world axis, half angle, its sincos and Jl(d)^-1's second coefficient.
 template <class T> inline bspline_arc<T> make_bspline_arc(const quat<T>& p, const vec3<T>& axis, T half) noexcept {
   // half <= pi / 2 for the stored arcs (shortest, at most pi): the short kernel's range.
-  const bool short_range = kernels::detail::sincos_short_covers(half, half, half);
+  const bool short_range = kernels::detail::sincos_short_covers(half);
   const kernels::sincos_result<T> h = short_range ? kernels::detail::sincos_short(half) : kernels::sincos(half);
   return {rotate(p, axis), half, h, half > T(0) ? T(1) - half * h.cos / h.sin : T(0)};
 }
@@ -910,24 +916,16 @@ cumulative_bspline<T> cumulative_bspline<T>::fit(const std::vector<T>& times, co
       eb.c2[x] = eb.c2[x + 1] + b.d2[x + 1];
     }
   }
-  // Key row r's cumulative bases B~_{r+1}(t_r), B~_{r+2}(t_r), as value_in_span computes them: span
-  // k = r + 3 at its first knot, so the cubics' constant terms exactly; else the recursion. Read
-  // where needed, not stored: every 4 KB page a fit touches afresh costs (docs/interpolation.md).
+  // Key row r's cumulative bases B~_{r+1}(t_r), B~_{r+2}(t_r), as value_in_span computes them (span
+  // k = r + 3 at its first knot). Read where needed, not stored: every 4 KB page a fit touches
+  // afresh costs (docs/interpolation.md).
   struct key_basis_t {
     T first, second;
   };
   const auto key_basis = [&c, &times](std::size_t r) -> key_basis_t {
-    const span_polynomial& poly = c.poly_[r];  // span k = r + 3
-    if (poly.usable()) return {poly.ends[0], poly.middle[0]};
-    T nb[4][5] = {};
-    if (c.halved_)
-      cox_de_boor(
-          r + 3, detail::halve(times[r]), [&](std::size_t i) { return detail::halve(c.knots_[i]); }, nb);
-    else
-      cox_de_boor(
-          r + 3, times[r], [&](std::size_t i) { return c.knots_[i]; }, nb);
-    const T c3 = nb[3][3], c2 = c3 + nb[3][2], c1 = c2 + nb[3][1];
-    return {c1, c2};
+    T kb[3];
+    c.cumulative_basis(r + 3, times[r], kb);  // at s = 0 the closed forms give their constant terms exactly
+    return {kb[0], kb[1]};
   };
   const T alpha_scale0 = (times[1] - times[0]) * (times[1] - times[0]);
   const T alpha_scale1 = (times[n] - times[n - 1]) * (times[n] - times[n - 1]);

@@ -553,8 +553,16 @@ ORIENT_KERNELS_INLINE sincos_result<float> sincos_short_f(float xf) noexcept {
 ORIENT_KERNELS_INLINE sincos_result<float> sincos_short(float x) noexcept { return sincos_short_f(x); }
 ORIENT_KERNELS_INLINE sincos_result<double> sincos_short(double x) noexcept { return sincos_short_d(x); }
 ORIENT_KERNELS_INLINE sincos_result<long double> sincos_short(long double x) noexcept { return {std::sin(x), std::cos(x)}; }
-/// Whether a, b and c all lie in [sincos_short_min, sincos_short_max], as one branch for the three
-/// (NaN: false); always false for long double.
+/// Whether x lies in [sincos_short_min, sincos_short_max] (NaN: false); always false for long double.
+template <class T> constexpr bool sincos_short_covers(T x) noexcept {
+  if constexpr (std::is_same<T, long double>::value) {
+    return false;
+  } else {
+    return (x >= T(sincos_short_min)) & (x <= T(sincos_short_max));
+  }
+}
+/// Whether a, b and c all do, as one branch for the three (comparisons joined by &: clang warns on &
+/// between bool calls).
 template <class T> constexpr bool sincos_short_covers(T a, T b, T c) noexcept {
   if constexpr (std::is_same<T, long double>::value) {
     return false;
